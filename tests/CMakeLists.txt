@@ -1,0 +1,28 @@
+# Tests mirror sources: core/src/<area>/x.cpp -> tests/core/<area>/x_test.cpp.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB_RECURSE SPLINEWAVE_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
+add_executable(splinewave_core_tests ${SPLINEWAVE_CORE_TESTS})
+target_link_libraries(splinewave_core_tests PRIVATE splinewave_core GTest::gtest GTest::gtest_main)
+target_compile_definitions(splinewave_core_tests PRIVATE
+  SPLINEWAVE_SAMPLE_DATA_DIR="${SPLINEWAVE_SAMPLE_DATA_DIR}"
+  SPLINEWAVE_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test_output")
+target_include_directories(splinewave_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test_output)
+gtest_discover_tests(splinewave_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Command-line tests (shell scripts run against build/bin/splinewave).
+file(GLOB SPLINEWAVE_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.sh)
+foreach(script ${SPLINEWAVE_CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:splinewave> ${SPLINEWAVE_SAMPLE_DATA_DIR}
+           ${CMAKE_BINARY_DIR}/test_output)
+endforeach()
+
+if(SPLINEWAVE_BUILD_GUI)
+  add_subdirectory(ui)
+endif()
+if(SPLINEWAVE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
