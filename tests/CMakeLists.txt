@@ -20,7 +20,7 @@ foreach(script ${SPLINEWAVE_CLI_TESTS})
            ${CMAKE_BINARY_DIR}/test_output)
 endforeach()
 
-if(SPLINEWAVE_BUILD_GUI)
+if(SPLINEWAVE_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)
 endif()
 if(SPLINEWAVE_BUILD_BENCHMARKS)

@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// splinewave — the command-line tool. Each subcommand lives in its own file (cmd_*.cpp) and
+// registers itself through cli_commands.hpp.
+#include "cli_commands.hpp"
+
+#include "splinewave/error.hpp"
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+int main(int argc, char** argv) {
+  CLI::App app{"splinewave — multiresolution B-spline wavelet compression and reconstruction"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "splinewave 0.1.0");
+  for (const auto& registerCommand : splinewave::cli::commandRegistry()) registerCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const splinewave::Error& e) {
+    std::cerr << "splinewave: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "splinewave: internal error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
