@@ -40,6 +40,9 @@ struct MedicalGeometry {
   double qfac = 1;
   std::array<std::array<double, 4>, 3> srow{{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}}};
   int xyztUnits = 0;
+  /// Intensity scaling of the stored integers (physical = stored·sclSlope + sclInter; slope 0
+  /// means none). Readers apply it; writers store (value − sclInter)/sclSlope with this header.
+  double sclSlope = 0, sclInter = 0;
   std::string description;
 };
 
@@ -56,6 +59,9 @@ struct Grid {
   std::optional<double> noDataValue;    ///< the source's no-data sentinel, if it had one
   std::optional<GeoReference> geo;      ///< set for GDAL rasters
   std::optional<MedicalGeometry> medical; ///< set for NIfTI volumes
+  /// Optional names of what the last axis holds, e.g. {"x", "y", "z"} for a parametric surface
+  /// whose dims are {nu, nv, 3}: the last axis stacks the coordinate grids. Empty otherwise.
+  std::vector<std::string> components;
 
   /// Number of samples, product of dims (1 for an empty dims vector is not allowed: 0).
   std::size_t size() const;

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#pragma once
+/// \file
+/// Rasters through GDAL: any raster format GDAL reads (GeoTIFF, ESRI ASCII grid, SRTM .hgt, ...)
+/// and GeoTIFF / ESRI ASCII grid output.
+///
+/// Row order: GDAL row 0 is the top (usually north) row of the image; it is stored as-is, so
+/// the grid's y index j is the GDAL row and x index i the GDAL column. The world position of
+/// sample (i, j) is gt[0] + (i + ½)·gt[1] + (j + ½)·gt[2], gt[3] + (i + ½)·gt[4] + (j + ½)·gt[5]
+/// with gt = Grid::geo->geoTransform; Grid::spacing = {|gt[1]|, |gt[5]|} and Grid::origin is the
+/// world position of sample (0, 0) (a pixel centre). For a north-up raster gt[5] < 0, so world y
+/// decreases with j — the geotransform, not spacing, is authoritative for orientation.
+#include "splinewave/grid/grid.hpp"
+
+#include <string>
+
+namespace splinewave::io {
+
+/// Reads band 1 of a GDAL raster into a 2-D grid {columns, rows} (other bands are ignored),
+/// keeping the geotransform and projection WKT in Grid::geo and the band's data type in
+/// Grid::sourceType (64-bit integers become Float64). Samples equal to the band's no-data value
+/// and NaNs are flagged in Grid::noData, and the value is kept in Grid::noDataValue. GDAL errors
+/// (e.g. a truncated file) are captured and thrown as one FileError with GDAL's message.
+grid::Grid readGdal(const std::string& path);
+
+/// Writes a 2-D grid (dims {nx, ny}, or {nx} / {nx, ny, 1, ...}) with GDAL's driver
+/// \p driverName ("GTiff", "AAIGrid", ...) as one band of g.sourceType (rounded and clamped),
+/// with g.geo's geotransform and WKT (or a transform built from spacing/origin), and the band's
+/// no-data value set when the grid has no-data cells or a noDataValue. Atomic. Throws FileError.
+void writeGdal(const grid::Grid& g, const std::string& path, const std::string& driverName = "GTiff");
+
+} // namespace splinewave::io

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Temporary file + rename (see atomic_file.hpp).
+#include "splinewave/io/atomic_file.hpp"
+
+#include "splinewave/error.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <unistd.h>
+#include <vector>
+
+namespace splinewave::io {
+
+AtomicFile::AtomicFile(std::string targetPath, const std::string& suffix)
+    : m_targetPath(std::move(targetPath)) {
+  std::string pattern = m_targetPath + ".tmp-XXXXXX" + suffix;
+  std::vector<char> buf(pattern.begin(), pattern.end());
+  buf.push_back('\0');
+  const int fd = mkstemps(buf.data(), int(suffix.size()));
+  if (fd < 0)
+    throw FileError(m_targetPath, std::string("cannot create a temporary file next to it: ") +
+                                      std::strerror(errno));
+  ::close(fd);
+  m_tempPath.assign(buf.data());
+}
+
+AtomicFile::~AtomicFile() {
+  if (!m_committed && !m_tempPath.empty()) std::remove(m_tempPath.c_str());
+}
+
+void AtomicFile::commit() {
+  if (std::rename(m_tempPath.c_str(), m_targetPath.c_str()) != 0)
+    throw FileError(m_targetPath, std::string("cannot rename the temporary file into place: ") +
+                                      std::strerror(errno));
+  m_committed = true;
+}
+
+} // namespace splinewave::io

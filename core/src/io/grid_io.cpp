@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Format dispatch for readGrid / writeGrid (see grid_io.hpp).
+#include "splinewave/io/grid_io.hpp"
+
+#include "splinewave/error.hpp"
+#include "splinewave/io/gdal_io.hpp"
+#include "splinewave/io/nifti_io.hpp"
+#include "splinewave/io/raw_io.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+
+namespace splinewave::io {
+
+namespace {
+
+std::string lowerCase(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return s;
+}
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+bool isNiftiName(const std::string& lower) { return endsWith(lower, ".nii") || endsWith(lower, ".nii.gz"); }
+bool isRawName(const std::string& lower) { return endsWith(lower, ".raw") || endsWith(lower, ".json"); }
+
+/// True if the file starts like an uncompressed NIfTI-1/2 header (sizeof_hdr 348 or 540).
+bool looksLikeNifti(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char b[4];
+  if (!in.read(reinterpret_cast<char*>(b), 4)) return false;
+  const std::uint32_t le = b[0] | (b[1] << 8) | (b[2] << 16) | (std::uint32_t(b[3]) << 24);
+  const std::uint32_t be = b[3] | (b[2] << 8) | (b[1] << 16) | (std::uint32_t(b[0]) << 24);
+  return le == 348 || be == 348 || le == 540 || be == 540;
+}
+
+} // namespace
+
+grid::Grid readGrid(const std::string& path) {
+  const std::string lower = lowerCase(path);
+  if (isRawName(lower)) return readRaw(path);
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw FileError(path, "file not found");
+  if (std::filesystem::is_directory(path, ec)) throw FileError(path, "is a directory, not a grid file");
+  if (isNiftiName(lower) || looksLikeNifti(path)) return readNifti(path);
+  return readGdal(path);
+}
+
+void writeGrid(const grid::Grid& g, const std::string& path) {
+  const std::string lower = lowerCase(path);
+  if (isNiftiName(lower)) return writeNifti(g, path);
+  if (isRawName(lower)) return writeRaw(g, path);
+  if (endsWith(lower, ".tif") || endsWith(lower, ".tiff")) return writeGdal(g, path, "GTiff");
+  if (endsWith(lower, ".asc")) return writeGdal(g, path, "AAIGrid");
+  throw FileError(path, "unknown output format: use .tif/.tiff, .asc, .nii, .nii.gz or .raw");
+}
+
+} // namespace splinewave::io

@@ -1,0 +1,381 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// NIfTI-1/2 reader and writer (see nifti_io.hpp). NIfTI-1 headers through niftiio; NIfTI-2
+// headers parsed from nifti2.h's packed struct; data written with znzlib (gzip for .gz).
+#include "splinewave/io/nifti_io.hpp"
+
+#include "splinewave/error.hpp"
+#include "splinewave/io/atomic_file.hpp"
+#include "splinewave/io/output_values.hpp"
+#include "splinewave/io/sample_codec.hpp"
+
+#include <nifti1_io.h>
+#include <nifti2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <memory>
+
+namespace splinewave::io {
+
+namespace fs = std::filesystem;
+using grid::ValueType;
+
+namespace {
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::optional<ValueType> fromNiftiType(int datatype) {
+  switch (datatype) {
+  case DT_UINT8: return ValueType::UInt8;
+  case DT_INT8: return ValueType::Int8;
+  case DT_UINT16: return ValueType::UInt16;
+  case DT_INT16: return ValueType::Int16;
+  case DT_UINT32: return ValueType::UInt32;
+  case DT_INT32: return ValueType::Int32;
+  case DT_FLOAT32: return ValueType::Float32;
+  case DT_FLOAT64: return ValueType::Float64;
+  default: return std::nullopt;
+  }
+}
+
+int toNiftiType(ValueType t) {
+  switch (t) {
+  case ValueType::UInt8: return DT_UINT8;
+  case ValueType::Int8: return DT_INT8;
+  case ValueType::UInt16: return DT_UINT16;
+  case ValueType::Int16: return DT_INT16;
+  case ValueType::UInt32: return DT_UINT32;
+  case ValueType::Int32: return DT_INT32;
+  case ValueType::Float32: return DT_FLOAT32;
+  case ValueType::Float64: return DT_FLOAT64;
+  }
+  return DT_FLOAT64;
+}
+
+struct ZnzCloser {
+  void operator()(znzFile f) const {
+    znzFile file = f;
+    znzclose(file);
+  }
+};
+using ZnzPtr = std::unique_ptr<std::remove_pointer_t<znzFile>, ZnzCloser>;
+
+struct NiftiImageFree {
+  void operator()(nifti_image* nim) const { nifti_image_free(nim); }
+};
+
+/// Bytes available in \p file (decompressed for .gz), counted at most up to \p needed: for gzip,
+/// the ISIZE trailer answers quickly when it covers the need, else the stream is decompressed
+/// in small chunks and counted (no large allocation).
+std::uint64_t availableBytes(const std::string& file, std::uint64_t needed) {
+  std::error_code ec;
+  const std::uint64_t onDisk = fs::file_size(file, ec);
+  if (ec) throw FileError(file, "cannot determine the file size: " + ec.message());
+  if (!endsWith(file, ".gz")) return onDisk;
+  if (needed < (std::uint64_t(1) << 32) && onDisk >= 18) {
+    std::ifstream in(file, std::ios::binary);
+    in.seekg(std::streamoff(onDisk - 4));
+    unsigned char b[4] = {0, 0, 0, 0};
+    in.read(reinterpret_cast<char*>(b), 4);
+    const std::uint64_t isize = b[0] | (b[1] << 8) | (b[2] << 16) | (std::uint64_t(b[3]) << 24);
+    if (in && isize >= needed) return isize;
+  }
+  ZnzPtr f(znzopen(file.c_str(), "rb", 1));
+  if (!f) throw FileError(file, "cannot open for reading");
+  std::vector<char> buf(1 << 16);
+  std::uint64_t total = 0;
+  while (total < needed) {
+    const std::size_t n = znzread(buf.data(), 1, buf.size(), f.get());
+    if (n == 0) break;
+    total += n;
+  }
+  return total;
+}
+
+void checkDataFits(const std::string& path, const std::string& imageFile, std::uint64_t voxOffset,
+                   std::uint64_t dataBytes) {
+  const std::uint64_t needed = voxOffset + dataBytes;
+  const std::uint64_t have = availableBytes(imageFile, needed);
+  if (have < needed)
+    throw FileError(path, "image data past the end of the file: header says vox_offset " +
+                              std::to_string(voxOffset) + " + " + std::to_string(dataBytes) +
+                              " data bytes = " + std::to_string(needed) + " bytes, but " +
+                              (imageFile != path ? imageFile + " has " : "the file has ") +
+                              std::to_string(have) + (endsWith(imageFile, ".gz") ? " decompressed" : "") +
+                              " bytes");
+}
+
+std::uint64_t checkedDims(const std::string& path, std::int64_t ndim, const std::int64_t* dim,
+                          std::vector<std::size_t>& dims) {
+  if (ndim < 1 || ndim > 7) throw FileError(path, "invalid NIfTI header: dim[0] = " + std::to_string(ndim) + " (must be 1..7)");
+  std::vector<std::uint64_t> d;
+  std::string text;
+  for (int i = 1; i <= ndim; ++i) {
+    if (i > 1) text += 'x';
+    text += std::to_string(dim[i]);
+    if (dim[i] < 1) throw FileError(path, "invalid NIfTI dims " + text + "...: every dim must be at least 1");
+    d.push_back(std::uint64_t(dim[i]));
+  }
+  const auto count = grid::checkedSampleCount(d);
+  if (!count) throw FileError(path, "invalid NIfTI dims " + text + ": more than 2^34 samples");
+  dims.assign(d.begin(), d.end());
+  return *count;
+}
+
+/// Scaling, NaN mask, origin: shared by both header versions.
+void finishGrid(grid::Grid& g) {
+  grid::MedicalGeometry& m = *g.medical;
+  if (m.sclSlope != 0 && std::isfinite(m.sclSlope) && std::isfinite(m.sclInter) &&
+      !(m.sclSlope == 1 && m.sclInter == 0))
+    for (double& v : g.values) v = v * m.sclSlope + m.sclInter;
+  std::vector<std::uint8_t> mask(g.values.size(), 0);
+  bool any = false;
+  for (std::size_t i = 0; i < g.values.size(); ++i)
+    if (std::isnan(g.values[i])) mask[i] = 1, any = true;
+  if (any) g.noData = std::move(mask);
+  g.origin.assign(g.rank(), 0.0);
+  const bool useSform = m.qformCode <= 0 && m.sformCode > 0;
+  const double off[3] = {useSform ? m.srow[0][3] : m.qoffsetX, useSform ? m.srow[1][3] : m.qoffsetY,
+                         useSform ? m.srow[2][3] : m.qoffsetZ};
+  for (std::size_t a = 0; a < std::min<std::size_t>(3, g.rank()); ++a) g.origin[a] = off[a];
+}
+
+double spacingFromPixdim(double p) {
+  p = std::fabs(p);
+  return (std::isfinite(p) && p > 0) ? p : 1.0;
+}
+
+grid::Grid readNifti1(const std::string& path) {
+  nifti_set_debug_level(0);
+  std::unique_ptr<nifti_image, NiftiImageFree> nim(nifti_image_read(path.c_str(), 0));
+  if (!nim) throw FileError(path, "not a readable NIfTI-1 file (nifti_image_read rejected the header)");
+  grid::Grid g;
+  std::int64_t dim[8];
+  for (int i = 0; i < 8; ++i) dim[i] = nim->dim[i];
+  const std::uint64_t count = checkedDims(path, nim->ndim, dim, g.dims);
+  const auto type = fromNiftiType(nim->datatype);
+  if (!type)
+    throw FileError(path, std::string("unsupported NIfTI datatype ") + std::to_string(nim->datatype) + " (" +
+                              nifti_datatype_string(nim->datatype) + ")");
+  g.sourceType = *type;
+  const std::string imageFile = nim->iname ? nim->iname : path;
+  if (nim->iname_offset < 0) throw FileError(path, "invalid NIfTI header: negative vox_offset");
+  checkDataFits(path, imageFile, std::uint64_t(nim->iname_offset), count * grid::valueTypeSize(*type));
+  if (nifti_image_load(nim.get()) != 0 || !nim->data)
+    throw FileError(path, "reading the image data failed (truncated or corrupt file)");
+
+  g.values.resize(std::size_t(count));
+  decodeSamples(static_cast<const unsigned char*>(nim->data), g.values.size(), *type, false, g.values.data());
+  g.spacing.resize(g.rank());
+  for (std::size_t a = 0; a < g.rank(); ++a) g.spacing[a] = spacingFromPixdim(nim->pixdim[a + 1]);
+
+  grid::MedicalGeometry m;
+  m.niftiVersion = 1;
+  m.qformCode = nim->qform_code;
+  m.sformCode = nim->sform_code;
+  m.quaternB = nim->quatern_b, m.quaternC = nim->quatern_c, m.quaternD = nim->quatern_d;
+  m.qoffsetX = nim->qoffset_x, m.qoffsetY = nim->qoffset_y, m.qoffsetZ = nim->qoffset_z;
+  m.qfac = nim->qfac < 0 ? -1 : 1;
+  if (m.sformCode > 0)
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) m.srow[r][c] = nim->sto_xyz.m[r][c];
+  m.xyztUnits = nim->xyz_units | nim->time_units;
+  m.sclSlope = nim->scl_slope, m.sclInter = nim->scl_inter;
+  m.description.assign(nim->descrip, strnlen(nim->descrip, sizeof(nim->descrip)));
+  g.medical = m;
+  finishGrid(g);
+  return g;
+}
+
+template <typename T> void swapField(T& v) {
+  unsigned char b[sizeof(T)];
+  std::memcpy(b, &v, sizeof(T));
+  std::reverse(b, b + sizeof(T));
+  std::memcpy(&v, b, sizeof(T));
+}
+
+grid::Grid readNifti2(const std::string& path, znzFile f, bool swap) {
+  nifti_2_header h;
+  if (znzread(&h, 1, sizeof h, f) != sizeof h) throw FileError(path, "truncated NIfTI-2 header");
+  if (swap) {
+    swapField(h.sizeof_hdr), swapField(h.datatype), swapField(h.bitpix);
+    for (auto& d : h.dim) swapField(d);
+    for (auto& p : h.pixdim) swapField(p);
+    swapField(h.vox_offset), swapField(h.scl_slope), swapField(h.scl_inter);
+    swapField(h.qform_code), swapField(h.sform_code), swapField(h.xyzt_units);
+    swapField(h.quatern_b), swapField(h.quatern_c), swapField(h.quatern_d);
+    swapField(h.qoffset_x), swapField(h.qoffset_y), swapField(h.qoffset_z);
+    for (int c = 0; c < 4; ++c) swapField(h.srow_x[c]), swapField(h.srow_y[c]), swapField(h.srow_z[c]);
+  }
+  if (std::memcmp(h.magic, "n+2", 4) != 0)
+    throw FileError(path, std::memcmp(h.magic, "ni2", 4) == 0
+                              ? "NIfTI-2 header/image pairs (.hdr/.img) are not supported; use a single .nii"
+                              : "invalid NIfTI-2 header: bad magic");
+  grid::Grid g;
+  std::int64_t dim[8];
+  for (int i = 0; i < 8; ++i) dim[i] = h.dim[i];
+  const std::uint64_t count = checkedDims(path, h.dim[0], dim, g.dims);
+  const auto type = fromNiftiType(h.datatype);
+  if (!type) throw FileError(path, "unsupported NIfTI datatype " + std::to_string(h.datatype));
+  g.sourceType = *type;
+  if (h.vox_offset < std::int64_t(sizeof h))
+    throw FileError(path, "invalid NIfTI-2 header: vox_offset " + std::to_string(h.vox_offset) + " inside the header");
+  const std::size_t sampleSize = grid::valueTypeSize(*type);
+  checkDataFits(path, path, std::uint64_t(h.vox_offset), count * sampleSize);
+
+  if (znzseek(f, znz_off_t(h.vox_offset), SEEK_SET) < 0) throw FileError(path, "cannot seek to the image data");
+  g.values.resize(std::size_t(count));
+  constexpr std::size_t kChunk = std::size_t(1) << 20;
+  std::vector<unsigned char> buf;
+  for (std::size_t done = 0; done < g.values.size();) {
+    const std::size_t n = std::min(kChunk, g.values.size() - done);
+    buf.resize(n * sampleSize);
+    if (znzread(buf.data(), 1, buf.size(), f) != buf.size())
+      throw FileError(path, "reading the image data failed after " + std::to_string(done * sampleSize) + " bytes");
+    decodeSamples(buf.data(), n, *type, swap, g.values.data() + done);
+    done += n;
+  }
+  g.spacing.resize(g.rank());
+  for (std::size_t a = 0; a < g.rank(); ++a) g.spacing[a] = spacingFromPixdim(h.pixdim[a + 1]);
+  grid::MedicalGeometry m;
+  m.niftiVersion = 2;
+  m.qformCode = h.qform_code, m.sformCode = h.sform_code;
+  m.quaternB = h.quatern_b, m.quaternC = h.quatern_c, m.quaternD = h.quatern_d;
+  m.qoffsetX = h.qoffset_x, m.qoffsetY = h.qoffset_y, m.qoffsetZ = h.qoffset_z;
+  m.qfac = h.pixdim[0] < 0 ? -1 : 1;
+  for (int c = 0; c < 4; ++c) m.srow[0][c] = h.srow_x[c], m.srow[1][c] = h.srow_y[c], m.srow[2][c] = h.srow_z[c];
+  m.xyztUnits = h.xyzt_units;
+  m.sclSlope = h.scl_slope, m.sclInter = h.scl_inter;
+  m.description.assign(h.descrip, strnlen(h.descrip, sizeof(h.descrip)));
+  g.medical = m;
+  finishGrid(g);
+  return g;
+}
+
+template <typename H> void fillHeader(H& h, const grid::Grid& g, const grid::MedicalGeometry& m,
+                                      int datatype, int voxOffset) {
+  h.sizeof_hdr = sizeof(H);
+  h.dim[0] = decltype(+h.dim[0])(g.rank());
+  for (int i = 1; i < 8; ++i) h.dim[i] = 1;
+  for (std::size_t a = 0; a < g.rank(); ++a) h.dim[a + 1] = decltype(+h.dim[0])(g.dims[a]);
+  h.datatype = decltype(h.datatype)(datatype);
+  h.bitpix = decltype(h.bitpix)(8 * grid::valueTypeSize(g.sourceType));
+  h.pixdim[0] = m.qfac < 0 ? -1 : 1;
+  for (int i = 1; i < 8; ++i) h.pixdim[i] = 1;
+  for (std::size_t a = 0; a < g.rank(); ++a) h.pixdim[a + 1] = g.spacing.empty() ? 1.0 : g.spacing[a];
+  h.vox_offset = voxOffset;
+  h.scl_slope = decltype(+h.scl_slope)(m.sclSlope);
+  h.scl_inter = decltype(+h.scl_inter)(m.sclInter);
+  h.xyzt_units = decltype(h.xyzt_units)(m.xyztUnits);
+  std::strncpy(h.descrip, m.description.c_str(), sizeof(h.descrip) - 1);
+  h.qform_code = decltype(h.qform_code)(m.qformCode);
+  h.sform_code = decltype(h.sform_code)(m.sformCode);
+  h.quatern_b = decltype(+h.quatern_b)(m.quaternB);
+  h.quatern_c = decltype(+h.quatern_b)(m.quaternC);
+  h.quatern_d = decltype(+h.quatern_b)(m.quaternD);
+  h.qoffset_x = decltype(+h.quatern_b)(m.qoffsetX);
+  h.qoffset_y = decltype(+h.quatern_b)(m.qoffsetY);
+  h.qoffset_z = decltype(+h.quatern_b)(m.qoffsetZ);
+  for (int c = 0; c < 4; ++c) {
+    h.srow_x[c] = decltype(+h.quatern_b)(m.srow[0][c]);
+    h.srow_y[c] = decltype(+h.quatern_b)(m.srow[1][c]);
+    h.srow_z[c] = decltype(+h.quatern_b)(m.srow[2][c]);
+  }
+}
+
+} // namespace
+
+grid::Grid readNifti(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw FileError(path, "file not found");
+  const bool gz = endsWith(path, ".gz");
+  ZnzPtr f(znzopen(path.c_str(), "rb", gz ? 1 : 0));
+  if (!f) throw FileError(path, "cannot open for reading");
+  std::int32_t sizeofHdr = 0;
+  if (znzread(&sizeofHdr, 1, 4, f.get()) != 4) throw FileError(path, "not a NIfTI file: shorter than 4 bytes");
+  std::int32_t swapped = sizeofHdr;
+  swapField(swapped);
+  if (sizeofHdr == 540 || swapped == 540) {
+    znzseek(f.get(), 0, SEEK_SET);
+    return readNifti2(path, f.get(), sizeofHdr != 540);
+  }
+  if (sizeofHdr != 348 && swapped != 348)
+    throw FileError(path, "not a NIfTI file: sizeof_hdr is " + std::to_string(sizeofHdr) + " (expected 348 or 540)");
+  f.reset();
+  return readNifti1(path);
+}
+
+void writeNifti(const grid::Grid& g, const std::string& path) {
+  checkGridForWriting(g, path);
+  if (g.rank() > 7) throw FileError(path, "NIfTI holds at most 7 axes; this grid has " + std::to_string(g.rank()));
+  grid::MedicalGeometry m;
+  if (g.medical) {
+    m = *g.medical;
+  } else {
+    m.qformCode = NIFTI_XFORM_SCANNER_ANAT;
+    if (g.origin.size() > 0) m.qoffsetX = g.origin[0];
+    if (g.origin.size() > 1) m.qoffsetY = g.origin[1];
+    if (g.origin.size() > 2) m.qoffsetZ = g.origin[2];
+  }
+  const bool big = std::any_of(g.dims.begin(), g.dims.end(), [](std::size_t d) { return d > 32767; });
+  const int version = (m.niftiVersion == 2 || big) ? 2 : 1;
+  m.niftiVersion = version;
+  const ValueType type = g.sourceType;
+  const bool scaled = m.sclSlope != 0 && std::isfinite(m.sclSlope) && std::isfinite(m.sclInter) &&
+                      !(m.sclSlope == 1 && m.sclInter == 0);
+  if (!scaled) m.sclSlope = 0, m.sclInter = 0;
+
+  std::vector<unsigned char> header;
+  if (version == 1) {
+    nifti_1_header h;
+    std::memset(&h, 0, sizeof h);
+    fillHeader(h, g, m, toNiftiType(type), 352);
+    h.regular = 'r';
+    std::memcpy(h.magic, "n+1", 4);
+    header.assign(reinterpret_cast<unsigned char*>(&h), reinterpret_cast<unsigned char*>(&h) + sizeof h);
+  } else {
+    nifti_2_header h;
+    std::memset(&h, 0, sizeof h);
+    fillHeader(h, g, m, toNiftiType(type), 544);
+    std::memcpy(h.magic, "n+2\0\r\n\032\n", 8);
+    header.assign(reinterpret_cast<unsigned char*>(&h), reinterpret_cast<unsigned char*>(&h) + sizeof h);
+  }
+  header.resize(header.size() + 4, 0); // no extensions
+
+  const double sentinel = isFloatType(type) ? std::numeric_limits<double>::quiet_NaN() : lowestValue(type);
+  AtomicFile tmp(path);
+  {
+    ZnzPtr f(znzopen(tmp.tempPath().c_str(), "wb", endsWith(path, ".gz") ? 1 : 0));
+    if (!f) throw FileError(path, "cannot open the temporary file " + tmp.tempPath() + " for writing");
+    bool ok = znzwrite(header.data(), 1, header.size(), f.get()) == header.size();
+    const std::size_t sampleSize = grid::valueTypeSize(type);
+    constexpr std::size_t kChunk = std::size_t(1) << 18;
+    std::vector<double> chunk;
+    std::vector<unsigned char> buf;
+    for (std::size_t done = 0; ok && done < g.values.size();) {
+      const std::size_t n = std::min(kChunk, g.values.size() - done);
+      chunk.resize(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t k = done + i;
+        if (!g.noData.empty() && g.noData[k]) chunk[i] = sentinel;
+        else chunk[i] = scaled ? (g.values[k] - m.sclInter) / m.sclSlope : g.values[k];
+      }
+      buf.resize(n * sampleSize);
+      encodeSamples(chunk.data(), n, type, false, buf.data());
+      ok = znzwrite(buf.data(), 1, buf.size(), f.get()) == buf.size();
+      done += n;
+    }
+    znzFile raw = f.release();
+    const int closed = znzclose(raw);
+    if (!ok || closed != 0) throw FileError(path, "write failed (disk full?)");
+  }
+  tmp.commit();
+}
+
+} // namespace splinewave::io
