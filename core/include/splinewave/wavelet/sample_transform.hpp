@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#pragma once
+/// \file
+/// Samples of any size ↔ wavelet pyramid. A grid of N_a samples per axis is padded smoothly to
+/// n_M + 1 samples (n_M = n_0 · 2^M ≥ N_a − 1) by odd reflection (value and slope continuous),
+/// interpolated by the finest-level spline (interpolation.hpp), and decomposed (pyramid.hpp).
+/// Back: reconstruct to any level s, evaluate the spline at the original sample sites and so
+/// crop exactly. Sample i of axis a sits at u = i / n_{M,a}; the vertex lattice of level s is
+/// every 2^(M−s)-th sample.
+#include "splinewave/grid/nd_array.hpp"
+#include "splinewave/wavelet/bspline_field.hpp"
+#include "splinewave/wavelet/pyramid.hpp"
+
+#include <vector>
+
+namespace splinewave::wavelet {
+
+struct TransformPlan {
+  std::vector<std::size_t> sampleDims; ///< N_a of the data (every axis has N_a ≥ 2)
+  PyramidLayout layout;                ///< order, M, n_0 per axis
+  /// n_M per axis.
+  std::vector<std::size_t> finestIntervals() const;
+  /// Padded sample dims n_M + 1.
+  std::vector<std::size_t> paddedDims() const;
+};
+
+/// Largest M (≤ 30) for which every axis keeps n_0 ≥ max(2, k − 1) coarse intervals without
+/// padding more than doubling it.
+int defaultLevels(const std::vector<std::size_t>& sampleDims, int order);
+
+/// Plans the transform of \p sampleDims (all ≥ 2) with order k and M = \p levels (−1: default).
+/// Throws InvalidArgument for order < 2 or > 12, levels > 30, or a size the order cannot
+/// interpolate.
+TransformPlan planTransform(const std::vector<std::size_t>& sampleDims, int order, int levels = -1);
+
+/// Pads samples to plan.paddedDims() by repeated odd reflection at the high end of each axis.
+grid::NdArray padSamples(const grid::NdArray& samples, const TransformPlan& plan);
+
+/// Samples (dims plan.sampleDims) → pyramid.
+Pyramid forwardTransform(const grid::NdArray& samples, const TransformPlan& plan);
+
+/// The continuous function of level \p level (channels 0 … level), in sample coordinates.
+BSplineField fieldAtLevel(const Pyramid& pyramid, const TransformPlan& plan, int level);
+
+/// Values at the original sample sites (dims plan.sampleDims) of the level-\p level function.
+grid::NdArray inverseTransform(const Pyramid& pyramid, const TransformPlan& plan, int level);
+
+} // namespace splinewave::wavelet

@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Continuous evaluation of tensor-product B-splines (paper eqs. 10–12), pointwise in O(k^D)
+// and on lattices by separable contraction.
+#include "splinewave/wavelet/bspline_field.hpp"
+
+#include "splinewave/wavelet/banded.hpp"
+
+#include <algorithm>
+#include <cassert>
+
+namespace splinewave::wavelet {
+
+BSplineField::BSplineField(int order, std::vector<std::size_t> intervals, grid::NdArray coefficients,
+                           std::vector<std::size_t> sampleIntervals)
+    : m_order(order), m_coefficients(std::move(coefficients)) {
+  assert(intervals.size() == m_coefficients.rank() && sampleIntervals.size() == intervals.size());
+  for (std::size_t a = 0; a < intervals.size(); ++a) {
+    m_bases.emplace_back(order, intervals[a]);
+    assert(m_coefficients.dims[a] == m_bases.back().size());
+    m_toUnit.push_back(1.0 / double(sampleIntervals[a]));
+  }
+}
+
+double BSplineField::value(std::span<const double> x) const {
+  return valueAndGradient(x, {});
+}
+
+double BSplineField::valueAndGradient(std::span<const double> x, std::span<double> gradient) const {
+  const std::size_t rank = m_bases.size(), k = std::size_t(m_order);
+  const bool wantGrad = !gradient.empty();
+  constexpr std::size_t kMaxRank = 8, kMaxOrder = 16;
+  assert(rank <= kMaxRank && k <= kMaxOrder);
+  double w[kMaxRank][kMaxOrder], dw[kMaxRank][kMaxOrder];
+  std::size_t first[kMaxRank];
+  for (std::size_t a = 0; a < rank; ++a) {
+    const double u = std::clamp(x[a] * m_toUnit[a], 0.0, 1.0);
+    const std::size_t s = m_bases[a].span(u);
+    double ders[2 * kMaxOrder];
+    m_bases[a].derivatives(u, s, wantGrad ? 1 : 0, ders);
+    first[a] = s + 1 - k;
+    for (std::size_t t = 0; t < k; ++t) {
+      w[a][t] = ders[t];
+      dw[a][t] = wantGrad ? ders[k + t] * m_toUnit[a] : 0.0;
+    }
+  }
+  // Odometer over the k^D neighbouring coefficients.
+  double f = 0.0, grad[kMaxRank] = {};
+  std::size_t idx[kMaxRank] = {};
+  std::size_t strides[kMaxRank];
+  for (std::size_t a = 0, s = 1; a < rank; ++a) strides[a] = s, s *= m_coefficients.dims[a];
+  while (true) {
+    std::size_t off = 0;
+    double prod = 1.0;
+    for (std::size_t a = 0; a < rank; ++a) {
+      off += (first[a] + idx[a]) * strides[a];
+      prod *= w[a][idx[a]];
+    }
+    const double c = m_coefficients.data[off];
+    f += prod * c;
+    if (wantGrad)
+      for (std::size_t g = 0; g < rank; ++g) {
+        double p = c;
+        for (std::size_t a = 0; a < rank; ++a) p *= (a == g ? dw[a][idx[a]] : w[a][idx[a]]);
+        grad[g] += p;
+      }
+    std::size_t a = 0;
+    for (; a < rank; ++a) {
+      if (++idx[a] < k) break;
+      idx[a] = 0;
+    }
+    if (a == rank) break;
+  }
+  if (wantGrad)
+    for (std::size_t g = 0; g < rank; ++g) gradient[g] = grad[g];
+  return f;
+}
+
+grid::NdArray BSplineField::evaluateLattice(const std::vector<std::vector<double>>& coords) const {
+  assert(coords.size() == rank());
+  const std::size_t k = std::size_t(m_order);
+  grid::NdArray cur = m_coefficients;
+  std::vector<double> w(k);
+  for (std::size_t a = 0; a < rank(); ++a) {
+    BandedRows eval(coords[a].size(), m_bases[a].size());
+    for (std::size_t i = 0; i < coords[a].size(); ++i) {
+      const double u = std::clamp(coords[a][i] * m_toUnit[a], 0.0, 1.0);
+      const std::size_t f = m_bases[a].evaluate(u, w.data());
+      eval.setRow(i, f, w.data(), k);
+    }
+    grid::NdArray next;
+    next.dims = cur.dims;
+    next.dims[a] = coords[a].size();
+    next.data.assign(grid::NdArray::count(next.dims), 0.0);
+    AxisLines in{1, cur.stride(a), cur.dims[a]}, out{1, cur.stride(a), next.dims[a]};
+    in.outer = out.outer = cur.size() / (cur.stride(a) * cur.dims[a]);
+    eval.applyAlongAxis(cur.data.data(), in, 0, next.data.data(), out, 0, false);
+    cur = std::move(next);
+  }
+  return cur;
+}
+
+} // namespace splinewave::wavelet
