@@ -254,3 +254,31 @@ TEST(WaveletTransform, RejectsBadSettings) {
 
 } // namespace
 } // namespace splinewave::wavelet
+
+#include "splinewave/wavelet/channel_layout.hpp"
+
+namespace splinewave::wavelet {
+namespace {
+
+TEST(ChannelLayout, FlattenOrdersChannelsCoarseToFineAndRoundTrips) {
+  const std::vector<std::size_t> dims{21, 14};
+  const TransformPlan plan = planTransform(dims, 4, 2);
+  const Pyramid pyr = forwardTransform(testSamples(dims, 29), plan);
+  const ChannelLayout layout(plan.layout);
+  EXPECT_EQ(layout.channelCount(), 3u);
+  EXPECT_EQ(layout.size(), plan.layout.coefficientCount());
+  const auto flat = layout.flatten(pyr);
+  EXPECT_EQ(flat[0], pyr.coarse.data[0]);
+  EXPECT_EQ(flat[layout.channelBegin(1)], pyr.details[0][0].data[0]);
+  const auto loc = layout.locate(layout.bandBegin(1, 3) + 5);
+  EXPECT_EQ(loc.channel, 2u);
+  EXPECT_EQ(loc.level, 1);
+  EXPECT_EQ(loc.band, 3u);
+  const auto bd = plan.layout.bandDims(1, 3);
+  EXPECT_EQ(loc.index[0] + bd[0] * loc.index[1], 5u);
+  const Pyramid back = layout.unflatten(flat);
+  EXPECT_EQ(layout.flatten(back), flat);
+}
+
+} // namespace
+} // namespace splinewave::wavelet
