@@ -98,7 +98,7 @@ grid::Grid readGdal(const std::string& path) {
   if (!std::filesystem::exists(path, ec)) throw FileError(path, "file not found");
 
   GdalErrorCapture errors;
-  DatasetPtr ds(GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr));
+  DatasetPtr ds(GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR, nullptr, nullptr, nullptr));
   if (!ds) throw FileError(path, "not a readable raster: " + errors.message("GDAL cannot open it"));
   GDALDatasetH h = GDALDatasetH(ds.get());
   if (GDALGetRasterCount(h) < 1) throw FileError(path, "raster has no bands");
@@ -183,7 +183,7 @@ void writeGdal(const grid::Grid& g, const std::string& path, const std::string& 
   } else {
     const double sx = g.spacing.size() > 0 ? g.spacing[0] : 1.0, sy = g.spacing.size() > 1 ? g.spacing[1] : 1.0;
     const double ox = g.origin.size() > 0 ? g.origin[0] : 0.0, oy = g.origin.size() > 1 ? g.origin[1] : 0.0;
-    gt = {ox - 0.5 * sx, sx, 0, oy - 0.5 * sy, 0, sy};
+    gt = {ox - 0.5 * sx, sx, 0, oy + 0.5 * sy, 0, -sy}; // north-up: row j at oy - j*sy
   }
   GDALSetGeoTransform(hm, gt.data());
   if (!wkt.empty()) GDALSetProjection(hm, wkt.c_str());

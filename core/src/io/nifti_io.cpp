@@ -151,6 +151,25 @@ double spacingFromPixdim(double p) {
   return (std::isfinite(p) && p > 0) ? p : 1.0;
 }
 
+/// Reads g.values.size() samples of \p type at byte \p offset of the open file \p f in
+/// chunks (no NaN "fixing", unlike niftiio's loader), byte-swapping if \p swap.
+void readSamples(const std::string& path, znzFile f, std::uint64_t offset, ValueType type, bool swap,
+                 std::vector<double>& values) {
+  if (znzseek(f, znz_off_t(offset), SEEK_SET) < 0) throw FileError(path, "cannot seek to the image data");
+  const std::size_t sampleSize = grid::valueTypeSize(type);
+  constexpr std::size_t kChunk = std::size_t(1) << 20;
+  std::vector<unsigned char> buf;
+  for (std::size_t done = 0; done < values.size();) {
+    const std::size_t n = std::min(kChunk, values.size() - done);
+    buf.resize(n * sampleSize);
+    if (znzread(buf.data(), 1, buf.size(), f) != buf.size())
+      throw FileError(path, "reading the image data failed after " + std::to_string(done * sampleSize) +
+                                " bytes (truncated or corrupt file)");
+    decodeSamples(buf.data(), n, type, swap, values.data() + done);
+    done += n;
+  }
+}
+
 grid::Grid readNifti1(const std::string& path) {
   nifti_set_debug_level(0);
   std::unique_ptr<nifti_image, NiftiImageFree> nim(nifti_image_read(path.c_str(), 0));
@@ -167,11 +186,13 @@ grid::Grid readNifti1(const std::string& path) {
   const std::string imageFile = nim->iname ? nim->iname : path;
   if (nim->iname_offset < 0) throw FileError(path, "invalid NIfTI header: negative vox_offset");
   checkDataFits(path, imageFile, std::uint64_t(nim->iname_offset), count * grid::valueTypeSize(*type));
-  if (nifti_image_load(nim.get()) != 0 || !nim->data)
-    throw FileError(path, "reading the image data failed (truncated or corrupt file)");
-
-  g.values.resize(std::size_t(count));
-  decodeSamples(static_cast<const unsigned char*>(nim->data), g.values.size(), *type, false, g.values.data());
+  {
+    ZnzPtr f(znzopen(imageFile.c_str(), "rb", nifti_is_gzfile(imageFile.c_str())));
+    if (!f) throw FileError(imageFile, "cannot open for reading");
+    g.values.resize(std::size_t(count));
+    readSamples(path, f.get(), std::uint64_t(nim->iname_offset), *type, nim->byteorder != nifti_short_order(),
+                g.values);
+  }
   g.spacing.resize(g.rank());
   for (std::size_t a = 0; a < g.rank(); ++a) g.spacing[a] = spacingFromPixdim(nim->pixdim[a + 1]);
 
@@ -226,21 +247,10 @@ grid::Grid readNifti2(const std::string& path, znzFile f, bool swap) {
   g.sourceType = *type;
   if (h.vox_offset < std::int64_t(sizeof h))
     throw FileError(path, "invalid NIfTI-2 header: vox_offset " + std::to_string(h.vox_offset) + " inside the header");
-  const std::size_t sampleSize = grid::valueTypeSize(*type);
-  checkDataFits(path, path, std::uint64_t(h.vox_offset), count * sampleSize);
+  checkDataFits(path, path, std::uint64_t(h.vox_offset), count * grid::valueTypeSize(*type));
 
-  if (znzseek(f, znz_off_t(h.vox_offset), SEEK_SET) < 0) throw FileError(path, "cannot seek to the image data");
   g.values.resize(std::size_t(count));
-  constexpr std::size_t kChunk = std::size_t(1) << 20;
-  std::vector<unsigned char> buf;
-  for (std::size_t done = 0; done < g.values.size();) {
-    const std::size_t n = std::min(kChunk, g.values.size() - done);
-    buf.resize(n * sampleSize);
-    if (znzread(buf.data(), 1, buf.size(), f) != buf.size())
-      throw FileError(path, "reading the image data failed after " + std::to_string(done * sampleSize) + " bytes");
-    decodeSamples(buf.data(), n, *type, swap, g.values.data() + done);
-    done += n;
-  }
+  readSamples(path, f, std::uint64_t(h.vox_offset), *type, swap, g.values);
   g.spacing.resize(g.rank());
   for (std::size_t a = 0; a < g.rank(); ++a) g.spacing[a] = spacingFromPixdim(h.pixdim[a + 1]);
   grid::MedicalGeometry m;

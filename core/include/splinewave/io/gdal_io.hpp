@@ -25,8 +25,10 @@ grid::Grid readGdal(const std::string& path);
 
 /// Writes a 2-D grid (dims {nx, ny}, or {nx} / {nx, ny, 1, ...}) with GDAL's driver
 /// \p driverName ("GTiff", "AAIGrid", ...) as one band of g.sourceType (rounded and clamped),
-/// with g.geo's geotransform and WKT (or a transform built from spacing/origin), and the band's
-/// no-data value set when the grid has no-data cells or a noDataValue. Atomic. Throws FileError.
+/// with g.geo's geotransform and WKT (or, without g.geo, a north-up transform from spacing and
+/// origin, gt[5] = −spacing[1], so reading it back gives the same origin, spacing and row
+/// order), and the band's no-data value set when the grid has no-data cells or a noDataValue.
+/// Atomic. Throws FileError.
 void writeGdal(const grid::Grid& g, const std::string& path, const std::string& driverName = "GTiff");
 
 } // namespace splinewave::io
