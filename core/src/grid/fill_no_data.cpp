@@ -11,7 +11,8 @@ namespace splinewave::grid {
 
 namespace {
 
-/// One pyramid level: values and confidence weights in [0, 1] (0 = hole).
+/// One pyramid level: values and weights in [0, 1], the known fraction of the cell (0 = hole,
+/// 1 = every finer cell below it known).
 struct Level {
   std::vector<std::size_t> dims;
   std::vector<double> value;
@@ -19,8 +20,13 @@ struct Level {
   std::size_t size() const { return value.size(); }
 };
 
-constexpr int kSweepsPerLevel = 4;
+/// Gauss–Seidel sweeps on level k (0 = finest): cascadic schedule, more sweeps where there are
+/// fewer cells (holes shrink by 2^rank per level), so the total work stays linear.
 constexpr int kFinestSweeps = 8;
+constexpr int kMaxSweeps = 64;
+int sweepsOnLevel(std::size_t k) {
+  return k >= 8 ? kMaxSweeps : std::min(kMaxSweeps, kFinestSweeps << k);
+}
 
 std::vector<std::size_t> stridesOf(const std::vector<std::size_t>& dims) {
   std::vector<std::size_t> s(dims.size());
@@ -42,7 +48,8 @@ bool hasHole(const Level& l) {
   return std::any_of(l.weight.begin(), l.weight.end(), [](double w) { return w == 0.0; });
 }
 
-/// Averages \p fine down by 2 per axis (weighted by confidence; coarse weight = min(1, Σw)).
+/// Averages \p fine down by 2 per axis: value = Σ w·v / Σ w over the (up to 2^rank) children,
+/// weight = Σ w / number of children.
 Level pushDown(const Level& fine) {
   const std::size_t rank = fine.dims.size();
   Level coarse;
@@ -52,20 +59,22 @@ Level pushDown(const Level& fine) {
   for (std::size_t d : coarse.dims) n *= d;
   coarse.value.assign(n, 0.0);
   coarse.weight.assign(n, 0.0);
+  std::vector<double> children(n, 0.0);
   const auto cs = stridesOf(coarse.dims);
   std::vector<std::size_t> idx(rank, 0);
   for (std::size_t i = 0; i < fine.size(); ++i, nextIndex(idx, fine.dims)) {
     const double w = fine.weight[i];
-    if (w == 0.0) continue;
     std::size_t c = 0;
     for (std::size_t a = 0; a < rank; ++a) c += (idx[a] / 2) * cs[a];
+    children[c] += 1.0;
+    if (w == 0.0) continue;
     coarse.weight[c] += w;
     coarse.value[c] += w * fine.value[i];
   }
   for (std::size_t c = 0; c < n; ++c) {
     if (coarse.weight[c] > 0) {
       coarse.value[c] /= coarse.weight[c];
-      coarse.weight[c] = std::min(1.0, coarse.weight[c]);
+      coarse.weight[c] = coarse.weight[c] / children[c];
     }
   }
   return coarse;
@@ -118,8 +127,10 @@ void pullUp(const Level& coarse, Level& fine) {
   }
 }
 
-/// Gauss–Seidel sweeps of the Laplace equation over \p holes (cells of \p l, known cells fixed):
-/// each hole becomes the mean of its axis neighbours inside the grid.
+/// Gauss–Seidel sweeps of the Laplace equation over \p holes (the cells of \p l that are not
+/// fully known; fully known cells are fixed): each becomes the mean of its axis neighbours
+/// inside the grid (zero normal derivative at the grid boundary). Partially known coarse cells
+/// are relaxed too, because their average is biased towards their known children.
 void laplaceSweeps(Level& l, const std::vector<std::size_t>& holes, int sweeps) {
   const std::size_t rank = l.dims.size();
   const auto st = stridesOf(l.dims);
@@ -142,7 +153,7 @@ void laplaceSweeps(Level& l, const std::vector<std::size_t>& holes, int sweeps) 
 std::vector<std::size_t> holesOf(const Level& l) {
   std::vector<std::size_t> holes;
   for (std::size_t i = 0; i < l.size(); ++i)
-    if (l.weight[i] == 0.0) holes.push_back(i);
+    if (l.weight[i] < 1.0) holes.push_back(i);
   return holes;
 }
 
@@ -174,7 +185,7 @@ void fillNoData(Grid& g) {
     Level& fine = pyramid[k];
     const std::vector<std::size_t> holes = holesOf(fine);
     pullUp(pyramid[k + 1], fine);
-    laplaceSweeps(fine, holes, k == 0 ? kFinestSweeps : kSweepsPerLevel);
+    laplaceSweeps(fine, holes, sweepsOnLevel(k));
     pyramid.resize(k + 1); // free the coarser level
   }
 

@@ -59,7 +59,7 @@ TEST(FillNoData, FillsHoleInALinearRamp1D) {
   const auto mask = g.noData;
   grid::fillNoData(g);
   EXPECT_EQ(g.noData, mask);
-  EXPECT_LT(maxHoleError(g, truth), 0.05 * 6.0); // 5% of the jump across the hole
+  EXPECT_LT(maxHoleError(g, truth), 1e-2); // harmonic in 1-D = linear; values span 6
   for (std::size_t i = 0; i < g.size(); ++i)
     if (!mask[i]) {
       EXPECT_EQ(g.values[i], truth.values[i]);
@@ -76,8 +76,9 @@ TEST(FillNoData, FillsInteriorHolesOfAPlane2DAccurately) {
   const auto mask = g.noData;
   grid::fillNoData(g);
   EXPECT_EQ(g.noData, mask);
-  // The hole spans ~15 units of value; the fill stays within a few percent.
-  EXPECT_LT(maxHoleError(g, truth), 0.5);
+  // A plane is harmonic: away from the grid boundary the fill reproduces it almost exactly
+  // (the holes span ~15 units of value).
+  EXPECT_LT(maxHoleError(g, truth), 1e-3);
   for (double v : g.values) EXPECT_TRUE(std::isfinite(v));
 }
 
@@ -99,7 +100,7 @@ TEST(FillNoData, FillsHolesInAVolume3D) {
   const auto mask = g.noData;
   grid::fillNoData(g);
   EXPECT_EQ(g.noData, mask);
-  EXPECT_LT(maxHoleError(g, truth), 0.5);
+  EXPECT_LT(maxHoleError(g, truth), 1e-3);
 }
 
 TEST(FillNoData, HoleTouchingTheBorderStaysBounded) {
