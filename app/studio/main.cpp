@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// splinewave-studio [FILE] [--screenshot OUT.png [--size WIDTHxHEIGHT]]
+// Interactive: opens the main window (and FILE). With --screenshot: renders FILE once, writes
+// the image and exits 0, or prints the problem and exits non-zero (1: file or rendering error,
+// 2: bad command line).
+#include "splinewave/error.hpp"
+#include "splinewave/ui/main_window.hpp"
+#include "splinewave/ui/screenshot.hpp"
+#include "splinewave/ui/studio_options.hpp"
+#include "splinewave/ui/surface_format.hpp"
+
+#include <QApplication>
+#include <QTimer>
+
+#include <cstdio>
+
+namespace {
+
+void printError(const QString& message) {
+  std::fprintf(stderr, "splinewave-studio: error: %s\n", message.toLocal8Bit().constData());
+}
+
+} // namespace
+
+int main(int argc, char* argv[]) {
+  splinewave::ui::setDefaultSurfaceFormat(); // before QApplication
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("splinewave-studio");
+  QApplication::setApplicationVersion(splinewave::ui::studioVersion());
+  QApplication::setOrganizationName("Splinewave");
+
+  splinewave::ui::StudioOptions options;
+  try {
+    options = splinewave::ui::parseStudioArguments(QApplication::arguments());
+  } catch (const splinewave::Error& e) {
+    printError(QString::fromStdString(e.what()));
+    std::fprintf(stderr, "Try 'splinewave-studio --help'.\n");
+    return 2;
+  }
+  if (options.showHelp) {
+    std::printf("%s", options.helpText.toLocal8Bit().constData());
+    return 0;
+  }
+  if (options.showVersion) {
+    std::printf("splinewave-studio %s\n", splinewave::ui::studioVersion().toLocal8Bit().constData());
+    return 0;
+  }
+
+  splinewave::ui::MainWindow window;
+  if (!options.screenshotPath.isEmpty()) {
+    window.setErrorDialogsEnabled(false);
+    try {
+      window.loadFile(options.file);
+      const QImage image = splinewave::ui::renderScreenshot(window, options.size);
+      splinewave::ui::writeScreenshot(image, options.screenshotPath);
+    } catch (const std::exception& e) {
+      printError(QString::fromStdString(e.what()));
+      return 1;
+    }
+    return 0;
+  }
+
+  window.show();
+  if (!options.file.isEmpty()) {
+    // Open after the event loop starts, so the error dialog (if any) has a visible parent.
+    QTimer::singleShot(0, &window, [&window, file = options.file] { window.openFile(file); });
+  }
+  return QApplication::exec();
+}

@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#pragma once
+/// \file
+/// What the viewport draws of a grid, built on the CPU (no OpenGL): a lit, colour-mapped height
+/// field for 2-D data and a grey-scale slice image for 3-D data. Coordinates are local: sample
+/// (0, 0[, 0]) sits at the origin and axis a advances by spacing[a] (signed, so a north-up
+/// raster with negative y spacing keeps its orientation); heights are (value − min) ×
+/// exaggeration. GridGeometry::worldOffset gives back the grid's own origin.
+#include "splinewave/grid/grid.hpp"
+
+#include <QImage>
+#include <QVector3D>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace splinewave::ui {
+
+/// One interleaved vertex as uploaded: position, unit normal, colour (RGB in [0, 1]).
+struct SurfaceVertex {
+  std::array<float, 3> position;
+  std::array<float, 3> normal;
+  std::array<float, 3> color;
+};
+
+/// An indexed triangle mesh in local coordinates.
+struct SurfaceMesh {
+  std::vector<SurfaceVertex> vertices;
+  std::vector<std::uint32_t> indices; ///< three per triangle, into vertices
+  QVector3D boundsMin;                ///< of the vertices used by triangles
+  QVector3D boundsMax;
+  std::size_t stride = 1;             ///< sample step between vertices (> 1 when subsampled)
+
+  /// True if there is no triangle to draw.
+  bool empty() const { return indices.empty(); }
+};
+
+/// A grey-scale image of one z slice of a volume and the rectangle it covers.
+struct SliceImage {
+  QImage image;          ///< Format_RGBA8888, width dims[0], height dims[1], scanline j = y index j;
+                         ///< alpha 0 marks no-data
+  QVector3D corner;      ///< local position of sample (0, 0, index)
+  QVector3D edgeX;       ///< from sample (0, 0) to sample (nx − 1, 0)
+  QVector3D edgeY;       ///< from sample (0, 0) to sample (0, ny − 1)
+  std::size_t index = 0; ///< the z index shown
+};
+
+/// Number of axes once trailing axes of size 1 are dropped (a 400×300×1 grid is 2-D).
+std::size_t displayRank(const grid::Grid& g);
+
+/// True if the grid is georeferenced in a geographic (latitude/longitude) CRS.
+bool isGeographic(const grid::Grid& g);
+
+/// Signed world step of axis \p axis as drawn: Grid::spacing (1 where it is missing, zero or
+/// non-finite), with the sign of the geotransform for georeferenced rasters (north stays up),
+/// and, for geographic CRSs, degrees converted to metres at the central latitude so that
+/// heights in metres keep their true proportion.
+double displaySpacing(const grid::Grid& g, std::size_t axis);
+
+/// A vertical exaggeration that makes relief readable: 1 when the value range is between 5 %
+/// and 50 % of the larger horizontal extent (natural proportions already read well), otherwise
+/// the 1-2-5 step nearest to making it 12 % (extents from displaySpacing()). 1 for flat or empty data. \p g must be 2-D
+/// (displayRank 2).
+double defaultExaggeration(const grid::Grid& g);
+
+/// Triangulates a 2-D grid (displayRank 2) as a height field: two triangles per cell whose four
+/// corners are valid, one when exactly three are (no-data and non-finite samples are never
+/// drawn). Normals by central differences in world units (one-sided at borders and next to
+/// no-data), colours from ColorMap::terrain() by height. Grids with more than \p maxVertices
+/// samples are subsampled by a uniform stride.
+SurfaceMesh buildHeightField(const grid::Grid& g, double exaggeration,
+                             std::size_t maxVertices = 4'000'000);
+
+/// Index of the middle z slice of a 3-D grid (dims[2] / 2).
+std::size_t middleSlice(const grid::Grid& g);
+
+/// Grey-scale image of slice \p z of a 3-D grid (displayRank 3), values mapped linearly from
+/// the whole volume's valid range to black … white. \p z must be < dims[2].
+SliceImage buildSlice(const grid::Grid& g, std::size_t z);
+
+} // namespace splinewave::ui

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#pragma once
+/// \file
+/// The OpenGL side of the viewport: owns the shader programs, buffers and textures, uploads
+/// SurfaceMesh / SliceImage data and draws them for a Camera. Every member function except the
+/// constructor and accessors needs the owning widget's context to be current (OpenGL 3.3 core).
+#include "splinewave/ui/camera.hpp"
+#include "splinewave/ui/grid_geometry.hpp"
+
+#include <QColor>
+#include <QOpenGLBuffer>
+#include <QOpenGLShaderProgram>
+#include <QOpenGLVertexArrayObject>
+#include <QSize>
+#include <QString>
+
+#include <memory>
+
+namespace splinewave::ui {
+
+/// Uploads and draws the scene of one viewport.
+class SceneRenderer {
+public:
+  SceneRenderer();
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  /// Compiles the shaders from the resources (:/splinewave/shaders/) and creates the GL objects.
+  /// Throws splinewave::Error naming the shader and the compiler log if that fails, or if the
+  /// context is older than OpenGL 3.3.
+  void initialize();
+  /// True after a successful initialize() and until release().
+  bool isInitialized() const { return m_initialized; }
+  /// Frees every GL object (call with the context current, e.g. on aboutToBeDestroyed).
+  void release();
+
+  /// Replaces the scene by \p mesh (uploaded now). An empty mesh clears the scene.
+  void setSurface(const SurfaceMesh& mesh);
+  /// Replaces the scene by the textured quad of \p slice (uploaded now).
+  void setSlice(const SliceImage& slice);
+  /// Removes whatever is shown.
+  void clearScene();
+
+  /// Clears to the background and draws the scene for \p camera into the bound framebuffer of
+  /// \p pixelSize device pixels.
+  void render(const Camera& camera, const QSize& pixelSize);
+
+  /// Background colour (ParaView's default blue-grey).
+  void setBackground(const QColor& color) { m_background = color; }
+  /// The background colour.
+  QColor background() const { return m_background; }
+  /// "GL_RENDERER, GL_VERSION" of the context, after initialize().
+  QString contextDescription() const { return m_contextDescription; }
+
+private:
+  std::unique_ptr<QOpenGLShaderProgram> compile(const QString& name);
+
+  bool m_initialized = false;
+  QColor m_background{82, 87, 110};
+  QString m_contextDescription;
+
+  std::unique_ptr<QOpenGLShaderProgram> m_surfaceProgram;
+  std::unique_ptr<QOpenGLShaderProgram> m_sliceProgram;
+  QOpenGLVertexArrayObject m_surfaceVao;
+  QOpenGLBuffer m_surfaceVertices{QOpenGLBuffer::VertexBuffer};
+  QOpenGLBuffer m_surfaceIndices{QOpenGLBuffer::IndexBuffer};
+  int m_surfaceIndexCount = 0;
+
+  QOpenGLVertexArrayObject m_sliceVao;
+  QOpenGLBuffer m_sliceVertices{QOpenGLBuffer::VertexBuffer};
+  unsigned int m_sliceTexture = 0;
+  bool m_hasSlice = false;
+};
+
+} // namespace splinewave::ui
