@@ -16,7 +16,7 @@ void BandedRows::setRow(std::size_t r, std::size_t first, const double* values, 
   assert(count == 0 || first + count <= m_cols);
   m_first[r] = first;
   m_values.insert(m_values.end(), values, values + count);
-  for (std::size_t q = r + 1; q <= m_rows; ++q) m_offset[q] = m_values.size();
+  m_offset[r + 1] = m_values.size();
 }
 
 double BandedRows::at(std::size_t r, std::size_t c) const {
@@ -135,12 +135,56 @@ void BandedRows::multiply(const double* x, double* y) const {
   }
 }
 
+namespace {
+
+/// Lines along axis 0 (inner == 1) are processed kBlock at a time, transposed into a scratch
+/// buffer so the inner loops vectorise across lines exactly like strided axes do.
+constexpr std::size_t kBlock = 8;
+
+/// Copies rows [row0, row0 + count) of lines o0 … o0 + kBlock − 1 (inner == 1) into buf[count][kBlock].
+void gatherLines(const double* base, std::size_t lineLength, std::size_t o0, std::size_t row0, std::size_t count,
+                 double* buf) {
+  for (std::size_t b = 0; b < kBlock; ++b) {
+    const double* line = base + (o0 + b) * lineLength + row0;
+    for (std::size_t r = 0; r < count; ++r) buf[r * kBlock + b] = line[r];
+  }
+}
+
+void scatterLines(const double* buf, double* base, std::size_t lineLength, std::size_t o0, std::size_t row0,
+                  std::size_t count) {
+  for (std::size_t b = 0; b < kBlock; ++b) {
+    double* line = base + (o0 + b) * lineLength + row0;
+    for (std::size_t r = 0; r < count; ++r) line[r] = buf[r * kBlock + b];
+  }
+}
+
+std::vector<double>& scratch(int which) {
+  thread_local std::vector<double> buffers[3];
+  return buffers[which];
+}
+
+} // namespace
+
 void BandedRows::applyAlongAxis(const double* in, const AxisLines& inLines, std::size_t inRow0,
                                 double* out, const AxisLines& outLines, std::size_t outRow0,
                                 bool accumulate) const {
   assert(inLines.inner == outLines.inner && inLines.outer == outLines.outer);
   const std::size_t inner = inLines.inner;
-  for (std::size_t o = 0; o < inLines.outer; ++o) {
+  std::size_t oStart = 0;
+  if (inner == 1 && inLines.outer >= kBlock) {
+    auto& bin = scratch(0);
+    auto& bout = scratch(1);
+    bin.resize(m_cols * kBlock);
+    bout.resize(m_rows * kBlock);
+    const AxisLines bi{1, kBlock, m_cols}, bo{1, kBlock, m_rows};
+    for (; oStart + kBlock <= inLines.outer; oStart += kBlock) {
+      gatherLines(in, inLines.lineLength, oStart, inRow0, m_cols, bin.data());
+      if (accumulate) gatherLines(out, outLines.lineLength, oStart, outRow0, m_rows, bout.data());
+      applyAlongAxis(bin.data(), bi, 0, bout.data(), bo, 0, accumulate);
+      scatterLines(bout.data(), out, outLines.lineLength, oStart, outRow0, m_rows);
+    }
+  }
+  for (std::size_t o = oStart; o < inLines.outer; ++o) {
     const double* inLine = in + (o * inLines.lineLength + inRow0) * inner;
     double* outLine = out + (o * outLines.lineLength + outRow0) * inner;
     if (inner == 1) {
@@ -154,12 +198,23 @@ void BandedRows::applyAlongAxis(const double* in, const AxisLines& inLines, std:
       continue;
     }
     for (std::size_t r = 0; r < m_rows; ++r) {
-      double* y = outLine + r * inner;
-      if (!accumulate) std::fill(y, y + inner, 0.0);
+      double* __restrict y = outLine + r * inner;
       const double* v = rowValues(r);
-      for (std::size_t j = 0, n = rowLength(r); j < n; ++j) {
+      const std::size_t n = rowLength(r);
+      std::size_t j = 0;
+      if (!accumulate) {
+        if (n == 0) {
+          std::fill(y, y + inner, 0.0);
+          continue;
+        }
+        const double a = v[0];
+        const double* __restrict x = inLine + m_first[r] * inner;
+        for (std::size_t i = 0; i < inner; ++i) y[i] = a * x[i];
+        j = 1;
+      }
+      for (; j < n; ++j) {
         const double a = v[j];
-        const double* x = inLine + (m_first[r] + j) * inner;
+        const double* __restrict x = inLine + (m_first[r] + j) * inner;
         for (std::size_t i = 0; i < inner; ++i) y[i] += a * x[i];
       }
     }
@@ -208,7 +263,17 @@ void BandedCholesky::solve(double* b) const {
 
 void BandedCholesky::solveAlongAxis(double* data, const AxisLines& lines, std::size_t row0) const {
   const std::size_t w = m_bw + 1, inner = lines.inner;
-  for (std::size_t o = 0; o < lines.outer; ++o) {
+  std::size_t oStart = 0;
+  if (inner == 1 && lines.outer >= kBlock) {
+    auto& buf = scratch(2);
+    buf.resize(m_n * kBlock);
+    for (; oStart + kBlock <= lines.outer; oStart += kBlock) {
+      gatherLines(data, lines.lineLength, oStart, row0, m_n, buf.data());
+      solveAlongAxis(buf.data(), AxisLines{1, kBlock, m_n}, 0);
+      scatterLines(buf.data(), data, lines.lineLength, oStart, row0, m_n);
+    }
+  }
+  for (std::size_t o = oStart; o < lines.outer; ++o) {
     double* x = data + (o * lines.lineLength + row0) * inner;
     // Forward: L y = b.
     for (std::size_t i = 0; i < m_n; ++i) {
@@ -298,7 +363,17 @@ void BandedLU::solve(double* b) const {
 
 void BandedLU::solveAlongAxis(double* data, const AxisLines& lines) const {
   const std::size_t inner = lines.inner, kv = m_kl + m_ku;
-  for (std::size_t o = 0; o < lines.outer; ++o) {
+  std::size_t oStart = 0;
+  if (inner == 1 && lines.outer >= kBlock) {
+    auto& buf = scratch(2);
+    buf.resize(m_n * kBlock);
+    for (; oStart + kBlock <= lines.outer; oStart += kBlock) {
+      gatherLines(data, lines.lineLength, oStart, 0, m_n, buf.data());
+      solveAlongAxis(buf.data(), AxisLines{1, kBlock, m_n});
+      scatterLines(buf.data(), data, lines.lineLength, oStart, 0, m_n);
+    }
+  }
+  for (std::size_t o = oStart; o < lines.outer; ++o) {
     double* x = data + o * lines.lineLength * inner;
     for (std::size_t j = 0; j < m_n; ++j) {
       double* xj = x + j * inner;
