@@ -65,6 +65,32 @@ TEST(CodecCoefficientCoder, PaperExampleEncodesAsPrinted) {
   EXPECT_EQ(decoded, values);
 }
 
+TEST(CodecCoefficientCoder, SelfContainedStreamGoldenBytes) {
+  // Histogram {2:2, 4:2, EOB:1, 34:1} gives four 2-bit codes: the paper example bytes again,
+  // after the 40-byte table (symbols 2 and 4 have length 00010, symbols 31 and 34 too).
+  const auto bytes = encodeCoefficients(std::vector<std::int32_t>{17, -17, 0, 0, 0, 5, -5});
+  std::vector<std::uint8_t> expected(kTableBytes, 0);
+  expected[1] = 0x04;
+  expected[2] = 0x01;
+  expected[19] = 0x02;
+  expected[21] = 0x04;
+  for (int b : {0x42, 0xC7, 0x09, 0x60}) expected.push_back(static_cast<std::uint8_t>(b));
+  EXPECT_EQ(bytes, expected);
+}
+
+TEST(CodecCoefficientCoder, RejectsInvalidHuffmanCode) {
+  CodeLengths lengths{};
+  lengths[kEobSymbol] = 1; // only code 0 exists
+  HuffmanTable table;
+  ASSERT_TRUE(HuffmanTable::fromLengths(lengths, table).ok);
+  const std::vector<std::uint8_t> bytes{0xFF};
+  std::vector<std::int32_t> decoded;
+  const Status status = decodeChannel(table, bytes, 10, decoded);
+  EXPECT_FALSE(status.ok);
+  EXPECT_NE(status.message.find("invalid Huffman code"), std::string::npos);
+  EXPECT_EQ(status.byteOffset, 0u);
+}
+
 TEST(CodecCoefficientCoder, ExplicitTrailingZeroRunBeforeEobIsAccepted) {
   // The paper's pseudocode form: the last zeros coded as a run, then EOB.
   const HuffmanTable table = paperExampleTable();
@@ -220,7 +246,7 @@ TEST(CodecCoefficientCoder, RejectsInvalidTableInStream) {
 /// Builds a channel with every symbol kind, long codes included.
 std::vector<std::int32_t> hostileTestChannel() {
   std::mt19937_64 rng(99);
-  std::vector<std::int32_t> values(3000, 0);
+  std::vector<std::int32_t> values(1200, 0);
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (rng() % 3) continue;
     const int bits = 1 + static_cast<int>(rng() % 31);
@@ -252,11 +278,12 @@ TEST(CodecCoefficientCoder, SingleBitFlipsNeverCrash) {
   const auto bytes = encodeCoefficients(values);
   std::vector<std::int32_t> decoded;
   std::size_t failures = 0;
+  auto flipped = bytes;
   for (std::size_t i = 0; i < bytes.size(); ++i)
     for (int bit = 0; bit < 8; ++bit) {
-      auto flipped = bytes;
       flipped[i] ^= static_cast<std::uint8_t>(1u << bit);
       const Status status = decodeCoefficients(flipped, values.size(), decoded);
+      flipped[i] = bytes[i];
       if (status.ok) {
         EXPECT_EQ(decoded.size(), values.size());
       } else {

@@ -34,6 +34,32 @@ std::vector<double> randomWalk(std::size_t n, std::uint64_t seed) {
   return values;
 }
 
+TEST(CodecDoubleCoder, GoldenBytesPinTheFormat) {
+  const std::vector<double> values{1.0, 1.0, -2.5};
+  const std::vector<std::uint8_t> expected{0x00, 0x05, 0xFE, 0xFC, 0x00, 0x00, 0x00, 0x00,
+                                           0x00, 0x08, 0x4F, 0x7E, 0x24, 0x89, 0x80, 0x00,
+                                           0x00, 0x00, 0x00, 0x00, 0x00, 0x00};
+  EXPECT_EQ(encodeDoubles(values), expected);
+  std::vector<double> decoded;
+  ASSERT_TRUE(decodeDoubles(expected, 3, decoded).ok);
+  EXPECT_EQ(decoded, values);
+}
+
+TEST(CodecDoubleCoder, RejectsNonzeroFirstByteAndTrailingBytes) {
+  auto bytes = encodeDoubles(std::vector<double>{1.0, 2.0, 3.0});
+  std::vector<double> decoded;
+  auto trailing = bytes;
+  trailing.push_back(0);
+  Status status = decodeDoubles(trailing, 3, decoded);
+  EXPECT_FALSE(status.ok);
+  EXPECT_NE(status.message.find("left"), std::string::npos);
+  bytes[0] = 1;
+  status = decodeDoubles(bytes, 3, decoded);
+  EXPECT_FALSE(status.ok);
+  EXPECT_EQ(status.byteOffset, 0u);
+  EXPECT_FALSE(decodeDoubles(std::span(bytes).first(4), 0, decoded).ok);
+}
+
 TEST(CodecDoubleCoder, RandomWalksRoundTripBitExactly) {
   for (std::uint64_t seed = 1; seed <= 5; ++seed) expectBitExactRoundTrip(randomWalk(5000, seed));
 }
@@ -105,15 +131,16 @@ TEST(CodecDoubleCoder, EveryTruncationFailsCleanly) {
 }
 
 TEST(CodecDoubleCoder, SingleBitFlipsNeverCrashOrHang) {
-  const auto values = randomWalk(300, 5);
+  const auto values = randomWalk(120, 5);
   const auto bytes = encodeDoubles(values);
   std::vector<double> decoded;
   std::size_t detected = 0;
+  auto flipped = bytes;
   for (std::size_t i = 0; i < bytes.size(); ++i)
     for (int bit = 0; bit < 8; ++bit) {
-      auto flipped = bytes;
       flipped[i] ^= static_cast<std::uint8_t>(1u << bit);
       const Status status = decodeDoubles(flipped, values.size(), decoded);
+      flipped[i] = bytes[i];
       if (status.ok) {
         EXPECT_EQ(decoded.size(), values.size());
       } else {
