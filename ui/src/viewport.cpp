@@ -5,6 +5,7 @@
 #include "splinewave/error.hpp"
 
 #include <QAction>
+#include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QWheelEvent>
@@ -237,6 +238,20 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
 void Viewport::mouseReleaseEvent(QMouseEvent* event) {
   m_drag = Drag::None;
   event->accept();
+}
+
+void Viewport::keyPressEvent(QKeyEvent* event) {
+  // The view actions' shortcuts normally fire first; this covers key events delivered while
+  // the shortcut map does not see the viewport as focused (e.g. synthesized events).
+  const QKeySequence pressed(event->keyCombination());
+  for (QAction* action : m_viewActions) {
+    if (action->shortcuts().contains(pressed)) {
+      action->trigger();
+      event->accept();
+      return;
+    }
+  }
+  QOpenGLWidget::keyPressEvent(event);
 }
 
 void Viewport::wheelEvent(QWheelEvent* event) {

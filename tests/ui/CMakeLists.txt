@@ -1,0 +1,36 @@
+# GUI tests (QtTest). Each tests/ui/<name>_test.cpp is one executable named ui_<name>_test and one
+# ctest test; they need an X display (scripts/test.sh runs ctest under xvfb-run; without a
+# DISPLAY, run_with_display.sh starts its own Xvfb). Images that fail a check are written to
+# ${CMAKE_BINARY_DIR}/test_output/ui.
+find_package(Qt6 REQUIRED COMPONENTS Test)
+
+set(SPLINEWAVE_UI_TEST_OUTPUT ${CMAKE_BINARY_DIR}/test_output/ui)
+file(MAKE_DIRECTORY ${SPLINEWAVE_UI_TEST_OUTPUT})
+
+file(GLOB SPLINEWAVE_UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(source ${SPLINEWAVE_UI_TESTS})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(ui_${name} ${source})
+  set_target_properties(ui_${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(ui_${name} PRIVATE splinewave_ui Qt6::Test)
+  target_compile_definitions(ui_${name} PRIVATE
+    SPLINEWAVE_SAMPLE_DEM="${SPLINEWAVE_SAMPLE_DATA_DIR}/terrain/jacksboro_fault_dem.tif"
+    SPLINEWAVE_SAMPLE_DEM_FALLBACK="/work/shared/data/terrain/jacksboro_fault_dem.tif"
+    SPLINEWAVE_TEST_OUTPUT_DIR="${SPLINEWAVE_UI_TEST_OUTPUT}")
+  add_test(NAME ui.${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh $<TARGET_FILE:ui_${name}>)
+  set_tests_properties(ui.${name} PROPERTIES TIMEOUT 60
+                       ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test_output/xdg")
+endforeach()
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test_output/xdg)
+file(CHMOD ${CMAKE_BINARY_DIR}/test_output/xdg DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
+
+# The executable's command line: screenshot of the DEM, and each way it must fail cleanly.
+if(TARGET splinewave-studio)
+  add_test(NAME ui.studio_cli
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh bash
+                   ${CMAKE_CURRENT_SOURCE_DIR}/studio_cli_test.sh $<TARGET_FILE:splinewave-studio>
+                   ${SPLINEWAVE_SAMPLE_DATA_DIR} ${SPLINEWAVE_UI_TEST_OUTPUT})
+  set_tests_properties(ui.studio_cli PROPERTIES TIMEOUT 120
+                       ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test_output/xdg")
+endif()

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# splinewave-studio command line: --screenshot writes a PNG of the requested size and exits 0;
+# a missing file, a bad --size and an unwritable output exit non-zero with a message, no crash.
+# Usage: studio_cli_test.sh STUDIO SAMPLE_DATA_DIR OUTPUT_DIR
+set -uo pipefail
+studio=$1 data=$2 out=$3
+dem=$data/terrain/jacksboro_fault_dem.tif
+[[ -f $dem ]] || dem=/work/shared/data/terrain/jacksboro_fault_dem.tif
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# expect_error NAME EXPECTED_RC PATTERN ARGS...: exit code EXPECTED_RC (not a signal), stderr ~ PATTERN
+expect_error() {
+  local name=$1 want=$2 pattern=$3; shift 3
+  local err rc
+  err=$("$studio" "$@" 2>&1 >/dev/null); rc=$?
+  if [[ $rc -ne $want ]]; then fail "$name: exit code $rc, expected $want ($err)"; return; fi
+  if ! grep -qiE -- "$pattern" <<<"$err"; then fail "$name: message '$err' lacks /$pattern/"; return; fi
+  echo "ok: $name ($rc: $(grep -i error <<<"$err" | head -1))"
+}
+
+png=$out/studio_cli_dem.png
+rm -f "$png"
+if "$studio" "$dem" --screenshot "$png" --size 320x200; then
+  if [[ ! -s $png ]]; then fail "screenshot: no file"; else
+    size=$(python3 -c "import struct,sys;d=open(sys.argv[1],'rb').read(24);print('%dx%d'%struct.unpack('>II',d[16:24]))" "$png")
+    [[ $size == 320x200 ]] && echo "ok: screenshot $size" || fail "screenshot size $size"
+  fi
+else
+  fail "screenshot: exit code $?"
+fi
+
+expect_error missing-file 1 "no-such-file\.tif" "$out/no-such-file.tif" --screenshot "$out/x.png"
+expect_error bad-size 2 "--size" "$dem" --screenshot "$out/x.png" --size 12by34
+expect_error zero-size 2 "--size" "$dem" --screenshot "$out/x.png" --size 0x100
+expect_error unwritable-output 1 "does not exist" "$dem" --screenshot /nonexistent-dir/x.png
+expect_error screenshot-without-file 2 "needs a FILE" --screenshot "$out/x.png"
+expect_error unknown-option 2 "unknown option" "$dem" --frobnicate
+
+exit $((failures > 0))

@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#pragma once
+// Shared helpers of the GUI tests: sample paths, image statistics, failure images.
+#include <QDir>
+#include <QFileInfo>
+#include <QImage>
+#include <QSet>
+#include <QString>
+
+namespace splinewave::ui::test {
+
+/// The sample DEM: sample_data/ in the source tree, else the shared data folder; empty if neither.
+inline QString sampleDem() {
+  for (const char* path : {SPLINEWAVE_SAMPLE_DEM, SPLINEWAVE_SAMPLE_DEM_FALLBACK})
+    if (QFileInfo::exists(path)) return path;
+  return {};
+}
+
+/// Number of distinct RGB colours in \p image.
+inline int distinctColors(const QImage& image) {
+  QSet<QRgb> colors;
+  const QImage rgb = image.convertToFormat(QImage::Format_RGB32);
+  for (int y = 0; y < rgb.height(); ++y) {
+    const auto* line = reinterpret_cast<const QRgb*>(rgb.constScanLine(y));
+    for (int x = 0; x < rgb.width(); ++x) colors.insert(line[x] & 0xFFFFFF);
+  }
+  return int(colors.size());
+}
+
+/// Writes \p image to the test output folder as NAME.png so a person can look; returns the path.
+inline QString writeTestImage(const QImage& image, const QString& name) {
+  const QString path = QDir(SPLINEWAVE_TEST_OUTPUT_DIR).filePath(name + ".png");
+  image.save(path);
+  return path;
+}
+
+} // namespace splinewave::ui::test
