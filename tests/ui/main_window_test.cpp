@@ -74,6 +74,10 @@ private slots:
     QVERIFY2(window.statusSummary().contains("dims 403 × 344"),
              qPrintable(window.statusSummary()));
     QVERIFY(window.windowTitle().contains("jacksboro_fault_dem.tif"));
+    window.resize(900, 600);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    ui::test::writeTestImage(window.grab().toImage(), "main_window_dem"); // for a person to look
   }
 };
 

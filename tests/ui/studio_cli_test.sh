@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # splinewave-studio command line: --screenshot writes a PNG of the requested size and exits 0;
 # a missing file, a bad --size and an unwritable output exit non-zero with a message, no crash.
+# (The other option errors are covered by studio_options_test without starting the program.)
 # Usage: studio_cli_test.sh STUDIO SAMPLE_DATA_DIR OUTPUT_DIR
 set -uo pipefail
 studio=$1 data=$2 out=$3
@@ -32,9 +33,7 @@ fi
 
 expect_error missing-file 1 "no-such-file\.tif" "$out/no-such-file.tif" --screenshot "$out/x.png"
 expect_error bad-size 2 "--size" "$dem" --screenshot "$out/x.png" --size 12by34
-expect_error zero-size 2 "--size" "$dem" --screenshot "$out/x.png" --size 0x100
 expect_error unwritable-output 1 "does not exist" "$dem" --screenshot /nonexistent-dir/x.png
 expect_error screenshot-without-file 2 "needs a FILE" --screenshot "$out/x.png"
-expect_error unknown-option 2 "unknown option" "$dem" --frobnicate
 
 exit $((failures > 0))
