@@ -39,6 +39,8 @@ public:
   /// All failure messages joined, or \p fallback if GDAL reported none.
   std::string message(const std::string& fallback) const { return m_messages.empty() ? fallback : m_messages; }
   bool failed() const { return !m_messages.empty(); }
+  /// Forgets what was collected so far (errors of optional queries do not count).
+  void clear() { m_messages.clear(); }
 
 private:
   static void CPL_STDCALL handler(CPLErr level, CPLErrorNum, const char* msg) {
@@ -130,6 +132,7 @@ grid::Grid readGdal(const std::string& path) {
   if (hasNoData) g.noDataValue = noData;
 
   g.values.resize(std::size_t(nx) * std::size_t(ny));
+  errors.clear();
   const CPLErr err = GDALRasterIO(band, GF_Read, 0, 0, nx, ny, g.values.data(), nx, ny, GDT_Float64, 0, 0);
   if (err != CE_None || errors.failed())
     throw FileError(path, "reading the raster failed (truncated or corrupt?): " + errors.message("GDAL read error"));

@@ -130,6 +130,21 @@ TEST(GdalIo, AsciiGridRoundTrip) {
   EXPECT_EQ(r.spacing, g.spacing);
 }
 
+TEST(GdalIo, ReadsEsriAsciiGridWithNoDataTopRowFirst) {
+  const std::string path = testOutputPath("nodata.asc");
+  std::ofstream(path, std::ios::trunc) << "ncols 4\nnrows 3\nxllcorner 0\nyllcorner 0\ncellsize 10\n"
+                                          "NODATA_value -9999\n1 2 3 4\n5 -9999 7 8\n9 10 11 12\n";
+  const grid::Grid g = io::readGrid(path);
+  EXPECT_EQ(g.dims, (std::vector<std::size_t>{4, 3}));
+  EXPECT_EQ(g.values[0], 1.0); // GDAL row 0 = top row = y index 0
+  EXPECT_EQ(g.values[11], 12.0);
+  EXPECT_EQ(g.noData, (std::vector<std::uint8_t>{0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0}));
+  EXPECT_EQ(g.noDataValue, -9999.0);
+  EXPECT_EQ(g.spacing, (std::vector<double>{10.0, 10.0}));
+  EXPECT_EQ(g.origin, (std::vector<double>{5.0, 25.0})); // centre of the top-left cell
+  EXPECT_EQ(g.geo->geoTransform[5], -10.0);
+}
+
 TEST(GdalIo, RejectsGridsWithMoreThanTwoAxes) {
   const grid::Grid g = grid::Grid::filled({2, 2, 2});
   try {
