@@ -145,6 +145,29 @@ TEST(GdalIo, ReadsEsriAsciiGridWithNoDataTopRowFirst) {
   EXPECT_EQ(g.geo->geoTransform[5], -10.0);
 }
 
+TEST(GdalIo, ReadsSrtmHgtTileWithVoids) {
+  const std::string path = testOutputPath("N36W085.hgt");
+  constexpr int kN = 1201; // SRTM-3 tile, big-endian int16, -32768 = void
+  {
+    std::string bytes(std::size_t(kN) * kN * 2, '\0');
+    for (std::size_t i = 0; i < std::size_t(kN) * kN; ++i) {
+      const std::int16_t v = i == 1000 ? std::int16_t(-32768) : std::int16_t(i % 1500);
+      bytes[2 * i] = char((v >> 8) & 0xff);
+      bytes[2 * i + 1] = char(v & 0xff);
+    }
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  }
+  const grid::Grid g = io::readGrid(path);
+  EXPECT_EQ(g.dims, (std::vector<std::size_t>{kN, kN}));
+  EXPECT_EQ(g.sourceType, grid::ValueType::Int16);
+  EXPECT_EQ(g.values[999], 999.0);
+  EXPECT_EQ(g.noDataCount(), 1u);
+  EXPECT_EQ(g.noData[1000], 1);
+  EXPECT_NEAR(g.origin[0], -85.0, 1e-9); // SRTM sample centres sit on whole degrees
+  EXPECT_NEAR(g.origin[1], 37.0, 1e-9);
+  EXPECT_NEAR(g.spacing[0], 1.0 / 1200, 1e-12);
+}
+
 TEST(GdalIo, RejectsGridsWithMoreThanTwoAxes) {
   const grid::Grid g = grid::Grid::filled({2, 2, 2});
   try {

@@ -199,6 +199,40 @@ TEST(NiftiIo, RejectsVoxOffsetPastTheEndOfTheFile) {
   EXPECT_NE(msg.find("1000000"), std::string::npos) << msg;
 }
 
+TEST(NiftiIo, RejectsNifti2DimsBeyondTheSampleLimitBeforeAllocating) {
+  const grid::Grid g = obliqueVolume(grid::ValueType::UInt8, 2);
+  const std::string path = testOutputPath("huge_dims.nii");
+  io::writeGrid(g, path);
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  }
+  const std::int64_t huge = std::int64_t(1) << 40; // dim[1] is the int64 at byte 24 of NIfTI-2
+  std::memcpy(&bytes[24], &huge, 8);
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  const std::string msg = readError(path);
+  EXPECT_NE(msg.find("huge_dims.nii"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("invalid NIfTI dims 1099511627776x5x4"), std::string::npos) << msg;
+}
+
+TEST(NiftiIo, RejectsZeroDim) {
+  const grid::Grid g = obliqueVolume(grid::ValueType::UInt8, 2);
+  const std::string path = testOutputPath("zero_dim.nii");
+  io::writeGrid(g, path);
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  }
+  const std::int64_t zero = 0;
+  std::memcpy(&bytes[32], &zero, 8); // dim[2]
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  const std::string msg = readError(path);
+  EXPECT_NE(msg.find("zero_dim.nii"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("every dim must be at least 1"), std::string::npos) << msg;
+}
+
 TEST(NiftiIo, RejectsTruncatedCompressedVolume) {
   const grid::Grid g = obliqueVolume(grid::ValueType::Float64, 1);
   const std::string path = testOutputPath("truncated.nii.gz");
