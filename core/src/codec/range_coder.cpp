@@ -7,7 +7,7 @@
 
 namespace splinewave::codec {
 namespace {
-constexpr std::uint32_t kTopValue = 1u << 24;
+constexpr std::uint32_t kTopValue = RangeEncoder::kTopValue;
 } // namespace
 
 void RangeEncoder::shiftLow() {
@@ -22,24 +22,6 @@ void RangeEncoder::shiftLow() {
   }
   ++m_cacheSize;
   m_low = (m_low & 0x00FFFFFFu) << 8;
-}
-
-void RangeEncoder::encodeBit(BitModel& model, unsigned bit) {
-  const std::uint32_t bound = (m_range >> BitModel::kProbabilityBits) * model.probability;
-  if (bit == 0) {
-    m_range = bound;
-    model.probability = static_cast<std::uint16_t>(
-        model.probability + ((BitModel::kOne - model.probability) >> BitModel::kAdaptShift));
-  } else {
-    m_low += bound;
-    m_range -= bound;
-    model.probability =
-        static_cast<std::uint16_t>(model.probability - (model.probability >> BitModel::kAdaptShift));
-  }
-  while (m_range < kTopValue) {
-    m_range <<= 8;
-    shiftLow();
-  }
 }
 
 void RangeEncoder::encodeDirectBits(std::uint32_t value, int count) {
@@ -63,28 +45,6 @@ RangeDecoder::RangeDecoder(std::span<const std::uint8_t> data)
   if (nextByte() != 0) m_corrupt = true;
   for (int i = 0; i < 4; ++i) m_code = (m_code << 8) | nextByte();
   if (m_code == m_range) m_corrupt = true;
-}
-
-unsigned RangeDecoder::decodeBit(BitModel& model) {
-  const std::uint32_t bound = (m_range >> BitModel::kProbabilityBits) * model.probability;
-  unsigned bit;
-  if (m_code < bound) {
-    m_range = bound;
-    model.probability = static_cast<std::uint16_t>(
-        model.probability + ((BitModel::kOne - model.probability) >> BitModel::kAdaptShift));
-    bit = 0;
-  } else {
-    m_code -= bound;
-    m_range -= bound;
-    model.probability =
-        static_cast<std::uint16_t>(model.probability - (model.probability >> BitModel::kAdaptShift));
-    bit = 1;
-  }
-  while (m_range < kTopValue) {
-    m_range <<= 8;
-    m_code = (m_code << 8) | nextByte();
-  }
-  return bit;
 }
 
 std::uint32_t RangeDecoder::decodeDirectBits(int count) {

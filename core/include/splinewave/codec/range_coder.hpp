@@ -28,6 +28,9 @@ struct BitModel {
 /// Range encoder writing into an internal byte buffer.
 class RangeEncoder {
 public:
+  /// Renormalization threshold of the range (shared with RangeDecoder).
+  static constexpr std::uint32_t kTopValue = 1u << 24;
+
   /// Codes \p bit (0 or 1) with \p model and adapts the model.
   void encodeBit(BitModel& model, unsigned bit);
   /// Codes the low \p count bits (count in [0, 32]) of \p value with probability 1/2 each,
@@ -81,6 +84,47 @@ private:
   bool m_overrun = false;
   bool m_corrupt = false;
 };
+
+// Hot paths, inline.
+inline void RangeEncoder::encodeBit(BitModel& model, unsigned bit) {
+  const std::uint32_t bound = (m_range >> BitModel::kProbabilityBits) * model.probability;
+  if (bit == 0) {
+    m_range = bound;
+    model.probability = static_cast<std::uint16_t>(
+        model.probability + ((BitModel::kOne - model.probability) >> BitModel::kAdaptShift));
+  } else {
+    m_low += bound;
+    m_range -= bound;
+    model.probability =
+        static_cast<std::uint16_t>(model.probability - (model.probability >> BitModel::kAdaptShift));
+  }
+  while (m_range < RangeEncoder::kTopValue) {
+    m_range <<= 8;
+    shiftLow();
+  }
+}
+
+inline unsigned RangeDecoder::decodeBit(BitModel& model) {
+  const std::uint32_t bound = (m_range >> BitModel::kProbabilityBits) * model.probability;
+  unsigned bit;
+  if (m_code < bound) {
+    m_range = bound;
+    model.probability = static_cast<std::uint16_t>(
+        model.probability + ((BitModel::kOne - model.probability) >> BitModel::kAdaptShift));
+    bit = 0;
+  } else {
+    m_code -= bound;
+    m_range -= bound;
+    model.probability =
+        static_cast<std::uint16_t>(model.probability - (model.probability >> BitModel::kAdaptShift));
+    bit = 1;
+  }
+  while (m_range < RangeEncoder::kTopValue) {
+    m_range <<= 8;
+    m_code = (m_code << 8) | nextByte();
+  }
+  return bit;
+}
 
 /// Adaptive model for \p Bits-bit symbols: a binary tree of 2^Bits - 1 bit models, coded
 /// MSB first. Partial symbols of fewer bits walk the top levels of the same tree.
