@@ -137,6 +137,10 @@ grid::Grid readGdal(const std::string& path) {
   if (err != CE_None || errors.failed())
     throw FileError(path, "reading the raster failed (truncated or corrupt?): " + errors.message("GDAL read error"));
 
+  // GDAL (< 3.7) stores int8 as Byte with PIXELTYPE=SIGNEDBYTE and reads the raw bit pattern.
+  if (*type == ValueType::Int8)
+    for (double& v : g.values)
+      if (v > 127) v -= 256;
   std::vector<std::uint8_t> mask(g.values.size(), 0);
   bool any = false;
   for (std::size_t i = 0; i < g.values.size(); ++i) {
@@ -169,7 +173,10 @@ void writeGdal(const grid::Grid& g, const std::string& path, const std::string& 
   const bool writeNoData = g.hasNoData() || g.noDataValue.has_value();
   const double sentinel = noDataSentinel(g, type, true);
   std::vector<double> values = valuesWithSentinel(g, sentinel);
-  for (double& v : values) v = std::isnan(v) && isFloatType(type) ? v : storableValue(v, type);
+  for (double& v : values) {
+    v = std::isnan(v) && isFloatType(type) ? v : storableValue(v, type);
+    if (type == ValueType::Int8 && v < 0) v += 256; // the Byte band holds the bit pattern
+  }
 
   char** memOptions = nullptr;
   if (type == ValueType::Int8) memOptions = CSLSetNameValue(memOptions, "PIXELTYPE", "SIGNEDBYTE");

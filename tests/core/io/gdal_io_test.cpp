@@ -95,6 +95,20 @@ TEST(GdalIo, GeoTiffRoundTripKeepsNoDataPositions) {
   }
 }
 
+TEST(GdalIo, SignedByteRoundTripKeepsNegativeValues) {
+  grid::Grid g = grid::Grid::filled({5, 1});
+  g.values = {-128, -5, 0, 5, 127};
+  g.sourceType = grid::ValueType::Int8;
+  g.noData = {0, 1, 0, 0, 0};
+  g.noDataValue = -100;
+  const std::string path = testOutputPath("int8.tif");
+  io::writeGrid(g, path);
+  const grid::Grid r = io::readGrid(path);
+  EXPECT_EQ(r.sourceType, grid::ValueType::Int8);
+  EXPECT_EQ(r.values, (std::vector<double>{-128, -100, 0, 5, 127}));
+  EXPECT_EQ(r.noData, g.noData);
+}
+
 TEST(GdalIo, GridWithoutGeoreferenceKeepsSpacingAndOrigin) {
   grid::Grid g = grid::Grid::filled({4, 3}, 1.5);
   g.spacing = {2.0, 0.5};
