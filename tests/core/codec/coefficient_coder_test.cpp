@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 #include <random>
 
@@ -188,6 +189,28 @@ TEST(CodecCoefficientCoder, ChannelsShareOneTableAndDecodeIndependently) {
   }
 }
 
+TEST(CodecCoefficientCoder, SymbolLevelPiecesShareOneBitStream) {
+  const std::vector<std::int32_t> a{0, 0, 7, -1, 0}, b{-300, 0, 0, 0, 0, 0, 2};
+  SymbolHistogram histogram{};
+  accumulateHistogram(a, histogram);
+  accumulateHistogram(b, histogram);
+  const HuffmanTable table = buildTable(histogram);
+  BitWriter writer;
+  writeTable(table, writer);
+  encodeSymbols(table, a, writer); // not byte aligned in between
+  encodeSymbols(table, b, writer);
+  const auto bytes = writer.finish();
+  BitReader reader(bytes);
+  HuffmanTable parsed;
+  ASSERT_TRUE(readTable(reader, parsed).ok);
+  std::vector<std::int32_t> decoded;
+  ASSERT_TRUE(decodeSymbols(parsed, reader, a.size(), decoded).ok);
+  EXPECT_EQ(decoded, a);
+  ASSERT_TRUE(decodeSymbols(parsed, reader, b.size(), decoded).ok);
+  EXPECT_EQ(decoded, b);
+  EXPECT_LT(reader.bitsRemaining(), 8u);
+}
+
 TEST(CodecCoefficientCoder, EncoderRejectsMinimumInt32AndUncodedSymbols) {
   const std::vector<std::int32_t> bad{1, std::numeric_limits<std::int32_t>::min()};
   EXPECT_THROW(encodeCoefficients(bad), InvalidArgument);
@@ -305,6 +328,28 @@ TEST(CodecCoefficientCoder, RandomGarbageNeverCrashes) {
     (void)decodeChannel(table, garbage, rng() % 500, decoded);
     (void)decodeCoefficients(garbage, rng() % 500, decoded);
   }
+}
+
+TEST(CodecCoefficientCoder, GarbageWithLongCodesNeverCrashes) {
+  SymbolHistogram histogram{};
+  std::uint64_t f0 = 1, f1 = 1;
+  for (auto& count : histogram) {
+    count = f0;
+    const auto next = f0 + f1;
+    f0 = f1;
+    f1 = next;
+  }
+  std::reverse(histogram.begin(), histogram.end()); // codes of every length 1..20, runs longest
+  const HuffmanTable table = buildTable(histogram);
+  std::mt19937_64 rng(17);
+  std::vector<std::int32_t> decoded;
+  std::size_t ok = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::vector<std::uint8_t> garbage(1 + rng() % 48);
+    for (auto& byte : garbage) byte = static_cast<std::uint8_t>(rng() | rng()); // dense ones
+    if (decodeChannel(table, garbage, rng() % 2000, decoded).ok) ++ok;
+  }
+  EXPECT_LT(ok, 3000u);
 }
 
 } // namespace
