@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#pragma once
+/// \file
+/// Progressive .swv decoding (paper §3.2 "progression is achieved channel by channel", §4.2):
+/// feed bytes in chunks of any size (down to one byte); each channel is verified (CRC-32),
+/// entropy-decoded and dequantised as soon as its last byte arrives. Decoding channels
+/// 0 … s gives exactly the coefficients of a full decode with the finer channels dropped.
+/// The same decoder serves files, the studio's simulated network and a real client.
+#include "splinewave/codec/status.hpp"
+#include "splinewave/constraint/polyline.hpp"
+#include "splinewave/grid/grid.hpp"
+#include "splinewave/stream/swv_format.hpp"
+#include "splinewave/wavelet/channel_layout.hpp"
+#include "splinewave/wavelet/sample_transform.hpp"
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace splinewave::stream {
+
+class StreamDecoder {
+public:
+  StreamDecoder();
+  ~StreamDecoder();
+
+  /// Appends \p chunk and decodes everything that became complete. Returns false once the
+  /// stream is known to be bad (status() says why and where); further bytes are ignored.
+  bool feed(std::span<const std::uint8_t> chunk);
+
+  /// True once the header and channel index are parsed.
+  bool headerReady() const;
+  const StreamHeader& header() const;
+  /// Number of channels decoded so far (a prefix 0 … channelsDecoded() − 1).
+  std::size_t channelsDecoded() const;
+  /// True when the whole stream, constraints included, is decoded.
+  bool complete() const;
+  /// Bytes received so far.
+  std::uint64_t bytesReceived() const;
+  /// Failure status (ok while nothing is wrong).
+  const codec::Status& status() const;
+  /// Call at end of input: returns status() if it failed, otherwise a failure naming the first
+  /// incomplete section and the byte offset where the stream was cut, or success.
+  codec::Status finish() const;
+
+  /// The transform plan of the stream's data (requires headerReady()).
+  const wavelet::TransformPlan& plan() const;
+  /// Pyramid (normalised units) from the first \p channels channels (≤ channelsDecoded()); finer
+  /// channels are zero.
+  wavelet::Pyramid pyramid(std::size_t channels) const;
+  /// The continuous function of the first \p channels channels, in data units (denormalised).
+  wavelet::BSplineField field(std::size_t channels) const;
+  /// Samples on the original grid (dims, metadata, no-data restored) from the first
+  /// \p channels channels.
+  grid::Grid grid(std::size_t channels) const;
+  /// Decoded constraint polylines (empty until complete()).
+  const std::vector<constraint::Polyline>& constraints() const;
+  /// No-data mask of the original grid (empty if none; valid once headerReady() and the mask
+  /// section arrived).
+  const std::vector<std::uint8_t>& noDataMask() const;
+
+private:
+  struct State;
+  std::unique_ptr<State> m_state;
+};
+
+/// Decodes a complete in-memory stream; throws FileError(\p name, message with byte offset) on
+/// any problem. \p channels = 0 means all.
+grid::Grid decodeGrid(std::span<const std::uint8_t> bytes, const std::string& name, std::size_t channels = 0);
+
+} // namespace splinewave::stream

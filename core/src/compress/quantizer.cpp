@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Eq. (8) quantisation with per-band weights (paper §3.2, Table 2 weightArr / min / maxValue).
+#include "splinewave/compress/quantizer.hpp"
+
+#include "splinewave/wavelet/operators.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace splinewave::compress {
+
+namespace {
+double meanDiagonal(const wavelet::BandedRows& g) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < g.rows(); ++i) s += g.at(i, i);
+  return s / double(g.rows());
+}
+} // namespace
+
+std::vector<double> bandWeights(const wavelet::PyramidLayout& layout) {
+  std::vector<double> w;
+  double coarse = 1.0;
+  for (std::size_t a = 0; a < layout.rank(); ++a) coarse *= meanDiagonal(*wavelet::cachedGram(layout.order, layout.intervals(a, 0)));
+  w.push_back(std::sqrt(coarse));
+  for (int j = 0; j < layout.levels; ++j) {
+    std::vector<double> phi(layout.rank()), psi(layout.rank());
+    for (std::size_t a = 0; a < layout.rank(); ++a) {
+      auto ops = wavelet::levelOperators(layout.order, layout.intervals(a, j));
+      phi[a] = meanDiagonal(ops->phiCoarse);
+      psi[a] = meanDiagonal(ops->psi);
+    }
+    for (std::size_t b = 1; b <= layout.bandCount(); ++b) {
+      double g = 1.0;
+      for (std::size_t a = 0; a < layout.rank(); ++a) g *= (b >> a) & 1 ? psi[a] : phi[a];
+      w.push_back(std::sqrt(g));
+    }
+  }
+  return w;
+}
+
+std::vector<std::uint32_t> bandOfCoefficient(const wavelet::ChannelLayout& layout) {
+  std::vector<std::uint32_t> band(layout.size(), 0);
+  const auto& pl = layout.pyramid();
+  std::uint32_t idx = 1;
+  for (int j = 0; j < pl.levels; ++j)
+    for (std::size_t b = 1; b <= pl.bandCount(); ++b, ++idx) {
+      const std::size_t begin = layout.bandBegin(j, b);
+      const std::size_t end = begin + grid::NdArray::count(pl.bandDims(j, b));
+      std::fill(band.begin() + std::ptrdiff_t(begin), band.begin() + std::ptrdiff_t(end), idx);
+    }
+  return band;
+}
+
+QuantizedChannels quantize(const std::vector<double>& flat, const wavelet::ChannelLayout& layout,
+                           const std::vector<double>& weights, int bits, double rangeScale) {
+  const auto bandOf = bandOfCoefficient(layout);
+  QuantizedChannels q;
+  double lo = 0.0, hi = 0.0;
+  for (std::size_t i = 0; i < flat.size(); ++i) {
+    const double v = flat[i] * weights[bandOf[i]];
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  q.coeffMin = lo * rangeScale;
+  q.coeffMax = hi * rangeScale;
+  const double s = std::max(std::abs(q.coeffMin), std::abs(q.coeffMax));
+  const double scale = s > 0 ? std::ldexp(1.0, bits - 1) / s : 0.0;
+  q.channels.resize(layout.channelCount());
+  for (std::size_t c = 0; c < layout.channelCount(); ++c) {
+    auto& out = q.channels[c];
+    out.resize(layout.channelEnd(c) - layout.channelBegin(c));
+    for (std::size_t i = layout.channelBegin(c), o = 0; i < layout.channelEnd(c); ++i, ++o)
+      out[o] = std::int32_t(std::lround(flat[i] * weights[bandOf[i]] * scale));
+  }
+  return q;
+}
+
+void dequantizeChannel(const std::vector<std::int32_t>& q, std::size_t channel, const wavelet::ChannelLayout& layout,
+                       const std::vector<double>& weights, const std::vector<std::uint32_t>& bandOf, int bits,
+                       double coeffMin, double coeffMax, std::vector<double>& flat) {
+  const double s = std::max(std::abs(coeffMin), std::abs(coeffMax));
+  const double step = s / std::ldexp(1.0, bits - 1);
+  for (std::size_t i = layout.channelBegin(channel), o = 0; i < layout.channelEnd(channel); ++i, ++o)
+    flat[i] = double(q[o]) * step / weights[bandOf[i]];
+}
+
+} // namespace splinewave::compress

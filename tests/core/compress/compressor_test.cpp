@@ -1,0 +1,211 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The compression pipeline end to end: targets, prefixes, metadata, no-data, constraints.
+#include "splinewave/compress/compressor.hpp"
+#include "splinewave/error.hpp"
+#include "splinewave/io/grid_io.hpp"
+#include "splinewave/stream/stream_decoder.hpp"
+
+#include "core/test_data.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <random>
+
+namespace splinewave::compress {
+namespace {
+
+grid::Grid synthetic(std::vector<std::size_t> dims, unsigned seed = 1) {
+  grid::Grid g = grid::Grid::filled(dims, 0.0);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    std::size_t rest = i;
+    double v = 0.0;
+    for (std::size_t a = 0; a < dims.size(); ++a) {
+      const double x = double(rest % dims[a]) / double(dims[a]);
+      rest /= dims[a];
+      v += 100.0 * std::sin(4.0 * x + double(a)) + 30.0 * std::cos(11.0 * x * x);
+    }
+    g.values[i] = v + noise(rng);
+  }
+  g.sourceType = grid::ValueType::Float32;
+  return g;
+}
+
+TEST(Compressor, KeepAllRoundTripIsNearLosslessAtHighBits) {
+  const grid::Grid g = synthetic({53, 41});
+  CompressSettings s;
+  s.quantBits = 24;
+  CompressReport r;
+  const auto bytes = compressGrid(g, s, &r);
+  const grid::Grid d = stream::decodeGrid(bytes, "test");
+  ASSERT_EQ(d.dims, g.dims);
+  EXPECT_GT(compareGrids(g, d).psnrDb, 100.0);
+  EXPECT_EQ(r.compressedBytes, bytes.size());
+  EXPECT_EQ(r.keptCoefficients, r.totalCoefficients);
+}
+
+TEST(Compressor, KeepFractionKeepsThatManyCoefficients) {
+  const grid::Grid g = synthetic({65, 49});
+  CompressSettings s;
+  s.target = TargetKind::KeepFraction;
+  s.targetValue = 0.1;
+  CompressReport r;
+  compressGrid(g, s, &r);
+  EXPECT_NEAR(double(r.keptCoefficients) / double(r.totalCoefficients), 0.1, 0.002);
+  std::size_t nonzero = 0;
+  for (const auto& c : r.channels) nonzero += c.nonzero;
+  EXPECT_LE(nonzero, r.keptCoefficients);
+}
+
+TEST(Compressor, TargetPsnrLandsWithinATenthOfADecibelOnTheDem) {
+  const std::string path = test::sampleDataPath("terrain/jacksboro_fault_dem.tif");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no DEM";
+  const grid::Grid g = io::readGrid(path);
+  for (double target : {35.0, 42.0, 50.0}) {
+    CompressSettings s;
+    s.target = TargetKind::Psnr;
+    s.targetValue = target;
+    s.quantBits = 0;
+    CompressReport r;
+    const auto bytes = compressGrid(g, s, &r);
+    const double measured = compareGrids(g, stream::decodeGrid(bytes, "test")).psnrDb;
+    EXPECT_NEAR(measured, target, 0.1) << "target " << target;
+    EXPECT_NEAR(r.psnrDb, measured, 1e-9);
+  }
+}
+
+TEST(Compressor, RateTargetIsMetFromBelowWithinTwoPercent) {
+  const grid::Grid g = synthetic({257, 193});
+  for (double bpp : {0.25, 0.5, 1.0, 2.0}) {
+    CompressSettings s;
+    s.target = TargetKind::Bpp;
+    s.targetValue = bpp;
+    s.quantBits = 0;
+    CompressReport r;
+    compressGrid(g, s, &r);
+    EXPECT_LE(r.bitsPerValue, bpp) << bpp;
+    EXPECT_GE(r.bitsPerValue, 0.98 * bpp) << bpp;
+  }
+}
+
+TEST(Compressor, PrefixDecodingEqualsTruncatedFullDecoding) {
+  const grid::Grid g = synthetic({45, 38});
+  CompressSettings s;
+  s.target = TargetKind::KeepFraction;
+  s.targetValue = 0.3;
+  const auto bytes = compressGrid(g, s);
+  stream::StreamDecoder full;
+  ASSERT_TRUE(full.feed(bytes));
+  const auto& h = full.header();
+  for (std::size_t c = 1; c <= h.channels.size(); ++c) {
+    stream::StreamDecoder prefix;
+    const std::size_t end = std::size_t(h.channels[c - 1].offset + h.channels[c - 1].length);
+    // Feed one byte at a time.
+    for (std::size_t i = 0; i < end; ++i) prefix.feed(std::span(bytes).subspan(i, 1));
+    ASSERT_EQ(prefix.channelsDecoded(), c);
+    const auto a = prefix.pyramid(c), b = full.pyramid(c);
+    EXPECT_EQ(a.coarse.data, b.coarse.data);
+    for (std::size_t j = 0; j < a.details.size(); ++j)
+      for (std::size_t band = 0; band < a.details[j].size(); ++band) EXPECT_EQ(a.details[j][band].data, b.details[j][band].data);
+    EXPECT_EQ(prefix.grid(c).values, full.grid(c).values);
+  }
+}
+
+TEST(Compressor, NoDataComesBackAsNoData) {
+  grid::Grid g = synthetic({40, 30});
+  g.noData.assign(g.size(), 0);
+  for (std::size_t i = 300; i < 420; ++i) g.noData[i] = 1, g.values[i] = -9999;
+  g.values[700] = std::nan("");
+  const auto bytes = compressGrid(g, CompressSettings{});
+  const grid::Grid d = stream::decodeGrid(bytes, "test");
+  ASSERT_EQ(d.noData.size(), g.size());
+  EXPECT_EQ(d.noDataCount(), 121u);
+  EXPECT_TRUE(d.noData[700]);
+  // The fill never poisons valid neighbours: PSNR stays high at 12 bits.
+  grid::Grid valid = g;
+  valid.noData[700] = 1;
+  EXPECT_GT(compareGrids(valid, d).psnrDb, 50.0);
+}
+
+TEST(Compressor, KeepsGeoreferenceAndNiftiGeometry) {
+  grid::Grid g = synthetic({20, 18});
+  g.geo = grid::GeoReference{{-84.5, 0.001, 0, 36.5, 0, -0.001}, "GEOGCS[\"WGS 84\"]"};
+  g.noDataValue = -32768;
+  grid::Grid d = stream::decodeGrid(compressGrid(g, CompressSettings{}), "test");
+  ASSERT_TRUE(d.geo);
+  EXPECT_EQ(d.geo->geoTransform, g.geo->geoTransform);
+  EXPECT_EQ(d.geo->projectionWkt, g.geo->projectionWkt);
+  EXPECT_EQ(d.noDataValue, g.noDataValue);
+  EXPECT_EQ(d.sourceType, g.sourceType);
+}
+
+TEST(Compressor, ConstraintsRoundTripBitExactly) {
+  const grid::Grid g = synthetic({33, 29});
+  CompressSettings s;
+  constraint::Polyline line;
+  line.coords = {1.5, 2.25, 10.0, 20.0, 10.0, 20.0, 31.999999999, 0.1};
+  line.values = {std::nan(""), std::nan(""), std::nan(""), std::nan("")};
+  line.width = 2.5;
+  constraint::Polyline one;
+  one.coords = {1e300, -1e-300};
+  one.values = {123.456};
+  s.constraints = {line, one};
+  const auto bytes = compressGrid(g, s);
+  stream::StreamDecoder d;
+  d.feed(bytes);
+  ASSERT_TRUE(d.complete());
+  ASSERT_EQ(d.constraints().size(), 2u);
+  EXPECT_EQ(d.constraints()[0].coords, line.coords);
+  EXPECT_EQ(d.constraints()[0].width, 2.5);
+  EXPECT_EQ(d.constraints()[1].coords, one.coords);
+  EXPECT_EQ(d.constraints()[1].values, one.values);
+  // Values were extracted from the data: the vertex at (10, 20) is a sample site.
+  EXPECT_NEAR(d.constraints()[0].values[1], g.values[10 + 33 * 20], 1e-9);
+}
+
+TEST(Compressor, RejectsNanConstraintCoordinates) {
+  const grid::Grid g = synthetic({20, 20});
+  CompressSettings s;
+  constraint::Polyline bad;
+  bad.coords = {1, 2, std::nan(""), 3};
+  bad.values = {0, 0};
+  s.constraints = {bad};
+  try {
+    compressGrid(g, s);
+    FAIL() << "expected an error";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("vertex 1"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Compressor, WorksInOneAndThreeDimensions) {
+  for (auto dims : {std::vector<std::size_t>{300}, std::vector<std::size_t>{21, 1, 17, 13}}) {
+    const grid::Grid g = synthetic(dims);
+    CompressSettings s;
+    s.quantBits = 20;
+    const grid::Grid d = stream::decodeGrid(compressGrid(g, s), "test");
+    EXPECT_EQ(d.dims, g.dims);
+    EXPECT_GT(compareGrids(g, d).psnrDb, 80.0);
+  }
+}
+
+TEST(Compressor, CompressesTheRealDem) {
+  const std::string path = test::sampleDataPath("terrain/jacksboro_fault_dem.tif");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no DEM";
+  const grid::Grid g = io::readGrid(path);
+  CompressSettings s;
+  s.target = TargetKind::KeepFraction;
+  s.targetValue = 0.05;
+  s.levels = 7;
+  s.quantBits = 10;
+  CompressReport r;
+  compressGrid(g, s, &r);
+  EXPECT_GT(r.ratio, 10.0);
+  EXPECT_GT(r.psnrDb, 35.0);
+}
+
+} // namespace
+} // namespace splinewave::compress
