@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Hostile input for the .swv decoder: every truncation offset, a flipped bit in every byte,
+// out-of-range header fields, and the golden bytes that pin the format.
+#include "splinewave/codec/crc32.hpp"
+#include "splinewave/compress/compressor.hpp"
+#include "splinewave/stream/stream_decoder.hpp"
+#include "splinewave/stream/swv_format.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace splinewave::stream {
+namespace {
+
+std::vector<std::uint8_t> smallStream(bool withConstraint = true) {
+  grid::Grid g = grid::Grid::filled({11, 9}, 0.0);
+  for (std::size_t j = 0; j < 9; ++j)
+    for (std::size_t i = 0; i < 11; ++i) g.values[i + 11 * j] = double((i * 7 + j * 13) % 17) + 0.25 * double(i);
+  g.sourceType = grid::ValueType::Int16;
+  compress::CompressSettings s;
+  s.order = 4;
+  s.levels = 2;
+  s.quantBits = 10;
+  if (withConstraint) {
+    constraint::Polyline p;
+    p.coords = {1, 1, 5, 7, 9.5, 2};
+    p.values = {1.0, 2.0, 3.0};
+    p.width = 1.5;
+    s.constraints = {p};
+  }
+  return compress::compressGrid(g, s);
+}
+
+TEST(StreamDecoder, EveryTruncationDecodesTheCompleteChannelsAndReportsTheRest) {
+  const auto bytes = smallStream();
+  StreamDecoder full;
+  ASSERT_TRUE(full.feed(bytes));
+  ASSERT_TRUE(full.complete());
+  ASSERT_TRUE(full.finish().ok);
+  const StreamHeader h = full.header();
+  for (std::size_t cut = 0; cut < bytes.size(); ++cut) {
+    StreamDecoder d;
+    EXPECT_TRUE(d.feed(std::span(bytes).first(cut))) << "cut " << cut << ": " << d.status().message;
+    std::size_t expected = 0;
+    if (cut >= h.headerSize && cut >= h.mask.offset + h.mask.length)
+      while (expected < h.channels.size() && h.channels[expected].offset + h.channels[expected].length <= cut) ++expected;
+    EXPECT_EQ(d.channelsDecoded(), expected) << "cut " << cut;
+    const codec::Status st = d.finish();
+    EXPECT_FALSE(st.ok) << "cut " << cut;
+    EXPECT_NE(st.message.find("stream ends at byte " + std::to_string(cut)), std::string::npos) << st.message;
+    if (cut >= h.headerSize && expected < h.channels.size() && cut >= h.mask.offset + h.mask.length)
+      EXPECT_NE(st.message.find("inside channel " + std::to_string(expected)), std::string::npos) << st.message;
+    if (expected > 0) EXPECT_EQ(d.grid(expected).values, full.grid(expected).values);
+  }
+}
+
+TEST(StreamDecoder, AFlippedBitInAnyByteIsReported) {
+  const auto bytes = smallStream();
+  StreamDecoder ref;
+  ref.feed(bytes);
+  const StreamHeader h = ref.header();
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    auto bad = bytes;
+    bad[i] ^= std::uint8_t(1u << (i % 8));
+    StreamDecoder d;
+    d.feed(bad);
+    const codec::Status st = d.finish();
+    ASSERT_FALSE(st.ok) << "flip in byte " << i << " went unnoticed";
+    for (std::size_t c = 0; c < h.channels.size(); ++c)
+      if (i >= h.channels[c].offset && i < h.channels[c].offset + h.channels[c].length) {
+        EXPECT_NE(st.message.find("channel " + std::to_string(c) + ": CRC mismatch"), std::string::npos) << st.message;
+        EXPECT_EQ(st.byteOffset, h.channels[c].offset);
+        EXPECT_EQ(d.channelsDecoded(), c);
+      }
+    if (i >= h.constraints.offset) EXPECT_NE(st.message.find("constraints"), std::string::npos) << st.message;
+  }
+}
+
+/// Rewrites a header field and re-seals the header CRC, so the validation behind the CRC runs.
+std::vector<std::uint8_t> patched(std::vector<std::uint8_t> bytes, std::size_t offset, const void* value, std::size_t size) {
+  std::memcpy(bytes.data() + offset, value, size);
+  std::uint32_t headerSize;
+  std::memcpy(&headerSize, bytes.data() + 6, 4);
+  const std::uint32_t crc = codec::crc32(std::span(bytes).first(headerSize - 4));
+  std::memcpy(bytes.data() + headerSize - 4, &crc, 4);
+  return bytes;
+}
+
+codec::Status parse(const std::vector<std::uint8_t>& bytes) {
+  StreamHeader h;
+  return parseHeader(bytes, h);
+}
+
+TEST(StreamDecoder, RejectsOutOfRangeHeaderFieldsBeforeAllocating) {
+  const auto bytes = smallStream(false);
+  ASSERT_TRUE(parse(bytes).ok);
+  const std::uint8_t levels31 = 31, bits32 = 32, order1 = 1, coder9 = 9;
+  EXPECT_NE(parse(patched(bytes, 13, &levels31, 1)).message.find("levels"), std::string::npos);
+  EXPECT_NE(parse(patched(bytes, 14, &bits32, 1)).message.find("quantBits"), std::string::npos);
+  EXPECT_NE(parse(patched(bytes, 12, &order1, 1)).message.find("order"), std::string::npos);
+  EXPECT_NE(parse(patched(bytes, 15, &coder9, 1)).message.find("coder"), std::string::npos);
+  const std::uint64_t huge = std::uint64_t(1) << 35;
+  const auto st = parse(patched(bytes, 18, &huge, 8));
+  EXPECT_NE(st.message.find("2^34"), std::string::npos) << st.message;
+  EXPECT_EQ(st.byteOffset, 18u);
+  // An invalid Huffman table: every code length 1 (Kraft sum 32 > 1).
+  StreamHeader h;
+  ASSERT_TRUE(parseHeader(bytes, h).ok);
+  const std::size_t tableAt = h.headerSize - 4 - 20 /*constraints*/ - 20 * h.channels.size() - 4 - 20 /*mask*/ - 40;
+  std::vector<std::uint8_t> ones(40, 0x08); // 5-bit fields 00001 repeated: 0000 1000 0100 0010 0001 ...
+  for (std::size_t b = 0; b < 40; b += 5) {
+    ones[b] = 0x08, ones[b + 1] = 0x42, ones[b + 2] = 0x10, ones[b + 3] = 0x84, ones[b + 4] = 0x21;
+  }
+  const auto st2 = parse(patched(bytes, tableAt, ones.data(), 40));
+  EXPECT_NE(st2.message.find("Huffman"), std::string::npos) << st2.message;
+  // Not a stream at all.
+  std::vector<std::uint8_t> junk(100, 'x');
+  StreamDecoder d;
+  EXPECT_FALSE(d.feed(junk));
+  EXPECT_NE(d.status().message.find("magic"), std::string::npos);
+}
+
+TEST(StreamDecoder, GoldenBytesPinTheFormat) {
+  const auto bytes = smallStream();
+  // Magic, version 1, then rank 2, active rank 2, order 4, levels 2, quantBits 10, coder 0,
+  // oracle 0 (none: keep all), sourceType int16 (3), dims 11 and 9 as u64.
+  const std::vector<std::uint8_t> prefix{'S', 'W', 'V', '1', 1, 0};
+  EXPECT_TRUE(std::equal(prefix.begin(), prefix.end(), bytes.begin()));
+  const std::vector<std::uint8_t> fields{2, 2, 4, 2, 10, 0, 0, 3, 11, 0, 0, 0, 0, 0, 0, 0, 9, 0, 0, 0, 0, 0, 0, 0, 3, 0, 0, 0, 2, 0, 0, 0};
+  EXPECT_TRUE(std::equal(fields.begin(), fields.end(), bytes.begin() + 10));
+  // The whole stream, pinned: any change to the format or the coder changes this CRC.
+  EXPECT_EQ(bytes.size(), 726u);
+  EXPECT_EQ(codec::crc32(bytes), 377442772u);
+}
+
+} // namespace
+} // namespace splinewave::stream
