@@ -233,6 +233,24 @@ TEST(NiftiIo, RejectsZeroDim) {
   EXPECT_NE(msg.find("every dim must be at least 1"), std::string::npos) << msg;
 }
 
+TEST(NiftiIo, RejectsUnsupportedDatatypeNamingIt) {
+  const grid::Grid g = obliqueVolume(grid::ValueType::UInt8, 1);
+  const std::string path = testOutputPath("rgb.nii");
+  io::writeGrid(g, path);
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  }
+  const std::int16_t rgb24 = 128, bitpix = 24; // datatype and bitpix: shorts at bytes 70 and 72
+  std::memcpy(&bytes[70], &rgb24, 2);
+  std::memcpy(&bytes[72], &bitpix, 2);
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  const std::string msg = readError(path);
+  EXPECT_NE(msg.find("rgb.nii"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("unsupported NIfTI datatype 128"), std::string::npos) << msg;
+}
+
 TEST(NiftiIo, RejectsTruncatedCompressedVolume) {
   const grid::Grid g = obliqueVolume(grid::ValueType::Float64, 1);
   const std::string path = testOutputPath("truncated.nii.gz");
