@@ -88,10 +88,13 @@ TEST(NiftiIo, ReadsTheColinMriAsUInt8Volume) {
   ASSERT_TRUE(g.medical.has_value());
   EXPECT_EQ(g.medical->niftiVersion, 1);
   const auto [lo, hi] = g.valueRange();
-  EXPECT_GE(lo, 0.0);
-  EXPECT_LE(hi, 255.0);
-  EXPECT_GT(hi, 100.0);
+  EXPECT_EQ(lo, 0.0);
+  EXPECT_EQ(hi, 254.0);
   EXPECT_TRUE(g.noData.empty());
+  // Only an sform (code 4, MNI): the origin comes from its offset column.
+  EXPECT_EQ(g.medical->qformCode, 0);
+  EXPECT_EQ(g.medical->sformCode, 4);
+  EXPECT_EQ(g.origin, (std::vector<double>{-90.0, -125.0, -71.0}));
 }
 
 TEST(NiftiIo, MriRoundTripKeepsValuesAndHeaderGeometry) {
