@@ -95,7 +95,39 @@ inline void axpyRun(double* __restrict h, const double* __restrict v, std::size_
   for (std::size_t t = 0; t < n; ++t) h[t] += s * v[t];
 }
 
+/// Prefetches the cache lines of h[0 … n).
+inline void prefetchRun(const double* h, std::size_t n) {
+  const char* p = reinterpret_cast<const char*>(h);
+  const char* end = reinterpret_cast<const char*>(h + n);
+  for (; p < end; p += 64) __builtin_prefetch(p, 1, 3);
+  __builtin_prefetch(end - 1, 1, 3);
+}
+
 } // namespace
+
+void CoefficientBands::prefetchGramColumn(std::size_t flat, const double* h) const {
+  const std::size_t rank = this->rank();
+  std::size_t index[16];
+  assert(rank <= 16);
+  const Band& band = m_bands[locate(flat, index)];
+  const double* base = h + band.begin;
+  if (rank == 1) {
+    const AxisRow r0 = axisRow(*band.gram[0], index[0]);
+    prefetchRun(base + r0.first, r0.length);
+  } else if (rank == 2) {
+    const AxisRow r0 = axisRow(*band.gram[0], index[0]);
+    const AxisRow r1 = axisRow(*band.gram[1], index[1]);
+    for (std::size_t t1 = 0; t1 < r1.length; ++t1) prefetchRun(base + (r1.first + t1) * band.dims[0] + r0.first, r0.length);
+  } else if (rank == 3) {
+    const AxisRow r0 = axisRow(*band.gram[0], index[0]);
+    const AxisRow r1 = axisRow(*band.gram[1], index[1]);
+    const AxisRow r2 = axisRow(*band.gram[2], index[2]);
+    const std::size_t n0 = band.dims[0], n01 = n0 * band.dims[1];
+    for (std::size_t t2 = 0; t2 < r2.length; ++t2)
+      for (std::size_t t1 = 0; t1 < r1.length; ++t1)
+        prefetchRun(base + (r2.first + t2) * n01 + (r1.first + t1) * n0 + r0.first, r0.length);
+  }
+}
 
 double CoefficientBands::addGramColumn(std::size_t flat, double scale, double* h) const {
   const std::size_t rank = this->rank();

@@ -122,6 +122,9 @@ RejectionOrder greedyOrder(const wavelet::Pyramid& pyramid, const Weights* local
     error.add(inc);
     out.flat.push_back(i);
     out.cumulativeError.push_back(error.value());
+    // The next candidate is already known (updates do not move heap entries): fetch its
+    // neighbourhood of h while updating this one.
+    if (!heap.empty()) bands.prefetchGramColumn(begin + std::size_t(heap.top() & 0xffffffffu), h.data());
     bands.addGramColumn(i, di, h.data());
   }
   return out;

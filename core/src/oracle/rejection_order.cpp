@@ -46,8 +46,11 @@ std::vector<double> cumulativeErrorOf(const wavelet::Pyramid& pyramid, const std
   out.reserve(flat.size());
   // Neumaier-compensated running sum of the exact increments d_i (d_i G_ii + 2 h_i).
   double sum = 0.0, comp = 0.0;
-  for (const std::size_t i : flat) {
+  constexpr std::size_t kAhead = 2; // prefetch distance, in updates
+  for (std::size_t t = 0; t < flat.size(); ++t) {
+    const std::size_t i = flat[t];
     assert(i >= bands.detailBegin() && i < d.size());
+    if (t + kAhead < flat.size()) bands.prefetchGramColumn(flat[t + kAhead], h.data());
     const double di = d[i];
     if (di != 0.0) {
       const double hi = h[i];

@@ -8,7 +8,7 @@
 #include "splinewave/oracle/coefficient_bands.hpp"
 #include "splinewave/wavelet/channel_layout.hpp"
 #include "splinewave/wavelet/sample_transform.hpp"
-#include "tests/core/test_data.hpp"
+#include "core/test_data.hpp"
 
 #include <gtest/gtest.h>
 

@@ -51,6 +51,10 @@ public:
   /// (including l = i); \p h is indexed by flat index. Returns G_ii.
   double addGramColumn(std::size_t flat, double scale, double* h) const;
 
+  /// Issues cache prefetches for the entries of \p h that addGramColumn(flat, ·, h) will touch
+  /// (a hint only; lets the caller overlap the memory traffic of the next update with this one).
+  void prefetchGramColumn(std::size_t flat, const double* h) const;
+
 private:
   wavelet::PyramidLayout m_layout;
   std::vector<std::shared_ptr<const wavelet::LevelOperators>> m_ops; ///< keeps the Gram matrices alive
