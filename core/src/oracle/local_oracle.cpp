@@ -11,6 +11,7 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace splinewave::oracle {
@@ -286,7 +287,10 @@ double projectToEllipsoid(const Prepared& g, const double* p, double* out) {
   return std::sqrt(dist2);
 }
 
-double preparedDistance(const Prepared& g, const double* lo, const double* hi) {
+/// Distance between the box and the region; returns early with some value ≥ \p cutoff as soon as
+/// the distance is proven to be at least \p cutoff.
+double preparedDistance(const Prepared& g, const double* lo, const double* hi,
+                        double cutoff = std::numeric_limits<double>::infinity()) {
   const std::size_t n = g.rank;
   std::array<double, kMaxRank> p{}, q{};
   // Fast paths: the box point nearest to the centre.
@@ -297,10 +301,14 @@ double preparedDistance(const Prepared& g, const double* lo, const double* hi) {
   }
   if (dc2 <= g.sMin * g.sMin || normalisedSq(g, p.data()) <= 1.0) return 0.0;
   // Exact intersection test in the region's metric.
-  if (boxedMinimum(g, lo, hi, p.data()) <= 1.0 + 1e-12) return 0.0;
-  // Disjoint convex sets: alternating projections converge to a closest pair.
+  const double rho2 = boxedMinimum(g, lo, hi, p.data());
+  if (rho2 <= 1.0 + 1e-12) return 0.0;
+  // A point at normalised radius ρ > 1 is at least (ρ − 1)·sMin from the region.
+  const double lower = (std::sqrt(rho2) - 1.0) * g.sMin;
+  if (lower >= cutoff) return lower;
+  // Disjoint convex sets: alternating projections converge to a closest pair (monotonically).
   double dist = projectToEllipsoid(g, p.data(), q.data());
-  for (int it = 0; it < 2000; ++it) {
+  for (int it = 0; it < 1000; ++it) {
     double move2 = 0;
     for (std::size_t a = 0; a < n; ++a) {
       const double v = std::clamp(q[a], lo[a], hi[a]);
@@ -308,7 +316,7 @@ double preparedDistance(const Prepared& g, const double* lo, const double* hi) {
       p[a] = v;
     }
     dist = projectToEllipsoid(g, p.data(), q.data());
-    if (move2 <= 1e-24 * (1.0 + dist * dist)) break;
+    if (move2 <= 1e-18 * (1.0 + dist * dist)) break;
   }
   return dist;
 }
@@ -323,9 +331,9 @@ double preparedWeight(const Prepared& g, const double* lo, const double* hi) {
   // The region lies in the ball of radius sMax: beyond sMax + reach the weight is 1.
   const double far = g.sMax + g.reach;
   if (dc2 > far * far) return 1.0;
-  const double dist = preparedDistance(g, lo, hi);
+  const double dist = preparedDistance(g, lo, hi, g.reach);
   if (dist == 0.0) return g.strength;
-  if (g.falloff == 0.0) return 1.0;
+  if (g.falloff == 0.0 || dist >= g.reach) return 1.0;
   return 1.0 + (g.strength - 1.0) * std::exp(-dist * dist / (2.0 * g.falloff * g.falloff));
 }
 

@@ -55,7 +55,7 @@ private:
 
 /// Euclidean distance (sample units) between the box [lo, hi] and the solid region; 0 if they
 /// intersect. Exact intersection test (box-constrained least squares in the region's normalised
-/// frame); the distance itself by alternating projections, to ~1e-9 sample units.
+/// frame); the distance itself by alternating projections, to ~1e-6 sample units.
 double distanceToRegion(const Region& region, const double* lo, const double* hi);
 
 /// Per-coefficient weights of a local oracle, indexed by Fig. 7 flat index (coarse entries are 1
