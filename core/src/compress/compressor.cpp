@@ -124,7 +124,8 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
       work.noData[i] = 1;
     }
   if (work.noDataCount() == work.size()) throw InvalidArgument("compress: every sample is no-data");
-  const auto [lo, hi] = work.valueRange();
+  const auto valueRange = work.valueRange();
+  const double lo = valueRange.first, hi = valueRange.second;
   p.vmin = lo;
   p.vmax = hi;
   if (work.hasNoData()) grid::fillNoData(work);

@@ -35,18 +35,25 @@ std::size_t coarseIntervalsFor(std::size_t samples, int order, int levels) {
 } // namespace
 
 int defaultLevels(const std::vector<std::size_t>& sampleDims, int order) {
+  // The largest M that keeps n_0 ≥ max(2, k − 1) and pads the grid by at most 10 % (padded
+  // samples cost bits and time); if even M = 1 pads more, the M with the least padding.
   const std::size_t minCoarse = std::max<std::size_t>(2, std::size_t(order) - 1);
-  int best = 0;
+  int best = 0, leastPadded = 0;
+  double leastRatio = 1e300;
   for (int m = 1; m <= 30; ++m) {
     bool ok = true;
+    double ratio = 1.0;
     for (std::size_t n : sampleDims) {
-      if ((std::size_t(1) << m) > n - 1) ok = false;          // padding at most doubles
-      if (coarseIntervalsFor(n, order, m) < minCoarse) ok = false;
+      if ((std::size_t(1) << m) > n - 1) ok = false;
+      const std::size_t n0 = coarseIntervalsFor(n, order, m);
+      if (n0 < minCoarse) ok = false;
+      ratio *= double((n0 << m) + 1) / double(n);
     }
     if (!ok) break;
-    best = m;
+    if (ratio <= 1.10) best = m;
+    if (ratio < leastRatio - 1e-12) leastRatio = ratio, leastPadded = m;
   }
-  return best;
+  return best > 0 ? best : leastPadded;
 }
 
 TransformPlan planTransform(const std::vector<std::size_t>& sampleDims, int order, int levels) {

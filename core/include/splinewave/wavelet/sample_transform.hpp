@@ -24,8 +24,9 @@ struct TransformPlan {
   std::vector<std::size_t> paddedDims() const;
 };
 
-/// Largest M (≤ 30) for which every axis keeps n_0 ≥ max(2, k − 1) coarse intervals without
-/// padding more than doubling it.
+/// The default number of levels: the largest M (≤ 30) for which every axis keeps
+/// n_0 ≥ max(2, k − 1) coarse intervals and the padded grid has at most 10 % more samples
+/// (else the M with the least padding). 403 × 344 → M = 5, 181 × 217 × 181 → M = 3.
 int defaultLevels(const std::vector<std::size_t>& sampleDims, int order);
 
 /// Plans the transform of \p sampleDims (all ≥ 2) with order k and M = \p levels (−1: default).
