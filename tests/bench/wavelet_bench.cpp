@@ -61,7 +61,7 @@ void BM_Reconstruct(benchmark::State& state) {
 void sizes(benchmark::internal::Benchmark* b) {
   for (int n : {257, 513, 1025, 2049, 4097}) b->Args({n, 2});
   for (int n : {65, 129, 257}) b->Args({n, 3});
-  b->Unit(benchmark::kMillisecond)->UseRealTime();
+  b->Unit(benchmark::kMillisecond); // CPU time: the rates are per core
 }
 
 } // namespace
