@@ -1,0 +1,281 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// `splinewave compress IN -o OUT.swv [...]`: the server side of Fig. 6 (paper §3.1–3.3) on a
+// grid file — target (keep fraction, count, L2 error, PSNR, rate), oracle, quantisation bits,
+// local regions of interest (§2.3), GeoJSON constraint polylines (§3.3) — writing the .swv
+// stream atomically and reporting sizes, errors and stage timings (human or --json).
+#include "cli_commands.hpp"
+#include "json_report.hpp"
+
+#include "splinewave/codec/coefficient_coder.hpp"
+#include "splinewave/codec/huffman_table.hpp"
+#include "splinewave/compress/compressor.hpp"
+#include "splinewave/constraint/geojson.hpp"
+#include "splinewave/error.hpp"
+#include "splinewave/io/grid_io.hpp"
+#include "splinewave/stream/swv_format.hpp"
+#include "splinewave/wavelet/channel_layout.hpp"
+#include "splinewave/wavelet/sample_transform.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace splinewave::cli {
+
+namespace {
+
+struct CompressOptions {
+  std::string input, output;
+  int order = 4;
+  int levels = -1;
+  std::optional<double> keep, count, l2Error, psnr, bpp;
+  std::string oracle = "greedy";
+  int bits = 12;
+  bool bitsGiven = false;
+  std::vector<std::string> rois;
+  std::string constraints;
+  bool json = false;
+  std::string dumpQuantized;
+};
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t");
+  return s.substr(b, e - b + 1);
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s) {
+    if (c == sep) {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+/// Comma-separated finite numbers; throws InvalidArgument naming --roi, the text and the field.
+std::vector<double> parseNumbers(const std::string& field, const std::string& what, const std::string& roi) {
+  std::vector<double> v;
+  for (const std::string& part : split(field, ',')) {
+    const std::string t = trim(part);
+    char* end = nullptr;
+    errno = 0;
+    const double x = t.empty() ? 0.0 : std::strtod(t.c_str(), &end);
+    if (t.empty() || end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(x))
+      throw InvalidArgument("--roi \"" + roi + "\": " + what + ": \"" + t + "\" is not a finite number");
+    v.push_back(x);
+  }
+  return v;
+}
+
+/// "cx,cy[,cz];rx,ry[,rz][;angle[;falloff[;strength]]]" in sample-index units; angle in degrees
+/// (2-D: one angle; 3-D: "z,y,x" Euler angles or a single 0).
+oracle::Region parseRoi(const std::string& text, std::size_t rank) {
+  const std::vector<std::string> fields = split(text, ';');
+  const std::string format = " (expected \"cx,cy[,cz];rx,ry[,rz];angle;falloff[;strength]\")";
+  if (fields.size() < 2 || fields.size() > 5)
+    throw InvalidArgument("--roi \"" + text + "\": has " + std::to_string(fields.size()) + " ';'-separated fields" + format);
+  oracle::Region r;
+  r.center = parseNumbers(fields[0], "centre", text);
+  r.semiAxes = parseNumbers(fields[1], "radii", text);
+  if (r.center.size() != 2 && r.center.size() != 3)
+    throw InvalidArgument("--roi \"" + text + "\": centre needs 2 or 3 coordinates" + format);
+  if (r.center.size() != rank)
+    throw InvalidArgument("--roi \"" + text + "\": centre has " + std::to_string(r.center.size()) +
+                          " coordinates, the grid has " + std::to_string(rank) + " axes");
+  if (r.semiAxes.size() != r.center.size())
+    throw InvalidArgument("--roi \"" + text + "\": " + std::to_string(r.semiAxes.size()) + " radii for a " +
+                          std::to_string(r.center.size()) + "-D centre");
+  for (double a : r.semiAxes)
+    if (!(a > 0)) throw InvalidArgument("--roi \"" + text + "\": radii must be > 0");
+  if (fields.size() > 2 && !trim(fields[2]).empty()) {
+    std::vector<double> angles = parseNumbers(fields[2], "angle", text);
+    if (rank == 2 && angles.size() != 1)
+      throw InvalidArgument("--roi \"" + text + "\": a 2-D region takes one angle (degrees)");
+    if (rank == 3 && angles.size() == 1) {
+      if (angles[0] != 0.0)
+        throw InvalidArgument("--roi \"" + text + "\": a 3-D region takes three Euler angles \"z,y,x\" (degrees) or 0");
+      angles.clear();
+    } else if (rank == 3 && angles.size() != 3) {
+      throw InvalidArgument("--roi \"" + text + "\": a 3-D region takes three Euler angles \"z,y,x\" (degrees) or 0");
+    }
+    for (double& a : angles) a *= std::numbers::pi / 180.0;
+    r.rotation = angles;
+  }
+  if (fields.size() > 3 && !trim(fields[3]).empty()) {
+    const auto f = parseNumbers(fields[3], "falloff", text);
+    if (f.size() != 1 || f[0] < 0) throw InvalidArgument("--roi \"" + text + "\": falloff must be one number ≥ 0");
+    r.falloff = f[0];
+  }
+  if (fields.size() > 4 && !trim(fields[4]).empty()) {
+    const auto s = parseNumbers(fields[4], "strength", text);
+    if (s.size() != 1 || s[0] < 1) throw InvalidArgument("--roi \"" + text + "\": strength must be one number ≥ 1");
+    r.strength = s[0];
+  }
+  return r;
+}
+
+/// The quantised Fig. 7 vector of a stream (all channels concatenated), read back from the
+/// entropy-coded channels — exactly the integers the paper's coder compressed.
+std::vector<std::int32_t> quantizedVector(const std::vector<std::uint8_t>& bytes) {
+  stream::StreamHeader h;
+  if (auto st = stream::parseHeader(bytes, h); !st.ok) throw Error("--dump-quantized: own stream unreadable: " + st.message);
+  codec::HuffmanTable table;
+  if (auto st = codec::parseTable(h.huffmanTable, table); !st.ok) throw Error("--dump-quantized: " + st.message);
+  const wavelet::TransformPlan plan = wavelet::planTransform(h.activeDims(), h.order, h.levels);
+  const wavelet::ChannelLayout layout(plan.layout);
+  std::vector<std::int32_t> all;
+  all.reserve(layout.size());
+  for (std::size_t c = 0; c < h.channels.size(); ++c) {
+    std::vector<std::int32_t> q;
+    const auto seg = std::span<const std::uint8_t>(bytes).subspan(std::size_t(h.channels[c].offset), std::size_t(h.channels[c].length));
+    if (auto st = codec::decodeChannel(table, seg, layout.channelEnd(c) - layout.channelBegin(c), q); !st.ok)
+      throw Error("--dump-quantized: channel " + std::to_string(c) + ": " + st.message);
+    all.insert(all.end(), q.begin(), q.end());
+  }
+  return all;
+}
+
+void runCompress(const CompressOptions& o) {
+  Stopwatch clock;
+  std::map<std::string, double> timings;
+  const grid::Grid g = io::readGrid(o.input);
+  timings["read"] = clock.lap();
+  std::size_t rank = 0;
+  for (auto d : g.dims) rank += d > 1 ? 1 : 0;
+
+  compress::CompressSettings s;
+  s.order = o.order;
+  s.levels = o.levels;
+  if (o.oracle == "greedy") s.oracle = compress::OracleMethod::Greedy;
+  else if (o.oracle == "magnitude") s.oracle = compress::OracleMethod::Magnitude;
+  else s.oracle = compress::OracleMethod::None;
+  if (o.keep) s.target = compress::TargetKind::KeepFraction, s.targetValue = *o.keep;
+  else if (o.count) s.target = compress::TargetKind::Count, s.targetValue = *o.count;
+  else if (o.l2Error) s.target = compress::TargetKind::L2Error, s.targetValue = *o.l2Error;
+  else if (o.psnr) s.target = compress::TargetKind::Psnr, s.targetValue = *o.psnr;
+  else if (o.bpp) s.target = compress::TargetKind::Bpp, s.targetValue = *o.bpp;
+  s.quantBits = o.bitsGiven ? o.bits : (o.psnr || o.bpp) ? 0 : 12;
+  for (const auto& text : o.rois) s.regions.push_back(parseRoi(text, rank));
+  if (!o.constraints.empty()) {
+    s.constraints = constraint::readGeoJsonConstraints(o.constraints, g);
+    timings["constraints"] = clock.lap();
+  }
+
+  compress::CompressReport report;
+  const std::vector<std::uint8_t> bytes = compress::compressGrid(g, s, &report);
+  clock.lap();
+  for (const auto& [stage, ms] : report.timingsMs) timings[stage == "total" ? "compress" : stage] = ms;
+  writeFileAtomic(o.output, bytes);
+  timings["write"] = clock.lap();
+  if (!o.dumpQuantized.empty()) {
+    const std::vector<std::int32_t> q = quantizedVector(bytes);
+    std::vector<std::uint8_t> le(q.size() * 4);
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const auto u = std::uint32_t(q[i]);
+      for (int b = 0; b < 4; ++b) le[4 * i + std::size_t(b)] = std::uint8_t(u >> (8 * b));
+    }
+    writeFileAtomic(o.dumpQuantized, le);
+    timings["dump"] = clock.lap();
+  }
+
+  if (o.json) {
+    nlohmann::json j;
+    j["input"] = o.input;
+    j["output"] = o.output;
+    j["dims"] = report.dims;
+    j["original_bytes"] = report.originalBytes;
+    j["compressed_bytes"] = report.compressedBytes;
+    j["ratio"] = jsonNumber(report.ratio);
+    j["bits_per_value"] = jsonNumber(report.bitsPerValue);
+    j["psnr_db"] = jsonNumber(report.psnrDb);
+    j["rmse"] = jsonNumber(report.rmse);
+    j["max_abs_error"] = jsonNumber(report.maxAbsError);
+    j["kept_coefficients"] = report.keptCoefficients;
+    j["total_coefficients"] = report.totalCoefficients;
+    j["levels"] = report.levels;
+    j["quant_bits"] = report.quantBits;
+    j["order"] = s.order;
+    j["oracle"] = s.target == compress::TargetKind::All ? "none" : o.oracle;
+    j["regions"] = s.regions.size();
+    j["constraint_polylines"] = s.constraints.size();
+    nlohmann::json channels = nlohmann::json::array();
+    for (const auto& c : report.channels)
+      channels.push_back({{"bytes", c.bytes}, {"coefficients", c.coefficients}, {"nonzero", c.nonzero}});
+    j["channels"] = channels;
+    nlohmann::json t = nlohmann::json::object();
+    for (const auto& [stage, ms] : timings) t[stage] = ms;
+    j["timings_ms"] = t;
+    printJson(j);
+    return;
+  }
+  std::ostringstream out;
+  out << std::fixed;
+  out << o.input << " -> " << o.output << ": " << dimsString(report.dims) << ", " << report.originalBytes << " -> "
+      << report.compressedBytes << " bytes (1:" << std::setprecision(2) << report.ratio << ", " << std::setprecision(3)
+      << report.bitsPerValue << " bits/value)\n";
+  out << "  PSNR " << std::setprecision(2) << report.psnrDb << " dB, RMSE " << std::setprecision(4) << report.rmse
+      << ", max |error| " << report.maxAbsError << "\n";
+  out << "  kept " << report.keptCoefficients << " of " << report.totalCoefficients << " coefficients, " << report.levels
+      << " levels, " << report.quantBits << " quantisation bits, " << report.channels.size() << " channels, "
+      << std::setprecision(0) << timings["compress"] << " ms\n";
+  std::cout << out.str();
+}
+
+Registrar registerCompress([](CLI::App& app) {
+  auto o = std::make_shared<CompressOptions>();
+  CLI::App* cmd = app.add_subcommand("compress", "Compress a grid into a .swv stream (B-spline wavelets, paper §3)");
+  cmd->add_option("input", o->input, "Input grid (.tif and other GDAL rasters, .nii, .nii.gz, .raw/.json)")->required();
+  cmd->add_option("-o,--output", o->output, "Output .swv stream (written atomically)")->required();
+  cmd->add_option("--order", o->order, "B-spline order k (degree k-1; 4 = cubic)")->default_val(4)->check(CLI::Range(2, 12));
+  cmd->add_option("--levels", o->levels, "Decomposition levels M (default: as many as the size allows)")
+      ->check(CLI::Range(0, 30));
+  std::vector<CLI::Option*> targets;
+  targets.push_back(cmd->add_option("--keep", o->keep, "Keep this fraction of the coefficients, (0, 1]"));
+  targets.push_back(cmd->add_option("--count", o->count, "Keep this many coefficients"));
+  targets.push_back(cmd->add_option("--l2-error", o->l2Error, "Drop coefficients while the L2 (RMS) error stays below E (data units)"));
+  targets.push_back(cmd->add_option("--psnr", o->psnr, "Smallest stream with at least this PSNR (dB) on the samples"));
+  targets.push_back(cmd->add_option("--bpp", o->bpp, "Best PSNR within this many bits per value (whole stream)"));
+  for (auto* a : targets)
+    for (auto* b : targets)
+      if (a != b) a->excludes(b);
+  cmd->add_option("--oracle", o->oracle, "Coefficient selection: greedy (paper §2.2), magnitude, none")
+      ->default_val("greedy")
+      ->check(CLI::IsMember({"greedy", "magnitude", "none"}));
+  cmd->add_option("--bits", o->bits, "Quantisation bits n of eq. (8), 2..31 (default 12; with --psnr/--bpp 0 = search)")
+      ->check(CLI::Range(0, 31))
+      ->each([o](const std::string&) { o->bitsGiven = true; });
+  cmd->add_option("--roi", o->rois,
+                  "Region of interest (local oracle, §2.3), repeatable: \"cx,cy[,cz];rx,ry[,rz];angle;falloff[;strength]\" "
+                  "in sample-index units (x = column 0..nx-1); angle in degrees (2-D: one angle counter-clockwise "
+                  "from x to y; 3-D: Euler angles \"z,y,x\" or 0); falloff = Gaussian sigma in samples; strength "
+                  "default 1e6")
+      ->allow_extra_args(false);
+  cmd->add_option("--constraints", o->constraints,
+                  "GeoJSON FeatureCollection of LineString/MultiLineString/Polygon features in the grid's world "
+                  "coordinates (optional property \"width\" in world units, optional last coordinate = value), "
+                  "kept losslessly (§3.3)");
+  cmd->add_flag("--json", o->json, "Print one JSON object with the report on stdout");
+  cmd->add_option("--dump-quantized", o->dumpQuantized,
+                  "Also write the quantised Fig. 7 coefficient vector (all channels) as little-endian int32");
+  cmd->callback([o] { runCompress(*o); });
+});
+
+} // namespace
+
+} // namespace splinewave::cli

@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// `splinewave decompress IN.swv -o OUT [--channels K] [--json]`: decodes a .swv stream (all
+// channels, or the coarsest K — the progressive prefix of paper §3.2) back to samples on the
+// original grid, with its georeference / NIfTI geometry and no-data cells, in the format of
+// OUT's extension (.tif, .asc, .nii, .nii.gz, .raw).
+#include "cli_commands.hpp"
+#include "json_report.hpp"
+
+#include "splinewave/error.hpp"
+#include "splinewave/io/grid_io.hpp"
+#include "splinewave/stream/stream_decoder.hpp"
+
+#include <iostream>
+#include <memory>
+#include <string>
+
+namespace splinewave::cli {
+
+namespace {
+
+struct DecompressOptions {
+  std::string input, output;
+  std::size_t channels = 0;
+  bool json = false;
+};
+
+void runDecompress(const DecompressOptions& o) {
+  Stopwatch clock;
+  nlohmann::json timings = nlohmann::json::object();
+  const std::vector<std::uint8_t> bytes = readFileBytes(o.input);
+  timings["read"] = clock.lap();
+
+  stream::StreamDecoder decoder;
+  decoder.feed(bytes);
+  if (auto st = decoder.finish(); !st.ok)
+    throw FileError(o.input, st.message + " (byte offset " + std::to_string(st.byteOffset) + ")");
+  timings["decode"] = clock.lap();
+  const std::size_t total = decoder.header().channels.size();
+  if (o.channels > total)
+    throw InvalidArgument("--channels: " + std::to_string(o.channels) + " requested, " + o.input + " has " +
+                          std::to_string(total) + " channels");
+  const std::size_t used = o.channels == 0 ? total : o.channels;
+  const grid::Grid g = decoder.grid(used);
+  timings["reconstruct"] = clock.lap();
+  io::writeGrid(g, o.output);
+  timings["write"] = clock.lap();
+
+  if (o.json) {
+    nlohmann::json j;
+    j["input"] = o.input;
+    j["output"] = o.output;
+    j["dims"] = g.dims;
+    j["channels_used"] = used;
+    j["channels_total"] = total;
+    j["bytes_read"] = bytes.size();
+    j["timings_ms"] = timings;
+    printJson(j);
+    return;
+  }
+  std::cout << o.input << " -> " << o.output << ": " << dimsString(g.dims) << ", " << used << " of " << total
+            << " channels, " << bytes.size() << " bytes read\n";
+}
+
+Registrar registerDecompress([](CLI::App& app) {
+  auto o = std::make_shared<DecompressOptions>();
+  CLI::App* cmd = app.add_subcommand("decompress", "Decode a .swv stream back to a grid");
+  cmd->add_option("input", o->input, "Input .swv stream")->required();
+  cmd->add_option("-o,--output", o->output, "Output grid (.tif, .asc, .nii, .nii.gz or .raw), written atomically")
+      ->required();
+  cmd->add_option("--channels", o->channels, "Use only the first K channels (coarse to fine); default all")
+      ->check(CLI::Range(std::size_t(1), std::size_t(64)));
+  cmd->add_flag("--json", o->json, "Print one JSON object with the report on stdout");
+  cmd->callback([o] { runDecompress(*o); });
+});
+
+} // namespace
+
+} // namespace splinewave::cli
