@@ -34,31 +34,63 @@ constexpr int kResidualMaxExponent = 33;
 constexpr std::size_t kRun = kContextRunLength;
 static_assert(kRun == 16, "run positions are coded with 4 bits");
 
+/// An adaptive bit probability with a learning rate that starts fast (1/2, 1/3, …, the running
+/// frequency) and settles at 1/kAdaptLimit: few-sample contexts learn quickly, busy ones stay
+/// precise. 16-bit state; each decision is coded with its 11-bit rounding through BitModel.
+struct AdaptiveBit {
+  std::uint16_t p0 = 0x8000; ///< probability of 0, in 2^-16
+  std::uint16_t n = 0;       ///< decisions seen, saturating at kAdaptLimit - 2
+};
+constexpr int kAdaptLimit = 128;
+constexpr std::array<std::uint32_t, kAdaptLimit> kReciprocal = [] {
+  std::array<std::uint32_t, kAdaptLimit> r{};
+  for (int i = 0; i < kAdaptLimit; ++i) r[std::size_t(i)] = std::uint32_t(65536 / (i + 2));
+  return r;
+}();
+inline BitModel codingModel(const AdaptiveBit& a) {
+  BitModel m;
+  m.probability = std::uint16_t(std::clamp<int>((a.p0 + 16) >> 5, 1, int(BitModel::kOne) - 1));
+  return m;
+}
+inline void adapt(AdaptiveBit& a, unsigned bit) {
+  const std::int32_t target = bit ? 0 : 65535;
+  a.p0 = std::uint16_t(a.p0 + std::int32_t(((target - std::int32_t(a.p0)) * std::int64_t(kReciprocal[a.n])) >> 16));
+  if (a.n < kAdaptLimit - 2) ++a.n;
+}
+
+/// Bit tree over 4-bit symbols with AdaptiveBit nodes.
+struct Tree4 {
+  std::array<AdaptiveBit, 16> node{};
+};
+
 /// The adaptive models of one band; reset for every band of every channel.
 struct BandModels {
-  BitModel bandZero;
-  std::array<BitModel, kZeroClasses * kParentClasses> zero{};
-  std::array<BitModel, 9> sign{};
-  std::array<std::array<BitModel, kExponents>, kMagClasses> exponent{};
-  std::array<std::array<BitModel, 3>, kExponents> mantissa{};
-  std::array<BitModel, 4> run{};
-  std::array<BitTreeModel<4>, 2> runPosition{};
+  AdaptiveBit bandZero;
+  std::array<AdaptiveBit, kZeroClasses * kParentClasses> zero{};
+  std::array<AdaptiveBit, 9> sign{};
+  std::array<std::array<AdaptiveBit, kExponents>, kMagClasses> exponent{};
+  std::array<std::array<AdaptiveBit, 3>, kExponents> mantissa{};
+  std::array<AdaptiveBit, 4> run{};
+  std::array<Tree4, 2> runPosition{};
 };
 
 /// Encoder side of the shared coding routine: codes the given decisions.
 struct EncoderIo {
   static constexpr bool kDecode = false;
   RangeEncoder coder;
-  unsigned bit(BitModel& model, unsigned b) {
-    coder.encodeBit(model, b);
+  unsigned bit(AdaptiveBit& model, unsigned b) {
+    BitModel m = codingModel(model);
+    coder.encodeBit(m, b);
+    adapt(model, b);
     return b;
   }
   std::uint32_t direct(std::uint32_t value, int count) {
     coder.encodeDirectBits(value, count);
     return value;
   }
-  std::uint32_t tree(BitTreeModel<4>& model, std::uint32_t symbol) {
-    model.encode(coder, symbol);
+  std::uint32_t tree(Tree4& model, std::uint32_t symbol) {
+    std::uint32_t node = 1;
+    for (int i = 3; i >= 0; --i) node = (node << 1) | bit(model.node[node], (symbol >> i) & 1u);
     return symbol;
   }
   bool broken() const { return false; }
@@ -72,9 +104,18 @@ struct DecoderIo {
   RangeDecoder coder;
   const char* error = nullptr;
   std::uint64_t errorOffset = 0;
-  unsigned bit(BitModel& model, unsigned) { return coder.decodeBit(model); }
+  unsigned bit(AdaptiveBit& model, unsigned) {
+    BitModel m = codingModel(model);
+    const unsigned b = coder.decodeBit(m);
+    adapt(model, b);
+    return b;
+  }
   std::uint32_t direct(std::uint32_t, int count) { return coder.decodeDirectBits(count); }
-  std::uint32_t tree(BitTreeModel<4>& model, std::uint32_t) { return model.decode(coder); }
+  std::uint32_t tree(Tree4& model, std::uint32_t) {
+    std::uint32_t node = 1;
+    for (int i = 0; i < 4; ++i) node = (node << 1) | bit(model.node[node], 0);
+    return node - 16;
+  }
   bool broken() const { return error != nullptr || coder.overrun(); }
   void fail(const char* what) {
     if (!error) {
