@@ -1,0 +1,340 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: AGPL-3.0-or-later
+"""Compression benchmark of the splinewave CLI against lossless and lossy peers; prints
+markdown tables (docs/benchmarks-compression.md holds a run of it).
+
+  (1) Paper Table 1 on the MRI: the paper's coder (§3.2) against gzip -9, bzip2 -9, zstd -19 and
+      xz -9 on the same quantised coefficient vector (--dump-quantized, int32 LE), 8 / 16 bits,
+      50 % / 10 % of the coefficients.
+  (2) Rate-distortion on the DEM and the MRI at 0.25 / 0.5 / 1 / 2 bits per value: splinewave
+      (greedy and magnitude oracles, --bpp) against zfp (fixed rate) and OpenJPEG (DEM only),
+      every decoder's output scored here: PSNR = 20 log10((max - min) / RMSE) over the samples.
+  (3) The paper's settings (DEM --keep 0.05 --levels 7 --bits 10, MRI --keep 0.2 --levels 4
+      --bits 20): ratio and PSNR.
+  (4) Speed on one core (taskset -c 0): MB/s of float32-equivalent input (4 bytes x samples).
+
+Usage: scripts/bench_compression.py [--binary build-cli/bin/splinewave] [--data sample_data]
+       [--work DIR] [--dem-only]
+Needs numpy (python3-numpy), gzip, bzip2, zstd, xz, zfp, opj_compress/opj_decompress
+(scripts/install_deps.sh --with-peers). Takes ~10-15 minutes on 2 shared cores.
+"""
+import os
+import sys
+
+try:
+    import numpy as np
+except ImportError:  # pyenv shims shadow Debian's python3 that has python3-numpy
+    if os.path.exists("/usr/bin/python3") and not os.environ.get("SW_BENCH_REEXEC"):
+        os.environ["SW_BENCH_REEXEC"] = "1"
+        os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
+    sys.exit("bench_compression.py needs numpy (apt-get install python3-numpy)")
+
+import argparse
+import json
+import math
+import shutil
+import subprocess
+import tempfile
+import time
+
+RATES = [0.25, 0.5, 1.0, 2.0]
+# Reference numbers quoted in the issue (PSNR dB at RATES).
+REFERENCE = {
+    "dem": [("SPERR (reference)", [37.5, 41.7, 46.2, 52.2]),
+            ("OpenJPEG (reference)", [37.4, 41.8, 46.5, 52.9]),
+            ("zfp (reference)", [None, None, 21.0, 37.1])],
+    "mri": [("SPERR (reference)", [39.4, 43.3, 48.4, 56.6]),
+            ("zfp (reference)", [23.1, 29.4, 35.5, 41.7])],
+}
+TYPES = {"uint8": np.uint8, "int8": np.int8, "uint16": np.uint16, "int16": np.int16,
+         "uint32": np.uint32, "int32": np.int32, "float32": np.float32, "float64": np.float64}
+
+
+def log(msg):
+    print(msg, file=sys.stderr, flush=True)
+
+
+def run(cmd, stdout=None, one_core=False):
+    """Runs cmd (list); returns (stdout bytes, wall seconds). Raises with stderr on failure."""
+    if one_core and shutil.which("taskset"):
+        cmd = ["taskset", "-c", "0"] + cmd
+    t = time.perf_counter()
+    p = subprocess.run(cmd, stdout=stdout if stdout is not None else subprocess.PIPE, stderr=subprocess.PIPE)
+    dt = time.perf_counter() - t
+    if p.returncode != 0:
+        raise RuntimeError("%s failed (%d): %s" % (" ".join(cmd), p.returncode, p.stderr.decode(errors="replace")))
+    return p.stdout, dt
+
+
+def read_raw(path_raw):
+    """numpy array (float64, C order = reversed dims) of a raw + JSON sidecar grid."""
+    meta = json.load(open(os.path.splitext(path_raw)[0] + ".json"))
+    a = np.fromfile(path_raw, dtype=np.dtype(TYPES[meta["type"]]).newbyteorder("<"))
+    return a.astype(np.float64).reshape(list(reversed(meta["dims"]))), meta
+
+
+def psnr(orig, dec):
+    rng = float(orig.max() - orig.min())
+    rmse = float(np.sqrt(np.mean((dec.astype(np.float64) - orig) ** 2)))
+    return (20 * math.log10(rng / rmse) if rmse > 0 else float("inf")), rmse
+
+
+def fmt(x, digits=1):
+    if x is None:
+        return "—"
+    if isinstance(x, float) and math.isinf(x):
+        return "∞"
+    return "%.*f" % (digits, x)
+
+
+class Bench:
+    def __init__(self, args):
+        self.bin = os.path.abspath(args.binary)
+        self.data = os.path.abspath(args.data)
+        self.work = args.work or tempfile.mkdtemp(prefix="splinewave_bench_")
+        os.makedirs(self.work, exist_ok=True)
+        self.dem_only = args.dem_only
+        self.inputs = {"dem": os.path.join(self.data, "terrain", "jacksboro_fault_dem.tif"),
+                       "mri": os.path.join(self.data, "volume", "colin27_t1_1mm.nii.gz")}
+        self.orig = {}
+        self.dims = {}
+        self.notes = []
+        for name in (["dem"] if self.dem_only else ["dem", "mri"]):
+            raw = self.path(name + "_orig.raw")
+            run([self.bin, "convert", self.inputs[name], "-o", raw, "-q"])
+            self.orig[name], meta = read_raw(raw)
+            self.dims[name] = meta["dims"]
+
+    def path(self, name):
+        return os.path.join(self.work, name)
+
+    def samples(self, name):
+        return int(self.orig[name].size)
+
+    def compress(self, name, tag, args, one_core=False):
+        out = self.path("%s_%s.swv" % (name, tag))
+        stdout, wall = run([self.bin, "compress", self.inputs[name], "-o", out, "--json"] + args, one_core=one_core)
+        j = json.loads(stdout)
+        j["wall_s"] = wall
+        j["file"] = out
+        return j
+
+    def decompress_score(self, name, swv, one_core=False):
+        raw = os.path.splitext(swv)[0] + "_dec.raw"
+        stdout, _ = run([self.bin, "decompress", swv, "-o", raw, "--json"], one_core=one_core)
+        dec, _ = read_raw(raw)
+        p, rmse = psnr(self.orig[name], dec)
+        return p, rmse, json.loads(stdout)
+
+    # (1) ------------------------------------------------------------------------------------
+    def table1(self):
+        log("table 1: MRI lossless stage")
+        oracle = "magnitude"
+        coders = [("gzip -9", ["gzip", "-9", "-c"]), ("bzip2 -9", ["bzip2", "-9", "-c"]),
+                  ("zstd -19", ["zstd", "-19", "-q", "-c"]), ("xz -9", ["xz", "-9", "-c"])]
+        cells = [(8, 0.5), (8, 0.1), (16, 0.5), (16, 0.1)]
+        sizes = {"encode (paper §3.2, ours)": [], "whole .swv stream": []}
+        times = {"encode (paper §3.2, ours)": 0.0}
+        for label, _ in coders:
+            sizes[label] = []
+            times[label] = 0.0
+        raw_sizes = []
+        for bits, keep in cells:
+            tag = "t1_%d_%d" % (bits, int(keep * 100))
+            dump = self.path(tag + ".i32")
+            j = self.compress("mri", tag, ["--keep", str(keep), "--bits", str(bits), "--oracle", oracle,
+                                           "--dump-quantized", dump])
+            payload = sum(c["bytes"] for c in j["channels"]) + 40  # + the 40-byte Huffman table
+            sizes["encode (paper §3.2, ours)"].append(payload / 1024)
+            sizes["whole .swv stream"].append(j["compressed_bytes"] / 1024)
+            times["encode (paper §3.2, ours)"] += j["timings_ms"]["encode"] / 1000
+            raw_sizes.append(os.path.getsize(dump) / 1024)
+            for label, cmd in coders:
+                with open(self.path(tag + ".cmp"), "wb") as f:
+                    _, dt = run(cmd + [dump], stdout=f)
+                sizes[label].append(os.path.getsize(self.path(tag + ".cmp")) / 1024)
+                times[label] += dt
+        lines = ["| coder | 8 bit, 50 % (KB) | 8 bit, 10 % (KB) | 16 bit, 50 % (KB) | 16 bit, 10 % (KB) | CPU, 4 runs (s) |",
+                 "|---|---:|---:|---:|---:|---:|"]
+        for label in ["encode (paper §3.2, ours)"] + [c[0] for c in coders] + ["whole .swv stream"]:
+            t = fmt(times[label], 2) if label in times else "(incl. header)"
+            lines.append("| %s | %s | %s |" % (label, " | ".join("%.0f" % s for s in sizes[label]), t))
+        lines.append("| uncompressed int32 vector | %s | 0 |" % " | ".join("%.0f" % s for s in raw_sizes))
+        n = self.samples("mri")
+        return ("### (1) Paper Table 1 on the MRI (181×217×181, %d coefficients; %s oracle)\n\n" % (
+            int(raw_sizes[0] * 1024 / 4), oracle) + "\n".join(lines) + "\n\nSame integers for every coder: the "
+            "quantised Fig. 7 vector from `--dump-quantized` (little-endian int32). Our time is the `encode` stage "
+            "(histogram, Huffman table, channel coding); peers are timed as processes on the dump file. %d samples.\n" % n)
+
+    # (2) ------------------------------------------------------------------------------------
+    def zfp(self, name, rate):
+        orig = self.orig[name]
+        f32 = self.path(name + ".f32")
+        if not os.path.exists(f32):
+            orig.astype(np.float32).tofile(f32)
+        dims = self.dims[name]
+        dimarg = ["-%d" % len(dims)] + [str(d) for d in dims]
+        z = self.path("%s_%g.zfp" % (name, rate))
+        out = self.path("%s_%g_zfp.f32" % (name, rate))
+        try:
+            run(["zfp", "-f"] + dimarg + ["-r", str(rate), "-i", f32, "-z", z])
+            run(["zfp", "-f"] + dimarg + ["-r", str(rate), "-z", z, "-o", out])
+        except RuntimeError as e:
+            log("zfp at %g: %s" % (rate, e))
+            return None, None
+        dec = np.fromfile(out, dtype="<f4").astype(np.float64).reshape(orig.shape)
+        return psnr(orig, dec)[0], os.path.getsize(z) * 8 / orig.size
+
+    def openjpeg(self, name, rate):
+        """Irreversible 9/7 (-I) on a 16-bit PGM; the ratio is calibrated until the .j2k file
+        is within 2 % below the rate (OpenJPEG counts the ratio against the PGM's precision)."""
+        orig = self.orig[name]
+        assert orig.ndim == 2
+        pgm = self.path(name + ".pgm")
+        maxval = int(orig.max())
+        if not os.path.exists(pgm):
+            with open(pgm, "wb") as f:
+                f.write(b"P5\n%d %d\n%d\n" % (orig.shape[1], orig.shape[0], maxval))
+                f.write(orig.astype(">u2").tobytes())
+        prec = max(8, maxval.bit_length())
+        ratio = prec / rate
+        j2k = self.path("%s_%g.j2k" % (name, rate))
+        bpp = None
+        for _ in range(6):
+            run(["opj_compress", "-i", pgm, "-o", j2k, "-I", "-r", "%.4f" % ratio])
+            bpp = os.path.getsize(j2k) * 8 / orig.size
+            if 0.98 * rate <= bpp <= rate:
+                break
+            ratio *= bpp / (0.99 * rate)
+        dec_pgm = self.path("%s_%g_opj.pgm" % (name, rate))
+        run(["opj_decompress", "-i", j2k, "-o", dec_pgm])
+        data = open(dec_pgm, "rb").read()
+        # P5 header: magic, width, height, maxval (with # comments), one whitespace.
+        fields, pos = [], 0
+        while len(fields) < 4:
+            while data[pos:pos + 1].isspace() or data[pos:pos + 1] == b"#":
+                if data[pos:pos + 1] == b"#":  # comment to the end of the line
+                    pos = data.index(b"\n", pos)
+                pos += 1
+            start = pos
+            while not data[pos:pos + 1].isspace():
+                pos += 1
+            fields.append(data[start:pos])
+        pos += 1
+        dtype = ">u2" if int(fields[3]) > 255 else "u1"
+        dec = np.frombuffer(data, dtype=dtype, offset=pos).astype(np.float64).reshape(orig.shape)
+        return psnr(orig, dec)[0], bpp
+
+    def rate_distortion(self, name, searched_bits=None):
+        log("rate-distortion: " + name)
+        rows = []
+        chosen = {}
+        for oracle in ["greedy", "magnitude"]:
+            cells = []
+            for i, rate in enumerate(RATES):
+                args = ["--bpp", str(rate), "--oracle", oracle]
+                if searched_bits is not None:
+                    args += ["--bits", str(searched_bits[rate])]
+                t0 = time.perf_counter()
+                j = self.compress(name, "rd_%s_%g" % (oracle, rate), args)
+                p, _, _ = self.decompress_score(name, j["file"])
+                log("  %s %s %g bpp: %.2f dB at %.3f bpp, %d bits, %.0f s" % (
+                    name, oracle, rate, p, j["bits_per_value"], j["quant_bits"], time.perf_counter() - t0))
+                if abs(p - j["psnr_db"]) > 0.05 and j["psnr_db"] is not None and math.isfinite(p):
+                    self.notes.append("%s %s %g bpp: script PSNR %.2f dB vs compressor's %.2f dB (decoded values "
+                                      "rounded to the source type)" % (name, oracle, rate, p, j["psnr_db"]))
+                cells.append("%s (%.3f, %d b)" % (fmt(p, 1), j["bits_per_value"], j["quant_bits"]))
+                if oracle == "greedy":
+                    chosen[rate] = j["quant_bits"]
+            rows.append(("splinewave, %s oracle" % oracle, cells))
+        cells = []
+        for rate in RATES:
+            p, bpp = self.zfp(name, rate)
+            if p is None:
+                cells.append("—")
+            elif bpp > 1.05 * rate:  # zfp's fixed-rate mode has a minimum rate per block
+                cells.append("— (rate not reachable: %s dB at %.3f)" % (fmt(p, 1), bpp))
+            else:
+                cells.append("%s (%.3f)" % (fmt(p, 1), bpp))
+        rows.append(("zfp -r RATE (float32 input, ours)", cells))
+        if self.orig[name].ndim == 2:
+            cells = []
+            for rate in RATES:
+                p, bpp = self.openjpeg(name, rate)
+                cells.append("%s (%.3f)" % (fmt(p, 1), bpp))
+            rows.append(("OpenJPEG -I (16-bit PGM, ours)", cells))
+        for label, values in REFERENCE[name]:
+            rows.append((label, [fmt(v, 1) for v in values]))
+        header = "| method | " + " | ".join("%g bpv" % r for r in RATES) + " |\n|---|" + "---:|" * len(RATES)
+        body = "\n".join("| %s | %s |" % (label, " | ".join(cells)) for label, cells in rows)
+        shape = "×".join(str(d) for d in self.dims[name])
+        text = "### (2) Rate–distortion, %s (%s)\n\nPSNR in dB (actual bits per value; splinewave: and the " \
+               "quantisation bits).\n\n%s\n%s\n" % (name.upper(), shape, header, body)
+        return text, chosen
+
+    # (3) + (4) --------------------------------------------------------------------------------
+    def paper_settings(self):
+        log("paper settings + speed")
+        runs = [("dem", ["--keep", "0.05", "--levels", "7", "--bits", "10", "--oracle", "greedy"], "1:40"),
+                ("mri", ["--keep", "0.2", "--levels", "4", "--bits", "20", "--oracle", "greedy"], "1:15")]
+        if self.dem_only:
+            runs = runs[:1]
+        lines = ["| data | settings | bytes | ratio (source type) | ratio (float32) | PSNR (dB) | paper ratio |",
+                 "|---|---|---:|---:|---:|---:|---|"]
+        speed = ["| data | samples | compress (MB/s) | of which oracle (ms) | decompress (MB/s) | decode + reconstruct (ms) |",
+                 "|---|---:|---:|---:|---:|---:|"]
+        for name, args, paper in runs:
+            try:
+                j = self.compress(name, "paper", args, one_core=True)
+            except RuntimeError as e:
+                lines.append("| %s | `%s` | failed: %s | | | | %s |" % (name, " ".join(args), str(e).splitlines()[-1], paper))
+                continue
+            p, _, d = self.decompress_score(name, j["file"], one_core=True)
+            n = self.samples(name)
+            lines.append("| %s | `%s` (%d levels) | %d | 1:%.1f | 1:%.1f | %.2f | %s |" % (
+                name.upper(), " ".join(args), j["levels"], j["compressed_bytes"], j["ratio"],
+                4 * n / j["compressed_bytes"], p, paper))
+            t = j["timings_ms"]
+            cms = t["compress"] - t.get("verify", 0.0)
+            dms = d["timings_ms"]["decode"] + d["timings_ms"]["reconstruct"]
+            speed.append("| %s (%s) | %d | %.2f | %.0f | %.2f | %.0f |" % (
+                name.upper(), " ".join(args), n, 4 * n / 1e6 / (cms / 1e3), t["oracle"], 4 * n / 1e6 / (dms / 1e3), dms))
+        return ("### (3) The paper's settings\n\n" + "\n".join(lines) + "\n",
+                "### (4) Speed on one core (taskset -c 0)\n\nMB/s of float32-equivalent input (4 bytes × samples) over "
+                "the compressor's stages without `read`, `write` and the report's `verify` decode; decompress = "
+                "`decode` + `reconstruct` (no file I/O). Runs of (3).\n\n" + "\n".join(speed) + "\n")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--binary", default="build-cli/bin/splinewave")
+    ap.add_argument("--data", default="sample_data")
+    ap.add_argument("--work", default=None, help="scratch folder (default: a new temporary folder)")
+    ap.add_argument("--dem-only", action="store_true", help="skip the MRI (quick check)")
+    args = ap.parse_args()
+    for tool in ["gzip", "bzip2", "zstd", "xz", "zfp", "opj_compress", "opj_decompress"]:
+        if not shutil.which(tool):
+            sys.exit("missing %s: run scripts/install_deps.sh --with-peers" % tool)
+    t0 = time.perf_counter()
+    b = Bench(args)
+    out = []
+    if not b.dem_only:
+        out.append(b.table1())
+    text, chosen = b.rate_distortion("dem")
+    out.append(text)
+    if not b.dem_only:
+        # --bpp with the bits searched (6…20) costs ~15 bisections per rate: minutes on the MRI.
+        # The MRI runs take the bits the DEM's greedy search chose at the same rate.
+        text, _ = b.rate_distortion("mri", searched_bits=chosen)
+        out.append(text + "\nMRI: `--bits` fixed per rate to what the DEM's search chose (%s) — the full bit "
+                   "search is too slow on 7.1 M samples.\n" % ", ".join("%g → %d" % (r, chosen[r]) for r in RATES))
+    paper, speed = b.paper_settings()
+    out += [paper, speed]
+    if b.notes:
+        out.append("Notes:\n\n" + "\n".join("- " + n for n in b.notes) + "\n")
+    out.append("Total benchmark time: %.0f s (work folder %s).\n" % (time.perf_counter() - t0, b.work))
+    print("\n".join(out))
+
+
+if __name__ == "__main__":
+    main()
