@@ -5,6 +5,7 @@
 #include "splinewave/compress/compressor.hpp"
 
 #include "splinewave/codec/coefficient_coder.hpp"
+#include "splinewave/compress/channel_coding.hpp"
 #include "splinewave/codec/crc32.hpp"
 #include "splinewave/compress/quantizer.hpp"
 #include "splinewave/error.hpp"
@@ -58,28 +59,6 @@ QuantizedChannels quantizeWith(const Prepared& p, std::size_t rejections, int bi
   std::vector<double> flat = p.flat;
   for (std::size_t t = 0; t < rejections; ++t) flat[p.order.flat[t]] = 0.0;
   return quantize(flat, *p.layout, p.weights, bits, rangeScale);
-}
-
-/// Exact payload size in bytes of the channels under their own Huffman table.
-std::uint64_t payloadBytes(const QuantizedChannels& q) {
-  codec::SymbolHistogram total{};
-  std::vector<codec::SymbolHistogram> per(q.channels.size());
-  for (std::size_t c = 0; c < q.channels.size(); ++c) {
-    per[c] = {};
-    codec::accumulateHistogram(q.channels[c], per[c]);
-    for (int s = 0; s < codec::kSymbolCount; ++s) total[std::size_t(s)] += per[c][std::size_t(s)];
-  }
-  const codec::HuffmanTable table = codec::buildTable(total);
-  std::uint64_t bytes = 0;
-  for (const auto& h : per) {
-    std::uint64_t bitsUsed = 0;
-    for (int s = 0; s < codec::kSymbolCount; ++s) {
-      bitsUsed += h[std::size_t(s)] * std::uint64_t(table.length(s));
-      if (s < codec::kEobSymbol) bitsUsed += h[std::size_t(s)] * std::uint64_t(s + 1);
-    }
-    bytes += (bitsUsed + 7) / 8;
-  }
-  return bytes;
 }
 
 grid::Grid decodeToGrid(const std::vector<std::uint8_t>& bytes) { return stream::decodeGrid(bytes, "(in-memory stream)"); }
@@ -260,20 +239,40 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
     if (settings.quantBits != 0) candidates.push_back(settings.quantBits);
     else for (int b = 6; b <= 20; ++b) candidates.push_back(b);
     double bestPsnr = -1;
+    auto consider = [&](std::size_t rej, int b, double scale) {
+      const double psnr = measurePsnr(rej, b, scale);
+      if (psnr > bestPsnr) bestPsnr = psnr, bits = b, rejections = rej, rangeScale = scale;
+    };
     for (int b : candidates) {
-      // Largest kept set (fewest rejections) whose payload fits the budget.
-      std::size_t lo2 = 0, hi2 = p.order.size();
-      auto fits = [&](std::size_t rej) { return double(payloadBytes(quantizeWith(p, rej, b))) + overhead <= budget; };
-      if (!fits(hi2)) continue;
-      if (fits(0)) hi2 = 0;
-      else
-        while (hi2 - lo2 > 1) {
-          const std::size_t mid = lo2 + (hi2 - lo2) / 2;
-          if (fits(mid)) hi2 = mid;
-          else lo2 = mid;
+      auto fits = [&](std::size_t rej, double scale) {
+        return double(payloadBytes(settings.coder, quantizeWith(p, rej, b, scale).channels, p.plan.layout)) + overhead <=
+               budget;
+      };
+      // (a) The oracle decides: the largest kept set (fewest rejections) whose payload fits.
+      if (p.order.size() > 0 && fits(p.order.size(), 1.0)) {
+        std::size_t lo2 = 0, hi2 = p.order.size();
+        if (fits(0, 1.0)) hi2 = 0;
+        else
+          while (hi2 - lo2 > 1) {
+            const std::size_t mid = lo2 + (hi2 - lo2) / 2;
+            if (fits(mid, 1.0)) hi2 = mid;
+            else lo2 = mid;
+          }
+        consider(hi2, b, 1.0);
+      }
+      // (b) Quantisation decides: keep all, widen the step continuously (a dead-zone quantiser)
+      // between b and b − 1 bits.
+      if (fits(0, 1.0)) {
+        consider(0, b, 1.0);
+      } else if (fits(0, 2.0)) {
+        double failScale = 1.0, okScale = 2.0;
+        for (int it = 0; it < 12; ++it) {
+          const double mid = std::sqrt(okScale * failScale);
+          if (fits(0, mid)) okScale = mid;
+          else failScale = mid;
         }
-      const double psnr = measurePsnr(hi2, b);
-      if (psnr > bestPsnr) bestPsnr = psnr, bits = b, rejections = hi2;
+        consider(0, b, okScale);
+      }
     }
     if (bestPsnr < 0) throw InvalidArgument("--bpp: the rate is too low for even the coarsest channel");
     break;
@@ -286,11 +285,8 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
   const QuantizedChannels q = quantizeWith(p, rejections, bits, rangeScale);
   timings["quantize"] = msSince(t);
   t = Clock::now();
-  codec::SymbolHistogram hist{};
-  for (const auto& ch : q.channels) codec::accumulateHistogram(ch, hist);
-  const codec::HuffmanTable table = codec::buildTable(hist);
-  std::vector<std::vector<std::uint8_t>> segments;
-  for (const auto& ch : q.channels) segments.push_back(codec::encodeChannel(table, ch));
+  EncodedChannels encoded = encodeChannels(settings.coder, q.channels, p.plan.layout);
+  const std::vector<std::vector<std::uint8_t>>& segments = encoded.segments;
   const std::vector<std::uint8_t> mask = compressMask(input.hasNoData() || work.hasNoData() ? work.noData : std::vector<std::uint8_t>{});
   const std::vector<std::uint8_t> constraintBytes =
       constraints.empty() ? std::vector<std::uint8_t>{} : constraint::encodeConstraints(constraints, fieldDims);
@@ -317,7 +313,8 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
   h.spacing.resize(input.dims.size(), 1.0);
   h.origin.resize(input.dims.size(), 0.0);
   h.metadataJson = stream::metadataToJson(input);
-  h.huffmanTable = codec::serializeTable(table);
+  h.huffmanTable = encoded.huffmanTable;
+  h.coder = settings.coder;
   h.channels.resize(segments.size());
   h.headerSize = std::uint32_t(stream::serializeHeader(h).size()); // sizes do not depend on offsets
   std::uint64_t offset = h.headerSize;

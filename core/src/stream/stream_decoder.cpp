@@ -3,6 +3,7 @@
 #include "splinewave/stream/stream_decoder.hpp"
 
 #include "splinewave/codec/coefficient_coder.hpp"
+#include "splinewave/compress/channel_coding.hpp"
 #include "splinewave/codec/crc32.hpp"
 #include "splinewave/codec/huffman_table.hpp"
 #include "splinewave/compress/quantizer.hpp"
@@ -27,6 +28,7 @@ struct StreamDecoder::State {
   std::vector<std::uint32_t> bandOf;
   std::vector<double> flat;           ///< dequantised coefficients of decoded channels
   std::size_t channelsDecoded = 0;
+  std::vector<std::int32_t> previousChannel; ///< quantised values of the last decoded channel
   bool maskDone = false, constraintsDone = false;
   std::vector<std::uint8_t> mask;
   std::vector<constraint::Polyline> constraints;
@@ -92,12 +94,12 @@ void StreamDecoder::State::process() {
     const Section& s = header.channels[c];
     if (!checkCrc(s, "channel " + std::to_string(c))) return;
     std::vector<std::int32_t> q;
-    const std::size_t count = layout->channelEnd(c) - layout->channelBegin(c);
-    if (auto st = codec::decodeChannel(table, view(s), count, q); !st.ok) {
+    if (auto st = compress::decodeChannel(header.coder, table, view(s), c, plan.layout, previousChannel, q); !st.ok) {
       fail("channel " + std::to_string(c) + ": " + st.message, s.offset + st.byteOffset);
       return;
     }
     compress::dequantizeChannel(q, c, *layout, weights, bandOf, header.quantBits, header.coeffMin, header.coeffMax, flat);
+    previousChannel = std::move(q);
     ++channelsDecoded;
   }
   if (channelsDecoded == header.channels.size() && !constraintsDone && has(header.constraints)) {

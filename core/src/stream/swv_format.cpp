@@ -128,7 +128,8 @@ codec::Status parseHeader(std::span<const std::uint8_t> bytes, StreamHeader& h) 
   h.quantBits = hr.get<std::uint8_t>("quantBits");
   if (h.quantBits < 2 || h.quantBits > 31) return codec::Status::failure("quantBits must be 2…31", 14);
   const auto coder = hr.get<std::uint8_t>("coder");
-  if (coder != std::uint8_t(Coder::Paper)) return codec::Status::failure("unknown coder " + std::to_string(coder), 15);
+  if (coder > std::uint8_t(Coder::Context)) return codec::Status::failure("unknown coder " + std::to_string(coder), 15);
+  h.coder = Coder(coder);
   const auto oracle = hr.get<std::uint8_t>("oracle");
   if (oracle > 2) return codec::Status::failure("unknown oracle " + std::to_string(oracle), 16);
   h.oracle = OracleKind(oracle);

@@ -114,6 +114,23 @@ TEST(Compressor, PrefixDecodingEqualsTruncatedFullDecoding) {
   }
 }
 
+TEST(Compressor, ContextCoderIsSmallerAndDecodesProgressively) {
+  const grid::Grid g = synthetic({97, 81});
+  CompressSettings s;
+  s.target = TargetKind::KeepFraction;
+  s.targetValue = 0.2;
+  const auto paper = compressGrid(g, s);
+  s.coder = stream::Coder::Context;
+  const auto context = compressGrid(g, s);
+  EXPECT_LT(context.size(), paper.size());
+  // Same quantised coefficients, so the same reconstruction.
+  EXPECT_EQ(stream::decodeGrid(context, "ctx").values, stream::decodeGrid(paper, "paper").values);
+  stream::StreamDecoder d;
+  for (std::size_t i = 0; i < context.size(); i += 7) d.feed(std::span(context).subspan(i, std::min<std::size_t>(7, context.size() - i)));
+  EXPECT_TRUE(d.finish().ok) << d.finish().message;
+  EXPECT_EQ(d.header().coder, stream::Coder::Context);
+}
+
 TEST(Compressor, NoDataComesBackAsNoData) {
   grid::Grid g = synthetic({40, 30});
   g.noData.assign(g.size(), 0);

@@ -14,7 +14,7 @@
 namespace splinewave::stream {
 namespace {
 
-std::vector<std::uint8_t> smallStream(bool withConstraint = true) {
+std::vector<std::uint8_t> smallStream(bool withConstraint = true, Coder coder = Coder::Paper) {
   grid::Grid g = grid::Grid::filled({11, 9}, 0.0);
   for (std::size_t j = 0; j < 9; ++j)
     for (std::size_t i = 0; i < 11; ++i) g.values[i + 11 * j] = double((i * 7 + j * 13) % 17) + 0.25 * double(i);
@@ -23,6 +23,7 @@ std::vector<std::uint8_t> smallStream(bool withConstraint = true) {
   s.order = 4;
   s.levels = 2;
   s.quantBits = 10;
+  s.coder = coder;
   if (withConstraint) {
     constraint::Polyline p;
     p.coords = {1, 1, 5, 7, 9.5, 2};
@@ -53,6 +54,19 @@ TEST(StreamDecoder, EveryTruncationDecodesTheCompleteChannelsAndReportsTheRest) 
     if (cut >= h.headerSize && expected < h.channels.size() && cut >= h.mask.offset + h.mask.length)
       EXPECT_NE(st.message.find("inside channel " + std::to_string(expected)), std::string::npos) << st.message;
     if (expected > 0) EXPECT_EQ(d.grid(expected).values, full.grid(expected).values);
+  }
+}
+
+TEST(StreamDecoder, EveryTruncationOfAContextCodedStreamIsReported) {
+  const auto bytes = smallStream(true, Coder::Context);
+  StreamDecoder full;
+  ASSERT_TRUE(full.feed(bytes));
+  ASSERT_TRUE(full.finish().ok);
+  for (std::size_t cut = 0; cut < bytes.size(); ++cut) {
+    StreamDecoder d;
+    d.feed(std::span(bytes).first(cut));
+    EXPECT_FALSE(d.finish().ok) << "cut " << cut;
+    if (d.channelsDecoded() > 0) EXPECT_EQ(d.grid(d.channelsDecoded()).values, full.grid(d.channelsDecoded()).values);
   }
 }
 

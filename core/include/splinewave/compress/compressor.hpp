@@ -8,6 +8,7 @@
 #include "splinewave/constraint/polyline.hpp"
 #include "splinewave/grid/grid.hpp"
 #include "splinewave/oracle/local_oracle.hpp"
+#include "splinewave/stream/swv_format.hpp"
 
 #include <cstdint>
 #include <map>
@@ -33,6 +34,7 @@ struct CompressSettings {
   int levels = -1;            ///< −1: wavelet::defaultLevels
   int quantBits = 12;         ///< 2…31; 0 = choose (PSNR and rate targets search it)
   OracleMethod oracle = OracleMethod::Greedy;
+  stream::Coder coder = stream::Coder::Paper; ///< §3.2 coder, or the context-modelling coder
   TargetKind target = TargetKind::All;
   double targetValue = 0.0;
   std::vector<oracle::Region> regions;            ///< local oracle (sample-index coordinates)

@@ -23,7 +23,9 @@ inline constexpr std::size_t kMaxMetadataBytes = 1 << 20;
 inline constexpr std::size_t kMaxConstraintBytes = std::size_t(1) << 30;
 
 /// Entropy coder of the channels.
-enum class Coder : std::uint8_t { Paper = 0 };
+/// 0: the paper's Huffman / run-length coder (§3.2); 1: the context-modelling arithmetic
+/// coder of codec/context_coder.hpp (same integers, fewer bytes).
+enum class Coder : std::uint8_t { Paper = 0, Context = 1 };
 /// The oracle that selected the coefficients (informational).
 enum class OracleKind : std::uint8_t { None = 0, Greedy = 1, Magnitude = 2 };
 
