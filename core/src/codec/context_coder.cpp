@@ -26,7 +26,7 @@ namespace {
 
 constexpr std::int32_t kMaxMagnitude = std::numeric_limits<std::int32_t>::max();
 constexpr int kZeroClasses = 12;
-constexpr int kParentClasses = 5; // 0 no parent, 1: p = 0, 2: p = 1, 3: p in 2..3, 4: p >= 4
+constexpr int kParentClasses = 7; // 0 no parent, 1: p = 0, then p relative to the parent band's mean
 constexpr int kMagClasses = 18;
 constexpr int kExponents = 34;    // bit widths 0..33 of |residual| - 1 (coarse residuals < 2^33)
 constexpr int kDetailMaxExponent = 31;
@@ -66,7 +66,8 @@ struct Tree4 {
 /// The adaptive models of one band; reset for every band of every channel.
 struct BandModels {
   AdaptiveBit bandZero;
-  std::array<AdaptiveBit, kZeroClasses * kParentClasses> zero{};
+  std::array<AdaptiveBit, kZeroClasses> zero{};       ///< by neighbourhood class (n > 0)
+  std::array<AdaptiveBit, kParentClasses> zeroQuiet{}; ///< n = 0: by parent class
   std::array<AdaptiveBit, 9> sign{};
   std::array<std::array<AdaptiveBit, kExponents>, kMagClasses> exponent{};
   std::array<std::array<AdaptiveBit, 3>, kExponents> mantissa{};
@@ -136,7 +137,12 @@ constexpr std::array<std::uint8_t, 64> kZeroClassTable = [] {
   return t;
 }();
 inline int zeroClass(std::uint64_t n) { return n < 64 ? kZeroClassTable[n] : kZeroClasses - 1; }
-inline int parentClass(bool has, std::uint64_t p) { return !has ? 0 : p == 0 ? 1 : p == 1 ? 2 : p < 4 ? 3 : 4; }
+inline int parentClass(bool has, std::uint64_t p, std::uint64_t mean4) {
+  if (!has) return 0;
+  if (p == 0) return 1;
+  const std::uint64_t p4 = 4 * p; // mean4 = 4 x mean |parent|, at least 1
+  return p4 < mean4 / 2 ? 2 : p4 < mean4 ? 3 : p4 < 2 * mean4 ? 4 : p4 < 4 * mean4 ? 5 : 6;
+}
 inline int magClass(std::uint64_t n) { return std::min(kMagClasses - 1, int(std::bit_width(n))); }
 
 /// Codes a nonzero \p value (sign, exponent, mantissa); returns the (decoded) value, or 0 when
@@ -182,6 +188,8 @@ struct BandView {
   const std::int32_t* parent = nullptr;
   std::vector<std::size_t> parentDims;
   std::vector<std::size_t> parentStride;
+  std::vector<std::size_t> parentShift; ///< parent index = (i + shift) / 2, clamped
+  std::uint64_t parentMean4 = 1;        ///< 4 x mean |parent value| (at least 1)
 };
 
 /// The LOCO-I median predictor on the plane of axes 0/1 at flat index i (x, y within the band).
@@ -209,6 +217,7 @@ bool codeBand(Io& io, BandModels& m, std::int32_t* v, std::int32_t* ctx, const B
   const int maxExponent = predictive ? kResidualMaxExponent : kDetailMaxExponent;
   std::vector<std::size_t> idx(b.rank, 0); // multi-index of the row start (idx[0] = 0)
   const std::size_t pd0 = hasParent ? b.parentDims[0] : 1;
+  const std::size_t ps0 = hasParent ? b.parentShift[0] : 0;
 
   auto codeOne = [&](std::size_t i, std::size_t x, std::size_t y, std::size_t z, const std::int32_t* prow,
                      bool knownNonzero) -> bool {
@@ -223,7 +232,7 @@ bool codeBand(Io& io, BandModels& m, std::int32_t* v, std::int32_t* ctx, const B
       if (y > 1) n += magnitude(ctx[i - 2 * s1]);
     }
     if (z > 0) n += 2 * magnitude(ctx[i - s2]);
-    const std::uint64_t p = hasParent ? magnitude(prow[std::min(x / 2, pd0 - 1)]) : 0;
+    const std::uint64_t p = hasParent ? magnitude(prow[std::min((x + ps0) / 2, pd0 - 1)]) : 0;
     const unsigned sctx = 3 * (x > 0 ? signClass(ctx[i - 1]) : 0u) + (y > 0 ? signClass(ctx[i - s1]) : 0u);
 
     std::int64_t pred = 0;
@@ -241,8 +250,10 @@ bool codeBand(Io& io, BandModels& m, std::int32_t* v, std::int32_t* ctx, const B
     std::int64_t decoded = 0;
     bool nonzero = knownNonzero;
     if (!nonzero)
-      nonzero = io.bit(m.zero[std::size_t(zeroClass(n) * kParentClasses + parentClass(hasParent, p))], symbol != 0 ? 1u : 0u);
-    if (nonzero) decoded = codeNonzero(io, m, magClass(n + 2 * p), sctx, symbol, maxExponent);
+      nonzero = io.bit(n == 0 ? m.zeroQuiet[std::size_t(parentClass(hasParent, p, b.parentMean4))]
+                              : m.zero[std::size_t(zeroClass(n))],
+                       symbol != 0 ? 1u : 0u);
+    if (nonzero) decoded = codeNonzero(io, m, magClass(n), sctx, symbol, maxExponent);
     if constexpr (Io::kDecode) {
       const std::int64_t value = pred + decoded;
       if (value > kMaxMagnitude || value < -std::int64_t(kMaxMagnitude)) {
@@ -262,7 +273,7 @@ bool codeBand(Io& io, BandModels& m, std::int32_t* v, std::int32_t* ctx, const B
     const std::int32_t* prow = nullptr;
     if (hasParent) {
       std::size_t off = 0;
-      for (std::size_t a = 1; a < b.rank; ++a) off += std::min(idx[a] / 2, b.parentDims[a] - 1) * b.parentStride[a];
+      for (std::size_t a = 1; a < b.rank; ++a) off += std::min((idx[a] + b.parentShift[a]) / 2, b.parentDims[a] - 1) * b.parentStride[a];
       prow = b.parent + off;
     }
     unsigned leftZero = 0;
@@ -276,9 +287,6 @@ bool codeBand(Io& io, BandModels& m, std::int32_t* v, std::int32_t* ctx, const B
           for (std::size_t k = (x > 0 ? x - 1 : 0), e = std::min(x1 + 1, d0); k < e && quiet; ++k) quiet = v[base - s1 + k] == 0;
         if (quiet && z > 0)
           for (std::size_t k = x; k < x1 && quiet; ++k) quiet = v[base - s2 + k] == 0;
-        if (quiet && hasParent)
-          for (std::size_t k = std::min(x / 2, pd0 - 1), e = std::min((x1 - 1) / 2, pd0 - 1); k <= e && quiet; ++k)
-            quiet = prow[k] == 0;
         if (quiet) {
           std::size_t first = x1;
           if (!Io::kDecode)
@@ -371,6 +379,14 @@ std::vector<BandView> makeViews(std::span<const BandShape> bands, std::span<cons
         w.parentDims = pd;
         w.parentStride.assign(w.rank, 1);
         for (std::size_t a = 1; a < w.rank; ++a) w.parentStride[a] = w.parentStride[a - 1] * pd[a - 1];
+        std::uint64_t sum = 0;
+        for (std::size_t t = 0; t < pn; ++t) sum += magnitude(w.parent[t]);
+        w.parentMean4 = std::max<std::uint64_t>(1, 4 * sum / pn);
+        w.parentShift.assign(w.rank, 0);
+        for (std::size_t a = 0; a < w.rank; ++a) {
+          const auto excess = std::int64_t(2 * pd[a]) - std::int64_t(w.dims[a]);
+          if (excess > 0 && excess <= 8) w.parentShift[a] = std::size_t(excess + 1) / 2;
+        }
       }
     }
   }

@@ -16,16 +16,24 @@
 ///  - neighbourhood activity n = 2|W| + 2|N| + |NW| + |NE| + |WW| + |NN| (+ 2|U| for rank ≥ 3;
 ///    W/WW = previous along axis 0, N/NN along axis 1, U along axis 2, NW/NE the diagonals of
 ///    axes 0/1) over already-coded coefficients of the same band;
-///  - parent magnitude p = |parent(⌊i/2⌋ per axis, clamped)| from the previous channel: band b of
-///    the parent channel when it has as many bands as this one, else its single band (channel 1's
-///    parent is the coarse array), when the ranks agree; otherwise no parent;
-///  - quiet runs: a block of kRunLength coefficients along axis 0 whose causal neighbours and
-///    parents are all zero is coded by one flag "all zero", else by the position of its first
-///    nonzero (4 bits, adaptive) and the remaining coefficients one by one;
-///  - coefficient: zero flag (context: class of n × class of p), sign (context: signs of W and
-///    N), magnitude − 1 as an adaptive exponent (unary over bit-width, context: class of n + p)
-///    and mantissa (the top two bits below the leading one adaptive per exponent, the rest
-///    direct).
+///  - parent magnitude p = |parent(⌊(i + s)/2⌋ per axis, clamped)| from the previous channel:
+///    band b of the parent channel when it has as many bands as this one, else its single band
+///    (channel 1's parent is the coarse array), when the ranks agree; otherwise no parent. The
+///    shift s = ⌈(2·parentDim − dim)/2⌉ when that is in 1..4 (scaling axes: n_j + k − 1 vs
+///    n_{j−1} + k − 1), else 0, aligns the parent's support with the child's;
+///  - quiet runs: a block of kContextRunLength coefficients along axis 0 whose causal
+///    neighbours (W, the N row from one before to one past the block, the U plane) are all zero is
+///    coded by one flag "all zero", else by the position of its first nonzero (4 bits, adaptive)
+///    and the remaining coefficients one by one;
+///  - coefficient: zero flag (context: class of n; when n = 0, the class of p relative to the
+///    parent band's mean |value|), sign (context: signs of W and N), magnitude − 1 as an adaptive
+///    exponent (unary over the bit width, context: class of n) and mantissa (the top two bits
+///    below the leading one adaptive per exponent, the rest direct).
+///  - probabilities: 16-bit adaptive estimates whose rate starts at 1/2 and settles at 1/128
+///    (fast learning for the many small contexts), each decision coded with its 11-bit rounding
+///    by RangeEncoder/RangeDecoder.
+///  Measured on the DEM: the parent adds almost nothing beyond the neighbours (B-spline wavelet
+///  bands are strongly correlated in space), so it only refines the empty-neighbourhood class.
 ///  - The coarse channel (empty parent) is coded as residuals from a causal predictor (left
 ///    neighbour in 1-D, MED/LOCO-I on axes 0/1 in 2-D, planar 3-D extrapolation clamped to the
 ///    neighbours' range for rank ≥ 3) with the same model on the residuals and no quiet runs.
