@@ -104,21 +104,21 @@ Pyramid decompose(const grid::NdArray& finest, const PyramidLayout& layout) {
   pyr.layout = layout;
   pyr.details.resize(std::size_t(layout.levels));
   const std::size_t rank = layout.rank();
-  grid::NdArray cur = finest;
+  grid::NdArray cur = finest, spare;
   for (int j = layout.levels - 1; j >= 0; --j) {
     std::vector<std::shared_ptr<const LevelOperators>> ops(rank);
     for (std::size_t a = 0; a < rank; ++a) ops[a] = levelOperators(layout.order, layout.intervals(a, j));
     for (std::size_t a = 0; a < rank; ++a) {
       const LevelOperators& op = *ops[a];
-      grid::NdArray out;
-      out.dims = cur.dims;
-      out.data.assign(cur.size(), 0.0);
+      // Every row of the output is written, so a reused buffer needs no clearing.
+      spare.dims = cur.dims;
+      spare.data.resize(cur.size());
       const AxisLines lines = linesOf(cur.dims, a);
-      op.ptPhi.applyAlongAxis(cur.data.data(), lines, 0, out.data.data(), lines, 0, false);
-      op.qtPhi.applyAlongAxis(cur.data.data(), lines, 0, out.data.data(), lines, op.coarseSize(), false);
-      op.phiCoarseFactor.solveAlongAxis(out.data.data(), lines, 0);
-      op.psiFactor.solveAlongAxis(out.data.data(), lines, op.coarseSize());
-      cur = std::move(out);
+      op.ptPhi.applyAlongAxis(cur.data.data(), lines, 0, spare.data.data(), lines, 0, false);
+      op.qtPhi.applyAlongAxis(cur.data.data(), lines, 0, spare.data.data(), lines, op.coarseSize(), false);
+      op.phiCoarseFactor.solveAlongAxis(spare.data.data(), lines, 0);
+      op.psiFactor.solveAlongAxis(spare.data.data(), lines, op.coarseSize());
+      std::swap(cur, spare);
     }
     // Split the Mallat layout into the scaling block and the 2^D − 1 detail sub-bands.
     auto& bands = pyr.details[std::size_t(j)];
@@ -142,7 +142,7 @@ grid::NdArray reconstruct(const Pyramid& pyr, int level) {
   const PyramidLayout& layout = pyr.layout;
   assert(level >= 0 && level <= layout.levels);
   const std::size_t rank = layout.rank();
-  grid::NdArray cur = pyr.coarse;
+  grid::NdArray cur = pyr.coarse, spare;
   for (int j = 0; j < level; ++j) {
     std::vector<std::shared_ptr<const LevelOperators>> ops(rank);
     for (std::size_t a = 0; a < rank; ++a) ops[a] = levelOperators(layout.order, layout.intervals(a, j));
@@ -155,14 +155,13 @@ grid::NdArray reconstruct(const Pyramid& pyr, int level) {
     }
     for (std::size_t a = 0; a < rank; ++a) {
       const LevelOperators& op = *ops[a];
-      grid::NdArray out;
-      out.dims = mallat.dims;
-      out.data.assign(mallat.size(), 0.0);
+      spare.dims = mallat.dims;
+      spare.data.resize(mallat.size()); // fully written by the P pass
       const AxisLines lines = linesOf(mallat.dims, a);
       // c_{j+1} = P c_j + Q d_j: P reads line rows [0, nc), Q rows [nc, nf).
-      op.p.applyAlongAxis(mallat.data.data(), lines, 0, out.data.data(), lines, 0, false);
-      op.q.applyAlongAxis(mallat.data.data(), lines, op.coarseSize(), out.data.data(), lines, 0, true);
-      mallat = std::move(out);
+      op.p.applyAlongAxis(mallat.data.data(), lines, 0, spare.data.data(), lines, 0, false);
+      op.q.applyAlongAxis(mallat.data.data(), lines, op.coarseSize(), spare.data.data(), lines, 0, true);
+      std::swap(mallat, spare);
     }
     cur = std::move(mallat);
   }
