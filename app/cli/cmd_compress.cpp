@@ -6,8 +6,8 @@
 #include "cli_commands.hpp"
 #include "json_report.hpp"
 
-#include "splinewave/codec/coefficient_coder.hpp"
 #include "splinewave/codec/huffman_table.hpp"
+#include "splinewave/compress/channel_coding.hpp"
 #include "splinewave/compress/compressor.hpp"
 #include "splinewave/constraint/geojson.hpp"
 #include "splinewave/error.hpp"
@@ -38,6 +38,7 @@ struct CompressOptions {
   int levels = -1;
   std::optional<double> keep, count, l2Error, psnr, bpp;
   std::string oracle = "greedy";
+  std::string coder = "paper";
   int bits = 12;
   bool bitsGiven = false;
   std::vector<std::string> rois;
@@ -131,22 +132,24 @@ oracle::Region parseRoi(const std::string& text, std::size_t rank) {
 }
 
 /// The quantised Fig. 7 vector of a stream (all channels concatenated), read back from the
-/// entropy-coded channels — exactly the integers the paper's coder compressed.
+/// entropy-coded channels — exactly the integers the entropy coder compressed.
 std::vector<std::int32_t> quantizedVector(const std::vector<std::uint8_t>& bytes) {
   stream::StreamHeader h;
   if (auto st = stream::parseHeader(bytes, h); !st.ok) throw Error("--dump-quantized: own stream unreadable: " + st.message);
   codec::HuffmanTable table;
-  if (auto st = codec::parseTable(h.huffmanTable, table); !st.ok) throw Error("--dump-quantized: " + st.message);
+  if (h.coder == stream::Coder::Paper)
+    if (auto st = codec::parseTable(h.huffmanTable, table); !st.ok) throw Error("--dump-quantized: " + st.message);
   const wavelet::TransformPlan plan = wavelet::planTransform(h.activeDims(), h.order, h.levels);
   const wavelet::ChannelLayout layout(plan.layout);
-  std::vector<std::int32_t> all;
+  std::vector<std::int32_t> all, previous;
   all.reserve(layout.size());
   for (std::size_t c = 0; c < h.channels.size(); ++c) {
     std::vector<std::int32_t> q;
     const auto seg = std::span<const std::uint8_t>(bytes).subspan(std::size_t(h.channels[c].offset), std::size_t(h.channels[c].length));
-    if (auto st = codec::decodeChannel(table, seg, layout.channelEnd(c) - layout.channelBegin(c), q); !st.ok)
+    if (auto st = compress::decodeChannel(h.coder, table, seg, c, plan.layout, previous, q); !st.ok)
       throw Error("--dump-quantized: channel " + std::to_string(c) + ": " + st.message);
     all.insert(all.end(), q.begin(), q.end());
+    previous = std::move(q);
   }
   return all;
 }
@@ -165,6 +168,7 @@ void runCompress(const CompressOptions& o) {
   if (o.oracle == "greedy") s.oracle = compress::OracleMethod::Greedy;
   else if (o.oracle == "magnitude") s.oracle = compress::OracleMethod::Magnitude;
   else s.oracle = compress::OracleMethod::None;
+  s.coder = o.coder == "context" ? stream::Coder::Context : stream::Coder::Paper;
   if (o.keep) s.target = compress::TargetKind::KeepFraction, s.targetValue = *o.keep;
   else if (o.count) s.target = compress::TargetKind::Count, s.targetValue = *o.count;
   else if (o.l2Error) s.target = compress::TargetKind::L2Error, s.targetValue = *o.l2Error;
@@ -211,6 +215,7 @@ void runCompress(const CompressOptions& o) {
     j["levels"] = report.levels;
     j["quant_bits"] = report.quantBits;
     j["order"] = s.order;
+    j["coder"] = o.coder;
     j["oracle"] = s.target == compress::TargetKind::All ? "none" : o.oracle;
     j["regions"] = s.regions.size();
     j["constraint_polylines"] = s.constraints.size();
@@ -257,6 +262,11 @@ Registrar registerCompress([](CLI::App& app) {
   cmd->add_option("--oracle", o->oracle, "Coefficient selection: greedy (paper §2.2), magnitude, none")
       ->default_val("greedy")
       ->check(CLI::IsMember({"greedy", "magnitude", "none"}));
+  cmd->add_option("--coder", o->coder,
+                  "Entropy coder of the channels: paper (§3.2 Huffman 2-tuples + zero runs) or context "
+                  "(context-modelling arithmetic coder, same integers, fewer bytes)")
+      ->default_val("paper")
+      ->check(CLI::IsMember({"paper", "context"}));
   cmd->add_option("--bits", o->bits, "Quantisation bits n of eq. (8), 2..31 (default 12; with --psnr/--bpp 0 = search)")
       ->check(CLI::Range(0, 31))
       ->each([o](const std::string&) { o->bitsGiven = true; });

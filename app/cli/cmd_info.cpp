@@ -6,7 +6,7 @@
 #include "cli_commands.hpp"
 #include "json_report.hpp"
 
-#include "splinewave/codec/coefficient_coder.hpp"
+#include "splinewave/compress/channel_coding.hpp"
 #include "splinewave/codec/crc32.hpp"
 #include "splinewave/codec/huffman_table.hpp"
 #include "splinewave/error.hpp"
@@ -87,7 +87,9 @@ void runInfo(const InfoOptions& o) {
   const wavelet::TransformPlan plan = wavelet::planTransform(h.activeDims(), h.order, h.levels);
   const wavelet::ChannelLayout layout(plan.layout);
   codec::HuffmanTable table;
-  codec::parseTable(h.huffmanTable, table);
+  if (h.coder == stream::Coder::Paper) codec::parseTable(h.huffmanTable, table); // validated by parseHeader
+  std::vector<std::int32_t> previous; // the context coder's parent channel
+  bool previousOk = true;
 
   std::vector<std::string> problems;
   nlohmann::json channels = nlohmann::json::array();
@@ -99,16 +101,23 @@ void runInfo(const InfoOptions& o) {
     const std::size_t count = layout.channelEnd(c) - layout.channelBegin(c);
     SectionCheck check = checkSection(bytes, s, "channel " + std::to_string(c));
     std::size_t nonzero = 0;
-    if (check.ok) {
+    if (check.ok && !previousOk && h.coder == stream::Coder::Context) {
+      check.ok = false;
+      check.problem = "channel " + std::to_string(c) + ": not decodable, its parent channel " + std::to_string(c - 1) +
+                      " is bad (byte offset " + std::to_string(s.offset) + ")";
+    } else if (check.ok) {
       std::vector<std::int32_t> q;
-      const auto st = codec::decodeChannel(table, std::span(bytes).subspan(std::size_t(s.offset), std::size_t(s.length)), count, q);
+      const auto st = compress::decodeChannel(h.coder, table, std::span(bytes).subspan(std::size_t(s.offset), std::size_t(s.length)),
+                                              c, plan.layout, previous, q);
       if (!st.ok) {
         check.ok = false;
         check.problem = "channel " + std::to_string(c) + ": " + st.message + " at byte offset " + std::to_string(s.offset + st.byteOffset);
       } else {
         nonzero = std::size_t(std::count_if(q.begin(), q.end(), [](std::int32_t v) { return v != 0; }));
+        previous = std::move(q);
       }
     }
+    previousOk = check.ok;
     if (!check.ok) {
       problems.push_back(check.problem);
       badChannels.push_back(c);
@@ -136,7 +145,9 @@ void runInfo(const InfoOptions& o) {
                        std::to_string(h.streamSize()));
 
   std::vector<std::size_t> dims(h.originalDims.begin(), h.originalDims.end());
-  const char* coder = h.coder == stream::Coder::Paper ? "paper (§3.2 Huffman 2-tuples + zero runs)" : "unknown";
+  const char* coder = h.coder == stream::Coder::Paper     ? "paper (§3.2 Huffman 2-tuples + zero runs)"
+                      : h.coder == stream::Coder::Context ? "context (context-modelling arithmetic coder)"
+                                                          : "unknown";
   if (o.json) {
     nlohmann::json j;
     j["file"] = o.input;
@@ -150,7 +161,7 @@ void runInfo(const InfoOptions& o) {
     j["degree"] = h.order - 1;
     j["levels"] = h.levels;
     j["quant_bits"] = h.quantBits;
-    j["coder"] = h.coder == stream::Coder::Paper ? "paper" : "unknown";
+    j["coder"] = h.coder == stream::Coder::Paper ? "paper" : h.coder == stream::Coder::Context ? "context" : "unknown";
     j["oracle"] = oracleName(h.oracle);
     j["coarse_intervals"] = h.coarseIntervals;
     j["value_range"] = {jsonNumber(h.valueMin), jsonNumber(h.valueMax)};

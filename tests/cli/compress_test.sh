@@ -69,6 +69,14 @@ nz = sum(1 for v in vals if v != 0)
 assert 0 < nz <= int(sys.argv[2]), nz
 PY
 
+# The context coder codes the same integers in fewer bytes; info and decompress read it.
+"$bin" compress "$dem" -o "$out/ctx.swv" --keep 0.1 --bits 10 --coder context --json --dump-quantized "$out/ctx.i32" > "$out/ctx.json" ||
+  fail "compress --coder context"
+cmp -s "$out/keep.i32" "$out/ctx.i32" || fail "--coder context quantised different integers"
+[[ $(stat -c %s "$out/ctx.swv") -lt $(stat -c %s "$out/keep.swv") ]] || fail "context coder not smaller"
+"$bin" info "$out/ctx.swv" > /dev/null || fail "info on a context-coded stream"
+"$bin" decompress "$out/ctx.swv" -o "$out/ctx.tif" > /dev/null || fail "decompress a context-coded stream"
+
 # PSNR target (bits searched) and rate target, magnitude oracle.
 "$bin" compress "$dem" -o "$out/psnr.swv" --psnr 40 --json > "$out/psnr.json" || fail "compress --psnr 40"
 check_json "$out/psnr.json" > "$out/psnr.kv" || fail "bad --json for --psnr"
