@@ -8,10 +8,24 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <string>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <vector>
 
 namespace splinewave::io {
+
+namespace {
+/// The process umask, read without changing it (Linux /proc; 022 if unavailable).
+mode_t processUmask() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("Umask:", 0) == 0) return mode_t(std::stoul(line.substr(6), nullptr, 8));
+  return 022;
+}
+} // namespace
 
 AtomicFile::AtomicFile(std::string targetPath, const std::string& suffix)
     : m_targetPath(std::move(targetPath)) {
@@ -31,6 +45,11 @@ AtomicFile::~AtomicFile() {
 }
 
 void AtomicFile::commit() {
+  // mkstemp creates 0600; give the result the mode a plain create would (or the replaced
+  // file's mode), so atomic saves do not change who can read the user's files.
+  struct stat existing;
+  const mode_t mode = ::stat(m_targetPath.c_str(), &existing) == 0 ? (existing.st_mode & 07777) : (0666 & ~processUmask());
+  ::chmod(m_tempPath.c_str(), mode);
   if (std::rename(m_tempPath.c_str(), m_targetPath.c_str()) != 0)
     throw FileError(m_targetPath, std::string("cannot rename the temporary file into place: ") +
                                       std::strerror(errno));
