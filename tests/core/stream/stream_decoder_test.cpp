@@ -51,9 +51,12 @@ TEST(StreamDecoder, EveryTruncationDecodesTheCompleteChannelsAndReportsTheRest) 
     const codec::Status st = d.finish();
     EXPECT_FALSE(st.ok) << "cut " << cut;
     EXPECT_NE(st.message.find("stream ends at byte " + std::to_string(cut)), std::string::npos) << st.message;
-    if (cut >= h.headerSize && expected < h.channels.size() && cut >= h.mask.offset + h.mask.length)
+    if (cut >= h.headerSize && expected < h.channels.size() && cut >= h.mask.offset + h.mask.length) {
       EXPECT_NE(st.message.find("inside channel " + std::to_string(expected)), std::string::npos) << st.message;
-    if (expected > 0) EXPECT_EQ(d.grid(expected).values, full.grid(expected).values);
+    }
+    if (expected > 0) {
+      EXPECT_EQ(d.grid(expected).values, full.grid(expected).values);
+    }
   }
 }
 
@@ -66,7 +69,9 @@ TEST(StreamDecoder, EveryTruncationOfAContextCodedStreamIsReported) {
     StreamDecoder d;
     d.feed(std::span(bytes).first(cut));
     EXPECT_FALSE(d.finish().ok) << "cut " << cut;
-    if (d.channelsDecoded() > 0) EXPECT_EQ(d.grid(d.channelsDecoded()).values, full.grid(d.channelsDecoded()).values);
+    if (d.channelsDecoded() > 0) {
+      EXPECT_EQ(d.grid(d.channelsDecoded()).values, full.grid(d.channelsDecoded()).values);
+    }
   }
 }
 
@@ -88,7 +93,9 @@ TEST(StreamDecoder, AFlippedBitInAnyByteIsReported) {
         EXPECT_EQ(st.byteOffset, h.channels[c].offset);
         EXPECT_EQ(d.channelsDecoded(), c);
       }
-    if (i >= h.constraints.offset) EXPECT_NE(st.message.find("constraints"), std::string::npos) << st.message;
+    if (i >= h.constraints.offset) {
+      EXPECT_NE(st.message.find("constraints"), std::string::npos) << st.message;
+    }
   }
 }
 
