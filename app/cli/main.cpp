@@ -4,11 +4,13 @@
 #include "cli_commands.hpp"
 
 #include "splinewave/error.hpp"
+#include "splinewave/util/allocator_tuning.hpp"
 
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 int main(int argc, char** argv) {
+  splinewave::util::tuneAllocator();
   CLI::App app{"splinewave — multiresolution B-spline wavelet compression and reconstruction"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "splinewave 0.1.0");

@@ -4,6 +4,7 @@
 // the image and exits 0, or prints the problem and exits non-zero (1: file or rendering error,
 // 2: bad command line).
 #include "splinewave/error.hpp"
+#include "splinewave/util/allocator_tuning.hpp"
 #include "splinewave/ui/main_window.hpp"
 #include "splinewave/ui/screenshot.hpp"
 #include "splinewave/ui/studio_options.hpp"
@@ -23,6 +24,7 @@ void printError(const QString& message) {
 } // namespace
 
 int main(int argc, char* argv[]) {
+  splinewave::util::tuneAllocator();
   splinewave::ui::setDefaultSurfaceFormat(); // before QApplication
   QApplication app(argc, argv);
   QApplication::setApplicationName("splinewave-studio");

@@ -2,6 +2,7 @@
 // Cubic decomposition (samples → pyramid: pad, interpolate, decompose) and reconstruction
 // (pyramid → samples) throughput on 2-D and 3-D grids. Linear time means bytes/s stays flat
 // across sizes. Run: build/bin/wavelet_bench --benchmark_counters_tabular=true
+#include "splinewave/util/allocator_tuning.hpp"
 #include "splinewave/wavelet/sample_transform.hpp"
 
 #include <benchmark/benchmark.h>
@@ -68,4 +69,11 @@ void sizes(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_Decompose)->Apply(sizes);
 BENCHMARK(BM_Reconstruct)->Apply(sizes);
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  splinewave::util::tuneAllocator(); // as the splinewave executables do
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
