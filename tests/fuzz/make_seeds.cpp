@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// Writes a few small valid .swv streams (1-, 2-, 3-D, with no-data and constraints) as the seed
+// Writes a few small valid .swv streams (1-, 2-, 3-D, no-data, constraints, both coders) as the seed
 // corpus of the decoder fuzzer. Usage: make_seeds OUTPUT_DIR
 #include "splinewave/compress/compressor.hpp"
 
@@ -12,11 +12,12 @@ int main(int argc, char** argv) {
   if (argc != 2) return 2;
   int index = 0;
   for (auto dims : {std::vector<std::size_t>{40}, std::vector<std::size_t>{13, 11}, std::vector<std::size_t>{7, 6, 5}}) {
-    for (int variant = 0; variant < 3; ++variant) {
+    for (int variant = 0; variant < 4; ++variant) {
       grid::Grid g = grid::Grid::filled(dims, 0.0);
       for (std::size_t i = 0; i < g.size(); ++i) g.values[i] = std::sin(0.3 * double(i)) * 50.0 + double(i % 7);
       compress::CompressSettings s;
-      s.quantBits = 6 + 4 * variant;
+      s.quantBits = 6 + 3 * variant;
+      if (variant == 3) s.coder = stream::Coder::Context;
       if (variant == 1) {
         g.noData.assign(g.size(), 0);
         g.noData[g.size() / 2] = 1;
