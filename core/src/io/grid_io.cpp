@@ -2,6 +2,8 @@
 // Format dispatch for readGrid / writeGrid (see grid_io.hpp).
 #include "splinewave/io/grid_io.hpp"
 
+#include "path_util.hpp"
+
 #include "splinewave/error.hpp"
 #include "splinewave/io/gdal_io.hpp"
 #include "splinewave/io/nifti_io.hpp"
@@ -21,9 +23,7 @@ std::string lowerCase(std::string s) {
   return s;
 }
 
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
+using detail::endsWith;
 
 bool isNiftiName(const std::string& lower) { return endsWith(lower, ".nii") || endsWith(lower, ".nii.gz"); }
 bool isRawName(const std::string& lower) { return endsWith(lower, ".raw") || endsWith(lower, ".json"); }

@@ -3,6 +3,8 @@
 // headers parsed from nifti2.h's packed struct; data written with znzlib (gzip for .gz).
 #include "splinewave/io/nifti_io.hpp"
 
+#include "path_util.hpp"
+
 #include "splinewave/error.hpp"
 #include "splinewave/io/atomic_file.hpp"
 #include "splinewave/io/output_values.hpp"
@@ -26,9 +28,7 @@ using grid::ValueType;
 
 namespace {
 
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
+using detail::endsWith;
 
 std::optional<ValueType> fromNiftiType(int datatype) {
   switch (datatype) {

@@ -2,6 +2,8 @@
 // Raw binary + JSON sidecar reader and writer (see raw_io.hpp).
 #include "splinewave/io/raw_io.hpp"
 
+#include "path_util.hpp"
+
 #include "splinewave/error.hpp"
 #include "splinewave/io/atomic_file.hpp"
 #include "splinewave/io/output_values.hpp"
@@ -22,9 +24,7 @@ using nlohmann::json;
 
 namespace {
 
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
+using detail::endsWith;
 
 std::string dimsText(const std::vector<std::uint64_t>& dims) {
   std::string s;

@@ -5,9 +5,8 @@
 
 #include "splinewave/error.hpp"
 #include "splinewave/wavelet/bspline_basis.hpp"
+#include "splinewave/wavelet/operator_cache.hpp"
 
-#include <map>
-#include <mutex>
 #include <string>
 
 namespace splinewave::wavelet {
@@ -89,17 +88,8 @@ InterpolationOperator buildInterpolationOperator(int order, std::size_t n) {
 }
 
 std::shared_ptr<const InterpolationOperator> interpolationOperator(int order, std::size_t intervals) {
-  static std::mutex mutex;
-  static std::map<std::pair<int, std::size_t>, std::shared_ptr<const InterpolationOperator>> cache;
-  const auto key = std::make_pair(order, intervals);
-  {
-    std::lock_guard lock(mutex);
-    auto it = cache.find(key);
-    if (it != cache.end()) return it->second;
-  }
-  auto op = std::make_shared<const InterpolationOperator>(buildInterpolationOperator(order, intervals));
-  std::lock_guard lock(mutex);
-  return cache.emplace(key, op).first->second;
+  static OperatorCache<InterpolationOperator> cache;
+  return cache.get(order, intervals, [&] { return buildInterpolationOperator(order, intervals); });
 }
 
 grid::NdArray interpolateSamples(const grid::NdArray& samples, int order) {

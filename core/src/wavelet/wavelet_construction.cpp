@@ -13,13 +13,12 @@
 // the smallest singular value — no rank tolerance is involved (DESIGN.md's conditioning trap).
 // The construction verifies that this singular value is isolated.
 #include "splinewave/error.hpp"
+#include "splinewave/wavelet/operator_cache.hpp"
 #include "splinewave/wavelet/operators.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <mutex>
 #include <string>
 
 namespace splinewave::wavelet {
@@ -160,34 +159,14 @@ LevelOperators buildLevelOperators(int order, std::size_t n) {
   return ops;
 }
 
-namespace {
-std::mutex g_cacheMutex;
-std::map<std::pair<int, std::size_t>, std::shared_ptr<const LevelOperators>> g_levelCache;
-std::map<std::pair<int, std::size_t>, std::shared_ptr<const BandedRows>> g_gramCache;
-} // namespace
-
 std::shared_ptr<const LevelOperators> levelOperators(int order, std::size_t coarseIntervals) {
-  const auto key = std::make_pair(order, coarseIntervals);
-  {
-    std::lock_guard lock(g_cacheMutex);
-    auto it = g_levelCache.find(key);
-    if (it != g_levelCache.end()) return it->second;
-  }
-  auto ops = std::make_shared<const LevelOperators>(buildLevelOperators(order, coarseIntervals));
-  std::lock_guard lock(g_cacheMutex);
-  return g_levelCache.emplace(key, ops).first->second;
+  static OperatorCache<LevelOperators> cache;
+  return cache.get(order, coarseIntervals, [&] { return buildLevelOperators(order, coarseIntervals); });
 }
 
 std::shared_ptr<const BandedRows> cachedGram(int order, std::size_t intervals) {
-  const auto key = std::make_pair(order, intervals);
-  {
-    std::lock_guard lock(g_cacheMutex);
-    auto it = g_gramCache.find(key);
-    if (it != g_gramCache.end()) return it->second;
-  }
-  auto g = std::make_shared<const BandedRows>(gramMatrix(order, intervals));
-  std::lock_guard lock(g_cacheMutex);
-  return g_gramCache.emplace(key, g).first->second;
+  static OperatorCache<BandedRows> cache;
+  return cache.get(order, intervals, [&] { return gramMatrix(order, intervals); });
 }
 
 } // namespace splinewave::wavelet
