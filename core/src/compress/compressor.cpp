@@ -248,17 +248,19 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
         return double(payloadBytes(settings.coder, quantizeWith(p, rej, b, scale).channels, p.plan.layout)) + overhead <=
                budget;
       };
-      // (a) The oracle decides: the largest kept set (fewest rejections) whose payload fits.
-      if (p.order.size() > 0 && fits(p.order.size(), 1.0)) {
+      // (a) The oracle decides: the largest kept set (fewest rejections) whose payload fits,
+      // at the step of b bits and at a step between b and b − 1 bits.
+      for (double scale : {1.0, std::sqrt(2.0)}) {
+        if (p.order.size() == 0 || !fits(p.order.size(), scale)) continue;
         std::size_t lo2 = 0, hi2 = p.order.size();
-        if (fits(0, 1.0)) hi2 = 0;
+        if (fits(0, scale)) hi2 = 0;
         else
           while (hi2 - lo2 > 1) {
             const std::size_t mid = lo2 + (hi2 - lo2) / 2;
-            if (fits(mid, 1.0)) hi2 = mid;
+            if (fits(mid, scale)) hi2 = mid;
             else lo2 = mid;
           }
-        consider(hi2, b, 1.0);
+        consider(hi2, b, scale);
       }
       // (b) Quantisation decides: keep all, widen the step continuously (a dead-zone quantiser)
       // between b and b − 1 bits.
