@@ -2,6 +2,9 @@
 #pragma once
 // Where tests find sample data and put their output. Both folders come from compile definitions
 // of the test executable (see tests/CMakeLists.txt), never from the working folder.
+#include "splinewave/error.hpp"
+#include "splinewave/io/grid_io.hpp"
+
 #include <filesystem>
 #include <string>
 
@@ -18,6 +21,16 @@ inline std::string testOutputPath(const std::string& name) {
   const std::filesystem::path dir(SPLINEWAVE_TEST_OUTPUT_DIR);
   std::filesystem::create_directories(dir);
   return (dir / name).string();
+}
+
+/// The FileError message io::readGrid(\p path) throws, or "" if it reads fine.
+inline std::string readError(const std::string& path) {
+  try {
+    io::readGrid(path);
+  } catch (const FileError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 } // namespace splinewave::test

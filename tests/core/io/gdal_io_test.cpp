@@ -19,14 +19,7 @@ namespace {
 
 const char* kDem = "terrain/jacksboro_fault_dem.tif";
 
-std::string readError(const std::string& path) {
-  try {
-    io::readGrid(path);
-  } catch (const FileError& e) {
-    return e.what();
-  }
-  return "";
-}
+using splinewave::test::readError;
 
 } // namespace
 

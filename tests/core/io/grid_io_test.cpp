@@ -13,14 +13,7 @@ using splinewave::test::sampleDataPath;
 using splinewave::test::testOutputPath;
 
 namespace {
-std::string readError(const std::string& path) {
-  try {
-    io::readGrid(path);
-  } catch (const FileError& e) {
-    return e.what();
-  }
-  return "";
-}
+using splinewave::test::readError;
 } // namespace
 
 TEST(GridIo, MissingFileIsReportedForEveryFormat) {

@@ -22,14 +22,7 @@ namespace {
 
 const char* kMri = "volume/colin27_t1_1mm.nii.gz";
 
-std::string readError(const std::string& path) {
-  try {
-    io::readGrid(path);
-  } catch (const FileError& e) {
-    return e.what();
-  }
-  return "";
-}
+using splinewave::test::readError;
 
 grid::Grid obliqueVolume(grid::ValueType type, int version) {
   grid::Grid g = grid::Grid::filled({6, 5, 4});

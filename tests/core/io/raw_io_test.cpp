@@ -27,14 +27,7 @@ void writeBytes(const std::string& path, std::size_t count) {
 }
 
 /// The FileError message readGrid throws for \p path ("" if none).
-std::string readError(const std::string& path) {
-  try {
-    io::readGrid(path);
-  } catch (const FileError& e) {
-    return e.what();
-  }
-  return "";
-}
+using splinewave::test::readError;
 
 grid::Grid rampGrid(std::vector<std::size_t> dims, grid::ValueType type) {
   grid::Grid g = grid::Grid::filled(std::move(dims));
