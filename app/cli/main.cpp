@@ -10,7 +10,7 @@
 #include <iostream>
 
 int main(int argc, char** argv) {
-  splinewave::util::tuneAllocator();
+  splinewave::util::tuneAllocator(argv);
   CLI::App app{"splinewave — multiresolution B-spline wavelet compression and reconstruction"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "splinewave 0.1.0");

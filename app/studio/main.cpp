@@ -24,7 +24,7 @@ void printError(const QString& message) {
 } // namespace
 
 int main(int argc, char* argv[]) {
-  splinewave::util::tuneAllocator();
+  splinewave::util::tuneAllocator(argv);
   splinewave::ui::setDefaultSurfaceFormat(); // before QApplication
   QApplication app(argc, argv);
   QApplication::setApplicationName("splinewave-studio");

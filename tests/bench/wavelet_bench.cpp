@@ -70,7 +70,7 @@ void sizes(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_Decompose)->Apply(sizes);
 BENCHMARK(BM_Reconstruct)->Apply(sizes);
 int main(int argc, char** argv) {
-  splinewave::util::tuneAllocator(); // as the splinewave executables do
+  splinewave::util::tuneAllocator(argv); // as the splinewave executables do (re-executes once)
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
