@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "splinewave/codec/coefficient_coder.hpp"
 
+#include "core/codec/codec_test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -331,14 +333,7 @@ TEST(CodecCoefficientCoder, RandomGarbageNeverCrashes) {
 }
 
 TEST(CodecCoefficientCoder, GarbageWithLongCodesNeverCrashes) {
-  SymbolHistogram histogram{};
-  std::uint64_t f0 = 1, f1 = 1;
-  for (auto& count : histogram) {
-    count = f0;
-    const auto next = f0 + f1;
-    f0 = f1;
-    f1 = next;
-  }
+  SymbolHistogram histogram = testing::fibonacciHistogram();
   std::reverse(histogram.begin(), histogram.end()); // codes of every length 1..20, runs longest
   const HuffmanTable table = buildTable(histogram);
   std::mt19937_64 rng(17);

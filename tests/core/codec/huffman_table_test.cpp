@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "splinewave/codec/huffman_table.hpp"
 
+#include "core/codec/codec_test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -94,14 +96,7 @@ TEST(CodecHuffmanTable, BuiltTableIsAsShortAsUnlimitedHuffmanWhenWithinTheLimit)
 }
 
 TEST(CodecHuffmanTable, FibonacciHistogramHoldsTheLengthLimit) {
-  SymbolHistogram histogram{};
-  std::uint64_t a = 1, b = 1;
-  for (auto& count : histogram) {
-    count = a;
-    const auto next = a + b;
-    a = b;
-    b = next;
-  }
+  const SymbolHistogram histogram = testing::fibonacciHistogram();
   const HuffmanTable table = buildTable(histogram);
   int longest = 0;
   for (int s = 0; s < kSymbolCount; ++s) {
@@ -195,14 +190,7 @@ TEST(CodecHuffmanTable, ParseRejectsTruncatedAndHostileBytes) {
 }
 
 TEST(CodecHuffmanTable, DecodesEverySymbolIncludingLongCodes) {
-  SymbolHistogram histogram{};
-  std::uint64_t a = 1, b = 1;
-  for (auto& count : histogram) {
-    count = a;
-    const auto next = a + b;
-    a = b;
-    b = next;
-  }
+  const SymbolHistogram histogram = testing::fibonacciHistogram();
   const HuffmanTable table = buildTable(histogram);
   BitWriter writer;
   for (int s = 0; s < kSymbolCount; ++s) writer.writeBits(table.code(s), table.length(s));
