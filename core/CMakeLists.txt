@@ -3,7 +3,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(GDAL REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(ZLIB REQUIRED)
-find_package(OpenMesh REQUIRED)
+find_package(OpenMesh REQUIRED GLOBAL) # public: TriMesh is in the API
 find_package(Threads REQUIRED)
 
 # Debian's NIFTI CMake config is broken (points at a missing libznz.so.3.0.0): find by hand.
@@ -21,7 +21,7 @@ target_include_directories(splinewave_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
                                            PRIVATE ${SPLINEWAVE_NIFTI_INCLUDE} ${SPLINEWAVE_TET_INCLUDE})
 target_compile_definitions(splinewave_core PRIVATE TETLIBRARY)
 target_link_libraries(splinewave_core
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE GDAL::GDAL ZLIB::ZLIB OpenMeshCore ${SPLINEWAVE_NIFTIIO_LIB} ${SPLINEWAVE_ZNZ_LIB}
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMeshCore
+  PRIVATE GDAL::GDAL ZLIB::ZLIB ${SPLINEWAVE_NIFTIIO_LIB} ${SPLINEWAVE_ZNZ_LIB}
           ${SPLINEWAVE_TET_LIB} Threads::Threads)
 set_target_properties(splinewave_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
