@@ -5,9 +5,17 @@ include(GoogleTest)
 file(GLOB_RECURSE SPLINEWAVE_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
 add_executable(splinewave_core_tests ${SPLINEWAVE_CORE_TESTS})
 target_link_libraries(splinewave_core_tests PRIVATE splinewave_core GTest::gtest GTest::gtest_main)
+# VTK's Python bindings (Debian python3-vtk9) live in the system interpreter, not in a pyenv or
+# virtualenv one that may come first on PATH: export files are read back with VTK's own reader.
+find_program(SPLINEWAVE_VTK_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT SPLINEWAVE_VTK_PYTHON)
+  find_program(SPLINEWAVE_VTK_PYTHON python3 REQUIRED)
+endif()
 target_compile_definitions(splinewave_core_tests PRIVATE
   SPLINEWAVE_SAMPLE_DATA_DIR="${SPLINEWAVE_SAMPLE_DATA_DIR}"
-  SPLINEWAVE_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test_output")
+  SPLINEWAVE_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test_output"
+  SPLINEWAVE_VTK_PYTHON="${SPLINEWAVE_VTK_PYTHON}"
+  SPLINEWAVE_VTK_SUMMARY="${CMAKE_CURRENT_SOURCE_DIR}/export/vtk_summary.py")
 target_include_directories(splinewave_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test_output)
 gtest_discover_tests(splinewave_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#pragma once
+/// \file
+/// Wavefront OBJ export: triangles through OpenMesh's OBJ writer, polylines (isolines,
+/// constraint paths) as `l` records. Points go out in world coordinates (world_transform.hpp);
+/// when the transform mirrors (a north-up GeoTIFF), triangle winding is reversed so normals keep
+/// pointing up. Written atomically (temporary file + rename).
+#include "splinewave/mesh/tri_mesh.hpp"
+#include "splinewave/mesh/world_transform.hpp"
+
+#include <span>
+#include <string>
+
+namespace splinewave::mesh {
+
+/// Writes \p triangles (may be null) and \p lines to \p path. Throws FileError naming the path
+/// when it cannot be written, InvalidArgument when there is nothing to write.
+void writeObj(const std::string& path, const TriMesh* triangles, std::span<const Polyline3> lines,
+              const WorldTransform& transform);
+
+} // namespace splinewave::mesh

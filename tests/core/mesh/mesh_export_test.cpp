@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// OBJ and VTU export: read back by independent readers (OpenMesh's OBJ reader, VTK's
+// vtkXMLUnstructuredGridReader through python3-vtk9) and checked for counts, values,
+// world coordinates and orientation.
+#include <OpenMesh/Core/IO/MeshIO.hh>
+
+#include "core/test_data.hpp"
+#include "splinewave/mesh/obj_writer.hpp"
+#include "splinewave/mesh/vtu_writer.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace splinewave::mesh {
+namespace {
+
+/// A 3×3-sample height field triangulated into 8 counter-clockwise triangles, z = value.
+TriMesh smallTerrain() {
+  TriMesh m;
+  auto value = valueProperty(m);
+  std::vector<OpenMesh::VertexHandle> v;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) {
+      const double f = 100.0 + i + 10.0 * j;
+      v.push_back(m.add_vertex(TriMesh::Point(i, j, f)));
+      m.property(value, v.back()) = f;
+    }
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) {
+      const int a = i + 3 * j;
+      addTriangle(m, v[a], v[a + 1], v[a + 4]);
+      addTriangle(m, v[a], v[a + 4], v[a + 3]);
+    }
+  return m;
+}
+
+/// The unit cube as 2 of its 6 Kuhn tetrahedra (positively oriented), values = x + y + z.
+TetMesh twoTets() {
+  TetMesh t;
+  t.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {1, 1, 1}, {0, 1, 0}};
+  for (const auto& p : t.points) t.values.push_back(p[0] + p[1] + p[2]);
+  t.tets = {{0, 1, 2, 3}, {0, 2, 4, 3}};
+  return t;
+}
+
+nlohmann::json vtkSummary(const std::string& path) {
+  const std::string command = std::string(SPLINEWAVE_VTK_PYTHON) + " " + SPLINEWAVE_VTK_SUMMARY + " '" + path + "'";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return nlohmann::json::object();
+  std::string out;
+  char buffer[4096];
+  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
+  const int rc = pclose(pipe);
+  EXPECT_EQ(rc, 0) << command << " printed: " << out << " (is python3-vtk9 installed? scripts/install_deps.sh)";
+  return nlohmann::json::parse(out, nullptr, false);
+}
+
+grid::Grid northUpGeoGrid() {
+  grid::Grid g = grid::Grid::filled({3, 3});
+  g.geo = grid::GeoReference{{500000.0, 30.0, 0.0, 4000000.0, 0.0, -30.0}, ""};
+  return g;
+}
+
+TEST(MeshExport, WorldTransformUsesPixelCentresAndDetectsMirroring) {
+  const WorldTransform t = WorldTransform::forGrid(northUpGeoGrid());
+  const auto p = t.apply({2.0, 1.0, 123.0});
+  EXPECT_DOUBLE_EQ(p[0], 500000.0 + 2.5 * 30.0);
+  EXPECT_DOUBLE_EQ(p[1], 4000000.0 - 1.5 * 30.0);
+  EXPECT_DOUBLE_EQ(p[2], 123.0);
+  EXPECT_TRUE(t.mirrors());
+
+  grid::Grid volume = grid::Grid::filled({4, 5, 6});
+  volume.spacing = {0.5, 2.0, 3.0};
+  volume.origin = {-90.0, -126.0, -72.0};
+  const WorldTransform v = WorldTransform::forGrid(volume);
+  const auto q = v.apply({1.0, 2.0, 3.0});
+  EXPECT_DOUBLE_EQ(q[0], -89.5);
+  EXPECT_DOUBLE_EQ(q[1], -122.0);
+  EXPECT_DOUBLE_EQ(q[2], -63.0);
+  EXPECT_FALSE(v.mirrors());
+}
+
+TEST(MeshExport, VtuOfTrianglesTetsAndLinesReadsBackInVtk) {
+  const TriMesh terrain = smallTerrain();
+  const TetMesh tets = twoTets();
+  const std::vector<Polyline3> lines = {{{{0.5, 0.5, 0.0}, {1.5, 0.5, 0.0}, {1.0, 1.5, 0.0}}, true, 7.0},
+                                        {{{0.0, 0.0, 0.0}, {1.0, 1.0, 0.0}}, false, 9.0}};
+  const std::string path = test::testOutputPath("export_all.vtu");
+  writeVtu(path, {&terrain, &tets, lines}, WorldTransform{});
+  const nlohmann::json s = vtkSummary(path);
+  ASSERT_TRUE(s.is_object() && s.contains("points")) << s.dump();
+  EXPECT_EQ(s["points"], 9 + 5 + 5);
+  EXPECT_EQ(s["cells"], 8 + 2 + 2);
+  EXPECT_EQ(s["types"]["5"], 8);
+  EXPECT_EQ(s["types"]["10"], 2);
+  EXPECT_EQ(s["types"]["4"], 2);
+  EXPECT_NEAR(s["tet_volume"].get<double>(), 2.0 / 6.0, 1e-12);
+  EXPECT_EQ(s["nonpositive_tets"], 0);
+  EXPECT_DOUBLE_EQ(s["value_min"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(s["value_max"].get<double>(), 122.0);
+  double expectedSum = 0;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) expectedSum += 100.0 + i + 10.0 * j;
+  for (double v : tets.values) expectedSum += v;
+  expectedSum += 3 * 7.0 + 2 * 9.0;
+  EXPECT_NEAR(s["value_sum"].get<double>(), expectedSum, 1e-9);
+}
+
+TEST(MeshExport, MirroringTransformKeepsTetVolumesPositive) {
+  const TetMesh tets = twoTets();
+  WorldTransform mirror;
+  mirror.linear[1][1] = -2.0;
+  const std::string path = test::testOutputPath("export_mirrored.vtu");
+  writeVtu(path, {nullptr, &tets, {}}, mirror);
+  const nlohmann::json s = vtkSummary(path);
+  ASSERT_TRUE(s.contains("tet_volume")) << s.dump();
+  EXPECT_EQ(s["nonpositive_tets"], 0);
+  EXPECT_NEAR(s["tet_volume"].get<double>(), 2.0 * 2.0 / 6.0, 1e-12);
+}
+
+TEST(MeshExport, ObjHasWorldCoordinatesUpwardNormalsAndPolylines) {
+  const TriMesh terrain = smallTerrain();
+  const std::vector<Polyline3> lines = {{{{0.5, 0.5, 105.0}, {1.5, 0.5, 105.0}, {1.0, 1.5, 105.0}}, true, 105.0}};
+  const std::string path = test::testOutputPath("export_terrain.obj");
+  const WorldTransform t = WorldTransform::forGrid(northUpGeoGrid());
+  writeObj(path, &terrain, lines, t);
+
+  TriMesh back;
+  ASSERT_TRUE(OpenMesh::IO::read_mesh(back, path));
+  EXPECT_EQ(back.n_faces(), 8u);
+  back.request_face_normals();
+  back.update_face_normals();
+  for (auto f : back.faces()) EXPECT_GT(back.normal(f)[2], 0.0) << "face " << f.idx() << " points down";
+  const auto p0 = back.point(OpenMesh::VertexHandle(0));
+  EXPECT_NEAR(p0[0], 500015.0, 1e-6);
+  EXPECT_NEAR(p0[1], 3999985.0, 1e-6);
+  EXPECT_NEAR(p0[2], 100.0, 1e-9);
+
+  std::ifstream in(path);
+  std::string line, lastL;
+  int vertexLines = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("v ", 0) == 0) ++vertexLines;
+    if (line.rfind("l ", 0) == 0) lastL = line;
+  }
+  EXPECT_EQ(vertexLines, 9 + 3);
+  EXPECT_EQ(lastL, "l 10 11 12 10"); // closed: back to its first point
+}
+
+TEST(MeshExport, NothingToWriteAndUnwritablePathAreErrors) {
+  EXPECT_THROW(writeVtu(test::testOutputPath("empty.vtu"), {}, WorldTransform{}), InvalidArgument);
+  EXPECT_THROW(writeObj(test::testOutputPath("empty.obj"), nullptr, {}, WorldTransform{}), InvalidArgument);
+  const TriMesh terrain = smallTerrain();
+  try {
+    writeObj("/nonexistent-dir/x.obj", &terrain, {}, WorldTransform{});
+    FAIL() << "no error for an unwritable path";
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent-dir/x.obj"), std::string::npos) << e.what();
+  }
+}
+
+} // namespace
+} // namespace splinewave::mesh
