@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "field_source.hpp"
+
+#include "json_report.hpp"
+
+#include "splinewave/error.hpp"
+#include "splinewave/io/grid_io.hpp"
+#include "splinewave/stream/stream_decoder.hpp"
+#include "splinewave/wavelet/grid_function.hpp"
+
+#include <memory>
+
+namespace splinewave::cli {
+
+namespace {
+
+bool isStreamPath(const std::string& path) {
+  return path.size() >= 4 && path.compare(path.size() - 4, 4, ".swv") == 0;
+}
+
+void checkChannels(const std::string& path, std::size_t channels, std::size_t available) {
+  if (channels > available)
+    throw InvalidArgument("--channels: " + std::to_string(channels) + " requested, " + path + " has " +
+                          std::to_string(available));
+}
+
+} // namespace
+
+FieldSource openFieldSource(const std::string& path, std::size_t channels) {
+  FieldSource s;
+  s.path = path;
+  if (isStreamPath(path)) {
+    auto decoder = std::make_shared<stream::StreamDecoder>();
+    decoder->feed(readFileBytes(path));
+    if (auto st = decoder->finish(); !st.ok)
+      throw FileError(path, st.message + " (byte offset " + std::to_string(st.byteOffset) + ")");
+    s.fromStream = true;
+    s.stepsAvailable = decoder->header().channels.size();
+    checkChannels(path, channels, s.stepsAvailable);
+    s.stepsUsed = channels == 0 ? s.stepsAvailable : channels;
+    s.samples = decoder->grid(s.stepsUsed);
+    s.constraints = decoder->constraints();
+    s.fieldAt = [decoder](std::size_t step) { return decoder->field(step + 1); };
+    return s;
+  }
+  s.samples = io::readGrid(path);
+  auto function = std::make_shared<wavelet::GridFunction>(s.samples);
+  s.stepsAvailable = std::size_t(function->finestLevel()) + 1;
+  checkChannels(path, channels, s.stepsAvailable);
+  s.stepsUsed = channels == 0 ? s.stepsAvailable : channels;
+  s.fieldAt = [function](std::size_t step) { return function->field(int(step)); };
+  return s;
+}
+
+} // namespace splinewave::cli
