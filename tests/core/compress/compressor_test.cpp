@@ -60,21 +60,35 @@ TEST(Compressor, KeepFractionKeepsThatManyCoefficients) {
   EXPECT_LE(nonzero, r.keptCoefficients);
 }
 
-TEST(Compressor, TargetPsnrLandsWithinATenthOfADecibelOnTheDem) {
-  const std::string path = test::sampleDataPath("terrain/jacksboro_fault_dem.tif");
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no DEM";
+/// Target-PSNR mode on a real file: every target met within ±0.1 dB, as measured on the decode.
+void expectPsnrTargetsMet(const std::string& relative, std::initializer_list<double> targets,
+                          OracleMethod oracle = OracleMethod::Greedy) {
+  const std::string path = test::sampleDataPath(relative);
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not present";
   const grid::Grid g = io::readGrid(path);
-  for (double target : {35.0, 42.0, 50.0}) {
+  for (double target : targets) {
     CompressSettings s;
     s.target = TargetKind::Psnr;
     s.targetValue = target;
     s.quantBits = 0;
+    s.oracle = oracle;
     CompressReport r;
     const auto bytes = compressGrid(g, s, &r);
     const double measured = compareGrids(g, stream::decodeGrid(bytes, "test")).psnrDb;
-    EXPECT_NEAR(measured, target, 0.1) << "target " << target;
+    EXPECT_NEAR(measured, target, 0.1) << relative << ", target " << target;
     EXPECT_NEAR(r.psnrDb, measured, 1e-9);
   }
+}
+
+TEST(Compressor, TargetPsnrLandsWithinATenthOfADecibelOnTheDem) {
+  expectPsnrTargetsMet("terrain/jacksboro_fault_dem.tif", {35.0, 42.0, 50.0});
+}
+
+TEST(Compressor, TargetPsnrLandsWithinATenthOfADecibelOnTheMri) {
+  // One target and the magnitude oracle: the greedy oracle's 7.7 M-coefficient run is what
+  // GreedyOracle.GreedyErrorIsAtMostMagnitudeErrorOnFullMri exercises; here the point is the
+  // quantisation-aware landing, and it keeps the test near a minute.
+  expectPsnrTargetsMet("volume/colin27_t1_1mm.nii.gz", {44.0}, OracleMethod::Magnitude);
 }
 
 TEST(Compressor, RateTargetIsMetFromBelowWithinTwoPercent) {

@@ -109,17 +109,20 @@ TEST(GreedyOracle, GreedyErrorIsAtMostMagnitudeErrorAtSameCount) {
   expectGreedyAtMostMagnitude(synthetic({33, 30, 28}, 4, 0.05), "3-D cubic");
 }
 
-TEST(GreedyOracle, GreedyErrorIsAtMostMagnitudeErrorOnRealDem) {
-  const std::string path = splinewave::test::sampleDataPath("terrain/jacksboro_fault_dem.tif");
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not present";
+/// The cubic pyramid of a whole real file, samples normalised to [0, 1].
+wavelet::Pyramid realPyramid(const std::string& path) {
   grid::Grid g = io::readGrid(path);
   grid::fillNoData(g);
   normaliseToUnit(g.values);
   grid::NdArray samples(g.dims);
-  samples.data = g.values;
-  const auto plan = wavelet::planTransform(g.dims, 4);
-  const auto pyr = wavelet::forwardTransform(samples, plan);
-  expectGreedyAtMostMagnitude(pyr, "DEM");
+  samples.data = std::move(g.values);
+  return wavelet::forwardTransform(samples, wavelet::planTransform(samples.dims, 4));
+}
+
+TEST(GreedyOracle, GreedyErrorIsAtMostMagnitudeErrorOnRealDem) {
+  const std::string path = splinewave::test::sampleDataPath("terrain/jacksboro_fault_dem.tif");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not present";
+  expectGreedyAtMostMagnitude(realPyramid(path), "DEM");
 }
 
 TEST(GreedyOracle, GreedyErrorIsAtMostMagnitudeErrorOnMriCrop) {
@@ -141,6 +144,13 @@ TEST(GreedyOracle, GreedyErrorIsAtMostMagnitudeErrorOnMriCrop) {
   const auto plan = wavelet::planTransform(crop, 4);
   const auto pyr = wavelet::forwardTransform(samples, plan);
   expectGreedyAtMostMagnitude(pyr, "MRI crop");
+}
+
+TEST(GreedyOracle, GreedyErrorIsAtMostMagnitudeErrorOnFullMri) {
+  // The whole 181×217×181 head, 7.7 M coefficients: greedy takes ~20–30 s here (one core).
+  const std::string path = splinewave::test::sampleDataPath("volume/colin27_t1_1mm.nii.gz");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not present";
+  expectGreedyAtMostMagnitude(realPyramid(path), "full MRI");
 }
 
 TEST(GreedyOracle, MagnitudeOrderSortsByWeightedMagnitude) {
