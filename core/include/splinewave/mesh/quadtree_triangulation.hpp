@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#pragma once
+/// \file
+/// Crack-free triangulation of the quadtree leaves (paper §4.2 "the leaves of the tree represent
+/// the remaining cells and can be triangulated"). Each leaf becomes the convex polygon of its
+/// corners plus every kept vertex lying on its sides (the corners of finer neighbours — the
+/// would-be T-junctions); that polygon is triangulated without new vertices: a leaf without such
+/// vertices by the better of its two diagonals, otherwise by clipping ears at its true corners
+/// (shortest chord first, never leaving a degenerate remainder). So every interior edge is
+/// shared by exactly two triangles, there are no T-junctions, the boundary is the grid border,
+/// all triangles are counter-clockwise seen from +z in (i, j), and a leaf with k extra boundary
+/// vertices gives k + 2 triangles (total 2V − B − 2).
+#include "splinewave/mesh/lattice_values.hpp"
+#include "splinewave/mesh/quadtree.hpp"
+#include "splinewave/mesh/tri_mesh.hpp"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace splinewave::mesh {
+
+/// A triangle of the lattice: vertices as linear sample indices x + N0 · y, counter-clockwise
+/// in (x, y); \p cell is the leaf it belongs to.
+struct LatticeTriangle {
+  std::int32_t v[3];
+  std::int32_t cell;
+};
+
+/// Triangulates the leaves of \p tree. \p values (optional, same N0 × N1) chooses the diagonal
+/// of plain leaves: the one with the smaller max deviation over the available samples inside
+/// the leaf (multiples of \p stride, see LatticeValues), or, with no sample inside, the one
+/// whose end values differ least; without values the diagonal (x0, y0)–(x1, y1) is used.
+std::vector<LatticeTriangle> triangulateLeaves(const Quadtree& tree, const LatticeValues* values = nullptr,
+                                               std::int32_t stride = 1);
+
+/// How lattice vertices map to mesh points.
+enum class LatticeEmbedding {
+  HeightField, ///< point (x, y, f) with f = component 0; value property f
+  Components3  ///< point (c0, c1, c2) — a parametric surface mapped to 3-D; value property c2
+};
+
+/// Builds the OpenMesh TriMesh of \p triangles: one vertex per used sample in increasing linear
+/// index, then the \p extraPoints (x, y, f) (ids N0 · N1 + k, HeightField only: off-lattice
+/// constraint vertices), faces in order (face i = triangle i). \p sampleOfVertex (optional)
+/// receives each vertex's id. Components3 needs values.components ≥ 3 (InvalidArgument
+/// otherwise).
+TriMesh latticeMesh(const std::vector<LatticeTriangle>& triangles, const LatticeValues& values,
+                    LatticeEmbedding embedding, std::vector<std::int32_t>* sampleOfVertex = nullptr,
+                    const std::vector<std::array<double, 3>>& extraPoints = {});
+
+} // namespace splinewave::mesh
