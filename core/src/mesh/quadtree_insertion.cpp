@@ -113,7 +113,7 @@ void refineToBudget(Quadtree& tree, const LatticeValues& values, std::size_t max
 
 TerrainMesh buildTerrainMesh(Quadtree tree, const LatticeValues& values, std::int32_t stride,
                              const std::vector<constraint::Polyline>& constraints,
-                             const std::vector<std::uint8_t>& noDataMask) {
+                             const std::vector<std::uint8_t>& noDataMask, LatticeEmbedding embedding) {
   const std::size_t lattice = values.n0 * values.n1;
   if (!noDataMask.empty() && noDataMask.size() != lattice)
     throw InvalidArgument("noDataMask must be empty or have N0 · N1 entries");
@@ -121,7 +121,7 @@ TerrainMesh buildTerrainMesh(Quadtree tree, const LatticeValues& values, std::in
   std::vector<std::array<double, 3>> extra;
   std::vector<std::pair<std::int32_t, double>> overrides;
   insertPolylineVertices(tree, constraints, tris, extra, overrides);
-  TerrainMesh out{latticeMesh(tris, values, LatticeEmbedding::HeightField, nullptr, extra), {}, {}, std::move(tree), 0.0, {}};
+  TerrainMesh out{latticeMesh(tris, values, embedding, nullptr, extra), {}, {}, std::move(tree), 0.0, {}};
   std::vector<std::int32_t> ids;
   // vertex ids in the order latticeMesh added them: used lattice samples ascending, then extras
   {

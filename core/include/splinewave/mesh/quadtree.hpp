@@ -27,6 +27,8 @@ struct QuadCell {
 
 class Quadtree {
 public:
+  /// An empty tree (no cells) of a 0 × 0 grid.
+  Quadtree() : m_n0(0), m_n1(0), m_levels(0) {}
   /// Roots of 2^\p levels sample intervals tiling an \p n0 × \p n1 grid (both ≥ 2, levels
   /// 0 … 30). Throws InvalidArgument naming the parameter otherwise.
   Quadtree(std::size_t n0, std::size_t n1, int levels);

@@ -78,11 +78,13 @@ struct TerrainMesh {
   InsertionReport report;
 };
 
-/// Lattice triangles → TerrainMesh (constraint vertices inserted, no-data flags from
-/// \p noDataMask, empty or N0 · N1). Used by meshTerrain and the progressive refiner.
+/// Triangulates the leaves of \p tree → TerrainMesh (constraint vertices inserted, no-data flags
+/// from \p noDataMask, empty or N0 · N1). \p embedding Components3 (a parametric surface) takes
+/// no constraints. Used by meshTerrain, the progressive refiner and parametric surfaces.
 TerrainMesh buildTerrainMesh(Quadtree tree, const LatticeValues& values, std::int32_t stride,
                              const std::vector<constraint::Polyline>& constraints,
-                             const std::vector<std::uint8_t>& noDataMask);
+                             const std::vector<std::uint8_t>& noDataMask,
+                             LatticeEmbedding embedding = LatticeEmbedding::HeightField);
 
 /// One-shot insertion on the samples of a 2-D grid (dims {N0, N1}, both ≥ 2; no-data filled
 /// first). Throws InvalidArgument for another rank, a negative ε, a budget below 2, levels
