@@ -40,6 +40,7 @@ FieldSource openFieldSource(const std::string& path, std::size_t channels) {
     s.stepsUsed = channels == 0 ? s.stepsAvailable : channels;
     s.samples = decoder->grid(s.stepsUsed);
     s.constraints = decoder->constraints();
+    s.plan = decoder->plan();
     s.fieldAt = [decoder](std::size_t step) { return decoder->field(step + 1); };
     return s;
   }
@@ -48,6 +49,7 @@ FieldSource openFieldSource(const std::string& path, std::size_t channels) {
   s.stepsAvailable = std::size_t(function->finestLevel()) + 1;
   checkChannels(path, channels, s.stepsAvailable);
   s.stepsUsed = channels == 0 ? s.stepsAvailable : channels;
+  s.plan = function->plan();
   s.fieldAt = [function](std::size_t step) { return function->field(int(step)); };
   return s;
 }

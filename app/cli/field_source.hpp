@@ -6,6 +6,7 @@
 #include "splinewave/constraint/polyline.hpp"
 #include "splinewave/grid/grid.hpp"
 #include "splinewave/wavelet/bspline_field.hpp"
+#include "splinewave/wavelet/sample_transform.hpp"
 
 #include <functional>
 #include <string>
@@ -23,6 +24,8 @@ struct FieldSource {
   std::size_t stepsAvailable = 0, stepsUsed = 0;
   /// The function after step s = 0 … stepsUsed − 1, in data units.
   std::function<wavelet::BSplineField(std::size_t step)> fieldAt;
+  /// The transform plan (levels, padded sizes) of the function.
+  wavelet::TransformPlan plan;
   /// Constraint polylines carried by the stream (empty for a grid).
   std::vector<constraint::Polyline> constraints;
 };

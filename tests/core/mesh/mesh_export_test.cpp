@@ -61,15 +61,15 @@ nlohmann::json vtkSummary(const std::string& path) {
 
 grid::Grid northUpGeoGrid() {
   grid::Grid g = grid::Grid::filled({3, 3});
-  g.geo = grid::GeoReference{{500000.0, 30.0, 0.0, 4000000.0, 0.0, -30.0}, ""};
+  g.geo = grid::GeoReference{{500000.123, 30.0, 0.0, 4000000.456, 0.0, -30.0}, ""}; // UTM-sized: float would round
   return g;
 }
 
 TEST(MeshExport, WorldTransformUsesPixelCentresAndDetectsMirroring) {
   const WorldTransform t = WorldTransform::forGrid(northUpGeoGrid());
   const auto p = t.apply({2.0, 1.0, 123.0});
-  EXPECT_DOUBLE_EQ(p[0], 500000.0 + 2.5 * 30.0);
-  EXPECT_DOUBLE_EQ(p[1], 4000000.0 - 1.5 * 30.0);
+  EXPECT_DOUBLE_EQ(p[0], 500000.123 + 2.5 * 30.0);
+  EXPECT_DOUBLE_EQ(p[1], 4000000.456 - 1.5 * 30.0);
   EXPECT_DOUBLE_EQ(p[2], 123.0);
   EXPECT_TRUE(t.mirrors());
 
@@ -135,16 +135,20 @@ TEST(MeshExport, ObjHasWorldCoordinatesUpwardNormalsAndPolylines) {
   back.request_face_normals();
   back.update_face_normals();
   for (auto f : back.faces()) EXPECT_GT(back.normal(f)[2], 0.0) << "face " << f.idx() << " points down";
-  const auto p0 = back.point(OpenMesh::VertexHandle(0));
-  EXPECT_NEAR(p0[0], 500015.0, 1e-6);
-  EXPECT_NEAR(p0[1], 3999985.0, 1e-6);
-  EXPECT_NEAR(p0[2], 100.0, 1e-9);
-
+  // OpenMesh's OBJ reader (like its writer) goes through float, so the coordinates are read
+  // from the text: they must survive at UTM magnitude to well below a millimetre.
   std::ifstream in(path);
   std::string line, lastL;
   int vertexLines = 0;
   while (std::getline(in, line)) {
-    if (line.rfind("v ", 0) == 0) ++vertexLines;
+    if (line.rfind("v ", 0) == 0 && vertexLines++ == 0) {
+      std::istringstream v(line.substr(2));
+      double x = 0, y = 0, z = 0;
+      v >> x >> y >> z;
+      EXPECT_NEAR(x, 500015.123, 1e-6);
+      EXPECT_NEAR(y, 3999985.456, 1e-6);
+      EXPECT_NEAR(z, 100.0, 1e-9);
+    }
     if (line.rfind("l ", 0) == 0) lastL = line;
   }
   EXPECT_EQ(vertexLines, 9 + 3);

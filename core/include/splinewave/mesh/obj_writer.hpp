@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #pragma once
 /// \file
-/// Wavefront OBJ export: triangles through OpenMesh's OBJ writer, polylines (isolines,
-/// constraint paths) as `l` records. Points go out in world coordinates (world_transform.hpp);
+/// Wavefront OBJ export: triangles (`f`) and polylines (isolines,
+/// constraint paths) as `l` records. Points go out in world coordinates (world_transform.hpp) at
+/// 15 significant digits (OpenMesh 9.0's own OBJ writer rounds points to float, too coarse for UTM);
 /// when the transform mirrors (a north-up GeoTIFF), triangle winding is reversed so normals keep
 /// pointing up. Written atomically (temporary file + rename).
 #include "splinewave/mesh/tri_mesh.hpp"

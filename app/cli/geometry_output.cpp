@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "geometry_output.hpp"
+
+#include "splinewave/constraint/geojson.hpp"
+#include "splinewave/error.hpp"
+#include "splinewave/mesh/obj_writer.hpp"
+#include "splinewave/mesh/vtu_writer.hpp"
+#include "splinewave/mesh/world_transform.hpp"
+
+#include <cmath>
+
+namespace splinewave::cli {
+
+namespace {
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+} // namespace
+
+std::vector<constraint::Polyline> gatherConstraints(const FieldSource& source, const std::string& geojsonPath,
+                                                    const wavelet::BSplineField& field) {
+  std::vector<constraint::Polyline> all = source.constraints;
+  if (!geojsonPath.empty()) {
+    std::vector<constraint::Polyline> more = constraint::readGeoJsonConstraints(geojsonPath, source.samples);
+    all.insert(all.end(), more.begin(), more.end());
+  }
+  for (auto& p : all) {
+    if (p.values.size() != p.vertexCount()) p.values.assign(p.coords.size() / p.rank, NAN);
+    for (std::size_t v = 0; v < p.values.size(); ++v)
+      if (std::isnan(p.values[v])) p.values[v] = field.value(std::span<const double>(&p.coords[v * p.rank], p.rank));
+  }
+  return all;
+}
+
+void checkGeometryExtension(const std::string& path, bool needsVtu) {
+  if (endsWith(path, ".vtu")) return;
+  if (endsWith(path, ".obj")) {
+    if (needsVtu) throw InvalidArgument("--output " + path + ": tetrahedra need a .vtu file (OBJ holds no volumes)");
+    return;
+  }
+  throw InvalidArgument("--output " + path + ": unknown extension (use .obj or .vtu)");
+}
+
+void writeGeometry(const std::string& path, const FieldSource& source, const mesh::TriMesh* triangles,
+                   const mesh::TetMesh* tetrahedra, std::span<const mesh::Polyline3> lines) {
+  const mesh::WorldTransform transform = mesh::WorldTransform::forGrid(source.samples);
+  checkGeometryExtension(path, tetrahedra != nullptr && tetrahedra->tetCount() > 0);
+  if (endsWith(path, ".vtu")) mesh::writeVtu(path, {triangles, tetrahedra, lines}, transform);
+  else mesh::writeObj(path, triangles, lines, transform);
+}
+
+void removeFaces(mesh::TriMesh& m, const std::vector<std::uint8_t>& faceFlags) {
+  if (std::none_of(faceFlags.begin(), faceFlags.end(), [](std::uint8_t f) { return f != 0; })) return;
+  m.request_face_status();
+  m.request_edge_status();
+  m.request_vertex_status();
+  for (auto f : m.faces())
+    if (faceFlags[std::size_t(f.idx())]) m.delete_face(f, true);
+  m.garbage_collection();
+}
+
+} // namespace splinewave::cli

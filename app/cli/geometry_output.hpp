@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#pragma once
+// Shared pieces of the geometry commands (mesh, iso, region): constraint polylines from the
+// stream and a GeoJSON file, output by extension (.obj / .vtu) in world coordinates, and the
+// true-error report.
+#include "field_source.hpp"
+
+#include "splinewave/mesh/tet_mesh.hpp"
+#include "splinewave/mesh/tri_mesh.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <span>
+#include <string>
+#include <vector>
+
+namespace splinewave::cli {
+
+/// The stream's constraints plus those of \p geojsonPath (if not empty), with NaN vertex values
+/// (a GeoJSON line without elevations) taken from \p field.
+std::vector<constraint::Polyline> gatherConstraints(const FieldSource& source, const std::string& geojsonPath,
+                                                    const wavelet::BSplineField& field);
+
+/// Writes triangles / tetrahedra / polylines to \p path: `.obj` (triangles and polylines only)
+/// or `.vtu`. Throws InvalidArgument naming the option for another extension or content OBJ
+/// cannot hold.
+void writeGeometry(const std::string& path, const FieldSource& source, const mesh::TriMesh* triangles,
+                   const mesh::TetMesh* tetrahedra, std::span<const mesh::Polyline3> lines);
+
+/// Throws InvalidArgument unless \p path ends in .obj or .vtu (checked before any work).
+void checkGeometryExtension(const std::string& path, bool needsVtu);
+
+/// Removes the faces flagged in \p faceFlags (same size as mesh faces) and unused vertices.
+void removeFaces(mesh::TriMesh& mesh, const std::vector<std::uint8_t>& faceFlags);
+
+} // namespace splinewave::cli

@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# splinewave mesh on the sample DEM (as a GeoTIFF and as a compressed .swv): the --json report's
+# keys and true errors (max error ≤ ε), VTU read back by VTK's own reader (counts and values),
+# OBJ face counts, progressive refinement (triangles never fall from one channel to the next),
+# a triangle budget, and clear errors for bad options.
+# Usage: bash mesh_test.sh SPLINEWAVE_BINARY SAMPLE_DATA_DIR OUTPUT_DIR
+set -euo pipefail
+bin=$1
+data=$2
+out=$3/cli_mesh
+here=$(cd "$(dirname "$0")" && pwd)
+rm -rf "$out"
+mkdir -p "$out"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+dem="$data/terrain/jacksboro_fault_dem.tif"
+vtkpy=/usr/bin/python3
+[ -x "$vtkpy" ] || vtkpy=python3
+
+# check REPORT.json [EPSILON] [MAX_TRIANGLES] — keys and error bound; prints "triangles=N".
+check() {
+  python3 - "$@" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+for k in ["vertices", "triangles", "tetrahedra", "max_error", "rms_error", "timings_ms", "dims", "epsilon"]:
+    assert k in j, "missing key %s" % k
+assert j["dims"] == [403, 344], j["dims"]
+assert j["triangles"] > 0 and j["vertices"] > 0 and j["tetrahedra"] == 0
+assert 0 <= j["rms_error"] <= j["max_error"], (j["rms_error"], j["max_error"])
+if len(sys.argv) > 2 and sys.argv[2] != "-":
+    eps = float(sys.argv[2])
+    assert j["max_error"] <= eps * (1 + 1e-9) + 1e-9, "max error %g above epsilon %g" % (j["max_error"], eps)
+if len(sys.argv) > 3:
+    assert j["triangles"] <= int(sys.argv[3]), "budget %s exceeded: %d" % (sys.argv[3], j["triangles"])
+print("triangles=%d" % j["triangles"])
+print("vertices=%d" % j["vertices"])
+PY
+}
+
+# One-shot meshes at two thresholds: the error guarantee holds, a smaller ε needs more triangles.
+"$bin" mesh "$dem" -o "$out/dem10.vtu" --epsilon 10 --json > "$out/dem10.json" || fail "mesh --epsilon 10"
+eval "$(check "$out/dem10.json" 10)"
+t10=$triangles
+v10=$vertices
+"$bin" mesh "$dem" -o "$out/dem2.obj" --epsilon 2 --json > "$out/dem2.json" || fail "mesh --epsilon 2"
+eval "$(check "$out/dem2.json" 2)"
+[ "$triangles" -gt "$t10" ] || fail "epsilon 2 m gives $triangles triangles, not more than 10 m's $t10"
+faces=$(grep -c '^f ' "$out/dem2.obj")
+[ "$faces" -eq "$triangles" ] || fail "OBJ has $faces faces, the report says $triangles"
+
+# The VTU as VTK reads it: counts as reported, values inside the DEM's range (236 … 1076 m).
+"$vtkpy" "$here/../export/vtk_summary.py" "$out/dem10.vtu" > "$out/dem10.vtk.json" || fail "VTK cannot read dem10.vtu"
+python3 - "$out/dem10.vtk.json" "$t10" "$v10" <<'PY' || fail "VTU read back by VTK does not match"
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["types"] == {"5": int(sys.argv[2])}, s["types"]
+assert s["points"] == int(sys.argv[3]), s["points"]
+assert 236 - 1e-6 <= s["value_min"] and s["value_max"] <= 1076 + 1e-6, (s["value_min"], s["value_max"])
+PY
+
+# Progressive on a compressed stream: one step per channel, triangles never fall.
+"$bin" compress "$dem" -o "$out/dem.swv" --keep 0.1 > /dev/null || fail "compress"
+"$bin" mesh "$out/dem.swv" -o "$out/dem_prog.vtu" --epsilon 5 --progressive --json > "$out/prog.json" || fail "mesh --progressive"
+eval "$(check "$out/prog.json" 5)"
+python3 - "$out/prog.json" <<'PY' || fail "progressive steps"
+import json, sys
+j = json.load(open(sys.argv[1]))
+steps = j["steps"]
+assert len(steps) == j["channels_used"] >= 2, steps
+counts = [s["triangles"] for s in steps]
+assert all(a <= b for a, b in zip(counts, counts[1:])), counts
+assert counts[-1] > counts[0], counts
+PY
+
+# A triangle budget.
+"$bin" mesh "$dem" -o "$out/budget.obj" --max-triangles 5000 --json > "$out/budget.json" || fail "mesh --max-triangles"
+eval "$(check "$out/budget.json" - 5000)"
+
+# Bad input: conflicting targets, unknown extension, missing file — clear messages, no output.
+if "$bin" mesh "$dem" -o "$out/x.obj" --epsilon 1 --max-triangles 10 2> "$out/err1.txt"; then fail "conflicting targets accepted"; fi
+grep -q "one of --epsilon" "$out/err1.txt" || fail "message for conflicting targets: $(cat "$out/err1.txt")"
+if "$bin" mesh "$dem" -o "$out/x.stl" 2> "$out/err2.txt"; then fail ".stl accepted"; fi
+grep -q "x.stl" "$out/err2.txt" || fail "message for .stl: $(cat "$out/err2.txt")"
+if "$bin" mesh "$out/missing.tif" -o "$out/x.obj" 2> "$out/err3.txt"; then fail "missing input accepted"; fi
+grep -q "missing.tif" "$out/err3.txt" || fail "message for a missing file: $(cat "$out/err3.txt")"
+[ ! -e "$out/x.obj" ] || fail "a failed run left x.obj behind"
+echo "mesh CLI: OK"
