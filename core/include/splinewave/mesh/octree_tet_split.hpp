@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#pragma once
+/// \file
+/// A conforming tetrahedralization straight from the octree leaves (paper §4.2: "the N-tree
+/// type cell structure enables computation of very fast meshings using look-up tables"), the
+/// fast alternative to TetGen. The tree is first balanced (2:1 across faces, edges and
+/// corners). A leaf with no kept vertex on its boundary besides its corners is cut into the 6
+/// tetrahedra of a Kuhn split reflected by the parity of its position, so that every face
+/// diagonal joins the corners whose in-plane cell indices sum to an even number — which is
+/// exactly the diagonal through the centre of a coarser neighbour's face. A leaf with extra
+/// boundary vertices (a finer neighbour) gets its cube centre as apex; each face carrying extra
+/// vertices is fanned from its face centre, the others take the parity diagonal. All mesh
+/// vertices are samples (leaf and face centres of leaves of size ≥ 2 are integer points), so
+/// every tetrahedron has positive volume, every interior face is shared by exactly two
+/// tetrahedra, and the boundary faces cover exactly the domain border.
+#include "splinewave/mesh/octree.hpp"
+#include "splinewave/mesh/octree_refiner.hpp"
+#include "splinewave/mesh/tet_mesh.hpp"
+
+#include <cstddef>
+
+namespace splinewave::mesh {
+
+/// Splits leaves of \p tree until no two leaves that touch (share a face, an edge or a corner)
+/// differ by more than one level. Returns the number of splits. The tree only grows.
+std::size_t balanceOctree(Octree& tree);
+
+struct OctreeTetSplitReport {
+  std::size_t leaves = 0;            ///< leaves of the balanced tree
+  std::size_t kuhnLeaves = 0;        ///< leaves cut into 6 tetrahedra
+  std::size_t transitionLeaves = 0;  ///< leaves coned from their centre
+  std::size_t balanceSplits = 0;     ///< cells split by balancing
+  std::size_t steinerPoints = 0;     ///< face and cube centres that are not kept vertices
+  double balanceMs = 0, splitMs = 0;
+};
+
+/// Number of tetrahedra octreeTetSplit() would produce for \p tree (balanced on a copy).
+std::size_t octreeTetSplitCount(const Octree& tree);
+
+/// The conforming tetrahedral mesh of \p refiner's tree (balanced on a copy): points in
+/// sample-index coordinates, values = refiner.value() at each point (the current field),
+/// tetrahedra positively oriented. Requires refiner.step() ≥ 0 (else InvalidArgument).
+TetMesh octreeTetSplit(const OctreeRefiner& refiner, OctreeTetSplitReport* report = nullptr);
+
+} // namespace splinewave::mesh

@@ -1,0 +1,240 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Tetrahedra straight from the octree cells (paper §4.2, last paragraph: the N-tree cell
+// structure allows fast meshing by look-up tables instead of qhull): a 2:1-balanced octree,
+// parity-reflected Kuhn cubes and centre-coned transition cubes, conforming by construction.
+#include "splinewave/mesh/octree_tet_split.hpp"
+
+#include "splinewave/error.hpp"
+
+#include <bit>
+#include <chrono>
+#include <limits>
+
+namespace splinewave::mesh {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+using Point = std::array<std::uint32_t, 3>;
+
+/// The boundary vertices of one leaf beyond its corners.
+struct LeafBoundary {
+  bool any = false;
+  bool faceExtra[6] = {};  ///< face 2a + side has a kept edge midpoint or face centre
+};
+
+/// Corner of face (axis a, side) in loop position q (0…3, counter-clockwise in (b, c)) scaled
+/// by h, or the midpoint between q and q + 1 (mid = true).
+Point facePoint(const Point& lo, std::uint32_t h, std::size_t a, int side, int q, bool mid) {
+  static const int loopB[4] = {0, 2, 2, 0}, loopC[4] = {0, 0, 2, 2}; // in units of h/2
+  const std::size_t b = (a + 1) % 3, c = (a + 2) % 3;
+  int ub = loopB[q], uc = loopC[q];
+  if (mid) ub = (ub + loopB[(q + 1) % 4]) / 2, uc = (uc + loopC[(q + 1) % 4]) / 2;
+  Point p = lo;
+  p[a] += side ? h : 0;
+  p[b] += std::uint32_t(ub) * (h / 2);
+  p[c] += std::uint32_t(uc) * (h / 2);
+  return p;
+}
+
+LeafBoundary inspect(const Octree& t, const OctreeNode& n) {
+  LeafBoundary lb;
+  const std::uint32_t h = t.cellSize(n);
+  if (h < 2) return lb;
+  for (std::size_t a = 0; a < 3; ++a)
+    for (int side = 0; side < 2; ++side) {
+      bool extra = false;
+      for (int q = 0; q < 4 && !extra; ++q) {
+        const Point m = facePoint(n.lo, h, a, side, q, true);
+        extra = t.isKept(m[0], m[1], m[2]);
+      }
+      if (!extra) {
+        Point fc = n.lo;
+        fc[a] += side ? h : 0;
+        fc[(a + 1) % 3] += h / 2;
+        fc[(a + 2) % 3] += h / 2;
+        extra = t.isKept(fc[0], fc[1], fc[2]);
+      }
+      lb.faceExtra[2 * a + side] = extra;
+      lb.any = lb.any || extra;
+    }
+  return lb;
+}
+
+/// Calls emit(p0, p1, p2, p3) for every tetrahedron of leaf \p n (any orientation).
+template <class Emit>
+void leafTets(const Octree& t, const OctreeNode& n, const LeafBoundary& lb, Emit&& emit) {
+  const std::uint32_t h = t.cellSize(n);
+  if (!lb.any) {
+    // Kuhn split in coordinates reflected along axis a when the cell index lo_a / h is odd.
+    std::uint32_t flip[3];
+    for (std::size_t a = 0; a < 3; ++a) flip[a] = (n.lo[a] / h) & 1u;
+    auto corner = [&](const std::uint32_t u[3]) {
+      Point p;
+      for (std::size_t a = 0; a < 3; ++a) p[a] = n.lo[a] + ((u[a] ^ flip[a]) ? h : 0);
+      return p;
+    };
+    static const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+    for (const auto& perm : perms) {
+      std::uint32_t u[3] = {0, 0, 0};
+      Point v[4];
+      v[0] = corner(u);
+      for (int s = 0; s < 3; ++s) {
+        u[perm[s]] = 1;
+        v[s + 1] = corner(u);
+      }
+      emit(v[0], v[1], v[2], v[3]);
+    }
+    return;
+  }
+  const Point cc{n.lo[0] + h / 2, n.lo[1] + h / 2, n.lo[2] + h / 2};
+  for (std::size_t a = 0; a < 3; ++a)
+    for (int side = 0; side < 2; ++side) {
+      if (lb.faceExtra[2 * a + side]) {
+        Point loop[8];
+        int len = 0;
+        for (int q = 0; q < 4; ++q) {
+          loop[len++] = facePoint(n.lo, h, a, side, q, false);
+          const Point m = facePoint(n.lo, h, a, side, q, true);
+          if (t.isKept(m[0], m[1], m[2])) loop[len++] = m;
+        }
+        Point fc = n.lo;
+        fc[a] += side ? h : 0;
+        fc[(a + 1) % 3] += h / 2;
+        fc[(a + 2) % 3] += h / 2;
+        for (int q = 0; q < len; ++q) emit(cc, fc, loop[q], loop[(q + 1) % len]);
+      } else {
+        const Point c0 = facePoint(n.lo, h, a, side, 0, false), c1 = facePoint(n.lo, h, a, side, 1, false);
+        const Point c2 = facePoint(n.lo, h, a, side, 2, false), c3 = facePoint(n.lo, h, a, side, 3, false);
+        const std::size_t b = (a + 1) % 3, c = (a + 2) % 3;
+        if (((n.lo[b] / h + n.lo[c] / h) & 1u) == 0) { // diagonal c0–c2 joins the even-sum corners
+          emit(cc, c0, c1, c2);
+          emit(cc, c0, c2, c3);
+        } else {
+          emit(cc, c1, c2, c3);
+          emit(cc, c1, c3, c0);
+        }
+      }
+    }
+}
+
+std::size_t leafTetCount(const Octree& t, const OctreeNode& n, const LeafBoundary& lb) {
+  if (!lb.any) return 6;
+  const std::uint32_t h = t.cellSize(n);
+  std::size_t count = 0;
+  for (std::size_t a = 0; a < 3; ++a)
+    for (int side = 0; side < 2; ++side) {
+      if (!lb.faceExtra[2 * a + side]) {
+        count += 2;
+        continue;
+      }
+      count += 4;
+      for (int q = 0; q < 4; ++q) {
+        const Point m = facePoint(n.lo, h, a, side, q, true);
+        count += t.isKept(m[0], m[1], m[2]) ? 1 : 0;
+      }
+    }
+  return count;
+}
+
+} // namespace
+
+std::size_t balanceOctree(Octree& tree) {
+  std::size_t splits = 0;
+  std::vector<std::size_t> work = tree.leaves();
+  const auto& d = tree.dims();
+  while (!work.empty()) {
+    const std::size_t i = work.back();
+    work.pop_back();
+    if (!tree.node(i).isLeaf()) continue;
+    const OctreeNode n = tree.node(i);
+    if (n.level < 2) continue; // no leaf can be two levels coarser
+    const std::int64_t h = tree.cellSize(n);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (!dx && !dy && !dz) continue;
+          const std::int64_t q[3] = {n.lo[0] + dx * h, n.lo[1] + dy * h, n.lo[2] + dz * h};
+          bool inside = true;
+          for (std::size_t a = 0; a < 3; ++a) inside = inside && q[a] >= 0 && q[a] < std::int64_t(d[a] - 1);
+          if (!inside) continue;
+          const Point p{std::uint32_t(q[0]), std::uint32_t(q[1]), std::uint32_t(q[2])};
+          while (true) {
+            const std::size_t j = tree.leafContaining(p);
+            if (tree.node(j).level + 1 >= n.level) break;
+            tree.split(j);
+            ++splits;
+            const OctreeNode& s = tree.node(j);
+            for (int k = 0; k < std::popcount(unsigned(s.childMask)); ++k) work.push_back(std::size_t(s.firstChild) + std::size_t(k));
+          }
+        }
+  }
+  return splits;
+}
+
+std::size_t octreeTetSplitCount(const Octree& tree) {
+  Octree t = tree;
+  balanceOctree(t);
+  std::size_t count = 0;
+  for (std::size_t i : t.leaves()) count += leafTetCount(t, t.node(i), inspect(t, t.node(i)));
+  return count;
+}
+
+TetMesh octreeTetSplit(const OctreeRefiner& refiner, OctreeTetSplitReport* report) {
+  if (refiner.step() < 0) throw InvalidArgument("octreeTetSplit: the refiner has no field yet (add a level first)");
+  OctreeTetSplitReport rep;
+  auto t0 = Clock::now();
+  Octree t = refiner.tree();
+  rep.balanceSplits = balanceOctree(t);
+  rep.balanceMs = msSince(t0);
+  t0 = Clock::now();
+  const auto& d = t.dims();
+  std::vector<std::uint32_t> id(d[0] * d[1] * d[2], std::numeric_limits<std::uint32_t>::max());
+  TetMesh mesh;
+  mesh.points.reserve(t.keptCount() + t.leafCount() / 8);
+  mesh.values.reserve(mesh.points.capacity());
+  auto vertex = [&](const Point& p) {
+    std::uint32_t& v = id[t.sampleIndex(p[0], p[1], p[2])];
+    if (v == std::numeric_limits<std::uint32_t>::max()) {
+      v = std::uint32_t(mesh.points.size());
+      mesh.points.push_back({double(p[0]), double(p[1]), double(p[2])});
+      mesh.values.push_back(refiner.value(p[0], p[1], p[2]));
+      if (!t.isKept(p[0], p[1], p[2])) ++rep.steinerPoints;
+    }
+    return v;
+  };
+  const auto leaves = t.leaves();
+  mesh.tets.reserve(6 * leaves.size());
+  for (std::size_t i : leaves) {
+    const OctreeNode& n = t.node(i);
+    const LeafBoundary lb = inspect(t, n);
+    ++(lb.any ? rep.transitionLeaves : rep.kuhnLeaves);
+    leafTets(t, n, lb, [&](const Point& a, const Point& b, const Point& c, const Point& e) {
+      // Orientation from the exact integer determinant.
+      std::int64_t m[3][3];
+      for (int k = 0; k < 3; ++k) {
+        m[0][k] = std::int64_t(b[k]) - a[k];
+        m[1][k] = std::int64_t(c[k]) - a[k];
+        m[2][k] = std::int64_t(e[k]) - a[k];
+      }
+      const std::int64_t det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                               m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                               m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+      const std::uint32_t va = vertex(a), vb = vertex(b), vc = vertex(c), ve = vertex(e);
+      if (det > 0)
+        mesh.tets.push_back({va, vb, vc, ve});
+      else
+        mesh.tets.push_back({va, vb, ve, vc});
+    });
+  }
+  rep.leaves = leaves.size();
+  rep.splitMs = msSince(t0);
+  if (report) *report = rep;
+  return mesh;
+}
+
+} // namespace splinewave::mesh
