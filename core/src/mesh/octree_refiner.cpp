@@ -255,6 +255,17 @@ OctreeStepReport OctreeRefiner::refineOneShot(const wavelet::BSplineField& field
     for (int k = 0; k < std::popcount(unsigned(n.childMask)); ++k) work.push_back(std::size_t(n.firstChild) + std::size_t(k));
   }
   report.splits += applyConstraints(1);
+  if (check == OneShotCheck::PiecewiseLinear) {
+    // Split where the tetrahedra of the (balanced) tree miss a sample by more than ε; a
+    // neighbour's refinement can change a leaf's tetrahedra, so check again until none does.
+    const SampleValue value = [this](std::uint32_t x, std::uint32_t y, std::uint32_t z) { return this->value(x, y, z); };
+    while (true) {
+      report.splits += balanceOctree(m_tree);
+      const auto bad = octreeTetSplitErrorLeaves(m_tree, value, report.epsilon);
+      if (bad.empty()) break;
+      for (std::size_t i : bad) report.splits += m_tree.split(i) ? 1 : 0;
+    }
+  }
   finishStep(report, levels(), msSince(t0));
   return report;
 }

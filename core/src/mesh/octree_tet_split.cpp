@@ -6,7 +6,9 @@
 
 #include "splinewave/error.hpp"
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <chrono>
 #include <limits>
 
@@ -174,6 +176,50 @@ std::size_t balanceOctree(Octree& tree) {
         }
   }
   return splits;
+}
+
+std::vector<std::size_t> octreeTetSplitErrorLeaves(const Octree& t, const SampleValue& value, double epsilon,
+                                                   double* maxError) {
+  std::vector<std::size_t> bad;
+  double worstAll = 0;
+  for (std::size_t i : t.leaves()) {
+    const OctreeNode& n = t.node(i);
+    if (t.cellSize(n) < 2) continue; // every sample of a unit cell is a vertex
+    double worst = 0;
+    leafTets(t, n, inspect(t, n), [&](const Point& a, const Point& b, const Point& c, const Point& d) {
+      const std::int64_t e[3][3] = {{std::int64_t(b[0]) - a[0], std::int64_t(b[1]) - a[1], std::int64_t(b[2]) - a[2]},
+                                    {std::int64_t(c[0]) - a[0], std::int64_t(c[1]) - a[1], std::int64_t(c[2]) - a[2]},
+                                    {std::int64_t(d[0]) - a[0], std::int64_t(d[1]) - a[1], std::int64_t(d[2]) - a[2]}};
+      auto det = [](const std::int64_t* u, const std::int64_t* v, const std::int64_t* w) {
+        return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+      };
+      const std::int64_t vol = det(e[0], e[1], e[2]);
+      const double fa = value(a[0], a[1], a[2]), fb = value(b[0], b[1], b[2]), fc = value(c[0], c[1], c[2]),
+                   fd = value(d[0], d[1], d[2]);
+      Point lo, hi;
+      for (std::size_t k = 0; k < 3; ++k) {
+        lo[k] = std::min({a[k], b[k], c[k], d[k]});
+        hi[k] = std::max({a[k], b[k], c[k], d[k]});
+      }
+      for (std::uint32_t z = lo[2]; z <= hi[2]; ++z)
+        for (std::uint32_t y = lo[1]; y <= hi[1]; ++y)
+          for (std::uint32_t x = lo[0]; x <= hi[0]; ++x) {
+            const std::int64_t q[3] = {std::int64_t(x) - a[0], std::int64_t(y) - a[1], std::int64_t(z) - a[2]};
+            // Barycentric numerators (exact integers), same sign as vol inside.
+            std::int64_t l1 = det(q, e[1], e[2]), l2 = det(e[0], q, e[2]), l3 = det(e[0], e[1], q);
+            std::int64_t l0 = vol - l1 - l2 - l3;
+            if (vol < 0) l0 = -l0, l1 = -l1, l2 = -l2, l3 = -l3;
+            if (l0 < 0 || l1 < 0 || l2 < 0 || l3 < 0) continue;
+            const double inv = 1.0 / double(vol < 0 ? -vol : vol);
+            const double lin = (double(l0) * fa + double(l1) * fb + double(l2) * fc + double(l3) * fd) * inv;
+            worst = std::max(worst, std::abs(value(x, y, z) - lin));
+          }
+    });
+    if (worst > epsilon) bad.push_back(i);
+    worstAll = std::max(worstAll, worst);
+  }
+  if (maxError) *maxError = worstAll;
+  return bad;
 }
 
 std::size_t octreeTetSplitCount(const Octree& tree) {

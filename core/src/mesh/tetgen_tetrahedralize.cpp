@@ -43,8 +43,10 @@ TetMesh tetgenTetrahedralize(const std::vector<std::array<double, 3>>& points, c
                              const TetgenOptions& options, TetgenReport* report) {
   if (points.size() != values.size())
     throw InvalidArgument("values: " + std::to_string(values.size()) + " values for " + std::to_string(points.size()) + " points");
-  if (!std::isfinite(options.jitterAmplitude) || options.jitterAmplitude < 0)
-    throw InvalidArgument("jitterAmplitude: must be finite and ≥ 0");
+  if (!std::isfinite(options.amplitude) || options.amplitude < 0)
+    throw InvalidArgument("amplitude: must be finite and ≥ 0, got " + std::to_string(options.amplitude));
+  const bool jitter = options.perturbation == TetgenPerturbation::Jitter;
+  const bool weights = options.perturbation == TetgenPerturbation::Weights;
   TetgenReport rep;
   TetMesh mesh;
   // Merge duplicates (the later value wins).
@@ -68,17 +70,25 @@ TetMesh tetgenTetrahedralize(const std::vector<std::array<double, 3>>& points, c
   in.firstnumber = 0;
   in.numberofpoints = int(mesh.points.size());
   in.pointlist = new REAL[3 * mesh.points.size()];
-  std::vector<std::array<double, 3>> used(options.jitter ? mesh.points.size() : 0);
+  std::vector<std::array<double, 3>> used(jitter ? mesh.points.size() : 0);
   for (std::size_t i = 0; i < mesh.points.size(); ++i)
     for (int k = 0; k < 3; ++k) {
       double c = mesh.points[i][k];
-      if (options.jitter) {
-        c += options.jitterAmplitude * hashUnit(3 * std::uint64_t(i) + std::uint64_t(k));
+      if (jitter) {
+        c += options.amplitude * hashUnit(3 * std::uint64_t(i) + std::uint64_t(k));
         used[i][k] = c;
       }
       in.pointlist[3 * i + std::size_t(k)] = c;
     }
-  char switches[] = "zQ";
+  if (weights) {
+    // "-w" reads the weights from the first point attribute.
+    in.numberofpointattributes = 1;
+    in.pointattributelist = new REAL[mesh.points.size()];
+    for (std::size_t i = 0; i < mesh.points.size(); ++i)
+      in.pointattributelist[i] = options.amplitude * 0.5 * (1.0 + hashUnit(std::uint64_t(i) ^ 0x5bd1e995ull));
+  }
+  char plain[] = "zQ", weighted[] = "zQw";
+  char* switches = weights ? weighted : plain;
   const auto t0 = std::chrono::steady_clock::now();
   try {
     tetrahedralize(switches, &in, &out);
@@ -98,7 +108,7 @@ TetMesh tetgenTetrahedralize(const std::vector<std::array<double, 3>>& points, c
     for (int k = 0; k < 4; ++k) v[std::size_t(k)] = std::uint32_t(out.tetrahedronlist[4 * t + k]);
     const auto& P = mesh.points;
     const double trueDet = orient(P[v[0]], P[v[1]], P[v[2]], P[v[3]]);
-    const double meshedDet = options.jitter ? orient(used[v[0]], used[v[1]], used[v[2]], used[v[3]]) : trueDet;
+    const double meshedDet = jitter ? orient(used[v[0]], used[v[1]], used[v[2]], used[v[3]]) : trueDet;
     // Zero (to rounding) at the true coordinates: a flat tetrahedron from co-planar points.
     double scale = 0;
     for (int k = 1; k < 4; ++k)
@@ -114,6 +124,10 @@ TetMesh tetgenTetrahedralize(const std::vector<std::array<double, 3>>& points, c
     if (trueDet < 0) std::swap(v[2], v[3]);
     mesh.tets.push_back(v);
   }
+  std::vector<std::uint8_t> inTet(mesh.points.size(), 0);
+  for (const auto& t : mesh.tets)
+    for (std::uint32_t v : t) inTet[v] = 1;
+  for (std::uint8_t u : inTet) rep.unusedPoints += u ? 0 : 1;
   if (report) *report = rep;
   return mesh;
 }

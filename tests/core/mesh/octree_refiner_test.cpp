@@ -9,7 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace splinewave::mesh {
 namespace {
@@ -57,6 +59,63 @@ TEST(MeshOctreeRefiner, OneShotBoundsTheTrilinearErrorOfEveryLeafOverAllSamples)
     EXPECT_LE(worst, eps);
     EXPECT_GT(worst, 0.3 * eps) << "refined far more than needed";
   }
+}
+
+/// Independent piecewise-linear error of a tetrahedral mesh against every sample of \p f:
+/// barycentric coordinates in floating point, samples evaluated point by point.
+double meshErrorOverAllSamples(const TetMesh& m, const wavelet::BSplineField& f) {
+  double worst = 0;
+  for (const auto& t : m.tets) {
+    const auto& a = m.points[t[0]];
+    double lo[3], hi[3];
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min({a[k], m.points[t[1]][k], m.points[t[2]][k], m.points[t[3]][k]});
+      hi[k] = std::max({a[k], m.points[t[1]][k], m.points[t[2]][k], m.points[t[3]][k]});
+    }
+    // Solve p − a = Σ λ_i (v_i − a) by Cramer's rule.
+    double e[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) e[i][k] = m.points[t[std::size_t(i + 1)]][k] - a[k];
+    auto det = [](const double* u, const double* v, const double* w) {
+      return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+    };
+    const double vol = det(e[0], e[1], e[2]);
+    for (double z = lo[2]; z <= hi[2]; ++z)
+      for (double y = lo[1]; y <= hi[1]; ++y)
+        for (double x = lo[0]; x <= hi[0]; ++x) {
+          const double q[3] = {x - a[0], y - a[1], z - a[2]};
+          const double l1 = det(q, e[1], e[2]) / vol, l2 = det(e[0], q, e[2]) / vol, l3 = det(e[0], e[1], q) / vol;
+          const double l0 = 1 - l1 - l2 - l3;
+          if (l0 < -1e-12 || l1 < -1e-12 || l2 < -1e-12 || l3 < -1e-12) continue;
+          const double lin = l0 * m.values[t[0]] + l1 * m.values[t[1]] + l2 * m.values[t[2]] + l3 * m.values[t[3]];
+          const double p[3] = {x, y, z};
+          worst = std::max(worst, std::abs(f.value(p) - lin));
+        }
+  }
+  return worst;
+}
+
+TEST(MeshOctreeRefiner, OneShotPiecewiseLinearBoundsTheMeshErrorOverAllSamples) {
+  const auto vol = test::makeVolume(kDims, 3);
+  const auto f = vol.full();
+  bool trilinearAloneMissed = false;
+  for (double eps : {0.5, 2.0, 8.0}) {
+    OctreeRefineSettings s;
+    s.epsilon = eps;
+    OctreeRefiner guaranteed(kDims, 3, s), trilinear(kDims, 3, s);
+    guaranteed.refineOneShot(f, OneShotCheck::PiecewiseLinear);
+    trilinear.refineOneShot(f, OneShotCheck::AllSamples);
+    const TetMesh m = octreeTetSplit(guaranteed);
+    const double err = meshErrorOverAllSamples(m, f);
+    EXPECT_LE(err, eps + 1e-9);
+    EXPECT_GT(err, 0.3 * eps);
+    test::expectConformingBox(m, kDims);
+    const double trilinearErr = meshErrorOverAllSamples(octreeTetSplit(trilinear), f);
+    trilinearAloneMissed = trilinearAloneMissed || trilinearErr > eps;
+    std::printf("eps %.2f: piecewise-linear check %zu vertices, error %.3f; trilinear check %zu vertices, mesh error %.3f\n", eps,
+                m.pointCount(), err, octreeTetSplit(trilinear).pointCount(), trilinearErr);
+  }
+  EXPECT_TRUE(trilinearAloneMissed) << "the trilinear check alone already bounded the mesh error: the test shows nothing";
 }
 
 TEST(MeshOctreeRefiner, OneShotMidpointsChecksTheNineteenNewVertices) {

@@ -105,14 +105,16 @@ inline Conformity checkConformity(const mesh::TetMesh& m, const std::vector<std:
   return c;
 }
 
-/// Expects a conforming mesh of the box [0, N − 1] with positive volumes that fill it.
-inline void expectConformingBox(const mesh::TetMesh& m, const std::vector<std::size_t>& dims, double tolerance = 1e-9) {
+/// Expects a conforming mesh of the box [0, N − 1] with positive volumes that fill it (volume
+/// and border area within \p relativeTolerance, for the rounding of the sums).
+inline void expectConformingBox(const mesh::TetMesh& m, const std::vector<std::size_t>& dims,
+                                double relativeTolerance = 1e-12) {
   const Conformity c = checkConformity(m, dims);
   EXPECT_EQ(c.nonPositive, 0u);
   EXPECT_EQ(c.overShared, 0u);
   EXPECT_EQ(c.boundaryOffBorder, 0u) << "a hanging face inside the domain";
-  EXPECT_NEAR(c.volume, boxVolume(dims), tolerance);
-  EXPECT_NEAR(c.boundaryArea, borderArea(dims), tolerance);
+  EXPECT_NEAR(c.volume, boxVolume(dims), relativeTolerance * boxVolume(dims));
+  EXPECT_NEAR(c.boundaryArea, borderArea(dims), relativeTolerance * borderArea(dims));
 }
 
 /// A refiner after one-shot insertion (all samples checked) on \p field.

@@ -9,9 +9,9 @@
 namespace splinewave::mesh {
 namespace {
 
-TetMesh gridPoints(const std::vector<std::size_t>& d, bool jitter, TetgenReport* rep) {
+TetMesh gridPoints(const std::vector<std::size_t>& d, TetgenPerturbation perturbation, TetgenReport* rep) {
   TetgenOptions o;
-  o.jitter = jitter;
+  o.perturbation = perturbation;
   std::vector<std::array<double, 3>> pts;
   std::vector<double> vals;
   for (std::size_t z = 0; z < d[2]; ++z)
@@ -23,21 +23,24 @@ TetMesh gridPoints(const std::vector<std::size_t>& d, bool jitter, TetgenReport*
   return tetgenTetrahedralize(pts, vals, o, rep);
 }
 
-TEST(MeshTetgenTetrahedralize, ExactGridPointsGiveAConformingMeshOfTheBox) {
+TEST(MeshTetgenTetrahedralize, ExactAndWeightedGridPointsGiveAConformingMeshOfTheBox) {
   const std::vector<std::size_t> d{7, 6, 5};
-  TetgenReport rep;
-  const TetMesh m = gridPoints(d, false, &rep);
-  EXPECT_EQ(m.pointCount(), 7u * 6 * 5);
-  EXPECT_EQ(rep.droppedFlat, 0u);
-  test::expectConformingBox(m, d);
-  for (std::size_t i = 0; i < m.pointCount(); ++i)
-    EXPECT_EQ(m.values[i], m.points[i][0] + 10 * m.points[i][1] + 100 * m.points[i][2]);
+  for (TetgenPerturbation p : {TetgenPerturbation::None, TetgenPerturbation::Weights}) {
+    TetgenReport rep;
+    const TetMesh m = gridPoints(d, p, &rep);
+    EXPECT_EQ(m.pointCount(), 7u * 6 * 5);
+    EXPECT_EQ(rep.droppedFlat, 0u);
+    EXPECT_EQ(rep.unusedPoints, 0u);
+    test::expectConformingBox(m, d);
+    for (std::size_t i = 0; i < m.pointCount(); ++i)
+      EXPECT_EQ(m.values[i], m.points[i][0] + 10 * m.points[i][1] + 100 * m.points[i][2]);
+  }
 }
 
 TEST(MeshTetgenTetrahedralize, JitteredGridDropsFlatSliversAndRestoresTrueCoordinates) {
   const std::vector<std::size_t> d{7, 6, 5};
   TetgenReport rep;
-  const TetMesh m = gridPoints(d, true, &rep);
+  const TetMesh m = gridPoints(d, TetgenPerturbation::Jitter, &rep);
   // The jittered hull is not a box: its flat hull tetrahedra vanish at the true coordinates.
   EXPECT_GT(rep.droppedFlat, 0u);
   EXPECT_EQ(rep.droppedInverted, 0u);
@@ -66,9 +69,7 @@ TEST(MeshTetgenTetrahedralize, OctreeVerticesAndConstraintVerticesAreMeshed) {
   OctreeRefiner r(d, 3, s);
   const auto f = vol.full();
   r.refineOneShot(f);
-  TetgenOptions exact;
-  exact.jitter = false;
-  const TetMesh m = tetgenTetrahedralize(r, exact);
+  const TetMesh m = tetgenTetrahedralize(r); // weighted (the default)
   EXPECT_EQ(m.pointCount(), r.tree().keptCount() + 2);
   std::size_t found = 0;
   for (std::size_t i = 0; i < m.pointCount(); ++i) {
@@ -83,7 +84,7 @@ TEST(MeshTetgenTetrahedralize, OctreeVerticesAndConstraintVerticesAreMeshed) {
     }
   }
   EXPECT_EQ(found, 2u);
-  test::expectConformingBox(m, d, 1e-6);
+  test::expectConformingBox(m, d, 1e-10);
 }
 
 TEST(MeshTetgenTetrahedralize, RejectsTooFewOrBadPoints) {

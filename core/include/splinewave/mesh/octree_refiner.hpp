@@ -49,7 +49,11 @@ struct OctreeRefineSettings {
 /// What one-shot insertion compares with the trilinear interpolant of a cell.
 enum class OneShotCheck {
   Midpoints,  ///< the paper: the cell's 19 new vertices (edge midpoints, face centres, centre)
-  AllSamples  ///< every sample in the cell: the trilinear error of every leaf is ≤ ε
+  AllSamples, ///< every sample in the cell: the trilinear error of every leaf is ≤ ε
+  /// AllSamples, then the tree is balanced and leaves are split until the conforming octree
+  /// split (octree_tet_split.hpp) of the tree is within ε of every sample: the guarantee for
+  /// the mesh octreeTetSplit() returns (already balanced, so it adds no vertex).
+  PiecewiseLinear
 };
 
 /// Counts of one step.

@@ -18,6 +18,8 @@
 #include "splinewave/mesh/tet_mesh.hpp"
 
 #include <cstddef>
+#include <functional>
+#include <vector>
 
 namespace splinewave::mesh {
 
@@ -36,6 +38,17 @@ struct OctreeTetSplitReport {
 
 /// Number of tetrahedra octreeTetSplit() would produce for \p tree (balanced on a copy).
 std::size_t octreeTetSplitCount(const Octree& tree);
+
+/// Value of the function at sample (x, y, z).
+using SampleValue = std::function<double(std::uint32_t, std::uint32_t, std::uint32_t)>;
+
+/// The piecewise-linear error of the split of \p tree, which must be balanced already
+/// (balanceOctree): for every leaf, the largest |value(p) − L(p)| over the samples p in its
+/// closed box, L the linear interpolant of \p value on the leaf's tetrahedra. Returns the
+/// indices of the leaves whose error exceeds \p epsilon; \p maxError (optional) receives the
+/// largest error of all samples.
+std::vector<std::size_t> octreeTetSplitErrorLeaves(const Octree& tree, const SampleValue& value, double epsilon,
+                                                   double* maxError = nullptr);
 
 /// The conforming tetrahedral mesh of \p refiner's tree (balanced on a copy): points in
 /// sample-index coordinates, values = refiner.value() at each point (the current field),

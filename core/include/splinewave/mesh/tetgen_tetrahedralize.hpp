@@ -17,11 +17,19 @@
 
 namespace splinewave::mesh {
 
+/// How co-spherical input (grid points) is made generic for TetGen.
+enum class TetgenPerturbation {
+  None,    ///< exact points: plain Delaunay; conforming, slowest on grids
+  Jitter,  ///< move each point by a deterministic offset of at most amplitude per axis, mesh,
+           ///< restore the true coordinates and drop the tetrahedra that become flat (positive
+           ///< volumes fill the domain, but faces next to a dropped sliver are not matched)
+  Weights  ///< exact coordinates, weighted Delaunay (TetGen "-w") with deterministic weights in
+           ///< [0, amplitude): a regular triangulation, conforming, no flat tetrahedra
+};
+
 struct TetgenOptions {
-  /// Perturb each input point by a deterministic offset of at most jitterAmplitude (sample
-  /// units) per axis before meshing; the output uses the true coordinates.
-  bool jitter = true;
-  double jitterAmplitude = 1e-6;
+  TetgenPerturbation perturbation = TetgenPerturbation::Weights;
+  double amplitude = 1e-6;  ///< sample units (jitter) or squared sample units (weights)
 };
 
 struct TetgenReport {
@@ -29,6 +37,7 @@ struct TetgenReport {
   std::size_t tetgenTets = 0;       ///< tetrahedra TetGen returned
   std::size_t droppedFlat = 0;      ///< zero volume at the true coordinates
   std::size_t droppedInverted = 0;  ///< negative at the true coordinates while positive jittered
+  std::size_t unusedPoints = 0;     ///< input points in no tetrahedron (weights can hide points)
   double tetgenMs = 0;              ///< time inside TetGen
 };
 
