@@ -167,6 +167,36 @@ void splitMri(benchmark::State& state) {
   }
 }
 
+void oneShotMri(benchmark::State& state, mesh::OneShotCheck check) {
+  const Prepared* p = prepared();
+  if (!p) {
+    state.SkipWithError("missing sample data");
+    return;
+  }
+  const auto field = p->decoder->field(p->decoder->channelsDecoded());
+  for (auto _ : state) {
+    mesh::OctreeRefineSettings s;
+    s.epsilon = g_eps;
+    s.relativeEpsilon = true;
+    s.valueRange = p->range;
+    const auto& plan = p->decoder->plan();
+    mesh::OctreeRefiner r(plan.sampleDims, plan.layout.levels, s);
+    const double c0 = cpuMs();
+    const auto rep = r.refineOneShot(field, check);
+    const double refineCpu = cpuMs() - c0;
+    const double c1 = cpuMs();
+    const mesh::TetMesh m = mesh::octreeTetSplit(r);
+    const double splitCpu = cpuMs() - c1;
+    char row[300];
+    std::snprintf(row, sizeof row,
+                  "| one-shot, %s check | ε = %.3g | %zu kept → split %zu points, %zu tetrahedra | refine %.0f ms CPU, split %.0f "
+                  "ms CPU |",
+                  check == mesh::OneShotCheck::PiecewiseLinear ? "piecewise-linear (guaranteed)" : "trilinear all-samples",
+                  rep.epsilon, rep.keptVertices, m.pointCount(), m.tetCount(), refineCpu, splitCpu);
+    g_rows.push_back(row);
+  }
+}
+
 void tetgenGrid(benchmark::State& state, mesh::TetgenPerturbation perturbation) {
   for (auto _ : state) {
     std::vector<std::array<double, 3>> pts;
@@ -219,6 +249,12 @@ int main(int argc, char** argv) {
         ->Iterations(1)
         ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("MriOctreeSplit", splitMri)->Iterations(1)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("MriOneShotTrilinear", oneShotMri, mesh::OneShotCheck::AllSamples)
+      ->Iterations(1)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("MriOneShotPiecewiseLinear", oneShotMri, mesh::OneShotCheck::PiecewiseLinear)
+      ->Iterations(1)
+      ->Unit(benchmark::kMillisecond);
   for (P p : {P::None, P::Jitter, P::Weights})
     benchmark::RegisterBenchmark((std::string("Grid65Tetgen_") + perturbationName(p)).c_str(), tetgenGrid, p)
         ->Iterations(1)

@@ -93,22 +93,50 @@ void leafTets(const Octree& t, const OctreeNode& n, const LeafBoundary& lb, Emit
     }
     return;
   }
-  const Point cc{n.lo[0] + h / 2, n.lo[1] + h / 2, n.lo[2] + h / 2};
+  // Apex: one of the two corners whose cell indices have equal parity — the faces through such
+  // a corner, when they carry no extra vertex, take exactly the diagonal through it — so the
+  // cube is coned from that corner over its three far faces; otherwise the cube centre.
+  Point apex{n.lo[0] + h / 2, n.lo[1] + h / 2, n.lo[2] + h / 2};
+  int apexSides = -1; // bit a: the apex is on the upper side along axis a
+  for (unsigned parity = 0; parity < 2 && apexSides < 0; ++parity) {
+    int sides = 0;
+    bool clean = true;
+    for (std::size_t a = 0; a < 3; ++a) {
+      const int side = int(((n.lo[a] / h) & 1u) != parity);
+      sides |= side << a;
+      clean = clean && !lb.faceExtra[2 * a + std::size_t(side)];
+    }
+    if (clean) apexSides = sides;
+  }
+  if (apexSides >= 0)
+    for (std::size_t a = 0; a < 3; ++a) apex[a] = n.lo[a] + (((apexSides >> a) & 1) ? h : 0);
   for (std::size_t a = 0; a < 3; ++a)
     for (int side = 0; side < 2; ++side) {
+      if (apexSides >= 0 && side == ((apexSides >> a) & 1)) continue; // a face through the apex
+      const Point& cc = apex;
       if (lb.faceExtra[2 * a + side]) {
         Point loop[8];
-        int len = 0;
+        int len = 0, firstMid = -1;
         for (int q = 0; q < 4; ++q) {
           loop[len++] = facePoint(n.lo, h, a, side, q, false);
           const Point m = facePoint(n.lo, h, a, side, q, true);
-          if (t.isKept(m[0], m[1], m[2])) loop[len++] = m;
+          if (!t.isKept(m[0], m[1], m[2])) continue;
+          if (firstMid < 0) firstMid = len;
+          loop[len++] = m;
         }
         Point fc = n.lo;
         fc[a] += side ? h : 0;
         fc[(a + 1) % 3] += h / 2;
         fc[(a + 2) % 3] += h / 2;
-        for (int q = 0; q < len; ++q) emit(cc, fc, loop[q], loop[(q + 1) % len]);
+        if (t.isKept(fc[0], fc[1], fc[2])) {
+          // A finer neighbour: fan from the face centre (its four sub-faces' diagonals).
+          for (int q = 0; q < len; ++q) emit(cc, fc, loop[q], loop[(q + 1) % len]);
+        } else {
+          // Edge midpoints only (same-size neighbour, which sees the same points): fan from
+          // the first midpoint in loop order, a rule both sides apply identically.
+          const int m = firstMid;
+          for (int q = 1; q + 1 < len; ++q) emit(cc, loop[m], loop[(m + q) % len], loop[(m + q + 1) % len]);
+        }
       } else {
         const Point c0 = facePoint(n.lo, h, a, side, 0, false), c1 = facePoint(n.lo, h, a, side, 1, false);
         const Point c2 = facePoint(n.lo, h, a, side, 2, false), c3 = facePoint(n.lo, h, a, side, 3, false);
@@ -125,21 +153,8 @@ void leafTets(const Octree& t, const OctreeNode& n, const LeafBoundary& lb, Emit
 }
 
 std::size_t leafTetCount(const Octree& t, const OctreeNode& n, const LeafBoundary& lb) {
-  if (!lb.any) return 6;
-  const std::uint32_t h = t.cellSize(n);
   std::size_t count = 0;
-  for (std::size_t a = 0; a < 3; ++a)
-    for (int side = 0; side < 2; ++side) {
-      if (!lb.faceExtra[2 * a + side]) {
-        count += 2;
-        continue;
-      }
-      count += 4;
-      for (int q = 0; q < 4; ++q) {
-        const Point m = facePoint(n.lo, h, a, side, q, true);
-        count += t.isKept(m[0], m[1], m[2]) ? 1 : 0;
-      }
-    }
+  leafTets(t, n, lb, [&](const Point&, const Point&, const Point&, const Point&) { ++count; });
   return count;
 }
 

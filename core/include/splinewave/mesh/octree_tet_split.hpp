@@ -8,8 +8,11 @@
 /// tetrahedra of a Kuhn split reflected by the parity of its position, so that every face
 /// diagonal joins the corners whose in-plane cell indices sum to an even number — which is
 /// exactly the diagonal through the centre of a coarser neighbour's face. A leaf with extra
-/// boundary vertices (a finer neighbour) gets its cube centre as apex; each face carrying extra
-/// vertices is fanned from its face centre, the others take the parity diagonal. All mesh
+/// boundary vertices (a finer neighbour) is coned from an apex over its faces, each face
+/// carrying extra vertices fanned from its face centre and the others cut by the parity
+/// diagonal: the apex is one of the two corners whose cell indices have equal parity when the
+/// three faces through it carry no extra vertex (their induced diagonal is then the parity
+/// one), otherwise the cube centre. All mesh
 /// vertices are samples (leaf and face centres of leaves of size ≥ 2 are integer points), so
 /// every tetrahedron has positive volume, every interior face is shared by exactly two
 /// tetrahedra, and the boundary faces cover exactly the domain border.
@@ -30,7 +33,7 @@ std::size_t balanceOctree(Octree& tree);
 struct OctreeTetSplitReport {
   std::size_t leaves = 0;            ///< leaves of the balanced tree
   std::size_t kuhnLeaves = 0;        ///< leaves cut into 6 tetrahedra
-  std::size_t transitionLeaves = 0;  ///< leaves coned from their centre
+  std::size_t transitionLeaves = 0;  ///< leaves coned from a corner or their centre
   std::size_t balanceSplits = 0;     ///< cells split by balancing
   std::size_t steinerPoints = 0;     ///< face and cube centres that are not kept vertices
   double balanceMs = 0, splitMs = 0;
