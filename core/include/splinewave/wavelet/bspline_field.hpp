@@ -27,6 +27,8 @@ public:
   const grid::NdArray& coefficients() const { return m_coefficients; }
   /// n_s per axis.
   std::size_t intervals(std::size_t axis) const { return m_bases[axis].intervals(); }
+  /// du/dx along \p axis: 1 / n_M, the unit-domain length of one sample step.
+  double unitPerSample(std::size_t axis) const { return m_toUnit[axis]; }
 
   /// f(x), x of size rank() in sample-index coordinates (clamped to the domain).
   double value(std::span<const double> x) const;

@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#pragma once
+/// \file
+/// Full-resolution isosurfaces of a 3-D grid (paper §5.2 and its baselines, Figs. 19, 20),
+/// streamed cube by cube without building a tetrahedral mesh: marching tetrahedra on the Kuhn
+/// tetrahedralization of the lattice (mesh::uniformGridTetMesh gives the same tetrahedra), with
+/// B-spline or linear crossings, and marching cubes with linear crossings.
+#include "splinewave/grid/nd_array.hpp"
+#include "splinewave/implicit/indexed_surface.hpp"
+#include "splinewave/implicit/method.hpp"
+#include "splinewave/wavelet/bspline_field.hpp"
+
+namespace splinewave::implicit {
+
+/// The isosurface f = τ of the lattice values \p values (rank 3, dims {nx, ny, nz} ≥ 2, x fastest;
+/// point (i, j, k) at sample-index coordinates (i, j, k)). Vertices are classified interior when
+/// value > τ. One vertex per crossed lattice edge, shared by all its triangles; normals (right-
+/// hand rule) point toward decreasing f.
+/// - Method::BSpline: marching tetrahedra, 6 Kuhn tetrahedra per cube (19 edges), crossings on
+///   \p field (rank 3; must be the function the values sample — the interpolating spline of the
+///   grid from wavelet::forwardTransform + fieldAtLevel at the finest level equals the samples at
+///   the lattice points, for a coarser level pass latticeValues(field, dims)) by the edge
+///   polynomial search of LatticeEdgeSpline.
+/// - Method::Linear: the same marching tetrahedra with linear interpolation (\p field unused).
+/// - Method::MarchingCubes: marching cubes (12 axis edges, marchingCubesTable()), linear.
+/// Memory: the output plus two slabs of edge→vertex indices (7 · nx · ny each).
+/// Throws InvalidArgument for a wrong rank or dims, or BSpline without a rank-3 field.
+IndexedSurface gridIsosurface(const grid::NdArray& values, const wavelet::BSplineField* field, double tau,
+                              Method method = Method::BSpline);
+
+/// \p field's values at the lattice points (i, j, k), 0 ≤ i < dims[0] …: the vertex values a
+/// coarser-level field gives the lattice (separable evaluation).
+grid::NdArray latticeValues(const wavelet::BSplineField& field, const std::vector<std::size_t>& dims);
+
+} // namespace splinewave::implicit

@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Full-resolution isosurfaces (paper §5.2): accuracy of the B-spline crossings against marching
+// cubes on an analytic sphere, orientation, watertightness, agreement with the TetMesh path.
+#include "splinewave/implicit/grid_isosurface.hpp"
+
+#include "analytic_field.hpp"
+#include "splinewave/error.hpp"
+#include "splinewave/implicit/marching_tetrahedra.hpp"
+#include "splinewave/mesh/uniform_grid_mesh.hpp"
+#include "surface_checks.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace splinewave::implicit {
+namespace {
+
+double rmsRadiusError(const IndexedSurface& s, const test::GaussianField& g, double tau) {
+  double sum = 0.0;
+  for (const auto& p : s.points) {
+    const double e = g.distance(p.data()) - g.radius(tau);
+    sum += e * e;
+  }
+  return std::sqrt(sum / double(s.points.size()));
+}
+
+class SphereField : public ::testing::Test {
+protected:
+  static void SetUpTestSuite() { g = new test::GaussianField(test::gaussianField({64, 64, 64}, {31.4, 32.3, 30.8}, 11.0)); }
+  static void TearDownTestSuite() { delete g; }
+  static test::GaussianField* g;
+};
+test::GaussianField* SphereField::g = nullptr;
+
+TEST_F(SphereField, BSplineVerticesAreAHundredTimesCloserThanMarchingCubes) {
+  const double tau = 0.4;
+  const IndexedSurface spline = gridIsosurface(g->samples, &g->field, tau, Method::BSpline);
+  const IndexedSurface linear = gridIsosurface(g->samples, nullptr, tau, Method::Linear);
+  const IndexedSurface mc = gridIsosurface(g->samples, nullptr, tau, Method::MarchingCubes);
+  const double eSpline = rmsRadiusError(spline, *g, tau), eLinear = rmsRadiusError(linear, *g, tau),
+               eMc = rmsRadiusError(mc, *g, tau);
+  std::printf("isosurface RMS vertex error: bspline %.3g, linear MT %.3g, MC %.3g; triangles %zu / %zu / %zu\n",
+              eSpline, eLinear, eMc, spline.triangles.size(), linear.triangles.size(), mc.triangles.size());
+  EXPECT_GT(eMc, 1e-4);
+  EXPECT_LT(eSpline * 100.0, eMc);
+  EXPECT_LT(eSpline * 100.0, eLinear);
+  // Same topology for the two marching-tetrahedra variants (same edges crossed).
+  EXPECT_EQ(spline.points.size(), linear.points.size());
+  EXPECT_EQ(spline.triangles.size(), linear.triangles.size());
+}
+
+TEST_F(SphereField, SurfacesAreClosedAndNormalsPointTowardDecreasingF) {
+  const double tau = 0.55;
+  for (Method m : {Method::BSpline, Method::Linear, Method::MarchingCubes}) {
+    const IndexedSurface s = gridIsosurface(g->samples, &g->field, tau, m);
+    EXPECT_EQ(test::unmatchedEdges(s), 0u) << methodName(m);
+    // f decreases away from the center: −∇f points outward.
+    const auto& c = g->center;
+    const double along = test::fractionAlong(s, [&](const std::array<double, 3>& p) {
+      return std::array<double, 3>{p[0] - c[0], p[1] - c[1], p[2] - c[2]};
+    });
+    EXPECT_EQ(along, 1.0) << methodName(m);
+  }
+}
+
+TEST(GridIsosurface, LatticePathEqualsMarchingTetrahedraOnTheKuhnMesh) {
+  const auto g = test::gaussianField({14, 12, 13}, {6.3, 5.8, 6.1}, 3.0);
+  const mesh::TetMesh tets = mesh::uniformGridTetMesh(g.samples.dims, g.samples.data);
+  for (Method m : {Method::BSpline, Method::Linear}) {
+    const IndexedSurface fast = gridIsosurface(g.samples, &g.field, 0.45, m);
+    const IndexedSurface slow = marchingTetrahedra(tets, &g.field, 0.45, m);
+    ASSERT_EQ(fast.points.size(), slow.points.size());
+    ASSERT_EQ(fast.triangles.size(), slow.triangles.size());
+    // Every vertex of one has a vertex of the other within 1e-9 (nearest neighbour, brute force).
+    double worst = 0.0;
+    for (const auto& p : fast.points) {
+      double best = 1e300;
+      for (const auto& q : slow.points)
+        best = std::min(best, std::max({std::abs(p[0] - q[0]), std::abs(p[1] - q[1]), std::abs(p[2] - q[2])}));
+      worst = std::max(worst, best);
+    }
+    EXPECT_LT(worst, 1e-9) << methodName(m);
+  }
+}
+
+TEST(GridIsosurface, RejectsWrongInput) {
+  grid::NdArray flat({4, 4}, 0.0);
+  EXPECT_THROW(gridIsosurface(flat, nullptr, 0.5, Method::Linear), InvalidArgument);
+  grid::NdArray cube({3, 3, 3}, 0.0);
+  EXPECT_THROW(gridIsosurface(cube, nullptr, 0.5, Method::BSpline), InvalidArgument);
+  EXPECT_TRUE(gridIsosurface(cube, nullptr, 0.5, Method::MarchingCubes).triangles.empty());
+}
+
+} // namespace
+} // namespace splinewave::implicit
