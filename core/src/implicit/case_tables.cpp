@@ -6,6 +6,7 @@
 
 #include "splinewave/mesh/uniform_grid_mesh.hpp"
 
+#include <algorithm>
 #include <cassert>
 
 namespace splinewave::implicit {
@@ -83,6 +84,33 @@ void appendFan(const std::vector<int>& polygon, std::vector<std::array<std::uint
     out.push_back({std::uint8_t(polygon[0]), std::uint8_t(polygon[i]), std::uint8_t(polygon[i + 1])});
 }
 
+/// Whether cube edges \p e and \p f lie on one face of the cube (all four ends share a coordinate).
+bool onCommonFace(int e, int f) {
+  const auto& edges = cubeEdges();
+  const int c[4] = {edges[std::size_t(e)].from, edges[std::size_t(e)].to, edges[std::size_t(f)].from, edges[std::size_t(f)].to};
+  for (int axis = 0; axis < 3; ++axis) {
+    const int bit = (c[0] >> axis) & 1;
+    if (((c[1] >> axis) & 1) == bit && ((c[2] >> axis) & 1) == bit && ((c[3] >> axis) & 1) == bit) return true;
+  }
+  return false;
+}
+
+/// Fan-triangulates a marching-cubes loop from the first start whose diagonals all cross the
+/// cube's inside: a diagonal between two crossings of one face would lie in that face, and the
+/// neighbour across an ambiguous face may draw the same one — an edge of four triangles.
+void appendCubeLoop(std::vector<int> loop, std::vector<std::array<std::uint8_t, 3>>& out) {
+  const std::size_t n = loop.size();
+  for (std::size_t start = 0; start < n; ++start) {
+    bool clean = true;
+    for (std::size_t i = 2; i + 1 < n && clean; ++i) clean = !onCommonFace(loop[start], loop[(start + i) % n]);
+    if (clean) {
+      std::rotate(loop.begin(), loop.begin() + std::ptrdiff_t(start), loop.end());
+      break;
+    }
+  }
+  appendFan(loop, out);
+}
+
 Cell cubeCell() {
   Cell cell;
   for (int c = 0; c < 8; ++c) cell.corners.push_back({double(c & 1), double((c >> 1) & 1), double((c >> 2) & 1)});
@@ -149,47 +177,52 @@ const CubeCaseTable& marchingCubesTable() {
     CubeCaseTable t;
     for (unsigned bits = 0; bits < 256; ++bits) {
       t.offset[bits] = std::uint32_t(t.triangles.size());
-      // Adjacency between crossed edges through the face segments.
-      std::array<std::vector<int>, 12> adjacent;
+      // Directed face segments: seen from outside the cube, the interior corners of a face lie
+      // to the right of its segments; then the segments close head to tail into loops whose
+      // right-hand normals point out of the interior (toward decreasing f).
+      std::array<int, 12> next;
+      next.fill(-1);
       for (const auto& face : faces) {
+        Vec centre{0, 0, 0};
+        for (int i = 0; i < 4; ++i)
+          for (int k = 0; k < 3; ++k) centre[std::size_t(k)] += 0.25 * cell.corners[std::size_t(face[i])][std::size_t(k)];
+        const Vec outward = sub(centre, {0.5, 0.5, 0.5});
         int crossed[4], n = 0;
         for (int i = 0; i < 4; ++i) {
           const int a = face[i], b = face[(i + 1) % 4];
           crossed[i] = (((bits >> a) ^ (bits >> b)) & 1u) ? cubeEdgeId(a, b) : -1;
           n += crossed[i] >= 0;
         }
-        auto link = [&](int e, int f) {
-          adjacent[std::size_t(e)].push_back(f);
-          adjacent[std::size_t(f)].push_back(e);
+        auto link = [&](int e, int f, int interiorCorner) {
+          const Vec me = cell.midpoint(e), mf = cell.midpoint(f);
+          const Vec side = cross(sub(mf, me), sub(cell.corners[std::size_t(interiorCorner)], me));
+          if (dot(outward, side) > 0.0) std::swap(e, f);
+          assert(next[std::size_t(e)] < 0);
+          next[std::size_t(e)] = f;
         };
         if (n == 2) {
-          int e[2], m = 0;
-          for (int i = 0; i < 4; ++i)
+          int e[2], m = 0, interiorCorner = -1;
+          for (int i = 0; i < 4; ++i) {
             if (crossed[i] >= 0) e[m++] = crossed[i];
-          link(e[0], e[1]);
+            if ((bits >> face[i]) & 1u) interiorCorner = face[i];
+          }
+          link(e[0], e[1], interiorCorner);
         } else if (n == 4) {
           // Ambiguous face: cut off each interior corner by the segment between its two edges.
           for (int i = 0; i < 4; ++i)
-            if ((bits >> face[i]) & 1u) link(crossed[(i + 3) % 4], crossed[i]);
+            if ((bits >> face[i]) & 1u) link(crossed[(i + 3) % 4], crossed[i], face[i]);
         }
       }
       std::array<bool, 12> seen{};
       for (int start = 0; start < 12; ++start) {
-        if (seen[std::size_t(start)] || adjacent[std::size_t(start)].empty()) continue;
-        assert(adjacent[std::size_t(start)].size() == 2);
-        std::vector<int> loop{start};
-        seen[std::size_t(start)] = true;
-        int prev = start, at = adjacent[std::size_t(start)][0];
-        while (at != start) {
+        if (seen[std::size_t(start)] || next[std::size_t(start)] < 0) continue;
+        std::vector<int> loop;
+        for (int at = start; !seen[std::size_t(at)]; at = next[std::size_t(at)]) {
+          assert(next[std::size_t(at)] >= 0);
           loop.push_back(at);
           seen[std::size_t(at)] = true;
-          const auto& adj = adjacent[std::size_t(at)];
-          const int next = adj[0] == prev ? adj[1] : adj[0];
-          prev = at;
-          at = next;
         }
-        cell.orient(loop, bits);
-        appendFan(loop, t.triangles);
+        appendCubeLoop(loop, t.triangles);
       }
     }
     t.offset[256] = std::uint32_t(t.triangles.size());

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <set>
 
@@ -65,15 +66,40 @@ TEST(CaseTables, MarchingCubesCountsMatchTheClassicCases) {
   EXPECT_GT(total, 0u);
 }
 
+TEST(CaseTables, MarchingCubesDrawsOnEachFaceOnlyItsSegments) {
+  // On every face the triangles' edges lying in that face are exactly the face's segments (one
+  // per 2 crossed face edges), so the neighbour across the face sees the same curve.
+  const int faces[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
+  const CubeCaseTable& t = marchingCubesTable();
+  for (unsigned bits = 0; bits < 256; ++bits)
+    for (const auto& face : faces) {
+      auto onFace = [&](int e) {
+        const auto& edge = cubeEdges()[std::size_t(e)];
+        return std::count(face, face + 4, edge.from) && std::count(face, face + 4, edge.to);
+      };
+      std::set<std::pair<int, int>> segments;
+      for (auto q = t.offset[bits]; q < t.offset[bits + 1]; ++q)
+        for (int k = 0; k < 3; ++k) {
+          const int a = t.triangles[q][std::size_t(k)], b = t.triangles[q][std::size_t((k + 1) % 3)];
+          if (onFace(a) && onFace(b)) segments.insert({std::min(a, b), std::max(a, b)});
+        }
+      int crossed = 0;
+      for (int i = 0; i < 4; ++i) crossed += ((bits >> face[i]) ^ (bits >> face[(i + 1) % 4])) & 1u;
+      EXPECT_EQ(int(segments.size()) * 2, crossed) << "case " << bits;
+    }
+}
+
 TEST(CaseTables, RandomFieldsGiveClosedSurfacesWithBothTables) {
-  // Random values inside, a constant low value on the border: every surface is closed.
+  // Random near-binary values inside (every one of the 256 cube cases occurs many times), a
+  // constant low value on the border: every surface must be closed and consistently oriented.
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (int trial = 0; trial < 5; ++trial) {
-    grid::NdArray v({9, 8, 7}, 0.0);
-    for (std::size_t k = 1; k + 1 < 7; ++k)
-      for (std::size_t j = 1; j + 1 < 8; ++j)
-        for (std::size_t i = 1; i + 1 < 9; ++i) v.data[i + 9 * (j + 8 * k)] = u(rng);
+  for (int trial = 0; trial < 6; ++trial) {
+    const std::size_t n = 14;
+    grid::NdArray v({n, n, n}, 0.0);
+    for (std::size_t k = 1; k + 1 < n; ++k)
+      for (std::size_t j = 1; j + 1 < n; ++j)
+        for (std::size_t i = 1; i + 1 < n; ++i) v.data[i + n * (j + n * k)] = (u(rng) < 0.5 ? 0.0 : 0.7) + 0.3 * u(rng);
     for (Method m : {Method::MarchingCubes, Method::Linear}) {
       const IndexedSurface s = gridIsosurface(v, nullptr, 0.5, m);
       ASSERT_FALSE(s.triangles.empty());
