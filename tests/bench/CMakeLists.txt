@@ -7,3 +7,7 @@ foreach(src ${SPLINEWAVE_BENCH_SOURCES})
   target_link_libraries(${name} PRIVATE splinewave_core benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE SPLINEWAVE_SAMPLE_DATA_DIR="${SPLINEWAVE_SAMPLE_DATA_DIR}")
 endforeach()
+# The terrain benchmark compares against OpenMesh's quadric decimater (OpenMesh Tools library).
+if(TARGET terrain_mesh_bench AND TARGET OpenMeshTools)
+  target_link_libraries(terrain_mesh_bench PRIVATE OpenMeshTools)
+endif()

@@ -2,6 +2,7 @@
 #pragma once
 // Topology checks shared by the 2-D point-insertion tests: a crack-free, oriented triangulation
 // of the whole N0 × N1 parameter rectangle (OpenMesh's own topology queries).
+#include "../test_data.hpp"
 #include "splinewave/mesh/tri_mesh.hpp"
 
 #include <gtest/gtest.h>
@@ -10,6 +11,12 @@
 #include <functional>
 
 namespace splinewave::mesh::test {
+
+/// The real DEM (403 × 344 int16 metres), read once.
+inline const grid::Grid& dem() {
+  static const grid::Grid g = io::readGrid(splinewave::test::sampleDataPath("terrain/jacksboro_fault_dem.tif"));
+  return g;
+}
 
 /// (x, y) in parameter space of vertex v (the point itself for a height field).
 using ParamOf = std::function<std::array<double, 2>(OpenMesh::VertexHandle)>;

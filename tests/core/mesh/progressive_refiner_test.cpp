@@ -3,7 +3,6 @@
 // mesh is crack-free, the tree only grows, and the final mesh is within ε0 of the decoded function.
 #include "splinewave/mesh/progressive_refiner.hpp"
 
-#include "../test_data.hpp"
 #include "mesh_test_support.hpp"
 #include "splinewave/compress/compressor.hpp"
 #include "splinewave/error.hpp"
@@ -18,13 +17,8 @@
 namespace splinewave::mesh {
 namespace {
 
-const grid::Grid& dem() {
-  static const grid::Grid g = io::readGrid(splinewave::test::sampleDataPath("terrain/jacksboro_fault_dem.tif"));
-  return g;
-}
-
 TEST(MeshProgressiveRefiner, DemStreamRefinesChannelByChannelAndNeverShrinks) {
-  const grid::Grid& g = dem();
+  const grid::Grid& g = test::dem();
   const auto bytes = compress::compressGrid(g, compress::CompressSettings{});
   stream::StreamDecoder decoder;
   ASSERT_TRUE(decoder.feed(bytes));

@@ -3,7 +3,6 @@
 // sample (the guarantee), measured independently by verticalError.
 #include "splinewave/mesh/quadtree_insertion.hpp"
 
-#include "../test_data.hpp"
 #include "mesh_test_support.hpp"
 #include "splinewave/error.hpp"
 #include "splinewave/mesh/mesh_error.hpp"
@@ -14,13 +13,8 @@
 namespace splinewave::mesh {
 namespace {
 
-const grid::Grid& dem() {
-  static const grid::Grid g = io::readGrid(splinewave::test::sampleDataPath("terrain/jacksboro_fault_dem.tif"));
-  return g;
-}
-
 TEST(MeshQuadtreeInsertion, DemMeshesAreCrackFreeAndWithinEpsilonOfEverySample) {
-  const grid::Grid& g = dem();
+  const grid::Grid& g = test::dem();
   const std::size_t n0 = g.dims[0], n1 = g.dims[1];
   std::size_t previous = std::size_t(-1);
   for (double eps : {1.0, 2.0, 5.0, 20.0}) {
@@ -46,7 +40,7 @@ TEST(MeshQuadtreeInsertion, DemMeshesAreCrackFreeAndWithinEpsilonOfEverySample) 
 
 TEST(MeshQuadtreeInsertion, PaperTestAloneDoesNotGuaranteeTheError) {
   // the reason for the repair pass: the midpoint test of §4.2 misses samples between midpoints
-  const grid::Grid& g = dem();
+  const grid::Grid& g = test::dem();
   InsertionSettings s;
   s.epsilon = 5.0;
   s.splitTest = SplitTest::NextLevelVertices;
@@ -60,7 +54,7 @@ TEST(MeshQuadtreeInsertion, PaperTestAloneDoesNotGuaranteeTheError) {
 }
 
 TEST(MeshQuadtreeInsertion, OneShotOnTheCompleteFunctionMatchesItsSamples) {
-  const grid::Grid& g = dem();
+  const grid::Grid& g = test::dem();
   const wavelet::GridFunction f(g);
   InsertionSettings s;
   s.epsilon = 2.0;
@@ -71,7 +65,7 @@ TEST(MeshQuadtreeInsertion, OneShotOnTheCompleteFunctionMatchesItsSamples) {
 }
 
 TEST(MeshQuadtreeInsertion, RelativeEpsilonIsAFractionOfTheRange) {
-  const grid::Grid& g = dem();
+  const grid::Grid& g = test::dem();
   InsertionSettings s;
   s.target = ErrorTarget::RelativeToRange;
   s.epsilon = 0.01;
@@ -82,7 +76,7 @@ TEST(MeshQuadtreeInsertion, RelativeEpsilonIsAFractionOfTheRange) {
 }
 
 TEST(MeshQuadtreeInsertion, TriangleBudgetIsMetAndRefinesWorstFirst) {
-  const grid::Grid& g = dem();
+  const grid::Grid& g = test::dem();
   double previousError = 1e300;
   for (std::size_t budget : {2000u, 10000u, 50000u}) {
     InsertionSettings s;
