@@ -61,36 +61,13 @@ double cellSampleError(const Quadtree& tree, std::int32_t c, const ErrorModel& m
 
 double triangleError(const std::int32_t vtx[3], const ErrorModel& model) {
   const LatticeValues& v = *model.values;
-  const std::int64_t n0 = std::int64_t(v.n0);
-  std::int64_t px[3], py[3];
-  for (int a = 0; a < 3; ++a) {
-    px[a] = vtx[a] % n0;
-    py[a] = vtx[a] / n0;
-  }
-  std::int64_t area = (px[1] - px[0]) * (py[2] - py[0]) - (px[2] - px[0]) * (py[1] - py[0]);
-  if (area == 0) return 0.0;
-  const double sign = area > 0 ? 1.0 : -1.0;
-  const double invArea = 1.0 / double(area);
-  const std::int32_t xmin = std::int32_t(std::min({px[0], px[1], px[2]}));
-  const std::int32_t xmax = std::int32_t(std::max({px[0], px[1], px[2]}));
-  const std::int32_t ymin = std::int32_t(std::min({py[0], py[1], py[2]}));
-  const std::int32_t ymax = std::int32_t(std::max({py[0], py[1], py[2]}));
   double worst = 0.0;
   for (std::size_t k = 0; k < v.components; ++k) {
     const double f0 = v.atIndex(k, std::size_t(vtx[0])), f1 = v.atIndex(k, std::size_t(vtx[1]));
     const double f2 = v.atIndex(k, std::size_t(vtx[2]));
     double dev = 0.0;
-    forAvailable(ymin, ymax, model.stride, [&](std::int32_t y) {
-      const double* row = &v.values[v.n0 * (std::size_t(y) + v.n1 * k)];
-      forAvailable(xmin, xmax, model.stride, [&](std::int32_t x) {
-        // edge functions (exact integers): sample inside or on the triangle
-        const std::int64_t e0 = (px[2] - px[1]) * (y - py[1]) - (py[2] - py[1]) * (x - px[1]);
-        const std::int64_t e1 = (px[0] - px[2]) * (y - py[2]) - (py[0] - py[2]) * (x - px[2]);
-        const std::int64_t e2 = (px[1] - px[0]) * (y - py[0]) - (py[1] - py[0]) * (x - px[0]);
-        if (sign * double(e0) < 0 || sign * double(e1) < 0 || sign * double(e2) < 0) return;
-        const double g = (double(e0) * f0 + double(e1) * f1 + double(e2) * f2) * invArea;
-        dev = std::max(dev, std::abs(row[x] - g));
-      });
+    forEachSampleInTriangle(vtx, v.n0, model.stride, [&](std::int32_t x, std::int32_t y, double e0, double e1, double e2, double area) {
+      dev = std::max(dev, std::abs(v.at(k, std::size_t(x), std::size_t(y)) - (e0 * f0 + e1 * f1 + e2 * f2) / area));
     });
     worst = std::max(worst, dev * model.weight[k]);
   }
