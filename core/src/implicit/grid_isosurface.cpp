@@ -45,16 +45,18 @@ IndexedSurface gridIsosurface(const grid::NdArray& values, const wavelet::BSplin
 
   IndexedSurface out;
   // Edge → vertex caches for the slab of the cube layer's bottom (z = k) and top (z = k + 1),
-  // 7 directions per lattice point; kNone = not computed yet.
+  // 7 directions per lattice point; kNone = not computed yet. Only the slots used are reset.
   constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
   std::vector<std::uint32_t> bottom(plane * 7, kNone), top(plane * 7, kNone);
-  std::size_t cornerOffset[8];
-  for (int c = 0; c < 8; ++c) cornerOffset[c] = std::size_t(c & 1) + nx * std::size_t((c >> 1) & 1) + plane * std::size_t((c >> 2) & 1);
+  std::vector<std::size_t> bottomUsed, topUsed;
 
   auto vertex = [&](std::size_t i, std::size_t j, std::size_t k, const CubeEdge& e) -> std::uint32_t {
     const std::size_t ox = i + (e.from & 1), oy = j + ((e.from >> 1) & 1), oz = k + ((e.from >> 2) & 1);
-    std::uint32_t& slot = ((e.from >> 2) & 1 ? top : bottom)[(ox + nx * oy) * 7 + (e.dir - 1)];
+    const bool upper = (e.from >> 2) & 1;
+    const std::size_t index = (ox + nx * oy) * 7 + (e.dir - 1);
+    std::uint32_t& slot = (upper ? top : bottom)[index];
     if (slot != kNone) return slot;
+    (upper ? topUsed : bottomUsed).push_back(index);
     const std::size_t p0 = ox + nx * oy + plane * oz;
     const std::size_t p1 = p0 + (e.dir & 1) + nx * ((e.dir >> 1) & 1) + plane * ((e.dir >> 2) & 1);
     const bool in0 = inside[p0] != 0;
@@ -65,13 +67,19 @@ IndexedSurface gridIsosurface(const grid::NdArray& values, const wavelet::BSplin
     return slot;
   };
 
+  // A lattice column (i, j…j+1, k…k+1) as 4 bits y + 2z; a cube's case interleaves two columns.
+  static constexpr unsigned kSpread[16] = {0x00, 0x01, 0x04, 0x05, 0x10, 0x11, 0x14, 0x15,
+                                           0x40, 0x41, 0x44, 0x45, 0x50, 0x51, 0x54, 0x55};
   for (std::size_t k = 0; k + 1 < nz; ++k) {
     for (std::size_t j = 0; j + 1 < ny; ++j) {
-      const std::size_t row = nx * j + plane * k;
+      const std::uint8_t* r00 = &inside[nx * j + plane * k];
+      const std::uint8_t *r10 = r00 + nx, *r01 = r00 + plane, *r11 = r00 + plane + nx;
+      unsigned left = unsigned(r00[0]) | unsigned(r10[0]) << 1 | unsigned(r01[0]) << 2 | unsigned(r11[0]) << 3;
       for (std::size_t i = 0; i + 1 < nx; ++i) {
-        const std::size_t base = row + i;
-        unsigned bits = 0;
-        for (int c = 0; c < 8; ++c) bits |= unsigned(inside[base + cornerOffset[c]]) << c;
+        const unsigned right =
+            unsigned(r00[i + 1]) | unsigned(r10[i + 1]) << 1 | unsigned(r01[i + 1]) << 2 | unsigned(r11[i + 1]) << 3;
+        const unsigned bits = kSpread[left] | kSpread[right] << 1;
+        left = right;
         if (bits == 0 || bits == 255) continue;
         for (std::uint32_t t = table.offset[bits]; t < table.offset[bits + 1]; ++t) {
           const auto& tri = table.triangles[t];
@@ -82,8 +90,10 @@ IndexedSurface gridIsosurface(const grid::NdArray& values, const wavelet::BSplin
     }
     // The top slab becomes the next layer's bottom; its in-plane edges stay valid, the vertical
     // ones were never filled (they start at the top slab and belong to the next layer).
+    for (std::size_t index : bottomUsed) bottom[index] = kNone;
+    bottomUsed.clear();
     bottom.swap(top);
-    std::fill(top.begin(), top.end(), kNone);
+    bottomUsed.swap(topUsed);
   }
   if (out.points.size() > std::numeric_limits<std::uint32_t>::max())
     throw InvalidArgument("values: more than 2^32 isosurface vertices");

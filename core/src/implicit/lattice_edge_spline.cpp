@@ -46,62 +46,84 @@ LatticeEdgeSpline::LatticeEdgeSpline(const wavelet::BSplineField& field, std::ar
       axis.cellFirst[x] = span + 1 - k;
       double scale = 1.0; // h^d / d!
       for (std::size_t d = 0; d < k; ++d) {
-        for (std::size_t j = 0; j < k; ++j) axis.cellTaylor[(x * k + d) * k + j] = ders[d * k + j] * scale;
+        for (std::size_t j = 0; j < k; ++j) axis.cellTaylor[(x * k + j) * k + d] = ders[d * k + j] * scale;
         scale *= h / double(d + 1);
       }
     }
   }
 }
 
+namespace {
+
+/// g(t) = Σ_abc c[a, b, c] X_a(t) Y_b(t) Z_c(t) for order K and direction Dir, unrolled. An axis
+/// that moves has K × K weights w[j·K + d] (Taylor coefficient d of basis j), a fixed one K
+/// values w[j].
+template <int K, unsigned Dir>
+int contract(const double* c, std::size_t strideY, std::size_t strideZ, const double* wx, const double* wy,
+             const double* wz, double* out) {
+  constexpr int dx = (Dir & 1u) ? K - 1 : 0, dy = (Dir & 2u) ? K - 1 : 0, dz = (Dir & 4u) ? K - 1 : 0;
+  constexpr int sx = dx ? K : 1, sy = dy ? K : 1, sz = dz ? K : 1; // weight strides per basis
+  double r[K][dy + dz + 1];
+  for (int a = 0; a < K; ++a) {
+    for (int d = 0; d <= dy + dz; ++d) r[a][d] = 0.0;
+    for (int b = 0; b < K; ++b) {
+      const double* line = c + a + strideY * std::size_t(b);
+      double s[dz + 1] = {};
+      for (int cz = 0; cz < K; ++cz) {
+        const double coef = line[strideZ * std::size_t(cz)];
+        for (int d = 0; d <= dz; ++d) s[d] += coef * wz[cz * sz + d];
+      }
+      for (int d1 = 0; d1 <= dy; ++d1)
+        for (int d = 0; d <= dz; ++d) r[a][d1 + d] += wy[b * sy + d1] * s[d];
+    }
+  }
+  for (int d = 0; d <= dx + dy + dz; ++d) out[d] = 0.0;
+  for (int a = 0; a < K; ++a)
+    for (int d0 = 0; d0 <= dx; ++d0)
+      for (int d = 0; d <= dy + dz; ++d) out[d0 + d] += wx[a * sx + d0] * r[a][d];
+  return dx + dy + dz;
+}
+
+template <int K>
+int contractDir(unsigned dir, const double* c, std::size_t sy, std::size_t sz, const double* wx, const double* wy,
+                const double* wz, double* out) {
+  switch (dir) {
+  case 1: return contract<K, 1>(c, sy, sz, wx, wy, wz, out);
+  case 2: return contract<K, 2>(c, sy, sz, wx, wy, wz, out);
+  case 3: return contract<K, 3>(c, sy, sz, wx, wy, wz, out);
+  case 4: return contract<K, 4>(c, sy, sz, wx, wy, wz, out);
+  case 5: return contract<K, 5>(c, sy, sz, wx, wy, wz, out);
+  case 6: return contract<K, 6>(c, sy, sz, wx, wy, wz, out);
+  default: return contract<K, 7>(c, sy, sz, wx, wy, wz, out);
+  }
+}
+
+} // namespace
+
 int LatticeEdgeSpline::edgePolynomial(const std::array<std::size_t, 3>& p, unsigned dir, double* coeffs) const {
   const std::size_t k = std::size_t(m_order);
-  // Per axis: first coefficient index, degree, and W[j][d] (basis j, power d) along the edge.
-  double w[3][kMaxOrder][kMaxOrder];
+  const double* w[3];
   std::size_t first[3];
-  int degree[3];
   for (std::size_t a = 0; a < 3; ++a) {
     const Axis& axis = m_axes[a];
     if ((dir >> a) & 1u) {
-      const std::size_t c = p[a];
-      first[a] = axis.cellFirst[c];
-      degree[a] = m_order - 1;
-      for (std::size_t j = 0; j < k; ++j)
-        for (std::size_t d = 0; d < k; ++d) w[a][j][d] = axis.cellTaylor[(c * k + d) * k + j];
+      first[a] = axis.cellFirst[p[a]];
+      w[a] = &axis.cellTaylor[p[a] * k * k];
     } else {
       first[a] = axis.pointFirst[p[a]];
-      degree[a] = 0;
-      for (std::size_t j = 0; j < k; ++j) w[a][j][0] = axis.pointWeights[p[a] * k + j];
+      w[a] = &axis.pointWeights[p[a] * k];
     }
   }
-  const double* c = m_field->coefficients().data.data();
-  // Contract z, then y, then x, multiplying polynomials.
-  double r[kMaxOrder][2 * kMaxOrder]; // R_a(t), degree ≤ dy + dz
-  const int dz = degree[2], dyz = degree[1] + degree[2];
-  for (std::size_t a = 0; a < k; ++a) {
-    for (int d = 0; d <= dyz; ++d) r[a][d] = 0.0;
-    for (std::size_t b = 0; b < k; ++b) {
-      double s[kMaxOrder] = {}; // S_ab(t), degree dz
-      const double* base = c + (first[0] + a) + m_strideY * (first[1] + b) + m_strideZ * first[2];
-      for (std::size_t cz = 0; cz < k; ++cz) {
-        const double coef = base[m_strideZ * cz];
-        for (int d = 0; d <= dz; ++d) s[d] += coef * w[2][cz][d];
-      }
-      for (int d1 = 0; d1 <= degree[1]; ++d1) {
-        const double y = w[1][b][d1];
-        if (y == 0.0) continue;
-        for (int d = 0; d <= dz; ++d) r[a][d1 + d] += y * s[d];
-      }
-    }
+  const double* c = m_field->coefficients().data.data() + first[0] + m_strideY * first[1] + m_strideZ * first[2];
+  switch (m_order) {
+  case 2: return contractDir<2>(dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
+  case 3: return contractDir<3>(dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
+  case 4: return contractDir<4>(dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
+  case 5: return contractDir<5>(dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
+  case 6: return contractDir<6>(dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
+  case 7: return contractDir<7>(dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
+  default: return contractDir<8>(dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
   }
-  const int total = degree[0] + dyz;
-  for (int d = 0; d <= total; ++d) coeffs[d] = 0.0;
-  for (std::size_t a = 0; a < k; ++a)
-    for (int d0 = 0; d0 <= degree[0]; ++d0) {
-      const double x = w[0][a][d0];
-      if (x == 0.0) continue;
-      for (int d = 0; d <= dyz; ++d) coeffs[d0 + d] += x * r[a][d];
-    }
-  return total;
 }
 
 double polynomialCrossing(const double* coeffs, int degree, bool interior0, double tau) {

@@ -41,7 +41,7 @@ private:
     std::vector<std::size_t> pointFirst;  ///< first nonzero basis index at lattice coordinate x
     std::vector<double> pointWeights;     ///< k per x: basis values at x
     std::vector<std::size_t> cellFirst;   ///< first basis index on cell [x, x + 1]
-    std::vector<double> cellTaylor;       ///< k × k per cell: [d][j] = d-th Taylor coefficient of basis j
+    std::vector<double> cellTaylor;       ///< k × k per cell: [j][d] = d-th Taylor coefficient of basis j
   };
   int m_order = 0;
   const wavelet::BSplineField* m_field = nullptr;
