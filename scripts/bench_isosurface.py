@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 # SPDX-License-Identifier: AGPL-3.0-or-later
 """Isosurface benchmark on the MRI (paper §5.2, Figs. 19, 20): the B-spline marching tetrahedra at
 full resolution, linear marching tetrahedra and marching cubes of splinewave (through
@@ -14,12 +14,9 @@ import os
 import sys
 
 try:
-    import vtk
-except ImportError:  # pyenv shims shadow Debian's python3 that has python3-vtk9
-    if os.path.exists("/usr/bin/python3") and not os.environ.get("SW_BENCH_REEXEC"):
-        os.environ["SW_BENCH_REEXEC"] = "1"
-        os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
-    sys.exit("bench_isosurface.py needs VTK's Python module (apt-get install python3-vtk9)")
+    import vtk  # Debian's python3-vtk9: run with /usr/bin/python3 (the shebang) if pyenv shadows it
+except ImportError:
+    sys.exit("bench_isosurface.py needs VTK's Python module: apt-get install python3-vtk9, run with /usr/bin/python3")
 
 import argparse
 import json
