@@ -9,6 +9,8 @@
 #include "splinewave/implicit/regions.hpp"
 #include "splinewave/mesh/uniform_grid_mesh.hpp"
 
+#include "tri_mesh_checks.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,15 +19,7 @@
 namespace splinewave::implicit {
 namespace {
 
-double projectedArea(const mesh::TriMesh& m) {
-  double area = 0.0;
-  for (const auto f : m.faces()) {
-    std::vector<mesh::TriMesh::Point> p;
-    for (const auto v : m.fv_range(f)) p.push_back(m.point(v));
-    area += 0.5 * ((p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]));
-  }
-  return area;
-}
+using test::projectedArea;
 
 TEST(RealData, DemIsolinesEndOnTheBorderAndRegionsTile) {
   const grid::Grid dem = io::readGrid(test::sampleDataPath("terrain/jacksboro_fault_dem.tif"));
