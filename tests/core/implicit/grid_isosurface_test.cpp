@@ -51,6 +51,15 @@ TEST_F(SphereField, BSplineVerticesAreAHundredTimesCloserThanMarchingCubes) {
   EXPECT_EQ(spline.triangles.size(), linear.triangles.size());
 }
 
+TEST_F(SphereField, BSplineVerticesLieOnTheSplineLevelSet) {
+  const double tau = 0.3;
+  const IndexedSurface s = gridIsosurface(g->samples, &g->field, tau, Method::BSpline);
+  ASSERT_FALSE(s.points.empty());
+  double worst = 0.0;
+  for (const auto& p : s.points) worst = std::max(worst, std::abs(g->field.value(p) - tau));
+  EXPECT_LT(worst, 1e-11); // |∇f| ≈ 0.05 per sample here: a position error ≪ 1e-9 of a cell
+}
+
 TEST_F(SphereField, SurfacesAreClosedAndNormalsPointTowardDecreasingF) {
   const double tau = 0.55;
   for (Method m : {Method::BSpline, Method::Linear, Method::MarchingCubes}) {
