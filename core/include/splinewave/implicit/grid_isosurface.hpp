@@ -17,13 +17,16 @@ namespace splinewave::implicit {
 /// value > τ. One vertex per crossed lattice edge, shared by all its triangles; normals (right-
 /// hand rule) point toward decreasing f.
 /// - Method::BSpline: marching tetrahedra, 6 Kuhn tetrahedra per cube (19 edges), crossings on
-///   \p field (rank 3; must be the function the values sample — the interpolating spline of the
-///   grid from wavelet::forwardTransform + fieldAtLevel at the finest level equals the samples at
-///   the lattice points, for a coarser level pass latticeValues(field, dims)) by the edge
-///   polynomial search of LatticeEdgeSpline.
+///   \p field (rank 3; must be the function the values sample: interpolatingField(values), or
+///   the finest level of the wavelet transform, equals the samples at the lattice points; for a
+///   coarser level pass latticeValues(field, dims) as \p values) by the edge-polynomial search
+///   of LatticeEdgeSpline.
 /// - Method::Linear: the same marching tetrahedra with linear interpolation (\p field unused).
 /// - Method::MarchingCubes: marching cubes (12 axis edges, marchingCubesTable()), linear.
-/// Memory: the output plus two slabs of edge→vertex indices (7 · nx · ny each).
+/// Memory: the output plus two slabs of edge→vertex indices (7 · nx · ny each). At a τ that
+/// is not a sample value, marching cubes gives exactly VTK's vtkMarchingCubes / vtkFlyingEdges3D
+/// triangle and vertex counts (measured on the MRI at τ = 39.5); at a sample value VTK counts
+/// f = τ as inside, this namespace as outside.
 /// Throws InvalidArgument for a wrong rank or dims, or BSpline without a rank-3 field.
 IndexedSurface gridIsosurface(const grid::NdArray& values, const wavelet::BSplineField* field, double tau,
                               Method method = Method::BSpline);

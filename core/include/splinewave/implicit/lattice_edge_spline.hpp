@@ -23,7 +23,8 @@ public:
 
   /// \p field: a rank-3 B-spline (any level); \p latticeDims: lattice points per axis, x fastest,
   /// each ≥ 2, with (N_a − 1) · field.unitPerSample(a) ≤ 1 (inside the field's domain).
-  /// Throws InvalidArgument otherwise or for order > kMaxOrder.
+  /// Throws InvalidArgument if these do not hold or the order exceeds kMaxOrder. Keeps a
+  /// pointer to \p field, which must outlive this object.
   LatticeEdgeSpline(const wavelet::BSplineField& field, std::array<std::size_t, 3> latticeDims);
 
   /// Power-basis coefficients coeffs[0…degree] of g(t) = f(p + t d), t ∈ [0, 1]; returns the
