@@ -14,6 +14,7 @@
 #include <cmath>
 #include <map>
 #include <random>
+#include <set>
 
 namespace splinewave::implicit {
 namespace {
@@ -72,6 +73,28 @@ TEST(SplitTetrahedron, EveryCaseGivesPositivePiecesFillingTheTetrahedron) {
         }
     }
   }
+}
+
+TEST(SplitTetrahedron, PiecesUseTheVerticesOfTable3) {
+  // Table 3 (v4…v9 on edges 23, 02, 12, 03, 13, 01): case 1 = {v4, v7, v8, v3}; case 2 (v2, v3
+  // interior) uses v2, v3, v5, v6, v7, v8; case 3 (v1, v2, v3) uses v1, v2, v3, v5, v7, v9.
+  Points p{};
+  p[0] = {0, 0, 0}, p[1] = {1, 0, 0}, p[2] = {0, 1, 0}, p[3] = {0, 0, 1};
+  for (int e = 0; e < 6; ++e) {
+    const auto [a, b] = kTable3Edges[std::size_t(e)];
+    for (int k = 0; k < 3; ++k) p[std::size_t(4 + e)][std::size_t(k)] = 0.5 * (p[std::size_t(a)][std::size_t(k)] + p[std::size_t(b)][std::size_t(k)]);
+  }
+  std::array<std::uint64_t, 10> keys{};
+  for (std::size_t i = 0; i < 10; ++i) keys[i] = i;
+  auto used = [](const std::vector<std::array<int, 4>>& pieces) {
+    std::set<int> s;
+    for (const auto& t : pieces) s.insert(t.begin(), t.end());
+    return s;
+  };
+  EXPECT_EQ(used(splitTetrahedron(0b1000, p, keys).interior), (std::set<int>{3, 4, 7, 8}));
+  EXPECT_EQ(used(splitTetrahedron(0b1100, p, keys).interior), (std::set<int>{2, 3, 5, 6, 7, 8}));
+  EXPECT_EQ(used(splitTetrahedron(0b1110, p, keys).interior), (std::set<int>{1, 2, 3, 5, 7, 9}));
+  EXPECT_EQ(splitTetrahedron(0b1110, p, keys).interior.size(), 3u);
 }
 
 TEST(SplitVolume, SphereInteriorVolumeAndTheWholeDomain) {
