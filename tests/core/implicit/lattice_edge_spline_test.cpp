@@ -4,6 +4,8 @@
 #include "splinewave/implicit/lattice_edge_spline.hpp"
 
 #include "splinewave/error.hpp"
+#include "splinewave/implicit/grid_isosurface.hpp"
+#include "splinewave/implicit/interpolating_field.hpp"
 #include "splinewave/wavelet/sample_transform.hpp"
 
 #include <gtest/gtest.h>
@@ -59,6 +61,29 @@ TEST(LatticeEdgeSpline, CrossingSolvesTheEdgeEquation) {
   // Rising from an exterior start: g(t) = 0.1 + 0.5t crosses 0.3 at t = 0.4.
   const double rising[2] = {0.1, 0.5};
   EXPECT_NEAR(polynomialCrossing(rising, 1, false, 0.3), 0.4, 1e-13);
+}
+
+TEST(LatticeEdgeSpline, LinearSplineGivesLinearCrossingsOnAxisEdges) {
+  // Order 2: along a lattice axis the tensor-product spline is the linear interpolant, so the
+  // B-spline isosurface's axis-edge vertices are those of linear marching tetrahedra.
+  const std::vector<std::size_t> dims = {9, 8, 10};
+  grid::NdArray samples(dims);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (double& v : samples.data) v = u(rng);
+  const auto field = interpolatingField(samples, 2);
+  const IndexedSurface spline = gridIsosurface(samples, &field, 0.5, Method::BSpline);
+  const IndexedSurface linear = gridIsosurface(samples, nullptr, 0.5, Method::Linear);
+  ASSERT_EQ(spline.points.size(), linear.points.size());
+  std::size_t axisVertices = 0;
+  for (std::size_t i = 0; i < spline.points.size(); ++i) {
+    int fractional = 0;
+    for (double c : spline.points[i]) fractional += c != std::floor(c);
+    if (fractional != 1) continue;
+    ++axisVertices;
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(spline.points[i][std::size_t(k)], linear.points[i][std::size_t(k)], 1e-12);
+  }
+  EXPECT_GT(axisVertices, 50u);
 }
 
 TEST(LatticeEdgeSpline, RejectsTwoDimensionalFields) {
