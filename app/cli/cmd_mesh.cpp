@@ -1,116 +1,124 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // `splinewave mesh IN(.swv|grid) -o OUT.(obj|vtu) [--epsilon E | --epsilon-rel F | --max-triangles N]
 // [--channels K] [--progressive] [--constraints FILE] [--json]`: adaptive meshes by point insertion
-// (paper §4): triangles for terrain (quadtree), with the true vertical error against every sample.
+// (paper §4) — polylines for curves (§4.1), triangles for terrain (quadtree, §4.2) and parametric
+// surfaces (§4.3), tetrahedra for volumes (octree, §4.2) — with true errors against every sample.
 #include "cli_commands.hpp"
 #include "field_source.hpp"
 #include "geometry_output.hpp"
 #include "json_report.hpp"
+#include "mesh_builder.hpp"
 
 #include "splinewave/error.hpp"
+#include "splinewave/mesh/curve_insertion.hpp"
 #include "splinewave/mesh/mesh_error.hpp"
-#include "splinewave/mesh/progressive_refiner.hpp"
-#include "splinewave/mesh/quadtree_insertion.hpp"
+#include "splinewave/parametric/surface_insertion.hpp"
 
 #include <cmath>
 #include <iostream>
 #include <memory>
-#include <optional>
 
 namespace splinewave::cli {
 
 namespace {
 
 struct MeshOptions {
-  std::string input, output, constraints, splitTest = "all";
-  std::optional<double> epsilon, epsilonRel;
-  std::size_t maxTriangles = 0, channels = 0;
-  bool progressive = false, json = false, keepNoData = false;
+  std::string input, output;
+  std::size_t channels = 0;
+  bool json = false;
+  MeshRequest request;
 };
 
-/// The threshold options as the core's target; exactly one may be given (default: 0.5 % of the range).
-std::pair<mesh::ErrorTarget, double> errorTarget(const MeshOptions& o) {
-  const int given = int(o.epsilon.has_value()) + int(o.epsilonRel.has_value()) + int(o.maxTriangles > 0);
-  if (given > 1) throw InvalidArgument("give one of --epsilon, --epsilon-rel and --max-triangles");
-  if (o.epsilon) {
-    if (!(*o.epsilon >= 0)) throw InvalidArgument("--epsilon: must be ≥ 0");
-    return {mesh::ErrorTarget::Absolute, *o.epsilon};
-  }
-  if (o.maxTriangles > 0) return {mesh::ErrorTarget::TriangleBudget, 0.0};
-  const double rel = o.epsilonRel.value_or(0.005);
-  if (!(rel >= 0)) throw InvalidArgument("--epsilon-rel: must be ≥ 0");
-  return {mesh::ErrorTarget::RelativeToRange, rel};
+double thresholdFor(const MeshOptions& o, double scale) {
+  if (o.request.maxElements > 0) throw InvalidArgument("--max-triangles: not available for curves and parametric surfaces");
+  if (o.request.epsilon && o.request.epsilonRel) throw InvalidArgument("give one of --epsilon and --epsilon-rel");
+  if (o.request.epsilon) return *o.request.epsilon;
+  return o.request.epsilonRel.value_or(o.request.defaultEpsilonRel) * scale;
 }
 
-nlohmann::json errorJson(const mesh::VerticalError& e) {
-  return {{"max_error", jsonNumber(e.maxError)}, {"rms_error", jsonNumber(e.rmsError)}, {"samples_checked", e.covered}};
-}
-
-void runTerrain(const MeshOptions& o, const FieldSource& source, nlohmann::json& report, nlohmann::json& timings,
-                Stopwatch& clock) {
+/// §4.1: a 1-D grid (non-parametric, y-distance) or dims {n, 2|3} (parametric, chord distance).
+void runCurve(const MeshOptions& o, const FieldSource& source, nlohmann::json& report) {
   const grid::Grid& g = source.samples;
-  const std::size_t n0 = g.dims[0], n1 = g.dims[1];
-  const auto [target, epsilon] = errorTarget(o);
-  const wavelet::BSplineField final = source.fieldAt(source.stepsUsed - 1);
-  const std::vector<constraint::Polyline> constraints = gatherConstraints(source, o.constraints, final);
-  const mesh::SplitTest test = o.splitTest == "paper" ? mesh::SplitTest::NextLevelVertices : mesh::SplitTest::AllSamples;
-  timings["field"] = clock.lap();
-
-  mesh::TerrainMesh terrain;
-  if (o.progressive) {
-    mesh::ProgressiveSettings ps;
-    ps.target = target;
-    ps.epsilon0 = epsilon;
-    ps.maxTriangles = o.maxTriangles;
-    ps.splitTest = test;
-    ps.constraints = constraints;
-    ps.noDataMask = g.noData;
-    if (target == mesh::ErrorTarget::RelativeToRange) {
-      const auto [lo, hi] = g.valueRange();
-      ps.valueRange = hi - lo;
-    }
-    mesh::ProgressiveRefiner refiner(source.plan, ps);
-    nlohmann::json steps = nlohmann::json::array();
-    for (std::size_t s = 0; s < source.stepsUsed; ++s) {
-      Stopwatch step;
-      const wavelet::BSplineField f = source.fieldAt(s);
-      const double evalMs = step.lap();
-      const mesh::TerrainMesh& m = refiner.refine(f, int(s));
-      steps.push_back({{"step", s},
-                       {"epsilon", jsonNumber(refiner.threshold(int(s)))},
-                       {"triangles", m.mesh.n_faces()},
-                       {"vertices", m.mesh.n_vertices()},
-                       {"field_ms", evalMs},
-                       {"refine_ms", step.lap()}});
-    }
-    terrain = refiner.mesh();
-    report["steps"] = steps;
-    report["epsilon"] = jsonNumber(refiner.threshold(int(source.stepsUsed) - 1));
-  } else {
-    mesh::InsertionSettings is;
-    is.target = target;
-    is.epsilon = epsilon;
-    is.maxTriangles = o.maxTriangles;
-    is.splitTest = test;
-    is.constraints = constraints;
-    terrain = mesh::meshTerrain(final, n0, n1, is, g.noData);
-    report["epsilon"] = jsonNumber(terrain.epsilon);
-  }
-  timings["insert"] = clock.lap();
-
-  // True errors against every valid sample, before no-data triangles are dropped.
-  const mesh::VerticalError err = mesh::verticalError(terrain.mesh, g.values, n0, n1, g.noData);
-  report.update(errorJson(err));
-  timings["error"] = clock.lap();
-  if (!o.keepNoData && !terrain.vertexNoData.empty())
-    removeFaces(terrain.mesh, mesh::noDataFaces(terrain.mesh, terrain.vertexNoData));
-  report["vertices"] = terrain.mesh.n_vertices();
-  report["triangles"] = terrain.mesh.n_faces();
+  const auto [lo, hi] = g.valueRange();
+  const double eps = thresholdFor(o, hi - lo);
+  if (!(eps >= 0)) throw InvalidArgument("--epsilon: must be ≥ 0");
+  const mesh::CurveInsertion c = mesh::insertCurvePoints(g, eps);
+  report["epsilon"] = eps;
+  report["vertices"] = c.kept.size();
+  report["segments"] = c.kept.size() - 1;
+  report["triangles"] = 0;
   report["tetrahedra"] = 0;
-  report["constraint_polylines"] = constraints.size();
-  report["full_grid_triangles"] = 2 * (n0 - 1) * (n1 - 1);
-  writeGeometry(o.output, source, &terrain.mesh, nullptr, {});
-  timings["write"] = clock.lap();
+  report["max_error"] = jsonNumber(c.maxError);
+  // RMS of the same distance the insertion uses, over every sample, against its final segment.
+  const std::size_t n = g.dims[0], dim = g.rank() == 1 ? 1 : g.dims[1];
+  double sumSq = 0.0;
+  for (std::size_t k = 0; k + 1 < c.kept.size(); ++k) {
+    const std::size_t a = c.kept[k], b = c.kept[k + 1];
+    for (std::size_t i = a + 1; i < b; ++i) {
+      double d2 = 0.0;
+      if (dim == 1) {
+        const double t = double(i - a) / double(b - a);
+        const double lin = (1 - t) * g.values[a] + t * g.values[b];
+        d2 = (g.values[i] - lin) * (g.values[i] - lin);
+      } else {
+        double ab2 = 0, ap_ab = 0;
+        for (std::size_t q = 0; q < dim; ++q) {
+          const double ab = g.values[b + n * q] - g.values[a + n * q], ap = g.values[i + n * q] - g.values[a + n * q];
+          ab2 += ab * ab;
+          ap_ab += ap * ab;
+        }
+        const double t = ab2 > 0 ? std::clamp(ap_ab / ab2, 0.0, 1.0) : 0.0;
+        for (std::size_t q = 0; q < dim; ++q) {
+          const double e = g.values[i + n * q] - (g.values[a + n * q] + t * (g.values[b + n * q] - g.values[a + n * q]));
+          d2 += e * e;
+        }
+      }
+      sumSq += d2;
+    }
+  }
+  report["rms_error"] = jsonNumber(std::sqrt(sumSq / double(n)));
+  // Non-parametric curves go out as (x = i·spacing + origin, f, 0); parametric ones as points.
+  std::vector<mesh::Polyline3> lines = {c.polyline};
+  FieldSource world = source;
+  if (dim == 1) {
+    world.samples.components.clear();
+  } else {
+    world.samples.components = {"x", "y", "z"}; // the points already are coordinates
+  }
+  writeGeometry(o.output, world, nullptr, nullptr, lines);
+}
+
+/// §4.3: dims {nu, nv, 3}, components x, y, z.
+void runSurface(const MeshOptions& o, const FieldSource& source, nlohmann::json& report) {
+  const grid::Grid& g = source.samples;
+  parametric::SurfaceInsertionSettings s;
+  if (o.request.maxElements > 0) throw InvalidArgument("--max-triangles: not available for parametric surfaces");
+  if (o.request.epsilon && o.request.epsilonRel) throw InvalidArgument("give one of --epsilon and --epsilon-rel");
+  s.relativeToDiagonal = !o.request.epsilon.has_value();
+  s.epsilon0 = o.request.epsilon ? *o.request.epsilon : o.request.epsilonRel.value_or(o.request.defaultEpsilonRel);
+  const parametric::SurfaceMesh m = parametric::insertSurfacePoints(g, s);
+  report["epsilon"] = m.epsilon;
+  report["diagonal"] = m.diagonal;
+  report["vertices"] = m.mesh.n_vertices();
+  report["triangles"] = m.mesh.n_faces();
+  report["tetrahedra"] = 0;
+  report["full_grid_triangles"] = m.fullGridTriangles;
+  report["max_error"] = jsonNumber(m.maxError);
+  // RMS of the 3-D distance at every (u, v) sample: per coordinate, the mesh in parameter space
+  // with that coordinate as height, scored like a terrain.
+  const std::size_t nu = g.dims[0], nv = g.dims[1];
+  double sumSq = 0.0;
+  for (std::size_t c = 0; c < 3; ++c) {
+    mesh::TriMesh param = m.mesh;
+    for (auto v : param.vertices()) {
+      const auto sample = std::size_t(m.vertexSample[std::size_t(v.idx())]);
+      param.set_point(v, mesh::TriMesh::Point(double(sample % nu), double(sample / nu), g.values[sample + nu * nv * c]));
+    }
+    const auto e = mesh::verticalError(param, std::span<const double>(g.values).subspan(nu * nv * c, nu * nv), nu, nv);
+    sumSq += e.rmsError * e.rmsError;
+  }
+  report["rms_error"] = jsonNumber(std::sqrt(sumSq));
+  writeGeometry(o.output, source, &m.mesh, nullptr, {});
 }
 
 void runMesh(const MeshOptions& o) {
@@ -127,10 +135,29 @@ void runMesh(const MeshOptions& o) {
   report["dims"] = g.dims;
   report["channels_used"] = source.stepsUsed;
   report["channels_total"] = source.stepsAvailable;
-  report["progressive"] = o.progressive;
-  if (g.rank() == 2 && g.components.empty()) runTerrain(o, source, report, timings, clock);
-  else
-    throw InvalidArgument(o.input + ": mesh supports 2-D height fields so far (dims " + dimsString(g.dims) + ")");
+  report["progressive"] = o.request.progressive;
+  const bool parametric = !g.components.empty();
+  if (g.rank() == 1 || (parametric && g.rank() == 2)) {
+    report["kind"] = "curve";
+    runCurve(o, source, report);
+  } else if (parametric && g.rank() == 3) {
+    report["kind"] = "parametric surface";
+    runSurface(o, source, report);
+  } else if (g.rank() == 2) {
+    report["kind"] = "terrain";
+    mesh::TerrainMesh terrain = buildTerrainMesh(source, o.request, report, timings);
+    writeGeometry(o.output, source, &terrain.mesh, nullptr, {});
+  } else if (g.rank() == 3) {
+    report["kind"] = "volume";
+    checkGeometryExtension(o.output, true);
+    const mesh::TetMesh tets = buildVolumeMesh(source, o.request, report, timings);
+    Stopwatch write;
+    writeGeometry(o.output, source, nullptr, &tets, {});
+    timings["write"] = write.lap();
+  } else {
+    throw InvalidArgument(o.input + ": mesh needs 1-, 2- or 3-D data (dims " + dimsString(g.dims) + ")");
+  }
+  if (!timings.contains("write")) timings["write"] = clock.lap();
   report["timings_ms"] = timings;
   if (o.json) {
     printJson(report);
@@ -143,22 +170,13 @@ void runMesh(const MeshOptions& o) {
 
 Registrar registerMesh([](CLI::App& app) {
   auto o = std::make_shared<MeshOptions>();
-  CLI::App* cmd = app.add_subcommand("mesh", "Adaptive triangles / tetrahedra by point insertion (paper §4)");
+  CLI::App* cmd = app.add_subcommand(
+      "mesh", "Adaptive polylines / triangles / tetrahedra by point insertion (paper §4), with true errors");
   cmd->add_option("input", o->input, "Input .swv stream or grid (GeoTIFF, NIfTI, raw + sidecar, …)")->required();
   cmd->add_option("-o,--output", o->output, "Output mesh (.obj or .vtu), world coordinates, written atomically")
       ->required();
-  cmd->add_option("--epsilon", o->epsilon, "Threshold ε in data units (metres for a DEM)");
-  cmd->add_option("--epsilon-rel", o->epsilonRel, "Threshold as a fraction of the value range (default 0.005)");
-  cmd->add_option("--max-triangles", o->maxTriangles, "Triangle (or tetrahedron) budget instead of a threshold");
   cmd->add_option("--channels", o->channels, "Use only the first K channels (coarse to fine); default all");
-  cmd->add_flag("--progressive", o->progressive,
-                "Refine channel by channel with ε(s) = ε0·e^(M−s) (eq. 9) instead of one shot on the complete function");
-  cmd->add_option("--constraints", o->constraints,
-                  "GeoJSON polylines (world coordinates, optional width) kept densely in the mesh");
-  cmd->add_option("--split-test", o->splitTest,
-                  "all: every sample of a cell vs its triangles (default); paper: next-level vertices vs bilinear")
-      ->check(CLI::IsMember({"all", "paper"}));
-  cmd->add_flag("--keep-no-data", o->keepNoData, "Keep triangles whose three vertices are no-data samples");
+  addMeshOptions(cmd, o->request);
   cmd->add_flag("--json", o->json, "Print one JSON object with the report on stdout");
   cmd->callback([o] { runMesh(*o); });
 });

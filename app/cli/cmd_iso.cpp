@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// `splinewave iso IN -o OUT.(obj|vtu) --tau T[,T2,…] [--method bspline|linear|mc] [--epsilon …] [--json]`:
+// isolines of 2-D data (paper §5.1) and isosurfaces of volumes (§5.2), crossings found on the
+// continuous B-spline (or, for comparison, by linear interpolation / marching cubes). Without a
+// mesh option the full-resolution lattice is used; with one, the adaptive mesh of `mesh`.
+#include "cli_commands.hpp"
+#include "field_source.hpp"
+#include "geometry_output.hpp"
+#include "json_report.hpp"
+#include "mesh_builder.hpp"
+
+#include "splinewave/error.hpp"
+#include "splinewave/implicit/grid_isosurface.hpp"
+#include "splinewave/implicit/indexed_surface.hpp"
+#include "splinewave/implicit/isolines.hpp"
+#include "splinewave/implicit/marching_tetrahedra.hpp"
+#include "splinewave/implicit/method.hpp"
+
+#include <iostream>
+#include <memory>
+
+namespace splinewave::cli {
+
+namespace {
+
+struct IsoOptions {
+  std::string input, output, method = "bspline";
+  std::vector<double> taus;
+  std::size_t channels = 0;
+  bool json = false;
+  MeshRequest request;
+};
+
+/// Appends \p part (vertices carry their value property) to \p all.
+void appendMesh(mesh::TriMesh& all, const mesh::TriMesh& part) {
+  const auto vAll = mesh::valueProperty(all);
+  const auto vPart = mesh::findValueProperty(part);
+  const int base = int(all.n_vertices());
+  for (auto v : part.vertices()) {
+    const auto w = all.add_vertex(part.point(v));
+    all.property(vAll, w) = vPart.is_valid() ? part.property(vPart, v) : part.point(v)[2];
+  }
+  for (auto f : part.faces()) {
+    OpenMesh::VertexHandle h[3];
+    int n = 0;
+    for (auto fv : part.fv_range(f)) h[n++] = OpenMesh::VertexHandle(base + fv.idx());
+    mesh::addTriangle(all, h[0], h[1], h[2]);
+  }
+}
+
+void runIso(const IsoOptions& o) {
+  Stopwatch clock;
+  nlohmann::json timings = nlohmann::json::object();
+  if (o.taus.empty()) throw InvalidArgument("--tau: give at least one isovalue");
+  const implicit::Method method = implicit::parseMethod(o.method);
+  checkGeometryExtension(o.output, false);
+  const FieldSource source = openFieldSource(o.input, o.channels);
+  timings["read"] = clock.lap();
+  const grid::Grid& g = source.samples;
+  const wavelet::BSplineField field = source.fieldAt(source.stepsUsed - 1);
+  timings["field"] = clock.lap();
+
+  nlohmann::json report;
+  report["input"] = o.input;
+  report["output"] = o.output;
+  report["dims"] = g.dims;
+  report["tau"] = o.taus;
+  report["method"] = implicit::methodName(method);
+  report["channels_used"] = source.stepsUsed;
+  if (g.rank() == 2 && g.components.empty()) {
+    const mesh::TriMesh m = implicitTriangleMesh(source, o.request, report, timings);
+    clock.lap();
+    const std::vector<mesh::Polyline3> lines = implicit::extractIsolines(m, &field, o.taus, method);
+    timings["isolines"] = clock.lap();
+    std::size_t points = 0, closed = 0;
+    for (const auto& l : lines) {
+      points += l.points.size();
+      closed += l.closed ? 1 : 0;
+    }
+    report["mesh_vertices"] = report["vertices"];
+    report["mesh_triangles"] = report["triangles"];
+    report["isolines"] = lines.size();
+    report["closed_isolines"] = closed;
+    report["isoline_points"] = points;
+    writeGeometry(o.output, source, nullptr, nullptr, lines);
+  } else if (g.rank() == 3 && g.components.empty()) {
+    mesh::TriMesh all;
+    mesh::valueProperty(all);
+    if (wantsAdaptiveMesh(o.request)) {
+      if (method == implicit::Method::MarchingCubes)
+        throw InvalidArgument("--method mc runs on the full grid: drop --epsilon / --epsilon-rel / --max-triangles");
+      const mesh::TetMesh tets = buildVolumeMesh(source, o.request, report, timings);
+      clock.lap();
+      for (double tau : o.taus) appendMesh(all, implicit::isosurface(tets, &field, tau, method));
+    } else {
+      report["vertices"] = g.size();
+      report["tetrahedra"] = 0;
+      report["max_error"] = 0.0; // the lattice itself: every sample is a vertex
+      report["rms_error"] = 0.0;
+      grid::NdArray values(g.dims);
+      values.data = g.hasNoData() ? implicit::latticeValues(field, g.dims).data : g.values;
+      for (double tau : o.taus)
+        appendMesh(all, implicit::toTriMesh(implicit::gridIsosurface(values, &field, tau, method), tau));
+    }
+    timings["isosurface"] = clock.lap();
+    report["mesh_vertices"] = report["vertices"];
+    report["surface_vertices"] = all.n_vertices();
+    report["triangles"] = all.n_faces();
+    writeGeometry(o.output, source, &all, nullptr, {});
+  } else {
+    throw InvalidArgument(o.input + ": iso needs 2-D data (isolines) or a volume (isosurfaces), dims " +
+                          dimsString(g.dims));
+  }
+  timings["write"] = clock.lap();
+  report["timings_ms"] = timings;
+  if (o.json) {
+    printJson(report);
+    return;
+  }
+  std::cout << o.input << " -> " << o.output << ": ";
+  if (report.contains("isolines"))
+    std::cout << report["isolines"] << " isolines (" << report["closed_isolines"] << " closed), "
+              << report["isoline_points"] << " points\n";
+  else
+    std::cout << report["triangles"] << " triangles, " << report["surface_vertices"] << " vertices\n";
+}
+
+Registrar registerIso([](CLI::App& app) {
+  auto o = std::make_shared<IsoOptions>();
+  o->request.defaultEpsilonRel = 0.005;
+  CLI::App* cmd = app.add_subcommand("iso", "Isolines (2-D) or isosurfaces (3-D) on the continuous B-spline (paper §5)");
+  cmd->add_option("input", o->input, "Input .swv stream or grid")->required();
+  cmd->add_option("-o,--output", o->output, "Output (.obj or .vtu), world coordinates, written atomically")->required();
+  cmd->add_option("--tau", o->taus, "Isovalue(s), comma separated")->required()->delimiter(',');
+  cmd->add_option("--method", o->method,
+                  "bspline: crossings by bracketed search on the B-spline (default); linear: linear interpolation; "
+                  "mc: marching cubes (volumes, full grid)")
+      ->check(CLI::IsMember({"bspline", "linear", "mc"}));
+  cmd->add_option("--channels", o->channels, "Use only the first K channels (coarse to fine); default all");
+  addMeshOptions(cmd, o->request);
+  cmd->add_flag("--json", o->json, "Print one JSON object with the report on stdout");
+  cmd->callback([o] { runIso(*o); });
+});
+
+} // namespace
+
+} // namespace splinewave::cli

@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// `splinewave region IN -o OUT.(obj|vtu) --tau T --side interior|exterior [--method …] [--json]`:
+// interior (f > τ) or exterior regions — triangles cut along the isoline for 2-D data (paper
+// Fig. 16a), tetrahedra cut along the isosurface by Table 3 for volumes (Fig. 16b).
+#include "cli_commands.hpp"
+#include "field_source.hpp"
+#include "geometry_output.hpp"
+#include "json_report.hpp"
+#include "mesh_builder.hpp"
+
+#include "splinewave/error.hpp"
+#include "splinewave/implicit/interior_volume.hpp"
+#include "splinewave/implicit/method.hpp"
+#include "splinewave/implicit/regions.hpp"
+
+#include <iostream>
+#include <memory>
+
+namespace splinewave::cli {
+
+namespace {
+
+struct RegionOptions {
+  std::string input, output, side = "interior", method = "bspline";
+  double tau = 0.0;
+  std::size_t channels = 0;
+  bool json = false;
+  MeshRequest request;
+};
+
+void runRegion(const RegionOptions& o) {
+  Stopwatch clock;
+  nlohmann::json timings = nlohmann::json::object();
+  const implicit::Method method = implicit::parseMethod(o.method);
+  if (method == implicit::Method::MarchingCubes)
+    throw InvalidArgument("--method mc: regions are cut on a mesh; use bspline or linear");
+  const bool interior = o.side == "interior";
+  const FieldSource source = openFieldSource(o.input, o.channels);
+  const grid::Grid& g = source.samples;
+  checkGeometryExtension(o.output, g.rank() == 3);
+  timings["read"] = clock.lap();
+  const wavelet::BSplineField field = source.fieldAt(source.stepsUsed - 1);
+  timings["field"] = clock.lap();
+
+  nlohmann::json report;
+  report["input"] = o.input;
+  report["output"] = o.output;
+  report["dims"] = g.dims;
+  report["tau"] = o.tau;
+  report["side"] = o.side;
+  report["method"] = implicit::methodName(method);
+  report["channels_used"] = source.stepsUsed;
+  if (g.rank() == 2 && g.components.empty()) {
+    const mesh::TriMesh m = implicitTriangleMesh(source, o.request, report, timings);
+    clock.lap();
+    implicit::Regions r = implicit::splitRegions(m, &field, o.tau, method);
+    timings["split"] = clock.lap();
+    const mesh::TriMesh& chosen = interior ? r.interior : r.exterior;
+    report["mesh_triangles"] = report["triangles"];
+    report["vertices"] = chosen.n_vertices();
+    report["triangles"] = chosen.n_faces();
+    report["other_side_triangles"] = (interior ? r.exterior : r.interior).n_faces();
+    writeGeometry(o.output, source, &chosen, nullptr, {});
+  } else if (g.rank() == 3 && g.components.empty()) {
+    const mesh::TetMesh tets = buildVolumeMesh(source, o.request, report, timings);
+    clock.lap();
+    implicit::Volumes v = implicit::splitVolume(tets, &field, o.tau, method);
+    timings["split"] = clock.lap();
+    const mesh::TetMesh& chosen = interior ? v.interior : v.exterior;
+    report["mesh_tetrahedra"] = report["tetrahedra"];
+    report["vertices"] = chosen.pointCount();
+    report["tetrahedra"] = chosen.tetCount();
+    report["volume"] = mesh::totalVolume(chosen);
+    report["other_side_volume"] = mesh::totalVolume(interior ? v.exterior : v.interior);
+    writeGeometry(o.output, source, nullptr, &chosen, {});
+  } else {
+    throw InvalidArgument(o.input + ": region needs 2-D data or a volume, dims " + dimsString(g.dims));
+  }
+  timings["write"] = clock.lap();
+  report["timings_ms"] = timings;
+  if (o.json) {
+    printJson(report);
+    return;
+  }
+  std::cout << o.input << " -> " << o.output << ": " << o.side << " of τ = " << o.tau << ", " << report["triangles"]
+            << " triangles, " << report["tetrahedra"] << " tetrahedra\n";
+}
+
+Registrar registerRegion([](CLI::App& app) {
+  auto o = std::make_shared<RegionOptions>();
+  o->request.defaultEpsilonRel = 0.02;
+  CLI::App* cmd = app.add_subcommand("region", "Interior (f > τ) or exterior regions / volumes (paper §5, Fig. 16, Table 3)");
+  cmd->add_option("input", o->input, "Input .swv stream or grid")->required();
+  cmd->add_option("-o,--output", o->output, "Output (.obj or .vtu; volumes need .vtu), world coordinates")->required();
+  cmd->add_option("--tau", o->tau, "Isovalue τ")->required();
+  cmd->add_option("--side", o->side, "interior (f > τ, default) or exterior (f ≤ τ)")
+      ->check(CLI::IsMember({"interior", "exterior"}));
+  cmd->add_option("--method", o->method, "bspline (default) or linear crossings")
+      ->check(CLI::IsMember({"bspline", "linear"}));
+  cmd->add_option("--channels", o->channels, "Use only the first K channels (coarse to fine); default all");
+  addMeshOptions(cmd, o->request);
+  cmd->add_flag("--json", o->json, "Print one JSON object with the report on stdout");
+  cmd->callback([o] { runRegion(*o); });
+});
+
+} // namespace
+
+} // namespace splinewave::cli
