@@ -60,13 +60,9 @@ void runIso(const IsoOptions& o) {
   const wavelet::BSplineField field = source.fieldAt(source.stepsUsed - 1);
   timings["field"] = clock.lap();
 
-  nlohmann::json report;
-  report["input"] = o.input;
-  report["output"] = o.output;
-  report["dims"] = g.dims;
+  nlohmann::json report = geometryReport(o.input, o.output, source);
   report["tau"] = o.taus;
   report["method"] = implicit::methodName(method);
-  report["channels_used"] = source.stepsUsed;
   if (g.rank() == 2 && g.components.empty()) {
     const mesh::TriMesh m = implicitTriangleMesh(source, o.request, report, timings);
     clock.lap();

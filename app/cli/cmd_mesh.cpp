@@ -129,12 +129,7 @@ void runMesh(const MeshOptions& o) {
   timings["read"] = clock.lap();
   const grid::Grid& g = source.samples;
 
-  nlohmann::json report;
-  report["input"] = o.input;
-  report["output"] = o.output;
-  report["dims"] = g.dims;
-  report["channels_used"] = source.stepsUsed;
-  report["channels_total"] = source.stepsAvailable;
+  nlohmann::json report = geometryReport(o.input, o.output, source);
   report["progressive"] = o.request.progressive;
   const bool parametric = !g.components.empty();
   if (g.rank() == 1 || (parametric && g.rank() == 2)) {

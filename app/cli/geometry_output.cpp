@@ -51,6 +51,16 @@ void writeGeometry(const std::string& path, const FieldSource& source, const mes
   else mesh::writeObj(path, triangles, lines, transform);
 }
 
+nlohmann::json geometryReport(const std::string& input, const std::string& output, const FieldSource& source) {
+  nlohmann::json r;
+  r["input"] = input;
+  r["output"] = output;
+  r["dims"] = source.samples.dims;
+  r["channels_used"] = source.stepsUsed;
+  r["channels_total"] = source.stepsAvailable;
+  return r;
+}
+
 void removeFaces(mesh::TriMesh& m, const std::vector<std::uint8_t>& faceFlags) {
   if (std::none_of(faceFlags.begin(), faceFlags.end(), [](std::uint8_t f) { return f != 0; })) return;
   m.request_face_status();

@@ -30,6 +30,9 @@ void writeGeometry(const std::string& path, const FieldSource& source, const mes
 /// Throws InvalidArgument unless \p path ends in .obj or .vtu (checked before any work).
 void checkGeometryExtension(const std::string& path, bool needsVtu);
 
+/// The report keys every geometry command starts with: input, output, dims, channels used/total.
+nlohmann::json geometryReport(const std::string& input, const std::string& output, const FieldSource& source);
+
 /// Removes the faces flagged in \p faceFlags (same size as mesh faces) and unused vertices.
 void removeFaces(mesh::TriMesh& mesh, const std::vector<std::uint8_t>& faceFlags);
 
