@@ -15,6 +15,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -114,9 +116,17 @@ void progressiveRefinement(benchmark::State& state) {
 }
 
 void report(const char* method, const mesh::TetMesh& m, double t, double cpu, const std::string& extra) {
-  char row[300];
-  std::snprintf(row, sizeof row, "| %s | %zu points | %zu tetrahedra | %.0f ms CPU (%.0f ms wall) %s|", method, m.pointCount(),
-                m.tetCount(), cpu, t, extra.c_str());
+  // Validity: every volume positive, and their sum against the box (N0 − 1)(N1 − 1)(N2 − 1).
+  double minVolume = 1e300;
+  std::array<double, 3> hi{0, 0, 0};
+  for (std::size_t i = 0; i < m.tetCount(); ++i) minVolume = std::min(minVolume, mesh::signedVolume(m, i));
+  for (const auto& p : m.points)
+    for (int k = 0; k < 3; ++k) hi[std::size_t(k)] = std::max(hi[std::size_t(k)], p[std::size_t(k)]);
+  const double box = hi[0] * hi[1] * hi[2];
+  char row[400];
+  std::snprintf(row, sizeof row,
+                "| %s | %zu points | %zu tetrahedra (min volume %.3g, total / box − 1 = %.1e) | %.0f ms CPU (%.0f ms wall) %s|",
+                method, m.pointCount(), m.tetCount(), minVolume, mesh::totalVolume(m) / box - 1, cpu, t, extra.c_str());
   g_rows.push_back(row);
 }
 

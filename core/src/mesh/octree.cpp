@@ -88,26 +88,11 @@ std::size_t Octree::leafContaining(const std::array<std::uint32_t, 3>& p) const 
   while (!m_nodes[idx].isLeaf()) {
     const OctreeNode& n = m_nodes[idx];
     const std::uint32_t half = cellSize(n) / 2;
+    // Upper half along axis a when p is at or past the midpoint and that half is inside the
+    // domain (at the border x_a = N_a − 1 the upper half may be absent).
     unsigned c = 0;
-    for (std::size_t a = 0; a < 3; ++a) {
-      const unsigned bit = 1u << a;
-      // Upper half when p is at or beyond the midpoint and that child exists.
-      if (p[a] >= n.lo[a] + half) {
-        // Pick the child with bit set only if some child with that bit exists.
-        c |= bit;
-      }
-    }
-    // Fall back to a lower child along axes whose upper child is absent (border).
-    while (!((n.childMask >> c) & 1u)) {
-      unsigned fixed = 0;
-      for (std::size_t a = 0; a < 3 && !fixed; ++a)
-        if ((c >> a) & 1u) {
-          const unsigned lower = c & ~(1u << a);
-          // Only drop an axis bit whose upper half lies outside the domain.
-          if (n.lo[a] + half >= m_dims[a] - 1) c = lower, fixed = 1;
-        }
-      if (!fixed) break;
-    }
+    for (std::size_t a = 0; a < 3; ++a)
+      if (p[a] >= n.lo[a] + half && n.lo[a] + half < m_dims[a] - 1) c |= 1u << a;
     const unsigned before = std::popcount(unsigned(n.childMask) & ((1u << c) - 1u));
     idx = std::size_t(n.firstChild) + before;
   }
