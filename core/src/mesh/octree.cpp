@@ -25,25 +25,25 @@ Octree::Octree(std::array<std::size_t, 3> dims, int levels) : m_dims(dims), m_le
         OctreeNode n;
         n.lo = {std::uint32_t(i * h), std::uint32_t(j * h), std::uint32_t(k * h)};
         m_nodes.push_back(n);
-        if (insideDomain(n)) markCorners(n);
+        markCorners(n);
       }
   m_leafCount = m_nodes.size();
-  // Split every cell that straddles the upper border until the leaves tile the domain.
-  for (std::size_t i = 0; i < m_nodes.size(); ++i)
-    if (m_nodes[i].isLeaf() && !insideDomain(m_nodes[i])) split(i);
+  // Split the border cells whose midpoint is not inside the domain.
+  for (std::size_t i = 0, roots = m_nodes.size(); i < roots; ++i)
+    if (!wellPlaced(m_nodes[i])) split(i);
 }
 
-bool Octree::insideDomain(const OctreeNode& n) const {
+bool Octree::wellPlaced(const OctreeNode& n) const {
   const std::size_t h = cellSize(n);
   for (std::size_t a = 0; a < 3; ++a)
-    if (n.lo[a] + h > m_dims[a] - 1) return false;
+    if (n.lo[a] + h > m_dims[a] - 1 && n.lo[a] + h / 2 >= m_dims[a] - 1) return false;
   return true;
 }
 
 void Octree::markCorners(const OctreeNode& n) {
-  const std::uint32_t h = cellSize(n);
+  const auto hi = upper(n);
   for (int c = 0; c < 8; ++c) {
-    std::uint8_t& k = m_kept[sampleIndex(n.lo[0] + (c & 1 ? h : 0), n.lo[1] + (c & 2 ? h : 0), n.lo[2] + (c & 4 ? h : 0))];
+    std::uint8_t& k = m_kept[sampleIndex(c & 1 ? hi[0] : n.lo[0], c & 2 ? hi[1] : n.lo[1], c & 4 ? hi[2] : n.lo[2])];
     if (!k) k = 1, ++m_keptCount;
   }
 }
@@ -68,15 +68,20 @@ bool Octree::split(std::size_t index) {
   }
   m_nodes[index].firstChild = first;
   m_nodes[index].childMask = mask;
-  // A straddling cell was never counted as a leaf of the domain's tiling once split.
   m_leafCount += std::size_t(std::popcount(mask));
   --m_leafCount;
-  for (std::size_t i = std::size_t(first); i < m_nodes.size(); ++i) {
-    if (insideDomain(m_nodes[i]))
-      markCorners(m_nodes[i]);
-    else
-      split(i); // straddles the border: only during construction (roots); recursion depth ≤ M
-  }
+  const std::size_t end = m_nodes.size();
+  for (std::size_t i = std::size_t(first); i < end; ++i) markCorners(m_nodes[i]);
+  for (std::size_t i = std::size_t(first); i < end; ++i)
+    if (!wellPlaced(m_nodes[i])) split(i); // its midpoint is on or past the border: recursion ≤ M deep
+  return true;
+}
+
+bool Octree::split(std::size_t index, std::vector<std::size_t>& newLeaves) {
+  const std::size_t before = m_nodes.size();
+  if (!split(index)) return false;
+  for (std::size_t i = before; i < m_nodes.size(); ++i)
+    if (m_nodes[i].isLeaf()) newLeaves.push_back(i);
   return true;
 }
 
@@ -113,7 +118,7 @@ std::vector<std::size_t> Octree::leaves() const {
   std::vector<std::size_t> out;
   out.reserve(m_leafCount);
   for (std::size_t i = 0; i < m_nodes.size(); ++i)
-    if (m_nodes[i].isLeaf() && insideDomain(m_nodes[i])) out.push_back(i);
+    if (m_nodes[i].isLeaf()) out.push_back(i);
   return out;
 }
 

@@ -55,13 +55,6 @@ OctreeRefiner::OctreeRefiner(const std::vector<std::size_t>& dims, int levels, O
       throw InvalidArgument("constraints: polyline " + std::to_string(i) + " has rank " +
                             std::to_string(m_settings.constraints[i].rank) + "; a volume needs rank 3");
   }
-  // Border-aligned leaves have sizes down to the largest power of two dividing N_a − 1.
-  m_align = m_tree.rootSize();
-  for (std::size_t a = 0; a < 3; ++a) {
-    std::uint32_t g = 1;
-    while (g < m_tree.rootSize() && (dims[a] - 1) % (2 * g) == 0) g *= 2;
-    m_align = std::min(m_align, g);
-  }
   m_values.assign(dims[0] * dims[1] * dims[2], std::numeric_limits<double>::quiet_NaN());
 }
 
@@ -77,14 +70,25 @@ void OctreeRefiner::resolveRange() {
   m_range = std::isfinite(m_settings.valueRange) ? m_settings.valueRange : m_latticeMax - m_latticeMin;
 }
 
+/// The lattice coordinates of one axis: multiples of \p spacing below \p last, then last.
+static std::vector<std::uint32_t> latticeAxis(std::uint32_t spacing, std::uint32_t last) {
+  std::vector<std::uint32_t> x;
+  for (std::uint32_t v = 0; v < last; v += spacing) x.push_back(v);
+  x.push_back(last);
+  return x;
+}
+
 void OctreeRefiner::evaluateLattice(const wavelet::BSplineField& field, std::uint32_t spacing, OctreeStepReport& report) {
   if (field.rank() != 3)
     throw InvalidArgument("field: octree insertion needs a 3-D field, got rank " + std::to_string(field.rank()));
   const auto t0 = Clock::now();
   const auto& d = dims();
+  std::vector<std::uint32_t> axes[3];
   std::vector<std::vector<double>> coords(3);
-  for (std::size_t a = 0; a < 3; ++a)
-    for (std::size_t x = 0; x < d[a]; x += spacing) coords[a].push_back(double(x));
+  for (std::size_t a = 0; a < 3; ++a) {
+    axes[a] = latticeAxis(spacing, std::uint32_t(d[a] - 1));
+    coords[a].assign(axes[a].begin(), axes[a].end());
+  }
   const grid::NdArray v = field.evaluateLattice(coords);
   std::fill(m_values.begin(), m_values.end(), std::numeric_limits<double>::quiet_NaN());
   const std::size_t n0 = coords[0].size(), n1 = coords[1].size();
@@ -93,9 +97,9 @@ void OctreeRefiner::evaluateLattice(const wavelet::BSplineField& field, std::uin
   for (std::size_t k = 0; k < coords[2].size(); ++k)
     for (std::size_t j = 0; j < n1; ++j) {
       const double* src = v.data.data() + n0 * (j + n1 * k);
-      const std::size_t row = m_tree.sampleIndex(0, std::uint32_t(j * spacing), std::uint32_t(k * spacing));
+      const std::size_t row = m_tree.sampleIndex(0, axes[1][j], axes[2][k]);
       for (std::size_t i = 0; i < n0; ++i) {
-        m_values[row + i * spacing] = src[i];
+        m_values[row + axes[0][i]] = src[i];
         m_latticeMin = std::min(m_latticeMin, src[i]);
         m_latticeMax = std::max(m_latticeMax, src[i]);
       }
@@ -114,32 +118,50 @@ double OctreeRefiner::value(std::uint32_t x, std::uint32_t y, std::uint32_t z) c
 double OctreeRefiner::cellError(const OctreeNode& node, std::uint32_t spacing, bool onlyOdd, double stopAbove) const {
   const std::uint32_t h = m_tree.cellSize(node);
   if (h <= spacing) return 0.0;
+  const auto hi = m_tree.upper(node);
+  // Per axis: the lattice points lo + i·spacing below the (clipped) upper corner, then that
+  // corner; odd = an odd multiple of spacing (the upper corner never is).
+  struct Axis {
+    std::vector<std::uint32_t> x;
+    std::vector<char> odd;
+    std::vector<double> t;
+  };
+  thread_local Axis axes[3];
+  for (std::size_t a = 0; a < 3; ++a) {
+    Axis& ax = axes[a];
+    ax.x.clear(), ax.odd.clear(), ax.t.clear();
+    const double len = double(hi[a] - node.lo[a]);
+    for (std::uint32_t x = node.lo[a]; x < hi[a]; x += spacing) {
+      ax.x.push_back(x);
+      ax.odd.push_back(((x / spacing) & 1u) != 0);
+      ax.t.push_back(double(x - node.lo[a]) / len);
+    }
+    ax.x.push_back(hi[a]);
+    ax.odd.push_back(false);
+    ax.t.push_back(1.0);
+  }
   double c[8];
   for (int i = 0; i < 8; ++i)
-    c[i] = value(node.lo[0] + (i & 1 ? h : 0), node.lo[1] + (i & 2 ? h : 0), node.lo[2] + (i & 4 ? h : 0));
-  const std::uint32_t steps = h / spacing;
-  const double inv = 1.0 / double(steps);
+    c[i] = value(i & 1 ? hi[0] : node.lo[0], i & 2 ? hi[1] : node.lo[1], i & 4 ? hi[2] : node.lo[2]);
+  const Axis &X = axes[0], &Y = axes[1], &Z = axes[2];
   double worst = 0.0;
-  for (std::uint32_t k = 0; k <= steps; ++k) {
-    const double tz = k * inv;
-    const std::uint32_t z = node.lo[2] + k * spacing;
-    const bool oddZ = ((z / spacing) & 1u) != 0;
-    for (std::uint32_t j = 0; j <= steps; ++j) {
-      const double ty = j * inv;
-      const std::uint32_t y = node.lo[1] + j * spacing;
-      const bool oddY = ((y / spacing) & 1u) != 0;
+  const std::size_t nx = X.x.size(), ny = Y.x.size(), nz = Z.x.size();
+  for (std::size_t k = 0; k < nz; ++k) {
+    const double tz = Z.t[k];
+    for (std::size_t j = 0; j < ny; ++j) {
+      const double ty = Y.t[j];
       // Bilinear in (y, z) along the x-edges, then linear in x.
       const double a0 = (c[0] * (1 - ty) + c[2] * ty) * (1 - tz) + (c[4] * (1 - ty) + c[6] * ty) * tz;
       const double a1 = (c[1] * (1 - ty) + c[3] * ty) * (1 - tz) + (c[5] * (1 - ty) + c[7] * ty) * tz;
-      const bool edgeYZ = (j == 0 || j == steps) && (k == 0 || k == steps);
-      const std::size_t row = m_tree.sampleIndex(node.lo[0], y, z);
-      for (std::uint32_t i = 0; i <= steps; ++i) {
-        if (edgeYZ && (i == 0 || i == steps)) continue; // a corner
-        const std::uint32_t x = node.lo[0] + i * spacing;
-        if (onlyOdd && !oddY && !oddZ && ((x / spacing) & 1u) == 0) continue;
-        double f = m_values[row + i * spacing];
-        if (std::isnan(f)) f = value(x, y, z);
-        const double tx = i * inv;
+      const bool edgeYZ = (j == 0 || j + 1 == ny) && (k == 0 || k + 1 == nz);
+      const bool oddYZ = Y.odd[j] || Z.odd[k];
+      const std::size_t row = m_tree.sampleIndex(0, Y.x[j], Z.x[k]);
+      for (std::size_t i = 0; i < nx; ++i) {
+        if (edgeYZ && (i == 0 || i + 1 == nx)) continue; // a corner
+        if (onlyOdd && !oddYZ && !X.odd[i]) continue;
+        double f = m_values[row + X.x[i]];
+        if (std::isnan(f)) f = value(X.x[i], Y.x[j], Z.x[k]);
+        const double tx = X.t[i];
         const double e = std::abs(f - (a0 * (1 - tx) + a1 * tx));
         if (e > worst) {
           worst = e;
@@ -193,26 +215,23 @@ OctreeStepReport OctreeRefiner::addLevel(const wavelet::BSplineField& field) {
   OctreeStepReport report;
   report.level = s;
   const std::uint32_t spacing = std::uint32_t(1) << (levels() - s);
-  evaluateLattice(field, std::min(spacing, m_align), report);
+  evaluateLattice(field, spacing, report);
   const auto t0 = Clock::now();
   if (s >= 1) {
     resolveRange();
     report.epsilon = epsilon(s);
-    std::vector<std::size_t> work;
+    std::vector<std::size_t> work, fresh;
     for (std::size_t i : m_tree.leaves())
       if (m_tree.cellSize(m_tree.node(i)) > spacing) work.push_back(i);
     while (!work.empty()) {
       const std::size_t i = work.back();
       work.pop_back();
       if (cellError(m_tree.node(i), spacing, true, report.epsilon) <= report.epsilon) continue;
-      m_tree.split(i);
+      fresh.clear();
+      m_tree.split(i, fresh);
       ++report.splits;
-      const OctreeNode& n = m_tree.node(i);
-      for (int c = 0, k = 0; c < 8; ++c)
-        if ((n.childMask >> c) & 1u) {
-          const std::size_t child = std::size_t(n.firstChild) + std::size_t(k++);
-          if (m_tree.cellSize(m_tree.node(child)) > spacing) work.push_back(child);
-        }
+      for (std::size_t child : fresh)
+        if (m_tree.cellSize(m_tree.node(child)) > spacing) work.push_back(child);
     }
   }
   report.splits += applyConstraints(spacing);
@@ -249,10 +268,8 @@ OctreeStepReport OctreeRefiner::refineOneShot(const wavelet::BSplineField& field
     if (h < 2) continue;
     const std::uint32_t spacing = check == OneShotCheck::Midpoints ? h / 2 : 1;
     if (cellError(m_tree.node(i), spacing, false, report.epsilon) <= report.epsilon) continue;
-    m_tree.split(i);
+    m_tree.split(i, work);
     ++report.splits;
-    const OctreeNode& n = m_tree.node(i);
-    for (int k = 0; k < std::popcount(unsigned(n.childMask)); ++k) work.push_back(std::size_t(n.firstChild) + std::size_t(k));
   }
   report.splits += applyConstraints(1);
   if (check == OneShotCheck::PiecewiseLinear) {
@@ -287,14 +304,14 @@ OctreeStepReport OctreeRefiner::refineToBudget(const wavelet::BSplineField& fiel
     if (e > 0) queue.push({e, i});
   };
   for (std::size_t i : m_tree.leaves()) push(i);
-  std::vector<std::size_t> order;
+  std::vector<std::size_t> order, fresh;
   while (!queue.empty() && 6 * m_tree.leafCount() <= maxTetrahedra) {
     const std::size_t i = queue.top().second;
     queue.pop();
-    m_tree.split(i);
+    fresh.clear();
+    m_tree.split(i, fresh);
     order.push_back(i);
-    const OctreeNode n = m_tree.node(i);
-    for (int k = 0; k < std::popcount(unsigned(n.childMask)); ++k) push(std::size_t(n.firstChild) + std::size_t(k));
+    for (std::size_t child : fresh) push(child);
   }
   // The largest prefix whose conforming split fits (binary search; counts grow with splits).
   auto replay = [&](std::size_t count) {

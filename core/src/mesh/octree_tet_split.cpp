@@ -29,18 +29,32 @@ struct LeafBoundary {
   bool faceExtra[6] = {};  ///< face 2a + side has a kept edge midpoint or face centre
 };
 
-/// Corner of face (axis a, side) in loop position q (0…3, counter-clockwise in (b, c)) scaled
-/// by h, or the midpoint between q and q + 1 (mid = true).
-Point facePoint(const Point& lo, std::uint32_t h, std::size_t a, int side, int q, bool mid) {
+/// A lattice point clipped to the domain (a border cell's box ends at N − 1).
+Point clipped(const Octree& t, std::uint64_t x, std::uint64_t y, std::uint64_t z) {
+  return {t.clip(0, x), t.clip(1, y), t.clip(2, z)};
+}
+
+/// Corner of face (axis a, side) of cell (lo, h) in loop position q (0…3, counter-clockwise in
+/// (b, c)), or the midpoint between q and q + 1 (mid = true); clipped to the domain.
+Point facePoint(const Octree& t, const Point& lo, std::uint32_t h, std::size_t a, int side, int q, bool mid) {
   static const int loopB[4] = {0, 2, 2, 0}, loopC[4] = {0, 0, 2, 2}; // in units of h/2
   const std::size_t b = (a + 1) % 3, c = (a + 2) % 3;
   int ub = loopB[q], uc = loopC[q];
   if (mid) ub = (ub + loopB[(q + 1) % 4]) / 2, uc = (uc + loopC[(q + 1) % 4]) / 2;
-  Point p = lo;
+  std::uint64_t p[3] = {lo[0], lo[1], lo[2]};
   p[a] += side ? h : 0;
-  p[b] += std::uint32_t(ub) * (h / 2);
-  p[c] += std::uint32_t(uc) * (h / 2);
-  return p;
+  p[b] += std::uint64_t(ub) * (h / 2);
+  p[c] += std::uint64_t(uc) * (h / 2);
+  return clipped(t, p[0], p[1], p[2]);
+}
+
+/// Centre of face (axis a, side) of cell (lo, h), clipped.
+Point faceCentre(const Octree& t, const Point& lo, std::uint32_t h, std::size_t a, int side) {
+  std::uint64_t p[3] = {lo[0], lo[1], lo[2]};
+  p[a] += side ? h : 0;
+  p[(a + 1) % 3] += h / 2;
+  p[(a + 2) % 3] += h / 2;
+  return clipped(t, p[0], p[1], p[2]);
 }
 
 LeafBoundary inspect(const Octree& t, const OctreeNode& n) {
@@ -51,14 +65,11 @@ LeafBoundary inspect(const Octree& t, const OctreeNode& n) {
     for (int side = 0; side < 2; ++side) {
       bool extra = false;
       for (int q = 0; q < 4 && !extra; ++q) {
-        const Point m = facePoint(n.lo, h, a, side, q, true);
+        const Point m = facePoint(t, n.lo, h, a, side, q, true);
         extra = t.isKept(m[0], m[1], m[2]);
       }
       if (!extra) {
-        Point fc = n.lo;
-        fc[a] += side ? h : 0;
-        fc[(a + 1) % 3] += h / 2;
-        fc[(a + 2) % 3] += h / 2;
+        const Point fc = faceCentre(t, n.lo, h, a, side);
         extra = t.isKept(fc[0], fc[1], fc[2]);
       }
       lb.faceExtra[2 * a + side] = extra;
@@ -76,9 +87,9 @@ void leafTets(const Octree& t, const OctreeNode& n, const LeafBoundary& lb, Emit
     std::uint32_t flip[3];
     for (std::size_t a = 0; a < 3; ++a) flip[a] = (n.lo[a] / h) & 1u;
     auto corner = [&](const std::uint32_t u[3]) {
-      Point p;
-      for (std::size_t a = 0; a < 3; ++a) p[a] = n.lo[a] + ((u[a] ^ flip[a]) ? h : 0);
-      return p;
+      std::uint64_t p[3];
+      for (std::size_t a = 0; a < 3; ++a) p[a] = n.lo[a] + ((u[a] ^ flip[a]) ? std::uint64_t(h) : 0);
+      return clipped(t, p[0], p[1], p[2]);
     };
     static const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
     for (const auto& perm : perms) {
@@ -96,7 +107,7 @@ void leafTets(const Octree& t, const OctreeNode& n, const LeafBoundary& lb, Emit
   // Apex: one of the two corners whose cell indices have equal parity — the faces through such
   // a corner, when they carry no extra vertex, take exactly the diagonal through it — so the
   // cube is coned from that corner over its three far faces; otherwise the cube centre.
-  Point apex{n.lo[0] + h / 2, n.lo[1] + h / 2, n.lo[2] + h / 2};
+  Point apex = clipped(t, n.lo[0] + h / 2, n.lo[1] + h / 2, n.lo[2] + h / 2);
   int apexSides = -1; // bit a: the apex is on the upper side along axis a
   for (unsigned parity = 0; parity < 2 && apexSides < 0; ++parity) {
     int sides = 0;
@@ -109,7 +120,7 @@ void leafTets(const Octree& t, const OctreeNode& n, const LeafBoundary& lb, Emit
     if (clean) apexSides = sides;
   }
   if (apexSides >= 0)
-    for (std::size_t a = 0; a < 3; ++a) apex[a] = n.lo[a] + (((apexSides >> a) & 1) ? h : 0);
+    for (std::size_t a = 0; a < 3; ++a) apex[a] = t.clip(a, n.lo[a] + (((apexSides >> a) & 1) ? std::uint64_t(h) : 0));
   for (std::size_t a = 0; a < 3; ++a)
     for (int side = 0; side < 2; ++side) {
       if (apexSides >= 0 && side == ((apexSides >> a) & 1)) continue; // a face through the apex
@@ -118,16 +129,13 @@ void leafTets(const Octree& t, const OctreeNode& n, const LeafBoundary& lb, Emit
         Point loop[8];
         int len = 0, firstMid = -1;
         for (int q = 0; q < 4; ++q) {
-          loop[len++] = facePoint(n.lo, h, a, side, q, false);
-          const Point m = facePoint(n.lo, h, a, side, q, true);
+          loop[len++] = facePoint(t, n.lo, h, a, side, q, false);
+          const Point m = facePoint(t, n.lo, h, a, side, q, true);
           if (!t.isKept(m[0], m[1], m[2])) continue;
           if (firstMid < 0) firstMid = len;
           loop[len++] = m;
         }
-        Point fc = n.lo;
-        fc[a] += side ? h : 0;
-        fc[(a + 1) % 3] += h / 2;
-        fc[(a + 2) % 3] += h / 2;
+        const Point fc = faceCentre(t, n.lo, h, a, side);
         if (t.isKept(fc[0], fc[1], fc[2])) {
           // A finer neighbour: fan from the face centre (its four sub-faces' diagonals).
           for (int q = 0; q < len; ++q) emit(cc, fc, loop[q], loop[(q + 1) % len]);
@@ -138,8 +146,8 @@ void leafTets(const Octree& t, const OctreeNode& n, const LeafBoundary& lb, Emit
           for (int q = 1; q + 1 < len; ++q) emit(cc, loop[m], loop[(m + q) % len], loop[(m + q + 1) % len]);
         }
       } else {
-        const Point c0 = facePoint(n.lo, h, a, side, 0, false), c1 = facePoint(n.lo, h, a, side, 1, false);
-        const Point c2 = facePoint(n.lo, h, a, side, 2, false), c3 = facePoint(n.lo, h, a, side, 3, false);
+        const Point c0 = facePoint(t, n.lo, h, a, side, 0, false), c1 = facePoint(t, n.lo, h, a, side, 1, false);
+        const Point c2 = facePoint(t, n.lo, h, a, side, 2, false), c3 = facePoint(t, n.lo, h, a, side, 3, false);
         const std::size_t b = (a + 1) % 3, c = (a + 2) % 3;
         if (((n.lo[b] / h + n.lo[c] / h) & 1u) == 0) { // diagonal c0–c2 joins the even-sum corners
           emit(cc, c0, c1, c2);
@@ -183,10 +191,8 @@ std::size_t balanceOctree(Octree& tree) {
           while (true) {
             const std::size_t j = tree.leafContaining(p);
             if (tree.node(j).level + 1 >= n.level) break;
-            tree.split(j);
+            tree.split(j, work);
             ++splits;
-            const OctreeNode& s = tree.node(j);
-            for (int k = 0; k < std::popcount(unsigned(s.childMask)); ++k) work.push_back(std::size_t(s.firstChild) + std::size_t(k));
           }
         }
   }

@@ -12,26 +12,52 @@ namespace {
 
 double leafVolume(const Octree& t) {
   double v = 0;
-  for (std::size_t i : t.leaves()) v += std::pow(double(t.cellSize(t.node(i))), 3);
+  for (std::size_t i : t.leaves()) {
+    const auto& n = t.node(i);
+    const auto hi = t.upper(n);
+    v += double(hi[0] - n.lo[0]) * double(hi[1] - n.lo[1]) * double(hi[2] - n.lo[2]);
+  }
   return v;
 }
 
-void expectLeavesInside(const Octree& t) {
+/// Every leaf box is clipped to the domain and keeps its lattice midpoint strictly inside.
+void expectLeavesWellPlaced(const Octree& t) {
   for (std::size_t i : t.leaves()) {
     const auto& n = t.node(i);
-    for (std::size_t a = 0; a < 3; ++a) EXPECT_LE(n.lo[a] + t.cellSize(n), t.dims()[a] - 1);
+    const auto hi = t.upper(n);
+    for (std::size_t a = 0; a < 3; ++a) {
+      EXPECT_LE(hi[a], t.dims()[a] - 1);
+      EXPECT_LT(n.lo[a], hi[a]);
+      if (hi[a] < n.lo[a] + t.cellSize(n)) {
+        EXPECT_LT(n.lo[a] + t.cellSize(n) / 2, t.dims()[a] - 1);
+      }
+    }
   }
 }
 
 TEST(MeshOctree, LevelZeroCellsTileAnArbitraryDomainExactly) {
-  // 19 × 12 × 10 samples with roots of 8: the borders x = 18, y = 11, z = 9 are not multiples of 8.
+  // 19 × 12 × 10 samples with roots of 8: the borders x = 18, y = 11, z = 9 are not multiples of
+  // 8 and leave remainders 2, 3 and 1 past the last multiple, so border cells are small there.
   const Octree t({19, 12, 10}, 3);
   EXPECT_DOUBLE_EQ(leafVolume(t), 18.0 * 11.0 * 9.0);
   EXPECT_EQ(t.leafCount(), t.leaves().size());
-  expectLeavesInside(t);
+  expectLeavesWellPlaced(t);
   // The eight domain corners are kept, the sample one step inside the border is not.
   for (int c = 0; c < 8; ++c) EXPECT_TRUE(t.isKept(c & 1 ? 18 : 0, c & 2 ? 11 : 0, c & 4 ? 9 : 0));
+  expectLeavesWellPlaced(t);
   EXPECT_FALSE(t.isKept(1, 1, 1));
+}
+
+TEST(MeshOctree, BorderCellsAreClippedNotRefinedWhenTheirMidpointIsInside) {
+  // 64 × 40 × 30: borders 63, 39, 29 lie 7, 7 and 5 past the last multiple of 8, so the last
+  // root of each axis keeps its midpoint inside and is only clipped: 8 × 5 × 4 roots, no split.
+  const Octree t({64, 40, 30}, 3);
+  EXPECT_EQ(t.leafCount(), 8u * 5 * 4);
+  EXPECT_EQ(t.keptCount(), 9u * 6 * 5);
+  EXPECT_TRUE(t.isKept(63, 39, 29));
+  EXPECT_TRUE(t.isKept(56, 32, 24));
+  EXPECT_DOUBLE_EQ(leafVolume(t), 63.0 * 39 * 29);
+  expectLeavesWellPlaced(t);
 }
 
 TEST(MeshOctree, SplitAddsEightChildrenAndNineteenVertices) {
@@ -68,7 +94,7 @@ TEST(MeshOctree, LeafContainingReturnsTheLeafWhoseBoxHoldsThePoint) {
           EXPECT_LE(p[a], n.lo[a] + h);
         }
       }
-  expectLeavesInside(t);
+  expectLeavesWellPlaced(t);
   EXPECT_DOUBLE_EQ(leafVolume(t), 22.0 * 13 * 8);
 }
 

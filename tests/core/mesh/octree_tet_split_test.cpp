@@ -56,9 +56,11 @@ TEST(MeshOctreeTetSplit, BalanceLeavesNoTouchingLeavesTwoLevelsApart) {
 }
 
 TEST(MeshOctreeTetSplit, MeshIsConformingPositiveAndFillsTheDomain) {
+  // Borders 26, 21, 18 and 29, 22, 36: clipped border cells (remainders past a multiple of 8
+  // of 2…7) next to refined ones.
+  const std::vector<std::vector<std::size_t>> sizes{{27, 22, 19}, {30, 23, 37}, {27, 22, 19}};
   for (unsigned seed : {1u, 2u, 3u}) {
-    const std::array<std::size_t, 3> dims{27, 22, 19};
-    const std::vector<std::size_t> dv(dims.begin(), dims.end());
+    const std::vector<std::size_t>& dv = sizes[seed - 1];
     // Vertices inserted at random points: the tree is refined unevenly down to size 1.
     OctreeRefineSettings s;
     s.epsilon = 1e9; // no refinement by the field
@@ -66,7 +68,7 @@ TEST(MeshOctreeTetSplit, MeshIsConformingPositiveAndFillsTheDomain) {
     for (int k = 0; k < 12; ++k) {
       constraint::Polyline p;
       p.rank = 3;
-      p.coords = {double(rng() % 27), double(rng() % 22), double(rng() % 19)};
+      p.coords = {double(rng() % dv[0]), double(rng() % dv[1]), double(rng() % dv[2])};
       p.values = {0.0};
       p.width = 0.0;
       s.constraints.push_back(p);

@@ -5,10 +5,14 @@
 /// sample grid, in integer sample-index coordinates. Level l cells have size 2^(M−l) samples;
 /// the level-0 cells (size 2^M) tile [0, n_0 · 2^M]³ as in the transform's level-0 lattice.
 /// Arbitrary sizes: a cell is part of the domain when its lower corner lies below N_a − 1 on
-/// every axis; cells that straddle the upper border x_a = N_a − 1 are split at construction
-/// until every leaf lies inside [0, N_a − 1] (so the leaves tile the domain exactly and every
-/// corner is a sample). The tree only grows: cells split into their (up to 8) children, never
-/// merge. A lattice vertex is *kept* when it is a corner of some cell of the tree.
+/// every axis; a cell that straddles the upper border x_a = N_a − 1 is clipped there (its box
+/// is [lo, min(lo + h, N − 1)], so boxes tile the domain exactly and every corner is a sample).
+/// A straddling cell is kept *well placed* — its midpoint lo_a + h/2 strictly inside the
+/// domain — by splitting it at once otherwise (its lower half then has the same clipped
+/// extent), so that the midpoints of every leaf are distinct samples strictly inside its box.
+/// The tree only grows: cells split into their (up to 8) children, never merge. A sample is
+/// *kept* when it is a (clipped) corner of some cell of the tree.
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -38,7 +42,17 @@ public:
   /// M: the finest level (cells of size 1).
   int levels() const { return m_levels; }
   std::uint32_t rootSize() const { return std::uint32_t(1) << m_levels; }
+  /// Lattice size h of a cell (its box may be clipped at the border, see upper()).
   std::uint32_t cellSize(const OctreeNode& n) const { return rootSize() >> n.level; }
+  /// min(x, N_a − 1): a lattice coordinate clipped to the domain.
+  std::uint32_t clip(std::size_t axis, std::uint64_t x) const {
+    return std::uint32_t(std::min<std::uint64_t>(x, m_dims[axis] - 1));
+  }
+  /// Upper corner of the cell's (clipped) box.
+  std::array<std::uint32_t, 3> upper(const OctreeNode& n) const {
+    const std::uint64_t h = cellSize(n);
+    return {clip(0, n.lo[0] + h), clip(1, n.lo[1] + h), clip(2, n.lo[2] + h)};
+  }
 
   const std::vector<OctreeNode>& nodes() const { return m_nodes; }
   const OctreeNode& node(std::size_t i) const { return m_nodes[i]; }
@@ -56,8 +70,12 @@ public:
   const std::vector<std::uint8_t>& keptMask() const { return m_kept; }
 
   /// Splits leaf \p index into its children inside the domain (no-op returning false for a
-  /// cell of size 1 or a non-leaf). New corners become kept. Invalidates node references.
+  /// cell of size 1 or a non-leaf), and any child that is not well placed at once. New corners
+  /// become kept. Invalidates node references.
   bool split(std::size_t index);
+  /// split(), appending the indices of the new leaves (the children, or the descendants of a
+  /// child that had to be split at once) to \p newLeaves.
+  bool split(std::size_t index, std::vector<std::size_t>& newLeaves);
 
   /// The leaf whose box contains sample point \p p (each coordinate in [0, N_a − 1]); on a
   /// shared face the upper cell (half-open boxes), on the upper border the last cell.
@@ -72,7 +90,7 @@ public:
 
 private:
   void markCorners(const OctreeNode& n);
-  bool insideDomain(const OctreeNode& n) const; ///< whole box inside [0, N − 1]
+  bool wellPlaced(const OctreeNode& n) const; ///< inside, or straddling with lo + h/2 < N − 1
 
   std::array<std::size_t, 3> m_dims{};
   int m_levels = 0;

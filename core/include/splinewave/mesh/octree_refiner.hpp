@@ -118,7 +118,6 @@ private:
   bool m_oneShot = false;
   double m_range = std::numeric_limits<double>::quiet_NaN();
   double m_latticeMin = 0, m_latticeMax = 0;
-  std::uint32_t m_align = 1; ///< lattice spacing that reaches every border-aligned corner
   std::vector<double> m_values; ///< per sample, NaN where not evaluated in the last step
   wavelet::BSplineField m_field;
 };
