@@ -83,7 +83,12 @@ public:
   /// One-shot with a budget: splits the cell of largest trilinear error (over all its samples)
   /// first, until the conforming octree split (octree_tet_split.hpp) would exceed
   /// \p maxTetrahedra; the result has at most that many (unless the level-0 cells with their
-  /// constraints already need more). ε is ignored. Only on a fresh refiner.
+  /// constraints already need more): the longest prefix of the greedy split order that fits.
+  /// A split next to a border lying only 1–3 samples past a cell boundary forces a layer of
+  /// small cells along that border (and balancing spreads it), so the count can jump past the
+  /// budget at once and less of it is used. ε is ignored. Only on a fresh refiner. The budget
+  /// counts the octree split's tetrahedra; TetGen's Delaunay of the same kept vertices has
+  /// about 0.8× as many on the MRI.
   OctreeStepReport refineToBudget(const wavelet::BSplineField& field, std::size_t maxTetrahedra);
 
   const Octree& tree() const { return m_tree; }

@@ -15,7 +15,9 @@
 /// one), otherwise the cube centre. All mesh
 /// vertices are samples (leaf and face centres of leaves of size ≥ 2 are integer points), so
 /// every tetrahedron has positive volume, every interior face is shared by exactly two
-/// tetrahedra, and the boundary faces cover exactly the domain border.
+/// tetrahedra, and the boundary faces cover exactly the domain border. Border cells clipped
+/// at N − 1 (octree.hpp) are boxes with their lattice midpoints strictly inside, which is all
+/// the construction needs: the rules above are applied to lattice positions and then clipped.
 #include "splinewave/mesh/octree.hpp"
 #include "splinewave/mesh/octree_refiner.hpp"
 #include "splinewave/mesh/tet_mesh.hpp"
