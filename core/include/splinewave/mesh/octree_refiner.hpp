@@ -16,7 +16,9 @@
 /// lattice by 2 and checks only the vertices new at step s (a coordinate an odd multiple of
 /// 2^(M−s)) inside every leaf coarser than that lattice, against ε(s) = ε0 · e^(M−s) (eq. 9,
 /// s = M the final step). A leaf that fails splits and its children are checked again in the
-/// same step. The tree grows and never shrinks.
+/// same step. The tree grows and never shrinks. The lattice of step s is every 2^(M−s)-th
+/// sample plus the last sample of each axis (border cells are clipped there, octree.hpp); the
+/// corners of border cells that had to be split finer than that are evaluated point by point.
 ///
 /// One-shot use: refineOneShot() on the complete function, or refineToBudget() for a
 /// tetrahedron budget (worst cells first). Coordinates are sample-index coordinates; every
