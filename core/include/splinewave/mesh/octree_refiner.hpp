@@ -16,7 +16,9 @@
 /// lattice by 2 and checks only the vertices new at step s (a coordinate an odd multiple of
 /// 2^(M−s)) inside every leaf coarser than that lattice, against ε(s) = ε0 · e^(M−s) (eq. 9,
 /// s = M the final step). A leaf that fails splits and its children are checked again in the
-/// same step. The tree grows and never shrinks.
+/// same step. The tree grows and never shrinks. The lattice of step s is every 2^(M−s)-th
+/// sample plus the last sample of each axis (border cells are clipped there, octree.hpp); the
+/// corners of border cells that had to be split finer than that are evaluated point by point.
 ///
 /// One-shot use: refineOneShot() on the complete function, or refineToBudget() for a
 /// tetrahedron budget (worst cells first). Coordinates are sample-index coordinates; every
@@ -83,7 +85,12 @@ public:
   /// One-shot with a budget: splits the cell of largest trilinear error (over all its samples)
   /// first, until the conforming octree split (octree_tet_split.hpp) would exceed
   /// \p maxTetrahedra; the result has at most that many (unless the level-0 cells with their
-  /// constraints already need more). ε is ignored. Only on a fresh refiner.
+  /// constraints already need more): the longest prefix of the greedy split order that fits.
+  /// A split next to a border lying only 1–3 samples past a cell boundary forces a layer of
+  /// small cells along that border (and balancing spreads it), so the count can jump past the
+  /// budget at once and less of it is used. ε is ignored. Only on a fresh refiner. The budget
+  /// counts the octree split's tetrahedra; TetGen's Delaunay of the same kept vertices has
+  /// about 0.8× as many on the MRI.
   OctreeStepReport refineToBudget(const wavelet::BSplineField& field, std::size_t maxTetrahedra);
 
   const Octree& tree() const { return m_tree; }
@@ -118,7 +125,6 @@ private:
   bool m_oneShot = false;
   double m_range = std::numeric_limits<double>::quiet_NaN();
   double m_latticeMin = 0, m_latticeMax = 0;
-  std::uint32_t m_align = 1; ///< lattice spacing that reaches every border-aligned corner
   std::vector<double> m_values; ///< per sample, NaN where not evaluated in the last step
   wavelet::BSplineField m_field;
 };
