@@ -123,7 +123,6 @@ void runIso(const IsoOptions& o) {
 
 Registrar registerIso([](CLI::App& app) {
   auto o = std::make_shared<IsoOptions>();
-  o->request.defaultEpsilonRel = 0.005;
   CLI::App* cmd = app.add_subcommand("iso", "Isolines (2-D) or isosurfaces (3-D) on the continuous B-spline (paper §5)");
   cmd->add_option("input", o->input, "Input .swv stream or grid")->required();
   cmd->add_option("-o,--output", o->output, "Output (.obj or .vtu), world coordinates, written atomically")->required();

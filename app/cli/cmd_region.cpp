@@ -84,7 +84,6 @@ void runRegion(const RegionOptions& o) {
 
 Registrar registerRegion([](CLI::App& app) {
   auto o = std::make_shared<RegionOptions>();
-  o->request.defaultEpsilonRel = 0.02;
   CLI::App* cmd = app.add_subcommand("region", "Interior (f > τ) or exterior regions / volumes (paper §5, Fig. 16, Table 3)");
   cmd->add_option("input", o->input, "Input .swv stream or grid")->required();
   cmd->add_option("-o,--output", o->output, "Output (.obj or .vtu; volumes need .vtu), world coordinates")->required();

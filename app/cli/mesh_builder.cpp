@@ -19,7 +19,7 @@ namespace splinewave::cli {
 namespace {
 
 /// The threshold options as the core's target; exactly one may be given.
-std::pair<mesh::ErrorTarget, double> errorTarget(const MeshRequest& r) {
+std::pair<mesh::ErrorTarget, double> errorTarget(const MeshRequest& r, bool volume = false) {
   const int given = int(r.epsilon.has_value()) + int(r.epsilonRel.has_value()) + int(r.maxElements > 0);
   if (given > 1) throw InvalidArgument("give one of --epsilon, --epsilon-rel and --max-triangles");
   if (r.epsilon) {
@@ -27,7 +27,7 @@ std::pair<mesh::ErrorTarget, double> errorTarget(const MeshRequest& r) {
     return {mesh::ErrorTarget::Absolute, *r.epsilon};
   }
   if (r.maxElements > 0) return {mesh::ErrorTarget::TriangleBudget, 0.0};
-  const double rel = r.epsilonRel.value_or(r.defaultEpsilonRel);
+  const double rel = r.epsilonRel.value_or(volume ? r.defaultVolumeEpsilonRel : r.defaultEpsilonRel);
   if (!(rel >= 0)) throw InvalidArgument("--epsilon-rel: must be ≥ 0");
   return {mesh::ErrorTarget::RelativeToRange, rel};
 }
@@ -48,7 +48,7 @@ void reportErrors(nlohmann::json& report, double maxError, double rmsError, std:
 void addMeshOptions(CLI::App* cmd, MeshRequest& r) {
   cmd->add_option("--epsilon", r.epsilon, "Threshold ε in data units (metres for a DEM)");
   cmd->add_option("--epsilon-rel", r.epsilonRel,
-                  "Threshold as a fraction of the value range (default " + std::to_string(r.defaultEpsilonRel) + ")");
+                  "Threshold as a fraction of the value range (default 0.005; volumes 0.1)");
   cmd->add_option("--max-triangles", r.maxElements,
                   "Triangle budget (tetrahedron budget for a volume) instead of a threshold");
   cmd->add_flag("--progressive", r.progressive,
@@ -132,7 +132,7 @@ mesh::TetMesh buildVolumeMesh(const FieldSource& source, const MeshRequest& r, n
                               nlohmann::json& timings) {
   Stopwatch clock;
   const grid::Grid& g = source.samples;
-  const auto [target, epsilon] = errorTarget(r);
+  const auto [target, epsilon] = errorTarget(r, true);
   const wavelet::BSplineField final = source.fieldAt(source.stepsUsed - 1);
   const std::vector<constraint::Polyline> constraints = gatherConstraints(source, r.constraints, final);
   timings["field"] = clock.lap();

@@ -24,7 +24,8 @@ struct MeshRequest {
   std::string constraints;       ///< GeoJSON path
   std::string splitTest = "all"; ///< all | paper
   std::string tets = "octree";   ///< octree | tetgen
-  double defaultEpsilonRel = 0.005;
+  double defaultEpsilonRel = 0.005;       ///< height fields, curves, surfaces
+  double defaultVolumeEpsilonRel = 0.1;  ///< volumes (paper Fig. 19: ε0 = 0.1); MRI noise makes small ε costly
 };
 
 /// Adds the mesh options to \p cmd, storing into \p r (which must outlive the parse).
