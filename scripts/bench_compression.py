@@ -133,8 +133,9 @@ class Bench:
         coders = [("gzip -9", ["gzip", "-9", "-c"]), ("bzip2 -9", ["bzip2", "-9", "-c"]),
                   ("zstd -19", ["zstd", "-19", "-q", "-c"]), ("xz -9", ["xz", "-9", "-c"])]
         cells = [(8, 0.5), (8, 0.1), (16, 0.5), (16, 0.1)]
-        sizes = {"encode (paper §3.2, ours)": [], "whole .swv stream": []}
-        times = {"encode (paper §3.2, ours)": 0.0}
+        ctx = "encode (context coder, ours)"
+        sizes = {"encode (paper §3.2, ours)": [], ctx: [], "whole .swv stream": []}
+        times = {"encode (paper §3.2, ours)": 0.0, ctx: 0.0}
         for label, _ in coders:
             sizes[label] = []
             times[label] = 0.0
@@ -149,6 +150,11 @@ class Bench:
             sizes["whole .swv stream"].append(j["compressed_bytes"] / 1024)
             times["encode (paper §3.2, ours)"] += j["timings_ms"]["encode"] / 1000
             raw_sizes.append(os.path.getsize(dump) / 1024)
+            # The same quantised integers through the context-modelling arithmetic coder (no table).
+            jc = self.compress("mri", tag + "_ctx", ["--keep", str(keep), "--bits", str(bits), "--oracle", oracle,
+                                                      "--coder", "context"])
+            sizes[ctx].append(sum(c["bytes"] for c in jc["channels"]) / 1024)
+            times[ctx] += jc["timings_ms"]["encode"] / 1000
             for label, cmd in coders:
                 with open(self.path(tag + ".cmp"), "wb") as f:
                     _, dt = run(cmd + [dump], stdout=f)
@@ -156,7 +162,7 @@ class Bench:
                 times[label] += dt
         lines = ["| coder | 8 bit, 50 % (KB) | 8 bit, 10 % (KB) | 16 bit, 50 % (KB) | 16 bit, 10 % (KB) | CPU, 4 runs (s) |",
                  "|---|---:|---:|---:|---:|---:|"]
-        for label in ["encode (paper §3.2, ours)"] + [c[0] for c in coders] + ["whole .swv stream"]:
+        for label in ["encode (paper §3.2, ours)", ctx] + [c[0] for c in coders] + ["whole .swv stream"]:
             t = fmt(times[label], 2) if label in times else "(incl. header)"
             lines.append("| %s | %s | %s |" % (label, " | ".join("%.0f" % s for s in sizes[label]), t))
         lines.append("| uncompressed int32 vector | %s | 0 |" % " | ".join("%.0f" % s for s in raw_sizes))
@@ -311,6 +317,7 @@ def main():
     ap.add_argument("--data", default="sample_data")
     ap.add_argument("--work", default=None, help="scratch folder (default: a new temporary folder)")
     ap.add_argument("--dem-only", action="store_true", help="skip the MRI (quick check)")
+    ap.add_argument("--only", choices=["table1", "rd", "paper"], help="run one section: (1), (2) or (3)+(4)")
     args = ap.parse_args()
     for tool in ["gzip", "bzip2", "zstd", "xz", "zfp", "opj_compress", "opj_decompress"]:
         if not shutil.which(tool):
@@ -318,16 +325,23 @@ def main():
     t0 = time.perf_counter()
     b = Bench(args)
     out = []
-    if not b.dem_only:
+    if not b.dem_only and args.only in (None, "table1"):
         out.append(b.table1())
-    text, chosen = b.rate_distortion("dem")
-    out.append(text)
-    if not b.dem_only:
-        # --bpp with the bits searched (6…20) costs ~15 bisections per rate: minutes on the MRI.
-        # The MRI runs take the bits the DEM's greedy search chose at the same rate.
-        text, _ = b.rate_distortion("mri", searched_bits=chosen)
-        out.append(text + "\nMRI: `--bits` fixed per rate to what the DEM's search chose (%s) — the full bit "
-                   "search is too slow on 7.1 M samples.\n" % ", ".join("%g → %d" % (r, chosen[r]) for r in RATES))
+    if args.only == "table1":
+        print("\n".join(out))
+        return
+    if args.only in (None, "rd"):
+        text, chosen = b.rate_distortion("dem")
+        out.append(text)
+        if not b.dem_only:
+            # --bpp with the bits searched (6…20) costs ~15 bisections per rate: minutes on the MRI.
+            # The MRI runs take the bits the DEM's greedy search chose at the same rate.
+            text, _ = b.rate_distortion("mri", searched_bits=chosen)
+            out.append(text + "\nMRI: `--bits` fixed per rate to what the DEM's search chose (%s) — the full bit "
+                       "search is too slow on 7.1 M samples.\n" % ", ".join("%g → %d" % (r, chosen[r]) for r in RATES))
+    if args.only == "rd":
+        print("\n".join(out))
+        return
     paper, speed = b.paper_settings()
     out += [paper, speed]
     if b.notes:
