@@ -75,6 +75,33 @@ PY
 "$bin" mesh "$dem" -o "$out/budget.obj" --max-triangles 5000 --json > "$out/budget.json" || fail "mesh --max-triangles"
 eval "$(check "$out/budget.json" - 5000)"
 
+# A volume: a 20³ ball as raw + sidecar meshed into tetrahedra (octree split and TetGen), read
+# back by VTK: positive volumes filling the box, error bound held.
+python3 - "$out/ball.raw" <<'PY'
+import json, math, struct, sys
+n = 20
+vals = [10.0 - math.sqrt((x - 9.5) ** 2 + (y - 9.2) ** 2 + (z - 9.7) ** 2)
+        for z in range(n) for y in range(n) for x in range(n)]
+open(sys.argv[1], "wb").write(struct.pack("<%dd" % len(vals), *vals))
+json.dump({"dims": [n, n, n], "type": "float64", "spacing": [2, 2, 2], "origin": [0, 0, 0]},
+          open(sys.argv[1][:-4] + ".json", "w"))
+PY
+for tets in octree tetgen; do
+  "$bin" mesh "$out/ball.raw" -o "$out/ball_$tets.vtu" --epsilon 0.05 --tets $tets --json > "$out/ball_$tets.json" || fail "mesh ball --tets $tets"
+  "$vtkpy" "$here/../export/vtk_summary.py" "$out/ball_$tets.vtu" > "$out/ball_$tets.vtk.json" || fail "VTK cannot read ball_$tets.vtu"
+  python3 - "$out/ball_$tets.json" "$out/ball_$tets.vtk.json" "$tets" <<'PY' || fail "ball tetrahedra ($tets)"
+import json, sys
+j, s = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+assert j["tetrahedra"] > 0 and j["triangles"] == 0, j
+assert s["types"] == {"10": j["tetrahedra"]}, (s["types"], j["tetrahedra"])
+assert s["nonpositive_tets"] == 0
+box = (19 * 2.0) ** 3
+assert abs(s["tet_volume"] - box) < 1e-9 * box, (s["tet_volume"], box)
+if sys.argv[3] == "octree":  # the piecewise-linear one-shot check guarantees ε for the octree split
+    assert j["max_error"] <= 0.05 + 1e-9, j["max_error"]
+PY
+done
+
 # Bad input: conflicting targets, unknown extension, missing file — clear messages, no output.
 if "$bin" mesh "$dem" -o "$out/x.obj" --epsilon 1 --max-triangles 10 2> "$out/err1.txt"; then fail "conflicting targets accepted"; fi
 grep -q "one of --epsilon" "$out/err1.txt" || fail "message for conflicting targets: $(cat "$out/err1.txt")"
