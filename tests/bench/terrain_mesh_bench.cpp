@@ -10,6 +10,7 @@
 #include "splinewave/mesh/progressive_refiner.hpp"
 #include "splinewave/mesh/quadtree_insertion.hpp"
 #include "splinewave/stream/stream_decoder.hpp"
+#include "splinewave/wavelet/grid_function.hpp"
 
 #include <OpenMesh/Tools/Decimater/DecimaterT.hh>
 #include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
@@ -110,15 +111,17 @@ void printErrorTable() {
     auto row = [&](const char* method, const char* data, std::size_t tris, const mesh::VerticalError& err, double t) {
       std::printf("| %g | %s | %s | %zu | %.3f | %.3f | %.3f |\n", eps, method, data, tris, err.maxError, err.rmsError, t);
     };
-    for (mesh::SplitTest test : {mesh::SplitTest::AllSamples, mesh::SplitTest::NextLevelVertices}) {
+    for (int variant = 0; variant < 3; ++variant) {
       mesh::InsertionSettings s;
       s.epsilon = eps;
-      s.splitTest = test;
+      s.splitTest = variant == 1 ? mesh::SplitTest::NextLevelVertices : mesh::SplitTest::AllSamples;
+      s.simplify = variant == 2;
+      const char* names[] = {"quadtree, all-sample test", "quadtree, paper test + repair",
+                             "quadtree, all-sample test + guaranteed vertex removal"};
       auto t0 = std::chrono::steady_clock::now();
       const mesh::TerrainMesh m = mesh::meshTerrain(g, s);
       const double t = seconds(t0);
-      row(test == mesh::SplitTest::AllSamples ? "quadtree, all-sample test" : "quadtree, paper test + repair",
-          "lossless samples", m.mesh.n_faces(), trueError(m.mesh), t);
+      row(names[variant], "lossless samples", m.mesh.n_faces(), trueError(m.mesh), t);
     }
     {
       mesh::InsertionSettings s;
@@ -174,36 +177,45 @@ void printProgressiveTable() {
   stream::StreamDecoder decoder;
   decoder.feed(demStream());
   const int M = decoder.plan().layout.levels;
-  std::printf("Progressive refinement of the decoded DEM stream (ε0 = 2 m), time per arriving channel "
-              "(decoder.field + refine, median of 5 runs)\n\n");
-  std::printf("| step s | channels | ε(s) (m) | triangles | field (ms) | refine (ms) |\n|---:|---:|---:|---:|---:|---:|\n");
-  std::vector<std::vector<double>> fieldMs(std::size_t(M) + 1), refineMs(std::size_t(M) + 1);
-  std::vector<std::size_t> tris(std::size_t(M) + 1);
-  std::vector<double> eps(std::size_t(M) + 1);
-  for (int run = 0; run < 5; ++run) {
-    mesh::ProgressiveSettings s;
-    s.epsilon0 = 2.0;
-    mesh::ProgressiveRefiner refiner(decoder.plan(), s);
-    for (int step = 0; step <= M; ++step) {
-      auto t0 = std::chrono::steady_clock::now();
-      const wavelet::BSplineField f = decoder.field(std::size_t(step) + 1);
-      fieldMs[std::size_t(step)].push_back(1e3 * seconds(t0));
-      t0 = std::chrono::steady_clock::now();
-      const mesh::TerrainMesh& m = refiner.refine(f, step);
-      refineMs[std::size_t(step)].push_back(1e3 * seconds(t0));
-      tris[std::size_t(step)] = m.mesh.n_faces();
-      eps[std::size_t(step)] = refiner.threshold(step);
+  const wavelet::GridFunction lossless(g);
+  for (int source = 0; source < 2; ++source) {
+    std::printf("Progressive refinement of the DEM, %s, ε0 = 2 m: time per arriving channel (median of 5 runs; "
+                "field = reconstruct the level-s function, refine = evaluate its lattice + grow the tree + "
+                "crack-free lattice triangles, TriMesh = build the OpenMesh mesh)\n\n",
+                source == 0 ? "decoded .swv stream (default compression)" : "lossless (wavelet::GridFunction)");
+    std::printf("| step s | channels | ε(s) (m) | triangles | field (ms) | refine (ms) | TriMesh (ms) |\n"
+                "|---:|---:|---:|---:|---:|---:|---:|\n");
+    std::vector<std::vector<double>> fieldMs(std::size_t(M) + 1), refineMs(std::size_t(M) + 1), meshMs(std::size_t(M) + 1);
+    std::vector<std::size_t> tris(std::size_t(M) + 1);
+    std::vector<double> eps(std::size_t(M) + 1);
+    for (int run = 0; run < 5; ++run) {
+      mesh::ProgressiveSettings s;
+      s.epsilon0 = 2.0;
+      mesh::ProgressiveRefiner refiner(decoder.plan(), s);
+      for (int step = 0; step <= M; ++step) {
+        const std::size_t i = std::size_t(step);
+        auto t0 = std::chrono::steady_clock::now();
+        const wavelet::BSplineField f = source == 0 ? decoder.field(i + 1) : lossless.field(step);
+        fieldMs[i].push_back(1e3 * seconds(t0));
+        t0 = std::chrono::steady_clock::now();
+        tris[i] = refiner.refineLattice(f, step).size();
+        refineMs[i].push_back(1e3 * seconds(t0));
+        t0 = std::chrono::steady_clock::now();
+        benchmark::DoNotOptimize(refiner.mesh().mesh.n_faces());
+        meshMs[i].push_back(1e3 * seconds(t0));
+        eps[i] = refiner.threshold(step);
+      }
     }
+    auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v[v.size() / 2];
+    };
+    for (std::size_t i = 0; i <= std::size_t(M); ++i)
+      std::printf("| %zu | %zu | %.2f | %zu | %.2f | %.2f | %.2f |\n", i, i + 1, eps[i], tris[i], median(fieldMs[i]),
+                  median(refineMs[i]), median(meshMs[i]));
+    std::printf("\n");
+    std::fflush(stdout);
   }
-  auto median = [](std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-  };
-  for (int step = 0; step <= M; ++step)
-    std::printf("| %d | %d | %.2f | %zu | %.2f | %.2f |\n", step, step + 1, eps[std::size_t(step)], tris[std::size_t(step)],
-                median(fieldMs[std::size_t(step)]), median(refineMs[std::size_t(step)]));
-  std::printf("\n");
-  std::fflush(stdout);
 }
 
 void BM_OneShotDem(benchmark::State& state) {

@@ -71,6 +71,15 @@ const TerrainMesh& ProgressiveRefiner::refine(const wavelet::BSplineField& field
 }
 
 const TerrainMesh& ProgressiveRefiner::refine(std::span<const wavelet::BSplineField> fields, int step) {
+  refineLattice(fields, step);
+  return mesh();
+}
+
+const std::vector<LatticeTriangle>& ProgressiveRefiner::refineLattice(const wavelet::BSplineField& field, int step) {
+  return refineLattice(std::span<const wavelet::BSplineField>(&field, 1), step);
+}
+
+const std::vector<LatticeTriangle>& ProgressiveRefiner::refineLattice(std::span<const wavelet::BSplineField> fields, int step) {
   if (fields.size() != m_values.components)
     throw InvalidArgument("ProgressiveRefiner::refine: expected " + std::to_string(m_values.components) +
                           " fields, got " + std::to_string(fields.size()));
@@ -92,9 +101,19 @@ const TerrainMesh& ProgressiveRefiner::refine(std::span<const wavelet::BSplineFi
                       m_settings.guaranteeAtFinalStep && step == m_levels, step, stride);
   }
   m_step = step;
+  m_triangles = triangulateLeaves(m_tree, &m_values, stride);
+  m_meshValid = false;
+  return m_triangles;
+}
+
+const TerrainMesh& ProgressiveRefiner::mesh() {
+  if (m_meshValid || m_step < 0) return m_mesh;
+  const std::int32_t stride = std::int32_t(1) << (m_levels - m_step);
   m_mesh = buildTerrainMesh(m_tree, m_values, stride, m_settings.constraints, m_settings.noDataMask,
-                            m_values.components == 3 ? LatticeEmbedding::Components3 : LatticeEmbedding::HeightField);
-  m_mesh.epsilon = m_settings.target == ErrorTarget::TriangleBudget ? 0.0 : threshold(step);
+                            m_values.components == 3 ? LatticeEmbedding::Components3 : LatticeEmbedding::HeightField,
+                            &m_triangles);
+  m_mesh.epsilon = m_settings.target == ErrorTarget::TriangleBudget ? 0.0 : threshold(m_step);
+  m_meshValid = true;
   return m_mesh;
 }
 

@@ -7,6 +7,7 @@
 #include "splinewave/error.hpp"
 #include "splinewave/grid/fill_no_data.hpp"
 #include "splinewave/mesh/constraint_insertion.hpp"
+#include "splinewave/mesh/guaranteed_simplification.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -113,11 +114,12 @@ void refineToBudget(Quadtree& tree, const LatticeValues& values, std::size_t max
 
 TerrainMesh buildTerrainMesh(Quadtree tree, const LatticeValues& values, std::int32_t stride,
                              const std::vector<constraint::Polyline>& constraints,
-                             const std::vector<std::uint8_t>& noDataMask, LatticeEmbedding embedding) {
+                             const std::vector<std::uint8_t>& noDataMask, LatticeEmbedding embedding,
+                             const std::vector<LatticeTriangle>* triangles) {
   const std::size_t lattice = values.n0 * values.n1;
   if (!noDataMask.empty() && noDataMask.size() != lattice)
     throw InvalidArgument("noDataMask must be empty or have N0 · N1 entries");
-  std::vector<LatticeTriangle> tris = triangulateLeaves(tree, &values, stride);
+  std::vector<LatticeTriangle> tris = triangles ? *triangles : triangulateLeaves(tree, &values, stride);
   std::vector<std::array<double, 3>> extra;
   std::vector<std::pair<std::int32_t, double>> overrides;
   insertPolylineVertices(tree, constraints, tris, extra, overrides);
@@ -180,6 +182,8 @@ TerrainMesh meshTerrain(const LatticeValues& heights, const InsertionSettings& s
     refineToThreshold(tree, heights, {eps}, settings.splitTest, settings.guarantee, levels, 1, &report);
   }
   TerrainMesh out = buildTerrainMesh(std::move(tree), heights, 1, settings.constraints, noDataMask);
+  if (settings.simplify && settings.target != ErrorTarget::TriangleBudget)
+    report.removedVertices = removeVerticesWithinError(out, heights.values, heights.n0, heights.n1, eps, settings.constraints);
   out.epsilon = eps;
   out.report = report;
   return out;

@@ -51,6 +51,11 @@ public:
   const TerrainMesh& refine(const wavelet::BSplineField& field, int step);
   /// The same for several component fields (components() of them).
   const TerrainMesh& refine(std::span<const wavelet::BSplineField> fields, int step);
+  /// The refinement alone: updates the tree and returns the crack-free lattice triangulation of
+  /// its leaves (vertex ids = linear sample indices, see quadtree_triangulation.hpp) — a flat
+  /// index buffer a viewer can upload directly; mesh() then builds the OpenMesh TriMesh lazily.
+  const std::vector<LatticeTriangle>& refineLattice(std::span<const wavelet::BSplineField> fields, int step);
+  const std::vector<LatticeTriangle>& refineLattice(const wavelet::BSplineField& field, int step);
 
   /// ε(s) of eq. 9 in data units for the current values (needs the range for RelativeToRange).
   double threshold(int step) const;
@@ -60,7 +65,10 @@ public:
   /// The last step refined (−1 before the first).
   int step() const { return m_step; }
   const Quadtree& tree() const { return m_tree; }
-  const TerrainMesh& mesh() const { return m_mesh; }
+  /// The mesh of the last step (built on first use after refineLattice()).
+  const TerrainMesh& mesh();
+  /// The lattice triangles of the last step.
+  const std::vector<LatticeTriangle>& triangles() const { return m_triangles; }
   /// The lattice values of the last step (only its lattice is meaningful).
   const LatticeValues& values() const { return m_values; }
 
@@ -69,7 +77,9 @@ private:
   ProgressiveSettings m_settings;
   Quadtree m_tree;
   LatticeValues m_values;
+  std::vector<LatticeTriangle> m_triangles;
   TerrainMesh m_mesh;
+  bool m_meshValid = false;
   int m_step = -1;
 };
 

@@ -45,6 +45,9 @@ struct InsertionSettings {
   bool guarantee = true;          ///< repair until the max error ≤ ε (threshold targets only)
   int levels = -1;                ///< roots of 2^levels intervals; −1: one root covering the grid
   std::vector<constraint::Polyline> constraints; ///< rank 2, sample-index coordinates
+  /// Threshold targets: after insertion, remove vertices greedily while the max error stays ≤ ε
+  /// (guaranteed_simplification.hpp). Fewer triangles, more time; the tree stays as inserted.
+  bool simplify = false;
 };
 
 /// What the refinement did.
@@ -53,6 +56,7 @@ struct InsertionReport {
   std::size_t forcedSplits = 0;  ///< along constraint polylines
   std::size_t repairSplits = 0;  ///< by the guarantee
   std::size_t repairPasses = 0;  ///< triangulate-and-check rounds of the guarantee (≥ 1 when on)
+  std::size_t removedVertices = 0; ///< by the simplification pass
 };
 
 /// Refines \p tree on \p values (same N0 × N1) with per-component thresholds \p epsilon (size
@@ -80,11 +84,13 @@ struct TerrainMesh {
 
 /// Triangulates the leaves of \p tree → TerrainMesh (constraint vertices inserted, no-data flags
 /// from \p noDataMask, empty or N0 · N1). \p embedding Components3 (a parametric surface) takes
-/// no constraints. Used by meshTerrain, the progressive refiner and parametric surfaces.
+/// no constraints. \p triangles: triangulateLeaves(tree, &values, stride) if already at hand.
+/// Used by meshTerrain and the progressive refiner.
 TerrainMesh buildTerrainMesh(Quadtree tree, const LatticeValues& values, std::int32_t stride,
                              const std::vector<constraint::Polyline>& constraints,
                              const std::vector<std::uint8_t>& noDataMask,
-                             LatticeEmbedding embedding = LatticeEmbedding::HeightField);
+                             LatticeEmbedding embedding = LatticeEmbedding::HeightField,
+                             const std::vector<LatticeTriangle>* triangles = nullptr);
 
 /// One-shot insertion on the samples of a 2-D grid (dims {N0, N1}, both ≥ 2; no-data filled
 /// first). Throws InvalidArgument for another rank, a negative ε, a budget below 2, levels

@@ -1,0 +1,131 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Issue 4 ("a final greedy vertex-removal pass that keeps the guarantee"), after paper §4.2:
+// error-bounded greedy decimation by halfedge collapse of the inserted terrain mesh.
+#include "splinewave/mesh/guaranteed_simplification.hpp"
+
+#include "splinewave/error.hpp"
+#include "splinewave/mesh/constraint_insertion.hpp"
+#include "triangle_raster.hpp"
+
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <tuple>
+
+namespace splinewave::mesh {
+
+std::size_t removeVerticesWithinError(TerrainMesh& terrain, std::span<const double> samples, std::size_t n0,
+                                      std::size_t n1, double epsilon,
+                                      const std::vector<constraint::Polyline>& constraints) {
+  if (!(epsilon >= 0)) throw InvalidArgument("removeVerticesWithinError: epsilon must be ≥ 0");
+  if (samples.size() != n0 * n1) throw InvalidArgument("removeVerticesWithinError: samples must have n0 · n1 values");
+  TriMesh& m = terrain.mesh;
+  m.request_vertex_status();
+  m.request_edge_status();
+  m.request_face_status();
+  OpenMesh::VPropHandleT<std::int32_t> sampleProp;
+  OpenMesh::VPropHandleT<std::uint8_t> noDataProp;
+  m.add_property(sampleProp);
+  m.add_property(noDataProp);
+  const std::size_t nv = m.n_vertices();
+  std::vector<std::uint8_t> locked(nv, 0);
+  for (const auto v : m.vertices()) {
+    const std::size_t i = std::size_t(v.idx());
+    m.property(sampleProp, v) = i < terrain.vertexSample.size() ? terrain.vertexSample[i] : -1;
+    m.property(noDataProp, v) = i < terrain.vertexNoData.size() ? terrain.vertexNoData[i] : 0;
+    bool lock = m.is_boundary(v) || m.property(sampleProp, v) < 0;
+    const auto p = m.point(v);
+    for (const auto& pl : constraints) lock = lock || boxNearPolyline(p[0], p[1], p[0], p[1], pl);
+    locked[i] = lock ? 1 : 0;
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  // best collapse of v: (max error, halfedge), or (inf, invalid)
+  auto evaluate = [&](OpenMesh::VertexHandle v) {
+    double bestErr = inf;
+    OpenMesh::HalfedgeHandle best;
+    for (const auto h : m.voh_range(v)) {
+      const OpenMesh::VertexHandle w = m.to_vertex_handle(h);
+      const auto pw = m.point(w);
+      double worst = 0.0;
+      bool ok = true;
+      for (const auto f : m.vf_range(v)) {
+        double x[3], y[3], z[3];
+        int k = 0;
+        bool hasW = false;
+        for (const auto u : m.fv_range(f)) {
+          hasW = hasW || u == w;
+          const auto p = u == v ? pw : m.point(u);
+          x[k] = p[0];
+          y[k] = p[1];
+          z[k] = p[2];
+          ++k;
+        }
+        if (hasW) continue; // this face disappears with the collapse
+        const double area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+        if (!(area > 1e-12)) {
+          ok = false;
+          break;
+        }
+        detail::forEachSampleIn(x, y, n0, n1, [&](std::size_t i, std::size_t j, double w0, double w1, double w2) {
+          if (!ok) return;
+          const double e = std::abs(w0 * z[0] + w1 * z[1] + w2 * z[2] - samples[i + n0 * j]);
+          worst = std::max(worst, e);
+          if (worst > epsilon) ok = false;
+        });
+        if (!ok) break;
+      }
+      if (ok && worst < bestErr && m.is_collapse_ok(h)) {
+        bestErr = worst;
+        best = h;
+      }
+    }
+    return std::pair{bestErr, best};
+  };
+  using Item = std::tuple<double, int, int, std::uint32_t>; // error, vertex, halfedge, version
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  std::vector<std::uint32_t> version(nv, 0);
+  auto push = [&](OpenMesh::VertexHandle v) {
+    const std::size_t i = std::size_t(v.idx());
+    ++version[i];
+    if (locked[i]) return;
+    const auto [e, h] = evaluate(v);
+    if (h.is_valid()) queue.push({e, v.idx(), h.idx(), version[i]});
+  };
+  for (const auto v : m.vertices()) push(v);
+  std::size_t removed = 0;
+  std::vector<OpenMesh::VertexHandle> ring;
+  while (!queue.empty()) {
+    const auto [e, vi, hi, ver] = queue.top();
+    queue.pop();
+    const OpenMesh::VertexHandle v(vi);
+    if (m.status(v).deleted() || ver != version[std::size_t(vi)]) continue;
+    const OpenMesh::HalfedgeHandle h(hi);
+    if (!m.is_collapse_ok(h)) {
+      push(v);
+      continue;
+    }
+    const OpenMesh::VertexHandle w = m.to_vertex_handle(h);
+    ring.clear();
+    for (const auto u : m.vv_range(v))
+      if (u != w) ring.push_back(u);
+    m.collapse(h);
+    ++removed;
+    push(w);
+    for (const auto u : ring) push(u);
+  }
+  m.garbage_collection();
+  terrain.vertexSample.assign(m.n_vertices(), -1);
+  terrain.vertexNoData.assign(m.n_vertices(), 0);
+  for (const auto v : m.vertices()) {
+    terrain.vertexSample[std::size_t(v.idx())] = m.property(sampleProp, v);
+    terrain.vertexNoData[std::size_t(v.idx())] = m.property(noDataProp, v);
+  }
+  m.remove_property(sampleProp);
+  m.remove_property(noDataProp);
+  m.release_face_status();
+  m.release_edge_status();
+  m.release_vertex_status();
+  return removed;
+}
+
+} // namespace splinewave::mesh

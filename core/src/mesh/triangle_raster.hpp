@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#pragma once
+// Internal: the integer samples inside or on a triangle with real-valued (x, y) vertices.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+namespace splinewave::mesh::detail {
+
+/// Calls f(i, j, w0, w1, w2) for every sample (i, j) of an n0 × n1 grid inside or on the triangle
+/// (x[a], y[a]) (1e-9 tolerance), with its barycentric weights. Returns false for a degenerate
+/// triangle (nothing visited).
+template <class F> bool forEachSampleIn(const double x[3], const double y[3], std::size_t n0, std::size_t n1, F&& f) {
+  const double area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+  if (area == 0) return false;
+  constexpr double eps = 1e-9;
+  const long xa = std::max(0L, long(std::ceil(std::min({x[0], x[1], x[2]}) - eps)));
+  const long xb = std::min(long(n0) - 1, long(std::floor(std::max({x[0], x[1], x[2]}) + eps)));
+  const long ya = std::max(0L, long(std::ceil(std::min({y[0], y[1], y[2]}) - eps)));
+  const long yb = std::min(long(n1) - 1, long(std::floor(std::max({y[0], y[1], y[2]}) + eps)));
+  for (long j = ya; j <= yb; ++j)
+    for (long i = xa; i <= xb; ++i) {
+      double w[3];
+      for (int a = 0; a < 3; ++a) {
+        const int b = (a + 1) % 3, c = (a + 2) % 3;
+        w[a] = ((x[c] - x[b]) * (double(j) - y[b]) - (y[c] - y[b]) * (double(i) - x[b])) / area;
+      }
+      if (w[0] < -eps || w[1] < -eps || w[2] < -eps) continue;
+      f(std::size_t(i), std::size_t(j), w[0], w[1], w[2]);
+    }
+  return true;
+}
+
+} // namespace splinewave::mesh::detail
