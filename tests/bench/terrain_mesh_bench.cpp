@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -37,9 +38,13 @@ const std::vector<std::uint8_t>& demStream() {
   return bytes;
 }
 
-double seconds(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+// Process CPU time: the code is single-threaded and the machine is shared, so wall time would
+// measure the other users' load.
+struct CpuClock {
+  using time_point = std::clock_t;
+  static time_point now() { return std::clock(); }
+};
+double seconds(CpuClock::time_point t0) { return double(std::clock() - t0) / CLOCKS_PER_SEC; }
 
 mesh::VerticalError trueError(const mesh::TriMesh& m) {
   const grid::Grid& g = dem();
@@ -118,7 +123,7 @@ void printErrorTable() {
       s.simplify = variant == 2;
       const char* names[] = {"quadtree, all-sample test", "quadtree, paper test + repair",
                              "quadtree, all-sample test + guaranteed vertex removal"};
-      auto t0 = std::chrono::steady_clock::now();
+      auto t0 = CpuClock::now();
       const mesh::TerrainMesh m = mesh::meshTerrain(g, s);
       const double t = seconds(t0);
       row(names[variant], "lossless samples", m.mesh.n_faces(), trueError(m.mesh), t);
@@ -126,14 +131,14 @@ void printErrorTable() {
     {
       mesh::InsertionSettings s;
       s.epsilon = eps;
-      auto t0 = std::chrono::steady_clock::now();
+      auto t0 = CpuClock::now();
       const mesh::TerrainMesh m = mesh::meshTerrain(decodedField, g.dims[0], g.dims[1], s);
       const double t = seconds(t0);
       row("quadtree, all-sample test", "decoded .swv (default settings), all channels", m.mesh.n_faces(),
           trueError(m.mesh), t);
       // ε reduced by the compression error, so the true error stays ≤ ε
       s.epsilon = std::max(0.0, eps - decodedStats.maxAbsError);
-      t0 = std::chrono::steady_clock::now();
+      t0 = CpuClock::now();
       const mesh::TerrainMesh r = mesh::meshTerrain(decodedField, g.dims[0], g.dims[1], s);
       const double tr = seconds(t0);
       row("quadtree, all-sample test, ε − max decode error", "decoded .swv, all channels", r.mesh.n_faces(),
@@ -150,7 +155,7 @@ void printErrorTable() {
     {
       // bisection on the target count: smallest count whose true max error ≤ ε
       std::size_t lo = decLo, hi = 275772;
-      auto t0 = std::chrono::steady_clock::now();
+      auto t0 = CpuClock::now();
       while (hi - lo > std::max<std::size_t>(hi / 100, 16)) {
         const std::size_t mid = (lo + hi) / 2;
         const mesh::VerticalError err = trueError(decimated(mid));
@@ -159,7 +164,7 @@ void printErrorTable() {
       }
       const double t = seconds(t0);
       const mesh::TriMesh d = decimated(hi);
-      const auto t1 = std::chrono::steady_clock::now();
+      const auto t1 = CpuClock::now();
       decimated(hi);
       row("OpenMesh quadric decimater (bisection ±1 %)", "lossless samples", d.n_faces(), trueError(d), seconds(t1));
       std::fprintf(stderr, "decimater bisection for %g m took %.1f s\n", eps, t);
@@ -194,13 +199,13 @@ void printProgressiveTable() {
       mesh::ProgressiveRefiner refiner(decoder.plan(), s);
       for (int step = 0; step <= M; ++step) {
         const std::size_t i = std::size_t(step);
-        auto t0 = std::chrono::steady_clock::now();
+        auto t0 = CpuClock::now();
         const wavelet::BSplineField f = source == 0 ? decoder.field(i + 1) : lossless.field(step);
         fieldMs[i].push_back(1e3 * seconds(t0));
-        t0 = std::chrono::steady_clock::now();
+        t0 = CpuClock::now();
         tris[i] = refiner.refineLattice(f, step).size();
         refineMs[i].push_back(1e3 * seconds(t0));
-        t0 = std::chrono::steady_clock::now();
+        t0 = CpuClock::now();
         benchmark::DoNotOptimize(refiner.mesh().mesh.n_faces());
         meshMs[i].push_back(1e3 * seconds(t0));
         eps[i] = refiner.threshold(step);

@@ -67,10 +67,9 @@ std::size_t removeVerticesWithinError(TerrainMesh& terrain, std::span<const doub
           break;
         }
         detail::forEachSampleIn(x, y, n0, n1, [&](std::size_t i, std::size_t j, double w0, double w1, double w2) {
-          if (!ok) return;
-          const double e = std::abs(w0 * z[0] + w1 * z[1] + w2 * z[2] - samples[i + n0 * j]);
-          worst = std::max(worst, e);
-          if (worst > epsilon) ok = false;
+          worst = std::max(worst, std::abs(w0 * z[0] + w1 * z[1] + w2 * z[2] - samples[i + n0 * j]));
+          ok = worst <= epsilon;
+          return ok;
         });
         if (!ok) break;
       }
@@ -81,15 +80,18 @@ std::size_t removeVerticesWithinError(TerrainMesh& terrain, std::span<const doub
     }
     return std::pair{bestErr, best};
   };
+  // Lazy greedy: every unlocked vertex always has one queue item; a collapse only bumps the
+  // version of the changed vertices, which are re-evaluated when their (old) item comes up.
   using Item = std::tuple<double, int, int, std::uint32_t>; // error, vertex, halfedge, version
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
   std::vector<std::uint32_t> version(nv, 0);
+  std::vector<std::uint8_t> queued(nv, 0);
   auto push = [&](OpenMesh::VertexHandle v) {
     const std::size_t i = std::size_t(v.idx());
-    ++version[i];
     if (locked[i]) return;
     const auto [e, h] = evaluate(v);
-    if (h.is_valid()) queue.push({e, v.idx(), h.idx(), version[i]});
+    queue.push({h.is_valid() ? e : inf, v.idx(), h.is_valid() ? h.idx() : -1, version[i]});
+    queued[i] = 1;
   };
   for (const auto v : m.vertices()) push(v);
   std::size_t removed = 0;
@@ -98,20 +100,27 @@ std::size_t removeVerticesWithinError(TerrainMesh& terrain, std::span<const doub
     const auto [e, vi, hi, ver] = queue.top();
     queue.pop();
     const OpenMesh::VertexHandle v(vi);
-    if (m.status(v).deleted() || ver != version[std::size_t(vi)]) continue;
+    const std::size_t i = std::size_t(vi);
+    queued[i] = 0;
+    if (m.status(v).deleted()) continue;
+    if (ver != version[i]) { // its neighbourhood changed since: evaluate again
+      push(v);
+      continue;
+    }
+    if (hi < 0) continue; // nothing possible; a neighbour's change queues it again
     const OpenMesh::HalfedgeHandle h(hi);
     if (!m.is_collapse_ok(h)) {
       push(v);
       continue;
     }
-    const OpenMesh::VertexHandle w = m.to_vertex_handle(h);
     ring.clear();
-    for (const auto u : m.vv_range(v))
-      if (u != w) ring.push_back(u);
+    for (const auto u : m.vv_range(v)) ring.push_back(u);
     m.collapse(h);
     ++removed;
-    push(w);
-    for (const auto u : ring) push(u);
+    for (const auto u : ring) {
+      ++version[std::size_t(u.idx())];
+      if (!queued[std::size_t(u.idx())]) push(u);
+    }
   }
   m.garbage_collection();
   terrain.vertexSample.assign(m.n_vertices(), -1);

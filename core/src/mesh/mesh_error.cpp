@@ -30,6 +30,7 @@ VerticalError verticalError(const TriMesh& mesh, std::span<const double> samples
     detail::forEachSampleIn(x, y, n0, n1, [&](std::size_t i, std::size_t j, double w0, double w1, double w2) {
       const std::size_t s = i + n0 * j;
       err[s] = std::max(err[s], std::abs(w0 * z[0] + w1 * z[1] + w2 * z[2] - samples[s]));
+      return true;
     });
   }
   VerticalError out;

@@ -8,8 +8,8 @@
 namespace splinewave::mesh::detail {
 
 /// Calls f(i, j, w0, w1, w2) for every sample (i, j) of an n0 × n1 grid inside or on the triangle
-/// (x[a], y[a]) (1e-9 tolerance), with its barycentric weights. Returns false for a degenerate
-/// triangle (nothing visited).
+/// (x[a], y[a]) (1e-9 tolerance), with its barycentric weights; f returns false to stop early.
+/// Returns false for a degenerate triangle or an early stop.
 template <class F> bool forEachSampleIn(const double x[3], const double y[3], std::size_t n0, std::size_t n1, F&& f) {
   const double area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
   if (area == 0) return false;
@@ -26,7 +26,7 @@ template <class F> bool forEachSampleIn(const double x[3], const double y[3], st
         w[a] = ((x[c] - x[b]) * (double(j) - y[b]) - (y[c] - y[b]) * (double(i) - x[b])) / area;
       }
       if (w[0] < -eps || w[1] < -eps || w[2] < -eps) continue;
-      f(std::size_t(i), std::size_t(j), w[0], w[1], w[2]);
+      if (!f(std::size_t(i), std::size_t(j), w[0], w[1], w[2])) return false;
     }
   return true;
 }
