@@ -93,15 +93,16 @@ const std::vector<LatticeTriangle>& ProgressiveRefiner::refineLattice(std::span<
   for (std::size_t k = 0; k < fields.size(); ++k)
     evaluateOnLattice(fields[k], m_values.n0, m_values.n1, stride, m_values, k, m_values.components);
   refineAlongPolylines(m_tree, m_settings.constraints, step);
+  const bool guarantee = m_settings.guaranteeAtFinalStep && step == m_levels;
   if (m_settings.target == ErrorTarget::TriangleBudget) {
     refineToBudget(m_tree, m_values, m_settings.maxTriangles, m_settings.splitTest, step, stride);
   } else {
     const double eps = threshold(step);
-    refineToThreshold(m_tree, m_values, std::vector<double>(m_values.components, eps), m_settings.splitTest,
-                      m_settings.guaranteeAtFinalStep && step == m_levels, step, stride);
+    refineToThreshold(m_tree, m_values, std::vector<double>(m_values.components, eps), m_settings.splitTest, guarantee,
+                      step, stride, nullptr, &m_triangles);
   }
   m_step = step;
-  m_triangles = triangulateLeaves(m_tree, &m_values, stride);
+  if (!guarantee || m_settings.target == ErrorTarget::TriangleBudget) m_triangles = triangulateLeaves(m_tree, &m_values, stride);
   m_meshValid = false;
   return m_triangles;
 }

@@ -55,7 +55,8 @@ int oneRootLevels(std::size_t n0, std::size_t n1) {
 }
 
 void refineToThreshold(Quadtree& tree, const LatticeValues& values, const std::vector<double>& epsilon, SplitTest test,
-                       bool guarantee, int maxLevel, std::int32_t stride, InsertionReport* report) {
+                       bool guarantee, int maxLevel, std::int32_t stride, InsertionReport* report,
+                       std::vector<LatticeTriangle>* triangles) {
   if (epsilon.size() != values.components)
     throw InvalidArgument("refineToThreshold: epsilon needs one threshold per component");
   for (double e : epsilon)
@@ -65,7 +66,7 @@ void refineToThreshold(Quadtree& tree, const LatticeValues& values, const std::v
   local.splits = refineByTest(tree, tree.leaves(), model, test, maxLevel);
   while (guarantee) {
     ++local.repairPasses;
-    const std::vector<LatticeTriangle> tris = triangulateLeaves(tree, &values, stride);
+    std::vector<LatticeTriangle> tris = triangulateLeaves(tree, &values, stride);
     std::vector<std::int32_t> bad;
     for (const LatticeTriangle& t : tris)
       if ((bad.empty() || bad.back() != t.cell) && detail::triangleError(t.v, model) > 1.0) bad.push_back(t.cell);
@@ -78,8 +79,11 @@ void refineToThreshold(Quadtree& tree, const LatticeValues& values, const std::v
       ++local.repairSplits;
       for (std::int32_t k = 0; k < tree.cell(c).childCount; ++k) children.push_back(first + k);
     }
-    if (children.empty()) break;
-    local.repairSplits += refineByTest(tree, std::move(children), model, test, maxLevel);
+    if (children.empty()) {
+      if (triangles) *triangles = std::move(tris); // the tree did not change since
+      break;
+    }
+    local.repairSplits += refineByTest(tree, std::move(children), model, SplitTest::AllSamples, maxLevel);
   }
   if (report) {
     report->splits += local.splits;
@@ -165,6 +169,7 @@ TerrainMesh meshTerrain(const LatticeValues& heights, const InsertionSettings& s
   InsertionReport report;
   report.forcedSplits = refineAlongPolylines(tree, settings.constraints, levels);
   double eps = 0.0;
+  std::vector<LatticeTriangle> tris;
   if (settings.target == ErrorTarget::TriangleBudget) {
     refineToBudget(tree, heights, settings.maxTriangles, settings.splitTest, levels, 1, &report);
   } else {
@@ -179,9 +184,10 @@ TerrainMesh meshTerrain(const LatticeValues& heights, const InsertionSettings& s
       }
       eps *= hi > lo ? hi - lo : 0.0;
     }
-    refineToThreshold(tree, heights, {eps}, settings.splitTest, settings.guarantee, levels, 1, &report);
+    refineToThreshold(tree, heights, {eps}, settings.splitTest, settings.guarantee, levels, 1, &report, &tris);
   }
-  TerrainMesh out = buildTerrainMesh(std::move(tree), heights, 1, settings.constraints, noDataMask);
+  TerrainMesh out = buildTerrainMesh(std::move(tree), heights, 1, settings.constraints, noDataMask,
+                                     LatticeEmbedding::HeightField, tris.empty() ? nullptr : &tris);
   if (settings.simplify && settings.target != ErrorTarget::TriangleBudget)
     report.removedVertices = removeVerticesWithinError(out, heights.values, heights.n0, heights.n1, eps, settings.constraints);
   out.epsilon = eps;

@@ -63,9 +63,13 @@ struct InsertionReport {
 /// values.components; a component splits a cell when its deviation exceeds its ε, components
 /// are combined by OR). Cells split down to level \p maxLevel; only samples on the lattice of
 /// \p stride (2^(M − s) at progression step s, 1 for all samples) are looked at. With
-/// \p guarantee, repairs until every lattice triangle is within ε on every available sample.
+/// \p guarantee, repairs until every lattice triangle is within ε on every available sample: the
+/// leaf of each violating triangle splits and its children split further by the all-sample
+/// test, and the leaves are triangulated again, until no triangle violates ε. \p triangles
+/// (optional) receives the final triangulateLeaves(tree, &values, stride) when \p guarantee is on.
 void refineToThreshold(Quadtree& tree, const LatticeValues& values, const std::vector<double>& epsilon, SplitTest test,
-                       bool guarantee, int maxLevel, std::int32_t stride, InsertionReport* report = nullptr);
+                       bool guarantee, int maxLevel, std::int32_t stride, InsertionReport* report = nullptr,
+                       std::vector<LatticeTriangle>* triangles = nullptr);
 
 /// Refines \p tree worst cell first (priority queue on the split test's error, data units, max
 /// over components) while the triangle count stays ≤ \p maxTriangles.
