@@ -80,6 +80,56 @@ TEST(MeshProgressiveRefiner, LaterChannelsRefineCellsRejectedEarlier) {
   EXPECT_LE(verticalError(refiner.mesh().mesh, g.values, 65, 65).maxError, 0.05 + 1e-6);
 }
 
+TEST(MeshProgressiveRefiner, TriangleBudgetHoldsAtEveryStep) {
+  const grid::Grid& g = test::dem();
+  const wavelet::GridFunction f(g);
+  ProgressiveSettings s;
+  s.target = ErrorTarget::TriangleBudget;
+  s.maxTriangles = 5000;
+  ProgressiveRefiner refiner(f.plan(), s);
+  for (int step = 0; step <= f.finestLevel(); ++step) {
+    const auto& tris = refiner.refineLattice(f.field(step), step);
+    EXPECT_LE(tris.size(), 5000u);
+    EXPECT_EQ(tris.size(), refiner.tree().triangleCount());
+  }
+  EXPECT_GT(refiner.triangles().size(), 4500u);
+  test::expectCrackFreeRectangle(refiner.mesh().mesh, g.dims[0], g.dims[1], test::pointParams(refiner.mesh().mesh));
+}
+
+TEST(MeshProgressiveRefiner, ParametricGobletRefinesWithThreeCoordinateFields) {
+  const grid::Grid g = io::readGrid(splinewave::test::sampleDataPath("parametric/goblet.json"));
+  std::vector<wavelet::GridFunction> coords;
+  for (std::size_t k = 0; k < 3; ++k) {
+    grid::Grid c = grid::Grid::filled({100, 100});
+    std::copy(g.values.begin() + std::ptrdiff_t(k * 10000), g.values.begin() + std::ptrdiff_t((k + 1) * 10000), c.values.begin());
+    coords.emplace_back(c);
+  }
+  const int M = coords[0].finestLevel();
+  ProgressiveSettings s;
+  s.target = ErrorTarget::RelativeToRange; // of the bounding-box diagonal for 3 components
+  s.epsilon0 = 0.005;
+  ProgressiveRefiner refiner(100, 100, M, s, 3);
+  std::size_t previous = 0;
+  for (int step = 0; step <= M; ++step) {
+    const std::vector<wavelet::BSplineField> fields{coords[0].field(step), coords[1].field(step), coords[2].field(step)};
+    const TerrainMesh& m = refiner.refine(fields, step);
+    EXPECT_GE(m.mesh.n_faces(), previous);
+    previous = m.mesh.n_faces();
+    const auto params = [&m](OpenMesh::VertexHandle v) {
+      const std::int32_t i = m.vertexSample[std::size_t(v.idx())];
+      return std::array<double, 2>{double(i % 100), double(i / 100)};
+    };
+    test::expectCrackFreeRectangle(m.mesh, 100, 100, params);
+  }
+  // mapped to 3-D: a vertex's point is the goblet's sample, not its (u, v)
+  const TerrainMesh& m = refiner.mesh();
+  const OpenMesh::VertexHandle v(int(m.mesh.n_vertices() / 2));
+  const std::size_t i = std::size_t(m.vertexSample[std::size_t(v.idx())]);
+  EXPECT_NEAR(m.mesh.point(v)[0], g.values[i], 1e-9); // the finest function interpolates the samples
+  EXPECT_NEAR(m.mesh.point(v)[2], g.values[i + 20000], 1e-9);
+  EXPECT_LT(previous, 2u * 99u * 99u);
+}
+
 TEST(MeshProgressiveRefiner, RejectsStepsBackwardsAndBadSettings) {
   const grid::Grid g = grid::Grid::filled({17, 17}, 1.0);
   const wavelet::GridFunction f(g, 4, 2);
