@@ -40,38 +40,47 @@ std::size_t removeVerticesWithinError(TerrainMesh& terrain, std::span<const doub
   }
   const double inf = std::numeric_limits<double>::infinity();
   // best collapse of v: (max error, halfedge), or (inf, invalid)
-  auto evaluate = [&](OpenMesh::VertexHandle v) {
+  struct TriScratch {
+    double x[3], y[3], z[3];
+  };
+  auto evaluate = [&, scratch = std::vector<TriScratch>()](OpenMesh::VertexHandle v) mutable {
     double bestErr = inf;
     OpenMesh::HalfedgeHandle best;
+    std::vector<TriScratch>& tris = scratch;
     for (const auto h : m.voh_range(v)) {
       const OpenMesh::VertexHandle w = m.to_vertex_handle(h);
       const auto pw = m.point(w);
-      double worst = 0.0;
+      // the faces after the collapse (all counter-clockwise, or the candidate is out)
+      tris.clear();
       bool ok = true;
       for (const auto f : m.vf_range(v)) {
-        double x[3], y[3], z[3];
+        TriScratch t;
         int k = 0;
         bool hasW = false;
         for (const auto u : m.fv_range(f)) {
           hasW = hasW || u == w;
           const auto p = u == v ? pw : m.point(u);
-          x[k] = p[0];
-          y[k] = p[1];
-          z[k] = p[2];
+          t.x[k] = p[0];
+          t.y[k] = p[1];
+          t.z[k] = p[2];
           ++k;
         }
         if (hasW) continue; // this face disappears with the collapse
-        const double area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+        const double area = (t.x[1] - t.x[0]) * (t.y[2] - t.y[0]) - (t.x[2] - t.x[0]) * (t.y[1] - t.y[0]);
         if (!(area > 1e-12)) {
           ok = false;
           break;
         }
-        detail::forEachSampleIn(x, y, n0, n1, [&](std::size_t i, std::size_t j, double w0, double w1, double w2) {
-          worst = std::max(worst, std::abs(w0 * z[0] + w1 * z[1] + w2 * z[2] - samples[i + n0 * j]));
-          ok = worst <= epsilon;
+        tris.push_back(t);
+      }
+      double worst = 0.0;
+      for (std::size_t a = 0; a < tris.size() && ok; ++a) {
+        const TriScratch& t = tris[a];
+        detail::forEachSampleIn(t.x, t.y, n0, n1, [&](std::size_t i, std::size_t j, double w0, double w1, double w2) {
+          worst = std::max(worst, std::abs(w0 * t.z[0] + w1 * t.z[1] + w2 * t.z[2] - samples[i + n0 * j]));
+          ok = worst <= epsilon && worst < bestErr;
           return ok;
         });
-        if (!ok) break;
       }
       if (ok && worst < bestErr && m.is_collapse_ok(h)) {
         bestErr = worst;

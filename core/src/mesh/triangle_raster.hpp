@@ -18,16 +18,25 @@ template <class F> bool forEachSampleIn(const double x[3], const double y[3], st
   const long xb = std::min(long(n0) - 1, long(std::floor(std::max({x[0], x[1], x[2]}) + eps)));
   const long ya = std::max(0L, long(std::ceil(std::min({y[0], y[1], y[2]}) - eps)));
   const long yb = std::min(long(n1) - 1, long(std::floor(std::max({y[0], y[1], y[2]}) + eps)));
-  for (long j = ya; j <= yb; ++j)
+  // w_a = (A_a i + B_a j + C_a) / area, the edge function of the edge opposite vertex a
+  double A[3], B[3], C[3];
+  const double inv = 1.0 / area;
+  for (int a = 0; a < 3; ++a) {
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    A[a] = -(y[c] - y[b]) * inv;
+    B[a] = (x[c] - x[b]) * inv;
+    C[a] = ((y[c] - y[b]) * x[b] - (x[c] - x[b]) * y[b]) * inv;
+  }
+  for (long j = ya; j <= yb; ++j) {
+    const double dj = double(j);
+    const double r0 = B[0] * dj + C[0], r1 = B[1] * dj + C[1], r2 = B[2] * dj + C[2];
     for (long i = xa; i <= xb; ++i) {
-      double w[3];
-      for (int a = 0; a < 3; ++a) {
-        const int b = (a + 1) % 3, c = (a + 2) % 3;
-        w[a] = ((x[c] - x[b]) * (double(j) - y[b]) - (y[c] - y[b]) * (double(i) - x[b])) / area;
-      }
-      if (w[0] < -eps || w[1] < -eps || w[2] < -eps) continue;
-      if (!f(std::size_t(i), std::size_t(j), w[0], w[1], w[2])) return false;
+      const double di = double(i);
+      const double w0 = A[0] * di + r0, w1 = A[1] * di + r1, w2 = A[2] * di + r2;
+      if (w0 < -eps || w1 < -eps || w2 < -eps) continue;
+      if (!f(std::size_t(i), std::size_t(j), w0, w1, w2)) return false;
     }
+  }
   return true;
 }
 

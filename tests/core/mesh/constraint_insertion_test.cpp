@@ -73,7 +73,7 @@ TEST(MeshConstraintInsertion, DemPathIsDenseAndItsVerticesGoInLosslessly) {
   EXPECT_EQ(std::count(m.vertexSample.begin(), m.vertexSample.end(), -1), 4);
   // samples are lattice points, all vertices near the path: the guarantee still holds (the lattice
   // vertex whose value the polyline replaced is off by its 0.25)
-  EXPECT_LE(verticalError(m.mesh, g.values, g.dims[0], g.dims[1]).maxError, 20.0);
+  EXPECT_LE(verticalError(m.mesh, g.values, g.dims[0], g.dims[1]).maxError, 20.0 + 1e-9);
 }
 
 TEST(MeshConstraintInsertion, BoxDistanceToAPolyline) {

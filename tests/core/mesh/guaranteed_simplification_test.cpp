@@ -44,7 +44,7 @@ TEST(MeshGuaranteedSimplification, PlaneCollapsesToTheBorderAndConstraintsStay) 
   p.values = {0.5 * 8 + 0.25 * 8};
   p.width = 0.0;
   InsertionSettings s;
-  s.epsilon = 0.0; // a plane: exact at any vertex count
+  s.epsilon = 1e-9; // a plane: exact (up to rounding) at any vertex count
   s.constraints = {p};
   s.simplify = true;
   const TerrainMesh m = meshTerrain(g, s);

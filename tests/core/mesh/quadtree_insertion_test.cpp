@@ -46,11 +46,11 @@ TEST(MeshQuadtreeInsertion, PaperTestAloneDoesNotGuaranteeTheError) {
   s.splitTest = SplitTest::NextLevelVertices;
   s.guarantee = false;
   const TerrainMesh m = meshTerrain(g, s);
-  EXPECT_GT(verticalError(m.mesh, g.values, g.dims[0], g.dims[1]).maxError, 5.0);
+  EXPECT_GT(verticalError(m.mesh, g.values, g.dims[0], g.dims[1]).maxError, 5.0 + 1e-6);
   s.guarantee = true;
   const TerrainMesh r = meshTerrain(g, s);
   EXPECT_GT(r.report.repairSplits, 0u);
-  EXPECT_LE(verticalError(r.mesh, g.values, g.dims[0], g.dims[1]).maxError, 5.0);
+  EXPECT_LE(verticalError(r.mesh, g.values, g.dims[0], g.dims[1]).maxError, 5.0 + 1e-9);
 }
 
 TEST(MeshQuadtreeInsertion, OneShotOnTheCompleteFunctionMatchesItsSamples) {
@@ -72,7 +72,7 @@ TEST(MeshQuadtreeInsertion, RelativeEpsilonIsAFractionOfTheRange) {
   const TerrainMesh m = meshTerrain(g, s);
   const auto [lo, hi] = g.valueRange();
   EXPECT_DOUBLE_EQ(m.epsilon, 0.01 * (hi - lo));
-  EXPECT_LE(verticalError(m.mesh, g.values, g.dims[0], g.dims[1]).maxError, m.epsilon);
+  EXPECT_LE(verticalError(m.mesh, g.values, g.dims[0], g.dims[1]).maxError, m.epsilon + 1e-9);
 }
 
 TEST(MeshQuadtreeInsertion, TriangleBudgetIsMetAndRefinesWorstFirst) {
