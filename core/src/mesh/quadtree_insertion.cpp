@@ -64,26 +64,58 @@ void refineToThreshold(Quadtree& tree, const LatticeValues& values, const std::v
   detail::ErrorModel model{&values, weightsFor(epsilon), stride};
   InsertionReport local;
   local.splits = refineByTest(tree, tree.leaves(), model, test, maxLevel);
-  while (guarantee) {
-    ++local.repairPasses;
+  if (guarantee) {
+    // Pass 1 checks every triangle; later passes only the leaves that changed: new leaves and the
+    // leaves around their corners (whose sides may have gained vertices).
     std::vector<LatticeTriangle> tris = triangulateLeaves(tree, &values, stride);
-    std::vector<std::int32_t> bad;
-    for (const LatticeTriangle& t : tris)
-      if ((bad.empty() || bad.back() != t.cell) && detail::triangleError(t.v, model) > 1.0) bad.push_back(t.cell);
-    std::sort(bad.begin(), bad.end());
-    bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
-    std::vector<std::int32_t> children;
-    for (std::int32_t c : bad) {
-      if (!tree.canSplit(c) || tree.cell(c).level >= maxLevel) continue;
-      const std::int32_t first = tree.split(c);
-      ++local.repairSplits;
-      for (std::int32_t k = 0; k < tree.cell(c).childCount; ++k) children.push_back(first + k);
+    std::size_t checkFrom = 0;
+    std::vector<std::uint8_t> dirty;
+    while (true) {
+      ++local.repairPasses;
+      std::vector<std::int32_t> bad;
+      for (std::size_t t = checkFrom; t < tris.size(); ++t)
+        if ((bad.empty() || bad.back() != tris[t].cell) && detail::triangleError(tris[t].v, model) > 1.0)
+          bad.push_back(tris[t].cell);
+      std::sort(bad.begin(), bad.end());
+      bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
+      const std::size_t cellsBefore = tree.cells().size();
+      std::vector<std::int32_t> children;
+      for (std::int32_t c : bad) {
+        if (!tree.canSplit(c) || tree.cell(c).level >= maxLevel) continue;
+        const std::int32_t first = tree.split(c);
+        ++local.repairSplits;
+        for (std::int32_t k = 0; k < tree.cell(c).childCount; ++k) children.push_back(first + k);
+      }
+      if (children.empty()) break; // tris is the triangulation of the unchanged tree
+      local.repairSplits += refineByTest(tree, std::move(children), model, SplitTest::AllSamples, maxLevel);
+      dirty.assign(tree.cells().size(), 0);
+      for (std::size_t c = 0; c < cellsBefore; ++c)
+        if (!tree.cells()[c].isLeaf()) dirty[c] = 1; // split parents lose their triangles (cheap superset)
+      std::vector<std::int32_t> redo;
+      auto mark = [&](std::int32_t c) {
+        if (!dirty[std::size_t(c)]) {
+          dirty[std::size_t(c)] = 1;
+          redo.push_back(c);
+        }
+      };
+      const std::int32_t last0 = std::int32_t(tree.n0()) - 1, last1 = std::int32_t(tree.n1()) - 1;
+      for (std::size_t c = cellsBefore; c < tree.cells().size(); ++c) {
+        const QuadCell& q = tree.cells()[c];
+        if (!q.isLeaf()) continue;
+        mark(std::int32_t(c));
+        for (std::int32_t y : {q.y0, q.y1})
+          for (std::int32_t x : {q.x0, q.x1})
+            for (std::int32_t dy = -1; dy <= 0; ++dy)
+              for (std::int32_t dx = -1; dx <= 0; ++dx) {
+                const std::int32_t px = std::clamp(x + dx, 0, last0 - 1), py = std::clamp(y + dy, 0, last1 - 1);
+                mark(tree.leafAt(px, py));
+              }
+      }
+      std::erase_if(tris, [&](const LatticeTriangle& t) { return dirty[std::size_t(t.cell)] != 0; });
+      checkFrom = tris.size();
+      for (std::int32_t c : redo) triangulateLeaf(tree, c, &values, stride, tris);
     }
-    if (children.empty()) {
-      if (triangles) *triangles = std::move(tris); // the tree did not change since
-      break;
-    }
-    local.repairSplits += refineByTest(tree, std::move(children), model, SplitTest::AllSamples, maxLevel);
+    if (triangles) *triangles = std::move(tris);
   }
   if (report) {
     report->splits += local.splits;

@@ -51,64 +51,61 @@ void clipEars(std::vector<P>& poly, std::int32_t n0, std::int32_t cell, std::vec
 
 } // namespace
 
-std::vector<LatticeTriangle> triangulateLeaves(const Quadtree& tree, const LatticeValues* values, std::int32_t stride) {
+void triangulateLeaf(const Quadtree& tree, std::int32_t c, const LatticeValues* values, std::int32_t stride,
+                     std::vector<LatticeTriangle>& out) {
   const std::int32_t n0 = std::int32_t(tree.n0());
   const std::vector<std::uint8_t>& kept = tree.kept();
   auto isKept = [&](std::int32_t x, std::int32_t y) { return kept[std::size_t(x) + std::size_t(n0) * std::size_t(y)] != 0; };
-  detail::ErrorModel model;
-  if (values) {
-    model.values = values;
-    model.weight.assign(values->components, 1.0);
-    model.stride = stride;
+  thread_local std::vector<P> poly;
+  const QuadCell& q = tree.cell(c);
+  poly.clear();
+  poly.push_back({q.x0, q.y0});
+  for (std::int32_t x = q.x0 + 1; x < q.x1; ++x)
+    if (isKept(x, q.y0)) poly.push_back({x, q.y0});
+  poly.push_back({q.x1, q.y0});
+  for (std::int32_t y = q.y0 + 1; y < q.y1; ++y)
+    if (isKept(q.x1, y)) poly.push_back({q.x1, y});
+  poly.push_back({q.x1, q.y1});
+  for (std::int32_t x = q.x1 - 1; x > q.x0; --x)
+    if (isKept(x, q.y1)) poly.push_back({x, q.y1});
+  poly.push_back({q.x0, q.y1});
+  for (std::int32_t y = q.y1 - 1; y > q.y0; --y)
+    if (isKept(q.x0, y)) poly.push_back({q.x0, y});
+  if (poly.size() > 4) {
+    clipEars(poly, n0, c, out);
+    return;
   }
+  const std::int32_t i00 = q.x0 + n0 * q.y0, i10 = q.x1 + n0 * q.y0;
+  const std::int32_t i01 = q.x0 + n0 * q.y1, i11 = q.x1 + n0 * q.y1;
+  bool mainDiagonal = true;
+  if (values) {
+    if (q.x1 - q.x0 > stride && q.y1 - q.y0 > stride) { // available samples inside
+      const detail::ErrorModel model{values, std::vector<double>(values->components, 1.0), stride};
+      detail::cellSampleError(tree, c, model, &mainDiagonal);
+    } else {
+      double dMain = 0, dAnti = 0;
+      for (std::size_t k = 0; k < values->components; ++k) {
+        dMain = std::max(dMain, std::abs(values->atIndex(k, std::size_t(i11)) - values->atIndex(k, std::size_t(i00))));
+        dAnti = std::max(dAnti, std::abs(values->atIndex(k, std::size_t(i01)) - values->atIndex(k, std::size_t(i10))));
+      }
+      mainDiagonal = dMain <= dAnti;
+    }
+  }
+  if (mainDiagonal) {
+    out.push_back({{i00, i10, i11}, c});
+    out.push_back({{i00, i11, i01}, c});
+  } else {
+    out.push_back({{i00, i10, i01}, c});
+    out.push_back({{i10, i11, i01}, c});
+  }
+}
+
+std::vector<LatticeTriangle> triangulateLeaves(const Quadtree& tree, const LatticeValues* values, std::int32_t stride) {
   std::vector<LatticeTriangle> out;
   out.reserve(tree.triangleCount());
-  std::vector<P> poly;
   const auto& cells = tree.cells();
-  for (std::size_t ci = 0; ci < cells.size(); ++ci) {
-    const QuadCell& q = cells[ci];
-    if (!q.isLeaf()) continue;
-    const std::int32_t c = std::int32_t(ci);
-    poly.clear();
-    poly.push_back({q.x0, q.y0});
-    for (std::int32_t x = q.x0 + 1; x < q.x1; ++x)
-      if (isKept(x, q.y0)) poly.push_back({x, q.y0});
-    poly.push_back({q.x1, q.y0});
-    for (std::int32_t y = q.y0 + 1; y < q.y1; ++y)
-      if (isKept(q.x1, y)) poly.push_back({q.x1, y});
-    poly.push_back({q.x1, q.y1});
-    for (std::int32_t x = q.x1 - 1; x > q.x0; --x)
-      if (isKept(x, q.y1)) poly.push_back({x, q.y1});
-    poly.push_back({q.x0, q.y1});
-    for (std::int32_t y = q.y1 - 1; y > q.y0; --y)
-      if (isKept(q.x0, y)) poly.push_back({q.x0, y});
-    if (poly.size() > 4) {
-      clipEars(poly, n0, c, out);
-      continue;
-    }
-    const std::int32_t i00 = q.x0 + n0 * q.y0, i10 = q.x1 + n0 * q.y0;
-    const std::int32_t i01 = q.x0 + n0 * q.y1, i11 = q.x1 + n0 * q.y1;
-    bool mainDiagonal = true;
-    if (values) {
-      if (q.x1 - q.x0 > stride && q.y1 - q.y0 > stride) { // available samples inside
-        detail::cellSampleError(tree, c, model, &mainDiagonal);
-      } else {
-        double dMain = 0, dAnti = 0;
-        for (std::size_t k = 0; k < values->components; ++k) {
-          dMain = std::max(dMain, std::abs(values->atIndex(k, std::size_t(i11)) - values->atIndex(k, std::size_t(i00))));
-          dAnti = std::max(dAnti, std::abs(values->atIndex(k, std::size_t(i01)) - values->atIndex(k, std::size_t(i10))));
-        }
-        mainDiagonal = dMain <= dAnti;
-      }
-    }
-    if (mainDiagonal) {
-      out.push_back({{i00, i10, i11}, c});
-      out.push_back({{i00, i11, i01}, c});
-    } else {
-      out.push_back({{i00, i10, i01}, c});
-      out.push_back({{i10, i11, i01}, c});
-    }
-  }
+  for (std::size_t ci = 0; ci < cells.size(); ++ci)
+    if (cells[ci].isLeaf()) triangulateLeaf(tree, std::int32_t(ci), values, stride, out);
   return out;
 }
 

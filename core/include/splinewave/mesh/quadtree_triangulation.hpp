@@ -34,6 +34,10 @@ struct LatticeTriangle {
 std::vector<LatticeTriangle> triangulateLeaves(const Quadtree& tree, const LatticeValues* values = nullptr,
                                                std::int32_t stride = 1);
 
+/// The triangles of one leaf \p c (as triangulateLeaves makes them), appended to \p out.
+void triangulateLeaf(const Quadtree& tree, std::int32_t c, const LatticeValues* values, std::int32_t stride,
+                     std::vector<LatticeTriangle>& out);
+
 /// How lattice vertices map to mesh points.
 enum class LatticeEmbedding {
   HeightField, ///< point (x, y, f) with f = component 0; value property f
