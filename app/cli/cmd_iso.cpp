@@ -11,7 +11,6 @@
 
 #include "splinewave/error.hpp"
 #include "splinewave/implicit/grid_isosurface.hpp"
-#include "splinewave/implicit/indexed_surface.hpp"
 #include "splinewave/implicit/isolines.hpp"
 #include "splinewave/implicit/marching_tetrahedra.hpp"
 #include "splinewave/implicit/method.hpp"
@@ -30,23 +29,6 @@ struct IsoOptions {
   bool json = false;
   MeshRequest request;
 };
-
-/// Appends \p part (vertices carry their value property) to \p all.
-void appendMesh(mesh::TriMesh& all, const mesh::TriMesh& part) {
-  const auto vAll = mesh::valueProperty(all);
-  const auto vPart = mesh::findValueProperty(part);
-  const int base = int(all.n_vertices());
-  for (auto v : part.vertices()) {
-    const auto w = all.add_vertex(part.point(v));
-    all.property(vAll, w) = vPart.is_valid() ? part.property(vPart, v) : part.point(v)[2];
-  }
-  for (auto f : part.faces()) {
-    OpenMesh::VertexHandle h[3];
-    int n = 0;
-    for (auto fv : part.fv_range(f)) h[n++] = OpenMesh::VertexHandle(base + fv.idx());
-    mesh::addTriangle(all, h[0], h[1], h[2]);
-  }
-}
 
 void runIso(const IsoOptions& o) {
   Stopwatch clock;
@@ -80,14 +62,15 @@ void runIso(const IsoOptions& o) {
     report["isoline_points"] = points;
     writeGeometry(o.output, source, nullptr, nullptr, lines);
   } else if (g.rank() == 3 && g.components.empty()) {
-    mesh::TriMesh all;
-    mesh::valueProperty(all);
+    // One plain triangle set per τ, written straight out (no OpenMesh TriMesh for millions of
+    // triangles).
+    std::vector<implicit::IndexedSurface> surfaces;
     if (wantsAdaptiveMesh(o.request)) {
       if (method == implicit::Method::MarchingCubes)
         throw InvalidArgument("--method mc runs on the full grid: drop --epsilon / --epsilon-rel / --max-triangles");
       const mesh::TetMesh tets = buildVolumeMesh(source, o.request, report, timings);
       clock.lap();
-      for (double tau : o.taus) appendMesh(all, implicit::isosurface(tets, &field, tau, method));
+      for (double tau : o.taus) surfaces.push_back(implicit::marchingTetrahedra(tets, &field, tau, method));
     } else {
       report["vertices"] = g.size();
       report["tetrahedra"] = 0;
@@ -95,14 +78,20 @@ void runIso(const IsoOptions& o) {
       report["rms_error"] = 0.0;
       grid::NdArray values(g.dims);
       values.data = g.hasNoData() ? implicit::latticeValues(field, g.dims).data : g.values;
-      for (double tau : o.taus)
-        appendMesh(all, implicit::toTriMesh(implicit::gridIsosurface(values, &field, tau, method), tau));
+      for (double tau : o.taus) surfaces.push_back(implicit::gridIsosurface(values, &field, tau, method));
     }
     timings["isosurface"] = clock.lap();
+    std::vector<mesh::TriangleSet> sets;
+    std::size_t points = 0, triangles = 0;
+    for (std::size_t i = 0; i < surfaces.size(); ++i) {
+      sets.push_back({surfaces[i].points, surfaces[i].triangles, o.taus[i]});
+      points += surfaces[i].points.size();
+      triangles += surfaces[i].triangles.size();
+    }
     report["mesh_vertices"] = report["vertices"];
-    report["surface_vertices"] = all.n_vertices();
-    report["triangles"] = all.n_faces();
-    writeGeometry(o.output, source, &all, nullptr, {});
+    report["surface_vertices"] = points;
+    report["triangles"] = triangles;
+    writeGeometry(o.output, source, nullptr, nullptr, {}, sets);
   } else {
     throw InvalidArgument(o.input + ": iso needs 2-D data (isolines) or a volume (isosurfaces), dims " +
                           dimsString(g.dims));

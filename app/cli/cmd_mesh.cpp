@@ -135,13 +135,17 @@ void runMesh(const MeshOptions& o) {
   if (g.rank() == 1 || (parametric && g.rank() == 2)) {
     report["kind"] = "curve";
     runCurve(o, source, report);
+    timings["mesh_and_write"] = clock.lap();
   } else if (parametric && g.rank() == 3) {
     report["kind"] = "parametric surface";
     runSurface(o, source, report);
+    timings["mesh_and_write"] = clock.lap();
   } else if (g.rank() == 2) {
     report["kind"] = "terrain";
     mesh::TerrainMesh terrain = buildTerrainMesh(source, o.request, report, timings);
+    Stopwatch write;
     writeGeometry(o.output, source, &terrain.mesh, nullptr, {});
+    timings["write"] = write.lap();
   } else if (g.rank() == 3) {
     report["kind"] = "volume";
     checkGeometryExtension(o.output, true);
@@ -152,7 +156,6 @@ void runMesh(const MeshOptions& o) {
   } else {
     throw InvalidArgument(o.input + ": mesh needs 1-, 2- or 3-D data (dims " + dimsString(g.dims) + ")");
   }
-  if (!timings.contains("write")) timings["write"] = clock.lap();
   report["timings_ms"] = timings;
   if (o.json) {
     printJson(report);

@@ -44,11 +44,12 @@ void checkGeometryExtension(const std::string& path, bool needsVtu) {
 }
 
 void writeGeometry(const std::string& path, const FieldSource& source, const mesh::TriMesh* triangles,
-                   const mesh::TetMesh* tetrahedra, std::span<const mesh::Polyline3> lines) {
+                   const mesh::TetMesh* tetrahedra, std::span<const mesh::Polyline3> lines,
+                   std::span<const mesh::TriangleSet> triangleSets) {
   const mesh::WorldTransform transform = mesh::WorldTransform::forGrid(source.samples);
   checkGeometryExtension(path, tetrahedra != nullptr && tetrahedra->tetCount() > 0);
-  if (endsWith(path, ".vtu")) mesh::writeVtu(path, {triangles, tetrahedra, lines}, transform);
-  else mesh::writeObj(path, triangles, lines, transform);
+  if (endsWith(path, ".vtu")) mesh::writeVtu(path, {triangles, tetrahedra, lines, triangleSets}, transform);
+  else mesh::writeObj(path, triangles, lines, transform, triangleSets);
 }
 
 nlohmann::json geometryReport(const std::string& input, const std::string& output, const FieldSource& source) {

@@ -7,6 +7,7 @@
 
 #include "splinewave/mesh/tet_mesh.hpp"
 #include "splinewave/mesh/tri_mesh.hpp"
+#include "splinewave/mesh/triangle_set.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -25,7 +26,8 @@ std::vector<constraint::Polyline> gatherConstraints(const FieldSource& source, c
 /// or `.vtu`. Throws InvalidArgument naming the option for another extension or content OBJ
 /// cannot hold.
 void writeGeometry(const std::string& path, const FieldSource& source, const mesh::TriMesh* triangles,
-                   const mesh::TetMesh* tetrahedra, std::span<const mesh::Polyline3> lines);
+                   const mesh::TetMesh* tetrahedra, std::span<const mesh::Polyline3> lines,
+                   std::span<const mesh::TriangleSet> triangleSets = {});
 
 /// Throws InvalidArgument unless \p path ends in .obj or .vtu (checked before any work).
 void checkGeometryExtension(const std::string& path, bool needsVtu);

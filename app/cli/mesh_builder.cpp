@@ -61,6 +61,9 @@ void addMeshOptions(CLI::App* cmd, MeshRequest& r) {
       ->check(CLI::IsMember({"all", "paper"}));
   cmd->add_option("--tets", r.tets, "Volumes: octree (conforming octree-cell split, default) or tetgen (Delaunay)")
       ->check(CLI::IsMember({"octree", "tetgen"}));
+  cmd->add_flag("--simplify", r.simplify,
+                "Terrain, one shot: afterwards remove vertices greedily while every sample stays within ε (fewer "
+                "triangles, more time)");
   cmd->add_flag("--keep-no-data", r.keepNoData, "Keep triangles whose three vertices are no-data samples");
 }
 
@@ -77,6 +80,7 @@ mesh::TerrainMesh buildTerrainMesh(const FieldSource& source, const MeshRequest&
 
   mesh::TerrainMesh terrain;
   if (r.progressive) {
+    if (r.simplify) throw InvalidArgument("--simplify: one-shot meshes only (the progressive tree must keep growing)");
     mesh::ProgressiveSettings ps;
     ps.target = target;
     ps.epsilon0 = epsilon;
@@ -109,7 +113,9 @@ mesh::TerrainMesh buildTerrainMesh(const FieldSource& source, const MeshRequest&
     is.maxTriangles = r.maxElements;
     is.splitTest = test;
     is.constraints = constraints;
+    is.simplify = r.simplify;
     terrain = mesh::meshTerrain(final, n0, n1, is, g.noData);
+    report["removed_vertices"] = terrain.report.removedVertices;
     report["epsilon"] = jsonNumber(terrain.epsilon);
   }
   timings["insert"] = clock.lap();

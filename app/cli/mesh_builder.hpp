@@ -21,6 +21,7 @@ struct MeshRequest {
   std::size_t maxElements = 0;   ///< --max-triangles (terrain) / tetrahedron budget (volume)
   bool progressive = false;
   bool keepNoData = false;
+  bool simplify = false;         ///< terrain, one-shot: guaranteed greedy vertex removal afterwards
   std::string constraints;       ///< GeoJSON path
   std::string splitTest = "all"; ///< all | paper
   std::string tets = "octree";   ///< octree | tetgen

@@ -36,11 +36,14 @@ void appendVertex(std::string& out, const std::array<double, 3>& q) {
 } // namespace
 
 void writeObj(const std::string& path, const TriMesh* triangles, std::span<const Polyline3> lines,
-              const WorldTransform& transform) {
-  if ((triangles == nullptr || triangles->n_faces() == 0) && lines.empty())
+              const WorldTransform& transform, std::span<const TriangleSet> triangleSets) {
+  if ((triangles == nullptr || triangles->n_faces() == 0) && lines.empty() && triangleSets.empty())
     throw InvalidArgument(path + ": nothing to export (no triangles and no polylines)");
   std::string text = "# splinewave OBJ export (world coordinates)\n";
   std::size_t vertexCount = 0;
+  const auto face = [&](std::size_t a, std::size_t b, std::size_t c) {
+    text += "f " + std::to_string(a) + ' ' + std::to_string(b) + ' ' + std::to_string(c) + '\n';
+  };
   if (triangles != nullptr && triangles->n_faces() > 0) {
     for (auto v : triangles->vertices()) {
       const auto& p = triangles->point(v);
@@ -51,9 +54,18 @@ void writeObj(const std::string& path, const TriMesh* triangles, std::span<const
       int ids[3], n = 0;
       for (auto fv : triangles->fv_range(f)) ids[n++] = fv.idx() + 1;
       if (flip) std::swap(ids[1], ids[2]);
-      text += "f " + std::to_string(ids[0]) + ' ' + std::to_string(ids[1]) + ' ' + std::to_string(ids[2]) + '\n';
+      face(std::size_t(ids[0]), std::size_t(ids[1]), std::size_t(ids[2]));
     }
     vertexCount = triangles->n_vertices();
+  }
+  for (const TriangleSet& set : triangleSets) {
+    for (const auto& p : set.points) appendVertex(text, transform.apply(p));
+    const bool flip = transform.mirrors();
+    for (const auto& t : set.triangles) {
+      if (flip) face(vertexCount + t[0] + 1, vertexCount + t[2] + 1, vertexCount + t[1] + 1);
+      else face(vertexCount + t[0] + 1, vertexCount + t[1] + 1, vertexCount + t[2] + 1);
+    }
+    vertexCount += set.points.size();
   }
   for (const Polyline3& line : lines) {
     if (line.points.empty()) continue;

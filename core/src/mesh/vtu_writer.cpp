@@ -70,6 +70,18 @@ void addTetrahedra(Cells& c, const TetMesh& mesh, const WorldTransform& t) {
   }
 }
 
+void addTriangleSet(Cells& c, const TriangleSet& set, const WorldTransform& t) {
+  const auto base = static_cast<std::int64_t>(c.values.size());
+  for (const auto& p : set.points) c.addPoint(t.apply(p), set.value);
+  const bool flip = t.mirrors();
+  for (const auto& tri : set.triangles) {
+    std::array<std::int64_t, 3> ids{base + tri[0], base + tri[1], base + tri[2]};
+    if (flip) std::swap(ids[1], ids[2]);
+    c.connectivity.insert(c.connectivity.end(), ids.begin(), ids.end());
+    c.close(kVtkTriangle);
+  }
+}
+
 void addLines(Cells& c, std::span<const Polyline3> lines, const WorldTransform& t) {
   for (const Polyline3& line : lines) {
     if (line.points.empty()) continue;
@@ -95,6 +107,7 @@ void writeVtu(const std::string& path, const VtuContent& content, const WorldTra
   Cells c;
   if (content.triangles != nullptr) addTriangles(c, *content.triangles, transform);
   if (content.tetrahedra != nullptr) addTetrahedra(c, *content.tetrahedra, transform);
+  for (const TriangleSet& set : content.triangleSets) addTriangleSet(c, set, transform);
   addLines(c, content.lines, transform);
   if (c.types.empty()) throw InvalidArgument(path + ": nothing to export (no cells)");
 

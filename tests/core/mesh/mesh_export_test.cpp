@@ -155,6 +155,26 @@ TEST(MeshExport, ObjHasWorldCoordinatesUpwardNormalsAndPolylines) {
   EXPECT_EQ(lastL, "l 10 11 12 10"); // closed: back to its first point
 }
 
+TEST(MeshExport, PlainTriangleSetsGoOutWithTheirValue) {
+  const std::vector<std::array<double, 3>> points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  const std::vector<std::array<std::uint32_t, 3>> tris = {{0, 1, 2}, {1, 3, 2}};
+  const std::vector<TriangleSet> sets = {{points, tris, 40.0}, {points, tris, 80.0}};
+  const std::string vtu = test::testOutputPath("export_sets.vtu");
+  writeVtu(vtu, {nullptr, nullptr, {}, sets}, WorldTransform{});
+  const nlohmann::json s = vtkSummary(vtu);
+  ASSERT_TRUE(s.contains("types")) << s.dump();
+  EXPECT_EQ(s["types"]["5"], 4);
+  EXPECT_EQ(s["points"], 8);
+  EXPECT_NEAR(s["value_sum"].get<double>(), 4 * 40.0 + 4 * 80.0, 1e-9);
+  EXPECT_NEAR(s["triangle_area"].get<double>(), 2.0, 1e-12);
+
+  const std::string obj = test::testOutputPath("export_sets.obj");
+  writeObj(obj, nullptr, {}, WorldTransform{}, sets);
+  TriMesh back;
+  ASSERT_TRUE(OpenMesh::IO::read_mesh(back, obj));
+  EXPECT_EQ(back.n_faces(), 4u);
+}
+
 TEST(MeshExport, NothingToWriteAndUnwritablePathAreErrors) {
   EXPECT_THROW(writeVtu(test::testOutputPath("empty.vtu"), {}, WorldTransform{}), InvalidArgument);
   EXPECT_THROW(writeObj(test::testOutputPath("empty.obj"), nullptr, {}, WorldTransform{}), InvalidArgument);

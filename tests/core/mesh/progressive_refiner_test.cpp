@@ -38,7 +38,9 @@ TEST(MeshProgressiveRefiner, DemStreamRefinesChannelByChannelAndNeverShrinks) {
     previousTriangles = m.mesh.n_faces();
     const auto& kept = refiner.tree().kept();
     for (std::size_t i = 0; i < previousKept.size(); ++i)
-      if (previousKept[i]) ASSERT_TRUE(kept[i]) << "vertex " << i << " was dropped";
+      if (previousKept[i]) {
+        ASSERT_TRUE(kept[i]) << "vertex " << i << " was dropped";
+      }
     previousKept = kept;
     // every kept vertex lies on the step's lattice (or the last row / column)
     const std::size_t stride = std::size_t(1) << (M - step);

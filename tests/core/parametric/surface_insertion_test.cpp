@@ -45,7 +45,9 @@ TEST(ParametricSurfaceInsertion, GobletFig17SequenceThinsMonotonicallyWithinEpsi
     mesh::test::expectCrackFreeRectangle(m.mesh, 100, 100, parameterOf(m, 100));
     // the Boolean OR: every vertex any coordinate labelled is kept
     for (std::size_t i = 0; i < 100 * 100; ++i)
-      if (m.labels[0][i] || m.labels[1][i] || m.labels[2][i]) ASSERT_TRUE(m.tree.kept()[i]);
+      if (m.labels[0][i] || m.labels[1][i] || m.labels[2][i]) {
+        ASSERT_TRUE(m.tree.kept()[i]);
+      }
   }
   EXPECT_LT(previous, 0.5);
 }

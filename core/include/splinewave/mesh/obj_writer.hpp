@@ -7,6 +7,7 @@
 /// when the transform mirrors (a north-up GeoTIFF), triangle winding is reversed so normals keep
 /// pointing up. Written atomically (temporary file + rename).
 #include "splinewave/mesh/tri_mesh.hpp"
+#include "splinewave/mesh/triangle_set.hpp"
 #include "splinewave/mesh/world_transform.hpp"
 
 #include <span>
@@ -17,6 +18,6 @@ namespace splinewave::mesh {
 /// Writes \p triangles (may be null) and \p lines to \p path. Throws FileError naming the path
 /// when it cannot be written, InvalidArgument when there is nothing to write.
 void writeObj(const std::string& path, const TriMesh* triangles, std::span<const Polyline3> lines,
-              const WorldTransform& transform);
+              const WorldTransform& transform, std::span<const TriangleSet> triangleSets = {});
 
 } // namespace splinewave::mesh

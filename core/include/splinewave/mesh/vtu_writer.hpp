@@ -9,6 +9,7 @@
 /// vertices so volumes stay positive. Written atomically.
 #include "splinewave/mesh/tet_mesh.hpp"
 #include "splinewave/mesh/tri_mesh.hpp"
+#include "splinewave/mesh/triangle_set.hpp"
 #include "splinewave/mesh/world_transform.hpp"
 
 #include <span>
@@ -21,6 +22,7 @@ struct VtuContent {
   const TriMesh* triangles = nullptr;  ///< value property if present, else the point's z
   const TetMesh* tetrahedra = nullptr;
   std::span<const Polyline3> lines;    ///< value = Polyline3::value
+  std::span<const TriangleSet> triangleSets; ///< plain triangle sets, value = TriangleSet::value
 };
 
 /// Writes \p content to \p path. Throws FileError naming the path when it cannot be written,
