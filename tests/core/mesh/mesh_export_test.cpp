@@ -90,7 +90,7 @@ TEST(MeshExport, VtuOfTrianglesTetsAndLinesReadsBackInVtk) {
   const std::vector<Polyline3> lines = {{{{0.5, 0.5, 0.0}, {1.5, 0.5, 0.0}, {1.0, 1.5, 0.0}}, true, 7.0},
                                         {{{0.0, 0.0, 0.0}, {1.0, 1.0, 0.0}}, false, 9.0}};
   const std::string path = test::testOutputPath("export_all.vtu");
-  writeVtu(path, {&terrain, &tets, lines}, WorldTransform{});
+  writeVtu(path, {&terrain, &tets, lines, {}}, WorldTransform{});
   const nlohmann::json s = vtkSummary(path);
   ASSERT_TRUE(s.is_object() && s.contains("points")) << s.dump();
   EXPECT_EQ(s["points"], 9 + 5 + 5);
@@ -115,7 +115,7 @@ TEST(MeshExport, MirroringTransformKeepsTetVolumesPositive) {
   WorldTransform mirror;
   mirror.linear[1][1] = -2.0;
   const std::string path = test::testOutputPath("export_mirrored.vtu");
-  writeVtu(path, {nullptr, &tets, {}}, mirror);
+  writeVtu(path, {nullptr, &tets, {}, {}}, mirror);
   const nlohmann::json s = vtkSummary(path);
   ASSERT_TRUE(s.contains("tet_volume")) << s.dump();
   EXPECT_EQ(s["nonpositive_tets"], 0);
