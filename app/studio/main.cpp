@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// splinewave-studio [FILE] [--screenshot OUT.png [--size WIDTHxHEIGHT]]
-// Interactive: opens the main window (and FILE). With --screenshot: renders FILE once, writes
-// the image and exits 0, or prints the problem and exits non-zero (1: file or rendering error,
-// 2: bad command line).
+// splinewave-studio [FILE] [--screenshot OUT.png [--size WIDTHxHEIGHT] [--channels K]]
+// Interactive: opens the main window (and FILE: a grid, .swv stream or .swproj project). With
+// --screenshot: opens FILE, computes (compression and reconstruction, from the first K channels
+// if asked), renders one frame, writes the image and exits 0, or prints the problem and exits
+// non-zero (1: file, project, compression or rendering error, 2: bad command line).
 #include "splinewave/error.hpp"
 #include "splinewave/util/allocator_tuning.hpp"
 #include "splinewave/ui/main_window.hpp"
@@ -51,8 +52,20 @@ int main(int argc, char* argv[]) {
   splinewave::ui::MainWindow window;
   if (!options.screenshotPath.isEmpty()) {
     window.setErrorDialogsEnabled(false);
+    QString backgroundError;
+    QObject::connect(&window, &splinewave::ui::MainWindow::errorReported, &window,
+                     [&backgroundError](const QString& m) { if (backgroundError.isEmpty()) backgroundError = m; });
     try {
-      window.loadFile(options.file);
+      if (options.file.endsWith(".swproj", Qt::CaseInsensitive))
+        window.loadProject(options.file);
+      else
+        window.loadFile(options.file);
+      window.waitForIdle();
+      if (options.channels > 0) {
+        window.showChannels(options.channels);
+        window.waitForIdle();
+      }
+      if (!backgroundError.isEmpty()) throw std::runtime_error(backgroundError.toStdString());
       const QImage image = splinewave::ui::renderScreenshot(window, options.size);
       splinewave::ui::writeScreenshot(image, options.screenshotPath);
     } catch (const std::exception& e) {

@@ -6,9 +6,16 @@ in vec3 vViewPosition;
 in vec3 vViewNormal;
 in vec3 vColor;
 
+uniform bool uFlat;        // wireframe pass: one colour, no lighting
+uniform vec3 uFlatColor;
+
 out vec4 fragColor;
 
 void main() {
+  if (uFlat) {
+    fragColor = vec4(uFlatColor, 1.0);
+    return;
+  }
   vec3 n = normalize(vViewNormal);
   vec3 toEye = normalize(-vViewPosition);
   if (dot(n, toEye) < 0.0) n = -n; // two-sided: seen from below, light the underside

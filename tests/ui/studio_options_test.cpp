@@ -26,6 +26,8 @@ private slots:
     QCOMPARE(o.file, QString("dem.tif"));
     QCOMPARE(o.screenshotPath, QString("out.png"));
     QCOMPARE(o.size, QSize(320, 200));
+    QCOMPARE(o.channels, -1);
+    QCOMPARE(ui::parseStudioArguments({"studio", "p.swproj", "--screenshot", "o.png", "--channels", "3"}).channels, 3);
     QCOMPARE(ui::parseStudioArguments({"studio"}).file, QString());
     QCOMPARE(ui::parseStudioArguments({"studio", "a.tif", "--screenshot", "o.png"}).size,
              QSize(1280, 800));
@@ -38,6 +40,9 @@ private slots:
         {"studio", "a.tif", "--size", "10x10"},
         {"studio", "a.tif", "b.tif"},
         {"studio", "--no-such-option"},
+        {"studio", "a.tif", "--screenshot", "o.png", "--channels", "0"},
+        {"studio", "a.tif", "--screenshot", "o.png", "--channels", "two"},
+        {"studio", "a.tif", "--channels", "2"},
     };
     for (const QStringList& arguments : bad)
       QVERIFY_THROWS_EXCEPTION(InvalidArgument, ui::parseStudioArguments(arguments));

@@ -40,6 +40,13 @@ double Camera::sceneRadius() const {
 
 void Camera::reset() { setStandardView(m_homeView); }
 
+void Camera::setPose(const QVector3D& focalPoint, const QQuaternion& orientation, double distance) {
+  m_focalPoint = focalPoint;
+  if (!orientation.isNull())
+    m_orientation = std::abs(orientation.lengthSquared() - 1.0f) > 1e-5f ? orientation.normalized() : orientation;
+  if (distance > 0 && std::isfinite(distance)) m_distance = distance;
+}
+
 void Camera::setStandardView(StandardView view) {
   m_orientation = standardOrientation(view);
   m_focalPoint = (m_sceneMin + m_sceneMax) / 2.0f;

@@ -76,7 +76,8 @@ double defaultExaggeration(const grid::Grid& g) {
   return nearestNiceStep(0.12 / ratio);
 }
 
-SurfaceMesh buildHeightField(const grid::Grid& g, double exaggeration, std::size_t maxVertices) {
+SurfaceMesh buildHeightField(const grid::Grid& g, double exaggeration, std::size_t maxVertices,
+                             std::optional<std::pair<double, double>> valueRange) {
   assert(displayRank(g) == 2);
   assert(g.values.size() == g.dims[0] * g.dims[1]);
   const std::size_t nx = g.dims[0], ny = g.dims[1];
@@ -95,7 +96,7 @@ SurfaceMesh buildHeightField(const grid::Grid& g, double exaggeration, std::size
   const std::vector<std::size_t> xs = samples(nx), ys = samples(ny);
   const std::size_t vx = xs.size(), vy = ys.size();
 
-  const auto [low, high] = g.valueRange();
+  const auto [low, high] = valueRange ? *valueRange : g.valueRange();
   const double range = high > low ? high - low : 1.0;
   const double sx = displaySpacing(g, 0), sy = displaySpacing(g, 1);
   const ColorMap colors = ColorMap::terrain();

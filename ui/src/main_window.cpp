@@ -1,14 +1,25 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// The studio's main window: menus, file opening with error dialogs, status bar.
+// The studio's main window: docks, menus, tool bar, files and projects, status bar.
 #include "splinewave/ui/main_window.hpp"
 
 #include "splinewave/error.hpp"
 #include "splinewave/io/grid_io.hpp"
+#include "splinewave/stream/stream_decoder.hpp"
 #include "splinewave/ui/grid_geometry.hpp"
+#include "splinewave/ui/latest_job.hpp"
+#include "splinewave/ui/panels.hpp"
+#include "splinewave/ui/screenshot.hpp"
+#include "splinewave/ui/stream_player.hpp"
 #include "splinewave/ui/viewport.hpp"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QGuiApplication>
@@ -16,7 +27,13 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
+#include <QSaveFile>
+#include <QSettings>
 #include <QStatusBar>
+#include <QTimer>
+#include <QToolBar>
+#include <QUndoStack>
 
 #include <exception>
 
@@ -36,32 +53,165 @@ public:
 /// Number for the status bar: up to 6 significant digits.
 QString number(double value) { return QString::number(value, 'g', 6); }
 
+constexpr int kMaxRecent = 8;
+
+bool isProjectFile(const QString& path) { return path.endsWith(".swproj", Qt::CaseInsensitive); }
+bool isStreamFile(const QString& path) { return path.endsWith(".swv", Qt::CaseInsensitive); }
+
+/// Reads a grid, or a .swv stream (then \p stream holds its bytes and the grid is its full
+/// decode). Throws FileError naming \p path.
+std::shared_ptr<const grid::Grid> readDataset(const QString& path,
+                                              std::shared_ptr<const std::vector<std::uint8_t>>& stream) {
+  WaitCursor wait;
+  const std::string file = path.toStdString();
+  if (!isStreamFile(path)) return std::make_shared<const grid::Grid>(io::readGrid(file));
+  QFile in(path);
+  if (!in.open(QIODevice::ReadOnly)) throw FileError(file, in.errorString().toStdString());
+  const QByteArray bytes = in.readAll();
+  auto data = std::make_shared<std::vector<std::uint8_t>>(bytes.begin(), bytes.end());
+  stream = data;
+  return std::make_shared<const grid::Grid>(stream::decodeGrid(*data, file, 0));
+}
+
 } // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   m_viewport = new Viewport(this);
   setCentralWidget(m_viewport);
+  m_undo = new QUndoStack(this);
+  m_player = new StreamPlayer(this);
+  m_compressJob = new LatestJob(this);
+  m_reconstructJob = new LatestJob(this);
+  m_compressDelay = new QTimer(this);
+  m_compressDelay->setSingleShot(true);
+  m_compressDelay->setInterval(150);
+  connect(m_compressDelay, &QTimer::timeout, this, &MainWindow::requestCompression);
+
+  m_probe = new QLabel(this);
+  m_probe->setMinimumWidth(260);
+  statusBar()->addWidget(m_probe);
   m_summary = new QLabel(this);
   statusBar()->addPermanentWidget(m_summary, 1);
+  createDocks();
   createMenus();
+  createToolBar();
+  connectViewport();
+  connectPlayer();
+  connect(m_compressJob, &LatestJob::busyChanged, m_compressionPanel, &CompressionPanel::setBusy);
   connect(m_viewport, &Viewport::sceneChanged, this, &MainWindow::updateStatus);
   connect(m_viewport, &Viewport::renderFailed, this, [this](const QString& message) {
     statusBar()->showMessage(tr("OpenGL unavailable: %1").arg(message));
   });
-  setWindowTitle(tr("Splinewave Studio"));
+  setAcceptDrops(true);
+  for (SettingsPanel* panel : std::initializer_list<SettingsPanel*>{
+           m_compressionPanel, m_reconstructionPanel, m_implicitPanel, m_streamPanel})
+    panel->load(m_project);
+  m_reconstructionPanel->setNote(tr("The adaptive mesh appears once the core's insertion "
+                                    "(issue 4) is available; until then the reconstruction "
+                                    "is drawn at every sample."));
+  m_implicitPanel->setNote(tr("Isolines and isosurfaces appear once the core's implicit "
+                              "reconstruction (issue 4) is available."));
+  updateTitle();
   updateStatus();
   m_viewport->setFocus();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  m_player->pause();
+  m_compressJob->cancel();
+  m_reconstructJob->cancel();
+}
+
+void MainWindow::createDocks() {
+  m_datasetPanel = new DatasetPanel(this);
+  m_compressionPanel = new CompressionPanel(this);
+  m_reconstructionPanel = new ReconstructionPanel(this);
+  m_implicitPanel = new ImplicitPanel(this);
+  m_streamPanel = new StreamPanel(this);
+  m_statisticsPanel = new StatisticsPanel(this);
+  struct Dock {
+    QWidget* widget;
+    const char* title;
+    const char* name;
+    Qt::DockWidgetArea area;
+  };
+  const Dock docks[] = {
+      {m_datasetPanel, "Dataset", "dataset", Qt::LeftDockWidgetArea},
+      {m_compressionPanel, "Compression", "compression", Qt::LeftDockWidgetArea},
+      {m_reconstructionPanel, "Reconstruction", "reconstruction", Qt::LeftDockWidgetArea},
+      {m_implicitPanel, "Implicit", "implicit", Qt::LeftDockWidgetArea},
+      {m_streamPanel, "Stream", "stream", Qt::RightDockWidgetArea},
+      {m_statisticsPanel, "Statistics", "statistics", Qt::RightDockWidgetArea},
+  };
+  QDockWidget* previousLeft = nullptr;
+  for (const Dock& d : docks) {
+    auto* dock = new QDockWidget(tr(d.title), this);
+    dock->setObjectName(QString(d.name) + "Dock");
+    dock->setWidget(d.widget);
+    addDockWidget(d.area, dock);
+    // Left: Dataset and Compression stacked, Reconstruction and Implicit tabbed behind them.
+    if (d.area == Qt::LeftDockWidgetArea) {
+      if (previousLeft && (d.widget == m_reconstructionPanel || d.widget == m_implicitPanel))
+        tabifyDockWidget(previousLeft, dock);
+      else
+        previousLeft = dock;
+    }
+  }
+  for (SettingsPanel* panel : std::initializer_list<SettingsPanel*>{m_compressionPanel, m_streamPanel,
+                                                                    m_reconstructionPanel, m_implicitPanel}) {
+    const bool recompress = panel == m_compressionPanel;
+    connect(panel, &SettingsPanel::edited, this, [this, recompress] { panelEdited(recompress); });
+  }
+  connect(m_compressionPanel, &CompressionPanel::compressRequested, this, &MainWindow::requestCompression);
+  connect(m_compressionPanel, &CompressionPanel::cancelRequested, this, &MainWindow::cancelCompression);
+}
 
 void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(tr("&Open…"), this, &MainWindow::showOpenDialog);
   open->setShortcut(QKeySequence::Open);
+  m_recentFiles = file->addMenu(tr("Open &Recent"));
+  m_recentProjects = file->addMenu(tr("Recent &Projects"));
+  file->addSeparator();
+  QAction* saveAction = file->addAction(tr("&Save Project"), this, &MainWindow::save);
+  saveAction->setShortcut(QKeySequence::Save);
+  QAction* saveAsAction = file->addAction(tr("Save Project &As…"), this, &MainWindow::saveAs);
+  saveAsAction->setShortcut(QKeySequence::SaveAs);
+  file->addSeparator();
+  QMenu* exportMenu = file->addMenu(tr("&Export"));
+  exportMenu->addAction(tr("Compressed &Stream (.swv)…"), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export Stream"), {}, tr("Streams (*.swv)"));
+    if (path.isEmpty()) return;
+    try {
+      exportStream(path);
+    } catch (const std::exception& e) {
+      reportError(tr("Export Failed"), QString::fromStdString(e.what()));
+    }
+  });
+  exportMenu->addAction(tr("&Decompressed Grid (GeoTIFF, NIfTI, raw)…"), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export Decompressed Grid"), {}, tr("Grids (*.tif *.nii *.nii.gz *.raw *.asc)"));
+    if (path.isEmpty()) return;
+    try {
+      exportReconstruction(path);
+    } catch (const std::exception& e) {
+      reportError(tr("Export Failed"), QString::fromStdString(e.what()));
+    }
+  });
+  QAction* shot = exportMenu->addAction(tr("Viewport &Image (PNG)…"), this, &MainWindow::saveScreenshotDialog);
+  shot->setShortcut(QKeySequence(Qt::Key_F12));
+  addAction(shot); // F12 works wherever the focus is
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = m_undo->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = m_undo->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   for (QAction* action : m_viewport->viewActions()) view->addAction(action);
@@ -72,24 +222,75 @@ void MainWindow::createMenus() {
   QAction* less = view->addAction(tr("&Decrease Vertical Exaggeration"), this,
                                   [this] { scaleExaggeration(0.5); });
   less->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Down));
+  view->addSeparator();
+  struct Toggle {
+    const char* text;
+    bool ViewOptions::*field;
+  };
+  const Toggle toggles[] = {{"Show &Reconstruction (else the original)", &ViewOptions::showReconstruction},
+                            {"Show Iso&lines", &ViewOptions::showIsolines},
+                            {"Show &Constraint Polylines", &ViewOptions::showConstraints},
+                            {"Show Local-Oracle &Ellipses", &ViewOptions::showRegions},
+                            {"Show Colour &Bar", &ViewOptions::colorBar}};
+  for (const Toggle& t : toggles) {
+    QAction* a = view->addAction(tr(t.text));
+    a->setCheckable(true);
+    a->setChecked(m_project.view.*(t.field));
+    connect(a, &QAction::toggled, this, [this, field = t.field](bool on) {
+      if (m_project.view.*field == on) return;
+      m_project.view.*field = on;
+      markModified();
+      applyView();
+    });
+    connect(this, &MainWindow::projectChanged, a, [this, a, field = t.field] { a->setChecked(m_project.view.*field); });
+  }
+  view->addSeparator();
+  QMenu* panels = view->addMenu(tr("&Panels"));
+  for (QDockWidget* dock : findChildren<QDockWidget*>()) panels->addAction(dock->toggleViewAction());
+  rebuildRecentMenus();
 }
+
+void MainWindow::createToolBar() {
+  QToolBar* bar = addToolBar(tr("Tools"));
+  bar->setObjectName("toolsToolBar");
+  m_tools = new QActionGroup(this);
+  struct Tool {
+    const char* text;
+    Viewport::Tool tool;
+    QKeySequence key;
+  };
+  const Tool tools[] = {{"Navigate", Viewport::Tool::Navigate, QKeySequence(Qt::Key_N)},
+                        {"Draw Polyline", Viewport::Tool::Polyline, QKeySequence(Qt::Key_P)},
+                        {"Place Ellipse", Viewport::Tool::Ellipse, QKeySequence(Qt::Key_O)}};
+  for (const Tool& t : tools) {
+    QAction* a = bar->addAction(tr(t.text));
+    a->setCheckable(true);
+    a->setShortcut(t.key);
+    a->setChecked(t.tool == Viewport::Tool::Navigate);
+    m_tools->addAction(a);
+    connect(a, &QAction::triggered, this, [this, tool = t.tool] { m_viewport->setTool(tool); });
+  }
+  bar->addSeparator();
+  bar->addAction(m_undo->createUndoAction(bar, tr("Undo")));
+  bar->addAction(m_undo->createRedoAction(bar, tr("Redo")));
+}
+
+// ---- files --------------------------------------------------------------------------------
 
 void MainWindow::showOpenDialog() {
   const QString path = QFileDialog::getOpenFileName(
-      this, tr("Open Grid"), QFileInfo(m_currentFile).absolutePath(),
-      tr("Grids (*.tif *.tiff *.nii *.nii.gz *.raw *.json *.asc *.hgt *.img *.dem);;"
-         "All files (*)"));
+      this, tr("Open"), QFileInfo(m_currentFile).absolutePath(),
+      tr("Projects, grids and streams (*.swproj *.swv *.tif *.tiff *.nii *.nii.gz *.raw *.json *.asc "
+         "*.hgt *.img *.dem);;All files (*)"));
   if (!path.isEmpty()) openFile(path);
 }
 
 void MainWindow::loadFile(const QString& path) {
   const std::string file = path.toStdString();
-  auto grid = [&] {
-    WaitCursor wait;
-    return std::make_shared<const grid::Grid>(io::readGrid(file));
-  }();
+  std::shared_ptr<const std::vector<std::uint8_t>> stream;
+  auto grid = readDataset(path, stream);
   try {
-    setGrid(std::move(grid), path);
+    setDataset(std::move(grid), path, std::move(stream));
   } catch (const FileError&) {
     throw;
   } catch (const Error& e) {
@@ -98,12 +299,13 @@ void MainWindow::loadFile(const QString& path) {
 }
 
 bool MainWindow::openFile(const QString& path) {
+  if (isProjectFile(path)) return openProject(path);
   try {
     loadFile(path);
+    addRecent("recentFiles", path);
     return true;
   } catch (const std::bad_alloc&) {
-    reportError(tr("Cannot Open File"),
-                tr("%1: not enough memory to load this grid.").arg(path));
+    reportError(tr("Cannot Open File"), tr("%1: not enough memory to load this grid.").arg(path));
   } catch (const std::exception& e) {
     // splinewave::Error and anything else the readers let through: never crash on a file.
     QString message = QString::fromStdString(e.what());
@@ -114,22 +316,250 @@ bool MainWindow::openFile(const QString& path) {
 }
 
 void MainWindow::setGrid(std::shared_ptr<const grid::Grid> grid, const QString& displayName) {
-  m_viewport->setGrid(std::move(grid)); // throws before changing anything
-  m_currentFile = displayName;
-  setWindowTitle(tr("%1 — Splinewave Studio").arg(QFileInfo(displayName).fileName()));
-  updateStatus();
-  emit fileOpened(displayName);
+  setDataset(std::move(grid), displayName, nullptr);
 }
 
+void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QString& path,
+                            std::shared_ptr<const std::vector<std::uint8_t>> stream) {
+  m_viewport->setGrid(grid); // throws before changing anything
+  m_compressJob->cancel();
+  m_reconstructJob->cancel();
+  m_player->pause();
+  m_dataset = std::move(grid);
+  m_viewport->setValueRange(m_dataset->valueRange());
+  if (displayRank(*m_dataset) == 2) m_viewport->setVerticalExaggeration(m_viewport->verticalExaggeration());
+  m_currentFile = path;
+  m_project.datasetPath = QFileInfo(path).exists() ? QFileInfo(path).absoluteFilePath() : QString();
+  m_datasetIsStream = stream != nullptr;
+  m_reconstruction.reset();
+  m_shownChannels = 0;
+  m_plottedChannels = 0;
+  m_statisticsPanel->clearPlot();
+  m_datasetPanel->setDataset(m_dataset.get(), path);
+  m_stream = stream;
+  m_player->setStream(stream);
+  if (stream) {
+    m_reconstruction = m_dataset;
+    m_shownChannels = int(m_player->channelCount());
+  }
+  applyView();
+  updateTitle();
+  updateStatus();
+  emit fileOpened(path);
+  if (!stream) scheduleCompression();
+}
+
+// ---- projects -----------------------------------------------------------------------------
+
+Project MainWindow::project() const {
+  Project p = m_project;
+  p.camera = m_viewport->cameraState();
+  if (m_dataset && displayRank(*m_dataset) == 2) p.view.exaggeration = m_viewport->verticalExaggeration();
+  return p;
+}
+
+void MainWindow::setProject(const Project& project) {
+  const bool recompress = project.compression != m_project.compression ||
+                          project.constraints != m_project.constraints ||
+                          project.regions != m_project.regions;
+  const QString dataset = m_project.datasetPath;
+  m_project = project;
+  m_project.datasetPath = dataset;
+  for (SettingsPanel* panel : std::initializer_list<SettingsPanel*>{
+           m_compressionPanel, m_reconstructionPanel, m_implicitPanel, m_streamPanel})
+    panel->load(m_project);
+  m_player->setBandwidth(m_project.stream.bandwidthKBps);
+  m_viewport->setConstraints(m_project.constraints);
+  m_viewport->setRegions(m_project.regions);
+  if (m_project.view.exaggeration > 0 && m_dataset && displayRank(*m_dataset) == 2)
+    m_viewport->setVerticalExaggeration(m_project.view.exaggeration);
+  if (m_project.camera.valid) m_viewport->setCameraState(m_project.camera);
+  applyView();
+  markModified();
+  emit projectChanged(m_projectPath);
+  if (recompress) scheduleCompression();
+}
+
+void MainWindow::loadProject(const QString& path) {
+  const Project loaded = ui::loadProject(path); // throws; nothing changed yet
+  std::shared_ptr<const grid::Grid> grid;
+  std::shared_ptr<const std::vector<std::uint8_t>> stream;
+  if (!loaded.datasetPath.isEmpty()) grid = readDataset(loaded.datasetPath, stream);
+  m_undo->clear();
+  if (grid) {
+    m_project.constraints = loaded.constraints; // so the first compression already uses them
+    m_project.regions = loaded.regions;
+    m_project.compression = loaded.compression;
+    setDataset(grid, loaded.datasetPath, stream);
+  }
+  setProject(loaded);
+  m_project.datasetPath = loaded.datasetPath;
+  m_projectPath = QFileInfo(path).absoluteFilePath();
+  m_modified = false;
+  updateTitle();
+  addRecent("recentProjects", m_projectPath);
+  emit projectChanged(m_projectPath);
+}
+
+bool MainWindow::openProject(const QString& path) {
+  if (!maybeSave()) return false;
+  try {
+    loadProject(path);
+    return true;
+  } catch (const std::exception& e) {
+    QString message = QString::fromStdString(e.what());
+    if (!message.contains(path)) message = path + ": " + message;
+    reportError(tr("Cannot Open Project"), message);
+  }
+  return false;
+}
+
+void MainWindow::saveProjectAs(const QString& path) {
+  ui::saveProject(project(), path);
+  m_projectPath = QFileInfo(path).absoluteFilePath();
+  m_modified = false;
+  m_undo->setClean();
+  updateTitle();
+  addRecent("recentProjects", m_projectPath);
+  emit projectChanged(m_projectPath);
+}
+
+bool MainWindow::save() {
+  if (m_projectPath.isEmpty()) return saveAs();
+  try {
+    saveProjectAs(m_projectPath);
+    statusBar()->showMessage(tr("Saved %1").arg(m_projectPath), 4000);
+    return true;
+  } catch (const std::exception& e) {
+    reportError(tr("Cannot Save Project"), QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::saveAs() {
+  QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), m_projectPath,
+                                              tr("Splinewave projects (*.swproj)"));
+  if (path.isEmpty()) return false;
+  if (!isProjectFile(path)) path += ".swproj";
+  m_projectPath = path;
+  return save();
+}
+
+bool MainWindow::maybeSave() {
+  if (!m_modified || !m_errorDialogs) return true;
+  const auto answer = QMessageBox::warning(
+      this, tr("Unsaved Changes"),
+      tr("The project %1 has unsaved changes. Save them?")
+          .arg(m_projectPath.isEmpty() ? tr("(untitled)") : QFileInfo(m_projectPath).fileName()),
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  if (answer == QMessageBox::Save) return save();
+  return answer == QMessageBox::Discard;
+}
+
+void MainWindow::markModified() {
+  if (!m_modified) {
+    m_modified = true;
+    updateTitle();
+  }
+}
+
+void MainWindow::updateTitle() {
+  QString name = m_projectPath.isEmpty() ? (m_currentFile.isEmpty() ? QString() : QFileInfo(m_currentFile).fileName())
+                                         : QFileInfo(m_projectPath).fileName();
+  if (name.isEmpty()) {
+    setWindowTitle(tr("Splinewave Studio"));
+    return;
+  }
+  if (!m_projectPath.isEmpty() && !m_currentFile.isEmpty())
+    name += " (" + QFileInfo(m_currentFile).fileName() + ")";
+  setWindowTitle(tr("%1%2 — Splinewave Studio").arg(name, m_modified ? "*" : ""));
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (maybeSave())
+    event->accept();
+  else
+    event->ignore();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  const QList<QUrl> urls = event->mimeData()->urls();
+  if (urls.isEmpty() || !urls.front().isLocalFile()) return;
+  event->acceptProposedAction();
+  const QString path = urls.front().toLocalFile();
+  QTimer::singleShot(0, this, [this, path] { openFile(path); }); // not inside the drop
+}
+
+void MainWindow::addRecent(const QString& key, const QString& path) {
+  QSettings settings;
+  QStringList list = settings.value(key).toStringList();
+  const QString absolute = QFileInfo(path).absoluteFilePath();
+  list.removeAll(absolute);
+  list.prepend(absolute);
+  while (list.size() > kMaxRecent) list.removeLast();
+  settings.setValue(key, list);
+  rebuildRecentMenus();
+}
+
+void MainWindow::rebuildRecentMenus() {
+  QSettings settings;
+  for (auto [menu, key] : {std::pair{m_recentFiles, "recentFiles"}, {m_recentProjects, "recentProjects"}}) {
+    menu->clear();
+    const QStringList list = settings.value(key).toStringList();
+    for (const QString& path : list)
+      menu->addAction(QFileInfo(path).fileName(), this, [this, path] { openFile(path); })->setToolTip(path);
+    menu->setEnabled(!list.isEmpty());
+  }
+}
+
+// ---- export -------------------------------------------------------------------------------
+
+void MainWindow::exportStream(const QString& path) const {
+  if (!m_stream) throw FileError(path.toStdString(), "nothing compressed yet");
+  QSaveFile out(path);
+  if (!out.open(QIODevice::WriteOnly) ||
+      out.write(reinterpret_cast<const char*>(m_stream->data()), qint64(m_stream->size())) !=
+          qint64(m_stream->size()) ||
+      !out.commit())
+    throw FileError(path.toStdString(), out.errorString().toStdString());
+}
+
+void MainWindow::exportReconstruction(const QString& path) const {
+  if (!m_reconstruction) throw FileError(path.toStdString(), "no reconstruction to export");
+  io::writeGrid(*m_reconstruction, path.toStdString());
+}
+
+void MainWindow::saveScreenshotDialog() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save Viewport Image"), "splinewave.png",
+                                                    tr("Images (*.png)"));
+  if (path.isEmpty()) return;
+  try {
+    writeScreenshot(m_viewport->grabFramebuffer(), path);
+    statusBar()->showMessage(tr("Saved %1").arg(path), 4000);
+  } catch (const std::exception& e) {
+    reportError(tr("Cannot Save Image"), QString::fromStdString(e.what()));
+  }
+}
+
+// ---- status -------------------------------------------------------------------------------
+
 void MainWindow::scaleExaggeration(double factor) {
-  if (m_viewport->displayMode() != Viewport::DisplayMode::HeightField) return;
+  if (m_viewport->displayMode() != Viewport::DisplayMode::HeightField &&
+      m_viewport->displayMode() != Viewport::DisplayMode::Mesh)
+    return;
   m_viewport->setVerticalExaggeration(m_viewport->verticalExaggeration() * factor);
+  markModified();
 }
 
 QString MainWindow::statusSummary() const { return m_summary->text(); }
+QString MainWindow::probeText() const { return m_probe->text(); }
 
 void MainWindow::updateStatus() {
-  const auto& grid = m_viewport->grid();
+  const auto& grid = m_dataset ? m_dataset : m_viewport->grid();
   if (!grid) {
     m_summary->setText(tr("No grid — File ▸ Open…"));
     return;
@@ -143,7 +573,9 @@ void MainWindow::updateStatus() {
   if (grid->hasNoData()) parts << tr("%1 no-data").arg(grid->noDataCount());
   switch (m_viewport->displayMode()) {
   case Viewport::DisplayMode::HeightField:
+  case Viewport::DisplayMode::Mesh:
     parts << tr("vertical exaggeration ×%1").arg(number(m_viewport->verticalExaggeration()));
+    parts << tr("%1 triangles").arg(m_viewport->triangleCount());
     break;
   case Viewport::DisplayMode::Slice:
     parts << tr("slice z = %1 of %2").arg(m_viewport->sliceIndex()).arg(grid->dims[2]);
@@ -151,6 +583,7 @@ void MainWindow::updateStatus() {
   case Viewport::DisplayMode::Empty:
     break;
   }
+  if (m_shownChannels > 0) parts << tr("%1 channels").arg(m_shownChannels);
   m_summary->setText(parts.join("   ·   "));
 }
 

@@ -64,6 +64,7 @@ void SceneRenderer::initialize() {
 
   m_surfaceProgram = compile("surface");
   m_sliceProgram = compile("slice");
+  m_lineProgram = compile("line");
 
   m_surfaceVao.create();
   m_surfaceVertices.create();
@@ -78,6 +79,17 @@ void SceneRenderer::initialize() {
                                reinterpret_cast<void*>(std::size_t(attribute) * 3 * sizeof(float)));
   }
   m_surfaceVao.release();
+
+  m_lineVao.create();
+  m_lineVertices.create();
+  m_lineVao.bind();
+  m_lineVertices.bind();
+  for (int attribute = 0; attribute < 2; ++attribute) {
+    gl().glEnableVertexAttribArray(GLuint(attribute));
+    gl().glVertexAttribPointer(GLuint(attribute), 3, GL_FLOAT, GL_FALSE, sizeof(LineVertex),
+                               reinterpret_cast<void*>(std::size_t(attribute) * 3 * sizeof(float)));
+  }
+  m_lineVao.release();
 
   m_sliceVao.create();
   m_sliceVertices.create();
@@ -100,6 +112,10 @@ void SceneRenderer::release() {
   m_surfaceIndices.destroy();
   m_sliceVao.destroy();
   m_sliceVertices.destroy();
+  m_lineVao.destroy();
+  m_lineVertices.destroy();
+  m_lineProgram.reset();
+  m_lineVertexCount = 0;
   gl().glDeleteTextures(1, &m_sliceTexture);
   m_sliceTexture = 0;
   m_surfaceProgram.reset();
@@ -112,10 +128,20 @@ void SceneRenderer::release() {
 void SceneRenderer::clearScene() {
   m_surfaceIndexCount = 0;
   m_hasSlice = false;
+  m_lineVertexCount = 0;
+}
+
+void SceneRenderer::setLines(const LineSet& lines) {
+  m_lineVertexCount = int(lines.vertices.size());
+  if (lines.empty()) return;
+  m_lineVertices.bind();
+  m_lineVertices.allocate(lines.vertices.data(), int(lines.vertices.size() * sizeof(LineVertex)));
+  m_lineVertices.release();
 }
 
 void SceneRenderer::setSurface(const SurfaceMesh& mesh) {
-  clearScene();
+  m_surfaceIndexCount = 0;
+  m_hasSlice = false;
   if (mesh.empty()) return;
   m_surfaceVao.bind();
   m_surfaceVertices.bind();
@@ -129,7 +155,8 @@ void SceneRenderer::setSurface(const SurfaceMesh& mesh) {
 }
 
 void SceneRenderer::setSlice(const SliceImage& slice) {
-  clearScene();
+  m_surfaceIndexCount = 0;
+  m_hasSlice = false;
   const QImage image = slice.image.convertToFormat(QImage::Format_RGBA8888);
   if (image.isNull()) return;
   // Corners at the outer samples' centres: texture coordinates half a texel inwards.
@@ -174,8 +201,26 @@ void SceneRenderer::render(const Camera& camera, const QSize& pixelSize) {
     m_surfaceProgram->setUniformValue("uModelView", view);
     m_surfaceProgram->setUniformValue("uProjection", projection);
     m_surfaceProgram->setUniformValue("uNormalMatrix", view.normalMatrix());
+    m_surfaceProgram->setUniformValue("uFlat", false);
     m_surfaceVao.bind();
+    // Push the filled surface back a little so edges and overlay lines on it win the depth test.
+    f.glEnable(GL_POLYGON_OFFSET_FILL);
+    f.glPolygonOffset(1.0f, 1.0f);
     f.glDrawElements(GL_TRIANGLES, m_surfaceIndexCount, GL_UNSIGNED_INT, nullptr);
+    f.glDisable(GL_POLYGON_OFFSET_FILL);
+    if (m_wireframe) {
+      // glPolygonMode is desktop GL only, so not in QOpenGLExtraFunctions: resolve it.
+      using PolygonMode = void (*)(GLenum, GLenum);
+      const auto polygonMode = reinterpret_cast<PolygonMode>(
+          QOpenGLContext::currentContext()->getProcAddress("glPolygonMode"));
+      if (polygonMode) {
+        m_surfaceProgram->setUniformValue("uFlat", true);
+        m_surfaceProgram->setUniformValue("uFlatColor", QVector3D(0.08f, 0.08f, 0.1f));
+        polygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        f.glDrawElements(GL_TRIANGLES, m_surfaceIndexCount, GL_UNSIGNED_INT, nullptr);
+        polygonMode(GL_FRONT_AND_BACK, GL_FILL);
+      }
+    }
     m_surfaceVao.release();
     m_surfaceProgram->release();
   }
@@ -191,6 +236,15 @@ void SceneRenderer::render(const Camera& camera, const QSize& pixelSize) {
     m_sliceVao.release();
     f.glBindTexture(GL_TEXTURE_2D, 0);
     m_sliceProgram->release();
+  }
+  if (m_lineVertexCount > 0) {
+    m_lineProgram->bind();
+    m_lineProgram->setUniformValue("uModelView", view);
+    m_lineProgram->setUniformValue("uProjection", projection);
+    m_lineVao.bind();
+    f.glDrawArrays(GL_LINES, 0, m_lineVertexCount);
+    m_lineVao.release();
+    m_lineProgram->release();
   }
 }
 

@@ -32,11 +32,16 @@ StudioOptions parseStudioArguments(const QStringList& arguments) {
       "OUT.png");
   const QCommandLineOption size("size", "Screenshot size in pixels (default 1280x800).",
                                 "WIDTHxHEIGHT");
+  const QCommandLineOption channels(
+      "channels", "Screenshot of the reconstruction from the first K channels (default: all).", "K");
   parser.addOption(help);
+  parser.addOption(channels);
   parser.addOption(version);
   parser.addOption(screenshot);
   parser.addOption(size);
-  parser.addPositionalArgument("FILE", "Grid to open (GeoTIFF or any GDAL raster, NIfTI, raw).",
+  parser.addPositionalArgument("FILE",
+                               "Project (.swproj), stream (.swv) or grid (GeoTIFF or any GDAL "
+                               "raster, NIfTI, raw) to open.",
                                "[FILE]");
 
   StudioOptions options;
@@ -60,6 +65,15 @@ StudioOptions parseStudioArguments(const QStringList& arguments) {
       throw InvalidArgument("--size: expected WIDTHxHEIGHT with sides 1 to 16384, got \"" +
                             parser.value(size).toStdString() + "\"");
     options.size = *parsed;
+  }
+  if (parser.isSet(channels)) {
+    if (!parser.isSet(screenshot)) throw InvalidArgument("--channels needs --screenshot");
+    bool ok = false;
+    const int k = parser.value(channels).toInt(&ok);
+    if (!ok || k < 1)
+      throw InvalidArgument("--channels: expected a positive integer, got \"" +
+                            parser.value(channels).toStdString() + "\"");
+    options.channels = k;
   }
   if (!options.screenshotPath.isEmpty() && options.file.isEmpty())
     throw InvalidArgument("--screenshot needs a FILE to render");

@@ -1,22 +1,43 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// The studio's OpenGL viewport: scene selection by rank, camera interaction, lazy upload.
+// The studio's OpenGL viewport: scene selection by rank, meshes, overlays, ray picking, the
+// polyline and ellipse tools, camera interaction, lazy upload.
 #include "splinewave/ui/viewport.hpp"
 
 #include "splinewave/error.hpp"
+#include "splinewave/ui/color_map.hpp"
 
 #include <QAction>
 #include <QKeyEvent>
+#include <QLinearGradient>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QPainter>
 #include <QWheelEvent>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace splinewave::ui {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kPickRadiusPixels = 9.0;
+const QVector3D kConstraintColor(0.95f, 0.2f, 0.85f);
+const QVector3D kSelectedColor(1.0f, 0.95f, 0.2f);
+const QVector3D kDraftColor(0.2f, 0.95f, 1.0f);
+const QVector3D kRegionColor(1.0f, 0.55f, 0.1f);
+const QVector3D kIsolineColor(0.1f, 0.1f, 0.12f);
+
+double pixelDistance(const QPointF& a, const QPointF& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
+
+} // namespace
 
 Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent) {
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(64, 64);
+  setMouseTracking(true); // the data probe follows the cursor
   createViewActions();
 }
 
@@ -58,15 +79,22 @@ void Viewport::createViewActions() {
     connect(action, &QAction::triggered, this, [this, view] {
       if (view)
         setStandardView(*view);
-      else
+      else if (!finishPolyline()) // Enter finishes a polyline being drawn, else resets
         resetView();
     });
     addAction(action);
     m_viewActions.push_back(action);
   }
+  auto* edges = new QAction(tr("Show &Edges"), this);
+  edges->setCheckable(true);
+  edges->setShortcut(QKeySequence(Qt::Key_E));
+  edges->setShortcutContext(Qt::WidgetShortcut);
+  connect(edges, &QAction::toggled, this, &Viewport::setWireframe);
+  addAction(edges);
+  m_viewActions.push_back(edges);
 }
 
-void Viewport::setGrid(std::shared_ptr<const grid::Grid> grid) {
+void Viewport::setGrid(std::shared_ptr<const grid::Grid> grid, bool resetCamera) {
   if (!grid) throw InvalidArgument("no grid to show");
   if (grid->dims.empty() || grid->values.size() != grid->size())
     throw InvalidArgument("grid has " + std::to_string(grid->values.size()) +
@@ -76,55 +104,263 @@ void Viewport::setGrid(std::shared_ptr<const grid::Grid> grid) {
     throw InvalidArgument("the viewport shows 2-D and 3-D grids, this one has " +
                           std::to_string(rank) + (rank == 1 ? " axis" : " axes") +
                           " of more than one sample");
+  const bool rankChanged = !m_grid || displayRank(*m_grid) != rank;
   m_grid = std::move(grid);
-  m_pendingSurface.reset();
-  m_pendingSlice.reset();
+  m_mesh.reset();
+  if (resetCamera || rankChanged) m_exaggerationFixed = false;
   if (rank == 2) {
-    m_mode = DisplayMode::HeightField;
-    m_exaggeration = defaultExaggeration(*m_grid);
+    if (!m_exaggerationFixed) m_exaggeration = defaultExaggeration(*m_grid);
     m_camera.setHomeView(StandardView::Oblique);
-    rebuildHeightField();
   } else {
-    m_mode = DisplayMode::Slice;
     m_exaggeration = 1.0;
     m_sliceIndex = middleSlice(*m_grid);
-    m_pendingSlice = buildSlice(*m_grid, m_sliceIndex);
-    const QVector3D a = m_pendingSlice->corner;
-    const QVector3D b = a + m_pendingSlice->edgeX + m_pendingSlice->edgeY;
-    m_camera.setSceneBounds(QVector3D(std::min(a.x(), b.x()), std::min(a.y(), b.y()), a.z()),
-                            QVector3D(std::max(a.x(), b.x()), std::max(a.y(), b.y()), a.z()));
     m_camera.setHomeView(StandardView::Top);
   }
-  m_camera.setAspect(double(width()) / std::max(1, height()));
-  m_camera.reset();
-  m_cameraTouched = false;
+  rebuildSurface();
+  if (resetCamera || rankChanged) {
+    m_camera.setAspect(double(width()) / std::max(1, height()));
+    m_camera.reset();
+    m_cameraTouched = false;
+  }
+  rebuildOverlays();
   emit sceneChanged();
   update();
 }
 
 void Viewport::clearGrid() {
   m_grid.reset();
+  m_mesh.reset();
   m_mode = DisplayMode::Empty;
+  m_triangleCount = 0;
   m_pendingSurface.reset();
   m_pendingSlice.reset();
+  m_pendingLines.reset();
   m_pendingClear = true;
   emit sceneChanged();
   update();
 }
 
-void Viewport::rebuildHeightField() {
-  m_pendingSurface = buildHeightField(*m_grid, m_exaggeration);
+void Viewport::setMesh(std::shared_ptr<const mesh::TriMesh> mesh) {
+  if (mesh && !m_grid) throw InvalidArgument("a mesh needs the grid it was made from");
+  m_mesh = std::move(mesh);
+  rebuildSurface();
+  emit sceneChanged();
+  update();
+}
+
+void Viewport::setValueRange(std::optional<std::pair<double, double>> range) {
+  m_valueRange = range;
+  if (m_grid) {
+    rebuildSurface();
+    rebuildOverlays();
+    update();
+  }
+}
+
+std::pair<double, double> Viewport::valueRange() const {
+  if (m_valueRange) return *m_valueRange;
+  return m_grid ? m_grid->valueRange() : std::pair<double, double>{0, 1};
+}
+
+void Viewport::rebuildSurface() {
+  m_pendingSurface.reset();
+  m_pendingSlice.reset();
+  if (!m_grid) return;
+  const auto [low, high] = valueRange();
+  m_frame = SampleFrame::of(*m_grid, m_exaggeration, low);
+  if (m_mesh) {
+    m_mode = DisplayMode::Mesh;
+    const ColorMap colors = m_frame.heightField ? ColorMap::terrain() : ColorMap::greyscale();
+    m_pendingSurface = buildTriMeshSurface(*m_mesh, m_frame, low, high, colors);
+  } else if (displayRank(*m_grid) == 2) {
+    m_mode = DisplayMode::HeightField;
+    m_pendingSurface = buildHeightField(*m_grid, m_exaggeration, 4'000'000, valueRange());
+  } else {
+    m_mode = DisplayMode::Slice;
+    m_pendingSlice = buildSlice(*m_grid, m_sliceIndex);
+    m_triangleCount = 0;
+    const QVector3D a = m_pendingSlice->corner;
+    const QVector3D b = a + m_pendingSlice->edgeX + m_pendingSlice->edgeY;
+    m_camera.setSceneBounds(QVector3D(std::min(a.x(), b.x()), std::min(a.y(), b.y()), a.z()),
+                            QVector3D(std::max(a.x(), b.x()), std::max(a.y(), b.y()), a.z()));
+    return;
+  }
+  m_triangleCount = m_pendingSurface->indices.size() / 3;
   m_camera.setSceneBounds(m_pendingSurface->boundsMin, m_pendingSurface->boundsMax);
 }
 
 void Viewport::setVerticalExaggeration(double factor) {
   if (!(factor > 0) || !std::isfinite(factor))
     throw InvalidArgument("vertical exaggeration must be positive and finite");
-  if (m_mode != DisplayMode::HeightField) return;
+  if (!m_grid || displayRank(*m_grid) != 2) return;
   m_exaggeration = factor;
-  rebuildHeightField();
+  m_exaggerationFixed = true;
+  rebuildSurface();
+  rebuildOverlays();
   emit sceneChanged();
   update();
+}
+
+void Viewport::setConstraints(const std::vector<ConstraintPath>& constraints) {
+  m_constraints = constraints;
+  if (m_selectedConstraint >= int(m_constraints.size())) m_selectedConstraint = -1;
+  rebuildOverlays();
+  update();
+}
+
+void Viewport::setRegions(const std::vector<EllipseRegion>& regions) {
+  m_regions = regions;
+  if (m_selectedRegion >= int(m_regions.size())) m_selectedRegion = -1;
+  rebuildOverlays();
+  update();
+}
+
+void Viewport::setIsolines(const std::vector<mesh::Polyline3>& isolines) {
+  m_isolines = isolines;
+  rebuildOverlays();
+  update();
+}
+
+void Viewport::setOverlayVisibility(bool constraints, bool regions, bool isolines) {
+  m_showConstraints = constraints;
+  m_showRegions = regions;
+  m_showIsolines = isolines;
+  rebuildOverlays();
+  update();
+}
+
+void Viewport::setWireframe(bool on) {
+  m_renderer.setWireframe(on);
+  QAction* edges = m_viewActions.back();
+  if (edges->isChecked() != on) edges->setChecked(on);
+  update();
+}
+
+void Viewport::setColorBarVisible(bool on) {
+  m_colorBar = on;
+  update();
+}
+
+void Viewport::setTool(Tool tool) {
+  m_tool = tool;
+  m_draft.clear();
+  m_preview.reset();
+  m_drag = Drag::None;
+  setCursor(tool == Tool::Navigate ? Qt::ArrowCursor : Qt::CrossCursor);
+  rebuildOverlays();
+  update();
+}
+
+bool Viewport::finishPolyline() {
+  if (m_draft.empty()) return false;
+  ConstraintPath path;
+  path.points = m_draft;
+  path.width = m_newWidth;
+  m_draft.clear();
+  rebuildOverlays();
+  update();
+  emit constraintFinished(path);
+  return true;
+}
+
+double Viewport::valueAt(double x, double y) const {
+  if (!m_grid) return kNaN;
+  if (displayRank(*m_grid) == 2) return bilinearValue(*m_grid, x, y);
+  const std::size_t nx = m_grid->dims[0], ny = m_grid->dims[1];
+  const long i = std::lround(x), j = std::lround(y);
+  if (i < 0 || j < 0 || i >= long(nx) || j >= long(ny)) return kNaN;
+  return m_grid->values[std::size_t(i) + nx * (std::size_t(j) + ny * m_sliceIndex)];
+}
+
+std::vector<QVector3D> Viewport::drape(const std::vector<std::array<double, 2>>& points,
+                                       bool closed) const {
+  std::vector<QVector3D> out;
+  if (!m_grid || points.empty()) return out;
+  const bool height = m_frame.heightField;
+  auto place = [&](double x, double y) {
+    if (!height) return m_frame.toLocal(x, y, double(m_sliceIndex));
+    double v = valueAt(x, y);
+    if (!std::isfinite(v)) v = valueRange().first;
+    return m_frame.toLocal(x, y, v);
+  };
+  std::vector<std::array<double, 2>> path = points;
+  if (closed && path.size() > 2) path.push_back(path.front());
+  out.push_back(place(path[0][0], path[0][1]));
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const auto& a = path[k - 1];
+    const auto& b = path[k];
+    const int steps = std::max(1, int(std::ceil(std::hypot(b[0] - a[0], b[1] - a[1]))));
+    for (int s = 1; s <= steps; ++s) {
+      const double t = double(s) / steps;
+      out.push_back(place(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])));
+    }
+  }
+  return out;
+}
+
+std::vector<std::array<double, 2>> Viewport::ellipseOutline(const EllipseRegion& e) const {
+  std::vector<std::array<double, 2>> points;
+  const double c = std::cos(e.rotation), s = std::sin(e.rotation);
+  constexpr int kSegments = 72;
+  for (int k = 0; k < kSegments; ++k) {
+    const double t = 2 * 3.14159265358979323846 * k / kSegments;
+    const double u = e.semiAxes[0] * std::cos(t), v = e.semiAxes[1] * std::sin(t);
+    points.push_back({e.center[0] + c * u - s * v, e.center[1] + s * u + c * v});
+  }
+  return points;
+}
+
+std::array<std::array<double, 2>, 4> Viewport::handles(const EllipseRegion& e) const {
+  const double c = std::cos(e.rotation), s = std::sin(e.rotation);
+  const auto& m = e.center;
+  return {{{m[0], m[1]},
+           {m[0] + c * e.semiAxes[0], m[1] + s * e.semiAxes[0]},
+           {m[0] - s * e.semiAxes[1], m[1] + c * e.semiAxes[1]},
+           {m[0] - c * e.semiAxes[0], m[1] - s * e.semiAxes[0]}}};
+}
+
+void Viewport::rebuildOverlays() {
+  LineSet lines;
+  if (!m_grid) {
+    m_pendingLines = lines;
+    return;
+  }
+  const QVector3D extent = m_camera.sceneExtent();
+  const float marker = std::max(1e-6f, extent.length() * 0.006f);
+  if (m_showIsolines && (m_frame.heightField || m_mode == DisplayMode::Mesh)) {
+    const LineSet iso = buildPolylines(m_isolines, m_frame, kIsolineColor);
+    lines.vertices.insert(lines.vertices.end(), iso.vertices.begin(), iso.vertices.end());
+  }
+  if (m_showConstraints) {
+    for (std::size_t i = 0; i < m_constraints.size(); ++i) {
+      std::vector<std::array<double, 2>> points = m_constraints[i].points;
+      if (m_drag == Drag::Vertex && int(i) == m_selectedConstraint && m_vertexPreview &&
+          m_dragVertex >= 0 && m_dragVertex < int(points.size()))
+        points[std::size_t(m_dragVertex)] = *m_vertexPreview;
+      const QVector3D color = int(i) == m_selectedConstraint ? kSelectedColor : kConstraintColor;
+      lines.addPolyline(drape(points, m_constraints[i].closed), false, color);
+      for (const auto& q : points) lines.addMarker(drape({q}, false).front(), marker, color);
+    }
+  }
+  if (!m_draft.empty()) {
+    lines.addPolyline(drape(m_draft, false), false, kDraftColor);
+    for (const auto& q : m_draft) lines.addMarker(drape({q}, false).front(), marker, kDraftColor);
+  }
+  if (m_showRegions || m_preview) {
+    for (std::size_t i = 0; i < m_regions.size(); ++i) {
+      if (m_preview && int(i) == m_selectedRegion && m_drag == Drag::Handle) continue;
+      const QVector3D color = int(i) == m_selectedRegion ? kSelectedColor : kRegionColor;
+      lines.addPolyline(drape(ellipseOutline(m_regions[i]), true), true, color);
+      if (m_tool == Tool::Ellipse && int(i) == m_selectedRegion)
+        for (const auto& h : handles(m_regions[i])) lines.addMarker(drape({h}, false).front(), marker * 1.5f, color);
+    }
+    if (m_preview) {
+      lines.addPolyline(drape(ellipseOutline(*m_preview), true), true, kSelectedColor);
+      for (const auto& h : handles(*m_preview))
+        lines.addMarker(drape({h}, false).front(), marker * 1.5f, kSelectedColor);
+    }
+  }
+  m_pendingLines = std::move(lines);
 }
 
 void Viewport::resetView() {
@@ -136,7 +372,118 @@ void Viewport::resetView() {
 void Viewport::setStandardView(StandardView view) {
   m_camera.setStandardView(view);
   m_cameraTouched = true;
+  emit cameraMoved();
   update();
+}
+
+CameraState Viewport::cameraState() const {
+  CameraState s;
+  s.valid = m_cameraTouched;
+  const QVector3D f = m_camera.focalPoint();
+  const QQuaternion q = m_camera.orientation();
+  s.focalPoint = {f.x(), f.y(), f.z()};
+  s.orientation = {q.scalar(), q.x(), q.y(), q.z()};
+  s.distance = m_camera.distance();
+  return s;
+}
+
+void Viewport::setCameraState(const CameraState& s) {
+  if (!s.valid) {
+    resetView();
+    return;
+  }
+  m_camera.setPose(QVector3D(float(s.focalPoint[0]), float(s.focalPoint[1]), float(s.focalPoint[2])),
+                   QQuaternion(float(s.orientation[0]), float(s.orientation[1]),
+                               float(s.orientation[2]), float(s.orientation[3])),
+                   s.distance);
+  m_cameraTouched = true;
+  update();
+}
+
+QMatrix4x4 Viewport::viewProjection() const {
+  return m_camera.projectionMatrix(double(width()) / std::max(1, height())) * m_camera.viewMatrix();
+}
+
+QPointF Viewport::widgetPosition(double x, double y) const {
+  double z = m_frame.heightField ? valueAt(x, y) : double(m_sliceIndex);
+  if (!std::isfinite(z)) z = valueRange().first;
+  return widgetPosition(x, y, z);
+}
+
+QPointF Viewport::widgetPosition(double x, double y, double z) const {
+  const QVector4D clip = viewProjection() * QVector4D(m_frame.toLocal(x, y, z), 1.0f);
+  const double w = clip.w() != 0 ? clip.w() : 1.0;
+  return QPointF((clip.x() / w + 1.0) / 2.0 * width(), (1.0 - clip.y() / w) / 2.0 * height());
+}
+
+std::optional<std::array<double, 3>> Viewport::pick(const QPointF& pos) const {
+  if (!m_grid || width() <= 0 || height() <= 0) return std::nullopt;
+  bool invertible = false;
+  const QMatrix4x4 inverse = viewProjection().inverted(&invertible);
+  if (!invertible) return std::nullopt;
+  const float nx = float(2.0 * pos.x() / width() - 1.0), ny = float(1.0 - 2.0 * pos.y() / height());
+  const QVector4D a = inverse * QVector4D(nx, ny, -1, 1), b = inverse * QVector4D(nx, ny, 1, 1);
+  const QVector3D origin = a.toVector3DAffine(), end = b.toVector3DAffine();
+  const QVector3D dir = end - origin;
+  if (!m_frame.heightField) {
+    const double z0 = double(m_frame.toLocal(0, 0, double(m_sliceIndex)).z());
+    if (std::abs(dir.z()) < 1e-12f) return std::nullopt;
+    const double t = (z0 - origin.z()) / dir.z();
+    if (t < 0 || t > 1) return std::nullopt;
+    const auto s = m_frame.toSample(origin + float(t) * dir);
+    if (!std::isfinite(valueAt(s[0], s[1]))) return std::nullopt;
+    return std::array<double, 3>{s[0], s[1], double(m_sliceIndex)};
+  }
+  // Height field: march along the ray inside the data's bounding box, then bisect the first
+  // crossing from above to below the bilinear surface.
+  const std::size_t gx = m_grid->dims[0], gy = m_grid->dims[1];
+  const auto [low, high] = valueRange();
+  const QVector3D c0 = m_frame.toLocal(0, 0, std::min(low, m_grid->valueRange().first));
+  const QVector3D c1 = m_frame.toLocal(double(gx - 1), double(gy - 1), std::max(high, m_grid->valueRange().second));
+  double t0 = 0, t1 = 1;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double lo = std::min(c0[axis], c1[axis]), hi = std::max(c0[axis], c1[axis]);
+    const double pad = (hi - lo) * 1e-3 + 1e-6;
+    if (std::abs(dir[axis]) < 1e-20f) {
+      if (origin[axis] < lo - pad || origin[axis] > hi + pad) return std::nullopt;
+      continue;
+    }
+    double ta = (lo - pad - origin[axis]) / dir[axis], tb = (hi + pad - origin[axis]) / dir[axis];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  if (t0 >= t1) return std::nullopt;
+  auto above = [&](double t) { // ray height minus surface height (NaN off the data)
+    const QVector3D p = origin + float(t) * dir;
+    const auto s = m_frame.toSample(p);
+    const double v = bilinearValue(*m_grid, s[0], s[1]);
+    return std::isfinite(v) ? double(p.z()) - double(m_frame.toLocal(s[0], s[1], v).z()) : kNaN;
+  };
+  constexpr int kSteps = 2000;
+  double previousT = t0, previous = above(t0);
+  for (int k = 1; k <= kSteps; ++k) {
+    const double t = t0 + (t1 - t0) * k / kSteps;
+    const double h = above(t);
+    if (std::isfinite(h) && h <= 0 && std::isfinite(previous) && previous > 0) {
+      double lo = previousT, hi = t;
+      for (int i = 0; i < 40; ++i) {
+        const double mid = (lo + hi) / 2;
+        const double hm = above(mid);
+        (std::isfinite(hm) && hm > 0 ? lo : hi) = mid;
+      }
+      const auto s = m_frame.toSample(origin + float(hi) * dir);
+      return std::array<double, 3>{s[0], s[1], bilinearValue(*m_grid, s[0], s[1])};
+    }
+    if (std::isfinite(h) && h <= 0 && !std::isfinite(previous)) {
+      // entered the data below its surface (through a side): hit the side wall
+      const auto s = m_frame.toSample(origin + float(t) * dir);
+      return std::array<double, 3>{s[0], s[1], bilinearValue(*m_grid, s[0], s[1])};
+    }
+    previousT = t;
+    previous = h;
+  }
+  return std::nullopt;
 }
 
 void Viewport::initializeGL() {
@@ -163,10 +510,8 @@ void Viewport::releaseGl() {
 void Viewport::prepareReupload() {
   m_reuploadNeeded = false;
   if (!m_grid) return;
-  if (m_mode == DisplayMode::HeightField && !m_pendingSurface)
-    m_pendingSurface = buildHeightField(*m_grid, m_exaggeration);
-  if (m_mode == DisplayMode::Slice && !m_pendingSlice)
-    m_pendingSlice = buildSlice(*m_grid, m_sliceIndex);
+  if (!m_pendingSurface && !m_pendingSlice) rebuildSurface();
+  if (!m_pendingLines) rebuildOverlays();
 }
 
 void Viewport::resizeGL(int w, int h) {
@@ -180,13 +525,167 @@ void Viewport::paintGL() {
     if (m_pendingClear) m_renderer.clearScene();
     if (m_pendingSurface) m_renderer.setSurface(*m_pendingSurface);
     if (m_pendingSlice) m_renderer.setSlice(*m_pendingSlice);
+    if (m_pendingLines) m_renderer.setLines(*m_pendingLines);
     m_pendingClear = false;
     m_pendingSurface.reset();
     m_pendingSlice.reset();
+    m_pendingLines.reset();
   }
   const qreal ratio = devicePixelRatioF();
   m_renderer.render(m_camera, QSize(int(std::lround(width() * ratio)),
                                     int(std::lround(height() * ratio))));
+  if (m_colorBar && m_grid && m_frame.heightField) paintColorBar();
+}
+
+void Viewport::paintColorBar() {
+  QPainter painter(this);
+  painter.setRenderHint(QPainter::Antialiasing);
+  const ColorMap colors = ColorMap::terrain();
+  const int barWidth = 16, barHeight = std::min(220, height() / 2);
+  const QRect bar(width() - barWidth - 64, height() - barHeight - 24, barWidth, barHeight);
+  QLinearGradient gradient(bar.bottomLeft(), bar.topLeft());
+  for (int k = 0; k <= 16; ++k) {
+    const QVector3D c = colors.map(k / 16.0);
+    gradient.setColorAt(k / 16.0, QColor::fromRgbF(c.x(), c.y(), c.z()));
+  }
+  painter.fillRect(bar, gradient);
+  painter.setPen(QColor(230, 230, 235));
+  painter.drawRect(bar);
+  const auto [low, high] = valueRange();
+  QFont font = painter.font();
+  font.setPixelSize(12);
+  painter.setFont(font);
+  painter.drawText(QPoint(bar.right() + 6, bar.top() + 10), QString::number(high, 'g', 5));
+  painter.drawText(QPoint(bar.right() + 6, bar.bottom()), QString::number(low, 'g', 5));
+  painter.end();
+}
+
+bool Viewport::pressTool(QMouseEvent* event) {
+  const QPointF pos = event->position();
+  if (m_tool == Tool::Polyline) {
+    for (std::size_t i = 0; i < m_constraints.size() && m_showConstraints; ++i) {
+      const auto& points = m_constraints[i].points;
+      for (std::size_t v = 0; v < points.size(); ++v) {
+        if (pixelDistance(widgetPosition(points[v][0], points[v][1]), pos) <= kPickRadiusPixels) {
+          m_selectedConstraint = int(i);
+          m_selectedRegion = -1;
+          m_dragVertex = int(v);
+          m_vertexPreview.reset();
+          m_drag = Drag::Vertex;
+          rebuildOverlays();
+          update();
+          return true;
+        }
+      }
+    }
+    if (const auto hit = pick(pos)) {
+      const std::array<double, 2> p{(*hit)[0], (*hit)[1]};
+      m_selectedConstraint = -1;
+      if (m_draft.empty() || pixelDistance(widgetPosition(m_draft.back()[0], m_draft.back()[1]), pos) > 2.0)
+        m_draft.push_back(p);
+      rebuildOverlays();
+      update();
+    }
+    return true;
+  }
+  // Ellipse tool: a handle of the selected region, else a new ellipse or a selection.
+  if (m_selectedRegion >= 0 && m_selectedRegion < int(m_regions.size())) {
+    const auto hs = handles(m_regions[std::size_t(m_selectedRegion)]);
+    const Handle kinds[4] = {Handle::Center, Handle::Axis0, Handle::Axis1, Handle::Rotate};
+    for (int k = 3; k >= 0; --k) {
+      if (pixelDistance(widgetPosition(hs[std::size_t(k)][0], hs[std::size_t(k)][1]), pos) <= kPickRadiusPixels) {
+        m_drag = Drag::Handle;
+        m_dragHandle = kinds[k];
+        m_preview = m_regions[std::size_t(m_selectedRegion)];
+        if (const auto hit = pick(pos)) m_dragStart = {(*hit)[0], (*hit)[1]};
+        return true;
+      }
+    }
+  }
+  if (const auto hit = pick(pos)) {
+    m_drag = Drag::NewEllipse;
+    m_dragStart = {(*hit)[0], (*hit)[1]};
+    EllipseRegion e;
+    e.center = m_dragStart;
+    e.semiAxes = {1, 1};
+    e.falloff = m_newFalloff;
+    m_preview = e;
+  }
+  return true;
+}
+
+void Viewport::moveTool(const QPointF& pos) {
+  const auto hit = pick(pos);
+  if (!hit) return;
+  const std::array<double, 2> p{(*hit)[0], (*hit)[1]};
+  if (m_drag == Drag::Vertex) {
+    m_vertexPreview = p;
+  } else if (m_drag == Drag::NewEllipse && m_preview) {
+    m_preview->semiAxes = {std::max(1.0, std::abs(p[0] - m_dragStart[0])),
+                           std::max(1.0, std::abs(p[1] - m_dragStart[1]))};
+  } else if (m_drag == Drag::Handle && m_preview && m_selectedRegion >= 0) {
+    const EllipseRegion& base = m_regions[std::size_t(m_selectedRegion)];
+    const double dx = p[0] - base.center[0], dy = p[1] - base.center[1];
+    const double c = std::cos(base.rotation), s = std::sin(base.rotation);
+    switch (m_dragHandle) {
+    case Handle::Center:
+      m_preview->center = {base.center[0] + p[0] - m_dragStart[0], base.center[1] + p[1] - m_dragStart[1]};
+      break;
+    case Handle::Axis0:
+      m_preview->semiAxes[0] = std::max(1.0, dx * c + dy * s);
+      break;
+    case Handle::Axis1:
+      m_preview->semiAxes[1] = std::max(1.0, -dx * s + dy * c);
+      break;
+    case Handle::Rotate: // the −axis-0 end follows the cursor
+      m_preview->rotation = std::atan2(-dy, -dx);
+      break;
+    }
+  }
+  rebuildOverlays();
+  update();
+}
+
+void Viewport::releaseTool(const QPointF& pos) {
+  moveTool(pos);
+  const Drag drag = m_drag;
+  m_drag = Drag::None;
+  if (drag == Drag::Vertex) {
+    const int index = m_selectedConstraint, vertex = m_dragVertex;
+    const auto to = m_vertexPreview;
+    m_vertexPreview.reset();
+    m_dragVertex = -1;
+    rebuildOverlays();
+    update();
+    if (to && index >= 0 && m_constraints[std::size_t(index)].points[std::size_t(vertex)] != *to)
+      emit constraintVertexMoved(index, vertex, *to);
+    return;
+  }
+  std::optional<EllipseRegion> edited = std::move(m_preview);
+  m_preview.reset();
+  if (drag == Drag::NewEllipse && edited) {
+    if (edited->semiAxes[0] <= 1.0 && edited->semiAxes[1] <= 1.0) {
+      // A click, not a drag: select the ellipse under it (if any).
+      m_selectedRegion = -1;
+      for (std::size_t i = 0; i < m_regions.size(); ++i) {
+        const EllipseRegion& e = m_regions[i];
+        const double c = std::cos(e.rotation), s = std::sin(e.rotation);
+        const double dx = edited->center[0] - e.center[0], dy = edited->center[1] - e.center[1];
+        const double u = (dx * c + dy * s) / e.semiAxes[0], v = (-dx * s + dy * c) / e.semiAxes[1];
+        if (u * u + v * v <= 1) m_selectedRegion = int(i);
+      }
+      rebuildOverlays();
+      update();
+      return;
+    }
+    m_selectedRegion = int(m_regions.size()); // the owner appends it
+    rebuildOverlays();
+    emit regionEdited(-1, *edited);
+  } else if (drag == Drag::Handle && edited) {
+    rebuildOverlays();
+    emit regionEdited(m_selectedRegion, *edited);
+  }
+  update();
 }
 
 void Viewport::mousePressEvent(QMouseEvent* event) {
@@ -194,6 +693,10 @@ void Viewport::mousePressEvent(QMouseEvent* event) {
   const bool shift = event->modifiers() & Qt::ShiftModifier;
   switch (event->button()) {
   case Qt::LeftButton:
+    if (m_tool != Tool::Navigate && !shift && pressTool(event)) {
+      event->accept();
+      return;
+    }
     m_drag = shift ? Drag::Pan : Drag::Rotate;
     break;
   case Qt::MiddleButton:
@@ -209,12 +712,26 @@ void Viewport::mousePressEvent(QMouseEvent* event) {
   event->accept();
 }
 
+void Viewport::mouseDoubleClickEvent(QMouseEvent* event) {
+  if (m_tool == Tool::Polyline && event->button() == Qt::LeftButton) {
+    finishPolyline();
+    event->accept();
+    return;
+  }
+  mousePressEvent(event);
+}
+
 void Viewport::mouseMoveEvent(QMouseEvent* event) {
+  const QPoint now = event->position().toPoint();
   if (m_drag == Drag::None) {
+    const auto hit = pick(event->position());
+    if (hit)
+      emit probed(true, (*hit)[0], (*hit)[1], m_frame.heightField ? (*hit)[2] : valueAt((*hit)[0], (*hit)[1]));
+    else
+      emit probed(false, 0, 0, 0);
     QOpenGLWidget::mouseMoveEvent(event);
     return;
   }
-  const QPoint now = event->position().toPoint();
   const QSizeF size(width(), height());
   switch (m_drag) {
   case Drag::Rotate:
@@ -226,21 +743,44 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
   case Drag::Zoom: // dragging up zooms in, as in ParaView
     m_camera.zoom(std::pow(1.01, double(now.y() - m_lastMouse.y())));
     break;
+  case Drag::Vertex:
+  case Drag::NewEllipse:
+  case Drag::Handle:
+    moveTool(event->position());
+    m_lastMouse = now;
+    event->accept();
+    return;
   case Drag::None:
     break;
   }
   m_lastMouse = now;
   m_cameraTouched = true;
+  emit cameraMoved();
   event->accept();
   update();
 }
 
 void Viewport::mouseReleaseEvent(QMouseEvent* event) {
+  if (m_drag == Drag::Vertex || m_drag == Drag::NewEllipse || m_drag == Drag::Handle)
+    releaseTool(event->position());
   m_drag = Drag::None;
   event->accept();
 }
 
 void Viewport::keyPressEvent(QKeyEvent* event) {
+  if (event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace) {
+    if (m_selectedConstraint >= 0) emit constraintDeleteRequested(m_selectedConstraint);
+    else if (m_selectedRegion >= 0) emit regionDeleteRequested(m_selectedRegion);
+    event->accept();
+    return;
+  }
+  if (event->key() == Qt::Key_Escape && !m_draft.empty()) {
+    m_draft.clear();
+    rebuildOverlays();
+    update();
+    event->accept();
+    return;
+  }
   // The view actions' shortcuts normally fire first; this covers key events delivered while
   // the shortcut map does not see the viewport as focused (e.g. synthesized events).
   const QKeySequence pressed(event->keyCombination());
@@ -256,8 +796,16 @@ void Viewport::keyPressEvent(QKeyEvent* event) {
 
 void Viewport::wheelEvent(QWheelEvent* event) {
   const double steps = event->angleDelta().y() / 120.0;
+  const double before = m_camera.distance();
+  const auto hit = pick(event->position());
   m_camera.zoom(std::pow(0.85, steps)); // wheel forward zooms in
+  if (hit) { // toward the point under the cursor: it stays under the cursor
+    const QVector3D target = m_frame.toLocal((*hit)[0], (*hit)[1], (*hit)[2]);
+    const double ratio = m_camera.distance() / before;
+    m_camera.translate((target - m_camera.focalPoint()) * float(1.0 - ratio));
+  }
   m_cameraTouched = true;
+  emit cameraMoved();
   event->accept();
   update();
 }

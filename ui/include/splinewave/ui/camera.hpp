@@ -32,6 +32,8 @@ public:
   /// Remembers the scene's bounding box (world units) so reset() and the clip planes fit it.
   /// An empty or inverted box is replaced by the unit cube.
   void setSceneBounds(const QVector3D& minCorner, const QVector3D& maxCorner);
+  /// Size of the scene's bounding box (world units).
+  QVector3D sceneExtent() const { return m_sceneMax - m_sceneMin; }
   /// Chooses the view reset() returns to (Oblique for terrain, Top for a slice).
   void setHomeView(StandardView view) { m_homeView = view; }
   /// The view reset() returns to.
@@ -79,6 +81,12 @@ public:
   QQuaternion orientation() const { return m_orientation; }
   /// Vertical field of view in degrees.
   double verticalFieldOfView() const { return m_fovDegrees; }
+
+  /// Sets the pose directly (projects restore it): focal point, camera-to-world rotation
+  /// (normalised here) and distance (> 0, else kept).
+  void setPose(const QVector3D& focalPoint, const QQuaternion& orientation, double distance);
+  /// Moves the focal point by \p offset (world), keeping orientation and distance.
+  void translate(const QVector3D& offset) { m_focalPoint += offset; }
 
   /// Camera-to-world rotation of a standard view.
   static QQuaternion standardOrientation(StandardView view);

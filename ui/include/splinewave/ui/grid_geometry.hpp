@@ -14,6 +14,8 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace splinewave::ui {
@@ -70,8 +72,11 @@ double defaultExaggeration(const grid::Grid& g);
 /// drawn). Normals by central differences in world units (one-sided at borders and next to
 /// no-data), colours from ColorMap::terrain() by height. Grids with more than \p maxVertices
 /// samples are subsampled by a uniform stride.
+/// \p range, if given, replaces the grid's own value range for the height offset and colours
+/// (so successive reconstructions of one dataset share heights and colours).
 SurfaceMesh buildHeightField(const grid::Grid& g, double exaggeration,
-                             std::size_t maxVertices = 4'000'000);
+                             std::size_t maxVertices = 4'000'000,
+                             std::optional<std::pair<double, double>> range = std::nullopt);
 
 /// Index of the middle z slice of a 3-D grid (dims[2] / 2).
 std::size_t middleSlice(const grid::Grid& g);

@@ -1,21 +1,41 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #pragma once
 /// \file
-/// The studio's main window: File ▸ Open…, a central Viewport, View actions and a status bar
-/// with the grid's dims and value range. This milestone has one viewport and no panels; panels,
-/// tools and streaming dock around it later.
+/// The studio's main window: the central Viewport, the dockable panels (Dataset, Compression,
+/// Reconstruction, Implicit, Stream, Statistics), projects (.swproj: Save, Save As, Open, recent
+/// projects, the unsaved-changes prompt), background compression and reconstruction, stream
+/// playback, the polyline and ellipse tools with undo / redo, a status-bar data probe, drag and
+/// drop, recent files and export. Every core call that can take long runs off the GUI thread
+/// (LatestJob); errors are reported at the action level (a dialog unless disabled, and the
+/// errorReported signal).
+#include "splinewave/compress/compressor.hpp"
 #include "splinewave/grid/grid.hpp"
+#include "splinewave/ui/project.hpp"
 
 #include <QMainWindow>
 #include <QString>
 
+#include <cstdint>
+#include <functional>
 #include <memory>
+#include <vector>
 
 class QLabel;
+class QMenu;
+class QUndoStack;
+class QActionGroup;
 
 namespace splinewave::ui {
 
 class Viewport;
+class LatestJob;
+class StreamPlayer;
+class DatasetPanel;
+class CompressionPanel;
+class ReconstructionPanel;
+class ImplicitPanel;
+class StreamPanel;
+class StatisticsPanel;
 
 /// Top-level window of splinewave-studio.
 class MainWindow : public QMainWindow {
@@ -25,48 +45,177 @@ public:
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  /// Reads \p path with splinewave::io::readGrid and shows it. Throws splinewave::Error (FileError
-  /// naming the file for read failures and for grids the viewport cannot show); the previous
-  /// grid stays on screen then.
+  // ---- data ------------------------------------------------------------------------------
+  /// Reads \p path (a grid with splinewave::io::readGrid, or a .swv stream) and shows it as the
+  /// dataset of a new, untitled project (keeping the current settings). Throws splinewave::Error
+  /// (FileError naming the file); the previous dataset stays then.
   void loadFile(const QString& path);
-  /// loadFile() for user actions: on error, reports it (a message box naming the file, unless
-  /// disabled, and errorReported()) and returns false.
+  /// loadFile() for user actions (or openProject for .swproj): on error, reports it and returns
+  /// false.
   bool openFile(const QString& path);
-  /// Shows an in-memory grid under \p displayName (tests, generated data). Throws like
-  /// Viewport::setGrid.
+  /// Shows an in-memory grid under \p displayName (tests, generated data) as the dataset.
+  /// Throws like Viewport::setGrid.
   void setGrid(std::shared_ptr<const grid::Grid> grid, const QString& displayName);
+  /// The dataset (original samples, or the full decode of an opened stream); null if none.
+  const std::shared_ptr<const grid::Grid>& dataset() const { return m_dataset; }
 
-  /// The central viewport.
+  // ---- projects --------------------------------------------------------------------------
+  /// Reads the project \p path and its dataset and applies both. Throws ProjectError (corrupt,
+  /// newer version, missing dataset) or splinewave::Error (the dataset cannot be read); nothing
+  /// changes then, and the file is never modified.
+  void loadProject(const QString& path);
+  /// loadProject() for user actions: asks about unsaved changes first; reports errors; false on
+  /// error or cancel.
+  bool openProject(const QString& path);
+  /// Writes the project to \p path (QSaveFile) and makes it the current file. Throws ProjectError.
+  void saveProjectAs(const QString& path);
+  /// saveProjectAs() for user actions (the current path, or ask); reports errors.
+  bool save();
+  /// The project as it would be saved now (camera and exaggeration from the viewport).
+  Project project() const;
+  /// Path of the current project file; empty while untitled.
+  const QString& projectPath() const { return m_projectPath; }
+  /// True if something changed since the last save or load.
+  bool isModified() const { return m_modified; }
+  /// Replaces the project's settings (as if typed into the panels); recompresses if needed.
+  void setProject(const Project& project);
+
+  // ---- computing -------------------------------------------------------------------------
+  /// Starts compressing the dataset with the project's settings in the background (a request
+  /// made while one runs supersedes it).
+  void requestCompression();
+  /// Discards the running compression (the core call cannot be interrupted; its result is
+  /// thrown away when it finishes).
+  void cancelCompression();
+  /// True while a compression or reconstruction job runs or waits.
+  bool isBusy() const;
+  /// Blocks until every background job finished and its result is applied (tests, headless).
+  void waitForIdle();
+  /// The last compressed stream (null before the first compression).
+  const std::shared_ptr<const std::vector<std::uint8_t>>& compressedStream() const { return m_stream; }
+  /// Report of the last compression.
+  const compress::CompressReport& compressReport() const { return m_report; }
+  /// The reconstruction shown (null if none).
+  const std::shared_ptr<const grid::Grid>& reconstruction() const { return m_reconstruction; }
+  /// Channels of the reconstruction shown.
+  int shownChannels() const { return m_shownChannels; }
+  /// Shows the reconstruction from the first \p channels channels (−1: all), computed in the
+  /// background.
+  void showChannels(int channels);
+  /// Completed compressions (each applied result counts once).
+  int compressionCount() const { return m_compressionCount; }
+
+  // ---- parts -----------------------------------------------------------------------------
   Viewport* viewport() const { return m_viewport; }
-  /// Path (or display name) of the grid shown; empty if none.
+  StreamPlayer* streamPlayer() const { return m_player; }
+  QUndoStack* undoStack() const { return m_undo; }
+  CompressionPanel* compressionPanel() const { return m_compressionPanel; }
+  StreamPanel* streamPanel() const { return m_streamPanel; }
+  StatisticsPanel* statisticsPanel() const { return m_statisticsPanel; }
+  DatasetPanel* datasetPanel() const { return m_datasetPanel; }
+  /// Path (or display name) of the dataset shown; empty if none.
   const QString& currentFile() const { return m_currentFile; }
   /// The text of the status bar's permanent summary (dims, value range, …).
   QString statusSummary() const;
+  /// The data probe's text in the status bar.
+  QString probeText() const;
 
-  /// Whether openFile() shows a modal message box on errors (default true; headless runs turn
-  /// it off and rely on errorReported()).
+  /// Whether errors show a modal message box (default true) and whether closing with unsaved
+  /// changes asks (headless runs and tests turn both off and rely on errorReported()).
   void setErrorDialogsEnabled(bool enabled) { m_errorDialogs = enabled; }
+  /// Recompress automatically after every change of a compression setting, polyline or ellipse
+  /// (default true).
+  void setAutoCompress(bool on) { m_autoCompress = on; }
+
+  // ---- export ----------------------------------------------------------------------------
+  /// Writes the compressed stream (.swv) to \p path. Throws FileError.
+  void exportStream(const QString& path) const;
+  /// Writes the reconstruction shown to \p path (GeoTIFF, NIfTI, … by extension; io::writeGrid).
+  void exportReconstruction(const QString& path) const;
 
 public slots:
-  /// Asks for a file and opens it.
+  /// Asks for a grid, stream or project and opens it.
   void showOpenDialog();
+  /// Asks for a file name and saves the project there.
+  bool saveAs();
+  /// Asks for a file name and saves the viewport as PNG (F12).
+  void saveScreenshotDialog();
 
 signals:
-  /// A grid from \p path is now shown.
+  /// A dataset from \p path is now shown.
   void fileOpened(const QString& path);
-  /// openFile() failed; \p message names the file and the problem.
+  /// A project was loaded or saved (\p path).
+  void projectChanged(const QString& path);
+  /// An action failed; \p message names the file and the problem.
   void errorReported(const QString& message);
+  /// A compression finished and its stream and report are current.
+  void compressionFinished();
+  /// The reconstruction shown changed (after a compression or an arriving channel).
+  void reconstructionShown(int channels);
+
+protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
 
 private:
+  friend class GeometryCommand;
+  void createDocks();
   void createMenus();
+  void createToolBar();
+  void connectViewport();
+  void connectPlayer();
   void updateStatus();
+  void updateTitle();
   void scaleExaggeration(double factor);
   void reportError(const QString& title, const QString& message);
+  bool maybeSave();
+  void markModified();
+  void setDataset(std::shared_ptr<const grid::Grid> grid, const QString& path,
+                  std::shared_ptr<const std::vector<std::uint8_t>> stream);
+  void panelEdited(bool recompress);
+  void applyView();
+  void scheduleCompression();
+  void applyGeometry(const std::vector<ConstraintPath>& constraints,
+                     const std::vector<EllipseRegion>& regions);
+  void pushGeometry(const QString& text, std::vector<ConstraintPath> constraints,
+                    std::vector<EllipseRegion> regions);
+  void channelArrived(int channels, quint64 bytes);
+  void addRecent(const QString& key, const QString& path);
+  void rebuildRecentMenus();
 
   Viewport* m_viewport = nullptr;
   QLabel* m_summary = nullptr;
+  QLabel* m_probe = nullptr;
+  QUndoStack* m_undo = nullptr;
+  QActionGroup* m_tools = nullptr;
+  QMenu* m_recentFiles = nullptr;
+  QMenu* m_recentProjects = nullptr;
+  DatasetPanel* m_datasetPanel = nullptr;
+  CompressionPanel* m_compressionPanel = nullptr;
+  ReconstructionPanel* m_reconstructionPanel = nullptr;
+  ImplicitPanel* m_implicitPanel = nullptr;
+  StreamPanel* m_streamPanel = nullptr;
+  StatisticsPanel* m_statisticsPanel = nullptr;
+  StreamPlayer* m_player = nullptr;
+  LatestJob* m_compressJob = nullptr;
+  LatestJob* m_reconstructJob = nullptr;
+  QTimer* m_compressDelay = nullptr;
+
+  Project m_project;
+  QString m_projectPath;
+  bool m_modified = false;
   QString m_currentFile;
+  std::shared_ptr<const grid::Grid> m_dataset;
+  std::shared_ptr<const std::vector<std::uint8_t>> m_stream;
+  bool m_datasetIsStream = false;
+  compress::CompressReport m_report;
+  std::shared_ptr<const grid::Grid> m_reconstruction;
+  int m_shownChannels = 0;
+  int m_plottedChannels = 0;
+  int m_compressionCount = 0;
   bool m_errorDialogs = true;
+  bool m_autoCompress = true;
 };
 
 } // namespace splinewave::ui

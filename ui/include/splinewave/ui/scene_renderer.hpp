@@ -6,6 +6,7 @@
 /// constructor and accessors needs the owning widget's context to be current (OpenGL 3.3 core).
 #include "splinewave/ui/camera.hpp"
 #include "splinewave/ui/grid_geometry.hpp"
+#include "splinewave/ui/mesh_geometry.hpp"
 
 #include <QColor>
 #include <QOpenGLBuffer>
@@ -39,8 +40,13 @@ public:
   void setSurface(const SurfaceMesh& mesh);
   /// Replaces the scene by the textured quad of \p slice (uploaded now).
   void setSlice(const SliceImage& slice);
-  /// Removes whatever is shown.
+  /// Removes whatever is shown (the overlay lines too).
   void clearScene();
+  /// Replaces the overlay lines (drawn over the surface, unlit).
+  void setLines(const LineSet& lines);
+  /// Draws the surface's edges over it (the E key).
+  void setWireframe(bool on) { m_wireframe = on; }
+  bool wireframe() const { return m_wireframe; }
 
   /// Clears to the background and draws the scene for \p camera into the bound framebuffer of
   /// \p pixelSize device pixels.
@@ -66,6 +72,12 @@ private:
   QOpenGLBuffer m_surfaceVertices{QOpenGLBuffer::VertexBuffer};
   QOpenGLBuffer m_surfaceIndices{QOpenGLBuffer::IndexBuffer};
   int m_surfaceIndexCount = 0;
+
+  std::unique_ptr<QOpenGLShaderProgram> m_lineProgram;
+  QOpenGLVertexArrayObject m_lineVao;
+  QOpenGLBuffer m_lineVertices{QOpenGLBuffer::VertexBuffer};
+  int m_lineVertexCount = 0;
+  bool m_wireframe = false;
 
   QOpenGLVertexArrayObject m_sliceVao;
   QOpenGLBuffer m_sliceVertices{QOpenGLBuffer::VertexBuffer};

@@ -2,7 +2,8 @@
 #pragma once
 /// \file
 /// Command line of splinewave-studio:
-///   splinewave-studio [FILE] [--screenshot OUT.png [--size WIDTHxHEIGHT]]
+///   splinewave-studio [FILE] [--screenshot OUT.png [--size WIDTHxHEIGHT] [--channels K]]
+/// FILE is a grid, a .swv stream or a .swproj project.
 #include <QSize>
 #include <QString>
 #include <QStringList>
@@ -16,6 +17,7 @@ struct StudioOptions {
   QString file;             ///< grid to open, empty for none
   QString screenshotPath;   ///< non-empty: render FILE once, write this PNG, exit
   QSize size{1280, 800};    ///< viewport size of the screenshot, device pixels
+  int channels = -1;        ///< --channels K: reconstruct from the first K channels (−1: all)
   bool showHelp = false;    ///< --help / -h: print helpText and exit 0
   bool showVersion = false; ///< --version: print the version and exit 0
   QString helpText;         ///< usage, filled in by parseStudioArguments
@@ -29,7 +31,8 @@ QString studioVersion();
 std::optional<QSize> parseSize(const QString& text);
 
 /// Parses \p arguments (arguments[0] is the program). Throws splinewave::InvalidArgument naming
-/// the offending option for unknown options, a bad --size, --size without --screenshot, a
+/// the offending option for unknown options, a bad --size or --channels (a positive integer),
+/// --size or --channels without --screenshot, a
 /// screenshot without FILE, or more than one FILE.
 StudioOptions parseStudioArguments(const QStringList& arguments);
 

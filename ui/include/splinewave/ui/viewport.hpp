@@ -2,14 +2,25 @@
 #pragma once
 /// \file
 /// The 3-D view of the studio: shows one grid (a height field for 2-D data, the middle z slice
-/// for 3-D data) and lets the user move the camera like ParaView / 3D Slicer:
-/// left drag rotates (trackball), middle drag or Shift + left drag pans, right drag or the
-/// wheel zooms, Enter resets, 1 / 3 / 7 look from the front / right / top (Ctrl for the
-/// opposite side). The geometry is built on the CPU when the grid is set and uploaded at the
-/// next paint, so a grid may be set before the widget is shown.
+/// for 3-D data) or a triangle mesh (adaptive terrain mesh, isosurface), with overlays —
+/// isolines, constraint polylines, local-oracle ellipses — and a colour bar. The camera moves
+/// like ParaView / 3D Slicer: left drag rotates (trackball), middle drag or Shift + left drag
+/// pans, right drag or the wheel zooms (the wheel toward the point under the cursor), Enter
+/// resets, 1 / 3 / 7 look from the front / right / top (Ctrl for the opposite side), E toggles
+/// the edges. Geometry is built on the CPU when data is set and uploaded at the next paint.
+///
+/// Tools (setTool): Polyline — left clicks add points ray-picked onto the terrain, Enter or a
+/// double click finishes, dragging a vertex moves it, Delete removes the selected polyline,
+/// Escape drops the unfinished one. Ellipse — a left drag places an ellipse (centre at the press,
+/// semi-axes to the release); its handles: the +axis-0 end resizes axis 0, the +axis-1 end
+/// resizes axis 1, the −axis-0 end rotates, the centre moves it. The viewport only reports
+/// edits (signals); the owner changes the project (undoably) and sets the new overlays back.
 #include "splinewave/grid/grid.hpp"
+#include "splinewave/mesh/tri_mesh.hpp"
 #include "splinewave/ui/camera.hpp"
 #include "splinewave/ui/grid_geometry.hpp"
+#include "splinewave/ui/mesh_geometry.hpp"
+#include "splinewave/ui/project.hpp"
 #include "splinewave/ui/scene_renderer.hpp"
 
 #include <QOpenGLWidget>
@@ -17,52 +28,114 @@
 
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 class QAction;
 
 namespace splinewave::ui {
 
-/// OpenGL viewport showing one grid.
+/// OpenGL viewport showing one grid or mesh, with overlays and editing tools.
 class Viewport : public QOpenGLWidget {
   Q_OBJECT
 
 public:
   /// What the viewport currently shows.
-  enum class DisplayMode { Empty, HeightField, Slice };
+  enum class DisplayMode { Empty, HeightField, Slice, Mesh };
+  /// What the left mouse button does.
+  enum class Tool { Navigate, Polyline, Ellipse };
 
   explicit Viewport(QWidget* parent = nullptr);
   ~Viewport() override;
 
-  /// Shows \p grid: displayRank 2 as a height field with defaultExaggeration(), displayRank 3
-  /// as its middle z slice; resets the camera. Throws splinewave::InvalidArgument (and keeps the
-  /// previous scene) for any other rank or a null / inconsistent grid.
-  void setGrid(std::shared_ptr<const grid::Grid> grid);
+  /// Shows \p grid: displayRank 2 as a height field with defaultExaggeration() (unless an
+  /// exaggeration was fixed by setVerticalExaggeration since the last reset), displayRank 3 as
+  /// its middle z slice; resets the camera if \p resetCamera. Throws splinewave::InvalidArgument
+  /// (and keeps the previous scene) for any other rank or a null / inconsistent grid.
+  void setGrid(std::shared_ptr<const grid::Grid> grid, bool resetCamera = true);
   /// Shows nothing.
   void clearGrid();
-  /// The grid shown, or null.
+  /// The grid shown (for meshes: the grid they were made from, used for picking), or null.
   const std::shared_ptr<const grid::Grid>& grid() const { return m_grid; }
+  /// Shows \p mesh (sample-index coordinates of grid(), which must be set) instead of the grid's
+  /// own surface; null returns to the grid.
+  void setMesh(std::shared_ptr<const mesh::TriMesh> mesh);
+  /// The mesh shown, or null.
+  const std::shared_ptr<const mesh::TriMesh>& mesh() const { return m_mesh; }
+  /// Fixes the value range used for heights and colours (e.g. the original data's, so each
+  /// reconstruction looks comparable); std::nullopt uses the grid's own.
+  void setValueRange(std::optional<std::pair<double, double>> range);
+  /// The value range used for heights and colours.
+  std::pair<double, double> valueRange() const;
   /// What is shown.
   DisplayMode displayMode() const { return m_mode; }
   /// The z index of the slice shown (DisplayMode::Slice only).
   std::size_t sliceIndex() const { return m_sliceIndex; }
+  /// Number of triangles drawn (height field or mesh).
+  std::size_t triangleCount() const { return m_triangleCount; }
 
   /// Vertical exaggeration of the height field (1 for slices).
   double verticalExaggeration() const { return m_exaggeration; }
   /// Rebuilds the height field with \p factor (> 0) and refits the camera's scene bounds.
   void setVerticalExaggeration(double factor);
 
+  /// Overlays, in sample-index coordinates: constraint polylines, ellipses, isolines.
+  void setConstraints(const std::vector<ConstraintPath>& constraints);
+  void setRegions(const std::vector<EllipseRegion>& regions);
+  void setIsolines(const std::vector<mesh::Polyline3>& isolines);
+  const std::vector<ConstraintPath>& constraints() const { return m_constraints; }
+  const std::vector<EllipseRegion>& regions() const { return m_regions; }
+  /// Which overlays are drawn.
+  void setOverlayVisibility(bool constraints, bool regions, bool isolines);
+  /// Edges over the surface (the E key).
+  void setWireframe(bool on);
+  bool wireframe() const { return m_renderer.wireframe(); }
+  /// The colour bar in the lower right corner.
+  void setColorBarVisible(bool on);
+  bool colorBarVisible() const { return m_colorBar; }
+
+  /// The tool of the left mouse button.
+  void setTool(Tool tool);
+  Tool tool() const { return m_tool; }
+  /// Width (samples) of polylines the Polyline tool finishes.
+  void setNewConstraintWidth(double width) { m_newWidth = width; }
+  /// Falloff (samples) of ellipses the Ellipse tool places.
+  void setNewRegionFalloff(double falloff) { m_newFalloff = falloff; }
+  /// Points of the unfinished polyline.
+  const std::vector<std::array<double, 2>>& draftPolyline() const { return m_draft; }
+  /// Finishes the unfinished polyline (as Enter does); false if it has no point.
+  bool finishPolyline();
+  /// Index of the selected constraint (−1: none) and region (−1: none).
+  int selectedConstraint() const { return m_selectedConstraint; }
+  int selectedRegion() const { return m_selectedRegion; }
+
   /// The camera (call update() after changing it directly).
   Camera& camera() { return m_camera; }
   /// The camera.
   const Camera& camera() const { return m_camera; }
+  /// True once the user (or setCameraState) moved the camera since the last reset.
+  bool cameraTouched() const { return m_cameraTouched; }
+  /// Camera pose for the project; restoring it marks the camera as touched.
+  CameraState cameraState() const;
+  void setCameraState(const CameraState& state);
   /// Looks at the whole scene from the home view (Enter).
   void resetView();
   /// Looks at the whole scene from \p view.
   void setStandardView(StandardView view);
 
-  /// The view actions (reset, front, back, right, left, top, bottom), with their shortcuts
-  /// active while the viewport has focus; the main window lists them in its View menu.
+  /// The point of the surface (or slice) under widget position \p pos, in sample-index
+  /// coordinates (x, y, value) for height fields and (x, y, z) for slices; nullopt if the ray
+  /// misses. Height fields are intersected with the bilinear interpolant of grid().
+  std::optional<std::array<double, 3>> pick(const QPointF& pos) const;
+  /// Widget position of sample-index point (x, y) on the surface (tests, handles).
+  QPointF widgetPosition(double x, double y) const;
+  /// Widget position of sample-index point (x, y, z) (for height fields z is the value).
+  QPointF widgetPosition(double x, double y, double z) const;
+  /// The value of the data at sample-index (x, y) (bilinear; NaN outside).
+  double valueAt(double x, double y) const;
+
+  /// The view actions (reset, front, back, right, left, top, bottom, edges), with their
+  /// shortcuts active while the viewport has focus; the main window lists them in its View menu.
   const std::vector<QAction*>& viewActions() const { return m_viewActions; }
 
   /// Empty, or why OpenGL could not be set up (the viewport then paints only the background).
@@ -74,10 +147,24 @@ public:
   QSize sizeHint() const override { return {1024, 700}; }
 
 signals:
-  /// The grid, slice or exaggeration shown changed.
+  /// The grid, mesh, slice or exaggeration shown changed.
   void sceneChanged();
   /// OpenGL initialization failed; \p message says why (also in renderError()).
   void renderFailed(const QString& message);
+  /// The data under the cursor: sample-index point (x, y, value or z); valid = false off the data.
+  void probed(bool valid, double x, double y, double value);
+  /// The Polyline tool finished a polyline.
+  void constraintFinished(const ConstraintPath& path);
+  /// A vertex of constraint \p index was dragged to \p to.
+  void constraintVertexMoved(int index, int vertex, std::array<double, 2> to);
+  /// Delete was pressed with constraint \p index selected.
+  void constraintDeleteRequested(int index);
+  /// The Ellipse tool placed (\p index = −1) or edited region \p index.
+  void regionEdited(int index, const EllipseRegion& region);
+  /// Delete was pressed with region \p index selected.
+  void regionDeleteRequested(int index);
+  /// The user moved the camera.
+  void cameraMoved();
 
 protected:
   void initializeGL() override;
@@ -86,25 +173,58 @@ protected:
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
 
 private:
-  enum class Drag { None, Rotate, Pan, Zoom };
+  enum class Drag { None, Rotate, Pan, Zoom, Vertex, NewEllipse, Handle };
+  enum class Handle { Center, Axis0, Axis1, Rotate };
 
   void createViewActions();
-  void rebuildHeightField();
+  void rebuildSurface();
+  void rebuildOverlays();
   void releaseGl();
   void prepareReupload();
+  void paintColorBar();
+  QMatrix4x4 viewProjection() const;
+  std::vector<QVector3D> drape(const std::vector<std::array<double, 2>>& points, bool closed) const;
+  std::vector<std::array<double, 2>> ellipseOutline(const EllipseRegion& e) const;
+  std::array<std::array<double, 2>, 4> handles(const EllipseRegion& e) const;
+  bool pressTool(QMouseEvent* event);
+  void moveTool(const QPointF& pos);
+  void releaseTool(const QPointF& pos);
 
   std::shared_ptr<const grid::Grid> m_grid;
+  std::shared_ptr<const mesh::TriMesh> m_mesh;
+  std::optional<std::pair<double, double>> m_valueRange;
   DisplayMode m_mode = DisplayMode::Empty;
   double m_exaggeration = 1.0;
+  bool m_exaggerationFixed = false;
   std::size_t m_sliceIndex = 0;
+  std::size_t m_triangleCount = 0;
+  SampleFrame m_frame;
   std::optional<SurfaceMesh> m_pendingSurface; ///< built, not yet uploaded
   std::optional<SliceImage> m_pendingSlice;
+  std::optional<LineSet> m_pendingLines;
   bool m_pendingClear = false;
   bool m_reuploadNeeded = false; ///< the GL context was lost since the last upload
+
+  std::vector<ConstraintPath> m_constraints;
+  std::vector<EllipseRegion> m_regions;
+  std::vector<mesh::Polyline3> m_isolines;
+  bool m_showConstraints = true, m_showRegions = true, m_showIsolines = true;
+  bool m_colorBar = true;
+
+  Tool m_tool = Tool::Navigate;
+  double m_newWidth = 2.0, m_newFalloff = 4.0;
+  std::vector<std::array<double, 2>> m_draft;
+  int m_selectedConstraint = -1, m_selectedRegion = -1;
+  int m_dragVertex = -1;
+  std::array<double, 2> m_dragStart{0, 0};
+  Handle m_dragHandle = Handle::Center;
+  std::optional<EllipseRegion> m_preview; ///< the ellipse being placed or edited
+  std::optional<std::array<double, 2>> m_vertexPreview;
 
   Camera m_camera;
   SceneRenderer m_renderer;

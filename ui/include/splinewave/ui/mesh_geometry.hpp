@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#pragma once
+/// \file
+/// CPU geometry for the viewport beyond height fields: any mesh::TriMesh (adaptive terrain
+/// meshes, isosurfaces, parametric surfaces) as a lit, colour-mapped SurfaceMesh, and coloured
+/// line segments for polylines (isolines, constraints, the ellipse and its handles).
+/// Meshes and polylines come in sample-index coordinates; SampleFrame maps them to the
+/// viewport's local coordinates (the same as buildHeightField's).
+#include "splinewave/grid/grid.hpp"
+#include "splinewave/mesh/tri_mesh.hpp"
+#include "splinewave/ui/color_map.hpp"
+#include "splinewave/ui/grid_geometry.hpp"
+
+#include <QVector3D>
+
+#include <array>
+#include <vector>
+
+namespace splinewave::ui {
+
+/// Sample-index coordinates → viewport local coordinates.
+struct SampleFrame {
+  std::array<double, 3> spacing{1, 1, 1}; ///< displaySpacing() per axis
+  double low = 0.0;                       ///< value at height 0 (height fields)
+  double exaggeration = 1.0;              ///< height per data unit (height fields)
+  bool heightField = true;                ///< z is a data value (else a sample index)
+
+  /// The frame of \p g as the viewport draws it (height field if displayRank 2).
+  static SampleFrame of(const grid::Grid& g, double exaggeration, double low);
+  /// Local position of sample-index point (x, y, z); for height fields z is the value.
+  QVector3D toLocal(double x, double y, double z) const;
+  /// Inverse of toLocal.
+  std::array<double, 3> toSample(const QVector3D& local) const;
+};
+
+/// One line vertex as uploaded: position, colour (RGB in [0, 1]).
+struct LineVertex {
+  std::array<float, 3> position;
+  std::array<float, 3> color;
+};
+
+/// Line segments (GL_LINES: vertices pairwise).
+struct LineSet {
+  std::vector<LineVertex> vertices;
+  /// Adds the segments of a polyline through \p points (local coordinates).
+  void addPolyline(const std::vector<QVector3D>& points, bool closed, const QVector3D& color);
+  /// Adds a small cross of half-size \p size at \p p, in the x-y plane and along z.
+  void addMarker(const QVector3D& p, float size, const QVector3D& color);
+  bool empty() const { return vertices.empty(); }
+};
+
+/// \p mesh (sample-index coordinates) as a SurfaceMesh in \p frame: area-weighted vertex
+/// normals, colours from \p colors by the value property (by z for height fields without one)
+/// mapped from [low, high]. Degenerate faces are kept (normals ignore them).
+SurfaceMesh buildTriMeshSurface(const mesh::TriMesh& mesh, const SampleFrame& frame, double low,
+                                double high, const ColorMap& colors);
+
+/// The isolines \p lines (sample-index (x, y, τ) or (x, y, z)) as segments in \p frame.
+LineSet buildPolylines(const std::vector<mesh::Polyline3>& lines, const SampleFrame& frame,
+                       const QVector3D& color);
+
+/// Bilinear interpolation of a 2-D grid at sample-index (x, y); NaN outside the grid or next to
+/// no-data samples.
+double bilinearValue(const grid::Grid& g, double x, double y);
+
+} // namespace splinewave::ui

@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#pragma once
+/// \file
+/// The studio's project: every setting of every panel, the constraint polylines, the local-oracle
+/// regions, isovalues, camera and view toggles, and the dataset it applies to, saved as a
+/// versioned JSON `.swproj` file. In memory the dataset path is absolute; on disk it is relative
+/// to the project file's folder (so a project folder can move with its data).
+#include "splinewave/compress/compressor.hpp"
+
+#include <QString>
+
+#include <array>
+#include <stdexcept>
+#include <vector>
+
+namespace splinewave::ui {
+
+/// The `.swproj` format version this build writes; files with a larger one are refused.
+inline constexpr int kProjectVersion = 1;
+/// The JSON "format" tag of a project file.
+inline constexpr const char* kProjectFormatTag = "splinewave-studio-project";
+
+/// Compression panel.
+struct CompressionOptions {
+  int order = 4;               ///< B-spline order k (2 … 8)
+  int levels = -1;             ///< −1: the core's default
+  QString oracle = "greedy";   ///< "greedy" (L2), "magnitude" or "none"
+  QString target = "keep";     ///< "all", "keep" (fraction), "l2" (bound), "psnr" (dB)
+  double targetValue = 0.05;   ///< fraction for "keep", data units for "l2", dB for "psnr"
+  int quantBits = 12;          ///< 2 … 31
+  bool localOracle = true;     ///< use the regions (ellipses) as local oracles
+  bool operator==(const CompressionOptions&) const = default;
+};
+
+/// Reconstruction panel.
+struct ReconstructionOptions {
+  double epsilon0 = 0.002;              ///< ε0 of eq. (9), a fraction of the value range
+  bool progressive = true;              ///< refine per arriving channel (else one-shot)
+  QString triangulation = "adaptive";   ///< "adaptive" (quadtree) or "full" (every sample)
+  bool operator==(const ReconstructionOptions&) const = default;
+};
+
+/// Implicit panel.
+struct ImplicitOptions {
+  std::vector<double> isovalues;  ///< data units
+  QString method = "bspline";     ///< "bspline", "linear" or "marching_cubes"
+  bool showInterior = false;      ///< colour the region f ≥ τ
+  bool showExterior = false;      ///< colour the region f < τ
+  bool operator==(const ImplicitOptions&) const = default;
+};
+
+/// Stream panel.
+struct StreamOptions {
+  double bandwidthKBps = 8.0;     ///< simulated bandwidth, kB/s (1 kB = 1000 bytes)
+  int channels = -1;              ///< channels shown when not playing; −1: all
+  bool operator==(const StreamOptions&) const = default;
+};
+
+/// A constraint polyline drawn on the terrain (sample-index coordinates, width in samples).
+struct ConstraintPath {
+  std::vector<std::array<double, 2>> points;
+  double width = 2.0;
+  bool closed = false;
+  bool operator==(const ConstraintPath&) const = default;
+};
+
+/// An elliptical local-oracle region (sample-index coordinates, see oracle::Region).
+struct EllipseRegion {
+  std::array<double, 2> center{0, 0};
+  std::array<double, 2> semiAxes{10, 10};
+  double rotation = 0.0;       ///< radians, counter-clockwise from axis 0
+  double falloff = 4.0;        ///< Gaussian σ beyond the boundary, samples
+  double strength = 1e6;       ///< weight inside (≥ 1)
+  bool operator==(const EllipseRegion&) const = default;
+};
+
+/// Camera pose (see Camera); valid = false lets the viewport fit the scene itself.
+struct CameraState {
+  bool valid = false;
+  std::array<double, 3> focalPoint{0, 0, 0};
+  std::array<double, 4> orientation{1, 0, 0, 0}; ///< quaternion w, x, y, z
+  double distance = 1.0;
+  bool operator==(const CameraState&) const = default;
+};
+
+/// View toggles.
+struct ViewOptions {
+  bool wireframe = false;
+  bool showIsolines = true;
+  bool showConstraints = true;
+  bool showRegions = true;
+  bool colorBar = true;
+  bool showReconstruction = true; ///< the decompressed data (else the original samples)
+  double exaggeration = 0.0;      ///< vertical exaggeration; 0: the viewport's default
+  bool operator==(const ViewOptions&) const = default;
+};
+
+/// Everything a `.swproj` holds.
+struct Project {
+  QString datasetPath;            ///< absolute in memory; empty for none
+  CompressionOptions compression;
+  ReconstructionOptions reconstruction;
+  ImplicitOptions implicit;
+  StreamOptions stream;
+  std::vector<ConstraintPath> constraints;
+  std::vector<EllipseRegion> regions;
+  CameraState camera;
+  ViewOptions view;
+  bool operator==(const Project&) const = default;
+};
+
+/// Why a project could not be read.
+class ProjectError : public std::runtime_error {
+public:
+  enum class Kind { Unreadable, Corrupt, NewerVersion, MissingDataset, Unwritable };
+  ProjectError(Kind kind, const QString& message)
+      : std::runtime_error(message.toStdString()), m_kind(kind) {}
+  Kind kind() const { return m_kind; }
+
+private:
+  Kind m_kind;
+};
+
+/// The project as JSON text; the dataset path is written relative to \p projectDir.
+QByteArray projectToJson(const Project& project, const QString& projectDir);
+
+/// Parses JSON written by projectToJson() (relative dataset paths resolved against
+/// \p projectDir). Throws ProjectError: Corrupt (not JSON, wrong format tag, a field of the wrong
+/// type or out of range — the message names the field), NewerVersion (version > kProjectVersion).
+/// \p fileName names the source in messages.
+Project projectFromJson(const QByteArray& json, const QString& projectDir, const QString& fileName);
+
+/// Writes \p project to \p path atomically (QSaveFile: the old file stays intact until the new
+/// one is complete). Throws ProjectError(Unwritable) naming the path.
+void saveProject(const Project& project, const QString& path);
+
+/// Reads \p path. Throws ProjectError: Unreadable, Corrupt, NewerVersion, or MissingDataset when
+/// the dataset it names does not exist. Never modifies the file.
+Project loadProject(const QString& path);
+
+/// The core's compression settings for \p project (regions only if localOracle; constraint
+/// values are filled in from the data by the compressor).
+compress::CompressSettings compressSettings(const Project& project);
+
+} // namespace splinewave::ui

@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Newest-request-wins background jobs on the global thread pool, results applied on the GUI thread.
+#include "splinewave/ui/latest_job.hpp"
+
+#include <QCoreApplication>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <exception>
+#include <new>
+
+namespace splinewave::ui {
+
+LatestJob::LatestJob(QObject* parent) : QObject(parent) {
+  connect(&m_watcher, &QFutureWatcher<Apply>::finished, this, &LatestJob::finished);
+}
+
+LatestJob::~LatestJob() {
+  m_queued.reset();
+  m_watcher.waitForFinished(); // the job captures data the owner may free next
+}
+
+void LatestJob::submit(Work work, ErrorHandler onError) {
+  const bool wasBusy = busy();
+  Pending pending{std::move(work), std::move(onError), ++m_generation};
+  if (m_running) {
+    m_queued = std::move(pending);
+  } else {
+    start(std::move(pending));
+  }
+  if (!wasBusy) emit busyChanged(true);
+}
+
+void LatestJob::cancel() {
+  m_queued.reset();
+  m_cancelledUpTo = m_generation;
+  if (!m_running) emit busyChanged(false);
+}
+
+void LatestJob::start(Pending pending) {
+  m_running = true;
+  m_runningGeneration = pending.generation;
+  m_runningOnError = pending.onError;
+  Work work = std::move(pending.work);
+  m_watcher.setFuture(QtConcurrent::run([work = std::move(work)]() -> Apply {
+    try {
+      return work();
+    } catch (const std::bad_alloc&) {
+      return [] { throw std::runtime_error("not enough memory"); };
+    } catch (const std::exception& e) {
+      const std::string message = e.what();
+      return [message] { throw std::runtime_error(message); };
+    }
+  }));
+}
+
+void LatestJob::finished() {
+  m_running = false;
+  Apply apply = m_watcher.result();
+  ErrorHandler onError = std::move(m_runningOnError);
+  const bool current = m_runningGeneration == m_generation && m_runningGeneration > m_cancelledUpTo;
+  if (m_queued) {
+    Pending next = std::move(*m_queued);
+    m_queued.reset();
+    start(std::move(next));
+  }
+  if (current && apply) {
+    try {
+      apply();
+    } catch (const std::exception& e) {
+      if (onError) onError(QString::fromStdString(e.what()));
+    }
+    emit applied();
+  } else {
+    emit discarded();
+  }
+  if (!busy()) emit busyChanged(false);
+}
+
+void LatestJob::waitForIdle() {
+  while (busy()) {
+    m_watcher.waitForFinished();
+    QCoreApplication::sendPostedEvents(&m_watcher);
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+  }
+}
+
+} // namespace splinewave::ui

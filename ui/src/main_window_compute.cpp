@@ -1,0 +1,341 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The main window's background work (compression, progressive reconstruction), stream playback
+// and the undoable polyline / ellipse edits.
+#include "splinewave/error.hpp"
+#include "splinewave/stream/stream_decoder.hpp"
+#include "splinewave/ui/latest_job.hpp"
+#include "splinewave/ui/main_window.hpp"
+#include "splinewave/ui/panels.hpp"
+#include "splinewave/ui/stream_player.hpp"
+#include "splinewave/ui/viewport.hpp"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QLabel>
+#include <QStatusBar>
+#include <QTimer>
+#include <QUndoCommand>
+#include <QUndoStack>
+
+#include <span>
+
+namespace splinewave::ui {
+
+/// Undoable replacement of the project's constraint polylines and ellipses.
+class GeometryCommand : public QUndoCommand {
+public:
+  GeometryCommand(MainWindow* window, const QString& text, std::vector<ConstraintPath> beforeC,
+                  std::vector<EllipseRegion> beforeR, std::vector<ConstraintPath> afterC,
+                  std::vector<EllipseRegion> afterR)
+      : QUndoCommand(text), m_window(window), m_beforeC(std::move(beforeC)), m_beforeR(std::move(beforeR)),
+        m_afterC(std::move(afterC)), m_afterR(std::move(afterR)) {}
+  void undo() override { m_window->applyGeometry(m_beforeC, m_beforeR); }
+  void redo() override { m_window->applyGeometry(m_afterC, m_afterR); }
+
+private:
+  MainWindow* m_window;
+  std::vector<ConstraintPath> m_beforeC;
+  std::vector<EllipseRegion> m_beforeR;
+  std::vector<ConstraintPath> m_afterC;
+  std::vector<EllipseRegion> m_afterR;
+};
+
+namespace {
+
+/// One reconstructed channel count: its grid and error against the dataset.
+struct ChannelResult {
+  int channels = 0;
+  quint64 bytes = 0; ///< bytes of the stream up to the end of this channel
+  std::shared_ptr<const grid::Grid> grid;
+  double psnr = 0;
+  std::size_t triangles = 0;
+};
+
+/// Reconstructs channel counts from + 1 … to from the first \p received bytes of \p stream with a
+/// fresh decoder (the one the player feeds lives on the GUI thread).
+std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& stream, quint64 received,
+                                               int from, int to, const grid::Grid& original) {
+  stream::StreamDecoder decoder;
+  if (!decoder.feed(std::span(stream).first(std::size_t(received))))
+    throw Error("stream: " + decoder.status().message + " at byte " + std::to_string(decoder.status().byteOffset));
+  std::vector<ChannelResult> out;
+  to = std::min<int>(to, int(decoder.channelsDecoded()));
+  for (int c = std::max(1, from + 1); c <= to; ++c) {
+    ChannelResult r;
+    r.channels = c;
+    const stream::Section& s = decoder.header().channels[std::size_t(c - 1)];
+    r.bytes = s.offset + s.length;
+    auto g = std::make_shared<grid::Grid>(decoder.grid(std::size_t(c)));
+    r.psnr = compress::compareGrids(original, *g).psnrDb;
+    r.grid = std::move(g);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+} // namespace
+
+void MainWindow::connectViewport() {
+  Viewport* v = m_viewport;
+  connect(v, &Viewport::probed, this, [this](bool valid, double x, double y, double value) {
+    if (!valid) {
+      m_probe->setText({});
+      return;
+    }
+    m_probe->setText(tr("x %1  y %2  value %3").arg(x, 0, 'f', 2).arg(y, 0, 'f', 2).arg(value, 0, 'g', 6));
+  });
+  connect(v, &Viewport::constraintFinished, this, [this](const ConstraintPath& path) {
+    auto c = m_project.constraints;
+    c.push_back(path);
+    pushGeometry(tr("Add Polyline"), std::move(c), m_project.regions);
+  });
+  connect(v, &Viewport::constraintVertexMoved, this, [this](int index, int vertex, std::array<double, 2> to) {
+    auto c = m_project.constraints;
+    if (index < 0 || index >= int(c.size()) || vertex < 0 || vertex >= int(c[std::size_t(index)].points.size())) return;
+    c[std::size_t(index)].points[std::size_t(vertex)] = to;
+    pushGeometry(tr("Move Polyline Vertex"), std::move(c), m_project.regions);
+  });
+  connect(v, &Viewport::constraintDeleteRequested, this, [this](int index) {
+    auto c = m_project.constraints;
+    if (index < 0 || index >= int(c.size())) return;
+    c.erase(c.begin() + index);
+    pushGeometry(tr("Delete Polyline"), std::move(c), m_project.regions);
+  });
+  connect(v, &Viewport::regionEdited, this, [this](int index, const EllipseRegion& e) {
+    auto r = m_project.regions;
+    if (index < 0 || index >= int(r.size())) {
+      r.push_back(e);
+      pushGeometry(tr("Place Ellipse"), m_project.constraints, std::move(r));
+    } else {
+      r[std::size_t(index)] = e;
+      pushGeometry(tr("Edit Ellipse"), m_project.constraints, std::move(r));
+    }
+  });
+  connect(v, &Viewport::regionDeleteRequested, this, [this](int index) {
+    auto r = m_project.regions;
+    if (index < 0 || index >= int(r.size())) return;
+    r.erase(r.begin() + index);
+    pushGeometry(tr("Delete Ellipse"), m_project.constraints, std::move(r));
+  });
+  connect(m_compressionPanel, &CompressionPanel::constraintWidthChanged, this, [this](double width) {
+    m_viewport->setNewConstraintWidth(width);
+    const int i = m_viewport->selectedConstraint();
+    if (i < 0 || i >= int(m_project.constraints.size()) || m_project.constraints[std::size_t(i)].width == width) return;
+    auto c = m_project.constraints;
+    c[std::size_t(i)].width = width;
+    pushGeometry(tr("Change Polyline Width"), std::move(c), m_project.regions);
+  });
+  connect(m_compressionPanel, &CompressionPanel::regionFalloffChanged, this, [this](double falloff) {
+    m_viewport->setNewRegionFalloff(falloff);
+    const int i = m_viewport->selectedRegion();
+    if (i < 0 || i >= int(m_project.regions.size()) || m_project.regions[std::size_t(i)].falloff == falloff) return;
+    auto r = m_project.regions;
+    r[std::size_t(i)].falloff = falloff;
+    pushGeometry(tr("Change Ellipse Falloff"), m_project.constraints, std::move(r));
+  });
+}
+
+void MainWindow::pushGeometry(const QString& text, std::vector<ConstraintPath> constraints,
+                              std::vector<EllipseRegion> regions) {
+  m_undo->push(new GeometryCommand(this, text, m_project.constraints, m_project.regions,
+                                   std::move(constraints), std::move(regions)));
+}
+
+void MainWindow::applyGeometry(const std::vector<ConstraintPath>& constraints,
+                               const std::vector<EllipseRegion>& regions) {
+  const bool regionsMatter = m_project.compression.localOracle && regions != m_project.regions;
+  const bool recompress = constraints != m_project.constraints || regionsMatter;
+  m_project.constraints = constraints;
+  m_project.regions = regions;
+  m_viewport->setConstraints(constraints);
+  m_viewport->setRegions(regions);
+  markModified();
+  if (recompress) scheduleCompression();
+}
+
+void MainWindow::panelEdited(bool recompress) {
+  Project p = m_project;
+  for (SettingsPanel* panel : std::initializer_list<SettingsPanel*>{
+           m_compressionPanel, m_reconstructionPanel, m_implicitPanel, m_streamPanel})
+    panel->store(p);
+  recompress = recompress && p.compression != m_project.compression;
+  m_project = p;
+  m_player->setBandwidth(m_project.stream.bandwidthKBps);
+  markModified();
+  applyView();
+  if (recompress) scheduleCompression();
+}
+
+void MainWindow::applyView() {
+  const ViewOptions& v = m_project.view;
+  m_viewport->setOverlayVisibility(v.showConstraints, v.showRegions, v.showIsolines);
+  m_viewport->setColorBarVisible(v.colorBar);
+  m_viewport->setWireframe(m_viewport->wireframe() || v.wireframe);
+  const auto& shown = v.showReconstruction && m_reconstruction ? m_reconstruction : m_dataset;
+  if (shown && shown != m_viewport->grid()) m_viewport->setGrid(shown, false);
+}
+
+void MainWindow::scheduleCompression() {
+  if (!m_dataset || !m_autoCompress) return;
+  m_compressDelay->start();
+}
+
+void MainWindow::requestCompression() {
+  m_compressDelay->stop();
+  if (!m_dataset) return;
+  const std::shared_ptr<const grid::Grid> grid = m_dataset;
+  const compress::CompressSettings settings = compressSettings(m_project);
+  const std::string name = m_currentFile.toStdString();
+  statusBar()->showMessage(tr("Compressing…"));
+  m_compressJob->submit(
+      [this, grid, settings, name]() -> LatestJob::Apply {
+        QElapsedTimer clock;
+        clock.start();
+        compress::CompressReport report;
+        auto bytes = std::make_shared<const std::vector<std::uint8_t>>(compress::compressGrid(*grid, settings, &report));
+        auto decoded = std::make_shared<const grid::Grid>(stream::decodeGrid(*bytes, name + " (compressed)", 0));
+        const double ms = double(clock.nsecsElapsed()) / 1e6;
+        return [this, bytes, report, decoded, ms] {
+          m_player->pause();
+          m_reconstructJob->cancel();
+          m_stream = bytes;
+          m_report = report;
+          ++m_compressionCount;
+          m_player->setStream(bytes);
+          m_player->setBandwidth(m_project.stream.bandwidthKBps);
+          m_statisticsPanel->setReport(report, ms);
+          m_statisticsPanel->clearPlot();
+          m_plottedChannels = 0;
+          m_reconstruction = decoded;
+          m_shownChannels = int(report.channels.size());
+          applyView();
+          m_statisticsPanel->setReconstruction(m_shownChannels, report.psnrDb, m_viewport->triangleCount());
+          updateStatus();
+          statusBar()->showMessage(tr("Compressed: %1 bytes, PSNR %2 dB (%3 ms)")
+                                       .arg(report.compressedBytes)
+                                       .arg(report.psnrDb, 0, 'f', 2)
+                                       .arg(ms, 0, 'f', 0),
+                                   8000);
+          emit compressionFinished();
+          emit reconstructionShown(m_shownChannels);
+        };
+      },
+      [this](const QString& message) {
+        // A background failure is shown in the status bar and signalled, never as a modal
+        // dialog popping up while the user edits.
+        statusBar()->showMessage(tr("Compression failed: %1").arg(message), 15000);
+        emit errorReported(tr("Compression failed: %1").arg(message));
+      });
+}
+
+void MainWindow::cancelCompression() {
+  m_compressDelay->stop();
+  m_compressJob->cancel();
+  statusBar()->showMessage(tr("Compression cancelled (its result will be discarded)"), 5000);
+}
+
+bool MainWindow::isBusy() const {
+  return m_compressDelay->isActive() || m_compressJob->busy() || m_reconstructJob->busy();
+}
+
+void MainWindow::waitForIdle() {
+  while (isBusy()) {
+    if (m_compressDelay->isActive()) requestCompression();
+    m_compressJob->waitForIdle();
+    m_reconstructJob->waitForIdle();
+    QCoreApplication::processEvents();
+  }
+}
+
+void MainWindow::connectPlayer() {
+  connect(m_streamPanel, &StreamPanel::playRequested, this, [this] {
+    if (m_player->atEnd() || m_player->bytesReceived() == 0) {
+      m_player->reset();
+      m_statisticsPanel->clearPlot();
+      m_plottedChannels = 0;
+    }
+    m_player->play();
+  });
+  connect(m_streamPanel, &StreamPanel::pauseRequested, m_player, &StreamPlayer::pause);
+  connect(m_streamPanel, &StreamPanel::stepRequested, this, [this] {
+    if (m_player->bytesReceived() == 0) {
+      m_statisticsPanel->clearPlot();
+      m_plottedChannels = 0;
+    }
+    m_player->stepChannel();
+  });
+  connect(m_streamPanel, &StreamPanel::resetRequested, this, [this] {
+    m_player->reset();
+    m_statisticsPanel->clearPlot();
+    m_plottedChannels = 0;
+  });
+  auto progress = [this] {
+    m_streamPanel->setProgress(m_player->bytesReceived(), m_player->totalBytes(), int(m_player->channelsDecoded()),
+                               int(m_player->channelCount()), m_player->playing());
+  };
+  connect(m_player, &StreamPlayer::progressed, this, progress);
+  connect(m_player, &StreamPlayer::playingChanged, this, progress);
+  connect(m_player, &StreamPlayer::channelDecoded, this, &MainWindow::channelArrived);
+  connect(m_player, &StreamPlayer::failed, this, [this](const QString& message) {
+    statusBar()->showMessage(tr("Stream: %1").arg(message), 15000);
+    emit errorReported(tr("Stream: %1").arg(message));
+  });
+}
+
+void MainWindow::channelArrived(int channels, quint64 bytes) {
+  if (!m_stream || !m_dataset) return;
+  const auto stream = m_stream;
+  const auto original = m_dataset;
+  const int from = m_plottedChannels;
+  m_reconstructJob->submit(
+      [this, stream, original, bytes, from, channels]() -> LatestJob::Apply {
+        auto results = std::make_shared<std::vector<ChannelResult>>(
+            reconstructChannels(*stream, bytes, from, channels, *original));
+        return [this, results, stream] {
+          if (stream != m_stream || results->empty()) return; // recompressed meanwhile
+          for (const ChannelResult& r : *results) {
+            if (r.channels <= m_plottedChannels) continue;
+            m_reconstruction = r.grid;
+            m_shownChannels = r.channels;
+            applyView();
+            m_statisticsPanel->addPoint(r.bytes, r.psnr, m_viewport->triangleCount());
+            m_statisticsPanel->setReconstruction(r.channels, r.psnr, m_viewport->triangleCount());
+            m_plottedChannels = r.channels;
+          }
+          updateStatus();
+          emit reconstructionShown(m_shownChannels);
+        };
+      },
+      [this](const QString& message) {
+        statusBar()->showMessage(tr("Reconstruction failed: %1").arg(message), 15000);
+        emit errorReported(tr("Reconstruction failed: %1").arg(message));
+      });
+}
+
+void MainWindow::showChannels(int channels) {
+  if (!m_stream || !m_dataset) return;
+  const auto stream = m_stream;
+  const auto original = m_dataset;
+  m_reconstructJob->submit(
+      [this, stream, original, channels]() -> LatestJob::Apply {
+        stream::StreamDecoder probe;
+        probe.feed(*stream);
+        const int all = int(probe.channelsDecoded());
+        const int c = channels < 0 ? all : std::clamp(channels, 1, all);
+        auto results = std::make_shared<std::vector<ChannelResult>>(
+            reconstructChannels(*stream, stream->size(), c - 1, c, *original));
+        return [this, results, stream] {
+          if (stream != m_stream || results->empty()) return;
+          const ChannelResult& r = results->back();
+          m_reconstruction = r.grid;
+          m_shownChannels = r.channels;
+          applyView();
+          m_statisticsPanel->setReconstruction(r.channels, r.psnr, m_viewport->triangleCount());
+          updateStatus();
+          emit reconstructionShown(m_shownChannels);
+        };
+      },
+      [this](const QString& message) { emit errorReported(message); });
+}
+
+} // namespace splinewave::ui

@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Triangle meshes and polylines (sample-index coordinates) as viewport geometry.
+#include "splinewave/ui/mesh_geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace splinewave::ui {
+
+SampleFrame SampleFrame::of(const grid::Grid& g, double exaggeration, double low) {
+  SampleFrame f;
+  for (std::size_t a = 0; a < 3; ++a) f.spacing[a] = a < g.dims.size() ? displaySpacing(g, a) : 1.0;
+  f.heightField = displayRank(g) == 2;
+  f.exaggeration = exaggeration;
+  f.low = low;
+  return f;
+}
+
+QVector3D SampleFrame::toLocal(double x, double y, double z) const {
+  const double lz = heightField ? (z - low) * exaggeration : z * spacing[2];
+  return QVector3D(float(x * spacing[0]), float(y * spacing[1]), float(lz));
+}
+
+std::array<double, 3> SampleFrame::toSample(const QVector3D& p) const {
+  const double z = heightField ? double(p.z()) / exaggeration + low : double(p.z()) / spacing[2];
+  return {double(p.x()) / spacing[0], double(p.y()) / spacing[1], z};
+}
+
+void LineSet::addPolyline(const std::vector<QVector3D>& points, bool closed, const QVector3D& color) {
+  const std::array<float, 3> c{color.x(), color.y(), color.z()};
+  auto add = [&](const QVector3D& a, const QVector3D& b) {
+    vertices.push_back({{a.x(), a.y(), a.z()}, c});
+    vertices.push_back({{b.x(), b.y(), b.z()}, c});
+  };
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) add(points[i], points[i + 1]);
+  if (closed && points.size() > 2) add(points.back(), points.front());
+}
+
+void LineSet::addMarker(const QVector3D& p, float size, const QVector3D& color) {
+  for (const QVector3D& d : {QVector3D(size, 0, 0), QVector3D(0, size, 0), QVector3D(0, 0, size)})
+    addPolyline({p - d, p + d}, false, color);
+}
+
+SurfaceMesh buildTriMeshSurface(const mesh::TriMesh& mesh, const SampleFrame& frame, double low,
+                                double high, const ColorMap& colors) {
+  SurfaceMesh out;
+  const auto values = findValueProperty(mesh);
+  const double range = high > low ? high - low : 1.0;
+  out.vertices.resize(mesh.n_vertices());
+  std::vector<QVector3D> normals(mesh.n_vertices(), QVector3D(0, 0, 0));
+  std::vector<QVector3D> positions(mesh.n_vertices());
+  for (const auto v : mesh.vertices()) {
+    const auto& p = mesh.point(v);
+    positions[std::size_t(v.idx())] = frame.toLocal(p[0], p[1], p[2]);
+  }
+  out.indices.reserve(mesh.n_faces() * 3);
+  for (const auto f : mesh.faces()) {
+    std::array<std::uint32_t, 3> tri{};
+    int k = 0;
+    for (const auto v : mesh.fv_range(f)) {
+      if (k < 3) tri[std::size_t(k)] = std::uint32_t(v.idx());
+      ++k;
+    }
+    if (k != 3) continue;
+    const QVector3D n = QVector3D::crossProduct(positions[tri[1]] - positions[tri[0]],
+                                                positions[tri[2]] - positions[tri[0]]);
+    for (std::uint32_t i : tri) normals[i] += n; // |n| = twice the area: area weighting
+    out.indices.insert(out.indices.end(), tri.begin(), tri.end());
+  }
+  constexpr float inf = std::numeric_limits<float>::infinity();
+  QVector3D lo(inf, inf, inf), hi(-inf, -inf, -inf);
+  for (const auto v : mesh.vertices()) {
+    const std::size_t i = std::size_t(v.idx());
+    const double value = values.is_valid() ? mesh.property(values, v) : mesh.point(v)[2];
+    const QVector3D c = colors.map((value - low) / range);
+    QVector3D n = normals[i].normalized();
+    if (n.isNull()) n = QVector3D(0, 0, 1);
+    const QVector3D& p = positions[i];
+    out.vertices[i] = SurfaceVertex{{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}, {c.x(), c.y(), c.z()}};
+    lo = QVector3D(std::min(lo.x(), p.x()), std::min(lo.y(), p.y()), std::min(lo.z(), p.z()));
+    hi = QVector3D(std::max(hi.x(), p.x()), std::max(hi.y(), p.y()), std::max(hi.z(), p.z()));
+  }
+  if (out.vertices.empty()) lo = hi = QVector3D();
+  out.boundsMin = lo;
+  out.boundsMax = hi;
+  return out;
+}
+
+LineSet buildPolylines(const std::vector<mesh::Polyline3>& lines, const SampleFrame& frame,
+                       const QVector3D& color) {
+  LineSet set;
+  for (const mesh::Polyline3& line : lines) {
+    std::vector<QVector3D> points;
+    points.reserve(line.points.size());
+    for (const auto& p : line.points) points.push_back(frame.toLocal(p[0], p[1], p[2]));
+    set.addPolyline(points, line.closed, color);
+  }
+  return set;
+}
+
+double bilinearValue(const grid::Grid& g, double x, double y) {
+  const std::size_t nx = g.dims[0], ny = g.dims.size() > 1 ? g.dims[1] : 1;
+  if (!(x >= 0 && y >= 0 && x <= double(nx - 1) && y <= double(ny - 1)))
+    return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t i = std::min<std::size_t>(std::size_t(x), nx > 1 ? nx - 2 : 0);
+  const std::size_t j = std::min<std::size_t>(std::size_t(y), ny > 1 ? ny - 2 : 0);
+  const double u = nx > 1 ? x - double(i) : 0, v = ny > 1 ? y - double(j) : 0;
+  const std::size_t i1 = std::min(i + 1, nx - 1), j1 = std::min(j + 1, ny - 1);
+  const std::size_t idx[4] = {i + nx * j, i1 + nx * j, i + nx * j1, i1 + nx * j1};
+  for (std::size_t k : idx)
+    if ((!g.noData.empty() && g.noData[k]) || !std::isfinite(g.values[k]))
+      return std::numeric_limits<double>::quiet_NaN();
+  return (1 - v) * ((1 - u) * g.values[idx[0]] + u * g.values[idx[1]]) +
+         v * ((1 - u) * g.values[idx[2]] + u * g.values[idx[3]]);
+}
+
+} // namespace splinewave::ui

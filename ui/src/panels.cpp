@@ -1,0 +1,395 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The dockable panels: Dataset, Compression, Reconstruction, Implicit, Stream, Statistics.
+#include "splinewave/ui/panels.hpp"
+
+#include "splinewave/ui/grid_geometry.hpp"
+
+#include <QChart>
+#include <QChartView>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLineSeries>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QValueAxis>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace splinewave::ui {
+
+namespace {
+
+QString number(double v) { return QString::number(v, 'g', 6); }
+
+QComboBox* combo(QWidget* parent, const QList<std::pair<QString, QString>>& items) {
+  auto* box = new QComboBox(parent);
+  for (const auto& [label, key] : items) box->addItem(label, key);
+  return box;
+}
+
+void selectData(QComboBox* box, const QString& key) {
+  const int i = box->findData(key);
+  if (i >= 0) box->setCurrentIndex(i);
+}
+
+QLabel* wrapLabel(QWidget* parent) {
+  auto* label = new QLabel(parent);
+  label->setWordWrap(true);
+  label->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  label->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+  return label;
+}
+
+} // namespace
+
+// ---- Dataset ----------------------------------------------------------------------------
+
+DatasetPanel::DatasetPanel(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  m_label = wrapLabel(this);
+  layout->addWidget(m_label);
+  layout->addStretch();
+  setDataset(nullptr, {});
+}
+
+void DatasetPanel::setDataset(const grid::Grid* g, const QString& path) {
+  if (!g) {
+    m_label->setText(tr("No dataset. File ▸ Open…"));
+    return;
+  }
+  QStringList dims, spacing;
+  for (std::size_t d : g->dims) dims << QString::number(d);
+  for (std::size_t a = 0; a < g->dims.size(); ++a) spacing << number(displaySpacing(*g, a));
+  const auto [low, high] = g->valueRange();
+  m_label->setText(tr("<b>%1</b><br>%2<br><br>dims: %3<br>spacing: %4<br>values: %5 … %6<br>"
+                      "type: %7<br>no-data samples: %8")
+                       .arg(QFileInfo(path).fileName().toHtmlEscaped(), path.toHtmlEscaped(),
+                            dims.join(" × "), spacing.join(", "), number(low), number(high),
+                            grid::valueTypeName(g->sourceType))
+                       .arg(g->noDataCount()));
+}
+
+QString DatasetPanel::text() const { return m_label->text(); }
+
+// ---- Compression ------------------------------------------------------------------------
+
+CompressionPanel::CompressionPanel(QWidget* parent) : SettingsPanel(parent) {
+  auto* form = new QFormLayout(this);
+  m_order = new QSpinBox(this);
+  m_order->setRange(2, 8);
+  m_order->setToolTip(tr("B-spline order k (degree k − 1); 4 is cubic"));
+  m_levels = new QSpinBox(this);
+  m_levels->setRange(-1, 16);
+  m_levels->setSpecialValueText(tr("auto"));
+  m_oracle = combo(this, {{tr("greedy L2"), "greedy"}, {tr("magnitude"), "magnitude"}, {tr("none"), "none"}});
+  m_target = combo(this, {{tr("keep fraction"), "keep"}, {tr("L2 error bound"), "l2"},
+                          {tr("target PSNR (dB)"), "psnr"}, {tr("keep all"), "all"}});
+  m_targetValue = new QDoubleSpinBox(this);
+  m_targetValue->setDecimals(4);
+  m_targetValue->setRange(0, 1e9);
+  m_targetValue->setSingleStep(0.01);
+  m_quantBits = new QSpinBox(this);
+  m_quantBits->setRange(2, 31);
+  m_localOracle = new QCheckBox(tr("use the ellipses (electronic magnifying glass)"), this);
+  m_width = new QDoubleSpinBox(this);
+  m_width->setRange(0, 1000);
+  m_width->setValue(2.0);
+  m_width->setSuffix(tr(" samples"));
+  m_falloff = new QDoubleSpinBox(this);
+  m_falloff->setRange(0, 1000);
+  m_falloff->setValue(4.0);
+  m_falloff->setSuffix(tr(" samples"));
+  form->addRow(tr("B-spline order"), m_order);
+  form->addRow(tr("Levels"), m_levels);
+  form->addRow(tr("Oracle"), m_oracle);
+  form->addRow(tr("Target"), m_target);
+  form->addRow(tr("Target value"), m_targetValue);
+  form->addRow(tr("Quantisation bits"), m_quantBits);
+  form->addRow(tr("Local oracle"), m_localOracle);
+  form->addRow(tr("Polyline width"), m_width);
+  form->addRow(tr("Ellipse falloff"), m_falloff);
+  auto* buttons = new QHBoxLayout;
+  m_compress = new QPushButton(tr("Compress"), this);
+  m_cancel = new QPushButton(tr("Cancel"), this);
+  m_cancel->setEnabled(false);
+  buttons->addWidget(m_compress);
+  buttons->addWidget(m_cancel);
+  form->addRow(buttons);
+  m_progress = new QProgressBar(this);
+  m_progress->setRange(0, 1);
+  m_progress->setValue(0);
+  m_progress->setTextVisible(false);
+  form->addRow(m_progress);
+
+  for (QSpinBox* box : {m_order, m_levels, m_quantBits})
+    connect(box, &QSpinBox::valueChanged, this, &CompressionPanel::changed);
+  connect(m_targetValue, &QDoubleSpinBox::valueChanged, this, &CompressionPanel::changed);
+  for (QComboBox* box : {m_oracle, m_target})
+    connect(box, &QComboBox::currentIndexChanged, this, &CompressionPanel::changed);
+  connect(m_localOracle, &QCheckBox::toggled, this, &CompressionPanel::changed);
+  connect(m_compress, &QPushButton::clicked, this, &CompressionPanel::compressRequested);
+  connect(m_cancel, &QPushButton::clicked, this, &CompressionPanel::cancelRequested);
+  connect(m_width, &QDoubleSpinBox::valueChanged, this, &CompressionPanel::constraintWidthChanged);
+  connect(m_falloff, &QDoubleSpinBox::valueChanged, this, &CompressionPanel::regionFalloffChanged);
+}
+
+void CompressionPanel::doLoad(const Project& p) {
+  const CompressionOptions& c = p.compression;
+  m_order->setValue(c.order);
+  m_levels->setValue(c.levels);
+  selectData(m_oracle, c.oracle);
+  selectData(m_target, c.target);
+  m_targetValue->setValue(c.targetValue);
+  m_quantBits->setValue(c.quantBits);
+  m_localOracle->setChecked(c.localOracle);
+}
+
+void CompressionPanel::store(Project& p) const {
+  CompressionOptions& c = p.compression;
+  c.order = m_order->value();
+  c.levels = m_levels->value();
+  c.oracle = m_oracle->currentData().toString();
+  c.target = m_target->currentData().toString();
+  c.targetValue = m_targetValue->value();
+  c.quantBits = m_quantBits->value();
+  c.localOracle = m_localOracle->isChecked();
+}
+
+void CompressionPanel::setBusy(bool busy) {
+  m_progress->setRange(0, busy ? 0 : 1); // 0..0: Qt's busy indicator
+  m_progress->setValue(busy ? 0 : 1);
+  m_cancel->setEnabled(busy);
+}
+
+double CompressionPanel::newConstraintWidth() const { return m_width->value(); }
+double CompressionPanel::newRegionFalloff() const { return m_falloff->value(); }
+
+// ---- Reconstruction ---------------------------------------------------------------------
+
+ReconstructionPanel::ReconstructionPanel(QWidget* parent) : SettingsPanel(parent) {
+  auto* form = new QFormLayout(this);
+  m_epsilon = new QDoubleSpinBox(this);
+  m_epsilon->setDecimals(5);
+  m_epsilon->setRange(0, 1);
+  m_epsilon->setSingleStep(0.001);
+  m_epsilon->setToolTip(tr("ε0 of eq. (9), as a fraction of the value range"));
+  m_progressive = new QCheckBox(tr("refine per arriving channel"), this);
+  m_triangulation = combo(this, {{tr("adaptive (quadtree)"), "adaptive"}, {tr("every sample"), "full"}});
+  m_note = wrapLabel(this);
+  form->addRow(tr("ε0 (fraction of range)"), m_epsilon);
+  form->addRow(tr("Progressive"), m_progressive);
+  form->addRow(tr("Triangulation"), m_triangulation);
+  form->addRow(m_note);
+  connect(m_epsilon, &QDoubleSpinBox::valueChanged, this, &ReconstructionPanel::changed);
+  connect(m_progressive, &QCheckBox::toggled, this, &ReconstructionPanel::changed);
+  connect(m_triangulation, &QComboBox::currentIndexChanged, this, &ReconstructionPanel::changed);
+}
+
+void ReconstructionPanel::doLoad(const Project& p) {
+  m_epsilon->setValue(p.reconstruction.epsilon0);
+  m_progressive->setChecked(p.reconstruction.progressive);
+  selectData(m_triangulation, p.reconstruction.triangulation);
+}
+
+void ReconstructionPanel::store(Project& p) const {
+  p.reconstruction.epsilon0 = m_epsilon->value();
+  p.reconstruction.progressive = m_progressive->isChecked();
+  p.reconstruction.triangulation = m_triangulation->currentData().toString();
+}
+
+void ReconstructionPanel::setNote(const QString& note) { m_note->setText(note); }
+
+// ---- Implicit ---------------------------------------------------------------------------
+
+ImplicitPanel::ImplicitPanel(QWidget* parent) : SettingsPanel(parent) {
+  auto* form = new QFormLayout(this);
+  m_isovalues = new QLineEdit(this);
+  m_isovalues->setPlaceholderText(tr("e.g. 300, 350, 400"));
+  m_method = combo(this, {{tr("B-spline (binary search)"), "bspline"}, {tr("linear"), "linear"},
+                          {tr("marching cubes"), "marching_cubes"}});
+  m_interior = new QCheckBox(tr("f ≥ τ"), this);
+  m_exterior = new QCheckBox(tr("f < τ"), this);
+  m_note = wrapLabel(this);
+  form->addRow(tr("Isovalues"), m_isovalues);
+  form->addRow(tr("Method"), m_method);
+  form->addRow(tr("Interior"), m_interior);
+  form->addRow(tr("Exterior"), m_exterior);
+  form->addRow(m_note);
+  connect(m_isovalues, &QLineEdit::editingFinished, this, &ImplicitPanel::changed);
+  connect(m_method, &QComboBox::currentIndexChanged, this, &ImplicitPanel::changed);
+  connect(m_interior, &QCheckBox::toggled, this, &ImplicitPanel::changed);
+  connect(m_exterior, &QCheckBox::toggled, this, &ImplicitPanel::changed);
+}
+
+void ImplicitPanel::doLoad(const Project& p) {
+  QStringList values;
+  for (double v : p.implicit.isovalues) values << QString::number(v, 'g', 17);
+  m_isovalues->setText(values.join(", "));
+  selectData(m_method, p.implicit.method);
+  m_interior->setChecked(p.implicit.showInterior);
+  m_exterior->setChecked(p.implicit.showExterior);
+}
+
+void ImplicitPanel::store(Project& p) const {
+  p.implicit.isovalues.clear();
+  for (const QString& part : m_isovalues->text().split(QRegularExpression("[,;\\s]+"), Qt::SkipEmptyParts)) {
+    bool ok = false;
+    const double v = part.toDouble(&ok);
+    if (ok && std::isfinite(v)) p.implicit.isovalues.push_back(v);
+  }
+  p.implicit.method = m_method->currentData().toString();
+  p.implicit.showInterior = m_interior->isChecked();
+  p.implicit.showExterior = m_exterior->isChecked();
+}
+
+void ImplicitPanel::setNote(const QString& note) { m_note->setText(note); }
+
+// ---- Stream -----------------------------------------------------------------------------
+
+StreamPanel::StreamPanel(QWidget* parent) : SettingsPanel(parent) {
+  auto* form = new QFormLayout(this);
+  auto* buttons = new QHBoxLayout;
+  m_play = new QPushButton(tr("Play"), this);
+  m_pause = new QPushButton(tr("Pause"), this);
+  m_step = new QPushButton(tr("Step channel"), this);
+  m_reset = new QPushButton(tr("Reset"), this);
+  for (QPushButton* b : {m_play, m_pause, m_step, m_reset}) buttons->addWidget(b);
+  form->addRow(buttons);
+  m_bandwidth = new QDoubleSpinBox(this);
+  m_bandwidth->setRange(0.01, 1e6);
+  m_bandwidth->setDecimals(2);
+  m_bandwidth->setSuffix(tr(" kB/s"));
+  form->addRow(tr("Bandwidth"), m_bandwidth);
+  m_received = wrapLabel(this);
+  form->addRow(m_received);
+  connect(m_play, &QPushButton::clicked, this, &StreamPanel::playRequested);
+  connect(m_pause, &QPushButton::clicked, this, &StreamPanel::pauseRequested);
+  connect(m_step, &QPushButton::clicked, this, &StreamPanel::stepRequested);
+  connect(m_reset, &QPushButton::clicked, this, &StreamPanel::resetRequested);
+  connect(m_bandwidth, &QDoubleSpinBox::valueChanged, this, &StreamPanel::changed);
+  setProgress(0, 0, 0, 0, false);
+}
+
+void StreamPanel::doLoad(const Project& p) { m_bandwidth->setValue(p.stream.bandwidthKBps); }
+
+void StreamPanel::store(Project& p) const { p.stream.bandwidthKBps = m_bandwidth->value(); }
+
+void StreamPanel::setProgress(quint64 bytes, quint64 total, int channels, int channelCount, bool playing) {
+  m_received->setText(tr("received %1 of %2 bytes<br>channels decoded: %3 of %4")
+                          .arg(bytes)
+                          .arg(total)
+                          .arg(channels)
+                          .arg(channelCount));
+  m_play->setEnabled(!playing && total > 0 && bytes < total);
+  m_pause->setEnabled(playing);
+  m_step->setEnabled(total > 0 && bytes < total);
+  m_reset->setEnabled(total > 0);
+}
+
+// ---- Statistics -------------------------------------------------------------------------
+
+StatisticsPanel::StatisticsPanel(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  m_report = wrapLabel(this);
+  m_current = wrapLabel(this);
+  layout->addWidget(m_report);
+  layout->addWidget(m_current);
+  auto* chart = new QChart;
+  chart->setTitle(tr("Progressive reconstruction"));
+  chart->legend()->setAlignment(Qt::AlignBottom);
+  m_psnr = new QLineSeries(chart);
+  m_psnr->setName(tr("PSNR (dB)"));
+  m_psnr->setPointsVisible(true);
+  m_triangles = new QLineSeries(chart);
+  m_triangles->setName(tr("triangles"));
+  m_triangles->setPointsVisible(true);
+  chart->addSeries(m_psnr);
+  chart->addSeries(m_triangles);
+  m_x = new QValueAxis(chart);
+  m_x->setTitleText(tr("bytes received"));
+  m_x->setLabelFormat("%d");
+  m_yPsnr = new QValueAxis(chart);
+  m_yPsnr->setTitleText(tr("PSNR (dB)"));
+  m_yTriangles = new QValueAxis(chart);
+  m_yTriangles->setTitleText(tr("triangles"));
+  m_yTriangles->setLabelFormat("%d");
+  chart->addAxis(m_x, Qt::AlignBottom);
+  chart->addAxis(m_yPsnr, Qt::AlignLeft);
+  chart->addAxis(m_yTriangles, Qt::AlignRight);
+  m_psnr->attachAxis(m_x);
+  m_psnr->attachAxis(m_yPsnr);
+  m_triangles->attachAxis(m_x);
+  m_triangles->attachAxis(m_yTriangles);
+  m_chart = new QChartView(chart, this);
+  m_chart->setRenderHint(QPainter::Antialiasing);
+  m_chart->setMinimumHeight(220);
+  layout->addWidget(m_chart, 1);
+  m_report->setText(tr("Not compressed yet."));
+  clearPlot();
+}
+
+void StatisticsPanel::setReport(const compress::CompressReport& r, double elapsedMs) {
+  QStringList timings;
+  for (const auto& [stage, ms] : r.timingsMs) timings << QString("%1 %2 ms").arg(QString::fromStdString(stage)).arg(ms, 0, 'f', 1);
+  m_report->setText(tr("<b>Compression</b><br>%1 → %2 bytes, ratio %3, %4 bits/value<br>"
+                       "PSNR %5 dB, RMSE %6, max error %7<br>kept %8 of %9 coefficients, "
+                       "%10 levels, %11 bits, %12 channels<br>%13 ms total (%14)")
+                       .arg(r.originalBytes)
+                       .arg(r.compressedBytes)
+                       .arg(number(r.ratio), number(r.bitsPerValue), number(r.psnrDb),
+                            number(r.rmse), number(r.maxAbsError))
+                       .arg(r.keptCoefficients)
+                       .arg(r.totalCoefficients)
+                       .arg(r.levels)
+                       .arg(r.quantBits)
+                       .arg(r.channels.size())
+                       .arg(elapsedMs, 0, 'f', 0)
+                       .arg(timings.join(", ")));
+}
+
+void StatisticsPanel::setReconstruction(int channels, double psnr, std::size_t triangles) {
+  m_current->setText(tr("<b>Shown</b>: %1 channels, PSNR %2 dB, %3 triangles")
+                         .arg(channels)
+                         .arg(number(psnr))
+                         .arg(triangles));
+}
+
+void StatisticsPanel::clearPlot() {
+  m_psnr->clear();
+  m_triangles->clear();
+  m_x->setRange(0, 1);
+  m_yPsnr->setRange(0, 60);
+  m_yTriangles->setRange(0, 1);
+}
+
+void StatisticsPanel::addPoint(quint64 bytes, double psnr, std::size_t triangles) {
+  const double y = std::isfinite(psnr) ? psnr : 100.0; // lossless: off the usual scale
+  m_psnr->append(double(bytes), y);
+  m_triangles->append(double(bytes), double(triangles));
+  double maxX = 1, maxP = 1, maxT = 1, minP = 1e300;
+  for (const QPointF& p : m_psnr->points()) {
+    maxX = std::max(maxX, p.x());
+    maxP = std::max(maxP, p.y());
+    minP = std::min(minP, p.y());
+  }
+  for (const QPointF& p : m_triangles->points()) maxT = std::max(maxT, p.y());
+  m_x->setRange(0, maxX * 1.05);
+  m_yPsnr->setRange(std::max(0.0, std::floor(minP / 10) * 10), std::ceil(maxP / 10) * 10 + 1);
+  m_yTriangles->setRange(0, maxT * 1.1);
+}
+
+int StatisticsPanel::pointCount() const { return int(m_psnr->count()); }
+QList<QPointF> StatisticsPanel::psnrPoints() const { return m_psnr->points(); }
+QList<QPointF> StatisticsPanel::trianglePoints() const { return m_triangles->points(); }
+QString StatisticsPanel::text() const { return m_report->text() + "\n" + m_current->text(); }
+
+} // namespace splinewave::ui
