@@ -31,9 +31,10 @@ void LatestJob::submit(Work work, ErrorHandler onError) {
 }
 
 void LatestJob::cancel() {
+  const bool wasBusy = busy();
   m_queued.reset();
   m_cancelledUpTo = m_generation;
-  if (!m_running) emit busyChanged(false);
+  if (wasBusy && !busy()) emit busyChanged(false);
 }
 
 void LatestJob::start(Pending pending) {
@@ -77,11 +78,9 @@ void LatestJob::finished() {
 }
 
 void LatestJob::waitForIdle() {
-  while (busy()) {
-    m_watcher.waitForFinished();
-    QCoreApplication::sendPostedEvents(&m_watcher);
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-  }
+  // Spin the event loop rather than QFuture::waitForFinished, which may run a job that has not
+  // started yet on this (the GUI) thread.
+  while (busy()) QCoreApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 20);
 }
 
 } // namespace splinewave::ui

@@ -11,7 +11,7 @@ QSurfaceFormat studioSurfaceFormat() {
   format.setProfile(QSurfaceFormat::CoreProfile);
   format.setDepthBufferSize(24);
   format.setStencilBufferSize(8);
-  format.setSamples(4);
+  format.setSamples(0);
   return format;
 }
 

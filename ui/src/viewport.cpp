@@ -174,7 +174,8 @@ void Viewport::rebuildSurface() {
     m_pendingSurface = buildTriMeshSurface(*m_mesh, m_frame, low, high, colors);
   } else if (displayRank(*m_grid) == 2) {
     m_mode = DisplayMode::HeightField;
-    m_pendingSurface = buildHeightField(*m_grid, m_exaggeration, 4'000'000, valueRange());
+    m_pendingSurface = buildHeightField(*m_grid, m_exaggeration, displayVertexBudget(), valueRange());
+    m_surfaceStride = m_pendingSurface->stride;
   } else {
     m_mode = DisplayMode::Slice;
     m_pendingSlice = buildSlice(*m_grid, m_sliceIndex);
@@ -514,8 +515,25 @@ void Viewport::prepareReupload() {
   if (!m_pendingLines) rebuildOverlays();
 }
 
+std::size_t Viewport::displayVertexBudget() const {
+  // About one vertex per 4 device pixels: finer detail is not visible, and the software
+  // renderer's cost is in the vertices (a 403 × 344 DEM draws in a third of the time at stride 2).
+  const double ratio = devicePixelRatioF();
+  const double pixels = double(width()) * double(height()) * ratio * ratio;
+  return std::max<std::size_t>(kMinDisplayVertices, std::size_t(pixels / 4.0));
+}
+
 void Viewport::resizeGL(int w, int h) {
   m_camera.setAspect(double(w) / std::max(1, h));
+  if (m_grid && !m_mesh && displayRank(*m_grid) == 2 && !m_pendingSurface) {
+    const std::size_t n = m_grid->dims[0] * m_grid->dims[1];
+    const auto stride = std::max<std::size_t>(
+        1, std::size_t(std::ceil(std::sqrt(double(n) / double(displayVertexBudget())))));
+    if (stride != m_surfaceStride) {
+      rebuildSurface();
+      rebuildOverlays();
+    }
+  }
   // Before the first user interaction, keep the scene fitted to the new shape.
   if (!m_cameraTouched) m_camera.reset();
 }

@@ -71,7 +71,9 @@ public:
   DisplayMode displayMode() const { return m_mode; }
   /// The z index of the slice shown (DisplayMode::Slice only).
   std::size_t sliceIndex() const { return m_sliceIndex; }
-  /// Number of triangles drawn (height field or mesh).
+  /// Number of triangles drawn (height field or mesh). Height fields are drawn with about one
+  /// vertex per 4 device pixels of the viewport (a uniform sample stride, at least 65,536
+  /// vertices): more is invisible and costs the software renderer.
   std::size_t triangleCount() const { return m_triangleCount; }
 
   /// Vertical exaggeration of the height field (1 for slices).
@@ -188,6 +190,8 @@ private:
   void prepareReupload();
   void paintColorBar();
   QMatrix4x4 viewProjection() const;
+  std::size_t displayVertexBudget() const;
+  static constexpr std::size_t kMinDisplayVertices = 65'536;
   std::vector<QVector3D> drape(const std::vector<std::array<double, 2>>& points, bool closed) const;
   std::vector<std::array<double, 2>> ellipseOutline(const EllipseRegion& e) const;
   std::array<std::array<double, 2>, 4> handles(const EllipseRegion& e) const;
@@ -203,6 +207,7 @@ private:
   bool m_exaggerationFixed = false;
   std::size_t m_sliceIndex = 0;
   std::size_t m_triangleCount = 0;
+  std::size_t m_surfaceStride = 1; ///< sample step of the height field drawn
   SampleFrame m_frame;
   std::optional<SurfaceMesh> m_pendingSurface; ///< built, not yet uploaded
   std::optional<SliceImage> m_pendingSlice;
