@@ -47,6 +47,9 @@ private slots:
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QSignalSpy errors(&window, &ui::MainWindow::errorReported);
 
+    ui::Project settings = window.project();
+    settings.reconstruction.epsilon0 = 0.002; // fine enough that every step refines
+    window.setProject(settings);
     ui::EventLoopMonitor monitor;
     QElapsedTimer clock;
     clock.start();
@@ -107,6 +110,17 @@ private slots:
     QVERIFY2(std::abs(psnr.back().y() - window.compressReport().psnrDb) < 1e-6,
              qPrintable(QString("%1 vs %2").arg(psnr.back().y()).arg(window.compressReport().psnrDb)));
     QVERIFY(psnr.back().y() > psnr.front().y() + 10);
+    // The adaptive mesh (the core's progressive refiner) gains triangles with every channel.
+    const QList<QPointF> triangles = window.statisticsPanel()->trianglePoints();
+    QCOMPARE(triangles.size(), channels);
+    QStringList counts;
+    for (const QPointF& p : triangles) counts << QString::number(p.y());
+    record("DEM triangles per channel: " + counts.join(", "));
+    for (int i = 1; i < triangles.size(); ++i)
+      QVERIFY2(triangles[i].y() > triangles[i - 1].y(), qPrintable(counts.join(", ")));
+    QVERIFY(window.reconstructionMesh());
+    QCOMPARE(window.viewport()->displayMode(), ui::Viewport::DisplayMode::Mesh);
+    QCOMPARE(double(window.viewport()->triangleCount()), triangles.back().y());
     QCOMPARE(errors.count(), 0);
     ui::test::writeTestImage(window.grab().toImage(), "studio_stream_dem");
   }

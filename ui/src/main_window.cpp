@@ -10,6 +10,7 @@
 #include "splinewave/ui/panels.hpp"
 #include "splinewave/ui/screenshot.hpp"
 #include "splinewave/ui/stream_player.hpp"
+#include "splinewave/ui/terrain_reconstruction.hpp"
 #include "splinewave/ui/viewport.hpp"
 
 #include <QAction>
@@ -332,6 +333,8 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
   m_project.datasetPath = QFileInfo(path).exists() ? QFileInfo(path).absoluteFilePath() : QString();
   m_datasetIsStream = stream != nullptr;
   m_reconstruction.reset();
+  m_reconstructionMesh.reset();
+  m_terrain.reset();
   m_shownChannels = 0;
   m_plottedChannels = 0;
   m_statisticsPanel->clearPlot();

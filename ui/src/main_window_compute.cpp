@@ -7,6 +7,7 @@
 #include "splinewave/ui/main_window.hpp"
 #include "splinewave/ui/panels.hpp"
 #include "splinewave/ui/stream_player.hpp"
+#include "splinewave/ui/terrain_reconstruction.hpp"
 #include "splinewave/ui/viewport.hpp"
 
 #include <QCoreApplication>
@@ -47,14 +48,15 @@ struct ChannelResult {
   int channels = 0;
   quint64 bytes = 0; ///< bytes of the stream up to the end of this channel
   std::shared_ptr<const grid::Grid> grid;
+  std::shared_ptr<const mesh::TriMesh> mesh; ///< adaptive terrain mesh, null if none
   double psnr = 0;
-  std::size_t triangles = 0;
 };
 
 /// Reconstructs channel counts from + 1 … to from the first \p received bytes of \p stream with a
 /// fresh decoder (the one the player feeds lives on the GUI thread).
 std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& stream, quint64 received,
-                                               int from, int to, const grid::Grid& original) {
+                                               int from, int to, const grid::Grid& original,
+                                               TerrainReconstructor* terrain) {
   stream::StreamDecoder decoder;
   if (!decoder.feed(std::span(stream).first(std::size_t(received))))
     throw Error("stream: " + decoder.status().message + " at byte " + std::to_string(decoder.status().byteOffset));
@@ -68,6 +70,7 @@ std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& 
     auto g = std::make_shared<grid::Grid>(decoder.grid(std::size_t(c)));
     r.psnr = compress::compareGrids(original, *g).psnrDb;
     r.grid = std::move(g);
+    if (terrain) r.mesh = terrain->meshAt(decoder, c);
     out.push_back(std::move(r));
   }
   return out;
@@ -159,7 +162,12 @@ void MainWindow::panelEdited(bool recompress) {
            m_compressionPanel, m_reconstructionPanel, m_implicitPanel, m_streamPanel})
     panel->store(p);
   recompress = recompress && p.compression != m_project.compression;
+  const bool remesh = p.reconstruction != m_project.reconstruction;
   m_project = p;
+  if (remesh && !recompress) {
+    m_terrain.reset();
+    if (m_stream && !m_player->playing()) showChannels(m_shownChannels > 0 ? m_shownChannels : -1);
+  }
   m_player->setBandwidth(m_project.stream.bandwidthKBps);
   markModified();
   applyView();
@@ -171,8 +179,13 @@ void MainWindow::applyView() {
   m_viewport->setOverlayVisibility(v.showConstraints, v.showRegions, v.showIsolines);
   m_viewport->setColorBarVisible(v.colorBar);
   m_viewport->setWireframe(m_viewport->wireframe() || v.wireframe);
-  const auto& shown = v.showReconstruction && m_reconstruction ? m_reconstruction : m_dataset;
-  if (shown && shown != m_viewport->grid()) m_viewport->setGrid(shown, false);
+  const bool reconstruction = v.showReconstruction && m_reconstruction;
+  const auto& shown = reconstruction ? m_reconstruction : m_dataset;
+  const auto mesh = reconstruction ? m_reconstructionMesh : nullptr;
+  if (shown && shown != m_viewport->grid())
+    m_viewport->setGrid(shown, false, mesh);
+  else if (shown && mesh != m_viewport->mesh())
+    m_viewport->setMesh(mesh);
 }
 
 void MainWindow::scheduleCompression() {
@@ -185,20 +198,28 @@ void MainWindow::requestCompression() {
   if (!m_dataset) return;
   const std::shared_ptr<const grid::Grid> grid = m_dataset;
   const compress::CompressSettings settings = compressSettings(m_project);
-  const std::string name = m_currentFile.toStdString();
+  const Project project = m_project;
   statusBar()->showMessage(tr("Compressing…"));
   m_compressJob->submit(
-      [this, grid, settings, name]() -> LatestJob::Apply {
+      [this, grid, settings, project]() -> LatestJob::Apply {
         QElapsedTimer clock;
         clock.start();
         compress::CompressReport report;
         auto bytes = std::make_shared<const std::vector<std::uint8_t>>(compress::compressGrid(*grid, settings, &report));
-        auto decoded = std::make_shared<const grid::Grid>(stream::decodeGrid(*bytes, name + " (compressed)", 0));
         const double ms = double(clock.nsecsElapsed()) / 1e6;
-        return [this, bytes, report, decoded, ms] {
+        stream::StreamDecoder decoder;
+        if (!decoder.feed(*bytes) || !decoder.complete())
+          throw Error("the compressed stream does not decode: " + decoder.finish().message);
+        const int all = int(decoder.channelsDecoded());
+        auto decoded = std::make_shared<const grid::Grid>(decoder.grid(std::size_t(all)));
+        auto terrain = std::make_shared<TerrainReconstructor>(terrainMeshing(project, *grid, decoder.constraints()));
+        std::shared_ptr<const mesh::TriMesh> mesh = terrain->meshAt(decoder, all);
+        return [this, bytes, report, decoded, mesh, ms, project, grid] {
           m_player->pause();
           m_reconstructJob->cancel();
           m_stream = bytes;
+          m_terrain = std::make_shared<TerrainReconstructor>(terrainMeshing(project, *grid));
+          m_reconstructionMesh = mesh;
           m_report = report;
           ++m_compressionCount;
           m_player->setStream(bytes);
@@ -251,6 +272,7 @@ void MainWindow::connectPlayer() {
   connect(m_streamPanel, &StreamPanel::playRequested, this, [this] {
     if (m_player->atEnd() || m_player->bytesReceived() == 0) {
       m_player->reset();
+      m_terrain.reset();
       m_statisticsPanel->clearPlot();
       m_plottedChannels = 0;
     }
@@ -259,6 +281,7 @@ void MainWindow::connectPlayer() {
   connect(m_streamPanel, &StreamPanel::pauseRequested, m_player, &StreamPlayer::pause);
   connect(m_streamPanel, &StreamPanel::stepRequested, this, [this] {
     if (m_player->bytesReceived() == 0) {
+      m_terrain.reset();
       m_statisticsPanel->clearPlot();
       m_plottedChannels = 0;
     }
@@ -266,6 +289,7 @@ void MainWindow::connectPlayer() {
   });
   connect(m_streamPanel, &StreamPanel::resetRequested, this, [this] {
     m_player->reset();
+    m_terrain.reset();
     m_statisticsPanel->clearPlot();
     m_plottedChannels = 0;
   });
@@ -287,15 +311,18 @@ void MainWindow::channelArrived(int channels, quint64 bytes) {
   const auto stream = m_stream;
   const auto original = m_dataset;
   const int from = m_plottedChannels;
+  if (!m_terrain) m_terrain = std::make_shared<TerrainReconstructor>(terrainMeshing(m_project, *m_dataset));
+  const auto terrain = m_terrain;
   m_reconstructJob->submit(
-      [this, stream, original, bytes, from, channels]() -> LatestJob::Apply {
+      [this, stream, original, bytes, from, channels, terrain]() -> LatestJob::Apply {
         auto results = std::make_shared<std::vector<ChannelResult>>(
-            reconstructChannels(*stream, bytes, from, channels, *original));
+            reconstructChannels(*stream, bytes, from, channels, *original, terrain.get()));
         return [this, results, stream] {
           if (stream != m_stream || results->empty()) return; // recompressed meanwhile
           for (const ChannelResult& r : *results) {
             if (r.channels <= m_plottedChannels) continue;
             m_reconstruction = r.grid;
+            m_reconstructionMesh = r.mesh;
             m_shownChannels = r.channels;
             applyView();
             m_statisticsPanel->addPoint(r.bytes, r.psnr, m_viewport->triangleCount());
@@ -316,18 +343,21 @@ void MainWindow::showChannels(int channels) {
   if (!m_stream || !m_dataset) return;
   const auto stream = m_stream;
   const auto original = m_dataset;
+  const TerrainMeshing meshing = terrainMeshing(m_project, *m_dataset);
   m_reconstructJob->submit(
-      [this, stream, original, channels]() -> LatestJob::Apply {
+      [this, stream, original, channels, meshing]() -> LatestJob::Apply {
         stream::StreamDecoder probe;
         probe.feed(*stream);
         const int all = int(probe.channelsDecoded());
         const int c = channels < 0 ? all : std::clamp(channels, 1, all);
+        TerrainReconstructor terrain(meshing);
         auto results = std::make_shared<std::vector<ChannelResult>>(
-            reconstructChannels(*stream, stream->size(), c - 1, c, *original));
+            reconstructChannels(*stream, stream->size(), c - 1, c, *original, &terrain));
         return [this, results, stream] {
           if (stream != m_stream || results->empty()) return;
           const ChannelResult& r = results->back();
           m_reconstruction = r.grid;
+          m_reconstructionMesh = r.mesh;
           m_shownChannels = r.channels;
           applyView();
           m_statisticsPanel->setReconstruction(r.channels, r.psnr, m_viewport->triangleCount());

@@ -94,7 +94,8 @@ void Viewport::createViewActions() {
   m_viewActions.push_back(edges);
 }
 
-void Viewport::setGrid(std::shared_ptr<const grid::Grid> grid, bool resetCamera) {
+void Viewport::setGrid(std::shared_ptr<const grid::Grid> grid, bool resetCamera,
+                       std::shared_ptr<const mesh::TriMesh> mesh) {
   if (!grid) throw InvalidArgument("no grid to show");
   if (grid->dims.empty() || grid->values.size() != grid->size())
     throw InvalidArgument("grid has " + std::to_string(grid->values.size()) +
@@ -106,7 +107,7 @@ void Viewport::setGrid(std::shared_ptr<const grid::Grid> grid, bool resetCamera)
                           " of more than one sample");
   const bool rankChanged = !m_grid || displayRank(*m_grid) != rank;
   m_grid = std::move(grid);
-  m_mesh.reset();
+  m_mesh = std::move(mesh);
   if (resetCamera || rankChanged) m_exaggerationFixed = false;
   if (rank == 2) {
     if (!m_exaggerationFixed) m_exaggeration = defaultExaggeration(*m_grid);

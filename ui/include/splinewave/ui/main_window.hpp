@@ -10,6 +10,7 @@
 /// errorReported signal).
 #include "splinewave/compress/compressor.hpp"
 #include "splinewave/grid/grid.hpp"
+#include "splinewave/mesh/tri_mesh.hpp"
 #include "splinewave/ui/project.hpp"
 
 #include <QMainWindow>
@@ -36,6 +37,7 @@ class ReconstructionPanel;
 class ImplicitPanel;
 class StreamPanel;
 class StatisticsPanel;
+class TerrainReconstructor;
 
 /// Top-level window of splinewave-studio.
 class MainWindow : public QMainWindow {
@@ -97,6 +99,8 @@ public:
   const compress::CompressReport& compressReport() const { return m_report; }
   /// The reconstruction shown (null if none).
   const std::shared_ptr<const grid::Grid>& reconstruction() const { return m_reconstruction; }
+  /// Its adaptive mesh (null for volumes or the "every sample" triangulation).
+  const std::shared_ptr<const mesh::TriMesh>& reconstructionMesh() const { return m_reconstructionMesh; }
   /// Channels of the reconstruction shown.
   int shownChannels() const { return m_shownChannels; }
   /// Shows the reconstruction from the first \p channels channels (−1: all), computed in the
@@ -211,6 +215,8 @@ private:
   bool m_datasetIsStream = false;
   compress::CompressReport m_report;
   std::shared_ptr<const grid::Grid> m_reconstruction;
+  std::shared_ptr<const mesh::TriMesh> m_reconstructionMesh;
+  std::shared_ptr<TerrainReconstructor> m_terrain; ///< meshes the channels of m_stream
   int m_shownChannels = 0;
   int m_plottedChannels = 0;
   int m_compressionCount = 0;

@@ -34,7 +34,7 @@ struct CompressionOptions {
 
 /// Reconstruction panel.
 struct ReconstructionOptions {
-  double epsilon0 = 0.002;              ///< ε0 of eq. (9), a fraction of the value range
+  double epsilon0 = 0.01;               ///< ε0 of eq. (9), a fraction of the value range
   bool progressive = true;              ///< refine per arriving channel (else one-shot)
   QString triangulation = "adaptive";   ///< "adaptive" (quadtree) or "full" (every sample)
   bool operator==(const ReconstructionOptions&) const = default;

@@ -52,7 +52,9 @@ public:
   /// exaggeration was fixed by setVerticalExaggeration since the last reset), displayRank 3 as
   /// its middle z slice; resets the camera if \p resetCamera. Throws splinewave::InvalidArgument
   /// (and keeps the previous scene) for any other rank or a null / inconsistent grid.
-  void setGrid(std::shared_ptr<const grid::Grid> grid, bool resetCamera = true);
+  /// With \p mesh, shows it instead of the grid's own surface (as setMesh).
+  void setGrid(std::shared_ptr<const grid::Grid> grid, bool resetCamera = true,
+               std::shared_ptr<const mesh::TriMesh> mesh = nullptr);
   /// Shows nothing.
   void clearGrid();
   /// The grid shown (for meshes: the grid they were made from, used for picking), or null.

@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Per-channel adaptive terrain meshes for the studio (paper §4.2, eq. 9) via the core's refiner.
+#include "splinewave/ui/terrain_reconstruction.hpp"
+
+#include "splinewave/mesh/quadtree_insertion.hpp"
+#include "splinewave/ui/grid_geometry.hpp"
+#include "splinewave/ui/mesh_geometry.hpp"
+
+#include <cmath>
+
+namespace splinewave::ui {
+
+TerrainMeshing terrainMeshing(const Project& project, const grid::Grid& dataset,
+                              const std::vector<constraint::Polyline>& decoded) {
+  TerrainMeshing m;
+  m.enabled = displayRank(dataset) == 2 && dataset.components.empty() &&
+              project.reconstruction.triangulation == "adaptive";
+  m.progressive = project.reconstruction.progressive;
+  m.epsilon0 = project.reconstruction.epsilon0;
+  const compress::CompressSettings settings = compressSettings(project);
+  m.constraints = settings.constraints;
+  const bool lossless = decoded.size() == m.constraints.size();
+  for (std::size_t i = 0; i < m.constraints.size(); ++i) {
+    constraint::Polyline& p = m.constraints[i];
+    if (lossless && decoded[i].coords == p.coords) {
+      p.values = decoded[i].values;
+      continue;
+    }
+    for (std::size_t v = 0; v < p.vertexCount(); ++v) {
+      const double value = bilinearValue(dataset, p.coords[2 * v], p.coords[2 * v + 1]);
+      p.values[v] = std::isfinite(value) ? value : dataset.valueRange().first;
+    }
+  }
+  return m;
+}
+
+TerrainReconstructor::TerrainReconstructor(TerrainMeshing meshing) : m_meshing(std::move(meshing)) {}
+TerrainReconstructor::~TerrainReconstructor() = default;
+
+std::shared_ptr<const mesh::TriMesh> TerrainReconstructor::meshAt(const stream::StreamDecoder& decoder,
+                                                                  int channels) {
+  if (!m_meshing.enabled || channels < 1) return nullptr;
+  const stream::StreamHeader& h = decoder.header();
+  const double range = h.valueMax - h.valueMin;
+  if (!m_meshing.progressive) {
+    mesh::InsertionSettings s;
+    s.target = mesh::ErrorTarget::RelativeToRange;
+    s.epsilon = m_meshing.epsilon0;
+    s.constraints = m_meshing.constraints;
+    const auto dims = h.activeDims();
+    const mesh::TerrainMesh t =
+        mesh::meshTerrain(decoder.field(std::size_t(channels)), dims[0], dims[1], s, decoder.noDataMask());
+    return std::make_shared<const mesh::TriMesh>(t.mesh);
+  }
+  const int step = channels - 1;
+  if (!m_refiner || m_refiner->step() > step) {
+    mesh::ProgressiveSettings s;
+    s.target = mesh::ErrorTarget::RelativeToRange;
+    s.epsilon0 = m_meshing.epsilon0;
+    s.valueRange = range > 0 ? range : 0.0;
+    s.constraints = m_meshing.constraints;
+    s.noDataMask = decoder.noDataMask();
+    m_refiner = std::make_unique<mesh::ProgressiveRefiner>(decoder.plan(), std::move(s));
+  }
+  const mesh::TerrainMesh& t = m_refiner->refine(decoder.field(std::size_t(channels)), step);
+  return std::make_shared<const mesh::TriMesh>(t.mesh);
+}
+
+} // namespace splinewave::ui
