@@ -6,14 +6,14 @@ in vec3 vViewPosition;
 in vec3 vViewNormal;
 in vec3 vColor;
 
-uniform bool uFlat;        // wireframe pass: one colour, no lighting
-uniform vec3 uFlatColor;
+uniform bool uFlat;        // wireframe pass: the vertex colour darkened, no lighting
+uniform vec3 uFlatColor;   // multiplies the vertex colour
 
 out vec4 fragColor;
 
 void main() {
   if (uFlat) {
-    fragColor = vec4(uFlatColor, 1.0);
+    fragColor = vec4(vColor * uFlatColor, 1.0);
     return;
   }
   vec3 n = normalize(vViewNormal);

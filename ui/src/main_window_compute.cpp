@@ -3,6 +3,7 @@
 // and the undoable polyline / ellipse edits.
 #include "splinewave/error.hpp"
 #include "splinewave/stream/stream_decoder.hpp"
+#include "splinewave/ui/implicit_reconstruction.hpp"
 #include "splinewave/ui/latest_job.hpp"
 #include "splinewave/ui/main_window.hpp"
 #include "splinewave/ui/panels.hpp"
@@ -48,7 +49,8 @@ struct ChannelResult {
   int channels = 0;
   quint64 bytes = 0; ///< bytes of the stream up to the end of this channel
   std::shared_ptr<const grid::Grid> grid;
-  std::shared_ptr<const mesh::TriMesh> mesh; ///< adaptive terrain mesh, null if none
+  std::shared_ptr<const mesh::TriMesh> mesh; ///< adaptive terrain mesh or isosurface, null if none
+  std::vector<mesh::Polyline3> isolines;
   double psnr = 0;
 };
 
@@ -56,7 +58,7 @@ struct ChannelResult {
 /// fresh decoder (the one the player feeds lives on the GUI thread).
 std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& stream, quint64 received,
                                                int from, int to, const grid::Grid& original,
-                                               TerrainReconstructor* terrain) {
+                                               TerrainReconstructor* terrain, const ImplicitOptions& implicit) {
   stream::StreamDecoder decoder;
   if (!decoder.feed(std::span(stream).first(std::size_t(received))))
     throw Error("stream: " + decoder.status().message + " at byte " + std::to_string(decoder.status().byteOffset));
@@ -71,6 +73,11 @@ std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& 
     r.psnr = compress::compareGrids(original, *g).psnrDb;
     r.grid = std::move(g);
     if (terrain) r.mesh = terrain->meshAt(decoder, c);
+    if (c == to) { // isolines / isosurface of the channel count shown
+      ImplicitResult im = reconstructImplicit(implicit, *r.grid, decoder.field(std::size_t(c)), r.mesh.get());
+      r.isolines = std::move(im.isolines);
+      if (im.isosurface) r.mesh = im.isosurface;
+    }
     out.push_back(std::move(r));
   }
   return out;
@@ -162,7 +169,7 @@ void MainWindow::panelEdited(bool recompress) {
            m_compressionPanel, m_reconstructionPanel, m_implicitPanel, m_streamPanel})
     panel->store(p);
   recompress = recompress && p.compression != m_project.compression;
-  const bool remesh = p.reconstruction != m_project.reconstruction;
+  const bool remesh = p.reconstruction != m_project.reconstruction || p.implicit != m_project.implicit;
   m_project = p;
   if (remesh && !recompress) {
     m_terrain.reset();
@@ -182,6 +189,7 @@ void MainWindow::applyView() {
   const bool reconstruction = v.showReconstruction && m_reconstruction;
   const auto& shown = reconstruction ? m_reconstruction : m_dataset;
   const auto mesh = reconstruction ? m_reconstructionMesh : nullptr;
+  m_viewport->setIsolines(reconstruction ? m_isolines : std::vector<mesh::Polyline3>{});
   if (shown && shown != m_viewport->grid())
     m_viewport->setGrid(shown, false, mesh);
   else if (shown && mesh != m_viewport->mesh())
@@ -214,12 +222,16 @@ void MainWindow::requestCompression() {
         auto decoded = std::make_shared<const grid::Grid>(decoder.grid(std::size_t(all)));
         auto terrain = std::make_shared<TerrainReconstructor>(terrainMeshing(project, *grid, decoder.constraints()));
         std::shared_ptr<const mesh::TriMesh> mesh = terrain->meshAt(decoder, all);
-        return [this, bytes, report, decoded, mesh, ms, project, grid] {
+        ImplicitResult implicit = reconstructImplicit(project.implicit, *decoded, decoder.field(std::size_t(all)), mesh.get());
+        if (implicit.isosurface) mesh = implicit.isosurface;
+        auto isolines = std::make_shared<std::vector<mesh::Polyline3>>(std::move(implicit.isolines));
+        return [this, bytes, report, decoded, mesh, ms, project, grid, isolines] {
           m_player->pause();
           m_reconstructJob->cancel();
           m_stream = bytes;
           m_terrain = std::make_shared<TerrainReconstructor>(terrainMeshing(project, *grid));
           m_reconstructionMesh = mesh;
+          m_isolines = *isolines;
           m_report = report;
           ++m_compressionCount;
           m_player->setStream(bytes);
@@ -313,16 +325,18 @@ void MainWindow::channelArrived(int channels, quint64 bytes) {
   const int from = m_plottedChannels;
   if (!m_terrain) m_terrain = std::make_shared<TerrainReconstructor>(terrainMeshing(m_project, *m_dataset));
   const auto terrain = m_terrain;
+  const ImplicitOptions implicit = m_project.implicit;
   m_reconstructJob->submit(
-      [this, stream, original, bytes, from, channels, terrain]() -> LatestJob::Apply {
+      [this, stream, original, bytes, from, channels, terrain, implicit]() -> LatestJob::Apply {
         auto results = std::make_shared<std::vector<ChannelResult>>(
-            reconstructChannels(*stream, bytes, from, channels, *original, terrain.get()));
+            reconstructChannels(*stream, bytes, from, channels, *original, terrain.get(), implicit));
         return [this, results, stream] {
           if (stream != m_stream || results->empty()) return; // recompressed meanwhile
           for (const ChannelResult& r : *results) {
             if (r.channels <= m_plottedChannels) continue;
             m_reconstruction = r.grid;
             m_reconstructionMesh = r.mesh;
+            if (r.channels == results->back().channels) m_isolines = r.isolines;
             m_shownChannels = r.channels;
             applyView();
             m_statisticsPanel->addPoint(r.bytes, r.psnr, m_viewport->triangleCount());
@@ -344,20 +358,22 @@ void MainWindow::showChannels(int channels) {
   const auto stream = m_stream;
   const auto original = m_dataset;
   const TerrainMeshing meshing = terrainMeshing(m_project, *m_dataset);
+  const ImplicitOptions implicit = m_project.implicit;
   m_reconstructJob->submit(
-      [this, stream, original, channels, meshing]() -> LatestJob::Apply {
+      [this, stream, original, channels, meshing, implicit]() -> LatestJob::Apply {
         stream::StreamDecoder probe;
         probe.feed(*stream);
         const int all = int(probe.channelsDecoded());
         const int c = channels < 0 ? all : std::clamp(channels, 1, all);
         TerrainReconstructor terrain(meshing);
         auto results = std::make_shared<std::vector<ChannelResult>>(
-            reconstructChannels(*stream, stream->size(), c - 1, c, *original, &terrain));
+            reconstructChannels(*stream, stream->size(), c - 1, c, *original, &terrain, implicit));
         return [this, results, stream] {
           if (stream != m_stream || results->empty()) return;
           const ChannelResult& r = results->back();
           m_reconstruction = r.grid;
           m_reconstructionMesh = r.mesh;
+          m_isolines = r.isolines;
           m_shownChannels = r.channels;
           applyView();
           m_statisticsPanel->setReconstruction(r.channels, r.psnr, m_viewport->triangleCount());

@@ -215,7 +215,7 @@ void SceneRenderer::render(const Camera& camera, const QSize& pixelSize) {
           QOpenGLContext::currentContext()->getProcAddress("glPolygonMode"));
       if (polygonMode) {
         m_surfaceProgram->setUniformValue("uFlat", true);
-        m_surfaceProgram->setUniformValue("uFlatColor", QVector3D(0.08f, 0.08f, 0.1f));
+        m_surfaceProgram->setUniformValue("uFlatColor", QVector3D(0.4f, 0.4f, 0.4f));
         polygonMode(GL_FRONT_AND_BACK, GL_LINE);
         f.glDrawElements(GL_TRIANGLES, m_surfaceIndexCount, GL_UNSIGNED_INT, nullptr);
         polygonMode(GL_FRONT_AND_BACK, GL_FILL);

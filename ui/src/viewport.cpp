@@ -28,7 +28,7 @@ const QVector3D kConstraintColor(0.95f, 0.2f, 0.85f);
 const QVector3D kSelectedColor(1.0f, 0.95f, 0.2f);
 const QVector3D kDraftColor(0.2f, 0.95f, 1.0f);
 const QVector3D kRegionColor(1.0f, 0.55f, 0.1f);
-const QVector3D kIsolineColor(0.1f, 0.1f, 0.12f);
+const QVector3D kIsolineColor(1.0f, 1.0f, 1.0f);
 
 double pixelDistance(const QPointF& a, const QPointF& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
 
@@ -123,6 +123,7 @@ void Viewport::setGrid(std::shared_ptr<const grid::Grid> grid, bool resetCamera,
     m_camera.reset();
     m_cameraTouched = false;
   }
+  fitUntouchedCamera();
   rebuildOverlays();
   emit sceneChanged();
   update();
@@ -145,6 +146,7 @@ void Viewport::setMesh(std::shared_ptr<const mesh::TriMesh> mesh) {
   if (mesh && !m_grid) throw InvalidArgument("a mesh needs the grid it was made from");
   m_mesh = std::move(mesh);
   rebuildSurface();
+  fitUntouchedCamera();
   emit sceneChanged();
   update();
 }
@@ -171,7 +173,10 @@ void Viewport::rebuildSurface() {
   m_frame = SampleFrame::of(*m_grid, m_exaggeration, low);
   if (m_mesh) {
     m_mode = DisplayMode::Mesh;
-    const ColorMap colors = m_frame.heightField ? ColorMap::terrain() : ColorMap::greyscale();
+    // Terrain: hypsometric tints by height; isosurfaces (one value): a bone white.
+    const ColorMap colors = m_frame.heightField
+                                ? ColorMap::terrain()
+                                : ColorMap({{0.0, QVector3D(0.86f, 0.8f, 0.7f)}, {1.0, QVector3D(0.86f, 0.8f, 0.7f)}});
     m_pendingSurface = buildTriMeshSurface(*m_mesh, m_frame, low, high, colors);
   } else if (displayRank(*m_grid) == 2) {
     m_mode = DisplayMode::HeightField;
@@ -189,6 +194,15 @@ void Viewport::rebuildSurface() {
   }
   m_triangleCount = m_pendingSurface->indices.size() / 3;
   m_camera.setSceneBounds(m_pendingSurface->boundsMin, m_pendingSurface->boundsMax);
+}
+
+void Viewport::fitUntouchedCamera() {
+  // A volume's slice is seen from the top, its isosurface from the oblique home view; until the
+  // user moves the camera, it follows what is shown.
+  const StandardView home = m_mode == DisplayMode::Slice ? StandardView::Top : StandardView::Oblique;
+  if (m_cameraTouched || !m_grid) return;
+  m_camera.setHomeView(home);
+  m_camera.reset();
 }
 
 void Viewport::setVerticalExaggeration(double factor) {

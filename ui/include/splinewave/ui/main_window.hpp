@@ -99,8 +99,10 @@ public:
   const compress::CompressReport& compressReport() const { return m_report; }
   /// The reconstruction shown (null if none).
   const std::shared_ptr<const grid::Grid>& reconstruction() const { return m_reconstruction; }
-  /// Its adaptive mesh (null for volumes or the "every sample" triangulation).
+  /// Its adaptive mesh (2-D; null for the "every sample" triangulation) or isosurface (3-D).
   const std::shared_ptr<const mesh::TriMesh>& reconstructionMesh() const { return m_reconstructionMesh; }
+  /// The isolines drawn on it.
+  const std::vector<mesh::Polyline3>& isolines() const { return m_isolines; }
   /// Channels of the reconstruction shown.
   int shownChannels() const { return m_shownChannels; }
   /// Shows the reconstruction from the first \p channels channels (−1: all), computed in the
@@ -216,6 +218,7 @@ private:
   compress::CompressReport m_report;
   std::shared_ptr<const grid::Grid> m_reconstruction;
   std::shared_ptr<const mesh::TriMesh> m_reconstructionMesh;
+  std::vector<mesh::Polyline3> m_isolines;
   std::shared_ptr<TerrainReconstructor> m_terrain; ///< meshes the channels of m_stream
   int m_shownChannels = 0;
   int m_plottedChannels = 0;

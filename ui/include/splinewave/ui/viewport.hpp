@@ -187,6 +187,7 @@ private:
 
   void createViewActions();
   void rebuildSurface();
+  void fitUntouchedCamera();
   void rebuildOverlays();
   void releaseGl();
   void prepareReupload();

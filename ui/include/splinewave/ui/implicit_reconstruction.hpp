@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#pragma once
+/// \file
+/// The studio's bridge to the core's implicit reconstructions (paper §5): isolines on the
+/// terrain mesh (implicit::extractIsolines) and the isosurface of a volume
+/// (implicit::gridIsosurface), with the Implicit panel's isovalues and method. Worker thread.
+#include "splinewave/grid/grid.hpp"
+#include "splinewave/implicit/method.hpp"
+#include "splinewave/mesh/tri_mesh.hpp"
+#include "splinewave/ui/project.hpp"
+#include "splinewave/wavelet/bspline_field.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace splinewave::ui {
+
+/// What the implicit reconstruction of one decoded function gives.
+struct ImplicitResult {
+  std::vector<mesh::Polyline3> isolines;            ///< 2-D: f = τ for every isovalue
+  std::shared_ptr<const mesh::TriMesh> isosurface;  ///< 3-D: f = τ of the first isovalue
+};
+
+/// "bspline", "linear", "marching_cubes" → the core's method.
+implicit::Method implicitMethod(const QString& name);
+
+/// Isolines (2-D, on \p terrain, or on the full-lattice mesh of \p decoded when null) or the
+/// isosurface (3-D) of \p field (the decoded function; \p decoded its samples) for \p options.
+/// Empty when there are no isovalues. Throws what the core throws.
+ImplicitResult reconstructImplicit(const ImplicitOptions& options, const grid::Grid& decoded,
+                                   const wavelet::BSplineField& field, const mesh::TriMesh* terrain);
+
+} // namespace splinewave::ui

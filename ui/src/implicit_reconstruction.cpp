@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Isolines and isosurfaces for the studio (paper §5.1, §5.2) via the core's implicit module.
+#include "splinewave/ui/implicit_reconstruction.hpp"
+
+#include "splinewave/implicit/grid_isosurface.hpp"
+#include "splinewave/implicit/indexed_surface.hpp"
+#include "splinewave/implicit/isolines.hpp"
+#include "splinewave/mesh/uniform_grid_mesh.hpp"
+#include "splinewave/ui/grid_geometry.hpp"
+
+namespace splinewave::ui {
+
+implicit::Method implicitMethod(const QString& name) {
+  if (name == "linear") return implicit::Method::Linear;
+  if (name == "marching_cubes") return implicit::Method::MarchingCubes;
+  return implicit::Method::BSpline;
+}
+
+ImplicitResult reconstructImplicit(const ImplicitOptions& options, const grid::Grid& decoded,
+                                   const wavelet::BSplineField& field, const mesh::TriMesh* terrain) {
+  ImplicitResult out;
+  if (options.isovalues.empty()) return out;
+  const implicit::Method method = implicitMethod(options.method);
+  const std::size_t rank = displayRank(decoded);
+  if (rank == 2 && decoded.components.empty()) {
+    mesh::TriMesh full;
+    if (!terrain) {
+      full = mesh::uniformGridTriMesh({decoded.dims[0], decoded.dims[1]}, decoded.values);
+      terrain = &full;
+    }
+    out.isolines = implicit::extractIsolines(*terrain, &field, options.isovalues, method);
+  } else if (rank == 3 && decoded.components.empty()) {
+    const std::vector<std::size_t> dims(decoded.dims.begin(), decoded.dims.begin() + 3);
+    const grid::NdArray values = implicit::latticeValues(field, dims);
+    const double tau = options.isovalues.front();
+    const implicit::IndexedSurface s = implicit::gridIsosurface(values, &field, tau, method);
+    out.isosurface = std::make_shared<const mesh::TriMesh>(implicit::toTriMesh(s, tau));
+  }
+  return out;
+}
+
+} // namespace splinewave::ui
