@@ -31,6 +31,20 @@ else
   fail "screenshot: exit code $?"
 fi
 
+# A project: opens it, compresses, meshes and renders the reconstruction from 3 channels.
+project=$data/projects/terrain_constraint_ellipse.swproj
+png=$out/studio_cli_project.png
+rm -f "$png"
+if "$studio" "$project" --screenshot "$png" --size 320x200 --channels 3; then
+  [[ -s $png ]] && echo "ok: project screenshot" || fail "project screenshot: no file"
+else
+  fail "project screenshot: exit code $?"
+fi
+head -c 300 "$project" > "$out/truncated.swproj"
+expect_error truncated-project 1 "truncated\.swproj.*not a valid project file" "$out/truncated.swproj" --screenshot "$out/x.png"
+sed 's/"version": 1/"version": 7/' "$project" > "$out/newer.swproj"
+expect_error newer-project 1 "newer Splinewave Studio" "$out/newer.swproj" --screenshot "$out/x.png"
+
 expect_error missing-file 1 "no-such-file\.tif" "$out/no-such-file.tif" --screenshot "$out/x.png"
 expect_error bad-size 2 "--size" "$dem" --screenshot "$out/x.png" --size 12by34
 expect_error unwritable-output 1 "does not exist" "$dem" --screenshot /nonexistent-dir/x.png
