@@ -166,6 +166,29 @@ private slots:
     QCOMPARE(qsizetype(window.compressedStream()->size()), bytes.size());
     const grid::Grid back = io::readGrid(tif.toStdString());
     QCOMPARE(back.dims, window.dataset()->dims);
+    // The adaptive mesh and the isolines, through the core's OBJ / VTU writers.
+    ui::Project p = window.project();
+    p.implicit.isovalues = {500, 700};
+    window.setProject(p);
+    window.waitForIdle();
+    QVERIFY(!window.isolines().empty());
+    const QString obj = QDir(SPLINEWAVE_TEST_OUTPUT_DIR).filePath("exported_mesh.obj");
+    const QString vtu = QDir(SPLINEWAVE_TEST_OUTPUT_DIR).filePath("exported_mesh.vtu");
+    const QString iso = QDir(SPLINEWAVE_TEST_OUTPUT_DIR).filePath("exported_isolines.obj");
+    window.exportMesh(obj);
+    window.exportMesh(vtu);
+    window.exportIsolines(iso);
+    auto countLines = [](const QString& path, const QByteArray& prefix) {
+      QFile f(path);
+      int n = 0;
+      if (f.open(QIODevice::ReadOnly))
+        while (!f.atEnd()) n += f.readLine().startsWith(prefix) ? 1 : 0;
+      return n;
+    };
+    QCOMPARE(countLines(obj, "f "), int(window.reconstructionMesh()->n_faces()));
+    QCOMPARE(countLines(iso, "f "), 0);
+    QVERIFY(countLines(iso, "l ") >= int(window.isolines().size()));
+    QVERIFY(QFileInfo(vtu).size() > 1000);
     // The exported .swv opens as a dataset of its own and plays.
     ui::MainWindow other;
     other.setErrorDialogsEnabled(false);

@@ -4,6 +4,9 @@
 
 #include "splinewave/error.hpp"
 #include "splinewave/io/grid_io.hpp"
+#include "splinewave/mesh/obj_writer.hpp"
+#include "splinewave/mesh/vtu_writer.hpp"
+#include "splinewave/mesh/world_transform.hpp"
 #include "splinewave/stream/stream_decoder.hpp"
 #include "splinewave/ui/grid_geometry.hpp"
 #include "splinewave/ui/latest_job.hpp"
@@ -199,6 +202,21 @@ void MainWindow::createMenus() {
       reportError(tr("Export Failed"), QString::fromStdString(e.what()));
     }
   });
+  auto exportTo = [this](const QString& title, const QString& filter, auto write) {
+    const QString path = QFileDialog::getSaveFileName(this, title, {}, filter);
+    if (path.isEmpty()) return;
+    try {
+      write(path);
+    } catch (const std::exception& e) {
+      reportError(tr("Export Failed"), QString::fromStdString(e.what()));
+    }
+  };
+  exportMenu->addAction(tr("&Mesh (OBJ, VTU)…"), this, [this, exportTo] {
+    exportTo(tr("Export Mesh"), tr("Meshes (*.obj *.vtu)"), [this](const QString& p) { exportMesh(p); });
+  });
+  exportMenu->addAction(tr("&Isolines (OBJ)…"), this, [this, exportTo] {
+    exportTo(tr("Export Isolines"), tr("OBJ (*.obj)"), [this](const QString& p) { exportIsolines(p); });
+  });
   QAction* shot = exportMenu->addAction(tr("Viewport &Image (PNG)…"), this, &MainWindow::saveScreenshotDialog);
   shot->setShortcut(QKeySequence(Qt::Key_F12));
   addAction(shot); // F12 works wherever the focus is
@@ -365,6 +383,7 @@ void MainWindow::setProject(const Project& project) {
   const bool recompress = project.compression != m_project.compression ||
                           project.constraints != m_project.constraints ||
                           project.regions != m_project.regions;
+  const bool remesh = project.reconstruction != m_project.reconstruction || project.implicit != m_project.implicit;
   const QString dataset = m_project.datasetPath;
   m_project = project;
   m_project.datasetPath = dataset;
@@ -380,7 +399,10 @@ void MainWindow::setProject(const Project& project) {
   applyView();
   markModified();
   emit projectChanged(m_projectPath);
-  if (recompress) scheduleCompression();
+  if (recompress)
+    scheduleCompression();
+  else if (remesh)
+    reconstructAgain();
 }
 
 void MainWindow::loadProject(const QString& path) {
@@ -534,6 +556,24 @@ void MainWindow::exportStream(const QString& path) const {
 void MainWindow::exportReconstruction(const QString& path) const {
   if (!m_reconstruction) throw FileError(path.toStdString(), "no reconstruction to export");
   io::writeGrid(*m_reconstruction, path.toStdString());
+}
+
+void MainWindow::exportMesh(const QString& path) const {
+  if (!m_dataset) throw FileError(path.toStdString(), "no dataset");
+  const mesh::WorldTransform transform = mesh::WorldTransform::forGrid(*m_dataset);
+  if (path.endsWith(".vtu", Qt::CaseInsensitive)) {
+    mesh::VtuContent content;
+    content.triangles = m_reconstructionMesh.get();
+    content.lines = m_isolines;
+    mesh::writeVtu(path.toStdString(), content, transform);
+  } else {
+    mesh::writeObj(path.toStdString(), m_reconstructionMesh.get(), m_isolines, transform);
+  }
+}
+
+void MainWindow::exportIsolines(const QString& path) const {
+  if (!m_dataset) throw FileError(path.toStdString(), "no dataset");
+  mesh::writeObj(path.toStdString(), nullptr, m_isolines, mesh::WorldTransform::forGrid(*m_dataset));
 }
 
 void MainWindow::saveScreenshotDialog() {

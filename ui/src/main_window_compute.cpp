@@ -171,10 +171,7 @@ void MainWindow::panelEdited(bool recompress) {
   recompress = recompress && p.compression != m_project.compression;
   const bool remesh = p.reconstruction != m_project.reconstruction || p.implicit != m_project.implicit;
   m_project = p;
-  if (remesh && !recompress) {
-    m_terrain.reset();
-    if (m_stream && !m_player->playing()) showChannels(m_shownChannels > 0 ? m_shownChannels : -1);
-  }
+  if (remesh && !recompress) reconstructAgain();
   m_player->setBandwidth(m_project.stream.bandwidthKBps);
   markModified();
   applyView();
@@ -351,6 +348,11 @@ void MainWindow::channelArrived(int channels, quint64 bytes) {
         statusBar()->showMessage(tr("Reconstruction failed: %1").arg(message), 15000);
         emit errorReported(tr("Reconstruction failed: %1").arg(message));
       });
+}
+
+void MainWindow::reconstructAgain() {
+  m_terrain.reset();
+  if (m_stream && !m_player->playing()) showChannels(m_shownChannels > 0 ? m_shownChannels : -1);
 }
 
 void MainWindow::showChannels(int channels) {

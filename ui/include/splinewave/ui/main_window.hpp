@@ -138,6 +138,12 @@ public:
   void exportStream(const QString& path) const;
   /// Writes the reconstruction shown to \p path (GeoTIFF, NIfTI, … by extension; io::writeGrid).
   void exportReconstruction(const QString& path) const;
+  /// Writes the mesh shown (adaptive terrain mesh or isosurface) with the isolines, in world
+  /// coordinates, to \p path: `.vtu` (mesh::writeVtu), anything else OBJ (mesh::writeObj).
+  /// Throws FileError / InvalidArgument (nothing to write).
+  void exportMesh(const QString& path) const;
+  /// Writes the isolines as OBJ `l` polylines (mesh::writeObj). Throws like exportMesh.
+  void exportIsolines(const QString& path) const;
 
 public slots:
   /// Asks for a grid, stream or project and opens it.
@@ -182,6 +188,8 @@ private:
   void panelEdited(bool recompress);
   void applyView();
   void scheduleCompression();
+  /// Meshes and contours the channels shown again (reconstruction or implicit settings changed).
+  void reconstructAgain();
   void applyGeometry(const std::vector<ConstraintPath>& constraints,
                      const std::vector<EllipseRegion>& regions);
   void pushGeometry(const QString& text, std::vector<ConstraintPath> constraints,
