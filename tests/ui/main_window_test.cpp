@@ -4,6 +4,7 @@
 #include "splinewave/ui/main_window.hpp"
 
 #include "splinewave/error.hpp"
+#include "splinewave/ui/screenshot.hpp"
 #include "splinewave/ui/surface_format.hpp"
 #include "splinewave/ui/viewport.hpp"
 #include "test_support.hpp"
@@ -63,6 +64,23 @@ private slots:
     QVERIFY2(status.contains("dims 5 × 4"), qPrintable(status));
     QVERIFY2(status.contains("values -3.5 … 15.5"), qPrintable(status));
     QVERIFY2(status.contains("exaggeration"), qPrintable(status));
+  }
+
+  void parametricSurfaceOpensAsAMeshWithEdges() {
+    const QString dem = ui::test::sampleDem();
+    if (dem.isEmpty()) QSKIP("sample data not found");
+    const QString goblet = QFileInfo(dem).dir().filePath("../parametric/goblet.json");
+    ui::MainWindow window;
+    window.setErrorDialogsEnabled(false);
+    QVERIFY(window.openFile(goblet));
+    QCOMPARE(window.viewport()->displayMode(), ui::Viewport::DisplayMode::Mesh);
+    QVERIFY(window.viewport()->wireframe());
+    const std::size_t triangles = window.viewport()->triangleCount();
+    QVERIFY2(triangles > 100 && triangles < 2 * 99 * 99, qPrintable(QString::number(triangles))); // adaptive
+    QVERIFY(!window.isBusy()); // not compressed
+    const QImage image = ui::renderScreenshot(window, QSize(400, 300));
+    ui::test::writeTestImage(image, "main_window_goblet");
+    QVERIFY(ui::test::distinctColors(image) > 50);
   }
 
   void sampleDemOpens() {

@@ -7,6 +7,7 @@
 #include "splinewave/mesh/obj_writer.hpp"
 #include "splinewave/mesh/vtu_writer.hpp"
 #include "splinewave/mesh/world_transform.hpp"
+#include "splinewave/parametric/surface_insertion.hpp"
 #include "splinewave/stream/stream_decoder.hpp"
 #include "splinewave/ui/grid_geometry.hpp"
 #include "splinewave/ui/latest_job.hpp"
@@ -61,6 +62,10 @@ constexpr int kMaxRecent = 8;
 
 bool isProjectFile(const QString& path) { return path.endsWith(".swproj", Qt::CaseInsensitive); }
 bool isStreamFile(const QString& path) { return path.endsWith(".swv", Qt::CaseInsensitive); }
+
+bool isParametricSurface(const grid::Grid& g) {
+  return g.dims.size() == 3 && g.dims[2] == 3 && g.components == std::vector<std::string>{"x", "y", "z"};
+}
 
 /// Reads a grid, or a .swv stream (then \p stream holds its bytes and the grid is its full
 /// decode). Throws FileError naming \p path.
@@ -340,7 +345,16 @@ void MainWindow::setGrid(std::shared_ptr<const grid::Grid> grid, const QString& 
 
 void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QString& path,
                             std::shared_ptr<const std::vector<std::uint8_t>> stream) {
-  m_viewport->setGrid(grid); // throws before changing anything
+  // A parametric surface (dims {nu, nv, 3}, components x, y, z; paper §4.3, Fig. 17) is shown as
+  // the core's adaptive surface mesh with its wireframe; it is not compressed here.
+  std::shared_ptr<const mesh::TriMesh> surface;
+  if (isParametricSurface(*grid)) {
+    parametric::SurfaceInsertionSettings settings;
+    settings.epsilon0 = m_project.reconstruction.epsilon0;
+    surface = std::make_shared<const mesh::TriMesh>(parametric::insertSurfacePoints(*grid, settings).mesh);
+  }
+  m_viewport->setGrid(grid, true, surface); // throws before changing anything
+  if (surface) m_viewport->setWireframe(true);
   m_compressJob->cancel();
   m_reconstructJob->cancel();
   m_player->pause();
@@ -363,11 +377,12 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
     m_reconstruction = m_dataset;
     m_shownChannels = int(m_player->channelCount());
   }
-  applyView();
+  m_parametric = surface != nullptr;
+  if (!m_parametric) applyView();
   updateTitle();
   updateStatus();
   emit fileOpened(path);
-  if (!stream) scheduleCompression();
+  if (!stream && !m_parametric) scheduleCompression();
 }
 
 // ---- projects -----------------------------------------------------------------------------

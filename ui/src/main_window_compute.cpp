@@ -180,6 +180,7 @@ void MainWindow::panelEdited(bool recompress) {
 
 void MainWindow::applyView() {
   const ViewOptions& v = m_project.view;
+  if (m_parametric) return; // the surface mesh stays
   m_viewport->setOverlayVisibility(v.showConstraints, v.showRegions, v.showIsolines);
   m_viewport->setColorBarVisible(v.colorBar);
   m_viewport->setWireframe(m_viewport->wireframe() || v.wireframe);
@@ -194,13 +195,13 @@ void MainWindow::applyView() {
 }
 
 void MainWindow::scheduleCompression() {
-  if (!m_dataset || !m_autoCompress) return;
+  if (!m_dataset || !m_autoCompress || m_parametric) return;
   m_compressDelay->start();
 }
 
 void MainWindow::requestCompression() {
   m_compressDelay->stop();
-  if (!m_dataset) return;
+  if (!m_dataset || m_parametric) return;
   const std::shared_ptr<const grid::Grid> grid = m_dataset;
   const compress::CompressSettings settings = compressSettings(m_project);
   const Project project = m_project;

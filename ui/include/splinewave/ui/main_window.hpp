@@ -223,6 +223,7 @@ private:
   std::shared_ptr<const grid::Grid> m_dataset;
   std::shared_ptr<const std::vector<std::uint8_t>> m_stream;
   bool m_datasetIsStream = false;
+  bool m_parametric = false; ///< the dataset is a parametric surface (shown, not compressed)
   compress::CompressReport m_report;
   std::shared_ptr<const grid::Grid> m_reconstruction;
   std::shared_ptr<const mesh::TriMesh> m_reconstructionMesh;
