@@ -5,6 +5,7 @@
 #include "splinewave/stream/stream_decoder.hpp"
 #include "splinewave/ui/implicit_reconstruction.hpp"
 #include "splinewave/ui/latest_job.hpp"
+#include "splinewave/ui/mesh_geometry.hpp"
 #include "splinewave/ui/main_window.hpp"
 #include "splinewave/ui/panels.hpp"
 #include "splinewave/ui/stream_player.hpp"
@@ -42,6 +43,23 @@ private:
   std::vector<EllipseRegion> m_afterR;
 };
 
+/// Where the viewport will draw: frame and value range at the time a job is submitted.
+struct DrawTarget {
+  SampleFrame frame;
+  std::pair<double, double> range;
+  /// The viewport geometry of \p m (null for null).
+  std::shared_ptr<const PreparedSurface> prepare(const std::shared_ptr<const mesh::TriMesh>& m) const {
+    if (!m) return nullptr;
+    auto p = std::make_shared<PreparedSurface>();
+    p->source = m.get();
+    p->frame = frame;
+    p->low = range.first;
+    p->high = range.second;
+    p->surface = buildDisplaySurface(*m, frame, range.first, range.second);
+    return p;
+  }
+};
+
 namespace {
 
 /// One reconstructed channel count: its grid and error against the dataset.
@@ -50,6 +68,7 @@ struct ChannelResult {
   quint64 bytes = 0; ///< bytes of the stream up to the end of this channel
   std::shared_ptr<const grid::Grid> grid;
   std::shared_ptr<const mesh::TriMesh> mesh; ///< adaptive terrain mesh or isosurface, null if none
+  std::shared_ptr<const PreparedSurface> prepared; ///< mesh's viewport geometry, built here
   std::vector<mesh::Polyline3> isolines;
   double psnr = 0;
 };
@@ -58,7 +77,8 @@ struct ChannelResult {
 /// fresh decoder (the one the player feeds lives on the GUI thread).
 std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& stream, quint64 received,
                                                int from, int to, const grid::Grid& original,
-                                               TerrainReconstructor* terrain, const ImplicitOptions& implicit) {
+                                               TerrainReconstructor* terrain, const ImplicitOptions& implicit,
+                                               const DrawTarget& target) {
   stream::StreamDecoder decoder;
   if (!decoder.feed(std::span(stream).first(std::size_t(received))))
     throw Error("stream: " + decoder.status().message + " at byte " + std::to_string(decoder.status().byteOffset));
@@ -77,6 +97,7 @@ std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& 
       ImplicitResult im = reconstructImplicit(implicit, *r.grid, decoder.field(std::size_t(c)), r.mesh.get());
       r.isolines = std::move(im.isolines);
       if (im.isosurface) r.mesh = im.isosurface;
+      r.prepared = target.prepare(r.mesh);
     }
     out.push_back(std::move(r));
   }
@@ -187,11 +208,16 @@ void MainWindow::applyView() {
   const bool reconstruction = v.showReconstruction && m_reconstruction;
   const auto& shown = reconstruction ? m_reconstruction : m_dataset;
   const auto mesh = reconstruction ? m_reconstructionMesh : nullptr;
+  const auto prepared = reconstruction ? m_reconstructionSurface : nullptr;
   m_viewport->setIsolines(reconstruction ? m_isolines : std::vector<mesh::Polyline3>{});
   if (shown && shown != m_viewport->grid())
-    m_viewport->setGrid(shown, false, mesh);
+    m_viewport->setGrid(shown, false, mesh, prepared);
   else if (shown && mesh != m_viewport->mesh())
-    m_viewport->setMesh(mesh);
+    m_viewport->setMesh(mesh, prepared);
+}
+
+DrawTarget MainWindow::drawTarget() const {
+  return DrawTarget{m_viewport->frameFor(*m_dataset), m_viewport->valueRange()};
 }
 
 void MainWindow::scheduleCompression() {
@@ -207,7 +233,7 @@ void MainWindow::requestCompression() {
   const Project project = m_project;
   statusBar()->showMessage(tr("Compressing…"));
   m_compressJob->submit(
-      [this, grid, settings, project]() -> LatestJob::Apply {
+      [this, grid, settings, project, target = drawTarget()]() -> LatestJob::Apply {
         QElapsedTimer clock;
         clock.start();
         compress::CompressReport report;
@@ -223,12 +249,14 @@ void MainWindow::requestCompression() {
         ImplicitResult implicit = reconstructImplicit(project.implicit, *decoded, decoder.field(std::size_t(all)), mesh.get());
         if (implicit.isosurface) mesh = implicit.isosurface;
         auto isolines = std::make_shared<std::vector<mesh::Polyline3>>(std::move(implicit.isolines));
-        return [this, bytes, report, decoded, mesh, ms, project, grid, isolines] {
+        auto prepared = target.prepare(mesh);
+        return [this, bytes, report, decoded, mesh, ms, project, grid, isolines, prepared] {
           m_player->pause();
           m_reconstructJob->cancel();
           m_stream = bytes;
           m_terrain = std::make_shared<TerrainReconstructor>(terrainMeshing(project, *grid));
           m_reconstructionMesh = mesh;
+          m_reconstructionSurface = prepared;
           m_isolines = *isolines;
           m_report = report;
           ++m_compressionCount;
@@ -325,15 +353,16 @@ void MainWindow::channelArrived(int channels, quint64 bytes) {
   const auto terrain = m_terrain;
   const ImplicitOptions implicit = m_project.implicit;
   m_reconstructJob->submit(
-      [this, stream, original, bytes, from, channels, terrain, implicit]() -> LatestJob::Apply {
+      [this, stream, original, bytes, from, channels, terrain, implicit, target = drawTarget()]() -> LatestJob::Apply {
         auto results = std::make_shared<std::vector<ChannelResult>>(
-            reconstructChannels(*stream, bytes, from, channels, *original, terrain.get(), implicit));
+            reconstructChannels(*stream, bytes, from, channels, *original, terrain.get(), implicit, target));
         return [this, results, stream] {
           if (stream != m_stream || results->empty()) return; // recompressed meanwhile
           for (const ChannelResult& r : *results) {
             if (r.channels <= m_plottedChannels) continue;
             m_reconstruction = r.grid;
             m_reconstructionMesh = r.mesh;
+            m_reconstructionSurface = r.prepared;
             if (r.channels == results->back().channels) m_isolines = r.isolines;
             m_shownChannels = r.channels;
             applyView();
@@ -363,19 +392,20 @@ void MainWindow::showChannels(int channels) {
   const TerrainMeshing meshing = terrainMeshing(m_project, *m_dataset);
   const ImplicitOptions implicit = m_project.implicit;
   m_reconstructJob->submit(
-      [this, stream, original, channels, meshing, implicit]() -> LatestJob::Apply {
+      [this, stream, original, channels, meshing, implicit, target = drawTarget()]() -> LatestJob::Apply {
         stream::StreamDecoder probe;
         probe.feed(*stream);
         const int all = int(probe.channelsDecoded());
         const int c = channels < 0 ? all : std::clamp(channels, 1, all);
         TerrainReconstructor terrain(meshing);
         auto results = std::make_shared<std::vector<ChannelResult>>(
-            reconstructChannels(*stream, stream->size(), c - 1, c, *original, &terrain, implicit));
+            reconstructChannels(*stream, stream->size(), c - 1, c, *original, &terrain, implicit, target));
         return [this, results, stream] {
           if (stream != m_stream || results->empty()) return;
           const ChannelResult& r = results->back();
           m_reconstruction = r.grid;
           m_reconstructionMesh = r.mesh;
+          m_reconstructionSurface = r.prepared;
           m_isolines = r.isolines;
           m_shownChannels = r.channels;
           applyView();

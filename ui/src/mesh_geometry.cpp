@@ -87,6 +87,12 @@ SurfaceMesh buildTriMeshSurface(const mesh::TriMesh& mesh, const SampleFrame& fr
   return out;
 }
 
+SurfaceMesh buildDisplaySurface(const mesh::TriMesh& mesh, const SampleFrame& frame, double low, double high) {
+  const QVector3D bone(0.86f, 0.8f, 0.7f);
+  const ColorMap colors = frame.heightField ? ColorMap::terrain() : ColorMap({{0.0, bone}, {1.0, bone}});
+  return buildTriMeshSurface(mesh, frame, low, high, colors);
+}
+
 LineSet buildPolylines(const std::vector<mesh::Polyline3>& lines, const SampleFrame& frame,
                        const QVector3D& color) {
   LineSet set;

@@ -95,7 +95,8 @@ void Viewport::createViewActions() {
 }
 
 void Viewport::setGrid(std::shared_ptr<const grid::Grid> grid, bool resetCamera,
-                       std::shared_ptr<const mesh::TriMesh> mesh) {
+                       std::shared_ptr<const mesh::TriMesh> mesh,
+                       std::shared_ptr<const PreparedSurface> prepared) {
   if (!grid) throw InvalidArgument("no grid to show");
   if (grid->dims.empty() || grid->values.size() != grid->size())
     throw InvalidArgument("grid has " + std::to_string(grid->values.size()) +
@@ -108,6 +109,7 @@ void Viewport::setGrid(std::shared_ptr<const grid::Grid> grid, bool resetCamera,
   const bool rankChanged = !m_grid || displayRank(*m_grid) != rank;
   m_grid = std::move(grid);
   m_mesh = std::move(mesh);
+  m_prepared = std::move(prepared);
   if (resetCamera || rankChanged) m_exaggerationFixed = false;
   if (rank == 2) {
     if (!m_exaggerationFixed) m_exaggeration = defaultExaggeration(*m_grid);
@@ -142,9 +144,10 @@ void Viewport::clearGrid() {
   update();
 }
 
-void Viewport::setMesh(std::shared_ptr<const mesh::TriMesh> mesh) {
+void Viewport::setMesh(std::shared_ptr<const mesh::TriMesh> mesh, std::shared_ptr<const PreparedSurface> prepared) {
   if (mesh && !m_grid) throw InvalidArgument("a mesh needs the grid it was made from");
   m_mesh = std::move(mesh);
+  m_prepared = std::move(prepared);
   rebuildSurface();
   fitUntouchedCamera();
   emit sceneChanged();
@@ -160,6 +163,12 @@ void Viewport::setValueRange(std::optional<std::pair<double, double>> range) {
   }
 }
 
+SampleFrame Viewport::frameFor(const grid::Grid& g) const {
+  const bool keep = m_exaggerationFixed && m_grid && displayRank(*m_grid) == displayRank(g);
+  const double exaggeration = displayRank(g) != 2 ? 1.0 : keep ? m_exaggeration : defaultExaggeration(g);
+  return SampleFrame::of(g, exaggeration, m_valueRange ? m_valueRange->first : g.valueRange().first);
+}
+
 std::pair<double, double> Viewport::valueRange() const {
   if (m_valueRange) return *m_valueRange;
   return m_grid ? m_grid->valueRange() : std::pair<double, double>{0, 1};
@@ -173,11 +182,11 @@ void Viewport::rebuildSurface() {
   m_frame = SampleFrame::of(*m_grid, m_exaggeration, low);
   if (m_mesh) {
     m_mode = DisplayMode::Mesh;
-    // Terrain: hypsometric tints by height; isosurfaces (one value): a bone white.
-    const ColorMap colors = m_frame.heightField
-                                ? ColorMap::terrain()
-                                : ColorMap({{0.0, QVector3D(0.86f, 0.8f, 0.7f)}, {1.0, QVector3D(0.86f, 0.8f, 0.7f)}});
-    m_pendingSurface = buildTriMeshSurface(*m_mesh, m_frame, low, high, colors);
+    if (m_prepared && m_prepared->source == m_mesh.get() && m_prepared->frame == m_frame &&
+        m_prepared->low == low && m_prepared->high == high)
+      m_pendingSurface = m_prepared->surface; // built on a worker thread
+    else
+      m_pendingSurface = buildDisplaySurface(*m_mesh, m_frame, low, high);
   } else if (displayRank(*m_grid) == 2) {
     m_mode = DisplayMode::HeightField;
     m_pendingSurface = buildHeightField(*m_grid, m_exaggeration, displayVertexBudget(), valueRange());

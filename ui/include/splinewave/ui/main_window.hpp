@@ -38,6 +38,8 @@ class ImplicitPanel;
 class StreamPanel;
 class StatisticsPanel;
 class TerrainReconstructor;
+struct PreparedSurface;
+struct DrawTarget;
 
 /// Top-level window of splinewave-studio.
 class MainWindow : public QMainWindow {
@@ -188,6 +190,8 @@ private:
   void panelEdited(bool recompress);
   void applyView();
   void scheduleCompression();
+  /// Frame and value range the viewport draws the dataset's reconstructions in.
+  DrawTarget drawTarget() const;
   /// Meshes and contours the channels shown again (reconstruction or implicit settings changed).
   void reconstructAgain();
   void applyGeometry(const std::vector<ConstraintPath>& constraints,
@@ -228,6 +232,7 @@ private:
   std::shared_ptr<const grid::Grid> m_reconstruction;
   std::shared_ptr<const mesh::TriMesh> m_reconstructionMesh;
   std::vector<mesh::Polyline3> m_isolines;
+  std::shared_ptr<const PreparedSurface> m_reconstructionSurface; ///< its viewport geometry
   std::shared_ptr<TerrainReconstructor> m_terrain; ///< meshes the channels of m_stream
   int m_shownChannels = 0;
   int m_plottedChannels = 0;

@@ -31,6 +31,7 @@ struct SampleFrame {
   QVector3D toLocal(double x, double y, double z) const;
   /// Inverse of toLocal.
   std::array<double, 3> toSample(const QVector3D& local) const;
+  bool operator==(const SampleFrame&) const = default;
 };
 
 /// One line vertex as uploaded: position, colour (RGB in [0, 1]).
@@ -54,6 +55,19 @@ struct LineSet {
 /// mapped from [low, high]. Degenerate faces are kept (normals ignore them).
 SurfaceMesh buildTriMeshSurface(const mesh::TriMesh& mesh, const SampleFrame& frame, double low,
                                 double high, const ColorMap& colors);
+
+/// A mesh's SurfaceMesh built ahead (on a worker thread) for a frame and value range; the
+/// viewport uses it instead of building its own when all three still match.
+struct PreparedSurface {
+  const mesh::TriMesh* source = nullptr; ///< the mesh it was built from (kept alive by the owner)
+  SampleFrame frame;
+  double low = 0, high = 1;
+  SurfaceMesh surface;
+};
+
+/// buildTriMeshSurface with the viewport's colours: hypsometric tints for height fields, one
+/// bone-white colour otherwise (isosurfaces, parametric surfaces).
+SurfaceMesh buildDisplaySurface(const mesh::TriMesh& mesh, const SampleFrame& frame, double low, double high);
 
 /// The isolines \p lines (sample-index (x, y, τ) or (x, y, z)) as segments in \p frame.
 LineSet buildPolylines(const std::vector<mesh::Polyline3>& lines, const SampleFrame& frame,

@@ -53,15 +53,21 @@ public:
   /// its middle z slice; resets the camera if \p resetCamera. Throws splinewave::InvalidArgument
   /// (and keeps the previous scene) for any other rank or a null / inconsistent grid.
   /// With \p mesh, shows it instead of the grid's own surface (as setMesh).
+  /// \p prepared, if it was built for \p mesh with the frame and value range in force, saves
+  /// building the mesh's geometry on the GUI thread.
   void setGrid(std::shared_ptr<const grid::Grid> grid, bool resetCamera = true,
-               std::shared_ptr<const mesh::TriMesh> mesh = nullptr);
+               std::shared_ptr<const mesh::TriMesh> mesh = nullptr,
+               std::shared_ptr<const PreparedSurface> prepared = nullptr);
   /// Shows nothing.
   void clearGrid();
   /// The grid shown (for meshes: the grid they were made from, used for picking), or null.
   const std::shared_ptr<const grid::Grid>& grid() const { return m_grid; }
   /// Shows \p mesh (sample-index coordinates of grid(), which must be set) instead of the grid's
   /// own surface; null returns to the grid.
-  void setMesh(std::shared_ptr<const mesh::TriMesh> mesh);
+  void setMesh(std::shared_ptr<const mesh::TriMesh> mesh, std::shared_ptr<const PreparedSurface> prepared = nullptr);
+  /// The frame a mesh of \p g (the grid about to be shown) would be drawn in now, and the value
+  /// range: what a worker needs to build a PreparedSurface.
+  SampleFrame frameFor(const grid::Grid& g) const;
   /// The mesh shown, or null.
   const std::shared_ptr<const mesh::TriMesh>& mesh() const { return m_mesh; }
   /// Fixes the value range used for heights and colours (e.g. the original data's, so each
@@ -204,6 +210,7 @@ private:
 
   std::shared_ptr<const grid::Grid> m_grid;
   std::shared_ptr<const mesh::TriMesh> m_mesh;
+  std::shared_ptr<const PreparedSurface> m_prepared;
   std::optional<std::pair<double, double>> m_valueRange;
   DisplayMode m_mode = DisplayMode::Empty;
   double m_exaggeration = 1.0;
