@@ -7,6 +7,7 @@
 #include "splinewave/ui/event_loop_monitor.hpp"
 #include "splinewave/ui/main_window.hpp"
 #include "splinewave/ui/panels.hpp"
+#include "splinewave/ui/screenshot.hpp"
 #include "splinewave/ui/stream_player.hpp"
 #include "splinewave/ui/surface_format.hpp"
 #include "splinewave/ui/viewport.hpp"
@@ -189,6 +190,25 @@ private slots:
     QCOMPARE(countLines(iso, "f "), 0);
     QVERIFY(countLines(iso, "l ") >= int(window.isolines().size()));
     QVERIFY(QFileInfo(vtu).size() > 1000);
+    // Interior colouring (f > τ = 500, Fig. 16a): the terrain above 500 m turns warm red.
+    auto warmPixels = [&window] {
+      const QImage image = ui::renderScreenshot(window, QSize(480, 360)).convertToFormat(QImage::Format_RGB32);
+      int n = 0;
+      for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+          const QRgb c = image.pixel(x, y);
+          n += qRed(c) > qGreen(c) + 70 && qRed(c) > qBlue(c) + 70 ? 1 : 0;
+        }
+      return n;
+    };
+    const int warmBefore = warmPixels();
+    p.implicit.showInterior = true;
+    window.setProject(p);
+    window.waitForIdle();
+    ui::test::writeTestImage(window.viewport()->grabFramebuffer(), "studio_interior");
+    const int warmAfter = warmPixels();
+    qInfo("warm pixels without / with interior colouring: %d / %d", warmBefore, warmAfter);
+    QVERIFY2(warmAfter > warmBefore + 1000, qPrintable(QString("%1 → %2").arg(warmBefore).arg(warmAfter)));
     // The exported .swv opens as a dataset of its own and plays.
     ui::MainWindow other;
     other.setErrorDialogsEnabled(false);

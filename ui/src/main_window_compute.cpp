@@ -3,6 +3,8 @@
 // and the undoable polyline / ellipse edits.
 #include "splinewave/error.hpp"
 #include "splinewave/stream/stream_decoder.hpp"
+#include "splinewave/implicit/regions.hpp"
+#include "splinewave/ui/color_map.hpp"
 #include "splinewave/ui/implicit_reconstruction.hpp"
 #include "splinewave/ui/latest_job.hpp"
 #include "splinewave/ui/mesh_geometry.hpp"
@@ -20,6 +22,7 @@
 #include <QUndoCommand>
 #include <QUndoStack>
 
+#include <optional>
 #include <span>
 
 namespace splinewave::ui {
@@ -47,18 +50,53 @@ private:
 struct DrawTarget {
   SampleFrame frame;
   std::pair<double, double> range;
-  /// The viewport geometry of \p m (null for null).
-  std::shared_ptr<const PreparedSurface> prepare(const std::shared_ptr<const mesh::TriMesh>& m) const {
+  /// The viewport geometry of \p m (null for null). With \p regions (interior / exterior of the
+  /// first isovalue, paper Fig. 16a), the chosen sides are tinted: interior (f > τ) warm,
+  /// exterior cool, the other side in the terrain's tints.
+  std::shared_ptr<const PreparedSurface> prepare(const std::shared_ptr<const mesh::TriMesh>& m,
+                                                 const implicit::Regions* regions = nullptr,
+                                                 bool interior = false, bool exterior = false) const {
     if (!m) return nullptr;
     auto p = std::make_shared<PreparedSurface>();
     p->source = m.get();
     p->frame = frame;
     p->low = range.first;
     p->high = range.second;
-    p->surface = buildDisplaySurface(*m, frame, range.first, range.second);
+    if (!regions || !frame.heightField || !(interior || exterior)) {
+      p->surface = buildDisplaySurface(*m, frame, range.first, range.second);
+      return p;
+    }
+    const ColorMap warm({{0.0, QVector3D(0.75f, 0.25f, 0.15f)}, {1.0, QVector3D(1.0f, 0.8f, 0.55f)}});
+    const ColorMap cool({{0.0, QVector3D(0.1f, 0.25f, 0.6f)}, {1.0, QVector3D(0.6f, 0.8f, 1.0f)}});
+    const SurfaceMesh in = buildTriMeshSurface(regions->interior, frame, range.first, range.second,
+                                               interior ? warm : ColorMap::terrain());
+    const SurfaceMesh out = buildTriMeshSurface(regions->exterior, frame, range.first, range.second,
+                                                exterior ? cool : ColorMap::terrain());
+    p->surface = in;
+    const auto offset = std::uint32_t(in.vertices.size());
+    p->surface.vertices.insert(p->surface.vertices.end(), out.vertices.begin(), out.vertices.end());
+    for (std::uint32_t i : out.indices) p->surface.indices.push_back(i + offset);
+    if (!p->surface.vertices.empty()) {
+      QVector3D lo(p->surface.vertices[0].position[0], p->surface.vertices[0].position[1], p->surface.vertices[0].position[2]);
+      QVector3D hi = lo;
+      for (const SurfaceVertex& v : p->surface.vertices) {
+        const QVector3D q(v.position[0], v.position[1], v.position[2]);
+        lo = QVector3D(std::min(lo.x(), q.x()), std::min(lo.y(), q.y()), std::min(lo.z(), q.z()));
+        hi = QVector3D(std::max(hi.x(), q.x()), std::max(hi.y(), q.y()), std::max(hi.z(), q.z()));
+      }
+      p->surface.boundsMin = lo;
+      p->surface.boundsMax = hi;
+    }
     return p;
   }
 };
+
+/// Interior / exterior of \p mesh at the first isovalue if the Implicit panel asks for colouring.
+std::optional<implicit::Regions> regionsFor(const ImplicitOptions& o, const mesh::TriMesh* mesh,
+                                            const wavelet::BSplineField& field, bool heightField) {
+  if (!mesh || !heightField || o.isovalues.empty() || !(o.showInterior || o.showExterior)) return std::nullopt;
+  return implicit::splitRegions(*mesh, &field, o.isovalues.front(), implicitMethod(o.method));
+}
 
 namespace {
 
@@ -97,7 +135,8 @@ std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& 
       ImplicitResult im = reconstructImplicit(implicit, *r.grid, decoder.field(std::size_t(c)), r.mesh.get());
       r.isolines = std::move(im.isolines);
       if (im.isosurface) r.mesh = im.isosurface;
-      r.prepared = target.prepare(r.mesh);
+      const auto regions = regionsFor(implicit, r.mesh.get(), decoder.field(std::size_t(c)), target.frame.heightField);
+      r.prepared = target.prepare(r.mesh, regions ? &*regions : nullptr, implicit.showInterior, implicit.showExterior);
     }
     out.push_back(std::move(r));
   }
@@ -249,7 +288,9 @@ void MainWindow::requestCompression() {
         ImplicitResult implicit = reconstructImplicit(project.implicit, *decoded, decoder.field(std::size_t(all)), mesh.get());
         if (implicit.isosurface) mesh = implicit.isosurface;
         auto isolines = std::make_shared<std::vector<mesh::Polyline3>>(std::move(implicit.isolines));
-        auto prepared = target.prepare(mesh);
+        const auto regions = regionsFor(project.implicit, mesh.get(), decoder.field(std::size_t(all)), target.frame.heightField);
+        auto prepared = target.prepare(mesh, regions ? &*regions : nullptr, project.implicit.showInterior,
+                                       project.implicit.showExterior);
         return [this, bytes, report, decoded, mesh, ms, project, grid, isolines, prepared] {
           m_player->pause();
           m_reconstructJob->cancel();
