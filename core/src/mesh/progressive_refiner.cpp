@@ -71,6 +71,15 @@ const TerrainMesh& ProgressiveRefiner::refine(const wavelet::BSplineField& field
 }
 
 const TerrainMesh& ProgressiveRefiner::refine(std::span<const wavelet::BSplineField> fields, int step) {
+  refineLattice(fields, step);
+  return mesh();
+}
+
+const std::vector<LatticeTriangle>& ProgressiveRefiner::refineLattice(const wavelet::BSplineField& field, int step) {
+  return refineLattice(std::span<const wavelet::BSplineField>(&field, 1), step);
+}
+
+const std::vector<LatticeTriangle>& ProgressiveRefiner::refineLattice(std::span<const wavelet::BSplineField> fields, int step) {
   if (fields.size() != m_values.components)
     throw InvalidArgument("ProgressiveRefiner::refine: expected " + std::to_string(m_values.components) +
                           " fields, got " + std::to_string(fields.size()));
@@ -84,17 +93,28 @@ const TerrainMesh& ProgressiveRefiner::refine(std::span<const wavelet::BSplineFi
   for (std::size_t k = 0; k < fields.size(); ++k)
     evaluateOnLattice(fields[k], m_values.n0, m_values.n1, stride, m_values, k, m_values.components);
   refineAlongPolylines(m_tree, m_settings.constraints, step);
+  const bool guarantee = m_settings.guaranteeAtFinalStep && step == m_levels;
   if (m_settings.target == ErrorTarget::TriangleBudget) {
     refineToBudget(m_tree, m_values, m_settings.maxTriangles, m_settings.splitTest, step, stride);
   } else {
     const double eps = threshold(step);
-    refineToThreshold(m_tree, m_values, std::vector<double>(m_values.components, eps), m_settings.splitTest,
-                      m_settings.guaranteeAtFinalStep && step == m_levels, step, stride);
+    refineToThreshold(m_tree, m_values, std::vector<double>(m_values.components, eps), m_settings.splitTest, guarantee,
+                      step, stride, nullptr, &m_triangles);
   }
   m_step = step;
+  if (!guarantee || m_settings.target == ErrorTarget::TriangleBudget) m_triangles = triangulateLeaves(m_tree, &m_values, stride);
+  m_meshValid = false;
+  return m_triangles;
+}
+
+const TerrainMesh& ProgressiveRefiner::mesh() {
+  if (m_meshValid || m_step < 0) return m_mesh;
+  const std::int32_t stride = std::int32_t(1) << (m_levels - m_step);
   m_mesh = buildTerrainMesh(m_tree, m_values, stride, m_settings.constraints, m_settings.noDataMask,
-                            m_values.components == 3 ? LatticeEmbedding::Components3 : LatticeEmbedding::HeightField);
-  m_mesh.epsilon = m_settings.target == ErrorTarget::TriangleBudget ? 0.0 : threshold(step);
+                            m_values.components == 3 ? LatticeEmbedding::Components3 : LatticeEmbedding::HeightField,
+                            &m_triangles);
+  m_mesh.epsilon = m_settings.target == ErrorTarget::TriangleBudget ? 0.0 : threshold(m_step);
+  m_meshValid = true;
   return m_mesh;
 }
 

@@ -7,6 +7,7 @@
 #include "splinewave/error.hpp"
 #include "splinewave/grid/fill_no_data.hpp"
 #include "splinewave/mesh/constraint_insertion.hpp"
+#include "splinewave/mesh/guaranteed_simplification.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -54,7 +55,8 @@ int oneRootLevels(std::size_t n0, std::size_t n1) {
 }
 
 void refineToThreshold(Quadtree& tree, const LatticeValues& values, const std::vector<double>& epsilon, SplitTest test,
-                       bool guarantee, int maxLevel, std::int32_t stride, InsertionReport* report) {
+                       bool guarantee, int maxLevel, std::int32_t stride, InsertionReport* report,
+                       std::vector<LatticeTriangle>* triangles) {
   if (epsilon.size() != values.components)
     throw InvalidArgument("refineToThreshold: epsilon needs one threshold per component");
   for (double e : epsilon)
@@ -62,23 +64,58 @@ void refineToThreshold(Quadtree& tree, const LatticeValues& values, const std::v
   detail::ErrorModel model{&values, weightsFor(epsilon), stride};
   InsertionReport local;
   local.splits = refineByTest(tree, tree.leaves(), model, test, maxLevel);
-  while (guarantee) {
-    ++local.repairPasses;
-    const std::vector<LatticeTriangle> tris = triangulateLeaves(tree, &values, stride);
-    std::vector<std::int32_t> bad;
-    for (const LatticeTriangle& t : tris)
-      if ((bad.empty() || bad.back() != t.cell) && detail::triangleError(t.v, model) > 1.0) bad.push_back(t.cell);
-    std::sort(bad.begin(), bad.end());
-    bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
-    std::vector<std::int32_t> children;
-    for (std::int32_t c : bad) {
-      if (!tree.canSplit(c) || tree.cell(c).level >= maxLevel) continue;
-      const std::int32_t first = tree.split(c);
-      ++local.repairSplits;
-      for (std::int32_t k = 0; k < tree.cell(c).childCount; ++k) children.push_back(first + k);
+  if (guarantee) {
+    // Pass 1 checks every triangle; later passes only the leaves that changed: new leaves and the
+    // leaves around their corners (whose sides may have gained vertices).
+    std::vector<LatticeTriangle> tris = triangulateLeaves(tree, &values, stride);
+    std::size_t checkFrom = 0;
+    std::vector<std::uint8_t> dirty;
+    while (true) {
+      ++local.repairPasses;
+      std::vector<std::int32_t> bad;
+      for (std::size_t t = checkFrom; t < tris.size(); ++t)
+        if ((bad.empty() || bad.back() != tris[t].cell) && detail::triangleError(tris[t].v, model) > 1.0)
+          bad.push_back(tris[t].cell);
+      std::sort(bad.begin(), bad.end());
+      bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
+      const std::size_t cellsBefore = tree.cells().size();
+      std::vector<std::int32_t> children;
+      for (std::int32_t c : bad) {
+        if (!tree.canSplit(c) || tree.cell(c).level >= maxLevel) continue;
+        const std::int32_t first = tree.split(c);
+        ++local.repairSplits;
+        for (std::int32_t k = 0; k < tree.cell(c).childCount; ++k) children.push_back(first + k);
+      }
+      if (children.empty()) break; // tris is the triangulation of the unchanged tree
+      local.repairSplits += refineByTest(tree, std::move(children), model, SplitTest::AllSamples, maxLevel);
+      dirty.assign(tree.cells().size(), 0);
+      for (std::size_t c = 0; c < cellsBefore; ++c)
+        if (!tree.cells()[c].isLeaf()) dirty[c] = 1; // split parents lose their triangles (cheap superset)
+      std::vector<std::int32_t> redo;
+      auto mark = [&](std::int32_t c) {
+        if (!dirty[std::size_t(c)]) {
+          dirty[std::size_t(c)] = 1;
+          redo.push_back(c);
+        }
+      };
+      const std::int32_t last0 = std::int32_t(tree.n0()) - 1, last1 = std::int32_t(tree.n1()) - 1;
+      for (std::size_t c = cellsBefore; c < tree.cells().size(); ++c) {
+        const QuadCell& q = tree.cells()[c];
+        if (!q.isLeaf()) continue;
+        mark(std::int32_t(c));
+        for (std::int32_t y : {q.y0, q.y1})
+          for (std::int32_t x : {q.x0, q.x1})
+            for (std::int32_t dy = -1; dy <= 0; ++dy)
+              for (std::int32_t dx = -1; dx <= 0; ++dx) {
+                const std::int32_t px = std::clamp(x + dx, 0, last0 - 1), py = std::clamp(y + dy, 0, last1 - 1);
+                mark(tree.leafAt(px, py));
+              }
+      }
+      std::erase_if(tris, [&](const LatticeTriangle& t) { return dirty[std::size_t(t.cell)] != 0; });
+      checkFrom = tris.size();
+      for (std::int32_t c : redo) triangulateLeaf(tree, c, &values, stride, tris);
     }
-    if (children.empty()) break;
-    local.repairSplits += refineByTest(tree, std::move(children), model, test, maxLevel);
+    if (triangles) *triangles = std::move(tris);
   }
   if (report) {
     report->splits += local.splits;
@@ -113,11 +150,12 @@ void refineToBudget(Quadtree& tree, const LatticeValues& values, std::size_t max
 
 TerrainMesh buildTerrainMesh(Quadtree tree, const LatticeValues& values, std::int32_t stride,
                              const std::vector<constraint::Polyline>& constraints,
-                             const std::vector<std::uint8_t>& noDataMask, LatticeEmbedding embedding) {
+                             const std::vector<std::uint8_t>& noDataMask, LatticeEmbedding embedding,
+                             const std::vector<LatticeTriangle>* triangles) {
   const std::size_t lattice = values.n0 * values.n1;
   if (!noDataMask.empty() && noDataMask.size() != lattice)
     throw InvalidArgument("noDataMask must be empty or have N0 · N1 entries");
-  std::vector<LatticeTriangle> tris = triangulateLeaves(tree, &values, stride);
+  std::vector<LatticeTriangle> tris = triangles ? *triangles : triangulateLeaves(tree, &values, stride);
   std::vector<std::array<double, 3>> extra;
   std::vector<std::pair<std::int32_t, double>> overrides;
   insertPolylineVertices(tree, constraints, tris, extra, overrides);
@@ -163,6 +201,7 @@ TerrainMesh meshTerrain(const LatticeValues& heights, const InsertionSettings& s
   InsertionReport report;
   report.forcedSplits = refineAlongPolylines(tree, settings.constraints, levels);
   double eps = 0.0;
+  std::vector<LatticeTriangle> tris;
   if (settings.target == ErrorTarget::TriangleBudget) {
     refineToBudget(tree, heights, settings.maxTriangles, settings.splitTest, levels, 1, &report);
   } else {
@@ -177,9 +216,12 @@ TerrainMesh meshTerrain(const LatticeValues& heights, const InsertionSettings& s
       }
       eps *= hi > lo ? hi - lo : 0.0;
     }
-    refineToThreshold(tree, heights, {eps}, settings.splitTest, settings.guarantee, levels, 1, &report);
+    refineToThreshold(tree, heights, {eps}, settings.splitTest, settings.guarantee, levels, 1, &report, &tris);
   }
-  TerrainMesh out = buildTerrainMesh(std::move(tree), heights, 1, settings.constraints, noDataMask);
+  TerrainMesh out = buildTerrainMesh(std::move(tree), heights, 1, settings.constraints, noDataMask,
+                                     LatticeEmbedding::HeightField, tris.empty() ? nullptr : &tris);
+  if (settings.simplify && settings.target != ErrorTarget::TriangleBudget)
+    report.removedVertices = removeVerticesWithinError(out, heights.values, heights.n0, heights.n1, eps, settings.constraints);
   out.epsilon = eps;
   out.report = report;
   return out;

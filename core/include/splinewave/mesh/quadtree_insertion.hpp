@@ -45,6 +45,9 @@ struct InsertionSettings {
   bool guarantee = true;          ///< repair until the max error ≤ ε (threshold targets only)
   int levels = -1;                ///< roots of 2^levels intervals; −1: one root covering the grid
   std::vector<constraint::Polyline> constraints; ///< rank 2, sample-index coordinates
+  /// Threshold targets: after insertion, remove vertices greedily while the max error stays ≤ ε
+  /// (guaranteed_simplification.hpp). Fewer triangles, more time; the tree stays as inserted.
+  bool simplify = false;
 };
 
 /// What the refinement did.
@@ -53,15 +56,20 @@ struct InsertionReport {
   std::size_t forcedSplits = 0;  ///< along constraint polylines
   std::size_t repairSplits = 0;  ///< by the guarantee
   std::size_t repairPasses = 0;  ///< triangulate-and-check rounds of the guarantee (≥ 1 when on)
+  std::size_t removedVertices = 0; ///< by the simplification pass
 };
 
 /// Refines \p tree on \p values (same N0 × N1) with per-component thresholds \p epsilon (size
 /// values.components; a component splits a cell when its deviation exceeds its ε, components
 /// are combined by OR). Cells split down to level \p maxLevel; only samples on the lattice of
 /// \p stride (2^(M − s) at progression step s, 1 for all samples) are looked at. With
-/// \p guarantee, repairs until every lattice triangle is within ε on every available sample.
+/// \p guarantee, repairs until every lattice triangle is within ε on every available sample: the
+/// leaf of each violating triangle splits and its children split further by the all-sample
+/// test, and the leaves are triangulated again, until no triangle violates ε. \p triangles
+/// (optional) receives the final triangulateLeaves(tree, &values, stride) when \p guarantee is on.
 void refineToThreshold(Quadtree& tree, const LatticeValues& values, const std::vector<double>& epsilon, SplitTest test,
-                       bool guarantee, int maxLevel, std::int32_t stride, InsertionReport* report = nullptr);
+                       bool guarantee, int maxLevel, std::int32_t stride, InsertionReport* report = nullptr,
+                       std::vector<LatticeTriangle>* triangles = nullptr);
 
 /// Refines \p tree worst cell first (priority queue on the split test's error, data units, max
 /// over components) while the triangle count stays ≤ \p maxTriangles.
@@ -80,11 +88,13 @@ struct TerrainMesh {
 
 /// Triangulates the leaves of \p tree → TerrainMesh (constraint vertices inserted, no-data flags
 /// from \p noDataMask, empty or N0 · N1). \p embedding Components3 (a parametric surface) takes
-/// no constraints. Used by meshTerrain, the progressive refiner and parametric surfaces.
+/// no constraints. \p triangles: triangulateLeaves(tree, &values, stride) if already at hand.
+/// Used by meshTerrain and the progressive refiner.
 TerrainMesh buildTerrainMesh(Quadtree tree, const LatticeValues& values, std::int32_t stride,
                              const std::vector<constraint::Polyline>& constraints,
                              const std::vector<std::uint8_t>& noDataMask,
-                             LatticeEmbedding embedding = LatticeEmbedding::HeightField);
+                             LatticeEmbedding embedding = LatticeEmbedding::HeightField,
+                             const std::vector<LatticeTriangle>* triangles = nullptr);
 
 /// One-shot insertion on the samples of a 2-D grid (dims {N0, N1}, both ≥ 2; no-data filled
 /// first). Throws InvalidArgument for another rank, a negative ε, a budget below 2, levels
