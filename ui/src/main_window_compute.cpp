@@ -3,8 +3,11 @@
 // and the undoable polyline / ellipse edits.
 #include "splinewave/error.hpp"
 #include "splinewave/stream/stream_decoder.hpp"
+#include "splinewave/implicit/regions.hpp"
+#include "splinewave/ui/color_map.hpp"
 #include "splinewave/ui/implicit_reconstruction.hpp"
 #include "splinewave/ui/latest_job.hpp"
+#include "splinewave/ui/mesh_geometry.hpp"
 #include "splinewave/ui/main_window.hpp"
 #include "splinewave/ui/panels.hpp"
 #include "splinewave/ui/stream_player.hpp"
@@ -19,6 +22,7 @@
 #include <QUndoCommand>
 #include <QUndoStack>
 
+#include <optional>
 #include <span>
 
 namespace splinewave::ui {
@@ -42,6 +46,58 @@ private:
   std::vector<EllipseRegion> m_afterR;
 };
 
+/// Where the viewport will draw: frame and value range at the time a job is submitted.
+struct DrawTarget {
+  SampleFrame frame;
+  std::pair<double, double> range;
+  /// The viewport geometry of \p m (null for null). With \p regions (interior / exterior of the
+  /// first isovalue, paper Fig. 16a), the chosen sides are tinted: interior (f > τ) warm,
+  /// exterior cool, the other side in the terrain's tints.
+  std::shared_ptr<const PreparedSurface> prepare(const std::shared_ptr<const mesh::TriMesh>& m,
+                                                 const implicit::Regions* regions = nullptr,
+                                                 bool interior = false, bool exterior = false) const {
+    if (!m) return nullptr;
+    auto p = std::make_shared<PreparedSurface>();
+    p->source = m.get();
+    p->frame = frame;
+    p->low = range.first;
+    p->high = range.second;
+    if (!regions || !frame.heightField || !(interior || exterior)) {
+      p->surface = buildDisplaySurface(*m, frame, range.first, range.second);
+      return p;
+    }
+    const ColorMap warm({{0.0, QVector3D(0.75f, 0.25f, 0.15f)}, {1.0, QVector3D(1.0f, 0.8f, 0.55f)}});
+    const ColorMap cool({{0.0, QVector3D(0.1f, 0.25f, 0.6f)}, {1.0, QVector3D(0.6f, 0.8f, 1.0f)}});
+    const SurfaceMesh in = buildTriMeshSurface(regions->interior, frame, range.first, range.second,
+                                               interior ? warm : ColorMap::terrain());
+    const SurfaceMesh out = buildTriMeshSurface(regions->exterior, frame, range.first, range.second,
+                                                exterior ? cool : ColorMap::terrain());
+    p->surface = in;
+    const auto offset = std::uint32_t(in.vertices.size());
+    p->surface.vertices.insert(p->surface.vertices.end(), out.vertices.begin(), out.vertices.end());
+    for (std::uint32_t i : out.indices) p->surface.indices.push_back(i + offset);
+    if (!p->surface.vertices.empty()) {
+      QVector3D lo(p->surface.vertices[0].position[0], p->surface.vertices[0].position[1], p->surface.vertices[0].position[2]);
+      QVector3D hi = lo;
+      for (const SurfaceVertex& v : p->surface.vertices) {
+        const QVector3D q(v.position[0], v.position[1], v.position[2]);
+        lo = QVector3D(std::min(lo.x(), q.x()), std::min(lo.y(), q.y()), std::min(lo.z(), q.z()));
+        hi = QVector3D(std::max(hi.x(), q.x()), std::max(hi.y(), q.y()), std::max(hi.z(), q.z()));
+      }
+      p->surface.boundsMin = lo;
+      p->surface.boundsMax = hi;
+    }
+    return p;
+  }
+};
+
+/// Interior / exterior of \p mesh at the first isovalue if the Implicit panel asks for colouring.
+std::optional<implicit::Regions> regionsFor(const ImplicitOptions& o, const mesh::TriMesh* mesh,
+                                            const wavelet::BSplineField& field, bool heightField) {
+  if (!mesh || !heightField || o.isovalues.empty() || !(o.showInterior || o.showExterior)) return std::nullopt;
+  return implicit::splitRegions(*mesh, &field, o.isovalues.front(), implicitMethod(o.method));
+}
+
 namespace {
 
 /// One reconstructed channel count: its grid and error against the dataset.
@@ -50,6 +106,7 @@ struct ChannelResult {
   quint64 bytes = 0; ///< bytes of the stream up to the end of this channel
   std::shared_ptr<const grid::Grid> grid;
   std::shared_ptr<const mesh::TriMesh> mesh; ///< adaptive terrain mesh or isosurface, null if none
+  std::shared_ptr<const PreparedSurface> prepared; ///< mesh's viewport geometry, built here
   std::vector<mesh::Polyline3> isolines;
   double psnr = 0;
 };
@@ -58,7 +115,8 @@ struct ChannelResult {
 /// fresh decoder (the one the player feeds lives on the GUI thread).
 std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& stream, quint64 received,
                                                int from, int to, const grid::Grid& original,
-                                               TerrainReconstructor* terrain, const ImplicitOptions& implicit) {
+                                               TerrainReconstructor* terrain, const ImplicitOptions& implicit,
+                                               const DrawTarget& target) {
   stream::StreamDecoder decoder;
   if (!decoder.feed(std::span(stream).first(std::size_t(received))))
     throw Error("stream: " + decoder.status().message + " at byte " + std::to_string(decoder.status().byteOffset));
@@ -77,6 +135,8 @@ std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& 
       ImplicitResult im = reconstructImplicit(implicit, *r.grid, decoder.field(std::size_t(c)), r.mesh.get());
       r.isolines = std::move(im.isolines);
       if (im.isosurface) r.mesh = im.isosurface;
+      const auto regions = regionsFor(implicit, r.mesh.get(), decoder.field(std::size_t(c)), target.frame.heightField);
+      r.prepared = target.prepare(r.mesh, regions ? &*regions : nullptr, implicit.showInterior, implicit.showExterior);
     }
     out.push_back(std::move(r));
   }
@@ -187,11 +247,16 @@ void MainWindow::applyView() {
   const bool reconstruction = v.showReconstruction && m_reconstruction;
   const auto& shown = reconstruction ? m_reconstruction : m_dataset;
   const auto mesh = reconstruction ? m_reconstructionMesh : nullptr;
+  const auto prepared = reconstruction ? m_reconstructionSurface : nullptr;
   m_viewport->setIsolines(reconstruction ? m_isolines : std::vector<mesh::Polyline3>{});
   if (shown && shown != m_viewport->grid())
-    m_viewport->setGrid(shown, false, mesh);
+    m_viewport->setGrid(shown, false, mesh, prepared);
   else if (shown && mesh != m_viewport->mesh())
-    m_viewport->setMesh(mesh);
+    m_viewport->setMesh(mesh, prepared);
+}
+
+DrawTarget MainWindow::drawTarget() const {
+  return DrawTarget{m_viewport->frameFor(*m_dataset), m_viewport->valueRange()};
 }
 
 void MainWindow::scheduleCompression() {
@@ -207,7 +272,7 @@ void MainWindow::requestCompression() {
   const Project project = m_project;
   statusBar()->showMessage(tr("Compressing…"));
   m_compressJob->submit(
-      [this, grid, settings, project]() -> LatestJob::Apply {
+      [this, grid, settings, project, target = drawTarget()]() -> LatestJob::Apply {
         QElapsedTimer clock;
         clock.start();
         compress::CompressReport report;
@@ -223,12 +288,16 @@ void MainWindow::requestCompression() {
         ImplicitResult implicit = reconstructImplicit(project.implicit, *decoded, decoder.field(std::size_t(all)), mesh.get());
         if (implicit.isosurface) mesh = implicit.isosurface;
         auto isolines = std::make_shared<std::vector<mesh::Polyline3>>(std::move(implicit.isolines));
-        return [this, bytes, report, decoded, mesh, ms, project, grid, isolines] {
+        const auto regions = regionsFor(project.implicit, mesh.get(), decoder.field(std::size_t(all)), target.frame.heightField);
+        auto prepared = target.prepare(mesh, regions ? &*regions : nullptr, project.implicit.showInterior,
+                                       project.implicit.showExterior);
+        return [this, bytes, report, decoded, mesh, ms, project, grid, isolines, prepared] {
           m_player->pause();
           m_reconstructJob->cancel();
           m_stream = bytes;
           m_terrain = std::make_shared<TerrainReconstructor>(terrainMeshing(project, *grid));
           m_reconstructionMesh = mesh;
+          m_reconstructionSurface = prepared;
           m_isolines = *isolines;
           m_report = report;
           ++m_compressionCount;
@@ -325,15 +394,16 @@ void MainWindow::channelArrived(int channels, quint64 bytes) {
   const auto terrain = m_terrain;
   const ImplicitOptions implicit = m_project.implicit;
   m_reconstructJob->submit(
-      [this, stream, original, bytes, from, channels, terrain, implicit]() -> LatestJob::Apply {
+      [this, stream, original, bytes, from, channels, terrain, implicit, target = drawTarget()]() -> LatestJob::Apply {
         auto results = std::make_shared<std::vector<ChannelResult>>(
-            reconstructChannels(*stream, bytes, from, channels, *original, terrain.get(), implicit));
+            reconstructChannels(*stream, bytes, from, channels, *original, terrain.get(), implicit, target));
         return [this, results, stream] {
           if (stream != m_stream || results->empty()) return; // recompressed meanwhile
           for (const ChannelResult& r : *results) {
             if (r.channels <= m_plottedChannels) continue;
             m_reconstruction = r.grid;
             m_reconstructionMesh = r.mesh;
+            m_reconstructionSurface = r.prepared;
             if (r.channels == results->back().channels) m_isolines = r.isolines;
             m_shownChannels = r.channels;
             applyView();
@@ -363,19 +433,20 @@ void MainWindow::showChannels(int channels) {
   const TerrainMeshing meshing = terrainMeshing(m_project, *m_dataset);
   const ImplicitOptions implicit = m_project.implicit;
   m_reconstructJob->submit(
-      [this, stream, original, channels, meshing, implicit]() -> LatestJob::Apply {
+      [this, stream, original, channels, meshing, implicit, target = drawTarget()]() -> LatestJob::Apply {
         stream::StreamDecoder probe;
         probe.feed(*stream);
         const int all = int(probe.channelsDecoded());
         const int c = channels < 0 ? all : std::clamp(channels, 1, all);
         TerrainReconstructor terrain(meshing);
         auto results = std::make_shared<std::vector<ChannelResult>>(
-            reconstructChannels(*stream, stream->size(), c - 1, c, *original, &terrain, implicit));
+            reconstructChannels(*stream, stream->size(), c - 1, c, *original, &terrain, implicit, target));
         return [this, results, stream] {
           if (stream != m_stream || results->empty()) return;
           const ChannelResult& r = results->back();
           m_reconstruction = r.grid;
           m_reconstructionMesh = r.mesh;
+          m_reconstructionSurface = r.prepared;
           m_isolines = r.isolines;
           m_shownChannels = r.channels;
           applyView();
