@@ -60,6 +60,11 @@ void runIso(const IsoOptions& o) {
     report["isolines"] = lines.size();
     report["closed_isolines"] = closed;
     report["isoline_points"] = points;
+    if (lines.empty()) {
+      const auto [lo, hi] = g.valueRange();
+      throw InvalidArgument("--tau: no isoline at any of the isovalues (data range " + std::to_string(lo) + " … " +
+                            std::to_string(hi) + ")");
+    }
     writeGeometry(o.output, source, nullptr, nullptr, lines);
   } else if (g.rank() == 3 && g.components.empty()) {
     // One plain triangle set per τ, written straight out (no OpenMesh TriMesh for millions of
@@ -91,6 +96,11 @@ void runIso(const IsoOptions& o) {
     report["mesh_vertices"] = report["vertices"];
     report["surface_vertices"] = points;
     report["triangles"] = triangles;
+    if (triangles == 0) {
+      const auto [lo, hi] = g.valueRange();
+      throw InvalidArgument("--tau: no isosurface at any of the isovalues (data range " + std::to_string(lo) + " … " +
+                            std::to_string(hi) + ")");
+    }
     writeGeometry(o.output, source, nullptr, nullptr, {}, sets);
   } else {
     throw InvalidArgument(o.input + ": iso needs 2-D data (isolines) or a volume (isosurfaces), dims " +

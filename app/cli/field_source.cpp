@@ -8,6 +8,7 @@
 #include "splinewave/stream/stream_decoder.hpp"
 #include "splinewave/wavelet/grid_function.hpp"
 
+#include <iostream>
 #include <memory>
 
 namespace splinewave::cli {
@@ -32,8 +33,19 @@ FieldSource openFieldSource(const std::string& path, std::size_t channels) {
   if (isStreamPath(path)) {
     auto decoder = std::make_shared<stream::StreamDecoder>();
     decoder->feed(readFileBytes(path));
-    if (auto st = decoder->finish(); !st.ok)
-      throw FileError(path, st.message + " (byte offset " + std::to_string(st.byteOffset) + ")");
+    if (auto st = decoder->finish(); !st.ok) {
+      // A cut or damaged stream still serves the channels that arrived intact when asked for
+      // no more than those (the progressive promise, §3.2); otherwise it is an error.
+      const bool prefixSuffices = channels > 0 && decoder->headerReady() && channels <= decoder->channelsDecoded();
+      if (!prefixSuffices)
+        throw FileError(path, st.message + " (byte offset " + std::to_string(st.byteOffset) + ")" +
+                                  (decoder->headerReady() && decoder->channelsDecoded() > 0
+                                       ? "; --channels " + std::to_string(decoder->channelsDecoded()) +
+                                             " uses the complete ones"
+                                       : ""));
+      std::cerr << "splinewave: warning: " << path << ": " << st.message << "; using the first " << channels
+                << " channels, which are complete\n";
+    }
     s.fromStream = true;
     s.stepsAvailable = decoder->header().channels.size();
     checkChannels(path, channels, s.stepsAvailable);

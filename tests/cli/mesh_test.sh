@@ -71,6 +71,16 @@ assert all(a <= b for a, b in zip(counts, counts[1:])), counts
 assert counts[-1] > counts[0], counts
 PY
 
+# A stream cut inside its last channels: refused as a whole (the message points at --channels),
+# meshed from the complete channels when asked for no more than those.
+size=$(stat -c %s "$out/dem.swv")
+head -c $((size * 6 / 10)) "$out/dem.swv" > "$out/cut.swv"
+if "$bin" mesh "$out/cut.swv" -o "$out/cut.obj" 2> "$out/cut.err"; then fail "a cut stream was meshed as if complete"; fi
+grep -q "byte offset" "$out/cut.err" && grep -q -- "--channels" "$out/cut.err" || fail "cut-stream message: $(cat "$out/cut.err")"
+"$bin" mesh "$out/cut.swv" -o "$out/cut.obj" --channels 1 --json > "$out/cut.json" 2> "$out/cut_warn.err" || fail "mesh of the complete channel of a cut stream"
+python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['channels_used'] == 1 and j['triangles'] > 0, j" "$out/cut.json" || fail "cut-stream report"
+grep -q "warning" "$out/cut_warn.err" || fail "no warning for a cut stream"
+
 # A triangle budget.
 "$bin" mesh "$dem" -o "$out/budget.obj" --max-triangles 5000 --json > "$out/budget.json" || fail "mesh --max-triangles"
 eval "$(check "$out/budget.json" - 5000)"
