@@ -28,6 +28,12 @@ struct RegionOptions {
   MeshRequest request;
 };
 
+std::string emptySide(const RegionOptions& o, const grid::Grid& g) {
+  const auto [lo, hi] = g.valueRange();
+  return "--tau " + std::to_string(o.tau) + ": the " + o.side + " side is empty (data range " + std::to_string(lo) +
+         " … " + std::to_string(hi) + ")";
+}
+
 void runRegion(const RegionOptions& o) {
   Stopwatch clock;
   nlohmann::json timings = nlohmann::json::object();
@@ -56,6 +62,7 @@ void runRegion(const RegionOptions& o) {
     report["vertices"] = chosen.n_vertices();
     report["triangles"] = chosen.n_faces();
     report["other_side_triangles"] = (interior ? r.exterior : r.interior).n_faces();
+    if (chosen.n_faces() == 0) throw InvalidArgument(emptySide(o, g));
     writeGeometry(o.output, source, &chosen, nullptr, {});
   } else if (g.rank() == 3 && g.components.empty()) {
     const mesh::TetMesh tets = buildVolumeMesh(source, o.request, report, timings);
@@ -68,6 +75,7 @@ void runRegion(const RegionOptions& o) {
     report["tetrahedra"] = chosen.tetCount();
     report["volume"] = mesh::totalVolume(chosen);
     report["other_side_volume"] = mesh::totalVolume(interior ? v.exterior : v.interior);
+    if (chosen.tetCount() == 0) throw InvalidArgument(emptySide(o, g));
     writeGeometry(o.output, source, nullptr, &chosen, {});
   } else {
     throw InvalidArgument(o.input + ": region needs 2-D data or a volume, dims " + dimsString(g.dims));
