@@ -7,6 +7,7 @@
 #include "splinewave/implicit/isolines.hpp"
 #include "splinewave/mesh/uniform_grid_mesh.hpp"
 #include "splinewave/ui/grid_geometry.hpp"
+#include "splinewave/ui/interior_volume_view.hpp"
 
 namespace splinewave::ui {
 
@@ -17,7 +18,8 @@ implicit::Method implicitMethod(const QString& name) {
 }
 
 ImplicitResult reconstructImplicit(const ImplicitOptions& options, const grid::Grid& decoded,
-                                   const wavelet::BSplineField& field, const mesh::TriMesh* terrain) {
+                                   const wavelet::BSplineField& field, const mesh::TriMesh* terrain,
+                                   int levels) {
   ImplicitResult out;
   if (options.isovalues.empty()) return out;
   const implicit::Method method = implicitMethod(options.method);
@@ -33,6 +35,13 @@ ImplicitResult reconstructImplicit(const ImplicitOptions& options, const grid::G
     const std::vector<std::size_t> dims(decoded.dims.begin(), decoded.dims.begin() + 3);
     const grid::NdArray values = implicit::latticeValues(field, dims);
     const double tau = options.isovalues.front();
+    if (options.interiorVolume && levels >= 1) {
+      auto volume = std::make_shared<const mesh::TetMesh>(interiorVolume(field, dims, levels, tau, method));
+      out.isosurface = std::make_shared<const mesh::TriMesh>(
+          shrunkenTetrahedra(*volume, dims, VolumeClip{options.clipAxis, options.clipPosition}));
+      out.interiorVolume = std::move(volume);
+      return out;
+    }
     const implicit::IndexedSurface s = implicit::gridIsosurface(values, &field, tau, method);
     out.isosurface = std::make_shared<const mesh::TriMesh>(implicit::toTriMesh(s, tau));
   }

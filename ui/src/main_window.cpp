@@ -219,6 +219,10 @@ void MainWindow::createMenus() {
   exportMenu->addAction(tr("&Mesh (OBJ, VTU)…"), this, [this, exportTo] {
     exportTo(tr("Export Mesh"), tr("Meshes (*.obj *.vtu)"), [this](const QString& p) { exportMesh(p); });
   });
+  exportMenu->addAction(tr("Interior &Volume Tetrahedra (VTU)…"), this, [this, exportTo] {
+    exportTo(tr("Export Interior Volume"), tr("VTK unstructured grid (*.vtu)"),
+             [this](const QString& p) { exportInteriorVolume(p); });
+  });
   exportMenu->addAction(tr("&Isolines (OBJ)…"), this, [this, exportTo] {
     exportTo(tr("Export Isolines"), tr("OBJ (*.obj)"), [this](const QString& p) { exportIsolines(p); });
   });
@@ -366,6 +370,7 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
   m_datasetIsStream = stream != nullptr;
   m_reconstruction.reset();
   m_reconstructionMesh.reset();
+  m_interiorVolume.reset();
   m_terrain.reset();
   m_shownChannels = 0;
   m_plottedChannels = 0;
@@ -584,6 +589,15 @@ void MainWindow::exportMesh(const QString& path) const {
   } else {
     mesh::writeObj(path.toStdString(), m_reconstructionMesh.get(), m_isolines, transform);
   }
+}
+
+void MainWindow::exportInteriorVolume(const QString& path) const {
+  if (!m_dataset) throw FileError(path.toStdString(), "no dataset");
+  if (!m_interiorVolume)
+    throw InvalidArgument("no interior volume: tick \"Interior volume\" in the Implicit panel of a volume with an isovalue");
+  mesh::VtuContent content;
+  content.tetrahedra = m_interiorVolume.get();
+  mesh::writeVtu(path.toStdString(), content, mesh::WorldTransform::forGrid(*m_dataset));
 }
 
 void MainWindow::exportIsolines(const QString& path) const {

@@ -108,6 +108,7 @@ struct ChannelResult {
   std::shared_ptr<const mesh::TriMesh> mesh; ///< adaptive terrain mesh or isosurface, null if none
   std::shared_ptr<const PreparedSurface> prepared; ///< mesh's viewport geometry, built here
   std::vector<mesh::Polyline3> isolines;
+  std::shared_ptr<const mesh::TetMesh> interiorVolume; ///< 3-D with ImplicitOptions::interiorVolume
   double psnr = 0;
 };
 
@@ -132,8 +133,10 @@ std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& 
     r.grid = std::move(g);
     if (terrain) r.mesh = terrain->meshAt(decoder, c);
     if (c == to) { // isolines / isosurface of the channel count shown
-      ImplicitResult im = reconstructImplicit(implicit, *r.grid, decoder.field(std::size_t(c)), r.mesh.get());
+      ImplicitResult im = reconstructImplicit(implicit, *r.grid, decoder.field(std::size_t(c)), r.mesh.get(),
+                                              decoder.plan().layout.levels);
       r.isolines = std::move(im.isolines);
+      r.interiorVolume = std::move(im.interiorVolume);
       if (im.isosurface) r.mesh = im.isosurface;
       const auto regions = regionsFor(implicit, r.mesh.get(), decoder.field(std::size_t(c)), target.frame.heightField);
       r.prepared = target.prepare(r.mesh, regions ? &*regions : nullptr, implicit.showInterior, implicit.showExterior);
@@ -285,13 +288,15 @@ void MainWindow::requestCompression() {
         auto decoded = std::make_shared<const grid::Grid>(decoder.grid(std::size_t(all)));
         auto terrain = std::make_shared<TerrainReconstructor>(terrainMeshing(project, *grid, decoder.constraints()));
         std::shared_ptr<const mesh::TriMesh> mesh = terrain->meshAt(decoder, all);
-        ImplicitResult implicit = reconstructImplicit(project.implicit, *decoded, decoder.field(std::size_t(all)), mesh.get());
+        ImplicitResult implicit = reconstructImplicit(project.implicit, *decoded, decoder.field(std::size_t(all)),
+                                                      mesh.get(), decoder.plan().layout.levels);
+        const std::shared_ptr<const mesh::TetMesh> volume = implicit.interiorVolume;
         if (implicit.isosurface) mesh = implicit.isosurface;
         auto isolines = std::make_shared<std::vector<mesh::Polyline3>>(std::move(implicit.isolines));
         const auto regions = regionsFor(project.implicit, mesh.get(), decoder.field(std::size_t(all)), target.frame.heightField);
         auto prepared = target.prepare(mesh, regions ? &*regions : nullptr, project.implicit.showInterior,
                                        project.implicit.showExterior);
-        return [this, bytes, report, decoded, mesh, ms, project, grid, isolines, prepared] {
+        return [this, bytes, report, decoded, mesh, ms, project, grid, isolines, prepared, volume] {
           m_player->pause();
           m_reconstructJob->cancel();
           m_stream = bytes;
@@ -299,6 +304,7 @@ void MainWindow::requestCompression() {
           m_reconstructionMesh = mesh;
           m_reconstructionSurface = prepared;
           m_isolines = *isolines;
+          m_interiorVolume = volume;
           m_report = report;
           ++m_compressionCount;
           m_player->setStream(bytes);
@@ -404,7 +410,10 @@ void MainWindow::channelArrived(int channels, quint64 bytes) {
             m_reconstruction = r.grid;
             m_reconstructionMesh = r.mesh;
             m_reconstructionSurface = r.prepared;
-            if (r.channels == results->back().channels) m_isolines = r.isolines;
+            if (r.channels == results->back().channels) {
+              m_isolines = r.isolines;
+              m_interiorVolume = r.interiorVolume;
+            }
             m_shownChannels = r.channels;
             applyView();
             m_statisticsPanel->addPoint(r.bytes, r.psnr, m_viewport->triangleCount());
@@ -448,6 +457,7 @@ void MainWindow::showChannels(int channels) {
           m_reconstructionMesh = r.mesh;
           m_reconstructionSurface = r.prepared;
           m_isolines = r.isolines;
+          m_interiorVolume = r.interiorVolume;
           m_shownChannels = r.channels;
           applyView();
           m_statisticsPanel->setReconstruction(r.channels, r.psnr, m_viewport->triangleCount());

@@ -17,6 +17,7 @@
 #include <QLineSeries>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSlider>
 #include <QSpinBox>
 #include <QValueAxis>
 #include <QVBoxLayout>
@@ -218,16 +219,30 @@ ImplicitPanel::ImplicitPanel(QWidget* parent) : SettingsPanel(parent) {
                           {tr("marching cubes"), "marching_cubes"}});
   m_interior = new QCheckBox(tr("f ≥ τ"), this);
   m_exterior = new QCheckBox(tr("f < τ"), this);
+  m_volume = new QCheckBox(tr("shrunken tetrahedra f > τ (volumes)"), this);
+  m_clipAxis = combo(this, {{tr("x"), "0"}, {tr("y"), "1"}, {tr("z"), "2"}});
+  m_clip = new QSlider(Qt::Horizontal, this);
+  m_clip->setRange(0, 100);
+  m_clip->setObjectName("clipPlane");
+  m_clipAxis->setObjectName("clipAxis");
+  m_clip->setToolTip(tr("Clip plane position along the axis (100 %: no clipping)"));
   m_note = wrapLabel(this);
   form->addRow(tr("Isovalues"), m_isovalues);
   form->addRow(tr("Method"), m_method);
   form->addRow(tr("Interior"), m_interior);
   form->addRow(tr("Exterior"), m_exterior);
+  form->addRow(tr("Interior volume"), m_volume);
+  form->addRow(tr("Clip axis"), m_clipAxis);
+  form->addRow(tr("Clip plane"), m_clip);
   form->addRow(m_note);
   connect(m_isovalues, &QLineEdit::editingFinished, this, &ImplicitPanel::changed);
   connect(m_method, &QComboBox::currentIndexChanged, this, &ImplicitPanel::changed);
   connect(m_interior, &QCheckBox::toggled, this, &ImplicitPanel::changed);
   connect(m_exterior, &QCheckBox::toggled, this, &ImplicitPanel::changed);
+  connect(m_volume, &QCheckBox::toggled, this, &ImplicitPanel::changed);
+  connect(m_clipAxis, &QComboBox::currentIndexChanged, this, &ImplicitPanel::changed);
+  m_clip->setTracking(false); // one recomputation when the slider is released
+  connect(m_clip, &QSlider::valueChanged, this, &ImplicitPanel::changed);
 }
 
 void ImplicitPanel::doLoad(const Project& p) {
@@ -237,6 +252,9 @@ void ImplicitPanel::doLoad(const Project& p) {
   selectData(m_method, p.implicit.method);
   m_interior->setChecked(p.implicit.showInterior);
   m_exterior->setChecked(p.implicit.showExterior);
+  m_volume->setChecked(p.implicit.interiorVolume);
+  selectData(m_clipAxis, QString::number(p.implicit.clipAxis));
+  m_clip->setValue(int(std::lround(p.implicit.clipPosition * 100.0)));
 }
 
 void ImplicitPanel::store(Project& p) const {
@@ -249,6 +267,11 @@ void ImplicitPanel::store(Project& p) const {
   p.implicit.method = m_method->currentData().toString();
   p.implicit.showInterior = m_interior->isChecked();
   p.implicit.showExterior = m_exterior->isChecked();
+  p.implicit.interiorVolume = m_volume->isChecked();
+  p.implicit.clipAxis = m_clipAxis->currentData().toInt();
+  // Keep the stored position unless the slider moved (it has only 101 steps).
+  if (int(std::lround(p.implicit.clipPosition * 100.0)) != m_clip->value())
+    p.implicit.clipPosition = m_clip->value() / 100.0;
 }
 
 void ImplicitPanel::setNote(const QString& note) { m_note->setText(note); }

@@ -158,7 +158,10 @@ QByteArray projectToJson(const Project& p, const QString& projectDir) {
   root["implicit"] = QJsonObject{{"isovalues", toArray(im.isovalues.data(), im.isovalues.size())},
                                  {"method", im.method},
                                  {"show_interior", im.showInterior},
-                                 {"show_exterior", im.showExterior}};
+                                 {"show_exterior", im.showExterior},
+                                 {"interior_volume", im.interiorVolume},
+                                 {"clip_axis", im.clipAxis},
+                                 {"clip_position", im.clipPosition}};
   root["stream"] = QJsonObject{{"bandwidth_kBps", p.stream.bandwidthKBps},
                                {"channels", p.stream.channels}};
   QJsonArray constraints;
@@ -245,6 +248,11 @@ Project projectFromJson(const QByteArray& json, const QString& projectDir, const
   im.read("method", p.implicit.method, {"bspline", "linear", "marching_cubes"});
   im.read("show_interior", p.implicit.showInterior);
   im.read("show_exterior", p.implicit.showExterior);
+  im.read("interior_volume", p.implicit.interiorVolume);
+  im.read("clip_axis", p.implicit.clipAxis);
+  im.require(p.implicit.clipAxis >= 0 && p.implicit.clipAxis <= 2, "clip_axis", "must be 0, 1 or 2");
+  im.read("clip_position", p.implicit.clipPosition);
+  im.require(p.implicit.clipPosition >= 0 && p.implicit.clipPosition <= 1, "clip_position", "must be 0 … 1");
 
   const Reader s = root.object("stream");
   s.read("bandwidth_kBps", p.stream.bandwidthKBps);

@@ -6,6 +6,7 @@
 /// (implicit::gridIsosurface), with the Implicit panel's isovalues and method. Worker thread.
 #include "splinewave/grid/grid.hpp"
 #include "splinewave/implicit/method.hpp"
+#include "splinewave/mesh/tet_mesh.hpp"
 #include "splinewave/mesh/tri_mesh.hpp"
 #include "splinewave/ui/project.hpp"
 #include "splinewave/wavelet/bspline_field.hpp"
@@ -18,7 +19,10 @@ namespace splinewave::ui {
 /// What the implicit reconstruction of one decoded function gives.
 struct ImplicitResult {
   std::vector<mesh::Polyline3> isolines;            ///< 2-D: f = τ for every isovalue
-  std::shared_ptr<const mesh::TriMesh> isosurface;  ///< 3-D: f = τ of the first isovalue
+  /// 3-D: f = τ of the first isovalue, or (ImplicitOptions::interiorVolume) the shrunken
+  /// tetrahedra of the interior volume, clipped.
+  std::shared_ptr<const mesh::TriMesh> isosurface;
+  std::shared_ptr<const mesh::TetMesh> interiorVolume; ///< 3-D, interiorVolume: f > τ, unclipped
 };
 
 /// "bspline", "linear", "marching_cubes" → the core's method.
@@ -26,8 +30,10 @@ implicit::Method implicitMethod(const QString& name);
 
 /// Isolines (2-D, on \p terrain, or on the full-lattice mesh of \p decoded when null) or the
 /// isosurface (3-D) of \p field (the decoded function; \p decoded its samples) for \p options.
-/// Empty when there are no isovalues. Throws what the core throws.
+/// Empty when there are no isovalues. The interior volume needs the transform's \p levels
+/// (TransformPlan::layout.levels; none when < 1). Throws what the core throws.
 ImplicitResult reconstructImplicit(const ImplicitOptions& options, const grid::Grid& decoded,
-                                   const wavelet::BSplineField& field, const mesh::TriMesh* terrain);
+                                   const wavelet::BSplineField& field, const mesh::TriMesh* terrain,
+                                   int levels = -1);
 
 } // namespace splinewave::ui

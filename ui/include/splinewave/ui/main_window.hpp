@@ -10,6 +10,7 @@
 /// errorReported signal).
 #include "splinewave/compress/compressor.hpp"
 #include "splinewave/grid/grid.hpp"
+#include "splinewave/mesh/tet_mesh.hpp"
 #include "splinewave/mesh/tri_mesh.hpp"
 #include "splinewave/ui/project.hpp"
 
@@ -103,6 +104,10 @@ public:
   const std::shared_ptr<const grid::Grid>& reconstruction() const { return m_reconstruction; }
   /// Its adaptive mesh (2-D; null for the "every sample" triangulation) or isosurface (3-D).
   const std::shared_ptr<const mesh::TriMesh>& reconstructionMesh() const { return m_reconstructionMesh; }
+  /// The interior volume f > τ of the first isovalue (3-D with the Implicit panel's "interior
+  /// volume"; sample-index coordinates, unclipped), null otherwise. Its shrunken tetrahedra
+  /// (clipped) are reconstructionMesh().
+  const std::shared_ptr<const mesh::TetMesh>& interiorVolume() const { return m_interiorVolume; }
   /// The isolines drawn on it.
   const std::vector<mesh::Polyline3>& isolines() const { return m_isolines; }
   /// Channels of the reconstruction shown.
@@ -144,6 +149,9 @@ public:
   /// coordinates, to \p path: `.vtu` (mesh::writeVtu), anything else OBJ (mesh::writeObj).
   /// Throws FileError / InvalidArgument (nothing to write).
   void exportMesh(const QString& path) const;
+  /// Writes the interior volume's tetrahedra (unclipped) in world coordinates to \p path as
+  /// `.vtu` (mesh::writeVtu). Throws FileError / InvalidArgument (no interior volume).
+  void exportInteriorVolume(const QString& path) const;
   /// Writes the isolines as OBJ `l` polylines (mesh::writeObj). Throws like exportMesh.
   void exportIsolines(const QString& path) const;
 
@@ -232,6 +240,7 @@ private:
   std::shared_ptr<const grid::Grid> m_reconstruction;
   std::shared_ptr<const mesh::TriMesh> m_reconstructionMesh;
   std::vector<mesh::Polyline3> m_isolines;
+  std::shared_ptr<const mesh::TetMesh> m_interiorVolume;
   std::shared_ptr<const PreparedSurface> m_reconstructionSurface; ///< its viewport geometry
   std::shared_ptr<TerrainReconstructor> m_terrain; ///< meshes the channels of m_stream
   int m_shownChannels = 0;

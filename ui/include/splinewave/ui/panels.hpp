@@ -17,6 +17,7 @@ class QLabel;
 class QLineEdit;
 class QProgressBar;
 class QPushButton;
+class QSlider;
 class QSpinBox;
 class QChartView;
 class QLineSeries;
@@ -124,7 +125,8 @@ private:
   QLabel* m_note;
 };
 
-/// Implicit: isovalues, method, interior / exterior.
+/// Implicit: isovalues, method, interior / exterior; for volumes the interior volume as shrunken
+/// tetrahedra and its clip plane (axis and a slider).
 class ImplicitPanel : public SettingsPanel {
   Q_OBJECT
 public:
@@ -140,6 +142,9 @@ private:
   QComboBox* m_method;
   QCheckBox* m_interior;
   QCheckBox* m_exterior;
+  QCheckBox* m_volume;
+  QComboBox* m_clipAxis;
+  QSlider* m_clip;
   QLabel* m_note;
 };
 

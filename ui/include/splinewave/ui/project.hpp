@@ -46,6 +46,11 @@ struct ImplicitOptions {
   QString method = "bspline";     ///< "bspline", "linear" or "marching_cubes"
   bool showInterior = false;      ///< colour the region f ≥ τ
   bool showExterior = false;      ///< colour the region f < τ
+  /// Volumes: show the interior volume f > τ of the first isovalue (adaptive tetrahedra cut
+  /// by implicit::splitVolume) as shrunken tetrahedra instead of the isosurface.
+  bool interiorVolume = false;
+  int clipAxis = 2;               ///< axis of the interior volume's clip plane (0 = x)
+  double clipPosition = 1.0;      ///< clip plane at this fraction of the axis; 1: no clipping
   bool operator==(const ImplicitOptions&) const = default;
 };
 
