@@ -29,7 +29,7 @@ ui::Project everyFieldSet(const QString& dataset) {
                    {{{200, 100}, {250, 150}, {220, 190}}, 1.0, true}};
   p.regions = {{{{150, 170}}, {{40, 25}}, 0.7, 6.0, 1e5}, {{{300, 60}}, {{12, 30}}, -1.2, 0.0, 50}};
   p.camera = {true, {12.5, -3.25, 40}, {0.8, 0.2, 0.4, 0.4}, 1234.5};
-  p.view = {true, false, false, false, false, false, 3.0};
+  p.view = {true, false, false, false, false, false, 3.0, 0, 7};
   return p;
 }
 

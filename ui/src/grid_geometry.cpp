@@ -7,6 +7,7 @@
 #include <QString>
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -174,37 +175,44 @@ SurfaceMesh buildHeightField(const grid::Grid& g, double exaggeration, std::size
   return mesh;
 }
 
-std::size_t middleSlice(const grid::Grid& g) {
-  assert(g.dims.size() >= 3);
-  return g.dims[2] / 2;
+std::size_t middleSlice(const grid::Grid& g, int axis) {
+  assert(g.dims.size() >= 3 && axis >= 0 && axis <= 2);
+  return g.dims[std::size_t(axis)] / 2;
 }
 
-SliceImage buildSlice(const grid::Grid& g, std::size_t z) {
-  assert(displayRank(g) == 3 && z < g.dims[2]);
-  const std::size_t nx = g.dims[0], ny = g.dims[1];
+SliceImage buildSlice(const grid::Grid& g, std::size_t index, int axis) {
+  assert(displayRank(g) == 3 && axis >= 0 && axis <= 2 && index < g.dims[std::size_t(axis)]);
+  const std::size_t u = axis == 0 ? 1 : 0, v = axis == 2 ? 1 : 2, w = std::size_t(axis);
+  const std::array<std::size_t, 3> stride{1, g.dims[0], g.dims[0] * g.dims[1]};
+  const std::size_t nu = g.dims[u], nv = g.dims[v];
   const auto [low, high] = g.valueRange();
   const double scale = high > low ? 255.0 / (high - low) : 0.0;
   SliceImage slice;
-  slice.index = z;
-  slice.image = QImage(int(nx), int(ny), QImage::Format_RGBA8888);
-  for (std::size_t j = 0; j < ny; ++j) {
+  slice.index = index;
+  slice.axis = axis;
+  slice.image = QImage(int(nu), int(nv), QImage::Format_RGBA8888);
+  for (std::size_t j = 0; j < nv; ++j) {
     uchar* line = slice.image.scanLine(int(j));
-    for (std::size_t i = 0; i < nx; ++i) {
-      const std::size_t index = i + nx * (j + ny * z);
+    for (std::size_t i = 0; i < nu; ++i) {
+      const std::size_t sample = i * stride[u] + j * stride[v] + index * stride[w];
       uchar* px = line + 4 * i;
-      if (!isValid(g, index)) {
+      if (!isValid(g, sample)) {
         px[0] = px[1] = px[2] = px[3] = 0;
         continue;
       }
-      const double grey = std::clamp((g.values[index] - low) * scale, 0.0, 255.0);
+      const double grey = std::clamp((g.values[sample] - low) * scale, 0.0, 255.0);
       px[0] = px[1] = px[2] = uchar(std::lround(grey));
       px[3] = 255;
     }
   }
-  const double sx = displaySpacing(g, 0), sy = displaySpacing(g, 1), sz = displaySpacing(g, 2);
-  slice.corner = QVector3D(0, 0, float(double(z) * sz));
-  slice.edgeX = QVector3D(float(double(nx - 1) * sx), 0, 0);
-  slice.edgeY = QVector3D(0, float(double(ny - 1) * sy), 0);
+  auto along = [&](std::size_t a, double n) {
+    QVector3D d;
+    d[int(a)] = float(n * displaySpacing(g, a));
+    return d;
+  };
+  slice.corner = along(w, double(index));
+  slice.edgeX = along(u, double(nu - 1));
+  slice.edgeY = along(v, double(nv - 1));
   return slice;
 }
 

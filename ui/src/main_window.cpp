@@ -113,7 +113,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   setAcceptDrops(true);
   for (SettingsPanel* panel : std::initializer_list<SettingsPanel*>{
-           m_compressionPanel, m_reconstructionPanel, m_implicitPanel, m_streamPanel})
+           m_compressionPanel, m_reconstructionPanel, m_implicitPanel, m_slicePanel, m_streamPanel})
     panel->load(m_project);
   m_reconstructionPanel->setNote(tr("The adaptive mesh appears once the core's insertion "
                                     "(issue 4) is available; until then the reconstruction "
@@ -136,6 +136,7 @@ void MainWindow::createDocks() {
   m_compressionPanel = new CompressionPanel(this);
   m_reconstructionPanel = new ReconstructionPanel(this);
   m_implicitPanel = new ImplicitPanel(this);
+  m_slicePanel = new SlicePanel(this);
   m_streamPanel = new StreamPanel(this);
   m_statisticsPanel = new StatisticsPanel(this);
   struct Dock {
@@ -149,6 +150,7 @@ void MainWindow::createDocks() {
       {m_compressionPanel, "Compression", "compression", Qt::LeftDockWidgetArea},
       {m_reconstructionPanel, "Reconstruction", "reconstruction", Qt::LeftDockWidgetArea},
       {m_implicitPanel, "Implicit", "implicit", Qt::LeftDockWidgetArea},
+      {m_slicePanel, "Slice", "slice", Qt::LeftDockWidgetArea},
       {m_streamPanel, "Stream", "stream", Qt::RightDockWidgetArea},
       {m_statisticsPanel, "Statistics", "statistics", Qt::RightDockWidgetArea},
   };
@@ -160,14 +162,16 @@ void MainWindow::createDocks() {
     addDockWidget(d.area, dock);
     // Left: Dataset and Compression stacked, Reconstruction and Implicit tabbed behind them.
     if (d.area == Qt::LeftDockWidgetArea) {
-      if (previousLeft && (d.widget == m_reconstructionPanel || d.widget == m_implicitPanel))
+      if (previousLeft && (d.widget == m_reconstructionPanel || d.widget == m_implicitPanel ||
+                           d.widget == m_slicePanel))
         tabifyDockWidget(previousLeft, dock);
       else
         previousLeft = dock;
     }
   }
   for (SettingsPanel* panel : std::initializer_list<SettingsPanel*>{m_compressionPanel, m_streamPanel,
-                                                                    m_reconstructionPanel, m_implicitPanel}) {
+                                                                    m_reconstructionPanel, m_implicitPanel,
+                                                                    m_slicePanel}) {
     const bool recompress = panel == m_compressionPanel;
     connect(panel, &SettingsPanel::edited, this, [this, recompress] { panelEdited(recompress); });
   }
@@ -376,6 +380,8 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
   m_plottedChannels = 0;
   m_statisticsPanel->clearPlot();
   m_datasetPanel->setDataset(m_dataset.get(), path);
+  m_slicePanel->setDims(m_dataset && displayRank(*m_dataset) == 3 ? m_dataset->dims : std::vector<std::size_t>{});
+  m_slicePanel->load(m_project);
   m_stream = stream;
   m_player->setStream(stream);
   if (stream) {
@@ -408,7 +414,7 @@ void MainWindow::setProject(const Project& project) {
   m_project = project;
   m_project.datasetPath = dataset;
   for (SettingsPanel* panel : std::initializer_list<SettingsPanel*>{
-           m_compressionPanel, m_reconstructionPanel, m_implicitPanel, m_streamPanel})
+           m_compressionPanel, m_reconstructionPanel, m_implicitPanel, m_slicePanel, m_streamPanel})
     panel->load(m_project);
   m_player->setBandwidth(m_project.stream.bandwidthKBps);
   m_viewport->setConstraints(m_project.constraints);
@@ -650,7 +656,10 @@ void MainWindow::updateStatus() {
     parts << tr("%1 triangles").arg(m_viewport->triangleCount());
     break;
   case Viewport::DisplayMode::Slice:
-    parts << tr("slice z = %1 of %2").arg(m_viewport->sliceIndex()).arg(grid->dims[2]);
+    parts << tr("slice %1 = %2 of %3")
+                 .arg(QChar("xyz"[m_viewport->sliceAxis()]))
+                 .arg(m_viewport->sliceIndex())
+                 .arg(grid->dims[std::size_t(m_viewport->sliceAxis())]);
     break;
   case Viewport::DisplayMode::Empty:
     break;

@@ -229,7 +229,7 @@ void MainWindow::applyGeometry(const std::vector<ConstraintPath>& constraints,
 void MainWindow::panelEdited(bool recompress) {
   Project p = m_project;
   for (SettingsPanel* panel : std::initializer_list<SettingsPanel*>{
-           m_compressionPanel, m_reconstructionPanel, m_implicitPanel, m_streamPanel})
+           m_compressionPanel, m_reconstructionPanel, m_implicitPanel, m_slicePanel, m_streamPanel})
     panel->store(p);
   recompress = recompress && p.compression != m_project.compression;
   const bool remesh = p.reconstruction != m_project.reconstruction || p.implicit != m_project.implicit;
@@ -246,6 +246,7 @@ void MainWindow::applyView() {
   if (m_parametric) return; // the surface mesh stays
   m_viewport->setOverlayVisibility(v.showConstraints, v.showRegions, v.showIsolines);
   m_viewport->setColorBarVisible(v.colorBar);
+  m_viewport->setSlice(v.sliceAxis, v.sliceIndex);
   m_viewport->setWireframe(m_viewport->wireframe() || v.wireframe);
   const bool reconstruction = v.showReconstruction && m_reconstruction;
   const auto& shown = reconstruction ? m_reconstruction : m_dataset;

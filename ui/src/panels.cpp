@@ -17,6 +17,7 @@
 #include <QLineSeries>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
 #include <QValueAxis>
@@ -275,6 +276,65 @@ void ImplicitPanel::store(Project& p) const {
 }
 
 void ImplicitPanel::setNote(const QString& note) { m_note->setText(note); }
+
+// ---- Slice ------------------------------------------------------------------------------
+
+SlicePanel::SlicePanel(QWidget* parent) : SettingsPanel(parent) {
+  auto* form = new QFormLayout(this);
+  m_axis = combo(this, {{tr("x"), "0"}, {tr("y"), "1"}, {tr("z"), "2"}});
+  m_axis->setObjectName("sliceAxis");
+  m_index = new QSlider(Qt::Horizontal, this);
+  m_index->setObjectName("sliceIndex");
+  m_label = wrapLabel(this);
+  form->addRow(tr("Axis"), m_axis);
+  form->addRow(tr("Slice"), m_index);
+  form->addRow(m_label);
+  connect(m_axis, &QComboBox::currentIndexChanged, this, [this] {
+    if (!signalsBlocked()) showIndex(-1); // a new axis starts at its middle slice
+    changed();
+  });
+  connect(m_index, &QSlider::valueChanged, this, [this] {
+    showIndex(m_index->value());
+    changed();
+  });
+  showIndex(-1);
+}
+
+void SlicePanel::setDims(const std::vector<std::size_t>& dims) { m_dims = dims; }
+
+void SlicePanel::showIndex(int index) {
+  const int axis = m_axis->currentData().toString().toInt();
+  const bool volume = m_dims.size() >= 3 && m_dims[2] > 1;
+  const int n = volume ? int(m_dims[std::size_t(axis)]) : 1;
+  const QSignalBlocker block(m_index);
+  m_index->setRange(0, n - 1);
+  m_index->setValue(index < 0 ? n / 2 : std::min(index, n - 1));
+  m_index->setEnabled(volume);
+  m_axis->setEnabled(volume);
+  m_label->setText(volume ? tr("%1 = %2 of 0 … %3").arg(m_axis->currentText()).arg(m_index->value()).arg(n - 1)
+                          : tr("Slices are for volumes."));
+}
+
+void SlicePanel::doLoad(const Project& p) {
+  {
+    const QSignalBlocker block(m_axis);
+    selectData(m_axis, QString::number(p.view.sliceAxis));
+  }
+  showIndex(p.view.sliceIndex);
+}
+
+void SlicePanel::store(Project& p) const {
+  const int axis = m_axis->currentData().toString().toInt();
+  if (axis != p.view.sliceAxis) {
+    p.view.sliceAxis = axis;
+    p.view.sliceIndex = -1;
+  }
+  const bool volume = m_dims.size() >= 3 && m_dims[2] > 1;
+  if (!volume) return;
+  const int n = int(m_dims[std::size_t(axis)]);
+  const int shown = p.view.sliceIndex < 0 ? n / 2 : std::min(p.view.sliceIndex, n - 1);
+  if (m_index->value() != shown) p.view.sliceIndex = m_index->value(); // moved by the user
+}
 
 // ---- Stream -----------------------------------------------------------------------------
 

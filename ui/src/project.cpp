@@ -191,7 +191,9 @@ QByteArray projectToJson(const Project& p, const QString& projectDir) {
                              {"show_constraints", v.showConstraints},
                              {"show_regions", v.showRegions}, {"color_bar", v.colorBar},
                              {"show_reconstruction", v.showReconstruction},
-                             {"exaggeration", v.exaggeration}};
+                             {"exaggeration", v.exaggeration},
+                             {"slice_axis", v.sliceAxis},
+                             {"slice_index", v.sliceIndex}};
   return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 
@@ -288,6 +290,10 @@ Project projectFromJson(const QByteArray& json, const QString& projectDir, const
   v.read("show_reconstruction", p.view.showReconstruction);
   v.read("exaggeration", p.view.exaggeration);
   v.require(p.view.exaggeration >= 0, "exaggeration", "must be ≥ 0");
+  v.read("slice_axis", p.view.sliceAxis);
+  v.require(p.view.sliceAxis >= 0 && p.view.sliceAxis <= 2, "slice_axis", "must be 0, 1 or 2");
+  v.read("slice_index", p.view.sliceIndex);
+  v.require(p.view.sliceIndex >= -1, "slice_index", "must be ≥ −1");
   return p;
 }
 

@@ -24,6 +24,11 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPickRadiusPixels = 9.0;
+
+/// The standard view facing a slice orthogonal to \p axis.
+StandardView sliceView(int axis) {
+  return axis == 0 ? StandardView::Right : axis == 1 ? StandardView::Front : StandardView::Top;
+}
 const QVector3D kConstraintColor(0.95f, 0.2f, 0.85f);
 const QVector3D kSelectedColor(1.0f, 0.95f, 0.2f);
 const QVector3D kDraftColor(0.2f, 0.95f, 1.0f);
@@ -116,8 +121,8 @@ void Viewport::setGrid(std::shared_ptr<const grid::Grid> grid, bool resetCamera,
     m_camera.setHomeView(StandardView::Oblique);
   } else {
     m_exaggeration = 1.0;
-    m_sliceIndex = middleSlice(*m_grid);
-    m_camera.setHomeView(StandardView::Top);
+    resolveSlice();
+    m_camera.setHomeView(sliceView(m_sliceAxis));
   }
   rebuildSurface();
   if (resetCamera || rankChanged) {
@@ -193,22 +198,59 @@ void Viewport::rebuildSurface() {
     m_surfaceStride = m_pendingSurface->stride;
   } else {
     m_mode = DisplayMode::Slice;
-    m_pendingSlice = buildSlice(*m_grid, m_sliceIndex);
+    m_pendingSlice = buildSlice(*m_grid, m_sliceIndex, m_sliceAxis);
     m_triangleCount = 0;
     const QVector3D a = m_pendingSlice->corner;
     const QVector3D b = a + m_pendingSlice->edgeX + m_pendingSlice->edgeY;
-    m_camera.setSceneBounds(QVector3D(std::min(a.x(), b.x()), std::min(a.y(), b.y()), a.z()),
-                            QVector3D(std::max(a.x(), b.x()), std::max(a.y(), b.y()), a.z()));
+    m_camera.setSceneBounds(QVector3D(std::min(a.x(), b.x()), std::min(a.y(), b.y()), std::min(a.z(), b.z())),
+                            QVector3D(std::max(a.x(), b.x()), std::max(a.y(), b.y()), std::max(a.z(), b.z())));
     return;
   }
   m_triangleCount = m_pendingSurface->indices.size() / 3;
   m_camera.setSceneBounds(m_pendingSurface->boundsMin, m_pendingSurface->boundsMax);
 }
 
+void Viewport::resolveSlice() {
+  if (!m_grid || displayRank(*m_grid) != 3) return;
+  const std::size_t n = m_grid->dims[std::size_t(m_sliceAxis)];
+  m_sliceIndex = m_sliceRequest < 0 ? middleSlice(*m_grid, m_sliceAxis)
+                                    : std::min(std::size_t(m_sliceRequest), n - 1);
+}
+
+void Viewport::setSlice(int axis, long index) {
+  axis = std::clamp(axis, 0, 2);
+  if (axis == m_sliceAxis && index == m_sliceRequest) return;
+  const bool axisChanged = axis != m_sliceAxis;
+  m_sliceAxis = axis;
+  m_sliceRequest = index;
+  if (!m_grid || displayRank(*m_grid) != 3) return;
+  resolveSlice();
+  if (m_mesh) return; // the slice shows again without the mesh
+  rebuildSurface();
+  if (axisChanged) {
+    m_cameraTouched = false; // face the new slice
+    fitUntouchedCamera();
+  }
+  emit sceneChanged();
+  update();
+}
+
+double Viewport::volumeValue(const std::array<double, 3>& p) const {
+  if (!m_grid || displayRank(*m_grid) != 3) return kNaN;
+  std::size_t index = 0, stride = 1;
+  for (std::size_t a = 0; a < 3; ++a) {
+    const long i = std::lround(p[a]);
+    if (i < 0 || i >= long(m_grid->dims[a])) return kNaN;
+    index += std::size_t(i) * stride;
+    stride *= m_grid->dims[a];
+  }
+  return m_grid->values[index];
+}
+
 void Viewport::fitUntouchedCamera() {
   // A volume's slice is seen from the top, its isosurface from the oblique home view; until the
   // user moves the camera, it follows what is shown.
-  const StandardView home = m_mode == DisplayMode::Slice ? StandardView::Top : StandardView::Oblique;
+  const StandardView home = m_mode == DisplayMode::Slice ? sliceView(m_sliceAxis) : StandardView::Oblique;
   if (m_cameraTouched || !m_grid) return;
   m_camera.setHomeView(home);
   m_camera.reset();
@@ -451,13 +493,17 @@ std::optional<std::array<double, 3>> Viewport::pick(const QPointF& pos) const {
   const QVector3D origin = a.toVector3DAffine(), end = b.toVector3DAffine();
   const QVector3D dir = end - origin;
   if (!m_frame.heightField) {
-    const double z0 = double(m_frame.toLocal(0, 0, double(m_sliceIndex)).z());
-    if (std::abs(dir.z()) < 1e-12f) return std::nullopt;
-    const double t = (z0 - origin.z()) / dir.z();
+    const int a = m_sliceAxis;
+    std::array<double, 3> onSlice{0, 0, 0};
+    onSlice[std::size_t(a)] = double(m_sliceIndex);
+    const double c0 = double(m_frame.toLocal(onSlice[0], onSlice[1], onSlice[2])[a]);
+    if (std::abs(dir[a]) < 1e-12f) return std::nullopt;
+    const double t = (c0 - origin[a]) / dir[a];
     if (t < 0 || t > 1) return std::nullopt;
-    const auto s = m_frame.toSample(origin + float(t) * dir);
-    if (!std::isfinite(valueAt(s[0], s[1]))) return std::nullopt;
-    return std::array<double, 3>{s[0], s[1], double(m_sliceIndex)};
+    auto s = m_frame.toSample(origin + float(t) * dir);
+    s[std::size_t(a)] = double(m_sliceIndex);
+    if (!std::isfinite(volumeValue(s))) return std::nullopt;
+    return s;
   }
   // Height field: march along the ray inside the data's bounding box, then bisect the first
   // crossing from above to below the bilinear surface.
@@ -768,7 +814,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
   if (m_drag == Drag::None) {
     const auto hit = pick(event->position());
     if (hit)
-      emit probed(true, (*hit)[0], (*hit)[1], m_frame.heightField ? (*hit)[2] : valueAt((*hit)[0], (*hit)[1]));
+      emit probed(true, (*hit)[0], (*hit)[1], m_frame.heightField ? (*hit)[2] : volumeValue(*hit));
     else
       emit probed(false, 0, 0, 0);
     QOpenGLWidget::mouseMoveEvent(event);

@@ -39,14 +39,17 @@ struct SurfaceMesh {
   bool empty() const { return indices.empty(); }
 };
 
-/// A grey-scale image of one z slice of a volume and the rectangle it covers.
+/// A grey-scale image of one orthogonal slice of a volume and the rectangle it covers. The
+/// image's axes are the two other axes in increasing order (z slice: x, y; y slice: x, z;
+/// x slice: y, z), called u and v here.
 struct SliceImage {
-  QImage image;          ///< Format_RGBA8888, width dims[0], height dims[1], scanline j = y index j;
+  QImage image;          ///< Format_RGBA8888, width dims[u], height dims[v], scanline j = v index j;
                          ///< alpha 0 marks no-data
-  QVector3D corner;      ///< local position of sample (0, 0, index)
-  QVector3D edgeX;       ///< from sample (0, 0) to sample (nx − 1, 0)
-  QVector3D edgeY;       ///< from sample (0, 0) to sample (0, ny − 1)
-  std::size_t index = 0; ///< the z index shown
+  QVector3D corner;      ///< local position of the slice's sample (0, 0)
+  QVector3D edgeX;       ///< from sample (0, 0) to sample (N_u − 1, 0)
+  QVector3D edgeY;       ///< from sample (0, 0) to sample (0, N_v − 1)
+  std::size_t index = 0; ///< the index shown along axis
+  int axis = 2;          ///< the axis the slice is orthogonal to (0 = x)
 };
 
 /// Number of axes once trailing axes of size 1 are dropped (a 400×300×1 grid is 2-D).
@@ -78,11 +81,12 @@ SurfaceMesh buildHeightField(const grid::Grid& g, double exaggeration,
                              std::size_t maxVertices = 4'000'000,
                              std::optional<std::pair<double, double>> range = std::nullopt);
 
-/// Index of the middle z slice of a 3-D grid (dims[2] / 2).
-std::size_t middleSlice(const grid::Grid& g);
+/// Index of the middle slice along \p axis of a 3-D grid (dims[axis] / 2).
+std::size_t middleSlice(const grid::Grid& g, int axis = 2);
 
-/// Grey-scale image of slice \p z of a 3-D grid (displayRank 3), values mapped linearly from
-/// the whole volume's valid range to black … white. \p z must be < dims[2].
-SliceImage buildSlice(const grid::Grid& g, std::size_t z);
+/// Grey-scale image of slice \p index along \p axis (0 … 2) of a 3-D grid (displayRank 3),
+/// values mapped linearly from the whole volume's valid range to black … white. \p index must
+/// be < dims[axis].
+SliceImage buildSlice(const grid::Grid& g, std::size_t index, int axis = 2);
 
 } // namespace splinewave::ui

@@ -36,6 +36,7 @@ class DatasetPanel;
 class CompressionPanel;
 class ReconstructionPanel;
 class ImplicitPanel;
+class SlicePanel;
 class StreamPanel;
 class StatisticsPanel;
 class TerrainReconstructor;
@@ -221,6 +222,7 @@ private:
   CompressionPanel* m_compressionPanel = nullptr;
   ReconstructionPanel* m_reconstructionPanel = nullptr;
   ImplicitPanel* m_implicitPanel = nullptr;
+  SlicePanel* m_slicePanel = nullptr;
   StreamPanel* m_streamPanel = nullptr;
   StatisticsPanel* m_statisticsPanel = nullptr;
   StreamPlayer* m_player = nullptr;

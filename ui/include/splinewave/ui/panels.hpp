@@ -10,6 +10,8 @@
 
 #include <QWidget>
 
+#include <vector>
+
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
@@ -146,6 +148,28 @@ private:
   QComboBox* m_clipAxis;
   QSlider* m_clip;
   QLabel* m_note;
+};
+
+/// Slice: for volumes, the axis (x / y / z) and index (a slider) of the orthogonal slice shown
+/// while the volume itself is shown (no isovalue).
+class SlicePanel : public SettingsPanel {
+  Q_OBJECT
+public:
+  explicit SlicePanel(QWidget* parent = nullptr);
+  void store(Project& project) const override;
+  /// The dataset's dims: sets the slider's range (disabled unless 3-D). Call load() after.
+  void setDims(const std::vector<std::size_t>& dims);
+
+protected:
+  void doLoad(const Project& project) override;
+
+private:
+  /// Range and label for the axis chosen; the slider at \p index (−1: the middle).
+  void showIndex(int index);
+  std::vector<std::size_t> m_dims;
+  QComboBox* m_axis;
+  QSlider* m_index;
+  QLabel* m_label;
 };
 
 /// Stream: play, pause, step one channel, reset; bandwidth; bytes and channels received.

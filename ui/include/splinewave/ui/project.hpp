@@ -97,6 +97,8 @@ struct ViewOptions {
   bool colorBar = true;
   bool showReconstruction = true; ///< the decompressed data (else the original samples)
   double exaggeration = 0.0;      ///< vertical exaggeration; 0: the viewport's default
+  int sliceAxis = 2;              ///< volumes: the slice shown is orthogonal to this axis (0 = x)
+  int sliceIndex = -1;            ///< volumes: its index along sliceAxis; −1: the middle
   bool operator==(const ViewOptions&) const = default;
 };
 

@@ -77,8 +77,13 @@ public:
   std::pair<double, double> valueRange() const;
   /// What is shown.
   DisplayMode displayMode() const { return m_mode; }
-  /// The z index of the slice shown (DisplayMode::Slice only).
+  /// The index of the slice shown along sliceAxis() (DisplayMode::Slice only).
   std::size_t sliceIndex() const { return m_sliceIndex; }
+  /// The axis the slice shown is orthogonal to (0 = x; default 2 = z).
+  int sliceAxis() const { return m_sliceAxis; }
+  /// Volumes: show slice \p index (clamped to the grid; −1 the middle one) orthogonal to \p axis
+  /// (0 … 2) whenever the volume itself is shown (no mesh); kept for later grids.
+  void setSlice(int axis, long index);
   /// Number of triangles drawn (height field or mesh). Height fields are drawn with about one
   /// vertex per 4 device pixels of the viewport (a uniform sample stride, at least 65,536
   /// vertices): more is invisible and costs the software renderer.
@@ -216,6 +221,12 @@ private:
   double m_exaggeration = 1.0;
   bool m_exaggerationFixed = false;
   std::size_t m_sliceIndex = 0;
+  int m_sliceAxis = 2;
+  long m_sliceRequest = -1; ///< setSlice's index (−1: middle)
+  /// m_sliceIndex for m_grid from the request.
+  void resolveSlice();
+  /// Value of the volume at the sample nearest to sample-index point \p p; NaN outside.
+  double volumeValue(const std::array<double, 3>& p) const;
   std::size_t m_triangleCount = 0;
   std::size_t m_surfaceStride = 1; ///< sample step of the height field drawn
   SampleFrame m_frame;
