@@ -23,13 +23,13 @@ ui::Project everyFieldSet(const QString& dataset) {
   p.datasetPath = dataset;
   p.compression = {2, 4, "magnitude", "psnr", 41.5, 14, false};
   p.reconstruction = {0.0125, false, "full"};
-  p.implicit = {{310.0, 355.5, 402.25}, "linear", true, true};
+  p.implicit = {{310.0, 355.5, 402.25}, "linear", true, true, true, 0, 0.375};
   p.stream = {3.75, 4};
   p.constraints = {{{{10.5, 20.25}, {50, 60}, {120.125, 80}}, 3.5, false},
                    {{{200, 100}, {250, 150}, {220, 190}}, 1.0, true}};
   p.regions = {{{{150, 170}}, {{40, 25}}, 0.7, 6.0, 1e5}, {{{300, 60}}, {{12, 30}}, -1.2, 0.0, 50}};
   p.camera = {true, {12.5, -3.25, 40}, {0.8, 0.2, 0.4, 0.4}, 1234.5};
-  p.view = {true, false, false, false, false, false, 3.0};
+  p.view = {true, false, false, false, false, false, 3.0, 0, 7};
   return p;
 }
 

@@ -17,6 +17,8 @@
 #include <QLineSeries>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSignalBlocker>
+#include <QSlider>
 #include <QSpinBox>
 #include <QValueAxis>
 #include <QVBoxLayout>
@@ -218,16 +220,30 @@ ImplicitPanel::ImplicitPanel(QWidget* parent) : SettingsPanel(parent) {
                           {tr("marching cubes"), "marching_cubes"}});
   m_interior = new QCheckBox(tr("f ≥ τ"), this);
   m_exterior = new QCheckBox(tr("f < τ"), this);
+  m_volume = new QCheckBox(tr("shrunken tetrahedra f > τ (volumes)"), this);
+  m_clipAxis = combo(this, {{tr("x"), "0"}, {tr("y"), "1"}, {tr("z"), "2"}});
+  m_clip = new QSlider(Qt::Horizontal, this);
+  m_clip->setRange(0, 100);
+  m_clip->setObjectName("clipPlane");
+  m_clipAxis->setObjectName("clipAxis");
+  m_clip->setToolTip(tr("Clip plane position along the axis (100 %: no clipping)"));
   m_note = wrapLabel(this);
   form->addRow(tr("Isovalues"), m_isovalues);
   form->addRow(tr("Method"), m_method);
   form->addRow(tr("Interior"), m_interior);
   form->addRow(tr("Exterior"), m_exterior);
+  form->addRow(tr("Interior volume"), m_volume);
+  form->addRow(tr("Clip axis"), m_clipAxis);
+  form->addRow(tr("Clip plane"), m_clip);
   form->addRow(m_note);
   connect(m_isovalues, &QLineEdit::editingFinished, this, &ImplicitPanel::changed);
   connect(m_method, &QComboBox::currentIndexChanged, this, &ImplicitPanel::changed);
   connect(m_interior, &QCheckBox::toggled, this, &ImplicitPanel::changed);
   connect(m_exterior, &QCheckBox::toggled, this, &ImplicitPanel::changed);
+  connect(m_volume, &QCheckBox::toggled, this, &ImplicitPanel::changed);
+  connect(m_clipAxis, &QComboBox::currentIndexChanged, this, &ImplicitPanel::changed);
+  m_clip->setTracking(false); // one recomputation when the slider is released
+  connect(m_clip, &QSlider::valueChanged, this, &ImplicitPanel::changed);
 }
 
 void ImplicitPanel::doLoad(const Project& p) {
@@ -237,6 +253,9 @@ void ImplicitPanel::doLoad(const Project& p) {
   selectData(m_method, p.implicit.method);
   m_interior->setChecked(p.implicit.showInterior);
   m_exterior->setChecked(p.implicit.showExterior);
+  m_volume->setChecked(p.implicit.interiorVolume);
+  selectData(m_clipAxis, QString::number(p.implicit.clipAxis));
+  m_clip->setValue(int(std::lround(p.implicit.clipPosition * 100.0)));
 }
 
 void ImplicitPanel::store(Project& p) const {
@@ -249,9 +268,73 @@ void ImplicitPanel::store(Project& p) const {
   p.implicit.method = m_method->currentData().toString();
   p.implicit.showInterior = m_interior->isChecked();
   p.implicit.showExterior = m_exterior->isChecked();
+  p.implicit.interiorVolume = m_volume->isChecked();
+  p.implicit.clipAxis = m_clipAxis->currentData().toInt();
+  // Keep the stored position unless the slider moved (it has only 101 steps).
+  if (int(std::lround(p.implicit.clipPosition * 100.0)) != m_clip->value())
+    p.implicit.clipPosition = m_clip->value() / 100.0;
 }
 
 void ImplicitPanel::setNote(const QString& note) { m_note->setText(note); }
+
+// ---- Slice ------------------------------------------------------------------------------
+
+SlicePanel::SlicePanel(QWidget* parent) : SettingsPanel(parent) {
+  auto* form = new QFormLayout(this);
+  m_axis = combo(this, {{tr("x"), "0"}, {tr("y"), "1"}, {tr("z"), "2"}});
+  m_axis->setObjectName("sliceAxis");
+  m_index = new QSlider(Qt::Horizontal, this);
+  m_index->setObjectName("sliceIndex");
+  m_label = wrapLabel(this);
+  form->addRow(tr("Axis"), m_axis);
+  form->addRow(tr("Slice"), m_index);
+  form->addRow(m_label);
+  connect(m_axis, &QComboBox::currentIndexChanged, this, [this] {
+    if (!signalsBlocked()) showIndex(-1); // a new axis starts at its middle slice
+    changed();
+  });
+  connect(m_index, &QSlider::valueChanged, this, [this] {
+    showIndex(m_index->value());
+    changed();
+  });
+  showIndex(-1);
+}
+
+void SlicePanel::setDims(const std::vector<std::size_t>& dims) { m_dims = dims; }
+
+void SlicePanel::showIndex(int index) {
+  const int axis = m_axis->currentData().toString().toInt();
+  const bool volume = m_dims.size() >= 3 && m_dims[2] > 1;
+  const int n = volume ? int(m_dims[std::size_t(axis)]) : 1;
+  const QSignalBlocker block(m_index);
+  m_index->setRange(0, n - 1);
+  m_index->setValue(index < 0 ? n / 2 : std::min(index, n - 1));
+  m_index->setEnabled(volume);
+  m_axis->setEnabled(volume);
+  m_label->setText(volume ? tr("%1 = %2 of 0 … %3").arg(m_axis->currentText()).arg(m_index->value()).arg(n - 1)
+                          : tr("Slices are for volumes."));
+}
+
+void SlicePanel::doLoad(const Project& p) {
+  {
+    const QSignalBlocker block(m_axis);
+    selectData(m_axis, QString::number(p.view.sliceAxis));
+  }
+  showIndex(p.view.sliceIndex);
+}
+
+void SlicePanel::store(Project& p) const {
+  const int axis = m_axis->currentData().toString().toInt();
+  if (axis != p.view.sliceAxis) {
+    p.view.sliceAxis = axis;
+    p.view.sliceIndex = -1;
+  }
+  const bool volume = m_dims.size() >= 3 && m_dims[2] > 1;
+  if (!volume) return;
+  const int n = int(m_dims[std::size_t(axis)]);
+  const int shown = p.view.sliceIndex < 0 ? n / 2 : std::min(p.view.sliceIndex, n - 1);
+  if (m_index->value() != shown) p.view.sliceIndex = m_index->value(); // moved by the user
+}
 
 // ---- Stream -----------------------------------------------------------------------------
 

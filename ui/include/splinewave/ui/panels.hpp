@@ -10,6 +10,8 @@
 
 #include <QWidget>
 
+#include <vector>
+
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
@@ -17,6 +19,7 @@ class QLabel;
 class QLineEdit;
 class QProgressBar;
 class QPushButton;
+class QSlider;
 class QSpinBox;
 class QChartView;
 class QLineSeries;
@@ -124,7 +127,8 @@ private:
   QLabel* m_note;
 };
 
-/// Implicit: isovalues, method, interior / exterior.
+/// Implicit: isovalues, method, interior / exterior; for volumes the interior volume as shrunken
+/// tetrahedra and its clip plane (axis and a slider).
 class ImplicitPanel : public SettingsPanel {
   Q_OBJECT
 public:
@@ -140,7 +144,32 @@ private:
   QComboBox* m_method;
   QCheckBox* m_interior;
   QCheckBox* m_exterior;
+  QCheckBox* m_volume;
+  QComboBox* m_clipAxis;
+  QSlider* m_clip;
   QLabel* m_note;
+};
+
+/// Slice: for volumes, the axis (x / y / z) and index (a slider) of the orthogonal slice shown
+/// while the volume itself is shown (no isovalue).
+class SlicePanel : public SettingsPanel {
+  Q_OBJECT
+public:
+  explicit SlicePanel(QWidget* parent = nullptr);
+  void store(Project& project) const override;
+  /// The dataset's dims: sets the slider's range (disabled unless 3-D). Call load() after.
+  void setDims(const std::vector<std::size_t>& dims);
+
+protected:
+  void doLoad(const Project& project) override;
+
+private:
+  /// Range and label for the axis chosen; the slider at \p index (−1: the middle).
+  void showIndex(int index);
+  std::vector<std::size_t> m_dims;
+  QComboBox* m_axis;
+  QSlider* m_index;
+  QLabel* m_label;
 };
 
 /// Stream: play, pause, step one channel, reset; bandwidth; bytes and channels received.

@@ -46,6 +46,11 @@ struct ImplicitOptions {
   QString method = "bspline";     ///< "bspline", "linear" or "marching_cubes"
   bool showInterior = false;      ///< colour the region f ≥ τ
   bool showExterior = false;      ///< colour the region f < τ
+  /// Volumes: show the interior volume f > τ of the first isovalue (adaptive tetrahedra cut
+  /// by implicit::splitVolume) as shrunken tetrahedra instead of the isosurface.
+  bool interiorVolume = false;
+  int clipAxis = 2;               ///< axis of the interior volume's clip plane (0 = x)
+  double clipPosition = 1.0;      ///< clip plane at this fraction of the axis; 1: no clipping
   bool operator==(const ImplicitOptions&) const = default;
 };
 
@@ -92,6 +97,8 @@ struct ViewOptions {
   bool colorBar = true;
   bool showReconstruction = true; ///< the decompressed data (else the original samples)
   double exaggeration = 0.0;      ///< vertical exaggeration; 0: the viewport's default
+  int sliceAxis = 2;              ///< volumes: the slice shown is orthogonal to this axis (0 = x)
+  int sliceIndex = -1;            ///< volumes: its index along sliceAxis; −1: the middle
   bool operator==(const ViewOptions&) const = default;
 };
 
