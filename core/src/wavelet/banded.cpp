@@ -2,6 +2,8 @@
 // Banded matrices, banded Cholesky and banded LU (paper §2.1, Fig. 3: linear-time solves).
 #include "splinewave/wavelet/banded.hpp"
 
+#include "banded_row_kernels.hpp"
+
 #include "splinewave/error.hpp"
 
 #include <algorithm>
@@ -137,9 +139,7 @@ void BandedRows::multiply(const double* x, double* y) const {
 
 namespace {
 
-/// Lines along axis 0 (inner == 1) are processed kBlock at a time, transposed into a scratch
-/// buffer so the inner loops vectorise across lines exactly like strided axes do.
-constexpr std::size_t kBlock = 8;
+constexpr std::size_t kBlock = detail::kLineBlock;
 
 /// Copies rows [row0, row0 + count) of lines o0 … o0 + kBlock − 1 (inner == 1) into buf[count][kBlock].
 void gatherLines(const double* base, std::size_t lineLength, std::size_t o0, std::size_t row0, std::size_t count,
@@ -189,35 +189,12 @@ void BandedRows::applyAlongAxis(const double* in, const AxisLines& inLines, std:
     double* outLine = out + (o * outLines.lineLength + outRow0) * inner;
     if (inner == 1) {
       for (std::size_t r = 0; r < m_rows; ++r) {
-        const double* v = rowValues(r);
-        const double* xs = inLine + m_first[r];
-        double s = 0.0;
-        for (std::size_t j = 0, n = rowLength(r); j < n; ++j) s += v[j] * xs[j];
+        const double s = detail::contiguousRow(*this, r, inLine);
         outLine[r] = accumulate ? outLine[r] + s : s;
       }
       continue;
     }
-    for (std::size_t r = 0; r < m_rows; ++r) {
-      double* __restrict y = outLine + r * inner;
-      const double* v = rowValues(r);
-      const std::size_t n = rowLength(r);
-      std::size_t j = 0;
-      if (!accumulate) {
-        if (n == 0) {
-          std::fill(y, y + inner, 0.0);
-          continue;
-        }
-        const double a = v[0];
-        const double* __restrict x = inLine + m_first[r] * inner;
-        for (std::size_t i = 0; i < inner; ++i) y[i] = a * x[i];
-        j = 1;
-      }
-      for (; j < n; ++j) {
-        const double a = v[j];
-        const double* __restrict x = inLine + (m_first[r] + j) * inner;
-        for (std::size_t i = 0; i < inner; ++i) y[i] += a * x[i];
-      }
-    }
+    for (std::size_t r = 0; r < m_rows; ++r) detail::stridedRow(*this, r, inLine, outLine + r * inner, inner, accumulate);
   }
 }
 

@@ -78,7 +78,9 @@ double BSplineField::valueAndGradient(std::span<const double> x, std::span<doubl
 grid::NdArray BSplineField::evaluateLattice(const std::vector<std::vector<double>>& coords) const {
   assert(coords.size() == rank());
   const std::size_t k = std::size_t(m_order);
-  grid::NdArray cur = m_coefficients;
+  // The first pass reads the coefficients in place (no copy of the largest array).
+  const grid::NdArray* src = &m_coefficients;
+  grid::NdArray cur;
   std::vector<double> w(k);
   for (std::size_t a = 0; a < rank(); ++a) {
     BandedRows eval(coords[a].size(), m_bases[a].size());
@@ -88,14 +90,16 @@ grid::NdArray BSplineField::evaluateLattice(const std::vector<std::vector<double
       eval.setRow(i, f, w.data(), k);
     }
     grid::NdArray next;
-    next.dims = cur.dims;
+    next.dims = src->dims;
     next.dims[a] = coords[a].size();
-    next.data.assign(grid::NdArray::count(next.dims), 0.0);
-    AxisLines in{1, cur.stride(a), cur.dims[a]}, out{1, cur.stride(a), next.dims[a]};
-    in.outer = out.outer = cur.size() / (cur.stride(a) * cur.dims[a]);
-    eval.applyAlongAxis(cur.data.data(), in, 0, next.data.data(), out, 0, false);
+    next.data.resize(grid::NdArray::count(next.dims)); // every output row is written
+    AxisLines in{1, src->stride(a), src->dims[a]}, out{1, src->stride(a), next.dims[a]};
+    in.outer = out.outer = src->size() / (src->stride(a) * src->dims[a]);
+    eval.applyAlongAxis(src->data.data(), in, 0, next.data.data(), out, 0, false);
     cur = std::move(next);
+    src = &cur;
   }
+  if (rank() == 0) cur = m_coefficients;
   return cur;
 }
 

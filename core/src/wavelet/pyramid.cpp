@@ -114,8 +114,7 @@ Pyramid decompose(const grid::NdArray& finest, const PyramidLayout& layout) {
       spare.dims = cur.dims;
       spare.data.resize(cur.size());
       const AxisLines lines = linesOf(cur.dims, a);
-      op.ptPhi.applyAlongAxis(cur.data.data(), lines, 0, spare.data.data(), lines, 0, false);
-      op.qtPhi.applyAlongAxis(cur.data.data(), lines, 0, spare.data.data(), lines, op.coarseSize(), false);
+      applyStackedAlongAxis(op.ptPhi, op.qtPhi, cur.data.data(), lines, spare.data.data(), lines, op.coarseSize());
       op.phiCoarseFactor.solveAlongAxis(spare.data.data(), lines, 0);
       op.psiFactor.solveAlongAxis(spare.data.data(), lines, op.coarseSize());
       std::swap(cur, spare);
@@ -144,8 +143,9 @@ grid::NdArray reconstruct(const Pyramid& pyr, int level) {
   const std::size_t rank = layout.rank();
   grid::NdArray cur = pyr.coarse, spare;
   for (int j = 0; j < level; ++j) {
-    std::vector<std::shared_ptr<const LevelOperators>> ops(rank);
-    for (std::size_t a = 0; a < rank; ++a) ops[a] = levelOperators(layout.order, layout.intervals(a, j));
+    // Only P and Q are needed: a decoder does not build the analysis operators.
+    std::vector<std::shared_ptr<const SynthesisOperators>> ops(rank);
+    for (std::size_t a = 0; a < rank; ++a) ops[a] = synthesisOperators(layout.order, layout.intervals(a, j));
     grid::NdArray mallat(layout.scalingDims(j + 1));
     insertBlock(mallat, cur, std::vector<std::size_t>(rank, 0));
     std::vector<std::size_t> lo(rank);
@@ -154,13 +154,12 @@ grid::NdArray reconstruct(const Pyramid& pyr, int level) {
       insertBlock(mallat, pyr.details[std::size_t(j)][b - 1], lo);
     }
     for (std::size_t a = 0; a < rank; ++a) {
-      const LevelOperators& op = *ops[a];
+      const SynthesisOperators& op = *ops[a];
       spare.dims = mallat.dims;
-      spare.data.resize(mallat.size()); // fully written by the P pass
+      spare.data.resize(mallat.size()); // fully written by the P + Q pass
       const AxisLines lines = linesOf(mallat.dims, a);
-      // c_{j+1} = P c_j + Q d_j: P reads line rows [0, nc), Q rows [nc, nf).
-      op.p.applyAlongAxis(mallat.data.data(), lines, 0, spare.data.data(), lines, 0, false);
-      op.q.applyAlongAxis(mallat.data.data(), lines, op.coarseSize(), spare.data.data(), lines, 0, true);
+      // c_{j+1} = P c_j + Q d_j: P reads line rows [0, nc), Q rows [nc, nf); one pass.
+      applySumAlongAxis(op.p, 0, op.q, op.coarseSize(), mallat.data.data(), lines, spare.data.data(), lines);
       std::swap(mallat, spare);
     }
     cur = std::move(mallat);

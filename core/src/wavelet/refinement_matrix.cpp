@@ -47,7 +47,11 @@ BandedRows refinementMatrix(int order, std::size_t intervals) {
                               coarse.knots().begin() + std::ptrdiff_t(r + k + 1));
     const double lo = knots.front(), hi = knots.back();
     std::vector<double> coef{1.0};
-    for (std::size_t m = 0; m < intervals; ++m) {
+    // B_r's knots are (r − k + 1) / n … (r + 1) / n (clamped), so only the midpoints of coarse
+    // intervals m ∈ [r − k + 1, r] can lie inside; scan that range with a margin of two (the
+    // test below decides, in the same increasing order as a full scan — O(n k²), not O(n²)).
+    const std::size_t mBegin = r >= k + 1 ? r - k - 1 : 0, mEnd = std::min(intervals, r + 3);
+    for (std::size_t m = mBegin; m < mEnd; ++m) {
       const double t = double(2 * m + 1) / double(2 * intervals);
       if (t > lo && t < hi) insertKnot(knots, coef, order, t);
     }

@@ -86,18 +86,34 @@ void normalise(Column& col, const BandedRows& phiFine, std::size_t fineIntervals
   }
 }
 
+/// Completes \p syn into the full LevelOperators (Φ_j, QtPhi, Ψ_j and the Cholesky factors).
+LevelOperators completeLevelOperators(const SynthesisOperators& syn) {
+  LevelOperators ops;
+  ops.order = syn.order;
+  ops.coarseIntervals = syn.coarseIntervals;
+  ops.p = syn.p;
+  ops.q = syn.q;
+  ops.phiFine = syn.phiFine;
+  ops.ptPhi = syn.ptPhi;
+  ops.phiCoarse = *cachedGram(syn.order, syn.coarseIntervals);
+  ops.qtPhi = product(ops.q.transposed(), ops.phiFine);
+  ops.psi = product(ops.qtPhi, ops.q);
+  ops.phiCoarseFactor = BandedCholesky(ops.phiCoarse);
+  ops.psiFactor = BandedCholesky(ops.psi);
+  return ops;
+}
+
 } // namespace
 
-LevelOperators buildLevelOperators(int order, std::size_t n) {
+SynthesisOperators buildSynthesisOperators(int order, std::size_t n) {
   if (order < 2 || order > 12) throw InvalidArgument("B-spline order must be 2…12, got " + std::to_string(order));
   if (n < 1) throw InvalidArgument("a wavelet level needs at least one coarse interval");
-  LevelOperators ops;
+  SynthesisOperators ops;
   ops.order = order;
   ops.coarseIntervals = n;
   const std::size_t k = std::size_t(order), nf = 2 * n + k - 1;
   ops.p = refinementMatrix(order, n);
-  ops.phiCoarse = gramMatrix(order, n);
-  ops.phiFine = gramMatrix(order, 2 * n);
+  ops.phiFine = *cachedGram(order, 2 * n); // also Φ of the next finer level's coarse side
   ops.ptPhi = product(ops.p.transposed(), ops.phiFine);
 
   std::vector<Column> columns;
@@ -152,16 +168,22 @@ LevelOperators buildLevelOperators(int order, std::size_t n) {
     values.push_back(std::move(c.values));
   }
   ops.q = BandedRows::fromColumns(nf, first, values);
-  ops.qtPhi = product(ops.q.transposed(), ops.phiFine);
-  ops.psi = product(ops.qtPhi, ops.q);
-  ops.phiCoarseFactor = BandedCholesky(ops.phiCoarse);
-  ops.psiFactor = BandedCholesky(ops.psi);
   return ops;
+}
+
+LevelOperators buildLevelOperators(int order, std::size_t n) {
+  return completeLevelOperators(buildSynthesisOperators(order, n));
+}
+
+std::shared_ptr<const SynthesisOperators> synthesisOperators(int order, std::size_t coarseIntervals) {
+  static OperatorCache<SynthesisOperators> cache;
+  return cache.get(order, coarseIntervals, [&] { return buildSynthesisOperators(order, coarseIntervals); });
 }
 
 std::shared_ptr<const LevelOperators> levelOperators(int order, std::size_t coarseIntervals) {
   static OperatorCache<LevelOperators> cache;
-  return cache.get(order, coarseIntervals, [&] { return buildLevelOperators(order, coarseIntervals); });
+  return cache.get(order, coarseIntervals,
+                   [&] { return completeLevelOperators(*synthesisOperators(order, coarseIntervals)); });
 }
 
 std::shared_ptr<const BandedRows> cachedGram(int order, std::size_t intervals) {

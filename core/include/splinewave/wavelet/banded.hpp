@@ -59,6 +59,23 @@ private:
   std::vector<double> m_values;
 };
 
+/// Applies [A | B] along an axis in one pass: out line rows [0, a.rows()) = A · in line rows
+/// [aRow0, aRow0 + a.cols()) + B · in line rows [bRow0, bRow0 + b.cols()) (a.rows() ==
+/// b.rows()). The result is bit-identical to a.applyAlongAxis(in, …, aRow0, out, …, 0, false)
+/// followed by b.applyAlongAxis(in, …, bRow0, out, …, 0, true) — the same operations in the same
+/// order for every element — but reads and writes each line once (the reconstruction step
+/// c_{j+1} = P c_j + Q d_j). \p in and \p out must not overlap.
+void applySumAlongAxis(const BandedRows& a, std::size_t aRow0, const BandedRows& b, std::size_t bRow0,
+                       const double* in, const AxisLines& inLines, double* out, const AxisLines& outLines);
+
+/// Applies [A; B] along an axis in one pass: out line rows [0, a.rows()) = A · in line rows
+/// [0, cols) and out line rows [bOutRow0, bOutRow0 + b.rows()) = B · in line rows [0, cols)
+/// (a.cols() == b.cols()). Bit-identical to a.applyAlongAxis(in, …, 0, out, …, 0, false)
+/// followed by b.applyAlongAxis(in, …, 0, out, …, bOutRow0, false), reading each input line
+/// once (decomposition's PtPhi · c and QtPhi · c). \p in and \p out must not overlap.
+void applyStackedAlongAxis(const BandedRows& a, const BandedRows& b, const double* in, const AxisLines& inLines,
+                           double* out, const AxisLines& outLines, std::size_t bOutRow0);
+
 /// The product a · b of row-contiguous matrices (a.cols() == b.rows()).
 BandedRows product(const BandedRows& a, const BandedRows& b);
 

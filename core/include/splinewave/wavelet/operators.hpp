@@ -47,8 +47,31 @@ struct LevelOperators {
   std::size_t fineSize() const { return 2 * coarseIntervals + std::size_t(order) - 1; }
 };
 
-/// Builds the operators for order \p order and n_j = \p coarseIntervals (no caching).
+/// The part of LevelOperators that reconstruction (c_{j+1} = P c_j + Q d_j) needs, with the
+/// two matrices the construction of Q rests on. Its members equal LevelOperators' bit for bit
+/// (LevelOperators is built from it), so a decoder need not build Φ_j, Ψ_j, QtPhi or the
+/// Cholesky factors.
+struct SynthesisOperators {
+  int order = 0;
+  std::size_t coarseIntervals = 0; ///< n_j
+  BandedRows p, q, phiFine, ptPhi;
+
+  std::size_t coarseSize() const { return coarseIntervals + std::size_t(order) - 1; }
+  std::size_t detailSize() const { return coarseIntervals; }
+  std::size_t fineSize() const { return 2 * coarseIntervals + std::size_t(order) - 1; }
+};
+
+/// Builds P, Φ_{j+1}, PtPhi and Q for order \p order and n_j = \p coarseIntervals. The result
+/// is not cached (the Gram matrix it starts from is taken from cachedGram()).
+SynthesisOperators buildSynthesisOperators(int order, std::size_t coarseIntervals);
+
+/// Builds the operators for order \p order and n_j = \p coarseIntervals. The result is not
+/// cached (the Gram matrices are taken from cachedGram()).
 LevelOperators buildLevelOperators(int order, std::size_t coarseIntervals);
+
+/// The synthesis operators for (order, n_j), built once per process and cached (thread-safe);
+/// levelOperators() builds on the same cache entry.
+std::shared_ptr<const SynthesisOperators> synthesisOperators(int order, std::size_t coarseIntervals);
 
 /// The operators for (order, n_j), built once per process and cached (thread-safe).
 std::shared_ptr<const LevelOperators> levelOperators(int order, std::size_t coarseIntervals);
