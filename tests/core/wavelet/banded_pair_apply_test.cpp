@@ -30,7 +30,9 @@ bool bitIdentical(const std::vector<double>& a, const std::vector<double>& b) {
 // fewer lines than one block (outer 3), and strided axes.
 const std::size_t kShapes[][2] = {{1, 11}, {1, 3}, {1, 16}, {5, 7}, {13, 1}};
 
-TEST(BandedPairApply, SumEqualsTwoPassesBitForBit) {
+/// Runs \p twoPass and \p onePass (each: ops, input, lines, output) on random lines of every
+/// shape in kShapes for orders 2 and 4 and several sizes, and expects bit-identical outputs.
+template <class TwoPass, class OnePass> void expectSameBits(TwoPass twoPass, OnePass onePass, unsigned seed) {
   for (int order : {2, 4}) {
     for (std::size_t n : {3u, 9u, 13u}) {
       const LevelOperators ops = buildLevelOperators(order, n);
@@ -38,34 +40,38 @@ TEST(BandedPairApply, SumEqualsTwoPassesBitForBit) {
       for (const auto& shape : kShapes) {
         const std::size_t inner = shape[0], outer = shape[1];
         const AxisLines lines{outer, inner, nf};
-        const std::vector<double> in = randomData(inner * outer * nf, unsigned(order * 100 + n));
-        std::vector<double> twoPass(in.size()), onePass(in.size());
-        ops.p.applyAlongAxis(in.data(), lines, 0, twoPass.data(), lines, 0, false);
-        ops.q.applyAlongAxis(in.data(), lines, ops.coarseSize(), twoPass.data(), lines, 0, true);
-        applySumAlongAxis(ops.p, 0, ops.q, ops.coarseSize(), in.data(), lines, onePass.data(), lines);
-        EXPECT_TRUE(bitIdentical(twoPass, onePass)) << "order " << order << " n " << n << " inner " << inner;
+        const std::vector<double> in = randomData(inner * outer * nf, seed + unsigned(order * 100 + n));
+        std::vector<double> expected(in.size()), actual(in.size());
+        twoPass(ops, in.data(), lines, expected.data());
+        onePass(ops, in.data(), lines, actual.data());
+        EXPECT_TRUE(bitIdentical(expected, actual)) << "order " << order << " n " << n << " inner " << inner;
       }
     }
   }
 }
 
+TEST(BandedPairApply, SumEqualsTwoPassesBitForBit) {
+  expectSameBits(
+      [](const LevelOperators& ops, const double* in, const AxisLines& lines, double* out) {
+        ops.p.applyAlongAxis(in, lines, 0, out, lines, 0, false);
+        ops.q.applyAlongAxis(in, lines, ops.coarseSize(), out, lines, 0, true);
+      },
+      [](const LevelOperators& ops, const double* in, const AxisLines& lines, double* out) {
+        applySumAlongAxis(ops.p, 0, ops.q, ops.coarseSize(), in, lines, out, lines);
+      },
+      1);
+}
+
 TEST(BandedPairApply, StackEqualsTwoPassesBitForBit) {
-  for (int order : {2, 4}) {
-    for (std::size_t n : {3u, 9u, 13u}) {
-      const LevelOperators ops = buildLevelOperators(order, n);
-      const std::size_t nf = ops.fineSize();
-      for (const auto& shape : kShapes) {
-        const std::size_t inner = shape[0], outer = shape[1];
-        const AxisLines lines{outer, inner, nf};
-        const std::vector<double> in = randomData(inner * outer * nf, unsigned(order * 1000 + n));
-        std::vector<double> twoPass(in.size()), onePass(in.size());
-        ops.ptPhi.applyAlongAxis(in.data(), lines, 0, twoPass.data(), lines, 0, false);
-        ops.qtPhi.applyAlongAxis(in.data(), lines, 0, twoPass.data(), lines, ops.coarseSize(), false);
-        applyStackedAlongAxis(ops.ptPhi, ops.qtPhi, in.data(), lines, onePass.data(), lines, ops.coarseSize());
-        EXPECT_TRUE(bitIdentical(twoPass, onePass)) << "order " << order << " n " << n << " inner " << inner;
-      }
-    }
-  }
+  expectSameBits(
+      [](const LevelOperators& ops, const double* in, const AxisLines& lines, double* out) {
+        ops.ptPhi.applyAlongAxis(in, lines, 0, out, lines, 0, false);
+        ops.qtPhi.applyAlongAxis(in, lines, 0, out, lines, ops.coarseSize(), false);
+      },
+      [](const LevelOperators& ops, const double* in, const AxisLines& lines, double* out) {
+        applyStackedAlongAxis(ops.ptPhi, ops.qtPhi, in, lines, out, lines, ops.coarseSize());
+      },
+      1000);
 }
 
 } // namespace
