@@ -13,6 +13,8 @@
 #include <QSlider>
 #include <QtTest>
 
+#include "test_support.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -22,17 +24,6 @@ namespace {
 
 constexpr std::size_t kN = 17;
 constexpr double kRadius = 6.0;
-
-/// f = radius − distance from the centre: the ball of kRadius is f > 0.
-std::shared_ptr<grid::Grid> ball() {
-  auto g = std::make_shared<grid::Grid>(grid::Grid::filled({kN, kN, kN}));
-  const double c = double(kN - 1) / 2;
-  for (std::size_t z = 0; z < kN; ++z)
-    for (std::size_t y = 0; y < kN; ++y)
-      for (std::size_t x = 0; x < kN; ++x)
-        g->values[x + kN * (y + kN * z)] = kRadius - std::hypot(double(x) - c, double(y) - c, double(z) - c);
-  return g;
-}
 
 ui::Project interiorProject(const ui::Project& base) {
   ui::Project p = base;
@@ -54,7 +45,7 @@ private slots:
   void ballIsShownAsShrunkenTetrahedra() {
     ui::MainWindow window;
     window.setErrorDialogsEnabled(false);
-    window.setGrid(ball(), "ball");
+    window.setGrid(ui::test::ballVolume(kN, kRadius), "ball");
     window.setProject(interiorProject(window.project()));
     window.waitForIdle();
     const auto volume = window.interiorVolume();
@@ -76,7 +67,7 @@ private slots:
   void clipSliderDropsTheFarHalf() {
     ui::MainWindow window;
     window.setErrorDialogsEnabled(false);
-    window.setGrid(ball(), "ball");
+    window.setGrid(ui::test::ballVolume(kN, kRadius), "ball");
     window.setProject(interiorProject(window.project()));
     window.waitForIdle();
     const std::size_t all = window.reconstructionMesh()->n_faces();
@@ -129,7 +120,7 @@ private slots:
   void exportWritesTheTetrahedraAsVtu() {
     ui::MainWindow window;
     window.setErrorDialogsEnabled(false);
-    window.setGrid(ball(), "ball");
+    window.setGrid(ui::test::ballVolume(kN, kRadius), "ball");
     ui::Project p = interiorProject(window.project());
     p.implicit.interiorVolume = false;
     window.setProject(p);

@@ -23,7 +23,7 @@ ui::Project everyFieldSet(const QString& dataset) {
   p.datasetPath = dataset;
   p.compression = {2, 4, "magnitude", "psnr", 41.5, 14, false};
   p.reconstruction = {0.0125, false, "full"};
-  p.implicit = {{310.0, 355.5, 402.25}, "linear", true, true, true, 0, 0.375};
+  p.implicit = {{310.0, 355.5, 402.25}, "linear", true, true, true, 0, 0.375, true};
   p.stream = {3.75, 4};
   p.constraints = {{{{10.5, 20.25}, {50, 60}, {120.125, 80}}, 3.5, false},
                    {{{200, 100}, {250, 150}, {220, 190}}, 1.0, true}};

@@ -7,6 +7,11 @@
 #include <QSet>
 #include <QString>
 
+#include "splinewave/grid/grid.hpp"
+
+#include <cmath>
+#include <memory>
+
 namespace splinewave::ui::test {
 
 /// The sample DEM: sample_data/ in the source tree, else the shared data folder; empty if neither.
@@ -14,6 +19,18 @@ inline QString sampleDem() {
   for (const char* path : {SPLINEWAVE_SAMPLE_DEM, SPLINEWAVE_SAMPLE_DEM_FALLBACK})
     if (QFileInfo::exists(path)) return path;
   return {};
+}
+
+/// An n × n × n volume f = radius − distance from the centre: the ball of \p radius is f > 0
+/// and the sphere f = 0.
+inline std::shared_ptr<grid::Grid> ballVolume(std::size_t n, double radius) {
+  auto g = std::make_shared<grid::Grid>(grid::Grid::filled({n, n, n}));
+  const double c = double(n - 1) / 2;
+  for (std::size_t z = 0; z < n; ++z)
+    for (std::size_t y = 0; y < n; ++y)
+      for (std::size_t x = 0; x < n; ++x)
+        g->values[x + n * (y + n * z)] = radius - std::hypot(double(x) - c, double(y) - c, double(z) - c);
+  return g;
 }
 
 /// Number of distinct RGB colours in \p image.

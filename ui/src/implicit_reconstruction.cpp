@@ -8,6 +8,7 @@
 #include "splinewave/mesh/uniform_grid_mesh.hpp"
 #include "splinewave/ui/grid_geometry.hpp"
 #include "splinewave/ui/interior_volume_view.hpp"
+#include "splinewave/ui/method_comparison.hpp"
 
 namespace splinewave::ui {
 
@@ -40,6 +41,12 @@ ImplicitResult reconstructImplicit(const ImplicitOptions& options, const grid::G
       out.isosurface = std::make_shared<const mesh::TriMesh>(
           shrunkenTetrahedra(*volume, dims, VolumeClip{options.clipAxis, options.clipPosition}));
       out.interiorVolume = std::move(volume);
+      return out;
+    }
+    if (options.compareMethods) {
+      const MethodComparison c = compareIsosurfaceMethods(values, field, tau);
+      out.isosurface = c.surfaces;
+      out.methodTriangles = c.triangles;
       return out;
     }
     const implicit::IndexedSurface s = implicit::gridIsosurface(values, &field, tau, method);

@@ -375,6 +375,8 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
   m_reconstruction.reset();
   m_reconstructionMesh.reset();
   m_interiorVolume.reset();
+  m_methodTriangles.reset();
+  m_statisticsPanel->setMethodTriangles(std::nullopt);
   m_terrain.reset();
   m_shownChannels = 0;
   m_plottedChannels = 0;

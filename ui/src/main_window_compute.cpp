@@ -109,6 +109,7 @@ struct ChannelResult {
   std::shared_ptr<const PreparedSurface> prepared; ///< mesh's viewport geometry, built here
   std::vector<mesh::Polyline3> isolines;
   std::shared_ptr<const mesh::TetMesh> interiorVolume; ///< 3-D with ImplicitOptions::interiorVolume
+  std::optional<std::array<std::size_t, 3>> methodTriangles; ///< 3-D with ImplicitOptions::compareMethods
   double psnr = 0;
 };
 
@@ -137,6 +138,7 @@ std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& 
                                               decoder.plan().layout.levels);
       r.isolines = std::move(im.isolines);
       r.interiorVolume = std::move(im.interiorVolume);
+      r.methodTriangles = im.methodTriangles;
       if (im.isosurface) r.mesh = im.isosurface;
       const auto regions = regionsFor(implicit, r.mesh.get(), decoder.field(std::size_t(c)), target.frame.heightField);
       r.prepared = target.prepare(r.mesh, regions ? &*regions : nullptr, implicit.showInterior, implicit.showExterior);
@@ -292,12 +294,13 @@ void MainWindow::requestCompression() {
         ImplicitResult implicit = reconstructImplicit(project.implicit, *decoded, decoder.field(std::size_t(all)),
                                                       mesh.get(), decoder.plan().layout.levels);
         const std::shared_ptr<const mesh::TetMesh> volume = implicit.interiorVolume;
+        const auto methodTriangles = implicit.methodTriangles;
         if (implicit.isosurface) mesh = implicit.isosurface;
         auto isolines = std::make_shared<std::vector<mesh::Polyline3>>(std::move(implicit.isolines));
         const auto regions = regionsFor(project.implicit, mesh.get(), decoder.field(std::size_t(all)), target.frame.heightField);
         auto prepared = target.prepare(mesh, regions ? &*regions : nullptr, project.implicit.showInterior,
                                        project.implicit.showExterior);
-        return [this, bytes, report, decoded, mesh, ms, project, grid, isolines, prepared, volume] {
+        return [this, bytes, report, decoded, mesh, ms, project, grid, isolines, prepared, volume, methodTriangles] {
           m_player->pause();
           m_reconstructJob->cancel();
           m_stream = bytes;
@@ -306,6 +309,8 @@ void MainWindow::requestCompression() {
           m_reconstructionSurface = prepared;
           m_isolines = *isolines;
           m_interiorVolume = volume;
+          m_methodTriangles = methodTriangles;
+          m_statisticsPanel->setMethodTriangles(methodTriangles);
           m_report = report;
           ++m_compressionCount;
           m_player->setStream(bytes);
@@ -414,6 +419,8 @@ void MainWindow::channelArrived(int channels, quint64 bytes) {
             if (r.channels == results->back().channels) {
               m_isolines = r.isolines;
               m_interiorVolume = r.interiorVolume;
+              m_methodTriangles = r.methodTriangles;
+              m_statisticsPanel->setMethodTriangles(r.methodTriangles);
             }
             m_shownChannels = r.channels;
             applyView();
@@ -459,6 +466,8 @@ void MainWindow::showChannels(int channels) {
           m_reconstructionSurface = r.prepared;
           m_isolines = r.isolines;
           m_interiorVolume = r.interiorVolume;
+          m_methodTriangles = r.methodTriangles;
+          m_statisticsPanel->setMethodTriangles(r.methodTriangles);
           m_shownChannels = r.channels;
           applyView();
           m_statisticsPanel->setReconstruction(r.channels, r.psnr, m_viewport->triangleCount());

@@ -221,6 +221,8 @@ ImplicitPanel::ImplicitPanel(QWidget* parent) : SettingsPanel(parent) {
   m_interior = new QCheckBox(tr("f ≥ τ"), this);
   m_exterior = new QCheckBox(tr("f < τ"), this);
   m_volume = new QCheckBox(tr("shrunken tetrahedra f > τ (volumes)"), this);
+  m_compare = new QCheckBox(tr("side by side (volumes)"), this);
+  m_compare->setToolTip(tr("B-spline, linear and marching-cubes isosurfaces next to each other (Fig. 19)"));
   m_clipAxis = combo(this, {{tr("x"), "0"}, {tr("y"), "1"}, {tr("z"), "2"}});
   m_clip = new QSlider(Qt::Horizontal, this);
   m_clip->setRange(0, 100);
@@ -232,6 +234,7 @@ ImplicitPanel::ImplicitPanel(QWidget* parent) : SettingsPanel(parent) {
   form->addRow(tr("Method"), m_method);
   form->addRow(tr("Interior"), m_interior);
   form->addRow(tr("Exterior"), m_exterior);
+  form->addRow(tr("Compare methods"), m_compare);
   form->addRow(tr("Interior volume"), m_volume);
   form->addRow(tr("Clip axis"), m_clipAxis);
   form->addRow(tr("Clip plane"), m_clip);
@@ -241,6 +244,7 @@ ImplicitPanel::ImplicitPanel(QWidget* parent) : SettingsPanel(parent) {
   connect(m_interior, &QCheckBox::toggled, this, &ImplicitPanel::changed);
   connect(m_exterior, &QCheckBox::toggled, this, &ImplicitPanel::changed);
   connect(m_volume, &QCheckBox::toggled, this, &ImplicitPanel::changed);
+  connect(m_compare, &QCheckBox::toggled, this, &ImplicitPanel::changed);
   connect(m_clipAxis, &QComboBox::currentIndexChanged, this, &ImplicitPanel::changed);
   m_clip->setTracking(false); // one recomputation when the slider is released
   connect(m_clip, &QSlider::valueChanged, this, &ImplicitPanel::changed);
@@ -254,6 +258,7 @@ void ImplicitPanel::doLoad(const Project& p) {
   m_interior->setChecked(p.implicit.showInterior);
   m_exterior->setChecked(p.implicit.showExterior);
   m_volume->setChecked(p.implicit.interiorVolume);
+  m_compare->setChecked(p.implicit.compareMethods);
   selectData(m_clipAxis, QString::number(p.implicit.clipAxis));
   m_clip->setValue(int(std::lround(p.implicit.clipPosition * 100.0)));
 }
@@ -269,6 +274,7 @@ void ImplicitPanel::store(Project& p) const {
   p.implicit.showInterior = m_interior->isChecked();
   p.implicit.showExterior = m_exterior->isChecked();
   p.implicit.interiorVolume = m_volume->isChecked();
+  p.implicit.compareMethods = m_compare->isChecked();
   p.implicit.clipAxis = m_clipAxis->currentData().toInt();
   // Keep the stored position unless the slider moved (it has only 101 steps).
   if (int(std::lround(p.implicit.clipPosition * 100.0)) != m_clip->value())
@@ -384,8 +390,11 @@ StatisticsPanel::StatisticsPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   m_report = wrapLabel(this);
   m_current = wrapLabel(this);
+  m_methods = wrapLabel(this);
+  m_methods->hide();
   layout->addWidget(m_report);
   layout->addWidget(m_current);
+  layout->addWidget(m_methods);
   auto* chart = new QChart;
   chart->setTitle(tr("Progressive reconstruction"));
   chart->legend()->setAlignment(Qt::AlignBottom);
@@ -473,6 +482,17 @@ void StatisticsPanel::addPoint(quint64 bytes, double psnr, std::size_t triangles
 int StatisticsPanel::pointCount() const { return int(m_psnr->count()); }
 QList<QPointF> StatisticsPanel::psnrPoints() const { return m_psnr->points(); }
 QList<QPointF> StatisticsPanel::trianglePoints() const { return m_triangles->points(); }
-QString StatisticsPanel::text() const { return m_report->text() + "\n" + m_current->text(); }
+QString StatisticsPanel::text() const {
+  return m_report->text() + "\n" + m_current->text() + (m_methods->isHidden() ? QString() : "\n" + m_methods->text());
+}
+
+void StatisticsPanel::setMethodTriangles(const std::optional<std::array<std::size_t, 3>>& t) {
+  m_methods->setVisible(t.has_value());
+  m_methods->setText(t ? tr("<b>Methods</b> (left to right): B-spline %1, linear %2, marching cubes %3 triangles")
+                             .arg((*t)[0])
+                             .arg((*t)[1])
+                             .arg((*t)[2])
+                       : QString());
+}
 
 } // namespace splinewave::ui

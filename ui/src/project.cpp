@@ -161,7 +161,8 @@ QByteArray projectToJson(const Project& p, const QString& projectDir) {
                                  {"show_exterior", im.showExterior},
                                  {"interior_volume", im.interiorVolume},
                                  {"clip_axis", im.clipAxis},
-                                 {"clip_position", im.clipPosition}};
+                                 {"clip_position", im.clipPosition},
+                                 {"compare_methods", im.compareMethods}};
   root["stream"] = QJsonObject{{"bandwidth_kBps", p.stream.bandwidthKBps},
                                {"channels", p.stream.channels}};
   QJsonArray constraints;
@@ -255,6 +256,7 @@ Project projectFromJson(const QByteArray& json, const QString& projectDir, const
   im.require(p.implicit.clipAxis >= 0 && p.implicit.clipAxis <= 2, "clip_axis", "must be 0, 1 or 2");
   im.read("clip_position", p.implicit.clipPosition);
   im.require(p.implicit.clipPosition >= 0 && p.implicit.clipPosition <= 1, "clip_position", "must be 0 … 1");
+  im.read("compare_methods", p.implicit.compareMethods);
 
   const Reader s = root.object("stream");
   s.read("bandwidth_kBps", p.stream.bandwidthKBps);

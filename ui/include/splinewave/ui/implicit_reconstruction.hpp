@@ -11,7 +11,9 @@
 #include "splinewave/ui/project.hpp"
 #include "splinewave/wavelet/bspline_field.hpp"
 
+#include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace splinewave::ui {
@@ -23,6 +25,9 @@ struct ImplicitResult {
   /// tetrahedra of the interior volume, clipped.
   std::shared_ptr<const mesh::TriMesh> isosurface;
   std::shared_ptr<const mesh::TetMesh> interiorVolume; ///< 3-D, interiorVolume: f > τ, unclipped
+  /// 3-D, compareMethods: triangles of the B-spline, linear and marching-cubes surfaces, which
+  /// isosurface then holds side by side (method_comparison.hpp).
+  std::optional<std::array<std::size_t, 3>> methodTriangles;
 };
 
 /// "bspline", "linear", "marching_cubes" → the core's method.

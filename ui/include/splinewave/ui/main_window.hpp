@@ -19,7 +19,9 @@
 
 #include <cstdint>
 #include <functional>
+#include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 class QLabel;
@@ -109,6 +111,9 @@ public:
   /// volume"; sample-index coordinates, unclipped), null otherwise. Its shrunken tetrahedra
   /// (clipped) are reconstructionMesh().
   const std::shared_ptr<const mesh::TetMesh>& interiorVolume() const { return m_interiorVolume; }
+  /// Triangles of the B-spline, linear and marching-cubes isosurfaces shown side by side
+  /// (Implicit panel "compare methods", volumes); nullopt otherwise.
+  const std::optional<std::array<std::size_t, 3>>& methodTriangles() const { return m_methodTriangles; }
   /// The isolines drawn on it.
   const std::vector<mesh::Polyline3>& isolines() const { return m_isolines; }
   /// Channels of the reconstruction shown.
@@ -243,6 +248,7 @@ private:
   std::shared_ptr<const mesh::TriMesh> m_reconstructionMesh;
   std::vector<mesh::Polyline3> m_isolines;
   std::shared_ptr<const mesh::TetMesh> m_interiorVolume;
+  std::optional<std::array<std::size_t, 3>> m_methodTriangles;
   std::shared_ptr<const PreparedSurface> m_reconstructionSurface; ///< its viewport geometry
   std::shared_ptr<TerrainReconstructor> m_terrain; ///< meshes the channels of m_stream
   int m_shownChannels = 0;

@@ -10,6 +10,8 @@
 
 #include <QWidget>
 
+#include <array>
+#include <optional>
 #include <vector>
 
 class QCheckBox;
@@ -145,6 +147,7 @@ private:
   QCheckBox* m_interior;
   QCheckBox* m_exterior;
   QCheckBox* m_volume;
+  QCheckBox* m_compare;
   QComboBox* m_clipAxis;
   QSlider* m_clip;
   QLabel* m_note;
@@ -209,6 +212,9 @@ public:
   void setReport(const compress::CompressReport& report, double elapsedMs);
   /// Shows the state of the reconstruction shown.
   void setReconstruction(int channels, double psnr, std::size_t triangles);
+  /// Shows the triangle counts of the B-spline, linear and marching-cubes isosurfaces compared
+  /// side by side; nullopt hides them.
+  void setMethodTriangles(const std::optional<std::array<std::size_t, 3>>& triangles);
   /// Forgets the plotted points.
   void clearPlot();
   /// Adds one point per series (PSNR in dB; triangles, 0 if none).
@@ -224,6 +230,7 @@ public:
 private:
   QLabel* m_report;
   QLabel* m_current;
+  QLabel* m_methods;
   QChartView* m_chart;
   QLineSeries* m_psnr;
   QLineSeries* m_triangles;

@@ -51,6 +51,9 @@ struct ImplicitOptions {
   bool interiorVolume = false;
   int clipAxis = 2;               ///< axis of the interior volume's clip plane (0 = x)
   double clipPosition = 1.0;      ///< clip plane at this fraction of the axis; 1: no clipping
+  /// Volumes: the B-spline, linear and marching-cubes isosurfaces side by side (Fig. 19)
+  /// instead of the one of `method` (the interior volume, when on, takes precedence).
+  bool compareMethods = false;
   bool operator==(const ImplicitOptions&) const = default;
 };
 
