@@ -330,6 +330,9 @@ void MainWindow::requestCompression() {
                                    8000);
           emit compressionFinished();
           emit reconstructionShown(m_shownChannels);
+          // The project's "channels" setting (e.g. a project saved showing the first K).
+          const int wanted = m_project.stream.channels;
+          if (wanted > 0 && wanted < m_shownChannels) showChannels(wanted);
         };
       },
       [this](const QString& message) {

@@ -68,7 +68,8 @@ public:
   const std::shared_ptr<const grid::Grid>& dataset() const { return m_dataset; }
 
   // ---- projects --------------------------------------------------------------------------
-  /// Reads the project \p path and its dataset and applies both. Throws ProjectError (corrupt,
+  /// Reads the project \p path and its dataset and applies both; once compressed, the
+  /// reconstruction from its stream.channels first channels is shown (if fewer than all). Throws ProjectError (corrupt,
   /// newer version, missing dataset) or splinewave::Error (the dataset cannot be read); nothing
   /// changes then, and the file is never modified.
   void loadProject(const QString& path);
