@@ -115,11 +115,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   for (SettingsPanel* panel : std::initializer_list<SettingsPanel*>{
            m_compressionPanel, m_reconstructionPanel, m_implicitPanel, m_slicePanel, m_streamPanel})
     panel->load(m_project);
-  m_reconstructionPanel->setNote(tr("The adaptive mesh appears once the core's insertion "
-                                    "(issue 4) is available; until then the reconstruction "
-                                    "is drawn at every sample."));
-  m_implicitPanel->setNote(tr("Isolines and isosurfaces appear once the core's implicit "
-                              "reconstruction (issue 4) is available."));
+  m_reconstructionPanel->setNote(tr("Adaptive quadtree / octree point insertion (paper §4); "
+                                    "progressive refines with every arriving channel, "
+                                    "ε(s) = ε0·e^(M−s)."));
+  m_implicitPanel->setNote(tr("Edge crossings are found on the continuous B-spline (or linearly, "
+                              "for comparison); interior means f > τ."));
   updateTitle();
   updateStatus();
   m_viewport->setFocus();
