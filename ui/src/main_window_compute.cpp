@@ -454,9 +454,13 @@ void MainWindow::showChannels(int channels) {
   const ImplicitOptions implicit = m_project.implicit;
   m_reconstructJob->submit(
       [this, stream, original, channels, meshing, implicit, target = drawTarget()]() -> LatestJob::Apply {
+        // The channel count is in the header: feed only until it is parsed instead of decoding
+        // the whole stream once more before reconstructChannels decodes it.
         stream::StreamDecoder probe;
-        probe.feed(*stream);
-        const int all = int(probe.channelsDecoded());
+        constexpr std::size_t kChunk = 4096;
+        for (std::size_t at = 0; at < stream->size() && !probe.headerReady() && probe.status().ok; at += kChunk)
+          probe.feed(std::span<const std::uint8_t>(*stream).subspan(at, std::min(kChunk, stream->size() - at)));
+        const int all = probe.headerReady() ? int(probe.header().channels.size()) : 0;
         const int c = channels < 0 ? all : std::clamp(channels, 1, all);
         TerrainReconstructor terrain(meshing);
         auto results = std::make_shared<std::vector<ChannelResult>>(
