@@ -7,16 +7,18 @@ markdown tables (docs/benchmarks-compression.md holds a run of it).
       xz -9 on the same quantised coefficient vector (--dump-quantized, int32 LE), 8 / 16 bits,
       50 % / 10 % of the coefficients.
   (2) Rate-distortion on the DEM and the MRI at 0.25 / 0.5 / 1 / 2 bits per value: splinewave
-      (greedy and magnitude oracles, --bpp) against zfp (fixed rate) and OpenJPEG (DEM only),
+      (paper coder with greedy and magnitude oracles, context coder at orders 4 and 2, --bpp) against zfp (fixed rate) and OpenJPEG (DEM only),
       every decoder's output scored here: PSNR = 20 log10((max - min) / RMSE) over the samples.
   (3) The paper's settings (DEM --keep 0.05 --levels 7 --bits 10, MRI --keep 0.2 --levels 4
       --bits 20): ratio and PSNR.
   (4) Speed on one core (taskset -c 0): MB/s of float32-equivalent input (4 bytes x samples).
+  (5) Transform bound: N-term PSNR of our coefficients without quantisation against CDF 9/7
+      (pywt, python3-pywt) at the counts (2) kept.
 
 Usage: scripts/bench_compression.py [--binary build-cli/bin/splinewave] [--data sample_data]
        [--work DIR] [--dem-only]
-Needs numpy (python3-numpy), gzip, bzip2, zstd, xz, zfp, opj_compress/opj_decompress
-(scripts/install_deps.sh --with-peers). Takes ~10-15 minutes on 2 shared cores.
+Needs numpy (python3-numpy), pywt (python3-pywt, for (5)), gzip, bzip2, zstd, xz, zfp, opj_compress/opj_decompress
+(scripts/install_deps.sh --with-peers). Takes ~30-45 minutes on 2 shared cores (the MRI rate searches dominate).
 """
 import os
 import sys
@@ -231,28 +233,31 @@ class Bench:
         dec = np.frombuffer(data, dtype=dtype, offset=pos).astype(np.float64).reshape(orig.shape)
         return psnr(orig, dec)[0], bpp
 
-    def rate_distortion(self, name, searched_bits=None):
+    # Rows of (2): label, extra compress arguments.
+    RD_ROWS = [("paper coder, greedy oracle", ["--coder", "paper", "--oracle", "greedy"]),
+               ("paper coder, magnitude oracle", ["--coder", "paper", "--oracle", "magnitude"]),
+               ("`--coder context`, greedy oracle", ["--coder", "context", "--oracle", "greedy"]),
+               ("`--coder context --order 2`, greedy oracle", ["--coder", "context", "--oracle", "greedy", "--order", "2"])]
+
+    def rate_distortion(self, name):
         log("rate-distortion: " + name)
         rows = []
-        chosen = {}
-        for oracle in ["greedy", "magnitude"]:
+        kept = {}  # (row index, rate) -> (kept coefficients, levels, order)
+        for r, (label, extra) in enumerate(self.RD_ROWS):
             cells = []
-            for i, rate in enumerate(RATES):
-                args = ["--bpp", str(rate), "--oracle", oracle]
-                if searched_bits is not None:
-                    args += ["--bits", str(searched_bits[rate])]
+            for rate in RATES:
+                tag = "rd_%d_%g" % (r, rate)
                 t0 = time.perf_counter()
-                j = self.compress(name, "rd_%s_%g" % (oracle, rate), args)
+                j = self.compress(name, tag, ["--bpp", str(rate)] + extra)
                 p, _, _ = self.decompress_score(name, j["file"])
-                log("  %s %s %g bpp: %.2f dB at %.3f bpp, %d bits, %.0f s" % (
-                    name, oracle, rate, p, j["bits_per_value"], j["quant_bits"], time.perf_counter() - t0))
+                log("  %s [%s] %g bpv: %.2f dB at %.3f bpv, %d bits, %d levels, %.0f s" % (
+                    name, label, rate, p, j["bits_per_value"], j["quant_bits"], j["levels"], time.perf_counter() - t0))
                 if abs(p - j["psnr_db"]) > 0.05 and j["psnr_db"] is not None and math.isfinite(p):
-                    self.notes.append("%s %s %g bpp: script PSNR %.2f dB vs compressor's %.2f dB (decoded values "
-                                      "rounded to the source type)" % (name, oracle, rate, p, j["psnr_db"]))
-                cells.append("%s (%.3f, %d b)" % (fmt(p, 1), j["bits_per_value"], j["quant_bits"]))
-                if oracle == "greedy":
-                    chosen[rate] = j["quant_bits"]
-            rows.append(("splinewave, %s oracle" % oracle, cells))
+                    self.notes.append("%s [%s] %g bpv: script PSNR %.2f dB vs compressor's %.2f dB (decoded values "
+                                      "rounded to the source type)" % (name, label, rate, p, j["psnr_db"]))
+                cells.append("%s (%.3f, %d b, M %d)" % (fmt(p, 1), j["bits_per_value"], j["quant_bits"], j["levels"]))
+                kept[(r, rate)] = (j["kept_coefficients"], j["levels"], "2" if "--order" in extra else "4")
+            rows.append(("splinewave, " + label, cells))
         cells = []
         for rate in RATES:
             p, bpp = self.zfp(name, rate)
@@ -274,41 +279,98 @@ class Bench:
         header = "| method | " + " | ".join("%g bpv" % r for r in RATES) + " |\n|---|" + "---:|" * len(RATES)
         body = "\n".join("| %s | %s |" % (label, " | ".join(cells)) for label, cells in rows)
         shape = "×".join(str(d) for d in self.dims[name])
-        text = "### (2) Rate–distortion, %s (%s)\n\nPSNR in dB (actual bits per value; splinewave: and the " \
-               "quantisation bits).\n\n%s\n%s\n" % (name.upper(), shape, header, body)
-        return text, chosen
+        text = "### (2) Rate–distortion, %s (%s)\n\nPSNR in dB (actual bits per value; splinewave: the quantisation " \
+               "bits and levels the `--bpp` search chose).\n\n%s\n%s\n" % (name.upper(), shape, header, body)
+        return text, kept
+
+    # (5) ------------------------------------------------------------------------------------
+    def transform_bound(self, name, kept):
+        """N-term approximation without quantisation: the PSNR of keeping the N coefficients the
+        context/greedy rows kept, at 31 bits (quantisation noise ~2^-30 of the range), against the
+        CDF 9/7 wavelet (SPERR's and JPEG 2000's lossy transform; pywt bior4.4, symmetric
+        extension) keeping its N largest coefficients. An upper bound for any coder of our
+        coefficients at that count."""
+        log("transform bound: " + name)
+        try:
+            import pywt
+        except ImportError:
+            pywt = None
+            self.notes.append("(5) CDF 9/7 column skipped: python3-pywt missing (scripts/install_deps.sh --with-peers)")
+        rows = ["| rate (context, greedy) | N kept | B-spline k = 4, greedy (dB) | B-spline k = 2, greedy, same N (dB) | "
+                "CDF 9/7, N largest (dB) | k = 4 vs CDF 9/7 |", "|---:|---:|---:|---:|---:|---:|"]
+        a = self.orig[name].astype(np.float64)
+        rng = float(a.max() - a.min())
+        for rate in RATES:
+            n, levels, _ = kept[(2, rate)]
+            vals = []
+            for order in ("4", "2"):
+                lv = levels if order == "4" else kept[(3, rate)][1]
+                j = self.compress(name, "nterm_%s_%g" % (order, rate),
+                                  ["--count", str(n), "--bits", "31", "--oracle", "greedy", "--order", order, "--levels", str(lv)])
+                p, _, _ = self.decompress_score(name, j["file"])
+                vals.append(p)
+            cdf = None
+            if pywt is not None:
+                lev = min(5, pywt.dwtn_max_level(a.shape, "bior4.4"))
+                c = pywt.wavedecn(a, "bior4.4", mode="symmetric", level=lev)
+                arr, sl = pywt.coeffs_to_array(c)
+                t = np.partition(np.abs(arr).ravel(), arr.size - n)[arr.size - n]
+                rec = pywt.waverecn(pywt.array_to_coeffs(np.where(np.abs(arr) >= t, arr, 0), sl, output_format="wavedecn"),
+                                    "bior4.4", mode="symmetric")[tuple(slice(0, d) for d in a.shape)]
+                cdf = 20 * math.log10(rng / math.sqrt(float(np.mean((rec - a) ** 2))))
+            rows.append("| %g | %d | %.2f | %.2f | %s | %s |" % (rate, n, vals[0], vals[1], fmt(cdf, 2),
+                                                                  "—" if cdf is None else "%+.2f dB" % (vals[0] - cdf)))
+        shape = "×".join(str(d) for d in self.dims[name])
+        return "### (5) Transform bound, %s (%s)\n\n%s\n\n%s\n" % (name.upper(), shape,
+                                                                     " ".join(self.transform_bound.__doc__.split()),
+                                                                     "\n".join(rows))
 
     # (3) + (4) --------------------------------------------------------------------------------
     def paper_settings(self):
         log("paper settings + speed")
-        runs = [("dem", ["--keep", "0.05", "--levels", "7", "--bits", "10", "--oracle", "greedy"], "1:40"),
-                ("mri", ["--keep", "0.2", "--levels", "4", "--bits", "20", "--oracle", "greedy"], "1:15")]
+        paper_runs = [("dem", ["--keep", "0.05", "--levels", "7", "--bits", "10", "--oracle", "greedy"], "1:40"),
+                      ("mri", ["--keep", "0.2", "--levels", "4", "--bits", "20", "--oracle", "greedy"], "1:15")]
+        default_runs = [(name, coder) for name in ("dem", "mri") for coder in (["--coder", "paper"], ["--coder", "context"])]
         if self.dem_only:
-            runs = runs[:1]
-        lines = ["| data | settings | bytes | ratio (source type) | ratio (float32) | PSNR (dB) | paper ratio |",
-                 "|---|---|---:|---:|---:|---:|---|"]
-        speed = ["| data | samples | compress (MB/s) | of which oracle (ms) | decompress (MB/s) | decode + reconstruct (ms) |",
-                 "|---|---:|---:|---:|---:|---:|"]
-        for name, args, paper in runs:
-            try:
-                j = self.compress(name, "paper", args, one_core=True)
-            except RuntimeError as e:
-                lines.append("| %s | `%s` | failed: %s | | | | %s |" % (name, " ".join(args), str(e).splitlines()[-1], paper))
-                continue
-            p, _, d = self.decompress_score(name, j["file"], one_core=True)
+            paper_runs = paper_runs[:1]
+            default_runs = default_runs[:2]
+        lines = ["| data | settings | bytes | ratio (source type) | ratio (float32) | ratio (float64) | PSNR (dB) | paper ratio |",
+                 "|---|---|---:|---:|---:|---:|---:|---|"]
+        speed = ["| data | settings | samples | compress (MB/s) | oracle (ms) | greedy oracle (coefficients/s) | "
+                 "decompress (MB/s) | decode + reconstruct (ms) |",
+                 "|---|---|---:|---:|---:|---:|---:|---:|"]
+
+        def speed_row(name, args, j, d):
             n = self.samples(name)
-            lines.append("| %s | `%s` (%d levels) | %d | 1:%.1f | 1:%.1f | %.2f | %s |" % (
-                name.upper(), " ".join(args), j["levels"], j["compressed_bytes"], j["ratio"],
-                4 * n / j["compressed_bytes"], p, paper))
             t = j["timings_ms"]
             cms = t["compress"] - t.get("verify", 0.0)
             dms = d["timings_ms"]["decode"] + d["timings_ms"]["reconstruct"]
-            speed.append("| %s (%s) | %d | %.2f | %.0f | %.2f | %.0f |" % (
-                name.upper(), " ".join(args), n, 4 * n / 1e6 / (cms / 1e3), t["oracle"], 4 * n / 1e6 / (dms / 1e3), dms))
+            greedy = "%.2f M" % (j["total_coefficients"] / 1e3 / t["oracle"]) if "greedy" in args else "—"
+            speed.append("| %s | `%s` | %d | %.1f | %.0f | %s | %.1f | %.0f |" % (
+                name.upper(), " ".join(args) or "(defaults: keep all, 12 bits)", n, 4 * n / 1e6 / (cms / 1e3), t["oracle"],
+                greedy, 4 * n / 1e6 / (dms / 1e3), dms))
+
+        for name, args, paper in paper_runs:
+            try:
+                j = self.compress(name, "paper", args, one_core=True)
+            except RuntimeError as e:
+                lines.append("| %s | `%s` | failed: %s | | | | | %s |" % (name, " ".join(args), str(e).splitlines()[-1], paper))
+                continue
+            p, _, d = self.decompress_score(name, j["file"], one_core=True)
+            n = self.samples(name)
+            lines.append("| %s | `%s` (%d levels) | %d | 1:%.1f | 1:%.1f | 1:%.1f | %.2f | %s |" % (
+                name.upper(), " ".join(args), j["levels"], j["compressed_bytes"], j["ratio"],
+                4 * n / j["compressed_bytes"], 8 * n / j["compressed_bytes"], p, paper))
+            speed_row(name, args, j, d)
+        for name, args in default_runs:
+            j = self.compress(name, "default_%s" % args[-1], args, one_core=True)
+            _, _, d = self.decompress_score(name, j["file"], one_core=True)
+            speed_row(name, args, j, d)
         return ("### (3) The paper's settings\n\n" + "\n".join(lines) + "\n",
                 "### (4) Speed on one core (taskset -c 0)\n\nMB/s of float32-equivalent input (4 bytes × samples) over "
                 "the compressor's stages without `read`, `write` and the report's `verify` decode; decompress = "
-                "`decode` + `reconstruct` (no file I/O). Runs of (3).\n\n" + "\n".join(speed) + "\n")
+                "`decode` + `reconstruct` (no file I/O). The paper-settings runs of (3), then the defaults "
+                "(keep every coefficient, 12 bits) with each coder.\n\n" + "\n".join(speed) + "\n")
 
 
 def main():
@@ -317,7 +379,8 @@ def main():
     ap.add_argument("--data", default="sample_data")
     ap.add_argument("--work", default=None, help="scratch folder (default: a new temporary folder)")
     ap.add_argument("--dem-only", action="store_true", help="skip the MRI (quick check)")
-    ap.add_argument("--only", choices=["table1", "rd", "paper"], help="run one section: (1), (2) or (3)+(4)")
+    ap.add_argument("--only", choices=["table1", "rd", "bound", "paper"],
+                    help="run one section: (1), (2) + (5), (5) (needs the (2) runs) or (3)+(4)")
     args = ap.parse_args()
     for tool in ["gzip", "bzip2", "zstd", "xz", "zfp", "opj_compress", "opj_decompress"]:
         if not shutil.which(tool):
@@ -330,16 +393,13 @@ def main():
     if args.only == "table1":
         print("\n".join(out))
         return
-    if args.only in (None, "rd"):
-        text, chosen = b.rate_distortion("dem")
-        out.append(text)
-        if not b.dem_only:
-            # --bpp with the bits searched (6…20) costs ~15 bisections per rate: minutes on the MRI.
-            # The MRI runs take the bits the DEM's greedy search chose at the same rate.
-            text, _ = b.rate_distortion("mri", searched_bits=chosen)
-            out.append(text + "\nMRI: `--bits` fixed per rate to what the DEM's search chose (%s) — the full bit "
-                       "search is too slow on 7.1 M samples.\n" % ", ".join("%g → %d" % (r, chosen[r]) for r in RATES))
-    if args.only == "rd":
+    if args.only in (None, "rd", "bound"):
+        for name in (["dem"] if b.dem_only else ["dem", "mri"]):
+            text, kept = b.rate_distortion(name)
+            if args.only != "bound":
+                out.append(text)
+            out.append(b.transform_bound(name, kept))
+    if args.only in ("rd", "bound"):
         print("\n".join(out))
         return
     paper, speed = b.paper_settings()

@@ -18,7 +18,7 @@ packages=(
   python3 python3-numpy python3-vtk9   # VTU validation with VTK's own reader
 )
 if [[ "${1:-}" == "--with-peers" ]]; then
-  packages+=(zfp libopenjp2-tools gzip bzip2 zstd xz-utils clang libclang-rt-14-dev)
+  packages+=(zfp libopenjp2-tools gzip bzip2 zstd xz-utils clang libclang-rt-14-dev python3-pywt)
 fi
 
 missing=()

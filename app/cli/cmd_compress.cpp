@@ -248,7 +248,7 @@ Registrar registerCompress([](CLI::App& app) {
   cmd->add_option("input", o->input, "Input grid (.tif and other GDAL rasters, .nii, .nii.gz, .raw/.json)")->required();
   cmd->add_option("-o,--output", o->output, "Output .swv stream (written atomically)")->required();
   cmd->add_option("--order", o->order, "B-spline order k (degree k-1; 4 = cubic)")->default_val(4)->check(CLI::Range(2, 12));
-  cmd->add_option("--levels", o->levels, "Decomposition levels M (default: as many as the size allows)")
+  cmd->add_option("--levels", o->levels, "Decomposition levels M (default: as many as the size allows; with --bpp / --psnr one more is also tried and the better kept)")
       ->check(CLI::Range(0, 30));
   std::vector<CLI::Option*> targets;
   targets.push_back(cmd->add_option("--keep", o->keep, "Keep this fraction of the coefficients, (0, 1]"));

@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 namespace splinewave::compress {
@@ -40,6 +41,7 @@ struct Prepared {
   std::vector<std::uint32_t> bandOf;
   double vmin = 0, vmax = 1;
   oracle::RejectionOrder order;
+  wavelet::Pyramid pyramid;     ///< the transform (constraint values come from its finest field)
 };
 
 std::vector<std::uint8_t> compressMask(const std::vector<std::uint8_t>& mask) {
@@ -83,18 +85,97 @@ ErrorStats compareGrids(const grid::Grid& original, const grid::Grid& decoded) {
   return s;
 }
 
+namespace {
+
+/// Normalisation (§3.2), wavelet transform (§2.1) with \p levels (−1: default) and the oracle
+/// (§2.2–2.3) of \p work (no-data already filled) — everything that does not depend on the
+/// rejection count or the quantisation bits.
+Prepared prepare(const grid::Grid& work, double lo, double range, const CompressSettings& settings, int levels,
+                 std::map<std::string, double>& timings) {
+  Prepared p;
+  for (auto d : work.dims)
+    if (d > 1) p.activeDims.push_back(d);
+  p.vmin = lo;
+  p.vmax = lo + range;
+  auto t = Clock::now();
+  grid::NdArray samples(p.activeDims);
+  for (std::size_t i = 0; i < samples.size(); ++i) samples.data[i] = (work.values[i] - lo) / range;
+  timings["normalize"] += msSince(t);
+
+  t = Clock::now();
+  p.plan = wavelet::planTransform(p.activeDims, settings.order, levels);
+  p.pyramid = wavelet::forwardTransform(samples, p.plan);
+  p.layout = std::make_unique<wavelet::ChannelLayout>(p.plan.layout);
+  p.flat = p.layout->flatten(p.pyramid);
+  p.weights = bandWeights(p.plan.layout);
+  p.bandOf = bandOfCoefficient(*p.layout);
+  timings["transform"] += msSince(t);
+
+  t = Clock::now();
+  std::unique_ptr<oracle::Weights> local;
+  if (!settings.regions.empty())
+    local = std::make_unique<oracle::Weights>(p.plan.layout, p.plan.finestIntervals(), settings.regions);
+  const bool needOrder = settings.target != TargetKind::All;
+  if (!needOrder || settings.oracle == OracleMethod::None) p.order = oracle::noneOrder(p.pyramid, local.get());
+  else if (settings.oracle == OracleMethod::Greedy) p.order = oracle::greedyOrder(p.pyramid, local.get());
+  else p.order = oracle::magnitudeOrder(p.pyramid, local.get());
+  timings["oracle"] += msSince(t);
+  return p;
+}
+
+/// The rejection count and quantiser chosen for a target, and what they give.
+struct Choice {
+  std::size_t rejections = 0;
+  int bits = 12;
+  double rangeScale = 1.0;
+  double psnrDb = -std::numeric_limits<double>::infinity(); ///< measured (rate targets only)
+  double payload = 0;                                         ///< channel bytes (rate and PSNR targets)
+};
+
+/// Smallest x in [lo, hi] (integers) with fits(x), for a payload that decreases with x: false
+/// position on the payload, falling back to bisection when one end stalls; stops once the
+/// fitting end's payload is within 0.5 % of \p target. \p payloadAt(lo) must exceed target and
+/// payloadAt(hi) must not.
+std::size_t smallestFitting(std::size_t lo, double pLo, std::size_t hi, double pHi, double target,
+                            const std::function<double(std::size_t)>& payloadAt) {
+  int stall = 0;
+  while (hi - lo > 1 && pHi < 0.995 * target) {
+    std::size_t mid;
+    if (stall >= 2 || !(pLo > pHi)) {
+      mid = lo + (hi - lo) / 2;
+      stall = 0;
+    } else {
+      const double f = (pLo - target) / (pLo - pHi);
+      mid = lo + std::clamp<std::size_t>(std::size_t(std::llround(f * double(hi - lo))), 1, hi - lo - 1);
+    }
+    const double pm = payloadAt(mid);
+    if (pm <= target) {
+      stall = hi == mid ? stall : (stall < 0 ? 1 : stall + 1);
+      hi = mid, pHi = pm;
+    } else {
+      stall = stall > 0 ? -1 : stall - 1;
+      lo = mid, pLo = pm;
+    }
+    if (stall <= -2) stall = 2; // the same end moved twice: bisect next
+  }
+  return hi;
+}
+
+} // namespace
+
 std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSettings& settings, CompressReport* report) {
   const auto tStart = Clock::now();
   std::map<std::string, double> timings;
   if (input.values.size() != input.size() || input.size() == 0) throw InvalidArgument("compress: grid has no samples");
   if (settings.quantBits != 0 && (settings.quantBits < 2 || settings.quantBits > 31))
     throw InvalidArgument("--bits: quantisation bits must be 2…31, got " + std::to_string(settings.quantBits));
-  Prepared p;
-  for (auto d : input.dims)
-    if (d > 1) p.activeDims.push_back(d);
-  if (p.activeDims.empty()) throw InvalidArgument("compress: the grid has a single sample");
+  {
+    std::size_t active = 0;
+    for (auto d : input.dims) active += d > 1;
+    if (active == 0) throw InvalidArgument("compress: the grid has a single sample");
+  }
 
-  // Normalisation to [0, 1] over valid samples (§3.2), no-data filled smoothly first.
+  // No-data masked and filled smoothly; normalisation range over valid samples (§3.2).
   auto t = Clock::now();
   grid::Grid work = input;
   for (std::size_t i = 0; i < work.values.size(); ++i)
@@ -105,38 +186,22 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
   if (work.noDataCount() == work.size()) throw InvalidArgument("compress: every sample is no-data");
   const auto valueRange = work.valueRange();
   const double lo = valueRange.first, hi = valueRange.second;
-  p.vmin = lo;
-  p.vmax = hi;
   if (work.hasNoData()) grid::fillNoData(work);
   const double range = hi > lo ? hi - lo : 1.0;
-  grid::NdArray samples(p.activeDims);
-  for (std::size_t i = 0; i < samples.size(); ++i) samples.data[i] = (work.values[i] - lo) / range;
   timings["normalize"] = msSince(t);
 
-  t = Clock::now();
-  p.plan = wavelet::planTransform(p.activeDims, settings.order, settings.levels);
-  const wavelet::Pyramid pyramid = wavelet::forwardTransform(samples, p.plan);
-  p.layout = std::make_unique<wavelet::ChannelLayout>(p.plan.layout);
-  p.flat = p.layout->flatten(pyramid);
-  p.weights = bandWeights(p.plan.layout);
-  p.bandOf = bandOfCoefficient(*p.layout);
-  timings["transform"] = msSince(t);
-
-  t = Clock::now();
-  std::unique_ptr<oracle::Weights> local;
-  if (!settings.regions.empty())
-    local = std::make_unique<oracle::Weights>(p.plan.layout, p.plan.finestIntervals(), settings.regions);
-  const bool needOrder = settings.target != TargetKind::All;
-  if (!needOrder || settings.oracle == OracleMethod::None) p.order = oracle::noneOrder(pyramid, local.get());
-  else if (settings.oracle == OracleMethod::Greedy) p.order = oracle::greedyOrder(pyramid, local.get());
-  else p.order = oracle::magnitudeOrder(pyramid, local.get());
-  timings["oracle"] = msSince(t);
+  std::vector<std::uint64_t> fieldDims(input.dims.begin(), input.dims.end());
+  const std::size_t samplesCount = input.size();
+  const std::vector<std::uint8_t> mask = compressMask(work.hasNoData() ? work.noData : std::vector<std::uint8_t>{});
+  std::vector<std::size_t> activeDims;
+  for (auto d : input.dims)
+    if (d > 1) activeDims.push_back(d);
 
   // Constraints: values come from the data (the finest spline interpolates the samples).
-  std::vector<constraint::Polyline> constraints = settings.constraints;
-  std::vector<std::uint64_t> fieldDims(input.dims.begin(), input.dims.end());
-  if (!constraints.empty()) {
-    const wavelet::BSplineField field = wavelet::fieldAtLevel(pyramid, p.plan, p.plan.layout.levels);
+  auto fillConstraints = [&](const Prepared& p) {
+    std::vector<constraint::Polyline> constraints = settings.constraints;
+    if (constraints.empty()) return constraints;
+    const wavelet::BSplineField field = wavelet::fieldAtLevel(p.pyramid, p.plan, p.plan.layout.levels);
     for (std::size_t i = 0; i < constraints.size(); ++i) {
       auto& c = constraints[i];
       constraint::validatePolyline(c, i);
@@ -148,139 +213,223 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
           c.values[v] = lo + range * field.value(std::span(c.coords).subspan(v * c.rank, c.rank));
       }
     }
-  }
-
-  // Choose the rejection count and the quantisation bits.
-  t = Clock::now();
-  const std::size_t total = p.layout->size();
-  const std::size_t samplesCount = input.size();
-  int bits = settings.quantBits == 0 ? 12 : settings.quantBits;
-  std::size_t rejections = 0;
-  double rangeScale = 1.0;
-  auto measurePsnr = [&](std::size_t rej, int b, double scale = 1.0) {
-    // Encode, decode and compare on the samples — the PSNR the user will see.
-    QuantizedChannels q = quantizeWith(p, rej, b, scale);
-    std::vector<double> flat(total);
-    for (std::size_t c = 0; c < q.channels.size(); ++c)
-      dequantizeChannel(q.channels[c], c, *p.layout, p.weights, p.bandOf, b, q.coeffMin, q.coeffMax, flat);
-    const grid::NdArray rec = wavelet::inverseTransform(p.layout->unflatten(flat), p.plan, p.plan.layout.levels);
-    grid::Grid decoded = input;
-    for (std::size_t i = 0; i < rec.size(); ++i) decoded.values[i] = lo + range * rec.data[i];
-    return compareGrids(input, decoded).psnrDb;
+    return constraints;
   };
-  switch (settings.target) {
-  case TargetKind::All: break;
-  case TargetKind::KeepFraction:
-    if (!(settings.targetValue > 0 && settings.targetValue <= 1)) throw InvalidArgument("--keep: fraction must be in (0, 1]");
-    rejections = oracle::rejectionsForCount(p.order, std::size_t(std::llround(settings.targetValue * double(total))), total);
-    break;
-  case TargetKind::Count:
-    if (!(settings.targetValue >= 1)) throw InvalidArgument("--count: must be ≥ 1");
-    rejections = oracle::rejectionsForCount(p.order, std::size_t(settings.targetValue), total);
-    break;
-  case TargetKind::L2Error: {
-    if (!(settings.targetValue >= 0)) throw InvalidArgument("--l2-error: must be ≥ 0");
-    const double e = settings.targetValue / range;
-    rejections = oracle::rejectionsForError(p.order, e * e);
-    break;
-  }
-  case TargetKind::Psnr: {
-    const double target = settings.targetValue;
-    if (!(target > 0 && target < 400)) throw InvalidArgument("--psnr: target must be in (0, 400) dB");
-    // Bits: quantisation noise alone ~10 dB under the target (MSE ≈ N Δ² / 12 in weighted units).
-    if (settings.quantBits == 0) {
-      const double mse = std::pow(10.0, -target / 10.0);
-      QuantizedChannels probe = quantizeWith(p, 0, 16);
-      const double s = std::max(std::abs(probe.coeffMin), std::abs(probe.coeffMax));
-      const double need = s * std::sqrt(10.0 * double(total) / (12.0 * mse));
-      bits = std::clamp(int(std::ceil(std::log2(std::max(need, 1.0)))) + 1, 4, 31);
-    }
-    // Increase bits until keeping everything reaches the target, then bisect the count.
-    while (measurePsnr(0, bits) < target && bits < 31) ++bits;
-    std::size_t good = 0, bad = p.order.size() + 1; // PSNR(good) ≥ target
-    std::size_t guess = oracle::rejectionsForPsnr(p.order, target + 0.05);
-    if (guess > 0 && measurePsnr(guess, bits) >= target) good = guess;
-    else bad = std::max<std::size_t>(guess, 1);
-    while (bad - good > 1) {
-      const std::size_t mid = good + (bad - good) / 2;
-      if (measurePsnr(mid, bits) >= target) good = mid;
-      else bad = mid;
-    }
-    rejections = good;
-    // Fine control: widen the quantiser range (a continuous step) while the target still holds.
-    double okScale = 1.0, failScale = 64.0;
-    for (int it = 0; it < 16; ++it) {
-      const double mid = std::sqrt(okScale * failScale);
-      if (measurePsnr(rejections, bits, mid) >= target) okScale = mid;
-      else failScale = mid;
-    }
-    rangeScale = okScale;
-    break;
-  }
-  case TargetKind::Bpp: {
-    if (!(settings.targetValue > 0)) throw InvalidArgument("--bpp: must be > 0");
-    const double budget = settings.targetValue * double(samplesCount) / 8.0;
-    // Everything but the channel payloads has a size independent of the count and the bits.
-    double overhead = double(compressMask(input.noData).size());
-    {
-      stream::StreamHeader draft;
-      draft.originalDims = fieldDims;
-      draft.coarseIntervals.assign(p.plan.layout.coarseIntervals.begin(), p.plan.layout.coarseIntervals.end());
-      draft.bandWeights = p.weights;
-      draft.spacing.assign(input.dims.size(), 1.0);
-      draft.origin.assign(input.dims.size(), 0.0);
-      draft.metadataJson = stream::metadataToJson(input);
-      draft.huffmanTable.assign(codec::kTableBytes, 0);
-      draft.channels.resize(p.layout->channelCount());
-      overhead += double(stream::serializeHeader(draft).size());
-      if (!constraints.empty()) overhead += double(constraint::encodeConstraints(constraints, fieldDims).size());
-    }
-    std::vector<int> candidates;
-    if (settings.quantBits != 0) candidates.push_back(settings.quantBits);
-    else for (int b = 6; b <= 20; ++b) candidates.push_back(b);
-    double bestPsnr = -1;
-    auto consider = [&](std::size_t rej, int b, double scale) {
-      const double psnr = measurePsnr(rej, b, scale);
-      if (psnr > bestPsnr) bestPsnr = psnr, bits = b, rejections = rej, rangeScale = scale;
+
+  // Choose the rejection count and the quantisation bits for one prepared transform.
+  auto choose = [&](const Prepared& p, const std::vector<constraint::Polyline>& constraints) {
+    Choice ch;
+    ch.bits = settings.quantBits == 0 ? 12 : settings.quantBits;
+    const std::size_t total = p.layout->size();
+    auto measurePsnr = [&](std::size_t rej, int b, double scale = 1.0) {
+      // Encode, decode and compare on the samples — the PSNR the user will see.
+      QuantizedChannels q = quantizeWith(p, rej, b, scale);
+      std::vector<double> flat(total);
+      for (std::size_t c = 0; c < q.channels.size(); ++c)
+        dequantizeChannel(q.channels[c], c, *p.layout, p.weights, p.bandOf, b, q.coeffMin, q.coeffMax, flat);
+      const grid::NdArray rec = wavelet::inverseTransform(p.layout->unflatten(flat), p.plan, p.plan.layout.levels);
+      grid::Grid decoded = input;
+      for (std::size_t i = 0; i < rec.size(); ++i) decoded.values[i] = lo + range * rec.data[i];
+      return compareGrids(input, decoded).psnrDb;
     };
-    for (int b : candidates) {
-      auto fits = [&](std::size_t rej, double scale) {
-        return double(payloadBytes(settings.coder, quantizeWith(p, rej, b, scale).channels, p.plan.layout)) + overhead <=
-               budget;
-      };
-      // (a) The oracle decides: the largest kept set (fewest rejections) whose payload fits,
-      // at the step of b bits and at a step between b and b − 1 bits.
-      for (double scale : {1.0, std::sqrt(2.0)}) {
-        if (p.order.size() == 0 || !fits(p.order.size(), scale)) continue;
-        std::size_t lo2 = 0, hi2 = p.order.size();
-        if (fits(0, scale)) hi2 = 0;
-        else
-          while (hi2 - lo2 > 1) {
-            const std::size_t mid = lo2 + (hi2 - lo2) / 2;
-            if (fits(mid, scale)) hi2 = mid;
-            else lo2 = mid;
-          }
-        consider(hi2, b, scale);
+    auto payloadOf = [&](std::size_t rej, int b, double scale) {
+      return double(payloadBytes(settings.coder, quantizeWith(p, rej, b, scale).channels, p.plan.layout));
+    };
+    switch (settings.target) {
+    case TargetKind::All: break;
+    case TargetKind::KeepFraction:
+      if (!(settings.targetValue > 0 && settings.targetValue <= 1)) throw InvalidArgument("--keep: fraction must be in (0, 1]");
+      ch.rejections = oracle::rejectionsForCount(p.order, std::size_t(std::llround(settings.targetValue * double(total))), total);
+      break;
+    case TargetKind::Count:
+      if (!(settings.targetValue >= 1)) throw InvalidArgument("--count: must be ≥ 1");
+      ch.rejections = oracle::rejectionsForCount(p.order, std::size_t(settings.targetValue), total);
+      break;
+    case TargetKind::L2Error: {
+      if (!(settings.targetValue >= 0)) throw InvalidArgument("--l2-error: must be ≥ 0");
+      const double e = settings.targetValue / range;
+      ch.rejections = oracle::rejectionsForError(p.order, e * e);
+      break;
+    }
+    case TargetKind::Psnr: {
+      const double target = settings.targetValue;
+      if (!(target > 0 && target < 400)) throw InvalidArgument("--psnr: target must be in (0, 400) dB");
+      int bits = ch.bits;
+      // Bits: quantisation noise alone ~10 dB under the target (MSE ≈ N Δ² / 12 in weighted units).
+      if (settings.quantBits == 0) {
+        const double mse = std::pow(10.0, -target / 10.0);
+        QuantizedChannels probe = quantizeWith(p, 0, 16);
+        const double s = std::max(std::abs(probe.coeffMin), std::abs(probe.coeffMax));
+        const double need = s * std::sqrt(10.0 * double(total) / (12.0 * mse));
+        bits = std::clamp(int(std::ceil(std::log2(std::max(need, 1.0)))) + 1, 4, 31);
       }
-      // (b) Quantisation decides: keep all, widen the step continuously (a dead-zone quantiser)
-      // between b and b − 1 bits.
-      if (fits(0, 1.0)) {
-        consider(0, b, 1.0);
-      } else if (fits(0, 2.0)) {
-        double failScale = 1.0, okScale = 2.0;
-        for (int it = 0; it < 12; ++it) {
-          const double mid = std::sqrt(okScale * failScale);
-          if (fits(0, mid)) okScale = mid;
-          else failScale = mid;
+      // Increase bits until keeping everything reaches the target, then bisect the count.
+      while (measurePsnr(0, bits) < target && bits < 31) ++bits;
+      std::size_t good = 0, bad = p.order.size() + 1; // PSNR(good) ≥ target
+      std::size_t guess = oracle::rejectionsForPsnr(p.order, target + 0.05);
+      if (guess > 0 && measurePsnr(guess, bits) >= target) good = guess;
+      else bad = std::max<std::size_t>(guess, 1);
+      while (bad - good > 1) {
+        const std::size_t mid = good + (bad - good) / 2;
+        if (measurePsnr(mid, bits) >= target) good = mid;
+        else bad = mid;
+      }
+      // Fine control: widen the quantiser range (a continuous step) while the target still holds.
+      double okScale = 1.0, failScale = 64.0;
+      for (int it = 0; it < 16; ++it) {
+        const double mid = std::sqrt(okScale * failScale);
+        if (measurePsnr(good, bits, mid) >= target) okScale = mid;
+        else failScale = mid;
+      }
+      ch.bits = bits;
+      ch.rejections = good;
+      ch.rangeScale = okScale;
+      ch.payload = payloadOf(good, bits, okScale);
+      break;
+    }
+    case TargetKind::Bpp: {
+      if (!(settings.targetValue > 0)) throw InvalidArgument("--bpp: must be > 0");
+      const double budget = settings.targetValue * double(samplesCount) / 8.0;
+      // Everything but the channel payloads has a size independent of the count and the bits.
+      double overhead = double(mask.size());
+      {
+        stream::StreamHeader draft;
+        draft.originalDims = fieldDims;
+        draft.coarseIntervals.assign(p.plan.layout.coarseIntervals.begin(), p.plan.layout.coarseIntervals.end());
+        draft.bandWeights = p.weights;
+        draft.spacing.assign(input.dims.size(), 1.0);
+        draft.origin.assign(input.dims.size(), 0.0);
+        draft.metadataJson = stream::metadataToJson(input);
+        draft.huffmanTable.assign(codec::kTableBytes, 0);
+        draft.channels.resize(p.layout->channelCount());
+        overhead += double(stream::serializeHeader(draft).size());
+        if (!constraints.empty()) overhead += double(constraint::encodeConstraints(constraints, fieldDims).size());
+      }
+      const double target = budget - overhead;
+      constexpr double kNone = -std::numeric_limits<double>::infinity();
+      // "Met from below within 2 %": a choice fills the budget when its payload is ≥ 98 % of it
+      // (the header is exact). The best filling choice wins; an under-filling one only when no
+      // bit width can fill the budget.
+      const double filled = target - 0.02 * budget;
+      Choice underfill;
+      underfill.psnrDb = kNone;
+      auto consider = [&](std::size_t rej, int b, double scale, double payload) {
+        const double psnr = measurePsnr(rej, b, scale);
+        Choice& slot = payload >= filled ? ch : underfill;
+        if (psnr > slot.psnrDb) slot.psnrDb = psnr, slot.bits = b, slot.rejections = rej, slot.rangeScale = scale, slot.payload = payload;
+        return payload >= filled ? psnr : kNone;
+      };
+      struct AtBits {
+        double psnr = -std::numeric_limits<double>::infinity(); ///< best budget-filling PSNR
+        bool under = false; ///< keeping everything at this step stays below the budget
+      };
+      std::map<int, AtBits> tried;
+      // The best budget-filling PSNR at b bits.
+      auto atBits = [&](int b) {
+        if (auto it = tried.find(b); it != tried.end()) return it->second;
+        AtBits r;
+        // (a) The oracle decides: the largest kept set (fewest rejections) whose payload fits,
+        // at the step of b bits and at a step between b and b − 1 bits.
+        const std::size_t n = p.order.size();
+        for (double scale : {1.0, std::sqrt(2.0)}) {
+          if (target <= 0) continue;
+          const double pAll = payloadOf(n, b, scale);
+          if (pAll > target) continue;
+          const double pNone = payloadOf(0, b, scale);
+          std::size_t rej = 0;
+          double pay = pNone;
+          if (pNone > target) {
+            rej = smallestFitting(0, pNone, n, pAll, target, [&](std::size_t x) { return payloadOf(x, b, scale); });
+            pay = payloadOf(rej, b, scale);
+          }
+          r.psnr = std::max(r.psnr, consider(rej, b, scale, pay));
         }
-        consider(0, b, okScale);
+        // (b) Quantisation decides: keep all, widen the step continuously (a dead-zone
+        // quantiser) between b and b − 1 bits (scale 1 … 2 on a 1/1024 grid of log2).
+        const double p1 = payloadOf(0, b, 1.0);
+        if (target > 0 && p1 <= target) {
+          r.psnr = std::max(r.psnr, consider(0, b, 1.0, p1));
+          r.under = p1 < filled;
+        } else if (target > 0) {
+          const double p2 = payloadOf(0, b, 2.0);
+          if (p2 <= target) {
+            auto scaleOf = [](std::size_t i) { return std::pow(2.0, double(i) / 1024.0); };
+            const std::size_t i = smallestFitting(0, p1, 1024, p2, target, [&](std::size_t k) { return payloadOf(0, b, scaleOf(k)); });
+            r.psnr = std::max(r.psnr, consider(0, b, scaleOf(i), payloadOf(0, b, scaleOf(i))));
+          }
+        }
+        tried[b] = r;
+        return r;
+      };
+      if (settings.quantBits != 0) {
+        atBits(settings.quantBits);
+      } else {
+        // PSNR against bits (each at its best count for the rate) has one broad peak with small
+        // wiggles: start from an estimate, climb while the budget cannot be filled, descend while
+        // nothing fits, then walk both ways from the best width until two widths in a row are
+        // worse — a handful of widths instead of all of them.
+        const int lowest = 4, highest = 24;
+        int b = std::clamp(int(std::lround(10.0 + 1.5 * std::log2(settings.targetValue))), lowest, highest);
+        AtBits r = atBits(b);
+        while (r.under && b < highest) r = atBits(++b);
+        while (!r.under && r.psnr == kNone && b > lowest) r = atBits(--b);
+        int best = b;
+        for (int dir : {+1, -1}) {
+          int misses = 0;
+          for (int k = best + dir; k >= lowest && k <= highest && misses < 2; k += dir) {
+            const AtBits x = atBits(k);
+            if (x.psnr > tried[best].psnr) best = k, misses = 0;
+            else ++misses;
+            if ((dir > 0 && !x.under && x.psnr == kNone) || (dir < 0 && x.under)) break;
+          }
+        }
+      }
+      if (ch.psnrDb == kNone) ch = underfill;
+      if (!(ch.psnrDb > -std::numeric_limits<double>::infinity()))
+        throw InvalidArgument("--bpp: the rate is too low for even the coarsest channel");
+      break;
+    }
+    }
+    return ch;
+  };
+
+  // Rate and PSNR targets without --levels also try one more level than the default (more
+  // levels compact better but pad more; which wins depends on the data) and keep the better.
+  const bool rateTarget = settings.target == TargetKind::Bpp || settings.target == TargetKind::Psnr;
+  std::vector<int> levelCandidates{settings.levels};
+  if (rateTarget && settings.levels < 0) {
+    const int m = wavelet::defaultLevels(activeDims, settings.order);
+    levelCandidates = {m};
+    // As defaultLevels() requires: 2^M ≤ N − 1 and n_0 ≥ max(2, k − 1) on every axis.
+    bool ok = m + 1 <= 30;
+    for (std::size_t a = 0; ok && a < activeDims.size(); ++a) ok = (std::size_t(1) << (m + 1)) <= activeDims[a] - 1;
+    if (ok) {
+      try {
+        const wavelet::TransformPlan plan = wavelet::planTransform(activeDims, settings.order, m + 1);
+        for (auto n0 : plan.layout.coarseIntervals) ok = ok && n0 >= std::max<std::size_t>(2, std::size_t(settings.order) - 1);
+      } catch (const InvalidArgument&) {
+        ok = false;
       }
     }
-    if (bestPsnr < 0) throw InvalidArgument("--bpp: the rate is too low for even the coarsest channel");
-    break;
+    if (ok) levelCandidates.push_back(m + 1);
   }
+  Prepared p;
+  Choice choice;
+  std::vector<constraint::Polyline> constraints;
+  for (int levels : levelCandidates) {
+    Prepared candidate = prepare(work, lo, range, settings, levels, timings);
+    std::vector<constraint::Polyline> cons = fillConstraints(candidate);
+    t = Clock::now();
+    const Choice c = choose(candidate, cons);
+    timings["search"] += msSince(t);
+    const bool better = levels == levelCandidates.front() ||
+                        (settings.target == TargetKind::Bpp ? c.psnrDb > choice.psnrDb : c.payload < choice.payload);
+    if (better) p = std::move(candidate), choice = c, constraints = std::move(cons);
   }
-  timings["search"] = msSince(t);
+  const std::size_t total = p.layout->size();
+  const std::size_t rejections = choice.rejections;
+  const int bits = choice.bits;
+  const double rangeScale = choice.rangeScale;
 
   // Quantise and code.
   t = Clock::now();
@@ -289,7 +438,6 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
   t = Clock::now();
   EncodedChannels encoded = encodeChannels(settings.coder, q.channels, p.plan.layout);
   const std::vector<std::vector<std::uint8_t>>& segments = encoded.segments;
-  const std::vector<std::uint8_t> mask = compressMask(input.hasNoData() || work.hasNoData() ? work.noData : std::vector<std::uint8_t>{});
   const std::vector<std::uint8_t> constraintBytes =
       constraints.empty() ? std::vector<std::uint8_t>{} : constraint::encodeConstraints(constraints, fieldDims);
   timings["encode"] = msSince(t);

@@ -4,6 +4,7 @@
 #include "splinewave/error.hpp"
 #include "splinewave/io/grid_io.hpp"
 #include "splinewave/stream/stream_decoder.hpp"
+#include "splinewave/wavelet/sample_transform.hpp"
 
 #include "core/test_data.hpp"
 
@@ -62,7 +63,7 @@ TEST(Compressor, KeepFractionKeepsThatManyCoefficients) {
 
 /// Target-PSNR mode on a real file: every target met within ±0.1 dB, as measured on the decode.
 void expectPsnrTargetsMet(const std::string& relative, std::initializer_list<double> targets,
-                          OracleMethod oracle = OracleMethod::Greedy) {
+                          OracleMethod oracle = OracleMethod::Greedy, int levels = -1) {
   const std::string path = test::sampleDataPath(relative);
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not present";
   const grid::Grid g = io::readGrid(path);
@@ -72,6 +73,7 @@ void expectPsnrTargetsMet(const std::string& relative, std::initializer_list<dou
     s.targetValue = target;
     s.quantBits = 0;
     s.oracle = oracle;
+    s.levels = levels;
     CompressReport r;
     const auto bytes = compressGrid(g, s, &r);
     const double measured = compareGrids(g, stream::decodeGrid(bytes, "test")).psnrDb;
@@ -88,7 +90,9 @@ TEST(Compressor, TargetPsnrLandsWithinATenthOfADecibelOnTheMri) {
   // One target and the magnitude oracle: the greedy oracle's 7.7 M-coefficient run is what
   // GreedyOracle.GreedyErrorIsAtMostMagnitudeErrorOnFullMri exercises; here the point is the
   // quantisation-aware landing, and it keeps the test near a minute.
-  expectPsnrTargetsMet("volume/colin27_t1_1mm.nii.gz", {44.0}, OracleMethod::Magnitude);
+  // The default levels are given explicitly: the level search (tried with M and M + 1, covered on
+  // the DEM) would double the run.
+  expectPsnrTargetsMet("volume/colin27_t1_1mm.nii.gz", {44.0}, OracleMethod::Magnitude, 3);
 }
 
 TEST(Compressor, RateTargetIsMetFromBelowWithinTwoPercent) {
@@ -102,6 +106,53 @@ TEST(Compressor, RateTargetIsMetFromBelowWithinTwoPercent) {
     compressGrid(g, s, &r);
     EXPECT_LE(r.bitsPerValue, bpp) << bpp;
     EXPECT_GE(r.bitsPerValue, 0.98 * bpp) << bpp;
+  }
+}
+
+TEST(Compressor, RateTargetKeepsTheBetterOfTheDefaultAndOneMoreLevel) {
+  // Without --levels a rate target tries M and M + 1 and keeps the higher PSNR: the result
+  // equals the better of the two runs with the levels given.
+  // 403 × 344 (the DEM's size): M = 5 pads 7 %, M = 6 pads 17 % but still keeps n_0 ≥ 3.
+  const grid::Grid g = synthetic({403, 344});
+  const int m = wavelet::defaultLevels({403, 344}, 4);
+  ASSERT_EQ(m, 5);
+  auto run = [&](int levels) {
+    CompressSettings s;
+    s.target = TargetKind::Bpp;
+    s.targetValue = 0.5;
+    s.quantBits = 0;
+    s.levels = levels;
+    CompressReport r;
+    compressGrid(g, s, &r);
+    return r;
+  };
+  const CompressReport automatic = run(-1), atM = run(m), atM1 = run(m + 1);
+  EXPECT_EQ(automatic.psnrDb, std::max(atM.psnrDb, atM1.psnrDb));
+  EXPECT_EQ(automatic.levels, atM.psnrDb >= atM1.psnrDb ? m : m + 1);
+}
+
+TEST(Compressor, RateSearchOverBitsFindsTheBestWidthOnTheDem) {
+  // The --bpp search walks a few bit widths from an estimate instead of trying all of them; on
+  // the real DEM it must find what trying every width 6…16 finds (same levels, context coder).
+  const std::string path = test::sampleDataPath("terrain/jacksboro_fault_dem.tif");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not present";
+  const grid::Grid g = io::readGrid(path);
+  for (double bpp : {0.25, 1.0}) {
+    auto run = [&](int bits) {
+      CompressSettings s;
+      s.target = TargetKind::Bpp;
+      s.targetValue = bpp;
+      s.quantBits = bits;
+      s.levels = 5;
+      s.coder = stream::Coder::Context;
+      CompressReport r;
+      compressGrid(g, s, &r);
+      EXPECT_LE(r.bitsPerValue, bpp);
+      return r.psnrDb;
+    };
+    double exhaustive = 0;
+    for (int bits = 6; bits <= 16; ++bits) exhaustive = std::max(exhaustive, run(bits));
+    EXPECT_GE(run(0), exhaustive - 1e-9) << bpp;
   }
 }
 

@@ -31,7 +31,7 @@ enum class TargetKind {
 
 struct CompressSettings {
   int order = 4;
-  int levels = -1;            ///< −1: wavelet::defaultLevels
+  int levels = -1;            ///< −1: wavelet::defaultLevels (rate / PSNR targets also try one more and keep the better)
   int quantBits = 12;         ///< 2…31; 0 = choose (PSNR and rate targets search it)
   OracleMethod oracle = OracleMethod::Greedy;
   stream::Coder coder = stream::Coder::Paper; ///< §3.2 coder, or the context-modelling coder
