@@ -8,6 +8,7 @@
 #include "splinewave/compress/channel_coding.hpp"
 #include "splinewave/codec/crc32.hpp"
 #include "splinewave/compress/quantizer.hpp"
+#include "splinewave/compress/unsampled_coefficients.hpp"
 #include "splinewave/error.hpp"
 #include "splinewave/grid/fill_no_data.hpp"
 #include "splinewave/oracle/greedy_oracle.hpp"
@@ -21,6 +22,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 
@@ -107,6 +109,8 @@ Prepared prepare(const grid::Grid& work, double lo, double range, const Compress
   p.pyramid = wavelet::forwardTransform(samples, p.plan);
   p.layout = std::make_unique<wavelet::ChannelLayout>(p.plan.layout);
   p.flat = p.layout->flatten(p.pyramid);
+  // Coefficients no sample sees change no decoded value: zero them before the oracle.
+  if (zeroUnsampledCoefficients(p.flat, p.plan) > 0) p.pyramid = p.layout->unflatten(p.flat);
   p.weights = bandWeights(p.plan.layout);
   p.bandOf = bandOfCoefficient(*p.layout);
   timings["transform"] += msSince(t);

@@ -151,9 +151,11 @@ TEST(StreamDecoder, GoldenBytesPinTheFormat) {
   EXPECT_TRUE(std::equal(prefix.begin(), prefix.end(), bytes.begin()));
   const std::vector<std::uint8_t> fields{2, 2, 4, 2, 10, 0, 0, 3, 11, 0, 0, 0, 0, 0, 0, 0, 9, 0, 0, 0, 0, 0, 0, 0, 3, 0, 0, 0, 2, 0, 0, 0};
   EXPECT_TRUE(std::equal(fields.begin(), fields.end(), bytes.begin() + 10));
-  // The whole stream, pinned: any change to the format or the coder changes this CRC.
+  // The whole stream, pinned: any change to the format, the coder or the encoder's choices changes
+  // this CRC (last changed when the encoder began zeroing the coefficients no sample sees,
+  // compress/unsampled_coefficients.hpp: same size, different channel bytes).
   EXPECT_EQ(bytes.size(), 726u);
-  EXPECT_EQ(codec::crc32(bytes), 377442772u);
+  EXPECT_EQ(codec::crc32(bytes), 1833074942u);
 }
 
 } // namespace
