@@ -156,6 +156,8 @@ msg=$("$bin" compress "$dem" -o "$out/x.swv" --keep 0.1 --psnr 40 2>&1); rc=$?
 [[ $rc -ne 0 && $msg == *excludes* ]] || fail "--keep with --psnr accepted: rc=$rc $msg"
 msg=$("$bin" compress "$dem" -o "$out/x.swv" --count 100 --bpp 1 2>&1); rc=$?
 [[ $rc -ne 0 ]] || fail "--count with --bpp accepted"
+msg=$("$bin" compress "$dem" -o "$out/x.swv" --bpp 0.01 2>&1); rc=$?
+[[ $rc -eq 1 && $msg == *--bpp* && $msg == *header* && $msg == *bytes* && ! -e "$out/x.swv" ]] || fail "--bpp below the header size: rc=$rc $msg"
 msg=$("$bin" compress "$dem" -o "$out/x.swv" --roi "100,1O0;10,10;0;5" 2>&1); rc=$?
 [[ $rc -eq 1 && $msg == *--roi* && $msg == *1O0* ]] || fail "bad --roi number: rc=$rc $msg"
 msg=$("$bin" compress "$dem" -o "$out/x.swv" --roi "100,100" 2>&1); rc=$?

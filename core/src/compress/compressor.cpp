@@ -310,6 +310,11 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
         if (!constraints.empty()) overhead += double(constraint::encodeConstraints(constraints, fieldDims).size());
       }
       const double target = budget - overhead;
+      if (target <= 0)
+        throw InvalidArgument("--bpp: the header and fixed sections alone take " + std::to_string(std::llround(overhead)) +
+                              " bytes (" + std::to_string(8.0 * overhead / double(samplesCount)) +
+                              " bits per value) for " + std::to_string(samplesCount) + " samples; the budget is " +
+                              std::to_string(std::llround(budget)) + " bytes");
       constexpr double kNone = -std::numeric_limits<double>::infinity();
       // "Met from below within 2 %": a choice fills the budget when its payload is ≥ 98 % of it
       // (the header is exact). The best filling choice wins; an under-filling one only when no
@@ -372,7 +377,7 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
         // wiggles: start from an estimate, climb while the budget cannot be filled, descend while
         // nothing fits, then walk both ways from the best width until two widths in a row are
         // worse — a handful of widths instead of all of them.
-        const int lowest = 4, highest = 24;
+        const int lowest = 2, highest = 31;
         int b = std::clamp(int(std::lround(10.0 + 1.5 * std::log2(settings.targetValue))), lowest, highest);
         AtBits r = atBits(b);
         while (r.under && b < highest) r = atBits(++b);
@@ -390,7 +395,9 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
       }
       if (ch.psnrDb == kNone) ch = underfill;
       if (!(ch.psnrDb > -std::numeric_limits<double>::infinity()))
-        throw InvalidArgument("--bpp: the rate is too low for even the coarsest channel");
+        throw InvalidArgument("--bpp: the rate is too low for even the coarsest channel (" + std::to_string(std::llround(target)) +
+                              " bytes left for the channels after " + std::to_string(std::llround(overhead)) +
+                              " bytes of header and sections, at 2 bits of quantisation)");
       break;
     }
     }
