@@ -24,14 +24,6 @@ class StudioStreamTest : public QObject {
 public:
   static void initMain() { ui::setDefaultSurfaceFormat(); }
 
-private:
-  /// Prints and appends a measured number to test_output/ui/event_loop.txt.
-  static void record(const QString& line) {
-    qInfo("%s", qPrintable(line));
-    QFile f(QDir(SPLINEWAVE_TEST_OUTPUT_DIR).filePath("event_loop.txt"));
-    if (f.open(QIODevice::Append | QIODevice::Text)) f.write((line + "\n").toUtf8());
-  }
-
 private slots:
   void initTestCase() {
     QCoreApplication::setOrganizationName("SplinewaveTests");
@@ -60,12 +52,12 @@ private slots:
     QSignalSpy compressed(&window, &ui::MainWindow::compressionFinished);
     QVERIFY(compressed.wait(60000));
     QTest::qWait(50); // let the first frame of the result paint
-    record(QString("DEM compression in the background: largest event-loop stall %1 ms over %2 heartbeats "
+    ui::test::recordMeasurement(QString("DEM compression in the background: largest event-loop stall %1 ms over %2 heartbeats "
                    "(reading the file on the GUI thread: %3 ms)")
                .arg(monitor.maxGapMs(), 0, 'f', 1).arg(monitor.beats()).arg(loadMs, 0, 'f', 1));
     clock.restart();
     const QImage frame = window.viewport()->grabFramebuffer();
-    record(QString("one frame of the DEM (%1 triangles) at %2×%3: %4 ms")
+    ui::test::recordMeasurement(QString("one frame of the DEM (%1 triangles) at %2×%3: %4 ms")
                .arg(window.viewport()->triangleCount()).arg(frame.width()).arg(frame.height())
                .arg(double(clock.nsecsElapsed()) / 1e6, 0, 'f', 1));
     QCOMPARE(errors.count(), 0);
@@ -83,7 +75,7 @@ private slots:
     QMetaObject::invokeMethod(window.streamPanel(), "playRequested");
     QTRY_VERIFY_WITH_TIMEOUT(player->atEnd(), 60000);
     window.waitForIdle();
-    record(QString("DEM stream playback (%1 channels, reconstruction per channel in the background): "
+    ui::test::recordMeasurement(QString("DEM stream playback (%1 channels, reconstruction per channel in the background): "
                    "largest event-loop stall %2 ms")
                .arg(player->channelCount()).arg(monitor.maxGapMs(), 0, 'f', 1));
     monitor.stop();
@@ -116,7 +108,7 @@ private slots:
     QCOMPARE(triangles.size(), channels);
     QStringList counts;
     for (const QPointF& p : triangles) counts << QString::number(p.y());
-    record("DEM triangles per channel: " + counts.join(", "));
+    ui::test::recordMeasurement("DEM triangles per channel: " + counts.join(", "));
     for (int i = 1; i < triangles.size(); ++i)
       QVERIFY2(triangles[i].y() > triangles[i - 1].y(), qPrintable(counts.join(", ")));
     QVERIFY(window.reconstructionMesh());
@@ -191,16 +183,7 @@ private slots:
     QVERIFY(countLines(iso, "l ") >= int(window.isolines().size()));
     QVERIFY(QFileInfo(vtu).size() > 1000);
     // Interior colouring (f > τ = 500, Fig. 16a): the terrain above 500 m turns warm red.
-    auto warmPixels = [&window] {
-      const QImage image = ui::renderScreenshot(window, QSize(480, 360)).convertToFormat(QImage::Format_RGB32);
-      int n = 0;
-      for (int y = 0; y < image.height(); ++y)
-        for (int x = 0; x < image.width(); ++x) {
-          const QRgb c = image.pixel(x, y);
-          n += qRed(c) > qGreen(c) + 70 && qRed(c) > qBlue(c) + 70 ? 1 : 0;
-        }
-      return n;
-    };
+    auto warmPixels = [&window] { return ui::test::warmPixels(ui::renderScreenshot(window, QSize(480, 360))); };
     const int warmBefore = warmPixels();
     p.implicit.showInterior = true;
     window.setProject(p);

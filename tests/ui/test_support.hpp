@@ -2,6 +2,8 @@
 #pragma once
 // Shared helpers of the GUI tests: sample paths, image statistics, failure images.
 #include <QDir>
+#include <QFile>
+#include <QtGlobal>
 #include <QFileInfo>
 #include <QImage>
 #include <QSet>
@@ -42,6 +44,26 @@ inline int distinctColors(const QImage& image) {
     for (int x = 0; x < rgb.width(); ++x) colors.insert(line[x] & 0xFFFFFF);
   }
   return int(colors.size());
+}
+
+/// Prints \p line and appends it to test_output/ui/event_loop.txt (measured numbers: printed
+/// and recorded, never asserted).
+inline void recordMeasurement(const QString& line) {
+  qInfo("%s", qPrintable(line));
+  QFile f(QDir(SPLINEWAVE_TEST_OUTPUT_DIR).filePath("event_loop.txt"));
+  if (f.open(QIODevice::Append | QIODevice::Text)) f.write((line + "\n").toUtf8());
+}
+
+/// Number of pixels much redder than green and blue (the interior tint).
+inline int warmPixels(const QImage& source) {
+  const QImage image = source.convertToFormat(QImage::Format_RGB32);
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const QRgb c = image.pixel(x, y);
+      n += qRed(c) > qGreen(c) + 70 && qRed(c) > qBlue(c) + 70 ? 1 : 0;
+    }
+  return n;
 }
 
 /// Writes \p image to the test output folder as NAME.png so a person can look; returns the path.

@@ -14,6 +14,27 @@
 
 namespace splinewave::ui {
 
+std::vector<std::uint32_t> uniqueEdges(const std::vector<std::uint32_t>& indices) {
+  std::vector<std::uint64_t> keys;
+  keys.reserve(indices.size());
+  for (std::size_t t = 0; t + 2 < indices.size(); t += 3)
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t a = indices[t + std::size_t(k)], b = indices[t + std::size_t((k + 1) % 3)];
+      if (a == b) continue;
+      if (a > b) std::swap(a, b);
+      keys.push_back(std::uint64_t(a) << 32 | b);
+    }
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  std::vector<std::uint32_t> edges;
+  edges.reserve(keys.size() * 2);
+  for (std::uint64_t key : keys) {
+    edges.push_back(std::uint32_t(key >> 32));
+    edges.push_back(std::uint32_t(key & 0xFFFFFFFFu));
+  }
+  return edges;
+}
+
 namespace {
 
 /// Sample (i, j) is valid: not flagged no-data and finite.
@@ -172,6 +193,7 @@ SurfaceMesh buildHeightField(const grid::Grid& g, double exaggeration, std::size
   if (mesh.empty()) lo = hi = QVector3D();
   mesh.boundsMin = lo;
   mesh.boundsMax = hi;
+  mesh.edges = uniqueEdges(mesh.indices);
   return mesh;
 }
 

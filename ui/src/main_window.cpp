@@ -656,6 +656,10 @@ void MainWindow::updateStatus() {
   case Viewport::DisplayMode::Mesh:
     parts << tr("vertical exaggeration ×%1").arg(number(m_viewport->verticalExaggeration()));
     parts << tr("%1 triangles").arg(m_viewport->triangleCount());
+    if (m_viewport->drawingDisplayMesh())
+      parts << tr("drawn as %1 (display mesh, error %2 px)")
+                   .arg(m_viewport->drawnTriangleCount())
+                   .arg(m_viewport->displayErrorPixels(), 0, 'f', 1);
     break;
   case Viewport::DisplayMode::Slice:
     parts << tr("slice %1 = %2 of %3")

@@ -5,6 +5,7 @@
 #include "splinewave/stream/stream_decoder.hpp"
 #include "splinewave/implicit/regions.hpp"
 #include "splinewave/ui/color_map.hpp"
+#include "splinewave/ui/display_lod.hpp"
 #include "splinewave/ui/implicit_reconstruction.hpp"
 #include "splinewave/ui/latest_job.hpp"
 #include "splinewave/ui/mesh_geometry.hpp"
@@ -46,51 +47,6 @@ private:
   std::vector<EllipseRegion> m_afterR;
 };
 
-/// Where the viewport will draw: frame and value range at the time a job is submitted.
-struct DrawTarget {
-  SampleFrame frame;
-  std::pair<double, double> range;
-  /// The viewport geometry of \p m (null for null). With \p regions (interior / exterior of the
-  /// first isovalue, paper Fig. 16a), the chosen sides are tinted: interior (f > τ) warm,
-  /// exterior cool, the other side in the terrain's tints.
-  std::shared_ptr<const PreparedSurface> prepare(const std::shared_ptr<const mesh::TriMesh>& m,
-                                                 const implicit::Regions* regions = nullptr,
-                                                 bool interior = false, bool exterior = false) const {
-    if (!m) return nullptr;
-    auto p = std::make_shared<PreparedSurface>();
-    p->source = m.get();
-    p->frame = frame;
-    p->low = range.first;
-    p->high = range.second;
-    if (!regions || !frame.heightField || !(interior || exterior)) {
-      p->surface = buildDisplaySurface(*m, frame, range.first, range.second);
-      return p;
-    }
-    const ColorMap warm({{0.0, QVector3D(0.75f, 0.25f, 0.15f)}, {1.0, QVector3D(1.0f, 0.8f, 0.55f)}});
-    const ColorMap cool({{0.0, QVector3D(0.1f, 0.25f, 0.6f)}, {1.0, QVector3D(0.6f, 0.8f, 1.0f)}});
-    const SurfaceMesh in = buildTriMeshSurface(regions->interior, frame, range.first, range.second,
-                                               interior ? warm : ColorMap::terrain());
-    const SurfaceMesh out = buildTriMeshSurface(regions->exterior, frame, range.first, range.second,
-                                                exterior ? cool : ColorMap::terrain());
-    p->surface = in;
-    const auto offset = std::uint32_t(in.vertices.size());
-    p->surface.vertices.insert(p->surface.vertices.end(), out.vertices.begin(), out.vertices.end());
-    for (std::uint32_t i : out.indices) p->surface.indices.push_back(i + offset);
-    if (!p->surface.vertices.empty()) {
-      QVector3D lo(p->surface.vertices[0].position[0], p->surface.vertices[0].position[1], p->surface.vertices[0].position[2]);
-      QVector3D hi = lo;
-      for (const SurfaceVertex& v : p->surface.vertices) {
-        const QVector3D q(v.position[0], v.position[1], v.position[2]);
-        lo = QVector3D(std::min(lo.x(), q.x()), std::min(lo.y(), q.y()), std::min(lo.z(), q.z()));
-        hi = QVector3D(std::max(hi.x(), q.x()), std::max(hi.y(), q.y()), std::max(hi.z(), q.z()));
-      }
-      p->surface.boundsMin = lo;
-      p->surface.boundsMax = hi;
-    }
-    return p;
-  }
-};
-
 /// Interior / exterior of \p mesh at the first isovalue if the Implicit panel asks for colouring.
 std::optional<implicit::Regions> regionsFor(const ImplicitOptions& o, const mesh::TriMesh* mesh,
                                             const wavelet::BSplineField& field, bool heightField) {
@@ -98,7 +54,61 @@ std::optional<implicit::Regions> regionsFor(const ImplicitOptions& o, const mesh
   return implicit::splitRegions(*mesh, &field, o.isovalues.front(), implicitMethod(o.method));
 }
 
-namespace {
+/// Where the viewport will draw: frame, value range and detail at the time a job is submitted.
+struct DrawTarget {
+  SampleFrame frame;
+  std::pair<double, double> range;
+  DisplayDetail detail;
+
+  /// The viewport geometry of \p m (null for null), made on the worker thread. A terrain mesh
+  /// (made on the 2-D \p samples with \p constraints) larger than the viewport's triangle budget
+  /// is drawn as its display mesh (display_lod.hpp). With the Implicit panel's interior /
+  /// exterior colouring (first isovalue, paper Fig. 16a), the chosen sides of what is drawn are
+  /// tinted: interior (f > τ) warm, exterior cool, the other side in the terrain's tints.
+  std::shared_ptr<const PreparedSurface> prepare(const std::shared_ptr<const mesh::TriMesh>& m, const grid::Grid& samples,
+                                                 const std::vector<constraint::Polyline>& constraints,
+                                                 const ImplicitOptions& implicit,
+                                                 const wavelet::BSplineField& field) const {
+    if (!m) return nullptr;
+    auto p = std::make_shared<PreparedSurface>();
+    p->source = m.get();
+    p->frame = frame;
+    p->low = range.first;
+    p->high = range.second;
+    DisplayMesh shown;
+    shown.mesh = m;
+    if (frame.heightField) shown = terrainDisplayMesh(m, samples, constraints, frame.exaggeration, detail);
+    p->simplified = shown.simplified;
+    p->maxError = shown.maxError;
+    p->pixelsPerDataUnit = detail.pixelsPerUnit * frame.exaggeration;
+    const auto regions = regionsFor(implicit, shown.mesh.get(), field, frame.heightField);
+    if (!regions) {
+      p->surface = buildDisplaySurface(*shown.mesh, frame, range.first, range.second);
+      return p;
+    }
+    const ColorMap warm({{0.0, QVector3D(0.75f, 0.25f, 0.15f)}, {1.0, QVector3D(1.0f, 0.8f, 0.55f)}});
+    const ColorMap cool({{0.0, QVector3D(0.1f, 0.25f, 0.6f)}, {1.0, QVector3D(0.6f, 0.8f, 1.0f)}});
+    const SurfaceMesh in = buildTriMeshSurface(regions->interior, frame, range.first, range.second,
+                                               implicit.showInterior ? warm : ColorMap::terrain());
+    const SurfaceMesh out = buildTriMeshSurface(regions->exterior, frame, range.first, range.second,
+                                                implicit.showExterior ? cool : ColorMap::terrain());
+    p->surface = in;
+    const auto offset = std::uint32_t(in.vertices.size());
+    p->surface.vertices.insert(p->surface.vertices.end(), out.vertices.begin(), out.vertices.end());
+    for (std::uint32_t i : out.indices) p->surface.indices.push_back(i + offset);
+    for (std::uint32_t i : out.edges) p->surface.edges.push_back(i + offset);
+    if (!in.empty() && !out.empty()) {
+      p->surface.boundsMin = QVector3D(std::min(in.boundsMin.x(), out.boundsMin.x()), std::min(in.boundsMin.y(), out.boundsMin.y()),
+                                       std::min(in.boundsMin.z(), out.boundsMin.z()));
+      p->surface.boundsMax = QVector3D(std::max(in.boundsMax.x(), out.boundsMax.x()), std::max(in.boundsMax.y(), out.boundsMax.y()),
+                                       std::max(in.boundsMax.z(), out.boundsMax.z()));
+    } else if (in.empty()) {
+      p->surface.boundsMin = out.boundsMin;
+      p->surface.boundsMax = out.boundsMax;
+    }
+    return p;
+  }
+};
 
 /// One reconstructed channel count: its grid and error against the dataset.
 struct ChannelResult {
@@ -111,7 +121,10 @@ struct ChannelResult {
   std::shared_ptr<const mesh::TetMesh> interiorVolume; ///< 3-D with ImplicitOptions::interiorVolume
   std::optional<std::array<std::size_t, 3>> methodTriangles; ///< 3-D with ImplicitOptions::compareMethods
   double psnr = 0;
+  bool implicitShown = false; ///< isolines, interior volume and method counts are this channel's
 };
+
+namespace {
 
 /// Reconstructs channel counts from + 1 … to from the first \p received bytes of \p stream with a
 /// fresh decoder (the one the player feeds lives on the GUI thread).
@@ -139,9 +152,10 @@ std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& 
       r.isolines = std::move(im.isolines);
       r.interiorVolume = std::move(im.interiorVolume);
       r.methodTriangles = im.methodTriangles;
+      r.implicitShown = true;
       if (im.isosurface) r.mesh = im.isosurface;
-      const auto regions = regionsFor(implicit, r.mesh.get(), decoder.field(std::size_t(c)), target.frame.heightField);
-      r.prepared = target.prepare(r.mesh, regions ? &*regions : nullptr, implicit.showInterior, implicit.showExterior);
+      r.prepared = target.prepare(r.mesh, *r.grid, terrain ? terrain->meshing().constraints : std::vector<constraint::Polyline>{},
+                                  implicit, decoder.field(std::size_t(c)));
     }
     out.push_back(std::move(r));
   }
@@ -152,6 +166,10 @@ std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& 
 
 void MainWindow::connectViewport() {
   Viewport* v = m_viewport;
+  // Zoomed in on a display mesh coarser than the budget: prepare a finer one in the background.
+  connect(v, &Viewport::displayDetailWanted, this, [this] {
+    if (m_stream && !m_player->playing() && m_shownChannels > 0) showChannels(m_shownChannels);
+  });
   connect(v, &Viewport::probed, this, [this](bool valid, double x, double y, double value) {
     if (!valid) {
       m_probe->setText({});
@@ -262,7 +280,7 @@ void MainWindow::applyView() {
 }
 
 DrawTarget MainWindow::drawTarget() const {
-  return DrawTarget{m_viewport->frameFor(*m_dataset), m_viewport->valueRange()};
+  return DrawTarget{m_viewport->frameFor(*m_dataset), m_viewport->valueRange(), m_viewport->displayDetail()};
 }
 
 void MainWindow::scheduleCompression() {
@@ -293,24 +311,24 @@ void MainWindow::requestCompression() {
         std::shared_ptr<const mesh::TriMesh> mesh = terrain->meshAt(decoder, all);
         ImplicitResult implicit = reconstructImplicit(project.implicit, *decoded, decoder.field(std::size_t(all)),
                                                       mesh.get(), decoder.plan().layout.levels);
-        const std::shared_ptr<const mesh::TetMesh> volume = implicit.interiorVolume;
-        const auto methodTriangles = implicit.methodTriangles;
         if (implicit.isosurface) mesh = implicit.isosurface;
-        auto isolines = std::make_shared<std::vector<mesh::Polyline3>>(std::move(implicit.isolines));
-        const auto regions = regionsFor(project.implicit, mesh.get(), decoder.field(std::size_t(all)), target.frame.heightField);
-        auto prepared = target.prepare(mesh, regions ? &*regions : nullptr, project.implicit.showInterior,
-                                       project.implicit.showExterior);
-        return [this, bytes, report, decoded, mesh, ms, project, grid, isolines, prepared, volume, methodTriangles] {
+        auto result = std::make_shared<ChannelResult>();
+        result->channels = all;
+        result->bytes = bytes->size();
+        result->grid = decoded;
+        result->mesh = mesh;
+        result->isolines = std::move(implicit.isolines);
+        result->interiorVolume = implicit.interiorVolume;
+        result->methodTriangles = implicit.methodTriangles;
+        result->psnr = report.psnrDb;
+        result->implicitShown = true;
+        result->prepared = target.prepare(mesh, *decoded, terrain->meshing().constraints, project.implicit,
+                                          decoder.field(std::size_t(all)));
+        return [this, bytes, report, ms, project, grid, result] {
           m_player->pause();
           m_reconstructJob->cancel();
           m_stream = bytes;
           m_terrain = std::make_shared<TerrainReconstructor>(terrainMeshing(project, *grid));
-          m_reconstructionMesh = mesh;
-          m_reconstructionSurface = prepared;
-          m_isolines = *isolines;
-          m_interiorVolume = volume;
-          m_methodTriangles = methodTriangles;
-          m_statisticsPanel->setMethodTriangles(methodTriangles);
           m_report = report;
           ++m_compressionCount;
           m_player->setStream(bytes);
@@ -318,10 +336,7 @@ void MainWindow::requestCompression() {
           m_statisticsPanel->setReport(report, ms);
           m_statisticsPanel->clearPlot();
           m_plottedChannels = 0;
-          m_reconstruction = decoded;
-          m_shownChannels = int(report.channels.size());
-          applyView();
-          m_statisticsPanel->setReconstruction(m_shownChannels, report.psnrDb, m_viewport->triangleCount());
+          applyChannelResult(*result);
           updateStatus();
           statusBar()->showMessage(tr("Compressed: %1 bytes, PSNR %2 dB (%3 ms)")
                                        .arg(report.compressedBytes)
@@ -416,19 +431,8 @@ void MainWindow::channelArrived(int channels, quint64 bytes) {
           if (stream != m_stream || results->empty()) return; // recompressed meanwhile
           for (const ChannelResult& r : *results) {
             if (r.channels <= m_plottedChannels) continue;
-            m_reconstruction = r.grid;
-            m_reconstructionMesh = r.mesh;
-            m_reconstructionSurface = r.prepared;
-            if (r.channels == results->back().channels) {
-              m_isolines = r.isolines;
-              m_interiorVolume = r.interiorVolume;
-              m_methodTriangles = r.methodTriangles;
-              m_statisticsPanel->setMethodTriangles(r.methodTriangles);
-            }
-            m_shownChannels = r.channels;
-            applyView();
+            applyChannelResult(r);
             m_statisticsPanel->addPoint(r.bytes, r.psnr, m_viewport->triangleCount());
-            m_statisticsPanel->setReconstruction(r.channels, r.psnr, m_viewport->triangleCount());
             m_plottedChannels = r.channels;
           }
           updateStatus();
@@ -439,6 +443,21 @@ void MainWindow::channelArrived(int channels, quint64 bytes) {
         statusBar()->showMessage(tr("Reconstruction failed: %1").arg(message), 15000);
         emit errorReported(tr("Reconstruction failed: %1").arg(message));
       });
+}
+
+void MainWindow::applyChannelResult(const ChannelResult& r) {
+  m_reconstruction = r.grid;
+  m_reconstructionMesh = r.mesh;
+  m_reconstructionSurface = r.prepared;
+  if (r.implicitShown) {
+    m_isolines = r.isolines;
+    m_interiorVolume = r.interiorVolume;
+    m_methodTriangles = r.methodTriangles;
+    m_statisticsPanel->setMethodTriangles(r.methodTriangles);
+  }
+  m_shownChannels = r.channels;
+  applyView();
+  m_statisticsPanel->setReconstruction(r.channels, r.psnr, m_viewport->triangleCount());
 }
 
 void MainWindow::reconstructAgain() {
@@ -467,17 +486,7 @@ void MainWindow::showChannels(int channels) {
             reconstructChannels(*stream, stream->size(), c - 1, c, *original, &terrain, implicit, target));
         return [this, results, stream] {
           if (stream != m_stream || results->empty()) return;
-          const ChannelResult& r = results->back();
-          m_reconstruction = r.grid;
-          m_reconstructionMesh = r.mesh;
-          m_reconstructionSurface = r.prepared;
-          m_isolines = r.isolines;
-          m_interiorVolume = r.interiorVolume;
-          m_methodTriangles = r.methodTriangles;
-          m_statisticsPanel->setMethodTriangles(r.methodTriangles);
-          m_shownChannels = r.channels;
-          applyView();
-          m_statisticsPanel->setReconstruction(r.channels, r.psnr, m_viewport->triangleCount());
+          applyChannelResult(results->back());
           updateStatus();
           emit reconstructionShown(m_shownChannels);
         };

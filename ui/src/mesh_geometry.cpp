@@ -84,7 +84,22 @@ SurfaceMesh buildTriMeshSurface(const mesh::TriMesh& mesh, const SampleFrame& fr
   if (out.vertices.empty()) lo = hi = QVector3D();
   out.boundsMin = lo;
   out.boundsMax = hi;
+  out.edges = uniqueEdges(out.indices);
   return out;
+}
+
+void rescaleHeights(SurfaceMesh& surface, double from, double to) {
+  if (!(from > 0) || !(to > 0) || from == to) return;
+  const float s = float(to / from);
+  for (SurfaceVertex& v : surface.vertices) {
+    v.position[2] *= s;
+    // n of a surface scaled by diag(1, 1, s) is diag(s, s, 1) n, renormalised.
+    QVector3D n = QVector3D(v.normal[0] * s, v.normal[1] * s, v.normal[2]).normalized();
+    if (n.isNull()) n = QVector3D(0, 0, 1);
+    v.normal = {n.x(), n.y(), n.z()};
+  }
+  surface.boundsMin.setZ(surface.boundsMin.z() * s);
+  surface.boundsMax.setZ(surface.boundsMax.z() * s);
 }
 
 SurfaceMesh buildDisplaySurface(const mesh::TriMesh& mesh, const SampleFrame& frame, double low, double high) {

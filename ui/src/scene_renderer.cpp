@@ -49,7 +49,7 @@ std::unique_ptr<QOpenGLShaderProgram> SceneRenderer::compile(const QString& name
   return program;
 }
 
-void SceneRenderer::initialize() {
+void SceneRenderer::initialize(const QSize& pixelSize) {
   QOpenGLContext* context = QOpenGLContext::currentContext();
   if (!context) throw Error("no current OpenGL context");
   const QSurfaceFormat format = context->format();
@@ -66,19 +66,23 @@ void SceneRenderer::initialize() {
   m_sliceProgram = compile("slice");
   m_lineProgram = compile("line");
 
-  m_surfaceVao.create();
   m_surfaceVertices.create();
   m_surfaceIndices.create();
-  m_surfaceVao.bind();
-  m_surfaceVertices.bind();
-  m_surfaceIndices.bind(); // recorded in the VAO
-  constexpr int stride = sizeof(SurfaceVertex);
-  for (int attribute = 0; attribute < 3; ++attribute) {
-    gl().glEnableVertexAttribArray(GLuint(attribute));
-    gl().glVertexAttribPointer(GLuint(attribute), 3, GL_FLOAT, GL_FALSE, stride,
-                               reinterpret_cast<void*>(std::size_t(attribute) * 3 * sizeof(float)));
+  m_edgeIndices.create();
+  // Two VAOs over the same vertex buffer: triangles, and the wireframe's edge pairs.
+  for (auto [vao, indices] : {std::pair{&m_surfaceVao, &m_surfaceIndices}, std::pair{&m_edgeVao, &m_edgeIndices}}) {
+    vao->create();
+    vao->bind();
+    m_surfaceVertices.bind();
+    indices->bind(); // recorded in the VAO
+    constexpr int stride = sizeof(SurfaceVertex);
+    for (int attribute = 0; attribute < 3; ++attribute) {
+      gl().glEnableVertexAttribArray(GLuint(attribute));
+      gl().glVertexAttribPointer(GLuint(attribute), 3, GL_FLOAT, GL_FALSE, stride,
+                                 reinterpret_cast<void*>(std::size_t(attribute) * 3 * sizeof(float)));
+    }
+    vao->release();
   }
-  m_surfaceVao.release();
 
   m_lineVao.create();
   m_lineVertices.create();
@@ -91,25 +95,72 @@ void SceneRenderer::initialize() {
   }
   m_lineVao.release();
 
-  m_sliceVao.create();
-  m_sliceVertices.create();
-  m_sliceVao.bind();
-  m_sliceVertices.bind();
-  gl().glEnableVertexAttribArray(0);
-  gl().glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 5 * sizeof(float), nullptr);
-  gl().glEnableVertexAttribArray(1);
-  gl().glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float),
-                             reinterpret_cast<void*>(3 * sizeof(float)));
-  m_sliceVao.release();
+  // Textured quads (position, texture coordinate): the slice, and the screen-space overlay.
+  for (auto [vao, vertices] : {std::pair{&m_sliceVao, &m_sliceVertices}, std::pair{&m_overlayVao, &m_overlayVertices}}) {
+    vao->create();
+    vertices->create();
+    vao->bind();
+    vertices->bind();
+    gl().glEnableVertexAttribArray(0);
+    gl().glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 5 * sizeof(float), nullptr);
+    gl().glEnableVertexAttribArray(1);
+    gl().glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float),
+                               reinterpret_cast<void*>(3 * sizeof(float)));
+    vao->release();
+  }
   gl().glGenTextures(1, &m_sliceTexture);
+  gl().glGenTextures(1, &m_overlayTexture);
   m_initialized = true;
+  warmUp(pixelSize);
+}
+
+void SceneRenderer::warmUp(const QSize& pixelSize) {
+  // Mesa's llvmpipe compiles each shader for the state it is drawn with at its first draw
+  // (measured 60–80 ms for the first frame of the DEM, 19 ms for the next): draw one tiny
+  // triangle, its edges, a slice and a line now, while the view is set up, so that the first
+  // frame of real data does not stall the event loop.
+  SurfaceMesh tiny;
+  constexpr std::uint32_t n = 200;
+  for (std::uint32_t j = 0; j < n; ++j)
+    for (std::uint32_t i = 0; i < n; ++i)
+      tiny.vertices.push_back(SurfaceVertex{{float(i) / n, float(j) / n, 0}, {0, 0, 1}, {1, 1, 1}});
+  for (std::uint32_t j = 0; j + 1 < n; ++j)
+    for (std::uint32_t i = 0; i + 1 < n; ++i)
+      tiny.indices.insert(tiny.indices.end(), {i + n * j, i + 1 + n * j, i + 1 + n * (j + 1), i + n * j, i + 1 + n * (j + 1), i + n * (j + 1)});
+  tiny.edges = uniqueEdges(tiny.indices);
+  tiny.boundsMax = QVector3D(1, 1, 0);
+  LineSet line;
+  line.addPolyline({QVector3D(0, 0, 0), QVector3D(1, 1, 0)}, false, QVector3D(1, 1, 1));
+  SliceImage slice;
+  slice.image = QImage(2, 2, QImage::Format_RGBA8888);
+  slice.image.fill(Qt::gray);
+  slice.edgeX = QVector3D(1, 0, 0);
+  slice.edgeY = QVector3D(0, 1, 0);
+  const bool wireframe = m_wireframe;
+  m_wireframe = true;
+  Camera camera;
+  camera.setSceneBounds(QVector3D(0, 0, 0), QVector3D(1, 1, 1));
+  camera.reset();
+  setSurface(tiny);
+  setLines(line);
+  render(camera, pixelSize);
+  setSlice(slice);
+  setOverlayImage(slice.image, QPoint(0, 0));
+  render(camera, pixelSize);
+  gl().glFinish();
+  setOverlayImage(QImage(), QPoint());
+  m_wireframe = wireframe;
+  clearScene();
 }
 
 void SceneRenderer::release() {
   if (!m_initialized) return;
   m_surfaceVao.destroy();
+  m_edgeVao.destroy();
   m_surfaceVertices.destroy();
   m_surfaceIndices.destroy();
+  m_edgeIndices.destroy();
+  m_edgeIndexCount = 0;
   m_sliceVao.destroy();
   m_sliceVertices.destroy();
   m_lineVao.destroy();
@@ -118,6 +169,11 @@ void SceneRenderer::release() {
   m_lineVertexCount = 0;
   gl().glDeleteTextures(1, &m_sliceTexture);
   m_sliceTexture = 0;
+  m_overlayVao.destroy();
+  m_overlayVertices.destroy();
+  gl().glDeleteTextures(1, &m_overlayTexture);
+  m_overlayTexture = 0;
+  m_hasOverlay = false;
   m_surfaceProgram.reset();
   m_sliceProgram.reset();
   m_surfaceIndexCount = 0;
@@ -127,6 +183,7 @@ void SceneRenderer::release() {
 
 void SceneRenderer::clearScene() {
   m_surfaceIndexCount = 0;
+  m_edgeIndexCount = 0;
   m_hasSlice = false;
   m_lineVertexCount = 0;
 }
@@ -141,6 +198,7 @@ void SceneRenderer::setLines(const LineSet& lines) {
 
 void SceneRenderer::setSurface(const SurfaceMesh& mesh) {
   m_surfaceIndexCount = 0;
+  m_edgeIndexCount = 0;
   m_hasSlice = false;
   if (mesh.empty()) return;
   m_surfaceVao.bind();
@@ -152,6 +210,11 @@ void SceneRenderer::setSurface(const SurfaceMesh& mesh) {
                             int(mesh.indices.size() * sizeof(std::uint32_t)));
   m_surfaceVao.release();
   m_surfaceIndexCount = int(mesh.indices.size());
+  m_edgeVao.bind();
+  m_edgeIndices.bind();
+  m_edgeIndices.allocate(mesh.edges.data(), int(mesh.edges.size() * sizeof(std::uint32_t)));
+  m_edgeVao.release();
+  m_edgeIndexCount = int(mesh.edges.size());
 }
 
 void SceneRenderer::setSlice(const SliceImage& slice) {
@@ -171,16 +234,51 @@ void SceneRenderer::setSlice(const SliceImage& slice) {
   m_sliceVertices.allocate(quad, int(sizeof(quad)));
   m_sliceVertices.release();
 
-  gl().glBindTexture(GL_TEXTURE_2D, m_sliceTexture);
+  uploadTexture(m_sliceTexture, image, GL_LINEAR);
+  m_hasSlice = true;
+}
+
+void SceneRenderer::setOverlayImage(const QImage& source, const QPoint& topLeft) {
+  m_hasOverlay = false;
+  const QImage image = source.convertToFormat(QImage::Format_RGBA8888);
+  if (image.isNull()) return;
+  const float x0 = float(topLeft.x()), y0 = float(topLeft.y());
+  const float x1 = x0 + float(image.width()), y1 = y0 + float(image.height());
+  const float quad[] = {x0, y0, 0, 0, 0, x1, y0, 0, 1, 0, x1, y1, 0, 1, 1,
+                        x0, y0, 0, 0, 0, x1, y1, 0, 1, 1, x0, y1, 0, 0, 1};
+  m_overlayVertices.bind();
+  m_overlayVertices.allocate(quad, int(sizeof(quad)));
+  m_overlayVertices.release();
+  uploadTexture(m_overlayTexture, image, GL_NEAREST); // pixel for pixel
+  m_hasOverlay = true;
+}
+
+void SceneRenderer::uploadTexture(unsigned int texture, const QImage& image, int filter) {
+  gl().glBindTexture(GL_TEXTURE_2D, texture);
   gl().glPixelStorei(GL_UNPACK_ALIGNMENT, 4); // RGBA8888 scanlines are 4-byte aligned
   gl().glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width(), image.height(), 0, GL_RGBA,
                     GL_UNSIGNED_BYTE, image.constBits());
-  gl().glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  gl().glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl().glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+  gl().glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
   gl().glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   gl().glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   gl().glBindTexture(GL_TEXTURE_2D, 0);
-  m_hasSlice = true;
+}
+
+void SceneRenderer::drawTexturedQuad(QOpenGLVertexArrayObject& vao, unsigned int texture, const QMatrix4x4& modelView,
+                                     const QMatrix4x4& projection) {
+  QOpenGLExtraFunctions& f = gl();
+  m_sliceProgram->bind();
+  m_sliceProgram->setUniformValue("uModelView", modelView);
+  m_sliceProgram->setUniformValue("uProjection", projection);
+  m_sliceProgram->setUniformValue("uSlice", 0);
+  f.glActiveTexture(GL_TEXTURE0);
+  f.glBindTexture(GL_TEXTURE_2D, texture);
+  vao.bind();
+  f.glDrawArrays(GL_TRIANGLES, 0, 6);
+  vao.release();
+  f.glBindTexture(GL_TEXTURE_2D, 0);
+  m_sliceProgram->release();
 }
 
 void SceneRenderer::render(const Camera& camera, const QSize& pixelSize) {
@@ -208,35 +306,17 @@ void SceneRenderer::render(const Camera& camera, const QSize& pixelSize) {
     f.glPolygonOffset(1.0f, 1.0f);
     f.glDrawElements(GL_TRIANGLES, m_surfaceIndexCount, GL_UNSIGNED_INT, nullptr);
     f.glDisable(GL_POLYGON_OFFSET_FILL);
-    if (m_wireframe) {
-      // glPolygonMode is desktop GL only, so not in QOpenGLExtraFunctions: resolve it.
-      using PolygonMode = void (*)(GLenum, GLenum);
-      const auto polygonMode = reinterpret_cast<PolygonMode>(
-          QOpenGLContext::currentContext()->getProcAddress("glPolygonMode"));
-      if (polygonMode) {
-        m_surfaceProgram->setUniformValue("uFlat", true);
-        m_surfaceProgram->setUniformValue("uFlatColor", QVector3D(0.4f, 0.4f, 0.4f));
-        polygonMode(GL_FRONT_AND_BACK, GL_LINE);
-        f.glDrawElements(GL_TRIANGLES, m_surfaceIndexCount, GL_UNSIGNED_INT, nullptr);
-        polygonMode(GL_FRONT_AND_BACK, GL_FILL);
-      }
-    }
     m_surfaceVao.release();
+    if (m_wireframe && m_edgeIndexCount > 0) {
+      m_surfaceProgram->setUniformValue("uFlat", true);
+      m_surfaceProgram->setUniformValue("uFlatColor", QVector3D(0.4f, 0.4f, 0.4f));
+      m_edgeVao.bind();
+      f.glDrawElements(GL_LINES, m_edgeIndexCount, GL_UNSIGNED_INT, nullptr);
+      m_edgeVao.release();
+    }
     m_surfaceProgram->release();
   }
-  if (m_hasSlice) {
-    m_sliceProgram->bind();
-    m_sliceProgram->setUniformValue("uModelView", view);
-    m_sliceProgram->setUniformValue("uProjection", projection);
-    m_sliceProgram->setUniformValue("uSlice", 0);
-    f.glActiveTexture(GL_TEXTURE0);
-    f.glBindTexture(GL_TEXTURE_2D, m_sliceTexture);
-    m_sliceVao.bind();
-    f.glDrawArrays(GL_TRIANGLES, 0, 6);
-    m_sliceVao.release();
-    f.glBindTexture(GL_TEXTURE_2D, 0);
-    m_sliceProgram->release();
-  }
+  if (m_hasSlice) drawTexturedQuad(m_sliceVao, m_sliceTexture, view, projection);
   if (m_lineVertexCount > 0) {
     m_lineProgram->bind();
     m_lineProgram->setUniformValue("uModelView", view);
@@ -245,6 +325,13 @@ void SceneRenderer::render(const Camera& camera, const QSize& pixelSize) {
     f.glDrawArrays(GL_LINES, 0, m_lineVertexCount);
     m_lineVao.release();
     m_lineProgram->release();
+  }
+  if (m_hasOverlay) {
+    f.glDisable(GL_DEPTH_TEST);
+    QMatrix4x4 pixels;
+    pixels.ortho(0.0f, float(pixelSize.width()), float(pixelSize.height()), 0.0f, -1.0f, 1.0f);
+    drawTexturedQuad(m_overlayVao, m_overlayTexture, QMatrix4x4(), pixels);
+    f.glEnable(GL_DEPTH_TEST);
   }
 }
 

@@ -7,10 +7,12 @@
 #include "splinewave/ui/color_map.hpp"
 
 #include <QAction>
+#include <QElapsedTimer>
 #include <QKeyEvent>
 #include <QLinearGradient>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QPainter>
 #include <QWheelEvent>
 
@@ -141,6 +143,8 @@ void Viewport::clearGrid() {
   m_mesh.reset();
   m_mode = DisplayMode::Empty;
   m_triangleCount = 0;
+  m_drawnTriangles = 0;
+  m_displayMesh = false;
   m_pendingSurface.reset();
   m_pendingSlice.reset();
   m_pendingLines.reset();
@@ -185,13 +189,32 @@ void Viewport::rebuildSurface() {
   if (!m_grid) return;
   const auto [low, high] = valueRange();
   m_frame = SampleFrame::of(*m_grid, m_exaggeration, low);
+  m_displayMesh = false;
+  m_displayMaxError = m_displayBuiltErrorPixels = 0;
   if (m_mesh) {
     m_mode = DisplayMode::Mesh;
-    if (m_prepared && m_prepared->source == m_mesh.get() && m_prepared->frame == m_frame &&
-        m_prepared->low == low && m_prepared->high == high)
+    // A surface prepared for another exaggeration is rescaled (its colours, e.g. the interior /
+    // exterior tints, stay); anything else in the frame or range means building it again.
+    SampleFrame preparedFrame = m_prepared ? m_prepared->frame : SampleFrame{};
+    preparedFrame.exaggeration = m_frame.exaggeration;
+    if (m_prepared && m_prepared->source == m_mesh.get() && preparedFrame == m_frame &&
+        m_prepared->low == low && m_prepared->high == high) {
       m_pendingSurface = m_prepared->surface; // built on a worker thread
-    else
+      rescaleHeights(*m_pendingSurface, m_prepared->frame.exaggeration, m_frame.exaggeration);
+      m_displayMesh = m_prepared->simplified;
+      m_displayMaxError = m_prepared->maxError;
+      m_displayBuiltErrorPixels = m_prepared->maxError * m_prepared->pixelsPerDataUnit;
+    } else if (m_frame.heightField && m_mesh->n_faces() > displayDetail().triangleBudget) {
+      // Not prepared by a worker (rare): the display mesh here, rather than drawing every triangle.
+      const DisplayMesh d = terrainDisplayMesh(m_mesh, *m_grid, {}, m_exaggeration, displayDetail());
+      m_pendingSurface = buildDisplaySurface(*d.mesh, m_frame, low, high);
+      m_displayMesh = d.simplified;
+      m_displayMaxError = d.maxError;
+      m_displayBuiltErrorPixels = d.errorPixels;
+    } else {
       m_pendingSurface = buildDisplaySurface(*m_mesh, m_frame, low, high);
+    }
+    m_detailRequested = false;
   } else if (displayRank(*m_grid) == 2) {
     m_mode = DisplayMode::HeightField;
     m_pendingSurface = buildHeightField(*m_grid, m_exaggeration, displayVertexBudget(), valueRange());
@@ -200,14 +223,42 @@ void Viewport::rebuildSurface() {
     m_mode = DisplayMode::Slice;
     m_pendingSlice = buildSlice(*m_grid, m_sliceIndex, m_sliceAxis);
     m_triangleCount = 0;
+    m_drawnTriangles = 0;
     const QVector3D a = m_pendingSlice->corner;
     const QVector3D b = a + m_pendingSlice->edgeX + m_pendingSlice->edgeY;
     m_camera.setSceneBounds(QVector3D(std::min(a.x(), b.x()), std::min(a.y(), b.y()), std::min(a.z(), b.z())),
                             QVector3D(std::max(a.x(), b.x()), std::max(a.y(), b.y()), std::max(a.z(), b.z())));
     return;
   }
-  m_triangleCount = m_pendingSurface->indices.size() / 3;
+  m_drawnTriangles = m_pendingSurface->indices.size() / 3;
+  m_triangleCount = m_mesh ? m_mesh->n_faces() : m_drawnTriangles;
   m_camera.setSceneBounds(m_pendingSurface->boundsMin, m_pendingSurface->boundsMax);
+}
+
+DisplayDetail Viewport::displayDetail() const {
+  const double ratio = devicePixelRatioF();
+  const double heightPx = double(height()) * ratio;
+  const double visible = 2.0 * m_camera.distance() * std::tan(m_camera.verticalFieldOfView() * M_PI / 360.0);
+  DisplayDetail d;
+  d.pixelsPerUnit = visible > 0 && std::isfinite(visible) ? heightPx / visible : 0.0;
+  d.triangleBudget = displayTriangleBudget(double(width()) * double(height()) * ratio * ratio);
+  return d;
+}
+
+double Viewport::displayErrorPixels() const {
+  if (!m_displayMesh) return 0.0;
+  return m_displayMaxError * displayDetail().pixelsPerUnit * m_exaggeration;
+}
+
+void Viewport::checkDisplayDetail() {
+  // Only a display mesh coarser than the budget can get finer for a closer view: one made to
+  // the budget is already the finest drawn.
+  if (!m_displayMesh || m_detailRequested || m_drawnTriangles * 10 >= displayDetail().triangleBudget * 9) return;
+  const double now = displayErrorPixels();
+  if (now > 1.0 && now > 1.5 * m_displayBuiltErrorPixels) {
+    m_detailRequested = true;
+    emit displayDetailWanted();
+  }
 }
 
 void Viewport::resolveSlice() {
@@ -265,6 +316,7 @@ void Viewport::setVerticalExaggeration(double factor) {
   rebuildSurface();
   rebuildOverlays();
   emit sceneChanged();
+  checkDisplayDetail();
   update();
 }
 
@@ -565,7 +617,8 @@ void Viewport::initializeGL() {
   });
   m_renderError.clear();
   try {
-    m_renderer.initialize();
+    const qreal ratio = devicePixelRatioF();
+    m_renderer.initialize(QSize(std::max(8, int(std::lround(width() * ratio))), std::max(8, int(std::lround(height() * ratio)))));
     if (m_reuploadNeeded) prepareReupload();
   } catch (const Error& e) {
     m_renderError = QString::fromStdString(e.what());
@@ -575,6 +628,7 @@ void Viewport::initializeGL() {
 
 void Viewport::releaseGl() {
   m_renderer.release();
+  m_colorBarKey.clear();
   m_reuploadNeeded = true; // a new context (e.g. after reparenting) starts without the scene
 }
 
@@ -609,43 +663,88 @@ void Viewport::resizeGL(int w, int h) {
 }
 
 void Viewport::paintGL() {
+  QElapsedTimer clock;
+  clock.start();
+  m_paintTiming = {};
+  auto finish = [this] {
+    if (m_paintProfiling && m_renderer.isInitialized()) QOpenGLContext::currentContext()->functions()->glFinish();
+  };
   if (m_renderer.isInitialized()) {
     if (m_pendingClear) m_renderer.clearScene();
-    if (m_pendingSurface) m_renderer.setSurface(*m_pendingSurface);
+    if (m_pendingSurface) {
+      m_renderer.setSurface(*m_pendingSurface);
+      m_paintTiming.uploadedBytes += m_pendingSurface->vertices.size() * sizeof(SurfaceVertex) +
+                                     m_pendingSurface->indices.size() * sizeof(std::uint32_t);
+    }
     if (m_pendingSlice) m_renderer.setSlice(*m_pendingSlice);
-    if (m_pendingLines) m_renderer.setLines(*m_pendingLines);
+    if (m_pendingLines) {
+      m_renderer.setLines(*m_pendingLines);
+      m_paintTiming.uploadedBytes += m_pendingLines->vertices.size() * sizeof(LineVertex);
+    }
     m_pendingClear = false;
     m_pendingSurface.reset();
     m_pendingSlice.reset();
     m_pendingLines.reset();
   }
+  finish();
+  m_paintTiming.uploadMs = double(clock.nsecsElapsed()) / 1e6;
+  clock.restart();
+  if (m_renderer.isInitialized()) {
+    if (m_colorBar && m_grid && m_frame.heightField) {
+      paintColorBar();
+    } else if (!m_colorBarKey.isEmpty()) {
+      m_colorBarKey.clear();
+      m_renderer.setOverlayImage(QImage(), QPoint());
+    }
+  }
   const qreal ratio = devicePixelRatioF();
   m_renderer.render(m_camera, QSize(int(std::lround(width() * ratio)),
                                     int(std::lround(height() * ratio))));
-  if (m_colorBar && m_grid && m_frame.heightField) paintColorBar();
+  finish();
+  m_paintTiming.drawMs = double(clock.nsecsElapsed()) / 1e6;
 }
 
 void Viewport::paintColorBar() {
-  QPainter painter(this);
-  painter.setRenderHint(QPainter::Antialiasing);
-  const ColorMap colors = ColorMap::terrain();
+  // Drawn by the renderer as a screen-space textured quad: painting it with QPainter on the
+  // GL widget costs the GL paint engine's start-up (≈ 60–80 ms on llvmpipe at the first frame)
+  // and per-frame state changes; the image is made with the raster engine once per range / size.
+  const qreal ratio = devicePixelRatioF();
+  const auto [low, high] = valueRange();
   const int barWidth = 16, barHeight = std::min(220, height() / 2);
   const QRect bar(width() - barWidth - 64, height() - barHeight - 24, barWidth, barHeight);
-  QLinearGradient gradient(bar.bottomLeft(), bar.topLeft());
-  for (int k = 0; k <= 16; ++k) {
-    const QVector3D c = colors.map(k / 16.0);
-    gradient.setColorAt(k / 16.0, QColor::fromRgbF(c.x(), c.y(), c.z()));
+  const QRect box = bar.adjusted(-6, -14, 64, 10);
+  const QString key = QString("%1 %2 %3 %4 %5").arg(low, 0, 'g', 17).arg(high, 0, 'g', 17).arg(width()).arg(height()).arg(ratio);
+  if (key != m_colorBarKey) {
+    m_colorBarKey = key;
+    QImage image(QSize(int(std::ceil(box.width() * ratio)), int(std::ceil(box.height() * ratio))),
+                 QImage::Format_ARGB32_Premultiplied);
+    image.setDevicePixelRatio(ratio);
+    image.fill(Qt::transparent);
+    QPainter painter(&image);
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.translate(-box.topLeft());
+    const QColor backdrop = m_renderer.background();
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(backdrop);
+    painter.drawRoundedRect(box, 4, 4);
+    const ColorMap colors = ColorMap::terrain();
+    QLinearGradient gradient(bar.bottomLeft(), bar.topLeft());
+    for (int k = 0; k <= 16; ++k) {
+      const QVector3D c = colors.map(k / 16.0);
+      gradient.setColorAt(k / 16.0, QColor::fromRgbF(c.x(), c.y(), c.z()));
+    }
+    painter.fillRect(bar, gradient);
+    painter.setPen(QColor(230, 230, 235));
+    painter.setBrush(Qt::NoBrush);
+    painter.drawRect(bar);
+    QFont font = painter.font();
+    font.setPixelSize(12);
+    painter.setFont(font);
+    painter.drawText(QPoint(bar.right() + 6, bar.top() + 10), QString::number(high, 'g', 5));
+    painter.drawText(QPoint(bar.right() + 6, bar.bottom()), QString::number(low, 'g', 5));
+    painter.end();
+    m_renderer.setOverlayImage(image, QPoint(int(std::lround(box.left() * ratio)), int(std::lround(box.top() * ratio))));
   }
-  painter.fillRect(bar, gradient);
-  painter.setPen(QColor(230, 230, 235));
-  painter.drawRect(bar);
-  const auto [low, high] = valueRange();
-  QFont font = painter.font();
-  font.setPixelSize(12);
-  painter.setFont(font);
-  painter.drawText(QPoint(bar.right() + 6, bar.top() + 10), QString::number(high, 'g', 5));
-  painter.drawText(QPoint(bar.right() + 6, bar.bottom()), QString::number(low, 'g', 5));
-  painter.end();
 }
 
 bool Viewport::pressTool(QMouseEvent* event) {
@@ -844,6 +943,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
   m_lastMouse = now;
   m_cameraTouched = true;
   emit cameraMoved();
+  checkDisplayDetail();
   event->accept();
   update();
 }
@@ -894,6 +994,7 @@ void Viewport::wheelEvent(QWheelEvent* event) {
   }
   m_cameraTouched = true;
   emit cameraMoved();
+  checkDisplayDetail();
   event->accept();
   update();
 }

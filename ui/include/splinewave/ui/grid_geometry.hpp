@@ -31,6 +31,7 @@ struct SurfaceVertex {
 struct SurfaceMesh {
   std::vector<SurfaceVertex> vertices;
   std::vector<std::uint32_t> indices; ///< three per triangle, into vertices
+  std::vector<std::uint32_t> edges;   ///< two per distinct triangle edge (the wireframe)
   QVector3D boundsMin;                ///< of the vertices used by triangles
   QVector3D boundsMax;
   std::size_t stride = 1;             ///< sample step between vertices (> 1 when subsampled)
@@ -38,6 +39,11 @@ struct SurfaceMesh {
   /// True if there is no triangle to draw.
   bool empty() const { return indices.empty(); }
 };
+
+/// The distinct edges of the triangles \p indices (three per triangle) as index pairs, each
+/// edge once (smaller index first): the wireframe drawn as GL_LINES, which Mesa's software
+/// renderer draws several times faster than the triangles again in glPolygonMode(GL_LINE).
+std::vector<std::uint32_t> uniqueEdges(const std::vector<std::uint32_t>& indices);
 
 /// A grey-scale image of one orthogonal slice of a volume and the rectangle it covers. The
 /// image's axes are the two other axes in increasing order (z slice: x, y; y slice: x, z;

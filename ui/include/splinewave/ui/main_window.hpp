@@ -44,6 +44,7 @@ class StatisticsPanel;
 class TerrainReconstructor;
 struct PreparedSurface;
 struct DrawTarget;
+struct ChannelResult;
 
 /// Top-level window of splinewave-studio.
 class MainWindow : public QMainWindow {
@@ -117,6 +118,8 @@ public:
   const std::optional<std::array<std::size_t, 3>>& methodTriangles() const { return m_methodTriangles; }
   /// The isolines drawn on it.
   const std::vector<mesh::Polyline3>& isolines() const { return m_isolines; }
+  /// The viewport geometry prepared for reconstructionMesh() (its display mesh when large), or null.
+  const std::shared_ptr<const PreparedSurface>& reconstructionSurface() const { return m_reconstructionSurface; }
   /// Channels of the reconstruction shown.
   int shownChannels() const { return m_shownChannels; }
   /// Shows the reconstruction from the first \p channels channels (−1: all), computed in the
@@ -207,6 +210,9 @@ private:
   void scheduleCompression();
   /// Frame and value range the viewport draws the dataset's reconstructions in.
   DrawTarget drawTarget() const;
+  /// Shows \p r: reconstruction, mesh and its prepared geometry, and (if r.implicitShown) its
+  /// isolines, interior volume and method counts; Statistics get its channel count and PSNR.
+  void applyChannelResult(const ChannelResult& r);
   /// Meshes and contours the channels shown again (reconstruction or implicit settings changed).
   void reconstructAgain();
   void applyGeometry(const std::vector<ConstraintPath>& constraints,

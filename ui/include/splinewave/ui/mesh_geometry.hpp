@@ -63,7 +63,18 @@ struct PreparedSurface {
   SampleFrame frame;
   double low = 0, high = 1;
   SurfaceMesh surface;
+  /// surface is a display mesh with fewer triangles than source (display_lod.hpp), built for
+  /// pixelsPerDataUnit device pixels per data unit of height; its vertical error against the
+  /// samples is maxError (data units).
+  bool simplified = false;
+  double pixelsPerDataUnit = 0;
+  double maxError = 0;
 };
+
+/// \p surface (a height field's geometry, drawn with exaggeration \p from) as drawn with
+/// exaggeration \p to: heights and bounds scaled by to / from, normals transformed exactly (the
+/// inverse transpose of the scaling), colours kept — so tints survive.
+void rescaleHeights(SurfaceMesh& surface, double from, double to);
 
 /// buildTriMeshSurface with the viewport's colours: hypsometric tints for height fields, one
 /// bone-white colour otherwise (isosurfaces, parametric surfaces).

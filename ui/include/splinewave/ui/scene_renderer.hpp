@@ -9,6 +9,8 @@
 #include "splinewave/ui/mesh_geometry.hpp"
 
 #include <QColor>
+#include <QImage>
+#include <QPoint>
 #include <QOpenGLBuffer>
 #include <QOpenGLShaderProgram>
 #include <QOpenGLVertexArrayObject>
@@ -30,7 +32,8 @@ public:
   /// Compiles the shaders from the resources (:/splinewave/shaders/) and creates the GL objects.
   /// Throws splinewave::Error naming the shader and the compiler log if that fails, or if the
   /// context is older than OpenGL 3.3.
-  void initialize();
+  /// \p pixelSize: the framebuffer's, for drawing the warm-up scene (see warmUp).
+  void initialize(const QSize& pixelSize = QSize(8, 8));
   /// True after a successful initialize() and until release().
   bool isInitialized() const { return m_initialized; }
   /// Frees every GL object (call with the context current, e.g. on aboutToBeDestroyed).
@@ -44,6 +47,9 @@ public:
   void clearScene();
   /// Replaces the overlay lines (drawn over the surface, unlit).
   void setLines(const LineSet& lines);
+  /// An image drawn over everything at device-pixel position \p topLeft (origin top left), e.g.
+  /// the colour bar; texels with alpha < 0.5 are not drawn. A null image removes it.
+  void setOverlayImage(const QImage& image, const QPoint& topLeft);
   /// Draws the surface's edges over it (the E key).
   void setWireframe(bool on) { m_wireframe = on; }
   bool wireframe() const { return m_wireframe; }
@@ -61,6 +67,13 @@ public:
 
 private:
   std::unique_ptr<QOpenGLShaderProgram> compile(const QString& name);
+  /// Draws a tiny scene once so the driver compiles its shader variants at initialize().
+  void warmUp(const QSize& pixelSize);
+  /// Uploads \p image (RGBA8888) into \p texture with \p filter (GL_LINEAR / GL_NEAREST).
+  void uploadTexture(unsigned int texture, const QImage& image, int filter);
+  /// Draws the 6-vertex quad of \p vao textured with \p texture (the slice program).
+  void drawTexturedQuad(QOpenGLVertexArrayObject& vao, unsigned int texture, const QMatrix4x4& modelView,
+                        const QMatrix4x4& projection);
 
   bool m_initialized = false;
   QColor m_background{82, 87, 110};
@@ -72,12 +85,20 @@ private:
   QOpenGLBuffer m_surfaceVertices{QOpenGLBuffer::VertexBuffer};
   QOpenGLBuffer m_surfaceIndices{QOpenGLBuffer::IndexBuffer};
   int m_surfaceIndexCount = 0;
+  QOpenGLVertexArrayObject m_edgeVao; ///< the surface's vertices with its edge indices
+  QOpenGLBuffer m_edgeIndices{QOpenGLBuffer::IndexBuffer};
+  int m_edgeIndexCount = 0;
 
   std::unique_ptr<QOpenGLShaderProgram> m_lineProgram;
   QOpenGLVertexArrayObject m_lineVao;
   QOpenGLBuffer m_lineVertices{QOpenGLBuffer::VertexBuffer};
   int m_lineVertexCount = 0;
   bool m_wireframe = false;
+
+  QOpenGLVertexArrayObject m_overlayVao;
+  QOpenGLBuffer m_overlayVertices{QOpenGLBuffer::VertexBuffer};
+  unsigned int m_overlayTexture = 0;
+  bool m_hasOverlay = false;
 
   QOpenGLVertexArrayObject m_sliceVao;
   QOpenGLBuffer m_sliceVertices{QOpenGLBuffer::VertexBuffer};

@@ -38,6 +38,8 @@ public:
   /// null if meshing is disabled. Progressive: refines up to step channels − 1 (steps already
   /// done are not redone; asking for fewer channels than before restarts the tree).
   std::shared_ptr<const mesh::TriMesh> meshAt(const stream::StreamDecoder& decoder, int channels);
+  /// The meshing it was made with.
+  const TerrainMeshing& meshing() const { return m_meshing; }
 
 private:
   TerrainMeshing m_meshing;

@@ -18,6 +18,7 @@
 #include "splinewave/grid/grid.hpp"
 #include "splinewave/mesh/tri_mesh.hpp"
 #include "splinewave/ui/camera.hpp"
+#include "splinewave/ui/display_lod.hpp"
 #include "splinewave/ui/grid_geometry.hpp"
 #include "splinewave/ui/mesh_geometry.hpp"
 #include "splinewave/ui/project.hpp"
@@ -84,10 +85,21 @@ public:
   /// Volumes: show slice \p index (clamped to the grid; −1 the middle one) orthogonal to \p axis
   /// (0 … 2) whenever the volume itself is shown (no mesh); kept for later grids.
   void setSlice(int axis, long index);
-  /// Number of triangles drawn (height field or mesh). Height fields are drawn with about one
-  /// vertex per 4 device pixels of the viewport (a uniform sample stride, at least 65,536
-  /// vertices): more is invisible and costs the software renderer.
+  /// Number of triangles of what is shown: the mesh's own (the reconstruction's true count,
+  /// whatever display mesh is drawn), or the height field's drawn triangles. Height fields are
+  /// drawn with about one vertex per 4 device pixels of the viewport (a uniform sample stride,
+  /// at least 65,536 vertices): more is invisible and costs the software renderer.
   std::size_t triangleCount() const { return m_triangleCount; }
+  /// Number of triangles drawn: for a large terrain mesh its display mesh (display_lod.hpp).
+  std::size_t drawnTriangleCount() const { return m_drawnTriangles; }
+  /// True if a display mesh with fewer triangles than the mesh is drawn.
+  bool drawingDisplayMesh() const { return m_displayMesh; }
+  /// Vertical error of the display mesh drawn, in device pixels at the focal point of the
+  /// current camera (0 when the mesh itself is drawn).
+  double displayErrorPixels() const;
+  /// What the viewport can show now (pixels per local unit at the focal point, triangle budget
+  /// for its size): what a worker needs to build a display mesh.
+  DisplayDetail displayDetail() const;
 
   /// Vertical exaggeration of the height field (1 for slices).
   double verticalExaggeration() const { return m_exaggeration; }
@@ -158,6 +170,19 @@ public:
   /// "renderer, OpenGL version" once initialized.
   QString contextDescription() const { return m_renderer.contextDescription(); }
 
+  /// Where the last paintGL spent its time (ms): uploading pending geometry (buffers, slice
+  /// texture) and drawing. CPU time as the driver returns unless setPaintProfiling(true), which
+  /// waits for the renderer to finish (glFinish) after each part so the times are the whole cost.
+  struct PaintTiming {
+    double uploadMs = 0;
+    double drawMs = 0;
+    std::size_t uploadedBytes = 0; ///< geometry bytes handed to OpenGL in that paint
+  };
+  const PaintTiming& lastPaintTiming() const { return m_paintTiming; }
+  /// Waits for the GPU after the upload and after the draw of each paint (measurement only:
+  /// it makes every frame synchronous).
+  void setPaintProfiling(bool on) { m_paintProfiling = on; }
+
   /// A size that suits a first window.
   QSize sizeHint() const override { return {1024, 700}; }
 
@@ -180,6 +205,10 @@ signals:
   void regionDeleteRequested(int index);
   /// The user moved the camera.
   void cameraMoved();
+  /// The display mesh drawn was made for a coarser view than the current one (zoomed in, or a
+  /// larger exaggeration) and a finer one fits the budget: the owner should prepare the surface
+  /// again with displayDetail(). Emitted once per prepared surface.
+  void displayDetailWanted();
 
 protected:
   void initializeGL() override;
@@ -228,6 +257,13 @@ private:
   /// Value of the volume at the sample nearest to sample-index point \p p; NaN outside.
   double volumeValue(const std::array<double, 3>& p) const;
   std::size_t m_triangleCount = 0;
+  std::size_t m_drawnTriangles = 0;
+  bool m_displayMesh = false;        ///< a display mesh is drawn for m_mesh
+  double m_displayMaxError = 0;      ///< its vertical error, data units
+  double m_displayBuiltErrorPixels = 0; ///< that error on screen when it was made
+  bool m_detailRequested = false;    ///< displayDetailWanted emitted for it
+  /// Emits displayDetailWanted if the display mesh is too coarse for the current view.
+  void checkDisplayDetail();
   std::size_t m_surfaceStride = 1; ///< sample step of the height field drawn
   SampleFrame m_frame;
   std::optional<SurfaceMesh> m_pendingSurface; ///< built, not yet uploaded
@@ -241,6 +277,7 @@ private:
   std::vector<mesh::Polyline3> m_isolines;
   bool m_showConstraints = true, m_showRegions = true, m_showIsolines = true;
   bool m_colorBar = true;
+  QString m_colorBarKey; ///< range and size of the colour bar image the renderer has
 
   Tool m_tool = Tool::Navigate;
   double m_newWidth = 2.0, m_newFalloff = 4.0;
@@ -254,6 +291,8 @@ private:
 
   Camera m_camera;
   SceneRenderer m_renderer;
+  PaintTiming m_paintTiming;
+  bool m_paintProfiling = false;
   QString m_renderError;
   bool m_cameraTouched = false; ///< moved by the user since the last reset
 

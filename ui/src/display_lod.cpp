@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Display meshes of terrain meshes within a triangle budget (screen-space level of detail).
+#include "splinewave/ui/display_lod.hpp"
+
+#include "splinewave/mesh/mesh_error.hpp"
+#include "splinewave/mesh/quadtree_insertion.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace splinewave::ui {
+
+std::size_t displayTriangleBudget(double devicePixels) {
+  if (!(devicePixels > 0)) return kMaxDisplayTriangles;
+  return std::clamp(std::size_t(devicePixels / 4.0), kMinDisplayTriangles, kMaxDisplayTriangles);
+}
+
+namespace {
+
+mesh::VerticalError errorAgainst(const mesh::TriMesh& m, const grid::Grid& samples) {
+  std::vector<std::uint8_t> skip(samples.values.size(), 0);
+  for (std::size_t i = 0; i < skip.size(); ++i)
+    skip[i] = (!samples.noData.empty() && samples.noData[i]) || !std::isfinite(samples.values[i]) ? 1 : 0;
+  return mesh::verticalError(m, samples.values, samples.dims[0], samples.dims[1], skip);
+}
+
+} // namespace
+
+DisplayMesh terrainDisplayMesh(const std::shared_ptr<const mesh::TriMesh>& trueMesh, const grid::Grid& samples,
+                               const std::vector<constraint::Polyline>& constraints, double exaggeration,
+                               const DisplayDetail& detail) {
+  DisplayMesh out;
+  out.mesh = trueMesh;
+  const std::size_t budget = std::max<std::size_t>(2, detail.triangleBudget);
+  if (!trueMesh || trueMesh->n_faces() <= budget || samples.dims.size() != 2 || samples.dims[0] < 2 ||
+      samples.dims[1] < 2)
+    return out;
+  // Data units per device pixel of vertical error on screen (at the focal point).
+  const double pixelsPerDataUnit = detail.pixelsPerUnit * exaggeration;
+  mesh::InsertionSettings settings;
+  settings.constraints = constraints;
+  settings.target = mesh::ErrorTarget::TriangleBudget;
+  settings.maxTriangles = budget;
+  mesh::TerrainMesh display = mesh::meshTerrain(samples, settings);
+  mesh::VerticalError error = errorAgainst(display.mesh, samples);
+  if (pixelsPerDataUnit > 0 && error.maxError * pixelsPerDataUnit < 0.5) {
+    // The budget is more than the screen can show: half a pixel is enough.
+    settings.target = mesh::ErrorTarget::Absolute;
+    settings.epsilon = 0.5 / pixelsPerDataUnit;
+    mesh::TerrainMesh coarser = mesh::meshTerrain(samples, settings);
+    if (coarser.mesh.n_faces() < display.mesh.n_faces()) {
+      display = std::move(coarser);
+      error = errorAgainst(display.mesh, samples);
+    }
+  }
+  out.mesh = std::make_shared<const mesh::TriMesh>(std::move(display.mesh));
+  out.simplified = true;
+  out.maxError = error.maxError;
+  out.errorPixels = pixelsPerDataUnit > 0 ? error.maxError * pixelsPerDataUnit : 0;
+  return out;
+}
+
+} // namespace splinewave::ui
