@@ -97,6 +97,36 @@ private slots:
     QCOMPARE(4 * window.interiorVolume()->tetCount(), all);
   }
 
+  void clipSliderFiltersTheCachedTetrahedra() {
+    ui::MainWindow window;
+    window.setErrorDialogsEnabled(false);
+    window.setGrid(ui::test::ballVolume(kN, kRadius), "ball");
+    window.setProject(interiorProject(window.project()));
+    window.waitForIdle();
+    const auto tets = window.interiorVolume();
+    QVERIFY(tets);
+    auto* slider = window.findChild<ui::ImplicitPanel*>()->findChild<QSlider*>("clipPlane");
+    QVERIFY(slider);
+    for (int position : {60, 30, 100}) {
+      slider->setValue(position);
+      // Applied at once on the GUI thread from the same tetrahedra: no job started or queued.
+      QVERIFY(!window.isBusy());
+      QCOMPARE(window.interiorVolume(), tets);
+      const ui::VolumeClip clip{window.project().implicit.clipAxis, position / 100.0};
+      std::size_t kept = 0;
+      for (std::size_t k = 0; k < tets->tetCount(); ++k) {
+        std::array<double, 3> c{0, 0, 0};
+        for (std::size_t v : tets->tets[k])
+          for (std::size_t a = 0; a < 3; ++a) c[a] += tets->points[v][a] / 4;
+        kept += ui::keptByClip(c, {kN, kN, kN}, clip) ? 1 : 0;
+      }
+      QCOMPARE(window.reconstructionMesh()->n_faces(), 4 * kept);
+      QCOMPARE(window.viewport()->triangleCount(), 4 * kept);
+      qInfo("clip at %d %%: %zu of %zu tetrahedra in %.2f ms", position, kept, tets->tetCount(), window.lastClipMs());
+    }
+    QCOMPARE(window.reconstructionMesh()->n_faces(), 4 * tets->tetCount()); // 100 %: all again
+  }
+
   void shrunkenTetrahedraFacesPointOutward() {
     mesh::TetMesh t;
     t.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};

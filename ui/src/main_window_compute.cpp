@@ -7,6 +7,7 @@
 #include "splinewave/ui/color_map.hpp"
 #include "splinewave/ui/display_lod.hpp"
 #include "splinewave/ui/implicit_reconstruction.hpp"
+#include "splinewave/ui/interior_volume_view.hpp"
 #include "splinewave/ui/latest_job.hpp"
 #include "splinewave/ui/mesh_geometry.hpp"
 #include "splinewave/ui/main_window.hpp"
@@ -252,8 +253,27 @@ void MainWindow::panelEdited(bool recompress) {
            m_compressionPanel, m_reconstructionPanel, m_implicitPanel, m_slicePanel, m_streamPanel})
     panel->store(p);
   recompress = recompress && p.compression != m_project.compression;
-  const bool remesh = p.reconstruction != m_project.reconstruction || p.implicit != m_project.implicit;
+  bool remesh = p.reconstruction != m_project.reconstruction || p.implicit != m_project.implicit;
+  // Only the interior volume's clip plane moved: filter the cached tetrahedra here (they change
+  // only with τ, the method or the data), no background job.
+  ImplicitOptions unclipped = p.implicit;
+  unclipped.clipAxis = m_project.implicit.clipAxis;
+  unclipped.clipPosition = m_project.implicit.clipPosition;
+  const bool clipOnly = remesh && p.reconstruction == m_project.reconstruction && unclipped == m_project.implicit;
   m_project = p;
+  if (clipOnly && !recompress && m_interiorVolume && m_reconstruction) {
+    remesh = false;
+    QElapsedTimer clock;
+    clock.start();
+    const std::vector<std::size_t> dims(m_reconstruction->dims.begin(), m_reconstruction->dims.begin() + 3);
+    m_reconstructionMesh = std::make_shared<const mesh::TriMesh>(
+        shrunkenTetrahedra(*m_interiorVolume, dims, VolumeClip{p.implicit.clipAxis, p.implicit.clipPosition}));
+    m_reconstructionSurface.reset(); // the viewport builds the (small, unlit-colour) surface
+    m_lastClipMs = double(clock.nsecsElapsed()) / 1e6;
+    applyView();
+    m_statisticsPanel->setReconstruction(m_shownChannels, m_statisticsPsnr, m_viewport->triangleCount());
+    updateStatus();
+  }
   if (remesh && !recompress) reconstructAgain();
   m_player->setBandwidth(m_project.stream.bandwidthKBps);
   markModified();
@@ -456,6 +476,7 @@ void MainWindow::applyChannelResult(const ChannelResult& r) {
     m_statisticsPanel->setMethodTriangles(r.methodTriangles);
   }
   m_shownChannels = r.channels;
+  m_statisticsPsnr = r.psnr;
   applyView();
   m_statisticsPanel->setReconstruction(r.channels, r.psnr, m_viewport->triangleCount());
 }

@@ -120,6 +120,8 @@ public:
   const std::vector<mesh::Polyline3>& isolines() const { return m_isolines; }
   /// The viewport geometry prepared for reconstructionMesh() (its display mesh when large), or null.
   const std::shared_ptr<const PreparedSurface>& reconstructionSurface() const { return m_reconstructionSurface; }
+  /// Milliseconds the last clip-plane move took to filter the cached tetrahedra (−1: none yet).
+  double lastClipMs() const { return m_lastClipMs; }
   /// Channels of the reconstruction shown.
   int shownChannels() const { return m_shownChannels; }
   /// Shows the reconstruction from the first \p channels channels (−1: all), computed in the
@@ -257,6 +259,8 @@ private:
   std::shared_ptr<const mesh::TetMesh> m_interiorVolume;
   std::optional<std::array<std::size_t, 3>> m_methodTriangles;
   std::shared_ptr<const PreparedSurface> m_reconstructionSurface; ///< its viewport geometry
+  double m_statisticsPsnr = 0;  ///< PSNR of the reconstruction shown
+  double m_lastClipMs = -1;     ///< time of the last clip-plane filtering
   std::shared_ptr<TerrainReconstructor> m_terrain; ///< meshes the channels of m_stream
   int m_shownChannels = 0;
   int m_plottedChannels = 0;
