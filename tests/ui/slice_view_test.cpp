@@ -9,6 +9,7 @@
 #include "splinewave/ui/viewport.hpp"
 #include "test_support.hpp"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QSlider>
 #include <QtTest>
@@ -97,6 +98,55 @@ private slots:
     QCOMPARE(window.viewport()->sliceIndex(), std::size_t(47));
     QCOMPARE(slider->value(), 47);
     QCOMPARE(axis->currentIndex(), 1);
+  }
+
+  void sliceIsDrawnWithTheIsosurface() {
+    ui::MainWindow window;
+    window.setErrorDialogsEnabled(false);
+    window.setGrid(ui::test::ballVolume(33, 10.0), "ball");
+    ui::Project p = window.project();
+    p.compression.target = "all";
+    p.implicit.isovalues = {0.0};
+    window.setProject(p);
+    window.waitForIdle();
+    ui::Viewport* v = window.viewport();
+    QCOMPARE(v->displayMode(), ui::Viewport::DisplayMode::Mesh); // the sphere
+    QVERIFY(v->triangleCount() > 100);
+    QVERIFY(v->sliceWithMesh()); // on by default
+    QVERIFY(v->sliceShown());
+    // Grey pixels (slice) and bone-white ones (r > b: the isosurface's colour) in one image.
+    auto count = [](const QImage& source, auto&& test) {
+      const QImage image = source.convertToFormat(QImage::Format_RGB32);
+      int n = 0;
+      for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) n += test(image.pixel(x, y)) ? 1 : 0;
+      return n;
+    };
+    auto isGrey = [](QRgb c) { return qRed(c) == qGreen(c) && qGreen(c) == qBlue(c); };
+    auto isBone = [](QRgb c) { return qRed(c) > qBlue(c) + 12 && qGreen(c) > qBlue(c); };
+    const QImage both = ui::renderScreenshot(window, QSize(400, 300));
+    ui::test::writeTestImage(both, "slice_with_isosurface");
+    const int greyBoth = count(both, isGrey), boneBoth = count(both, isBone);
+    QVERIFY2(greyBoth > 2000 && boneBoth > 2000, qPrintable(QString("grey %1, bone %2").arg(greyBoth).arg(boneBoth)));
+    // The toggle in the Slice panel: off, the isosurface alone.
+    auto* toggle = window.findChild<ui::SlicePanel*>()->findChild<QCheckBox*>("sliceWithSurface");
+    QVERIFY(toggle);
+    QVERIFY(toggle->isChecked());
+    toggle->setChecked(false);
+    QVERIFY(!window.project().view.sliceWithSurface);
+    QVERIFY(!v->sliceShown());
+    QCOMPARE(v->displayMode(), ui::Viewport::DisplayMode::Mesh);
+    const QImage alone = ui::renderScreenshot(window, QSize(400, 300));
+    QVERIFY2(count(alone, isGrey) < greyBoth / 4, qPrintable(QString("%1 vs %2").arg(count(alone, isGrey)).arg(greyBoth)));
+    QVERIFY(count(alone, isBone) > 2000);
+    // On again, and the slice follows the index slider while the sphere stays.
+    toggle->setChecked(true);
+    QVERIFY(v->sliceShown());
+    auto* index = window.findChild<ui::SlicePanel*>()->findChild<QSlider*>("sliceIndex");
+    index->setValue(2);
+    QCOMPARE(v->sliceIndex(), std::size_t(2));
+    QCOMPARE(v->displayMode(), ui::Viewport::DisplayMode::Mesh);
+    QVERIFY(v->sliceShown());
   }
 };
 

@@ -287,6 +287,7 @@ void MainWindow::applyView() {
   m_viewport->setOverlayVisibility(v.showConstraints, v.showRegions, v.showIsolines);
   m_viewport->setColorBarVisible(v.colorBar);
   m_viewport->setSlice(v.sliceAxis, v.sliceIndex);
+  m_viewport->setSliceWithMesh(v.sliceWithSurface);
   m_viewport->setWireframe(m_viewport->wireframe() || v.wireframe);
   const bool reconstruction = v.showReconstruction && m_reconstruction;
   const auto& shown = reconstruction ? m_reconstruction : m_dataset;

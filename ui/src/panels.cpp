@@ -292,9 +292,14 @@ SlicePanel::SlicePanel(QWidget* parent) : SettingsPanel(parent) {
   m_index = new QSlider(Qt::Horizontal, this);
   m_index->setObjectName("sliceIndex");
   m_label = wrapLabel(this);
+  m_withSurface = new QCheckBox(tr("with the isosurface in 3-D"), this);
+  m_withSurface->setObjectName("sliceWithSurface");
+  m_withSurface->setToolTip(tr("Draw the slice in the 3-D view together with the isosurface or interior volume"));
   form->addRow(tr("Axis"), m_axis);
   form->addRow(tr("Slice"), m_index);
+  form->addRow(m_withSurface);
   form->addRow(m_label);
+  connect(m_withSurface, &QCheckBox::toggled, this, &SlicePanel::changed);
   connect(m_axis, &QComboBox::currentIndexChanged, this, [this] {
     if (!signalsBlocked()) showIndex(-1); // a new axis starts at its middle slice
     changed();
@@ -317,6 +322,7 @@ void SlicePanel::showIndex(int index) {
   m_index->setValue(index < 0 ? n / 2 : std::min(index, n - 1));
   m_index->setEnabled(volume);
   m_axis->setEnabled(volume);
+  m_withSurface->setEnabled(volume);
   m_label->setText(volume ? tr("%1 = %2 of 0 … %3").arg(m_axis->currentText()).arg(m_index->value()).arg(n - 1)
                           : tr("Slices are for volumes."));
 }
@@ -326,10 +332,15 @@ void SlicePanel::doLoad(const Project& p) {
     const QSignalBlocker block(m_axis);
     selectData(m_axis, QString::number(p.view.sliceAxis));
   }
+  {
+    const QSignalBlocker block(m_withSurface);
+    m_withSurface->setChecked(p.view.sliceWithSurface);
+  }
   showIndex(p.view.sliceIndex);
 }
 
 void SlicePanel::store(Project& p) const {
+  p.view.sliceWithSurface = m_withSurface->isChecked();
   const int axis = m_axis->currentData().toString().toInt();
   if (axis != p.view.sliceAxis) {
     p.view.sliceAxis = axis;

@@ -194,7 +194,8 @@ QByteArray projectToJson(const Project& p, const QString& projectDir) {
                              {"show_reconstruction", v.showReconstruction},
                              {"exaggeration", v.exaggeration},
                              {"slice_axis", v.sliceAxis},
-                             {"slice_index", v.sliceIndex}};
+                             {"slice_index", v.sliceIndex},
+                             {"slice_with_surface", v.sliceWithSurface}};
   return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 
@@ -296,6 +297,7 @@ Project projectFromJson(const QByteArray& json, const QString& projectDir, const
   v.require(p.view.sliceAxis >= 0 && p.view.sliceAxis <= 2, "slice_axis", "must be 0, 1 or 2");
   v.read("slice_index", p.view.sliceIndex);
   v.require(p.view.sliceIndex >= -1, "slice_index", "must be ≥ −1");
+  v.read("slice_with_surface", p.view.sliceWithSurface);
   return p;
 }
 

@@ -217,8 +217,11 @@ void SceneRenderer::setSurface(const SurfaceMesh& mesh) {
   m_edgeIndexCount = int(mesh.edges.size());
 }
 
-void SceneRenderer::setSlice(const SliceImage& slice) {
-  m_surfaceIndexCount = 0;
+void SceneRenderer::setSlice(const SliceImage& slice, bool keepSurface) {
+  if (!keepSurface) {
+    m_surfaceIndexCount = 0;
+    m_edgeIndexCount = 0;
+  }
   m_hasSlice = false;
   const QImage image = slice.image.convertToFormat(QImage::Format_RGBA8888);
   if (image.isNull()) return;

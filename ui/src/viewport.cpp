@@ -145,6 +145,7 @@ void Viewport::clearGrid() {
   m_triangleCount = 0;
   m_drawnTriangles = 0;
   m_displayMesh = false;
+  m_sliceShown = false;
   m_pendingSurface.reset();
   m_pendingSlice.reset();
   m_pendingLines.reset();
@@ -222,6 +223,7 @@ void Viewport::rebuildSurface() {
   } else {
     m_mode = DisplayMode::Slice;
     m_pendingSlice = buildSlice(*m_grid, m_sliceIndex, m_sliceAxis);
+    m_sliceShown = true;
     m_triangleCount = 0;
     m_drawnTriangles = 0;
     const QVector3D a = m_pendingSlice->corner;
@@ -233,6 +235,32 @@ void Viewport::rebuildSurface() {
   m_drawnTriangles = m_pendingSurface->indices.size() / 3;
   m_triangleCount = m_mesh ? m_mesh->n_faces() : m_drawnTriangles;
   m_camera.setSceneBounds(m_pendingSurface->boundsMin, m_pendingSurface->boundsMax);
+  m_sliceShown = false;
+  if (m_mesh && m_sliceWithMesh && displayRank(*m_grid) == 3) addSliceToMesh();
+}
+
+void Viewport::addSliceToMesh() {
+  m_pendingSlice = buildSlice(*m_grid, m_sliceIndex, m_sliceAxis);
+  m_sliceShown = true;
+  // The scene is the mesh and the slice's rectangle (the volume's extent along the other axes).
+  QVector3D lo = m_pendingSurface ? m_pendingSurface->boundsMin : m_pendingSlice->corner;
+  QVector3D hi = m_pendingSurface ? m_pendingSurface->boundsMax : m_pendingSlice->corner;
+  const QVector3D c = m_pendingSlice->corner;
+  for (const QVector3D& p : {c, c + m_pendingSlice->edgeX, c + m_pendingSlice->edgeY,
+                             c + m_pendingSlice->edgeX + m_pendingSlice->edgeY}) {
+    lo = QVector3D(std::min(lo.x(), p.x()), std::min(lo.y(), p.y()), std::min(lo.z(), p.z()));
+    hi = QVector3D(std::max(hi.x(), p.x()), std::max(hi.y(), p.y()), std::max(hi.z(), p.z()));
+  }
+  m_camera.setSceneBounds(lo, hi);
+}
+
+void Viewport::setSliceWithMesh(bool on) {
+  if (on == m_sliceWithMesh) return;
+  m_sliceWithMesh = on;
+  if (!m_grid || !m_mesh || displayRank(*m_grid) != 3) return;
+  rebuildSurface();
+  emit sceneChanged();
+  update();
 }
 
 DisplayDetail Viewport::displayDetail() const {
@@ -276,7 +304,14 @@ void Viewport::setSlice(int axis, long index) {
   m_sliceRequest = index;
   if (!m_grid || displayRank(*m_grid) != 3) return;
   resolveSlice();
-  if (m_mesh) return; // the slice shows again without the mesh
+  if (m_mesh) { // the slice moves through the mesh (or shows again without it)
+    if (m_sliceWithMesh) {
+      addSliceToMesh();
+      emit sceneChanged();
+      update();
+    }
+    return;
+  }
   rebuildSurface();
   if (axisChanged) {
     m_cameraTouched = false; // face the new slice
@@ -676,7 +711,7 @@ void Viewport::paintGL() {
       m_paintTiming.uploadedBytes += m_pendingSurface->vertices.size() * sizeof(SurfaceVertex) +
                                      m_pendingSurface->indices.size() * sizeof(std::uint32_t);
     }
-    if (m_pendingSlice) m_renderer.setSlice(*m_pendingSlice);
+    if (m_pendingSlice) m_renderer.setSlice(*m_pendingSlice, m_mode == DisplayMode::Mesh);
     if (m_pendingLines) {
       m_renderer.setLines(*m_pendingLines);
       m_paintTiming.uploadedBytes += m_pendingLines->vertices.size() * sizeof(LineVertex);

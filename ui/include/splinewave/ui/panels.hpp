@@ -172,6 +172,7 @@ private:
   std::vector<std::size_t> m_dims;
   QComboBox* m_axis;
   QSlider* m_index;
+  QCheckBox* m_withSurface;
   QLabel* m_label;
 };
 

@@ -102,6 +102,7 @@ struct ViewOptions {
   double exaggeration = 0.0;      ///< vertical exaggeration; 0: the viewport's default
   int sliceAxis = 2;              ///< volumes: the slice shown is orthogonal to this axis (0 = x)
   int sliceIndex = -1;            ///< volumes: its index along sliceAxis; −1: the middle
+  bool sliceWithSurface = true;   ///< volumes: the slice drawn in 3-D with the isosurface / interior volume
   bool operator==(const ViewOptions&) const = default;
 };
 

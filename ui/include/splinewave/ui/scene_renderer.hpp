@@ -41,8 +41,9 @@ public:
 
   /// Replaces the scene by \p mesh (uploaded now). An empty mesh clears the scene.
   void setSurface(const SurfaceMesh& mesh);
-  /// Replaces the scene by the textured quad of \p slice (uploaded now).
-  void setSlice(const SliceImage& slice);
+  /// Replaces the scene by the textured quad of \p slice (uploaded now); with \p keepSurface,
+  /// the surface stays and the slice is drawn with it (a volume's slice through its isosurface).
+  void setSlice(const SliceImage& slice, bool keepSurface = false);
   /// Removes whatever is shown (the overlay lines too).
   void clearScene();
   /// Replaces the overlay lines (drawn over the surface, unlit).

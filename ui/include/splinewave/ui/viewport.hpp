@@ -85,6 +85,12 @@ public:
   /// Volumes: show slice \p index (clamped to the grid; −1 the middle one) orthogonal to \p axis
   /// (0 … 2) whenever the volume itself is shown (no mesh); kept for later grids.
   void setSlice(int axis, long index);
+  /// Volumes: draw the slice together with the mesh (isosurface, interior volume) when a mesh
+  /// is shown (default on); off, a mesh hides the slice.
+  void setSliceWithMesh(bool on);
+  bool sliceWithMesh() const { return m_sliceWithMesh; }
+  /// True if a slice is drawn (alone, or with the mesh).
+  bool sliceShown() const { return m_sliceShown; }
   /// Number of triangles of what is shown: the mesh's own (the reconstruction's true count,
   /// whatever display mesh is drawn), or the height field's drawn triangles. Height fields are
   /// drawn with about one vertex per 4 device pixels of the viewport (a uniform sample stride,
@@ -252,6 +258,10 @@ private:
   std::size_t m_sliceIndex = 0;
   int m_sliceAxis = 2;
   long m_sliceRequest = -1; ///< setSlice's index (−1: middle)
+  bool m_sliceWithMesh = true;
+  bool m_sliceShown = false;
+  /// The slice with a volume's mesh: m_pendingSlice and the scene bounds.
+  void addSliceToMesh();
   /// m_sliceIndex for m_grid from the request.
   void resolveSlice();
   /// Value of the volume at the sample nearest to sample-index point \p p; NaN outside.
