@@ -5,10 +5,36 @@
 #include <QCoreApplication>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <algorithm>
+
 #include <exception>
 #include <new>
 
+#ifdef __linux__
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
 namespace splinewave::ui {
+
+namespace {
+
+/// Lowers the calling pool thread's scheduling priority once (Linux: nice +10 for this thread
+/// only, inherited by threads it starts), so that on a busy machine the GUI thread and the
+/// renderer's threads get the cores first. QThread::setPriority has no effect under Linux's
+/// default scheduler.
+void lowerWorkerPriority() {
+#ifdef __linux__
+  thread_local bool lowered = false;
+  if (lowered) return;
+  lowered = true;
+  const auto tid = static_cast<id_t>(::syscall(SYS_gettid));
+  ::setpriority(PRIO_PROCESS, tid, std::min(19, ::getpriority(PRIO_PROCESS, tid) + 10));
+#endif
+}
+
+} // namespace
 
 LatestJob::LatestJob(QObject* parent) : QObject(parent) {
   connect(&m_watcher, &QFutureWatcher<Apply>::finished, this, &LatestJob::finished);
@@ -43,6 +69,7 @@ void LatestJob::start(Pending pending) {
   m_runningOnError = pending.onError;
   Work work = std::move(pending.work);
   m_watcher.setFuture(QtConcurrent::run([work = std::move(work)]() -> Apply {
+    lowerWorkerPriority();
     try {
       return work();
     } catch (const std::bad_alloc&) {

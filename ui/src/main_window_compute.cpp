@@ -427,8 +427,20 @@ void MainWindow::connectPlayer() {
     m_streamPanel->setProgress(m_player->bytesReceived(), m_player->totalBytes(), int(m_player->channelsDecoded()),
                                int(m_player->channelCount()), m_player->playing());
   };
-  connect(m_player, &StreamPlayer::progressed, this, progress);
-  connect(m_player, &StreamPlayer::playingChanged, this, progress);
+  // Bytes arrive every tick (40 ms; 5 ms in the tests): the panel shows them at most every
+  // 50 ms, since each repaint of the window costs a composition of the whole window (the GL
+  // viewport's texture and the widgets) that is not free on a software renderer.
+  auto* progressDelay = new QTimer(this);
+  progressDelay->setSingleShot(true);
+  progressDelay->setInterval(50);
+  connect(progressDelay, &QTimer::timeout, this, progress);
+  connect(m_player, &StreamPlayer::progressed, this, [progressDelay] {
+    if (!progressDelay->isActive()) progressDelay->start();
+  });
+  connect(m_player, &StreamPlayer::playingChanged, this, [progressDelay, progress] {
+    progressDelay->stop();
+    progress();
+  });
   connect(m_player, &StreamPlayer::channelDecoded, this, &MainWindow::channelArrived);
   connect(m_player, &StreamPlayer::failed, this, [this](const QString& message) {
     statusBar()->showMessage(tr("Stream: %1").arg(message), 15000);
