@@ -115,18 +115,11 @@ private slots:
     QVERIFY(v->sliceWithMesh()); // on by default
     QVERIFY(v->sliceShown());
     // Grey pixels (slice) and bone-white ones (r > b: the isosurface's colour) in one image.
-    auto count = [](const QImage& source, auto&& test) {
-      const QImage image = source.convertToFormat(QImage::Format_RGB32);
-      int n = 0;
-      for (int y = 0; y < image.height(); ++y)
-        for (int x = 0; x < image.width(); ++x) n += test(image.pixel(x, y)) ? 1 : 0;
-      return n;
-    };
     auto isGrey = [](QRgb c) { return qRed(c) == qGreen(c) && qGreen(c) == qBlue(c); };
     auto isBone = [](QRgb c) { return qRed(c) > qBlue(c) + 12 && qGreen(c) > qBlue(c); };
     const QImage both = ui::renderScreenshot(window, QSize(400, 300));
     ui::test::writeTestImage(both, "slice_with_isosurface");
-    const int greyBoth = count(both, isGrey), boneBoth = count(both, isBone);
+    const int greyBoth = ui::test::countPixels(both, isGrey), boneBoth = ui::test::countPixels(both, isBone);
     QVERIFY2(greyBoth > 2000 && boneBoth > 2000, qPrintable(QString("grey %1, bone %2").arg(greyBoth).arg(boneBoth)));
     // The toggle in the Slice panel: off, the isosurface alone.
     auto* toggle = window.findChild<ui::SlicePanel*>()->findChild<QCheckBox*>("sliceWithSurface");
@@ -137,8 +130,8 @@ private slots:
     QVERIFY(!v->sliceShown());
     QCOMPARE(v->displayMode(), ui::Viewport::DisplayMode::Mesh);
     const QImage alone = ui::renderScreenshot(window, QSize(400, 300));
-    QVERIFY2(count(alone, isGrey) < greyBoth / 4, qPrintable(QString("%1 vs %2").arg(count(alone, isGrey)).arg(greyBoth)));
-    QVERIFY(count(alone, isBone) > 2000);
+    QVERIFY2(ui::test::countPixels(alone, isGrey) < greyBoth / 4, qPrintable(QString("%1 vs %2").arg(ui::test::countPixels(alone, isGrey)).arg(greyBoth)));
+    QVERIFY(ui::test::countPixels(alone, isBone) > 2000);
     // On again, and the slice follows the index slider while the sphere stays.
     toggle->setChecked(true);
     QVERIFY(v->sliceShown());

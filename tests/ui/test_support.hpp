@@ -54,16 +54,20 @@ inline void recordMeasurement(const QString& line) {
   if (f.open(QIODevice::Append | QIODevice::Text)) f.write((line + "\n").toUtf8());
 }
 
-/// Number of pixels much redder than green and blue (the interior tint).
-inline int warmPixels(const QImage& source) {
+/// Number of pixels of \p source whose RGB \p test accepts.
+template <class Test> int countPixels(const QImage& source, Test&& test) {
   const QImage image = source.convertToFormat(QImage::Format_RGB32);
   int n = 0;
-  for (int y = 0; y < image.height(); ++y)
-    for (int x = 0; x < image.width(); ++x) {
-      const QRgb c = image.pixel(x, y);
-      n += qRed(c) > qGreen(c) + 70 && qRed(c) > qBlue(c) + 70 ? 1 : 0;
-    }
+  for (int y = 0; y < image.height(); ++y) {
+    const auto* line = reinterpret_cast<const QRgb*>(image.constScanLine(y));
+    for (int x = 0; x < image.width(); ++x) n += test(line[x]) ? 1 : 0;
+  }
   return n;
+}
+
+/// Number of pixels much redder than green and blue (the interior tint).
+inline int warmPixels(const QImage& source) {
+  return countPixels(source, [](QRgb c) { return qRed(c) > qGreen(c) + 70 && qRed(c) > qBlue(c) + 70; });
 }
 
 /// Writes \p image to the test output folder as NAME.png so a person can look; returns the path.

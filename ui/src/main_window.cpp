@@ -374,6 +374,7 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
   m_datasetIsStream = stream != nullptr;
   m_reconstruction.reset();
   m_reconstructionMesh.reset();
+  m_reconstructionCurve.reset();
   m_interiorVolume.reset();
   m_methodTriangles.reset();
   m_statisticsPanel->setMethodTriangles(std::nullopt);
@@ -666,6 +667,10 @@ void MainWindow::updateStatus() {
                  .arg(QChar("xyz"[m_viewport->sliceAxis()]))
                  .arg(m_viewport->sliceIndex())
                  .arg(grid->dims[std::size_t(m_viewport->sliceAxis())]);
+    break;
+  case Viewport::DisplayMode::Curve:
+    parts << tr("curve of %1 samples").arg(grid->dims[0]);
+    if (m_viewport->curveSegmentCount() > 0) parts << tr("%1 adaptive segments").arg(m_viewport->curveSegmentCount());
     break;
   case Viewport::DisplayMode::Empty:
     break;

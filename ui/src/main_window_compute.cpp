@@ -5,6 +5,7 @@
 #include "splinewave/stream/stream_decoder.hpp"
 #include "splinewave/implicit/regions.hpp"
 #include "splinewave/ui/color_map.hpp"
+#include "splinewave/ui/curve_view.hpp"
 #include "splinewave/ui/display_lod.hpp"
 #include "splinewave/ui/implicit_reconstruction.hpp"
 #include "splinewave/ui/interior_volume_view.hpp"
@@ -118,6 +119,7 @@ struct ChannelResult {
   std::shared_ptr<const grid::Grid> grid;
   std::shared_ptr<const mesh::TriMesh> mesh; ///< adaptive terrain mesh or isosurface, null if none
   std::shared_ptr<const PreparedSurface> prepared; ///< mesh's viewport geometry, built here
+  std::shared_ptr<const mesh::CurveInsertion> curve; ///< curves: the adaptive segments of grid
   std::vector<mesh::Polyline3> isolines;
   std::shared_ptr<const mesh::TetMesh> interiorVolume; ///< 3-D with ImplicitOptions::interiorVolume
   std::optional<std::array<std::size_t, 3>> methodTriangles; ///< 3-D with ImplicitOptions::compareMethods
@@ -132,7 +134,7 @@ namespace {
 std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& stream, quint64 received,
                                                int from, int to, const grid::Grid& original,
                                                TerrainReconstructor* terrain, const ImplicitOptions& implicit,
-                                               const DrawTarget& target) {
+                                               const DrawTarget& target, double curveEpsilon0) {
   stream::StreamDecoder decoder;
   if (!decoder.feed(std::span(stream).first(std::size_t(received))))
     throw Error("stream: " + decoder.status().message + " at byte " + std::to_string(decoder.status().byteOffset));
@@ -146,6 +148,7 @@ std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& 
     auto g = std::make_shared<grid::Grid>(decoder.grid(std::size_t(c)));
     r.psnr = compress::compareGrids(original, *g).psnrDb;
     r.grid = std::move(g);
+    if (isCurve(*r.grid)) r.curve = std::make_shared<const mesh::CurveInsertion>(adaptiveCurve(*r.grid, curveEpsilon0));
     if (terrain) r.mesh = terrain->meshAt(decoder, c);
     if (c == to) { // isolines / isosurface of the channel count shown
       ImplicitResult im = reconstructImplicit(implicit, *r.grid, decoder.field(std::size_t(c)), r.mesh.get(),
@@ -298,6 +301,7 @@ void MainWindow::applyView() {
     m_viewport->setGrid(shown, false, mesh, prepared);
   else if (shown && mesh != m_viewport->mesh())
     m_viewport->setMesh(mesh, prepared);
+  if (shown && isCurve(*shown)) m_viewport->setCurve(reconstruction ? m_reconstructionCurve : nullptr, m_dataset);
 }
 
 DrawTarget MainWindow::drawTarget() const {
@@ -337,6 +341,8 @@ void MainWindow::requestCompression() {
         result->channels = all;
         result->bytes = bytes->size();
         result->grid = decoded;
+        if (isCurve(*decoded))
+          result->curve = std::make_shared<const mesh::CurveInsertion>(adaptiveCurve(*decoded, project.reconstruction.epsilon0));
         result->mesh = mesh;
         result->isolines = std::move(implicit.isolines);
         result->interiorVolume = implicit.interiorVolume;
@@ -457,9 +463,10 @@ void MainWindow::channelArrived(int channels, quint64 bytes) {
   const auto terrain = m_terrain;
   const ImplicitOptions implicit = m_project.implicit;
   m_reconstructJob->submit(
-      [this, stream, original, bytes, from, channels, terrain, implicit, target = drawTarget()]() -> LatestJob::Apply {
+      [this, stream, original, bytes, from, channels, terrain, implicit, target = drawTarget(),
+       epsilon0 = m_project.reconstruction.epsilon0]() -> LatestJob::Apply {
         auto results = std::make_shared<std::vector<ChannelResult>>(
-            reconstructChannels(*stream, bytes, from, channels, *original, terrain.get(), implicit, target));
+            reconstructChannels(*stream, bytes, from, channels, *original, terrain.get(), implicit, target, epsilon0));
         return [this, results, stream] {
           if (stream != m_stream || results->empty()) return; // recompressed meanwhile
           for (const ChannelResult& r : *results) {
@@ -482,6 +489,7 @@ void MainWindow::applyChannelResult(const ChannelResult& r) {
   m_reconstruction = r.grid;
   m_reconstructionMesh = r.mesh;
   m_reconstructionSurface = r.prepared;
+  m_reconstructionCurve = r.curve;
   if (r.implicitShown) {
     m_isolines = r.isolines;
     m_interiorVolume = r.interiorVolume;
@@ -506,7 +514,8 @@ void MainWindow::showChannels(int channels) {
   const TerrainMeshing meshing = terrainMeshing(m_project, *m_dataset);
   const ImplicitOptions implicit = m_project.implicit;
   m_reconstructJob->submit(
-      [this, stream, original, channels, meshing, implicit, target = drawTarget()]() -> LatestJob::Apply {
+      [this, stream, original, channels, meshing, implicit, target = drawTarget(),
+       epsilon0 = m_project.reconstruction.epsilon0]() -> LatestJob::Apply {
         // The channel count is in the header: feed only until it is parsed instead of decoding
         // the whole stream once more before reconstructChannels decodes it.
         stream::StreamDecoder probe;
@@ -517,7 +526,7 @@ void MainWindow::showChannels(int channels) {
         const int c = channels < 0 ? all : std::clamp(channels, 1, all);
         TerrainReconstructor terrain(meshing);
         auto results = std::make_shared<std::vector<ChannelResult>>(
-            reconstructChannels(*stream, stream->size(), c - 1, c, *original, &terrain, implicit, target));
+            reconstructChannels(*stream, stream->size(), c - 1, c, *original, &terrain, implicit, target, epsilon0));
         return [this, results, stream] {
           if (stream != m_stream || results->empty()) return;
           applyChannelResult(results->back());

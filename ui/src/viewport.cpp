@@ -108,17 +108,21 @@ void Viewport::setGrid(std::shared_ptr<const grid::Grid> grid, bool resetCamera,
   if (grid->dims.empty() || grid->values.size() != grid->size())
     throw InvalidArgument("grid has " + std::to_string(grid->values.size()) +
                           " values for its dimensions");
-  const std::size_t rank = displayRank(*grid);
-  if (rank != 2 && rank != 3)
+  const bool curve = isCurve(*grid);
+  const std::size_t rank = curve ? 1 : displayRank(*grid);
+  if (rank != 1 && rank != 2 && rank != 3)
     throw InvalidArgument("the viewport shows 2-D and 3-D grids, this one has " +
                           std::to_string(rank) + (rank == 1 ? " axis" : " axes") +
                           " of more than one sample");
-  const bool rankChanged = !m_grid || displayRank(*m_grid) != rank;
+  const bool rankChanged = !m_grid || (isCurve(*m_grid) ? 1 : displayRank(*m_grid)) != rank;
   m_grid = std::move(grid);
   m_mesh = std::move(mesh);
   m_prepared = std::move(prepared);
   if (resetCamera || rankChanged) m_exaggerationFixed = false;
-  if (rank == 2) {
+  if (rank == 1) {
+    m_exaggeration = 1.0;
+    m_camera.setHomeView(StandardView::Top);
+  } else if (rank == 2) {
     if (!m_exaggerationFixed) m_exaggeration = defaultExaggeration(*m_grid);
     m_camera.setHomeView(StandardView::Oblique);
   } else {
@@ -141,6 +145,8 @@ void Viewport::setGrid(std::shared_ptr<const grid::Grid> grid, bool resetCamera,
 void Viewport::clearGrid() {
   m_grid.reset();
   m_mesh.reset();
+  m_curve.reset();
+  m_curveReference.reset();
   m_mode = DisplayMode::Empty;
   m_triangleCount = 0;
   m_drawnTriangles = 0;
@@ -192,6 +198,27 @@ void Viewport::rebuildSurface() {
   m_frame = SampleFrame::of(*m_grid, m_exaggeration, low);
   m_displayMesh = false;
   m_displayMaxError = m_displayBuiltErrorPixels = 0;
+  if (isCurve(*m_grid)) {
+    // Lines only (rebuildOverlays draws the curve): no surface, no slice.
+    m_mode = DisplayMode::Curve;
+    m_frame.heightField = false; // no colour bar, no height-field picking
+    m_pendingClear = true;
+    m_triangleCount = m_drawnTriangles = 0;
+    m_sliceShown = false;
+    m_curveFrame = CurveFrame::of(m_curveReference ? *m_curveReference : *m_grid, valueRange());
+    std::vector<QVector3D> points = curvePoints(m_curveReference ? *m_curveReference : *m_grid, m_curveFrame);
+    const std::vector<QVector3D> more = curvePoints(*m_grid, m_curveFrame);
+    points.insert(points.end(), more.begin(), more.end());
+    QVector3D lo(0, 0, 0), hi(1, 1, 0);
+    if (!points.empty()) lo = hi = points.front();
+    for (const QVector3D& p : points) {
+      lo = QVector3D(std::min(lo.x(), p.x()), std::min(lo.y(), p.y()), std::min(lo.z(), p.z()));
+      hi = QVector3D(std::max(hi.x(), p.x()), std::max(hi.y(), p.y()), std::max(hi.z(), p.z()));
+    }
+    const float pad = std::max(1e-6f, (hi - lo).length() * 0.01f);
+    m_camera.setSceneBounds(lo - QVector3D(0, 0, pad), hi + QVector3D(0, 0, pad));
+    return;
+  }
   if (m_mesh) {
     m_mode = DisplayMode::Mesh;
     // A surface prepared for another exaggeration is rescaled (its colours, e.g. the interior /
@@ -252,6 +279,17 @@ void Viewport::addSliceToMesh() {
     hi = QVector3D(std::max(hi.x(), p.x()), std::max(hi.y(), p.y()), std::max(hi.z(), p.z()));
   }
   m_camera.setSceneBounds(lo, hi);
+}
+
+void Viewport::setCurve(std::shared_ptr<const mesh::CurveInsertion> adaptive, std::shared_ptr<const grid::Grid> reference) {
+  m_curve = std::move(adaptive);
+  m_curveReference = std::move(reference);
+  if (!m_grid || !isCurve(*m_grid)) return;
+  rebuildSurface();
+  fitUntouchedCamera();
+  rebuildOverlays();
+  emit sceneChanged();
+  update();
 }
 
 void Viewport::setSliceWithMesh(bool on) {
@@ -336,7 +374,9 @@ double Viewport::volumeValue(const std::array<double, 3>& p) const {
 void Viewport::fitUntouchedCamera() {
   // A volume's slice is seen from the top, its isosurface from the oblique home view; until the
   // user moves the camera, it follows what is shown.
-  const StandardView home = m_mode == DisplayMode::Slice ? sliceView(m_sliceAxis) : StandardView::Oblique;
+  const StandardView home = m_mode == DisplayMode::Slice ? sliceView(m_sliceAxis)
+                            : m_mode == DisplayMode::Curve ? StandardView::Top
+                                                           : StandardView::Oblique;
   if (m_cameraTouched || !m_grid) return;
   m_camera.setHomeView(home);
   m_camera.reset();
@@ -418,7 +458,7 @@ bool Viewport::finishPolyline() {
 }
 
 double Viewport::valueAt(double x, double y) const {
-  if (!m_grid) return kNaN;
+  if (!m_grid || m_grid->dims.size() < 2 || m_mode == DisplayMode::Curve) return kNaN;
   if (displayRank(*m_grid) == 2) return bilinearValue(*m_grid, x, y);
   const std::size_t nx = m_grid->dims[0], ny = m_grid->dims[1];
   const long i = std::lround(x), j = std::lround(y);
@@ -481,6 +521,11 @@ void Viewport::rebuildOverlays() {
   }
   const QVector3D extent = m_camera.sceneExtent();
   const float marker = std::max(1e-6f, extent.length() * 0.006f);
+  if (m_mode == DisplayMode::Curve) {
+    m_pendingLines = buildCurveLines(m_curveReference ? *m_curveReference : *m_grid, *m_grid, m_curve.get(),
+                                     m_curveFrame, marker);
+    return;
+  }
   if (m_showIsolines && (m_frame.heightField || m_mode == DisplayMode::Mesh)) {
     const LineSet iso = buildPolylines(m_isolines, m_frame, kIsolineColor);
     lines.vertices.insert(lines.vertices.end(), iso.vertices.begin(), iso.vertices.end());
@@ -571,7 +616,7 @@ QPointF Viewport::widgetPosition(double x, double y, double z) const {
 }
 
 std::optional<std::array<double, 3>> Viewport::pick(const QPointF& pos) const {
-  if (!m_grid || width() <= 0 || height() <= 0) return std::nullopt;
+  if (!m_grid || width() <= 0 || height() <= 0 || m_mode == DisplayMode::Curve) return std::nullopt;
   bool invertible = false;
   const QMatrix4x4 inverse = viewProjection().inverted(&invertible);
   if (!invertible) return std::nullopt;

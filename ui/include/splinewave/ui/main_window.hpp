@@ -10,6 +10,7 @@
 /// errorReported signal).
 #include "splinewave/compress/compressor.hpp"
 #include "splinewave/grid/grid.hpp"
+#include "splinewave/mesh/curve_insertion.hpp"
 #include "splinewave/mesh/tet_mesh.hpp"
 #include "splinewave/mesh/tri_mesh.hpp"
 #include "splinewave/ui/project.hpp"
@@ -120,6 +121,8 @@ public:
   const std::vector<mesh::Polyline3>& isolines() const { return m_isolines; }
   /// The viewport geometry prepared for reconstructionMesh() (its display mesh when large), or null.
   const std::shared_ptr<const PreparedSurface>& reconstructionSurface() const { return m_reconstructionSurface; }
+  /// Curves: the adaptive segments of the reconstruction shown (null otherwise).
+  const std::shared_ptr<const mesh::CurveInsertion>& reconstructionCurve() const { return m_reconstructionCurve; }
   /// Milliseconds the last clip-plane move took to filter the cached tetrahedra (−1: none yet).
   double lastClipMs() const { return m_lastClipMs; }
   /// Channels of the reconstruction shown.
@@ -260,6 +263,7 @@ private:
   std::optional<std::array<std::size_t, 3>> m_methodTriangles;
   std::shared_ptr<const PreparedSurface> m_reconstructionSurface; ///< its viewport geometry
   double m_statisticsPsnr = 0;  ///< PSNR of the reconstruction shown
+  std::shared_ptr<const mesh::CurveInsertion> m_reconstructionCurve; ///< curves: its adaptive segments
   double m_lastClipMs = -1;     ///< time of the last clip-plane filtering
   std::shared_ptr<TerrainReconstructor> m_terrain; ///< meshes the channels of m_stream
   int m_shownChannels = 0;

@@ -18,6 +18,7 @@
 #include "splinewave/grid/grid.hpp"
 #include "splinewave/mesh/tri_mesh.hpp"
 #include "splinewave/ui/camera.hpp"
+#include "splinewave/ui/curve_view.hpp"
 #include "splinewave/ui/display_lod.hpp"
 #include "splinewave/ui/grid_geometry.hpp"
 #include "splinewave/ui/mesh_geometry.hpp"
@@ -42,7 +43,7 @@ class Viewport : public QOpenGLWidget {
 
 public:
   /// What the viewport currently shows.
-  enum class DisplayMode { Empty, HeightField, Slice, Mesh };
+  enum class DisplayMode { Empty, HeightField, Slice, Mesh, Curve };
   /// What the left mouse button does.
   enum class Tool { Navigate, Polyline, Ellipse };
 
@@ -85,6 +86,12 @@ public:
   /// Volumes: show slice \p index (clamped to the grid; −1 the middle one) orthogonal to \p axis
   /// (0 … 2) whenever the volume itself is shown (no mesh); kept for later grids.
   void setSlice(int axis, long index);
+  /// Curves (curve_view.hpp; grid() a curve): draw \p adaptive's segments through the samples of
+  /// grid() over the samples of \p reference (the original data; null: grid()'s own). Null
+  /// \p adaptive draws grid()'s samples joined.
+  void setCurve(std::shared_ptr<const mesh::CurveInsertion> adaptive, std::shared_ptr<const grid::Grid> reference);
+  /// Number of adaptive segments drawn for a curve (0 if none).
+  std::size_t curveSegmentCount() const { return m_curve ? m_curve->kept.size() - 1 : 0; }
   /// Volumes: draw the slice together with the mesh (isosurface, interior volume) when a mesh
   /// is shown (default on); off, a mesh hides the slice.
   void setSliceWithMesh(bool on);
@@ -251,6 +258,9 @@ private:
   std::shared_ptr<const grid::Grid> m_grid;
   std::shared_ptr<const mesh::TriMesh> m_mesh;
   std::shared_ptr<const PreparedSurface> m_prepared;
+  std::shared_ptr<const mesh::CurveInsertion> m_curve;
+  std::shared_ptr<const grid::Grid> m_curveReference;
+  CurveFrame m_curveFrame;
   std::optional<std::pair<double, double>> m_valueRange;
   DisplayMode m_mode = DisplayMode::Empty;
   double m_exaggeration = 1.0;
