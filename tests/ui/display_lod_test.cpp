@@ -202,6 +202,51 @@ private slots:
     v->setVerticalExaggeration(e);
     QVERIFY2(ui::test::warmPixels(ui::renderScreenshot(window, size)) > before / 2, "tint lost going back");
   }
+
+  void zoomingInOnACoarseDisplayMeshAsksForDetailOnce() {
+    // A height field and a display mesh of it coarser than the budget, made for the current view
+    // with an error of 0.8 px: zooming in makes that error grow past 1 px and 1.5× its own.
+    auto g = std::make_shared<grid::Grid>(grid::Grid::filled({65, 65}));
+    for (std::size_t j = 0; j < 65; ++j)
+      for (std::size_t i = 0; i < 65; ++i) g->values[i + 65 * j] = 20 * std::sin(double(i) / 6) * std::cos(double(j) / 9);
+    ui::Viewport v;
+    v.resize(400, 300);
+    v.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    v.setGrid(g);
+    mesh::InsertionSettings s;
+    s.epsilon = 4.0;
+    auto coarse = std::make_shared<const mesh::TriMesh>(mesh::meshTerrain(*g, s).mesh);
+    v.setMesh(coarse); // the camera fits the mesh before the detail is read
+    auto prepared = std::make_shared<ui::PreparedSurface>();
+    prepared->source = coarse.get();
+    prepared->frame = v.frameFor(*g);
+    std::tie(prepared->low, prepared->high) = v.valueRange();
+    prepared->surface = ui::buildDisplaySurface(*coarse, prepared->frame, prepared->low, prepared->high);
+    prepared->simplified = true;
+    prepared->pixelsPerDataUnit = v.displayDetail().pixelsPerUnit * prepared->frame.exaggeration;
+    QVERIFY(prepared->pixelsPerDataUnit > 0);
+    prepared->maxError = 0.8 / prepared->pixelsPerDataUnit;
+    QSignalSpy wanted(&v, &ui::Viewport::displayDetailWanted);
+    v.setMesh(coarse, prepared);
+    QVERIFY(v.drawingDisplayMesh());
+    QVERIFY2(std::abs(v.displayErrorPixels() - 0.8) < 1e-6, qPrintable(QString::number(v.displayErrorPixels())));
+    auto wheel = [&v] {
+      const QPointF centre(200, 150);
+      QWheelEvent e(centre, v.mapToGlobal(centre), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+                    Qt::NoScrollPhase, false);
+      QCoreApplication::sendEvent(&v, &e);
+    };
+    wheel(); // each step × 1 / 0.85: 0.94 px
+    QCOMPARE(wanted.count(), 0);
+    wheel(); // 1.11 px: above 1 px, but not 1.5 × 0.8
+    QCOMPARE(wanted.count(), 0);
+    wheel(); // 1.30 px
+    QCOMPARE(wanted.count(), 1);
+    qInfo("display error after zooming in: %.2f px", v.displayErrorPixels());
+    wheel();
+    QCOMPARE(wanted.count(), 1); // once per prepared surface
+  }
 };
 
 QTEST_MAIN(DisplayLodTest)
