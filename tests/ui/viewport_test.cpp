@@ -92,9 +92,15 @@ private slots:
     Viewport viewport;
     viewport.setGrid(std::make_shared<grid::Grid>(grid::Grid::filled({4, 4})));
     QVERIFY_THROWS_EXCEPTION(InvalidArgument, viewport.setGrid(std::make_shared<grid::Grid>(
-                                                  grid::Grid::filled({16}))));
+                                                  grid::Grid::filled({4, 4, 4, 4}))));
+    QVERIFY_THROWS_EXCEPTION(InvalidArgument, viewport.setGrid(std::make_shared<grid::Grid>(
+                                                  grid::Grid::filled({1, 1}))));
     QVERIFY_THROWS_EXCEPTION(InvalidArgument, viewport.setGrid(nullptr));
     QCOMPARE(viewport.displayMode(), Viewport::DisplayMode::HeightField);
+    // One axis: a curve (curve_view.hpp), no longer refused.
+    viewport.setGrid(std::make_shared<grid::Grid>(grid::Grid::filled({16})));
+    QCOMPARE(viewport.displayMode(), Viewport::DisplayMode::Curve);
+    QCOMPARE(viewport.triangleCount(), std::size_t(0));
   }
 };
 
