@@ -77,7 +77,11 @@ private slots:
     QVERIFY(window.viewport()->wireframe());
     const std::size_t triangles = window.viewport()->triangleCount();
     QVERIFY2(triangles > 100 && triangles < 2 * 99 * 99, qPrintable(QString::number(triangles))); // adaptive
-    QVERIFY(!window.isBusy()); // not compressed
+    window.waitForIdle(); // then compressed as three coordinate streams (parametric_stream_test)
+    QVERIFY(window.parametricStreams());
+    QCOMPARE(window.viewport()->displayMode(), ui::Viewport::DisplayMode::Mesh);
+    QVERIFY(window.viewport()->wireframe());
+    QVERIFY(!window.viewport()->sliceShown()); // its (u, v, component) grid is no volume to slice
     const QImage image = ui::renderScreenshot(window, QSize(400, 300));
     ui::test::writeTestImage(image, "main_window_goblet");
     QVERIFY(ui::test::distinctColors(image) > 50);

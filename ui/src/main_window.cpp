@@ -12,6 +12,7 @@
 #include "splinewave/ui/grid_geometry.hpp"
 #include "splinewave/ui/latest_job.hpp"
 #include "splinewave/ui/panels.hpp"
+#include "splinewave/ui/parametric_stream.hpp"
 #include "splinewave/ui/screenshot.hpp"
 #include "splinewave/ui/stream_player.hpp"
 #include "splinewave/ui/terrain_reconstruction.hpp"
@@ -62,10 +63,6 @@ constexpr int kMaxRecent = 8;
 
 bool isProjectFile(const QString& path) { return path.endsWith(".swproj", Qt::CaseInsensitive); }
 bool isStreamFile(const QString& path) { return path.endsWith(".swv", Qt::CaseInsensitive); }
-
-bool isParametricSurface(const grid::Grid& g) {
-  return g.dims.size() == 3 && g.dims[2] == 3 && g.components == std::vector<std::string>{"x", "y", "z"};
-}
 
 /// Reads a grid, or a .swv stream (then \p stream holds its bytes and the grid is its full
 /// decode). Throws FileError naming \p path.
@@ -354,7 +351,8 @@ void MainWindow::setGrid(std::shared_ptr<const grid::Grid> grid, const QString& 
 void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QString& path,
                             std::shared_ptr<const std::vector<std::uint8_t>> stream) {
   // A parametric surface (dims {nu, nv, 3}, components x, y, z; paper §4.3, Fig. 17) is shown as
-  // the core's adaptive surface mesh with its wireframe; it is not compressed here.
+  // the core's adaptive surface mesh with its wireframe, then compressed as three coordinate
+  // streams (parametric_stream.hpp) and played channel by channel.
   std::shared_ptr<const mesh::TriMesh> surface;
   if (isParametricSurface(*grid)) {
     parametric::SurfaceInsertionSettings settings;
@@ -375,6 +373,7 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
   m_reconstruction.reset();
   m_reconstructionMesh.reset();
   m_reconstructionCurve.reset();
+  m_parametricStreams.reset();
   m_interiorVolume.reset();
   m_methodTriangles.reset();
   m_statisticsPanel->setMethodTriangles(std::nullopt);
@@ -396,7 +395,7 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
   updateTitle();
   updateStatus();
   emit fileOpened(path);
-  if (!stream && !m_parametric) scheduleCompression();
+  if (!stream) scheduleCompression();
 }
 
 // ---- projects -----------------------------------------------------------------------------
@@ -574,6 +573,9 @@ void MainWindow::rebuildRecentMenus() {
 
 void MainWindow::exportStream(const QString& path) const {
   if (!m_stream) throw FileError(path.toStdString(), "nothing compressed yet");
+  if (m_parametricStreams)
+    throw FileError(path.toStdString(), "a parametric surface is compressed as three coordinate streams (x, y, z); "
+                                        "exporting them as one .swv is not supported");
   QSaveFile out(path);
   if (!out.open(QIODevice::WriteOnly) ||
       out.write(reinterpret_cast<const char*>(m_stream->data()), qint64(m_stream->size())) !=

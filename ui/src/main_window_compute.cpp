@@ -13,6 +13,8 @@
 #include "splinewave/ui/mesh_geometry.hpp"
 #include "splinewave/ui/main_window.hpp"
 #include "splinewave/ui/panels.hpp"
+#include "splinewave/ui/parametric_stream.hpp"
+#include "splinewave/parametric/surface_insertion.hpp"
 #include "splinewave/ui/stream_player.hpp"
 #include "splinewave/ui/terrain_reconstruction.hpp"
 #include "splinewave/ui/viewport.hpp"
@@ -129,12 +131,20 @@ struct ChannelResult {
 
 namespace {
 
+/// The core's adaptive mesh of parametric surface \p g (paper §4.3) with ε0 \p epsilon0.
+std::shared_ptr<const mesh::TriMesh> parametricMesh(const grid::Grid& g, double epsilon0) {
+  parametric::SurfaceInsertionSettings settings;
+  settings.epsilon0 = epsilon0;
+  return std::make_shared<const mesh::TriMesh>(parametric::insertSurfacePoints(g, settings).mesh);
+}
+
 /// Reconstructs channel counts from + 1 … to from the first \p received bytes of \p stream with a
 /// fresh decoder (the one the player feeds lives on the GUI thread).
 std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& stream, quint64 received,
                                                int from, int to, const grid::Grid& original,
                                                TerrainReconstructor* terrain, const ImplicitOptions& implicit,
-                                               const DrawTarget& target, double curveEpsilon0) {
+                                               const DrawTarget& target, double curveEpsilon0,
+                                               const ParametricStreams* parametric = nullptr) {
   stream::StreamDecoder decoder;
   if (!decoder.feed(std::span(stream).first(std::size_t(received))))
     throw Error("stream: " + decoder.status().message + " at byte " + std::to_string(decoder.status().byteOffset));
@@ -143,6 +153,17 @@ std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& 
   for (int c = std::max(1, from + 1); c <= to; ++c) {
     ChannelResult r;
     r.channels = c;
+    if (parametric) { // the player paces the x stream; channel c of all three coordinates
+      DecodedSurface d = decodeSurface(*parametric, c);
+      r.bytes = d.bytes;
+      auto g = std::make_shared<const grid::Grid>(std::move(d.surface));
+      r.psnr = compress::compareGrids(original, *g).psnrDb;
+      r.mesh = parametricMesh(*g, curveEpsilon0);
+      r.grid = std::move(g);
+      r.implicitShown = true;
+      out.push_back(std::move(r));
+      continue;
+    }
     const stream::Section& s = decoder.header().channels[std::size_t(c - 1)];
     r.bytes = s.offset + s.length;
     auto g = std::make_shared<grid::Grid>(decoder.grid(std::size_t(c)));
@@ -286,7 +307,15 @@ void MainWindow::panelEdited(bool recompress) {
 
 void MainWindow::applyView() {
   const ViewOptions& v = m_project.view;
-  if (m_parametric) return; // the surface mesh stays
+  if (m_parametric) { // the surface mesh of the reconstruction, once there is one, with its edges
+    m_viewport->setSliceWithMesh(false);
+    if (!m_reconstruction || !m_reconstructionMesh || !v.showReconstruction) return;
+    if (m_reconstruction != m_viewport->grid())
+      m_viewport->setGrid(m_reconstruction, false, m_reconstructionMesh);
+    else if (m_reconstructionMesh != m_viewport->mesh())
+      m_viewport->setMesh(m_reconstructionMesh);
+    return;
+  }
   m_viewport->setOverlayVisibility(v.showConstraints, v.showRegions, v.showIsolines);
   m_viewport->setColorBarVisible(v.colorBar);
   m_viewport->setSlice(v.sliceAxis, v.sliceIndex);
@@ -309,13 +338,17 @@ DrawTarget MainWindow::drawTarget() const {
 }
 
 void MainWindow::scheduleCompression() {
-  if (!m_dataset || !m_autoCompress || m_parametric) return;
+  if (!m_dataset || !m_autoCompress) return;
   m_compressDelay->start();
 }
 
 void MainWindow::requestCompression() {
   m_compressDelay->stop();
-  if (!m_dataset || m_parametric) return;
+  if (!m_dataset) return;
+  if (m_parametric) {
+    requestParametricCompression();
+    return;
+  }
   const std::shared_ptr<const grid::Grid> grid = m_dataset;
   const compress::CompressSettings settings = compressSettings(m_project);
   const Project project = m_project;
@@ -352,37 +385,97 @@ void MainWindow::requestCompression() {
         result->prepared = target.prepare(mesh, *decoded, terrain->meshing().constraints, project.implicit,
                                           decoder.field(std::size_t(all)));
         return [this, bytes, report, ms, project, grid, result] {
-          m_player->pause();
-          m_reconstructJob->cancel();
-          m_stream = bytes;
           m_terrain = std::make_shared<TerrainReconstructor>(terrainMeshing(project, *grid));
-          m_report = report;
-          ++m_compressionCount;
-          m_player->setStream(bytes);
-          m_player->setBandwidth(m_project.stream.bandwidthKBps);
-          m_statisticsPanel->setReport(report, ms);
-          m_statisticsPanel->clearPlot();
-          m_plottedChannels = 0;
-          applyChannelResult(*result);
-          updateStatus();
-          statusBar()->showMessage(tr("Compressed: %1 bytes, PSNR %2 dB (%3 ms)")
-                                       .arg(report.compressedBytes)
-                                       .arg(report.psnrDb, 0, 'f', 2)
-                                       .arg(ms, 0, 'f', 0),
-                                   8000);
-          emit compressionFinished();
-          emit reconstructionShown(m_shownChannels);
-          // The project's "channels" setting (e.g. a project saved showing the first K).
-          const int wanted = m_project.stream.channels;
-          if (wanted > 0 && wanted < m_shownChannels) showChannels(wanted);
+          applyCompression(bytes, report, ms, *result, tr("Compressed"));
         };
       },
-      [this](const QString& message) {
-        // A background failure is shown in the status bar and signalled, never as a modal
-        // dialog popping up while the user edits.
-        statusBar()->showMessage(tr("Compression failed: %1").arg(message), 15000);
-        emit errorReported(tr("Compression failed: %1").arg(message));
-      });
+      [this](const QString& message) { compressionFailed(message); });
+}
+
+void MainWindow::compressionFailed(const QString& message) {
+  // A background failure is shown in the status bar and signalled, never as a modal dialog
+  // popping up while the user edits.
+  statusBar()->showMessage(tr("Compression failed: %1").arg(message), 15000);
+  emit errorReported(tr("Compression failed: %1").arg(message));
+}
+
+void MainWindow::applyCompression(std::shared_ptr<const std::vector<std::uint8_t>> stream,
+                                  const compress::CompressReport& report, double ms, const ChannelResult& result,
+                                  const QString& what) {
+  m_player->pause();
+  m_reconstructJob->cancel();
+  m_stream = std::move(stream);
+  m_report = report;
+  ++m_compressionCount;
+  m_player->setStream(m_stream);
+  m_player->setBandwidth(m_project.stream.bandwidthKBps);
+  m_statisticsPanel->setReport(report, ms);
+  m_statisticsPanel->clearPlot();
+  m_plottedChannels = 0;
+  applyChannelResult(result);
+  updateStatus();
+  statusBar()->showMessage(tr("%1: %2 bytes, PSNR %3 dB (%4 ms)")
+                               .arg(what)
+                               .arg(report.compressedBytes)
+                               .arg(report.psnrDb, 0, 'f', 2)
+                               .arg(ms, 0, 'f', 0),
+                           8000);
+  emit compressionFinished();
+  emit reconstructionShown(m_shownChannels);
+  // The project's "channels" setting (e.g. a project saved showing the first K).
+  const int wanted = m_project.stream.channels;
+  if (wanted > 0 && wanted < m_shownChannels) showChannels(wanted);
+}
+
+void MainWindow::requestParametricCompression() {
+  const std::shared_ptr<const grid::Grid> grid = m_dataset;
+  const compress::CompressSettings settings = compressSettings(m_project);
+  const double epsilon0 = m_project.reconstruction.epsilon0;
+  statusBar()->showMessage(tr("Compressing the coordinate grids…"));
+  m_compressJob->submit(
+      [this, grid, settings, epsilon0]() -> LatestJob::Apply {
+        QElapsedTimer clock;
+        clock.start();
+        auto streams = std::make_shared<const ParametricStreams>(compressSurface(*grid, settings));
+        const double ms = double(clock.nsecsElapsed()) / 1e6;
+        DecodedSurface d = decodeSurface(*streams, streams->channels);
+        auto result = std::make_shared<ChannelResult>();
+        result->channels = d.channels;
+        result->bytes = d.bytes;
+        result->grid = std::make_shared<const grid::Grid>(std::move(d.surface));
+        result->mesh = parametricMesh(*result->grid, epsilon0);
+        result->implicitShown = true;
+        // One report for the three streams: sizes and channel bytes summed, errors over all.
+        compress::CompressReport report = streams->reports[0];
+        report.dims = grid->dims;
+        report.originalBytes = report.compressedBytes = 0;
+        report.keptCoefficients = report.totalCoefficients = 0;
+        report.channels.resize(std::size_t(streams->channels));
+        for (auto& channel : report.channels) channel = {};
+        for (const compress::CompressReport& r : streams->reports) {
+          report.originalBytes += r.originalBytes;
+          report.compressedBytes += r.compressedBytes;
+          report.keptCoefficients += r.keptCoefficients;
+          report.totalCoefficients += r.totalCoefficients;
+          for (std::size_t c = 0; c < report.channels.size(); ++c) {
+            report.channels[c].bytes += r.channels[c].bytes;
+            report.channels[c].coefficients += r.channels[c].coefficients;
+            report.channels[c].nonzero += r.channels[c].nonzero;
+          }
+        }
+        const compress::ErrorStats error = compress::compareGrids(*grid, *result->grid);
+        report.psnrDb = result->psnr = error.psnrDb;
+        report.rmse = error.rmse;
+        report.maxAbsError = error.maxAbsError;
+        report.ratio = report.compressedBytes ? double(report.originalBytes) / double(report.compressedBytes) : 0;
+        report.bitsPerValue = 8.0 * double(report.compressedBytes) / double(std::max<std::size_t>(1, grid->values.size()));
+        return [this, streams, report, ms, result] {
+          m_parametricStreams = streams;
+          m_terrain.reset();
+          applyCompression(streams->coordinates[0], report, ms, *result, tr("Compressed the x, y, z grids"));
+        };
+      },
+      [this](const QString& message) { compressionFailed(message); });
 }
 
 void MainWindow::cancelCompression() {
@@ -464,9 +557,10 @@ void MainWindow::channelArrived(int channels, quint64 bytes) {
   const ImplicitOptions implicit = m_project.implicit;
   m_reconstructJob->submit(
       [this, stream, original, bytes, from, channels, terrain, implicit, target = drawTarget(),
-       epsilon0 = m_project.reconstruction.epsilon0]() -> LatestJob::Apply {
+       epsilon0 = m_project.reconstruction.epsilon0, parametric = m_parametricStreams]() -> LatestJob::Apply {
         auto results = std::make_shared<std::vector<ChannelResult>>(
-            reconstructChannels(*stream, bytes, from, channels, *original, terrain.get(), implicit, target, epsilon0));
+            reconstructChannels(*stream, bytes, from, channels, *original, terrain.get(), implicit, target, epsilon0,
+                                parametric.get()));
         return [this, results, stream] {
           if (stream != m_stream || results->empty()) return; // recompressed meanwhile
           for (const ChannelResult& r : *results) {
@@ -515,7 +609,7 @@ void MainWindow::showChannels(int channels) {
   const ImplicitOptions implicit = m_project.implicit;
   m_reconstructJob->submit(
       [this, stream, original, channels, meshing, implicit, target = drawTarget(),
-       epsilon0 = m_project.reconstruction.epsilon0]() -> LatestJob::Apply {
+       epsilon0 = m_project.reconstruction.epsilon0, parametric = m_parametricStreams]() -> LatestJob::Apply {
         // The channel count is in the header: feed only until it is parsed instead of decoding
         // the whole stream once more before reconstructChannels decodes it.
         stream::StreamDecoder probe;
@@ -526,7 +620,8 @@ void MainWindow::showChannels(int channels) {
         const int c = channels < 0 ? all : std::clamp(channels, 1, all);
         TerrainReconstructor terrain(meshing);
         auto results = std::make_shared<std::vector<ChannelResult>>(
-            reconstructChannels(*stream, stream->size(), c - 1, c, *original, &terrain, implicit, target, epsilon0));
+            reconstructChannels(*stream, stream->size(), c - 1, c, *original, &terrain, implicit, target, epsilon0,
+                                parametric.get()));
         return [this, results, stream] {
           if (stream != m_stream || results->empty()) return;
           applyChannelResult(results->back());

@@ -5,6 +5,7 @@
 
 #include "splinewave/error.hpp"
 #include "splinewave/ui/color_map.hpp"
+#include "splinewave/ui/parametric_stream.hpp"
 
 #include <QAction>
 #include <QElapsedTimer>
@@ -263,7 +264,7 @@ void Viewport::rebuildSurface() {
   m_triangleCount = m_mesh ? m_mesh->n_faces() : m_drawnTriangles;
   m_camera.setSceneBounds(m_pendingSurface->boundsMin, m_pendingSurface->boundsMax);
   m_sliceShown = false;
-  if (m_mesh && m_sliceWithMesh && displayRank(*m_grid) == 3) addSliceToMesh();
+  if (m_mesh && m_sliceWithMesh && displayRank(*m_grid) == 3 && !isParametricSurface(*m_grid)) addSliceToMesh();
 }
 
 void Viewport::addSliceToMesh() {
@@ -343,7 +344,7 @@ void Viewport::setSlice(int axis, long index) {
   if (!m_grid || displayRank(*m_grid) != 3) return;
   resolveSlice();
   if (m_mesh) { // the slice moves through the mesh (or shows again without it)
-    if (m_sliceWithMesh) {
+    if (m_sliceWithMesh && !isParametricSurface(*m_grid)) {
       addSliceToMesh();
       emit sceneChanged();
       update();

@@ -46,6 +46,7 @@ class TerrainReconstructor;
 struct PreparedSurface;
 struct DrawTarget;
 struct ChannelResult;
+struct ParametricStreams;
 
 /// Top-level window of splinewave-studio.
 class MainWindow : public QMainWindow {
@@ -121,6 +122,8 @@ public:
   const std::vector<mesh::Polyline3>& isolines() const { return m_isolines; }
   /// The viewport geometry prepared for reconstructionMesh() (its display mesh when large), or null.
   const std::shared_ptr<const PreparedSurface>& reconstructionSurface() const { return m_reconstructionSurface; }
+  /// Parametric surfaces: the coordinate streams (null otherwise, or before compression).
+  const std::shared_ptr<const ParametricStreams>& parametricStreams() const { return m_parametricStreams; }
   /// Curves: the adaptive segments of the reconstruction shown (null otherwise).
   const std::shared_ptr<const mesh::CurveInsertion>& reconstructionCurve() const { return m_reconstructionCurve; }
   /// Milliseconds the last clip-plane move took to filter the cached tetrahedra (−1: none yet).
@@ -254,7 +257,18 @@ private:
   std::shared_ptr<const grid::Grid> m_dataset;
   std::shared_ptr<const std::vector<std::uint8_t>> m_stream;
   bool m_datasetIsStream = false;
-  bool m_parametric = false; ///< the dataset is a parametric surface (shown, not compressed)
+  bool m_parametric = false; ///< the dataset is a parametric surface
+  /// Its three coordinate streams once compressed (m_stream is the x stream, which the player
+  /// plays to pace the channels).
+  std::shared_ptr<const ParametricStreams> m_parametricStreams;
+  /// Compresses a parametric surface's coordinate grids in the background.
+  void requestParametricCompression();
+  /// Takes a finished compression: \p stream (the one the player plays), its report, the
+  /// reconstruction from all channels; the status bar says "\p what: bytes, PSNR (ms)".
+  void applyCompression(std::shared_ptr<const std::vector<std::uint8_t>> stream, const compress::CompressReport& report,
+                        double ms, const ChannelResult& result, const QString& what);
+  /// A background compression failed with \p message.
+  void compressionFailed(const QString& message);
   compress::CompressReport m_report;
   std::shared_ptr<const grid::Grid> m_reconstruction;
   std::shared_ptr<const mesh::TriMesh> m_reconstructionMesh;

@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Parametric surfaces as three coordinate streams.
+#include "splinewave/ui/parametric_stream.hpp"
+
+#include "splinewave/error.hpp"
+#include "splinewave/stream/stream_decoder.hpp"
+
+#include <algorithm>
+
+namespace splinewave::ui {
+
+bool isParametricSurface(const grid::Grid& g) {
+  return g.dims.size() == 3 && g.dims[2] == 3 && g.components == std::vector<std::string>{"x", "y", "z"} &&
+         g.values.size() == g.size();
+}
+
+std::uint64_t ParametricStreams::totalBytes() const {
+  std::uint64_t n = 0;
+  for (const auto& s : coordinates) n += s ? s->size() : 0;
+  return n;
+}
+
+grid::Grid coordinateGrid(const grid::Grid& g, std::size_t c) {
+  const std::size_t plane = g.dims[0] * g.dims[1];
+  grid::Grid out = grid::Grid::filled({g.dims[0], g.dims[1]});
+  std::copy_n(g.values.begin() + std::ptrdiff_t(c * plane), plane, out.values.begin());
+  if (g.spacing.size() >= 2) out.spacing = {g.spacing[0], g.spacing[1]};
+  if (g.origin.size() >= 2) out.origin = {g.origin[0], g.origin[1]};
+  return out;
+}
+
+ParametricStreams compressSurface(const grid::Grid& surface, const compress::CompressSettings& settings) {
+  if (!isParametricSurface(surface)) throw InvalidArgument("not a parametric surface (dims nu × nv × 3, components x, y, z)");
+  compress::CompressSettings s = settings;
+  s.constraints.clear(); // polylines are drawn on terrain, not on (u, v)
+  ParametricStreams out;
+  out.channels = -1;
+  for (std::size_t c = 0; c < 3; ++c) {
+    out.coordinates[c] = std::make_shared<const std::vector<std::uint8_t>>(
+        compress::compressGrid(coordinateGrid(surface, c), s, &out.reports[c]));
+    const int n = int(out.reports[c].channels.size());
+    out.channels = out.channels < 0 ? n : std::min(out.channels, n);
+  }
+  return out;
+}
+
+DecodedSurface decodeSurface(const ParametricStreams& streams, int channels) {
+  DecodedSurface out;
+  out.channels = std::clamp(channels, 1, std::max(1, streams.channels));
+  for (std::size_t c = 0; c < 3; ++c) {
+    stream::StreamDecoder decoder;
+    if (!streams.coordinates[c] || !decoder.feed(*streams.coordinates[c]) || !decoder.complete())
+      throw Error("coordinate stream " + std::string(1, "xyz"[c]) + " does not decode: " + decoder.finish().message);
+    const grid::Grid g = decoder.grid(std::size_t(out.channels));
+    if (c == 0) {
+      out.surface = grid::Grid::filled({g.dims[0], g.dims[1], 3});
+      out.surface.components = {"x", "y", "z"};
+    }
+    const std::size_t plane = g.dims[0] * g.dims[1];
+    if (g.values.size() != plane || out.surface.dims[0] != g.dims[0] || out.surface.dims[1] != g.dims[1])
+      throw Error("coordinate streams of different sizes");
+    std::copy(g.values.begin(), g.values.end(), out.surface.values.begin() + std::ptrdiff_t(c * plane));
+    const stream::Section& s = decoder.header().channels[std::size_t(out.channels - 1)];
+    out.bytes += s.offset + s.length;
+  }
+  return out;
+}
+
+} // namespace splinewave::ui
