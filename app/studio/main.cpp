@@ -56,6 +56,7 @@ int main(int argc, char* argv[]) {
     QObject::connect(&window, &splinewave::ui::MainWindow::errorReported, &window,
                      [&backgroundError](const QString& m) { if (backgroundError.isEmpty()) backgroundError = m; });
     try {
+      splinewave::ui::sizeForScreenshot(window, options.size); // display meshes for the image's size
       if (options.file.endsWith(".swproj", Qt::CaseInsensitive))
         window.loadProject(options.file);
       else

@@ -17,11 +17,15 @@
 
 namespace splinewave::ui {
 
+void sizeForScreenshot(MainWindow& window, const QSize& size) {
+  const qreal ratio = window.devicePixelRatioF();
+  window.viewport()->setFixedSize(QSize(int(std::ceil(size.width() / ratio)),
+                                        int(std::ceil(size.height() / ratio))));
+}
+
 QImage renderScreenshot(MainWindow& window, const QSize& size) {
   Viewport* viewport = window.viewport();
-  const qreal ratio = window.devicePixelRatioF();
-  viewport->setFixedSize(QSize(int(std::ceil(size.width() / ratio)),
-                               int(std::ceil(size.height() / ratio))));
+  sizeForScreenshot(window, size);
   window.show();
   // Wait (at most 10 s) until the window is mapped and the viewport has initialized OpenGL.
   const QDeadlineTimer deadline(10000);

@@ -17,6 +17,11 @@ class MainWindow;
 /// differ. Throws splinewave::Error if OpenGL could not be initialized or nothing was rendered.
 QImage renderScreenshot(MainWindow& window, const QSize& size);
 
+/// Gives \p window's viewport the size of a screenshot of \p size device pixels now (the window
+/// stays hidden), so that work submitted before renderScreenshot — e.g. a display mesh sized to
+/// the viewport's triangle budget — is made for the image's size.
+void sizeForScreenshot(MainWindow& window, const QSize& size);
+
 /// Writes \p image to \p path (format from the extension, PNG if none is recognised). Throws
 /// splinewave::FileError naming the path if the directory does not exist or writing fails.
 void writeScreenshot(const QImage& image, const QString& path);
