@@ -247,45 +247,6 @@ private slots:
     wheel();
     QCOMPARE(wanted.count(), 1); // once per prepared surface
   }
-
-  void largeIsosurfaceIsClusteredWithinTheBudget() {
-    // The sphere f = 0 of a ball volume, clustered to 2,000 triangles: every vertex stays within
-    // a cell diagonal (plus the isosurface's own chord error) of the sphere.
-    const auto ball = ui::test::ballVolume(49, 20.0);
-    ui::MainWindow window;
-    window.setErrorDialogsEnabled(false);
-    window.setGrid(ball, "ball");
-    ui::Project p = window.project();
-    p.compression.target = "all";
-    p.implicit.isovalues = {0.0};
-    window.setProject(p);
-    window.waitForIdle();
-    const auto sphere = window.reconstructionMesh();
-    QVERIFY(sphere && sphere->n_faces() > 4000);
-    const ui::SampleFrame frame = window.viewport()->frameFor(*ball);
-    const ui::ClusteredSurface c = ui::clusteredSurface(*sphere, frame, 2000);
-    const std::size_t triangles = c.surface.indices.size() / 3;
-    qInfo("sphere of %zu triangles clustered to %zu (cell %.2f)", sphere->n_faces(), triangles, c.cellSize);
-    QVERIFY(triangles <= 2000 && triangles > 500);
-    QVERIFY(!c.surface.edges.empty());
-    const QVector3D centre = frame.toLocal(24, 24, 24);
-    for (const ui::SurfaceVertex& v : c.surface.vertices) {
-      const double r = (QVector3D(v.position[0], v.position[1], v.position[2]) - centre).length();
-      QVERIFY2(std::abs(r - 20.0) < c.cellSize * std::sqrt(3.0) + 0.5, qPrintable(QString::number(r)));
-    }
-    // In the window: a display surface exactly when the sphere exceeds the viewport's budget
-    // (the budget of the size the job was submitted at), with the true count in Statistics.
-    ui::Viewport* v = window.viewport();
-    QCOMPARE(v->triangleCount(), sphere->n_faces());
-    if (sphere->n_faces() > v->displayDetail().triangleBudget) {
-      QVERIFY(v->drawingDisplayMesh());
-      QVERIFY(v->drawnTriangleCount() <= v->displayDetail().triangleBudget);
-    } else {
-      QVERIFY(!v->drawingDisplayMesh());
-      QCOMPARE(v->drawnTriangleCount(), sphere->n_faces());
-    }
-    qInfo("in the window: %zu drawn, budget %zu", v->drawnTriangleCount(), v->displayDetail().triangleBudget);
-  }
 };
 
 QTEST_MAIN(DisplayLodTest)

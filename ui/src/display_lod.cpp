@@ -7,10 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
-#include <unordered_set>
-
-#include <QVector3D>
 
 namespace splinewave::ui {
 
@@ -61,91 +57,6 @@ DisplayMesh terrainDisplayMesh(const std::shared_ptr<const mesh::TriMesh>& trueM
   out.simplified = true;
   out.maxError = error.maxError;
   out.errorPixels = pixelsPerDataUnit > 0 ? error.maxError * pixelsPerDataUnit : 0;
-  return out;
-}
-
-ClusteredSurface clusteredSurface(const mesh::TriMesh& m, const SampleFrame& frame, std::size_t budget) {
-  ClusteredSurface out;
-  std::vector<QVector3D> positions(m.n_vertices());
-  QVector3D lo, hi;
-  for (const auto v : m.vertices()) {
-    const auto& p = m.point(v);
-    const QVector3D q = frame.toLocal(p[0], p[1], p[2]);
-    positions[std::size_t(v.idx())] = q;
-    if (v.idx() == 0) lo = hi = q;
-    lo = QVector3D(std::min(lo.x(), q.x()), std::min(lo.y(), q.y()), std::min(lo.z(), q.z()));
-    hi = QVector3D(std::max(hi.x(), q.x()), std::max(hi.y(), q.y()), std::max(hi.z(), q.z()));
-  }
-  std::vector<std::array<std::uint32_t, 3>> triangles;
-  triangles.reserve(m.n_faces());
-  double area = 0;
-  for (const auto f : m.faces()) {
-    std::array<std::uint32_t, 3> t{};
-    int k = 0;
-    for (const auto v : m.fv_range(f))
-      if (k < 3) t[std::size_t(k++)] = std::uint32_t(v.idx());
-    if (k != 3) continue;
-    triangles.push_back(t);
-    area += 0.5 * double(QVector3D::crossProduct(positions[t[1]] - positions[t[0]], positions[t[2]] - positions[t[0]]).length());
-  }
-  // About two triangles per occupied cell: cells of area / (budget / 2) to start.
-  double h = std::sqrt(std::max(area, 1e-12) / (double(std::max<std::size_t>(budget, 4)) / 2.0));
-  const std::size_t limit = std::max<std::size_t>(budget, 1);
-  for (int attempt = 0; attempt < 12; ++attempt, h *= 1.2) {
-    std::unordered_map<std::uint64_t, std::uint32_t> cellOf;
-    std::vector<QVector3D> sum;
-    std::vector<int> count;
-    std::vector<std::uint32_t> cluster(positions.size());
-    for (std::size_t i = 0; i < positions.size(); ++i) {
-      const QVector3D d = (positions[i] - lo) / float(h);
-      const std::uint64_t key = (std::uint64_t(std::max(0.0f, d.x())) & 0x1FFFFF) |
-                                (std::uint64_t(std::max(0.0f, d.y())) & 0x1FFFFF) << 21 |
-                                (std::uint64_t(std::max(0.0f, d.z())) & 0x1FFFFF) << 42;
-      const auto [it, added] = cellOf.try_emplace(key, std::uint32_t(sum.size()));
-      if (added) {
-        sum.emplace_back(0, 0, 0);
-        count.push_back(0);
-      }
-      sum[it->second] += positions[i];
-      ++count[it->second];
-      cluster[i] = it->second;
-    }
-    std::vector<std::array<std::uint32_t, 3>> kept;
-    std::unordered_set<std::uint64_t> seen;
-    for (const auto& t : triangles) {
-      std::array<std::uint32_t, 3> c{cluster[t[0]], cluster[t[1]], cluster[t[2]]};
-      if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2]) continue;
-      std::array<std::uint32_t, 3> sorted = c;
-      std::sort(sorted.begin(), sorted.end());
-      // 21 bits each are enough for the ≤ 2 M clusters a budget leaves; a collision only drops a triangle.
-      const std::uint64_t key = std::uint64_t(sorted[0] & 0x1FFFFF) | std::uint64_t(sorted[1] & 0x1FFFFF) << 21 |
-                                std::uint64_t(sorted[2] & 0x1FFFFF) << 42;
-      if (seen.insert(key).second) kept.push_back(c);
-    }
-    if (kept.size() > limit && attempt + 1 < 12) continue;
-    SurfaceMesh& s = out.surface;
-    const QVector3D bone(0.86f, 0.8f, 0.7f);
-    std::vector<QVector3D> normals(sum.size(), QVector3D(0, 0, 0));
-    std::vector<QVector3D> centres(sum.size());
-    for (std::size_t c = 0; c < sum.size(); ++c) centres[c] = sum[c] / float(count[c]);
-    for (const auto& t : kept) {
-      const QVector3D n = QVector3D::crossProduct(centres[t[1]] - centres[t[0]], centres[t[2]] - centres[t[0]]);
-      for (std::uint32_t i : t) normals[i] += n;
-      s.indices.insert(s.indices.end(), t.begin(), t.end());
-    }
-    s.vertices.resize(sum.size());
-    for (std::size_t c = 0; c < sum.size(); ++c) {
-      QVector3D n = normals[c].normalized();
-      if (n.isNull()) n = QVector3D(0, 0, 1);
-      s.vertices[c] = SurfaceVertex{{centres[c].x(), centres[c].y(), centres[c].z()}, {n.x(), n.y(), n.z()},
-                                    {bone.x(), bone.y(), bone.z()}};
-    }
-    s.boundsMin = lo;
-    s.boundsMax = hi;
-    s.edges = uniqueEdges(s.indices);
-    out.cellSize = h;
-    break;
-  }
   return out;
 }
 

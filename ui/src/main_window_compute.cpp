@@ -79,16 +79,6 @@ struct DrawTarget {
     p->frame = frame;
     p->low = range.first;
     p->high = range.second;
-    if (!frame.heightField && !implicit.interiorVolume && m->n_faces() > detail.triangleBudget) {
-      // A large isosurface: its vertex-clustered display surface (the shrunken tetrahedra of an
-      // interior volume are not merged).
-      ClusteredSurface c = clusteredSurface(*m, frame, detail.triangleBudget);
-      p->surface = std::move(c.surface);
-      p->simplified = true;
-      p->maxError = c.cellSize * std::sqrt(3.0);
-      p->pixelsPerDataUnit = detail.pixelsPerUnit;
-      return p;
-    }
     DisplayMesh shown;
     shown.mesh = m;
     if (frame.heightField) shown = terrainDisplayMesh(m, samples, constraints, frame.exaggeration, detail);

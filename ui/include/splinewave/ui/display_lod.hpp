@@ -13,7 +13,6 @@
 #include "splinewave/constraint/polyline.hpp"
 #include "splinewave/grid/grid.hpp"
 #include "splinewave/mesh/tri_mesh.hpp"
-#include "splinewave/ui/mesh_geometry.hpp"
 
 #include <cstddef>
 #include <memory>
@@ -52,15 +51,5 @@ struct DisplayMesh {
 DisplayMesh terrainDisplayMesh(const std::shared_ptr<const mesh::TriMesh>& trueMesh, const grid::Grid& samples,
                                const std::vector<constraint::Polyline>& constraints, double exaggeration,
                                const DisplayDetail& detail);
-
-/// A display surface of a large closed or open surface mesh that is no height field (an
-/// isosurface): vertex clustering on a uniform grid of cells in local coordinates, each cell's
-/// vertices merged at their mean, triangles that collapse dropped. The cell grows until at
-/// most \p budget triangles remain. Colours: one bone-white colour (buildDisplaySurface's).
-struct ClusteredSurface {
-  SurfaceMesh surface;
-  double cellSize = 0; ///< local units; a vertex moved by at most the cell's diagonal
-};
-ClusteredSurface clusteredSurface(const mesh::TriMesh& mesh, const SampleFrame& frame, std::size_t budget);
 
 } // namespace splinewave::ui

@@ -65,7 +65,7 @@ struct PreparedSurface {
   SurfaceMesh surface;
   /// surface is a display mesh with fewer triangles than source (display_lod.hpp), built for
   /// pixelsPerDataUnit device pixels per data unit of height; its vertical error against the
-  /// samples is maxError (data units; for meshes that are no height field, local units).
+  /// samples is maxError (data units).
   bool simplified = false;
   double pixelsPerDataUnit = 0;
   double maxError = 0;
