@@ -12,6 +12,7 @@
 #include "splinewave/ui/grid_geometry.hpp"
 #include "splinewave/ui/latest_job.hpp"
 #include "splinewave/ui/panels.hpp"
+#include "splinewave/ui/parametric_stream.hpp"
 #include "splinewave/ui/screenshot.hpp"
 #include "splinewave/ui/stream_player.hpp"
 #include "splinewave/ui/terrain_reconstruction.hpp"
@@ -62,10 +63,6 @@ constexpr int kMaxRecent = 8;
 
 bool isProjectFile(const QString& path) { return path.endsWith(".swproj", Qt::CaseInsensitive); }
 bool isStreamFile(const QString& path) { return path.endsWith(".swv", Qt::CaseInsensitive); }
-
-bool isParametricSurface(const grid::Grid& g) {
-  return g.dims.size() == 3 && g.dims[2] == 3 && g.components == std::vector<std::string>{"x", "y", "z"};
-}
 
 /// Reads a grid, or a .swv stream (then \p stream holds its bytes and the grid is its full
 /// decode). Throws FileError naming \p path.
@@ -354,7 +351,8 @@ void MainWindow::setGrid(std::shared_ptr<const grid::Grid> grid, const QString& 
 void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QString& path,
                             std::shared_ptr<const std::vector<std::uint8_t>> stream) {
   // A parametric surface (dims {nu, nv, 3}, components x, y, z; paper §4.3, Fig. 17) is shown as
-  // the core's adaptive surface mesh with its wireframe; it is not compressed here.
+  // the core's adaptive surface mesh with its wireframe, then compressed as three coordinate
+  // streams (parametric_stream.hpp) and played channel by channel.
   std::shared_ptr<const mesh::TriMesh> surface;
   if (isParametricSurface(*grid)) {
     parametric::SurfaceInsertionSettings settings;
@@ -374,6 +372,8 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
   m_datasetIsStream = stream != nullptr;
   m_reconstruction.reset();
   m_reconstructionMesh.reset();
+  m_reconstructionCurve.reset();
+  m_parametricStreams.reset();
   m_interiorVolume.reset();
   m_methodTriangles.reset();
   m_statisticsPanel->setMethodTriangles(std::nullopt);
@@ -395,7 +395,7 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
   updateTitle();
   updateStatus();
   emit fileOpened(path);
-  if (!stream && !m_parametric) scheduleCompression();
+  if (!stream) scheduleCompression();
 }
 
 // ---- projects -----------------------------------------------------------------------------
@@ -573,6 +573,9 @@ void MainWindow::rebuildRecentMenus() {
 
 void MainWindow::exportStream(const QString& path) const {
   if (!m_stream) throw FileError(path.toStdString(), "nothing compressed yet");
+  if (m_parametricStreams)
+    throw FileError(path.toStdString(), "a parametric surface is compressed as three coordinate streams (x, y, z); "
+                                        "exporting them as one .swv is not supported");
   QSaveFile out(path);
   if (!out.open(QIODevice::WriteOnly) ||
       out.write(reinterpret_cast<const char*>(m_stream->data()), qint64(m_stream->size())) !=
@@ -656,12 +659,20 @@ void MainWindow::updateStatus() {
   case Viewport::DisplayMode::Mesh:
     parts << tr("vertical exaggeration ×%1").arg(number(m_viewport->verticalExaggeration()));
     parts << tr("%1 triangles").arg(m_viewport->triangleCount());
+    if (m_viewport->drawingDisplayMesh())
+      parts << tr("drawn as %1 (display mesh, error %2 px)")
+                   .arg(m_viewport->drawnTriangleCount())
+                   .arg(m_viewport->displayErrorPixels(), 0, 'f', 1);
     break;
   case Viewport::DisplayMode::Slice:
     parts << tr("slice %1 = %2 of %3")
                  .arg(QChar("xyz"[m_viewport->sliceAxis()]))
                  .arg(m_viewport->sliceIndex())
                  .arg(grid->dims[std::size_t(m_viewport->sliceAxis())]);
+    break;
+  case Viewport::DisplayMode::Curve:
+    parts << tr("curve of %1 samples").arg(grid->dims[0]);
+    if (m_viewport->curveSegmentCount() > 0) parts << tr("%1 adaptive segments").arg(m_viewport->curveSegmentCount());
     break;
   case Viewport::DisplayMode::Empty:
     break;

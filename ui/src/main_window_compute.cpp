@@ -5,11 +5,16 @@
 #include "splinewave/stream/stream_decoder.hpp"
 #include "splinewave/implicit/regions.hpp"
 #include "splinewave/ui/color_map.hpp"
+#include "splinewave/ui/curve_view.hpp"
+#include "splinewave/ui/display_lod.hpp"
 #include "splinewave/ui/implicit_reconstruction.hpp"
+#include "splinewave/ui/interior_volume_view.hpp"
 #include "splinewave/ui/latest_job.hpp"
 #include "splinewave/ui/mesh_geometry.hpp"
 #include "splinewave/ui/main_window.hpp"
 #include "splinewave/ui/panels.hpp"
+#include "splinewave/ui/parametric_stream.hpp"
+#include "splinewave/parametric/surface_insertion.hpp"
 #include "splinewave/ui/stream_player.hpp"
 #include "splinewave/ui/terrain_reconstruction.hpp"
 #include "splinewave/ui/viewport.hpp"
@@ -46,51 +51,6 @@ private:
   std::vector<EllipseRegion> m_afterR;
 };
 
-/// Where the viewport will draw: frame and value range at the time a job is submitted.
-struct DrawTarget {
-  SampleFrame frame;
-  std::pair<double, double> range;
-  /// The viewport geometry of \p m (null for null). With \p regions (interior / exterior of the
-  /// first isovalue, paper Fig. 16a), the chosen sides are tinted: interior (f > τ) warm,
-  /// exterior cool, the other side in the terrain's tints.
-  std::shared_ptr<const PreparedSurface> prepare(const std::shared_ptr<const mesh::TriMesh>& m,
-                                                 const implicit::Regions* regions = nullptr,
-                                                 bool interior = false, bool exterior = false) const {
-    if (!m) return nullptr;
-    auto p = std::make_shared<PreparedSurface>();
-    p->source = m.get();
-    p->frame = frame;
-    p->low = range.first;
-    p->high = range.second;
-    if (!regions || !frame.heightField || !(interior || exterior)) {
-      p->surface = buildDisplaySurface(*m, frame, range.first, range.second);
-      return p;
-    }
-    const ColorMap warm({{0.0, QVector3D(0.75f, 0.25f, 0.15f)}, {1.0, QVector3D(1.0f, 0.8f, 0.55f)}});
-    const ColorMap cool({{0.0, QVector3D(0.1f, 0.25f, 0.6f)}, {1.0, QVector3D(0.6f, 0.8f, 1.0f)}});
-    const SurfaceMesh in = buildTriMeshSurface(regions->interior, frame, range.first, range.second,
-                                               interior ? warm : ColorMap::terrain());
-    const SurfaceMesh out = buildTriMeshSurface(regions->exterior, frame, range.first, range.second,
-                                                exterior ? cool : ColorMap::terrain());
-    p->surface = in;
-    const auto offset = std::uint32_t(in.vertices.size());
-    p->surface.vertices.insert(p->surface.vertices.end(), out.vertices.begin(), out.vertices.end());
-    for (std::uint32_t i : out.indices) p->surface.indices.push_back(i + offset);
-    if (!p->surface.vertices.empty()) {
-      QVector3D lo(p->surface.vertices[0].position[0], p->surface.vertices[0].position[1], p->surface.vertices[0].position[2]);
-      QVector3D hi = lo;
-      for (const SurfaceVertex& v : p->surface.vertices) {
-        const QVector3D q(v.position[0], v.position[1], v.position[2]);
-        lo = QVector3D(std::min(lo.x(), q.x()), std::min(lo.y(), q.y()), std::min(lo.z(), q.z()));
-        hi = QVector3D(std::max(hi.x(), q.x()), std::max(hi.y(), q.y()), std::max(hi.z(), q.z()));
-      }
-      p->surface.boundsMin = lo;
-      p->surface.boundsMax = hi;
-    }
-    return p;
-  }
-};
-
 /// Interior / exterior of \p mesh at the first isovalue if the Implicit panel asks for colouring.
 std::optional<implicit::Regions> regionsFor(const ImplicitOptions& o, const mesh::TriMesh* mesh,
                                             const wavelet::BSplineField& field, bool heightField) {
@@ -98,7 +58,61 @@ std::optional<implicit::Regions> regionsFor(const ImplicitOptions& o, const mesh
   return implicit::splitRegions(*mesh, &field, o.isovalues.front(), implicitMethod(o.method));
 }
 
-namespace {
+/// Where the viewport will draw: frame, value range and detail at the time a job is submitted.
+struct DrawTarget {
+  SampleFrame frame;
+  std::pair<double, double> range;
+  DisplayDetail detail;
+
+  /// The viewport geometry of \p m (null for null), made on the worker thread. A terrain mesh
+  /// (made on the 2-D \p samples with \p constraints) larger than the viewport's triangle budget
+  /// is drawn as its display mesh (display_lod.hpp). With the Implicit panel's interior /
+  /// exterior colouring (first isovalue, paper Fig. 16a), the chosen sides of what is drawn are
+  /// tinted: interior (f > τ) warm, exterior cool, the other side in the terrain's tints.
+  std::shared_ptr<const PreparedSurface> prepare(const std::shared_ptr<const mesh::TriMesh>& m, const grid::Grid& samples,
+                                                 const std::vector<constraint::Polyline>& constraints,
+                                                 const ImplicitOptions& implicit,
+                                                 const wavelet::BSplineField& field) const {
+    if (!m) return nullptr;
+    auto p = std::make_shared<PreparedSurface>();
+    p->source = m.get();
+    p->frame = frame;
+    p->low = range.first;
+    p->high = range.second;
+    DisplayMesh shown;
+    shown.mesh = m;
+    if (frame.heightField) shown = terrainDisplayMesh(m, samples, constraints, frame.exaggeration, detail);
+    p->simplified = shown.simplified;
+    p->maxError = shown.maxError;
+    p->pixelsPerDataUnit = detail.pixelsPerUnit * frame.exaggeration;
+    const auto regions = regionsFor(implicit, shown.mesh.get(), field, frame.heightField);
+    if (!regions) {
+      p->surface = buildDisplaySurface(*shown.mesh, frame, range.first, range.second);
+      return p;
+    }
+    const ColorMap warm({{0.0, QVector3D(0.75f, 0.25f, 0.15f)}, {1.0, QVector3D(1.0f, 0.8f, 0.55f)}});
+    const ColorMap cool({{0.0, QVector3D(0.1f, 0.25f, 0.6f)}, {1.0, QVector3D(0.6f, 0.8f, 1.0f)}});
+    const SurfaceMesh in = buildTriMeshSurface(regions->interior, frame, range.first, range.second,
+                                               implicit.showInterior ? warm : ColorMap::terrain());
+    const SurfaceMesh out = buildTriMeshSurface(regions->exterior, frame, range.first, range.second,
+                                                implicit.showExterior ? cool : ColorMap::terrain());
+    p->surface = in;
+    const auto offset = std::uint32_t(in.vertices.size());
+    p->surface.vertices.insert(p->surface.vertices.end(), out.vertices.begin(), out.vertices.end());
+    for (std::uint32_t i : out.indices) p->surface.indices.push_back(i + offset);
+    for (std::uint32_t i : out.edges) p->surface.edges.push_back(i + offset);
+    if (!in.empty() && !out.empty()) {
+      p->surface.boundsMin = QVector3D(std::min(in.boundsMin.x(), out.boundsMin.x()), std::min(in.boundsMin.y(), out.boundsMin.y()),
+                                       std::min(in.boundsMin.z(), out.boundsMin.z()));
+      p->surface.boundsMax = QVector3D(std::max(in.boundsMax.x(), out.boundsMax.x()), std::max(in.boundsMax.y(), out.boundsMax.y()),
+                                       std::max(in.boundsMax.z(), out.boundsMax.z()));
+    } else if (in.empty()) {
+      p->surface.boundsMin = out.boundsMin;
+      p->surface.boundsMax = out.boundsMax;
+    }
+    return p;
+  }
+};
 
 /// One reconstructed channel count: its grid and error against the dataset.
 struct ChannelResult {
@@ -107,18 +121,30 @@ struct ChannelResult {
   std::shared_ptr<const grid::Grid> grid;
   std::shared_ptr<const mesh::TriMesh> mesh; ///< adaptive terrain mesh or isosurface, null if none
   std::shared_ptr<const PreparedSurface> prepared; ///< mesh's viewport geometry, built here
+  std::shared_ptr<const mesh::CurveInsertion> curve; ///< curves: the adaptive segments of grid
   std::vector<mesh::Polyline3> isolines;
   std::shared_ptr<const mesh::TetMesh> interiorVolume; ///< 3-D with ImplicitOptions::interiorVolume
   std::optional<std::array<std::size_t, 3>> methodTriangles; ///< 3-D with ImplicitOptions::compareMethods
   double psnr = 0;
+  bool implicitShown = false; ///< isolines, interior volume and method counts are this channel's
 };
+
+namespace {
+
+/// The core's adaptive mesh of parametric surface \p g (paper §4.3) with ε0 \p epsilon0.
+std::shared_ptr<const mesh::TriMesh> parametricMesh(const grid::Grid& g, double epsilon0) {
+  parametric::SurfaceInsertionSettings settings;
+  settings.epsilon0 = epsilon0;
+  return std::make_shared<const mesh::TriMesh>(parametric::insertSurfacePoints(g, settings).mesh);
+}
 
 /// Reconstructs channel counts from + 1 … to from the first \p received bytes of \p stream with a
 /// fresh decoder (the one the player feeds lives on the GUI thread).
 std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& stream, quint64 received,
                                                int from, int to, const grid::Grid& original,
                                                TerrainReconstructor* terrain, const ImplicitOptions& implicit,
-                                               const DrawTarget& target) {
+                                               const DrawTarget& target, double curveEpsilon0,
+                                               const ParametricStreams* parametric = nullptr) {
   stream::StreamDecoder decoder;
   if (!decoder.feed(std::span(stream).first(std::size_t(received))))
     throw Error("stream: " + decoder.status().message + " at byte " + std::to_string(decoder.status().byteOffset));
@@ -127,11 +153,23 @@ std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& 
   for (int c = std::max(1, from + 1); c <= to; ++c) {
     ChannelResult r;
     r.channels = c;
+    if (parametric) { // the player paces the x stream; channel c of all three coordinates
+      DecodedSurface d = decodeSurface(*parametric, c);
+      r.bytes = d.bytes;
+      auto g = std::make_shared<const grid::Grid>(std::move(d.surface));
+      r.psnr = compress::compareGrids(original, *g).psnrDb;
+      r.mesh = parametricMesh(*g, curveEpsilon0);
+      r.grid = std::move(g);
+      r.implicitShown = true;
+      out.push_back(std::move(r));
+      continue;
+    }
     const stream::Section& s = decoder.header().channels[std::size_t(c - 1)];
     r.bytes = s.offset + s.length;
     auto g = std::make_shared<grid::Grid>(decoder.grid(std::size_t(c)));
     r.psnr = compress::compareGrids(original, *g).psnrDb;
     r.grid = std::move(g);
+    if (isCurve(*r.grid)) r.curve = std::make_shared<const mesh::CurveInsertion>(adaptiveCurve(*r.grid, curveEpsilon0));
     if (terrain) r.mesh = terrain->meshAt(decoder, c);
     if (c == to) { // isolines / isosurface of the channel count shown
       ImplicitResult im = reconstructImplicit(implicit, *r.grid, decoder.field(std::size_t(c)), r.mesh.get(),
@@ -139,9 +177,10 @@ std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& 
       r.isolines = std::move(im.isolines);
       r.interiorVolume = std::move(im.interiorVolume);
       r.methodTriangles = im.methodTriangles;
+      r.implicitShown = true;
       if (im.isosurface) r.mesh = im.isosurface;
-      const auto regions = regionsFor(implicit, r.mesh.get(), decoder.field(std::size_t(c)), target.frame.heightField);
-      r.prepared = target.prepare(r.mesh, regions ? &*regions : nullptr, implicit.showInterior, implicit.showExterior);
+      r.prepared = target.prepare(r.mesh, *r.grid, terrain ? terrain->meshing().constraints : std::vector<constraint::Polyline>{},
+                                  implicit, decoder.field(std::size_t(c)));
     }
     out.push_back(std::move(r));
   }
@@ -152,6 +191,10 @@ std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& 
 
 void MainWindow::connectViewport() {
   Viewport* v = m_viewport;
+  // Zoomed in on a display mesh coarser than the budget: prepare a finer one in the background.
+  connect(v, &Viewport::displayDetailWanted, this, [this] {
+    if (m_stream && !m_player->playing() && m_shownChannels > 0) showChannels(m_shownChannels);
+  });
   connect(v, &Viewport::probed, this, [this](bool valid, double x, double y, double value) {
     if (!valid) {
       m_probe->setText({});
@@ -234,8 +277,27 @@ void MainWindow::panelEdited(bool recompress) {
            m_compressionPanel, m_reconstructionPanel, m_implicitPanel, m_slicePanel, m_streamPanel})
     panel->store(p);
   recompress = recompress && p.compression != m_project.compression;
-  const bool remesh = p.reconstruction != m_project.reconstruction || p.implicit != m_project.implicit;
+  bool remesh = p.reconstruction != m_project.reconstruction || p.implicit != m_project.implicit;
+  // Only the interior volume's clip plane moved: filter the cached tetrahedra here (they change
+  // only with τ, the method or the data), no background job.
+  ImplicitOptions unclipped = p.implicit;
+  unclipped.clipAxis = m_project.implicit.clipAxis;
+  unclipped.clipPosition = m_project.implicit.clipPosition;
+  const bool clipOnly = remesh && p.reconstruction == m_project.reconstruction && unclipped == m_project.implicit;
   m_project = p;
+  if (clipOnly && !recompress && m_interiorVolume && m_reconstruction) {
+    remesh = false;
+    QElapsedTimer clock;
+    clock.start();
+    const std::vector<std::size_t> dims(m_reconstruction->dims.begin(), m_reconstruction->dims.begin() + 3);
+    m_reconstructionMesh = std::make_shared<const mesh::TriMesh>(
+        shrunkenTetrahedra(*m_interiorVolume, dims, VolumeClip{p.implicit.clipAxis, p.implicit.clipPosition}));
+    m_reconstructionSurface.reset(); // the viewport builds the (small, unlit-colour) surface
+    m_lastClipMs = double(clock.nsecsElapsed()) / 1e6;
+    applyView();
+    m_statisticsPanel->setReconstruction(m_shownChannels, m_statisticsPsnr, m_viewport->triangleCount());
+    updateStatus();
+  }
   if (remesh && !recompress) reconstructAgain();
   m_player->setBandwidth(m_project.stream.bandwidthKBps);
   markModified();
@@ -245,10 +307,19 @@ void MainWindow::panelEdited(bool recompress) {
 
 void MainWindow::applyView() {
   const ViewOptions& v = m_project.view;
-  if (m_parametric) return; // the surface mesh stays
+  if (m_parametric) { // the surface mesh of the reconstruction, once there is one, with its edges
+    m_viewport->setSliceWithMesh(false);
+    if (!m_reconstruction || !m_reconstructionMesh || !v.showReconstruction) return;
+    if (m_reconstruction != m_viewport->grid())
+      m_viewport->setGrid(m_reconstruction, false, m_reconstructionMesh);
+    else if (m_reconstructionMesh != m_viewport->mesh())
+      m_viewport->setMesh(m_reconstructionMesh);
+    return;
+  }
   m_viewport->setOverlayVisibility(v.showConstraints, v.showRegions, v.showIsolines);
   m_viewport->setColorBarVisible(v.colorBar);
   m_viewport->setSlice(v.sliceAxis, v.sliceIndex);
+  m_viewport->setSliceWithMesh(v.sliceWithSurface);
   m_viewport->setWireframe(m_viewport->wireframe() || v.wireframe);
   const bool reconstruction = v.showReconstruction && m_reconstruction;
   const auto& shown = reconstruction ? m_reconstruction : m_dataset;
@@ -259,20 +330,25 @@ void MainWindow::applyView() {
     m_viewport->setGrid(shown, false, mesh, prepared);
   else if (shown && mesh != m_viewport->mesh())
     m_viewport->setMesh(mesh, prepared);
+  if (shown && isCurve(*shown)) m_viewport->setCurve(reconstruction ? m_reconstructionCurve : nullptr, m_dataset);
 }
 
 DrawTarget MainWindow::drawTarget() const {
-  return DrawTarget{m_viewport->frameFor(*m_dataset), m_viewport->valueRange()};
+  return DrawTarget{m_viewport->frameFor(*m_dataset), m_viewport->valueRange(), m_viewport->displayDetail()};
 }
 
 void MainWindow::scheduleCompression() {
-  if (!m_dataset || !m_autoCompress || m_parametric) return;
+  if (!m_dataset || !m_autoCompress) return;
   m_compressDelay->start();
 }
 
 void MainWindow::requestCompression() {
   m_compressDelay->stop();
-  if (!m_dataset || m_parametric) return;
+  if (!m_dataset) return;
+  if (m_parametric) {
+    requestParametricCompression();
+    return;
+  }
   const std::shared_ptr<const grid::Grid> grid = m_dataset;
   const compress::CompressSettings settings = compressSettings(m_project);
   const Project project = m_project;
@@ -293,54 +369,113 @@ void MainWindow::requestCompression() {
         std::shared_ptr<const mesh::TriMesh> mesh = terrain->meshAt(decoder, all);
         ImplicitResult implicit = reconstructImplicit(project.implicit, *decoded, decoder.field(std::size_t(all)),
                                                       mesh.get(), decoder.plan().layout.levels);
-        const std::shared_ptr<const mesh::TetMesh> volume = implicit.interiorVolume;
-        const auto methodTriangles = implicit.methodTriangles;
         if (implicit.isosurface) mesh = implicit.isosurface;
-        auto isolines = std::make_shared<std::vector<mesh::Polyline3>>(std::move(implicit.isolines));
-        const auto regions = regionsFor(project.implicit, mesh.get(), decoder.field(std::size_t(all)), target.frame.heightField);
-        auto prepared = target.prepare(mesh, regions ? &*regions : nullptr, project.implicit.showInterior,
-                                       project.implicit.showExterior);
-        return [this, bytes, report, decoded, mesh, ms, project, grid, isolines, prepared, volume, methodTriangles] {
-          m_player->pause();
-          m_reconstructJob->cancel();
-          m_stream = bytes;
+        auto result = std::make_shared<ChannelResult>();
+        result->channels = all;
+        result->bytes = bytes->size();
+        result->grid = decoded;
+        if (isCurve(*decoded))
+          result->curve = std::make_shared<const mesh::CurveInsertion>(adaptiveCurve(*decoded, project.reconstruction.epsilon0));
+        result->mesh = mesh;
+        result->isolines = std::move(implicit.isolines);
+        result->interiorVolume = implicit.interiorVolume;
+        result->methodTriangles = implicit.methodTriangles;
+        result->psnr = report.psnrDb;
+        result->implicitShown = true;
+        result->prepared = target.prepare(mesh, *decoded, terrain->meshing().constraints, project.implicit,
+                                          decoder.field(std::size_t(all)));
+        return [this, bytes, report, ms, project, grid, result] {
           m_terrain = std::make_shared<TerrainReconstructor>(terrainMeshing(project, *grid));
-          m_reconstructionMesh = mesh;
-          m_reconstructionSurface = prepared;
-          m_isolines = *isolines;
-          m_interiorVolume = volume;
-          m_methodTriangles = methodTriangles;
-          m_statisticsPanel->setMethodTriangles(methodTriangles);
-          m_report = report;
-          ++m_compressionCount;
-          m_player->setStream(bytes);
-          m_player->setBandwidth(m_project.stream.bandwidthKBps);
-          m_statisticsPanel->setReport(report, ms);
-          m_statisticsPanel->clearPlot();
-          m_plottedChannels = 0;
-          m_reconstruction = decoded;
-          m_shownChannels = int(report.channels.size());
-          applyView();
-          m_statisticsPanel->setReconstruction(m_shownChannels, report.psnrDb, m_viewport->triangleCount());
-          updateStatus();
-          statusBar()->showMessage(tr("Compressed: %1 bytes, PSNR %2 dB (%3 ms)")
-                                       .arg(report.compressedBytes)
-                                       .arg(report.psnrDb, 0, 'f', 2)
-                                       .arg(ms, 0, 'f', 0),
-                                   8000);
-          emit compressionFinished();
-          emit reconstructionShown(m_shownChannels);
-          // The project's "channels" setting (e.g. a project saved showing the first K).
-          const int wanted = m_project.stream.channels;
-          if (wanted > 0 && wanted < m_shownChannels) showChannels(wanted);
+          applyCompression(bytes, report, ms, *result, tr("Compressed"));
         };
       },
-      [this](const QString& message) {
-        // A background failure is shown in the status bar and signalled, never as a modal
-        // dialog popping up while the user edits.
-        statusBar()->showMessage(tr("Compression failed: %1").arg(message), 15000);
-        emit errorReported(tr("Compression failed: %1").arg(message));
-      });
+      [this](const QString& message) { compressionFailed(message); });
+}
+
+void MainWindow::compressionFailed(const QString& message) {
+  // A background failure is shown in the status bar and signalled, never as a modal dialog
+  // popping up while the user edits.
+  statusBar()->showMessage(tr("Compression failed: %1").arg(message), 15000);
+  emit errorReported(tr("Compression failed: %1").arg(message));
+}
+
+void MainWindow::applyCompression(std::shared_ptr<const std::vector<std::uint8_t>> stream,
+                                  const compress::CompressReport& report, double ms, const ChannelResult& result,
+                                  const QString& what) {
+  m_player->pause();
+  m_reconstructJob->cancel();
+  m_stream = std::move(stream);
+  m_report = report;
+  ++m_compressionCount;
+  m_player->setStream(m_stream);
+  m_player->setBandwidth(m_project.stream.bandwidthKBps);
+  m_statisticsPanel->setReport(report, ms);
+  m_statisticsPanel->clearPlot();
+  m_plottedChannels = 0;
+  applyChannelResult(result);
+  updateStatus();
+  statusBar()->showMessage(tr("%1: %2 bytes, PSNR %3 dB (%4 ms)")
+                               .arg(what)
+                               .arg(report.compressedBytes)
+                               .arg(report.psnrDb, 0, 'f', 2)
+                               .arg(ms, 0, 'f', 0),
+                           8000);
+  emit compressionFinished();
+  emit reconstructionShown(m_shownChannels);
+  // The project's "channels" setting (e.g. a project saved showing the first K).
+  const int wanted = m_project.stream.channels;
+  if (wanted > 0 && wanted < m_shownChannels) showChannels(wanted);
+}
+
+void MainWindow::requestParametricCompression() {
+  const std::shared_ptr<const grid::Grid> grid = m_dataset;
+  const compress::CompressSettings settings = compressSettings(m_project);
+  const double epsilon0 = m_project.reconstruction.epsilon0;
+  statusBar()->showMessage(tr("Compressing the coordinate grids…"));
+  m_compressJob->submit(
+      [this, grid, settings, epsilon0]() -> LatestJob::Apply {
+        QElapsedTimer clock;
+        clock.start();
+        auto streams = std::make_shared<const ParametricStreams>(compressSurface(*grid, settings));
+        const double ms = double(clock.nsecsElapsed()) / 1e6;
+        DecodedSurface d = decodeSurface(*streams, streams->channels);
+        auto result = std::make_shared<ChannelResult>();
+        result->channels = d.channels;
+        result->bytes = d.bytes;
+        result->grid = std::make_shared<const grid::Grid>(std::move(d.surface));
+        result->mesh = parametricMesh(*result->grid, epsilon0);
+        result->implicitShown = true;
+        // One report for the three streams: sizes and channel bytes summed, errors over all.
+        compress::CompressReport report = streams->reports[0];
+        report.dims = grid->dims;
+        report.originalBytes = report.compressedBytes = 0;
+        report.keptCoefficients = report.totalCoefficients = 0;
+        report.channels.resize(std::size_t(streams->channels));
+        for (auto& channel : report.channels) channel = {};
+        for (const compress::CompressReport& r : streams->reports) {
+          report.originalBytes += r.originalBytes;
+          report.compressedBytes += r.compressedBytes;
+          report.keptCoefficients += r.keptCoefficients;
+          report.totalCoefficients += r.totalCoefficients;
+          for (std::size_t c = 0; c < report.channels.size(); ++c) {
+            report.channels[c].bytes += r.channels[c].bytes;
+            report.channels[c].coefficients += r.channels[c].coefficients;
+            report.channels[c].nonzero += r.channels[c].nonzero;
+          }
+        }
+        const compress::ErrorStats error = compress::compareGrids(*grid, *result->grid);
+        report.psnrDb = result->psnr = error.psnrDb;
+        report.rmse = error.rmse;
+        report.maxAbsError = error.maxAbsError;
+        report.ratio = report.compressedBytes ? double(report.originalBytes) / double(report.compressedBytes) : 0;
+        report.bitsPerValue = 8.0 * double(report.compressedBytes) / double(std::max<std::size_t>(1, grid->values.size()));
+        return [this, streams, report, ms, result] {
+          m_parametricStreams = streams;
+          m_terrain.reset();
+          applyCompression(streams->coordinates[0], report, ms, *result, tr("Compressed the x, y, z grids"));
+        };
+      },
+      [this](const QString& message) { compressionFailed(message); });
 }
 
 void MainWindow::cancelCompression() {
@@ -391,8 +526,20 @@ void MainWindow::connectPlayer() {
     m_streamPanel->setProgress(m_player->bytesReceived(), m_player->totalBytes(), int(m_player->channelsDecoded()),
                                int(m_player->channelCount()), m_player->playing());
   };
-  connect(m_player, &StreamPlayer::progressed, this, progress);
-  connect(m_player, &StreamPlayer::playingChanged, this, progress);
+  // Bytes arrive every tick (40 ms; 5 ms in the tests): the panel shows them at most every
+  // 50 ms, since each repaint of the window costs a composition of the whole window (the GL
+  // viewport's texture and the widgets) that is not free on a software renderer.
+  auto* progressDelay = new QTimer(this);
+  progressDelay->setSingleShot(true);
+  progressDelay->setInterval(50);
+  connect(progressDelay, &QTimer::timeout, this, progress);
+  connect(m_player, &StreamPlayer::progressed, this, [progressDelay] {
+    if (!progressDelay->isActive()) progressDelay->start();
+  });
+  connect(m_player, &StreamPlayer::playingChanged, this, [progressDelay, progress] {
+    progressDelay->stop();
+    progress();
+  });
   connect(m_player, &StreamPlayer::channelDecoded, this, &MainWindow::channelArrived);
   connect(m_player, &StreamPlayer::failed, this, [this](const QString& message) {
     statusBar()->showMessage(tr("Stream: %1").arg(message), 15000);
@@ -409,26 +556,17 @@ void MainWindow::channelArrived(int channels, quint64 bytes) {
   const auto terrain = m_terrain;
   const ImplicitOptions implicit = m_project.implicit;
   m_reconstructJob->submit(
-      [this, stream, original, bytes, from, channels, terrain, implicit, target = drawTarget()]() -> LatestJob::Apply {
+      [this, stream, original, bytes, from, channels, terrain, implicit, target = drawTarget(),
+       epsilon0 = m_project.reconstruction.epsilon0, parametric = m_parametricStreams]() -> LatestJob::Apply {
         auto results = std::make_shared<std::vector<ChannelResult>>(
-            reconstructChannels(*stream, bytes, from, channels, *original, terrain.get(), implicit, target));
+            reconstructChannels(*stream, bytes, from, channels, *original, terrain.get(), implicit, target, epsilon0,
+                                parametric.get()));
         return [this, results, stream] {
           if (stream != m_stream || results->empty()) return; // recompressed meanwhile
           for (const ChannelResult& r : *results) {
             if (r.channels <= m_plottedChannels) continue;
-            m_reconstruction = r.grid;
-            m_reconstructionMesh = r.mesh;
-            m_reconstructionSurface = r.prepared;
-            if (r.channels == results->back().channels) {
-              m_isolines = r.isolines;
-              m_interiorVolume = r.interiorVolume;
-              m_methodTriangles = r.methodTriangles;
-              m_statisticsPanel->setMethodTriangles(r.methodTriangles);
-            }
-            m_shownChannels = r.channels;
-            applyView();
+            applyChannelResult(r);
             m_statisticsPanel->addPoint(r.bytes, r.psnr, m_viewport->triangleCount());
-            m_statisticsPanel->setReconstruction(r.channels, r.psnr, m_viewport->triangleCount());
             m_plottedChannels = r.channels;
           }
           updateStatus();
@@ -439,6 +577,23 @@ void MainWindow::channelArrived(int channels, quint64 bytes) {
         statusBar()->showMessage(tr("Reconstruction failed: %1").arg(message), 15000);
         emit errorReported(tr("Reconstruction failed: %1").arg(message));
       });
+}
+
+void MainWindow::applyChannelResult(const ChannelResult& r) {
+  m_reconstruction = r.grid;
+  m_reconstructionMesh = r.mesh;
+  m_reconstructionSurface = r.prepared;
+  m_reconstructionCurve = r.curve;
+  if (r.implicitShown) {
+    m_isolines = r.isolines;
+    m_interiorVolume = r.interiorVolume;
+    m_methodTriangles = r.methodTriangles;
+    m_statisticsPanel->setMethodTriangles(r.methodTriangles);
+  }
+  m_shownChannels = r.channels;
+  m_statisticsPsnr = r.psnr;
+  applyView();
+  m_statisticsPanel->setReconstruction(r.channels, r.psnr, m_viewport->triangleCount());
 }
 
 void MainWindow::reconstructAgain() {
@@ -453,7 +608,8 @@ void MainWindow::showChannels(int channels) {
   const TerrainMeshing meshing = terrainMeshing(m_project, *m_dataset);
   const ImplicitOptions implicit = m_project.implicit;
   m_reconstructJob->submit(
-      [this, stream, original, channels, meshing, implicit, target = drawTarget()]() -> LatestJob::Apply {
+      [this, stream, original, channels, meshing, implicit, target = drawTarget(),
+       epsilon0 = m_project.reconstruction.epsilon0, parametric = m_parametricStreams]() -> LatestJob::Apply {
         // The channel count is in the header: feed only until it is parsed instead of decoding
         // the whole stream once more before reconstructChannels decodes it.
         stream::StreamDecoder probe;
@@ -464,20 +620,11 @@ void MainWindow::showChannels(int channels) {
         const int c = channels < 0 ? all : std::clamp(channels, 1, all);
         TerrainReconstructor terrain(meshing);
         auto results = std::make_shared<std::vector<ChannelResult>>(
-            reconstructChannels(*stream, stream->size(), c - 1, c, *original, &terrain, implicit, target));
+            reconstructChannels(*stream, stream->size(), c - 1, c, *original, &terrain, implicit, target, epsilon0,
+                                parametric.get()));
         return [this, results, stream] {
           if (stream != m_stream || results->empty()) return;
-          const ChannelResult& r = results->back();
-          m_reconstruction = r.grid;
-          m_reconstructionMesh = r.mesh;
-          m_reconstructionSurface = r.prepared;
-          m_isolines = r.isolines;
-          m_interiorVolume = r.interiorVolume;
-          m_methodTriangles = r.methodTriangles;
-          m_statisticsPanel->setMethodTriangles(r.methodTriangles);
-          m_shownChannels = r.channels;
-          applyView();
-          m_statisticsPanel->setReconstruction(r.channels, r.psnr, m_viewport->triangleCount());
+          applyChannelResult(results->back());
           updateStatus();
           emit reconstructionShown(m_shownChannels);
         };

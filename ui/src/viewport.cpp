@@ -5,12 +5,15 @@
 
 #include "splinewave/error.hpp"
 #include "splinewave/ui/color_map.hpp"
+#include "splinewave/ui/parametric_stream.hpp"
 
 #include <QAction>
+#include <QElapsedTimer>
 #include <QKeyEvent>
 #include <QLinearGradient>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QPainter>
 #include <QWheelEvent>
 
@@ -106,17 +109,21 @@ void Viewport::setGrid(std::shared_ptr<const grid::Grid> grid, bool resetCamera,
   if (grid->dims.empty() || grid->values.size() != grid->size())
     throw InvalidArgument("grid has " + std::to_string(grid->values.size()) +
                           " values for its dimensions");
-  const std::size_t rank = displayRank(*grid);
-  if (rank != 2 && rank != 3)
+  const bool curve = isCurve(*grid);
+  const std::size_t rank = curve ? 1 : displayRank(*grid);
+  if (rank != 1 && rank != 2 && rank != 3)
     throw InvalidArgument("the viewport shows 2-D and 3-D grids, this one has " +
                           std::to_string(rank) + (rank == 1 ? " axis" : " axes") +
                           " of more than one sample");
-  const bool rankChanged = !m_grid || displayRank(*m_grid) != rank;
+  const bool rankChanged = !m_grid || (isCurve(*m_grid) ? 1 : displayRank(*m_grid)) != rank;
   m_grid = std::move(grid);
   m_mesh = std::move(mesh);
   m_prepared = std::move(prepared);
   if (resetCamera || rankChanged) m_exaggerationFixed = false;
-  if (rank == 2) {
+  if (rank == 1) {
+    m_exaggeration = 1.0;
+    m_camera.setHomeView(StandardView::Top);
+  } else if (rank == 2) {
     if (!m_exaggerationFixed) m_exaggeration = defaultExaggeration(*m_grid);
     m_camera.setHomeView(StandardView::Oblique);
   } else {
@@ -139,8 +146,13 @@ void Viewport::setGrid(std::shared_ptr<const grid::Grid> grid, bool resetCamera,
 void Viewport::clearGrid() {
   m_grid.reset();
   m_mesh.reset();
+  m_curve.reset();
+  m_curveReference.reset();
   m_mode = DisplayMode::Empty;
   m_triangleCount = 0;
+  m_drawnTriangles = 0;
+  m_displayMesh = false;
+  m_sliceShown = false;
   m_pendingSurface.reset();
   m_pendingSlice.reset();
   m_pendingLines.reset();
@@ -185,13 +197,53 @@ void Viewport::rebuildSurface() {
   if (!m_grid) return;
   const auto [low, high] = valueRange();
   m_frame = SampleFrame::of(*m_grid, m_exaggeration, low);
+  m_displayMesh = false;
+  m_displayMaxError = m_displayBuiltErrorPixels = 0;
+  if (isCurve(*m_grid)) {
+    // Lines only (rebuildOverlays draws the curve): no surface, no slice.
+    m_mode = DisplayMode::Curve;
+    m_frame.heightField = false; // no colour bar, no height-field picking
+    m_pendingClear = true;
+    m_triangleCount = m_drawnTriangles = 0;
+    m_sliceShown = false;
+    m_curveFrame = CurveFrame::of(m_curveReference ? *m_curveReference : *m_grid, valueRange());
+    std::vector<QVector3D> points = curvePoints(m_curveReference ? *m_curveReference : *m_grid, m_curveFrame);
+    const std::vector<QVector3D> more = curvePoints(*m_grid, m_curveFrame);
+    points.insert(points.end(), more.begin(), more.end());
+    QVector3D lo(0, 0, 0), hi(1, 1, 0);
+    if (!points.empty()) lo = hi = points.front();
+    for (const QVector3D& p : points) {
+      lo = QVector3D(std::min(lo.x(), p.x()), std::min(lo.y(), p.y()), std::min(lo.z(), p.z()));
+      hi = QVector3D(std::max(hi.x(), p.x()), std::max(hi.y(), p.y()), std::max(hi.z(), p.z()));
+    }
+    const float pad = std::max(1e-6f, (hi - lo).length() * 0.01f);
+    m_camera.setSceneBounds(lo - QVector3D(0, 0, pad), hi + QVector3D(0, 0, pad));
+    return;
+  }
   if (m_mesh) {
     m_mode = DisplayMode::Mesh;
-    if (m_prepared && m_prepared->source == m_mesh.get() && m_prepared->frame == m_frame &&
-        m_prepared->low == low && m_prepared->high == high)
+    // A surface prepared for another exaggeration is rescaled (its colours, e.g. the interior /
+    // exterior tints, stay); anything else in the frame or range means building it again.
+    SampleFrame preparedFrame = m_prepared ? m_prepared->frame : SampleFrame{};
+    preparedFrame.exaggeration = m_frame.exaggeration;
+    if (m_prepared && m_prepared->source == m_mesh.get() && preparedFrame == m_frame &&
+        m_prepared->low == low && m_prepared->high == high) {
       m_pendingSurface = m_prepared->surface; // built on a worker thread
-    else
+      rescaleHeights(*m_pendingSurface, m_prepared->frame.exaggeration, m_frame.exaggeration);
+      m_displayMesh = m_prepared->simplified;
+      m_displayMaxError = m_prepared->maxError;
+      m_displayBuiltErrorPixels = m_prepared->maxError * m_prepared->pixelsPerDataUnit;
+    } else if (m_frame.heightField && m_mesh->n_faces() > displayDetail().triangleBudget) {
+      // Not prepared by a worker (rare): the display mesh here, rather than drawing every triangle.
+      const DisplayMesh d = terrainDisplayMesh(m_mesh, *m_grid, {}, m_exaggeration, displayDetail());
+      m_pendingSurface = buildDisplaySurface(*d.mesh, m_frame, low, high);
+      m_displayMesh = d.simplified;
+      m_displayMaxError = d.maxError;
+      m_displayBuiltErrorPixels = d.errorPixels;
+    } else {
       m_pendingSurface = buildDisplaySurface(*m_mesh, m_frame, low, high);
+    }
+    m_detailRequested = false;
   } else if (displayRank(*m_grid) == 2) {
     m_mode = DisplayMode::HeightField;
     m_pendingSurface = buildHeightField(*m_grid, m_exaggeration, displayVertexBudget(), valueRange());
@@ -199,15 +251,81 @@ void Viewport::rebuildSurface() {
   } else {
     m_mode = DisplayMode::Slice;
     m_pendingSlice = buildSlice(*m_grid, m_sliceIndex, m_sliceAxis);
+    m_sliceShown = true;
     m_triangleCount = 0;
+    m_drawnTriangles = 0;
     const QVector3D a = m_pendingSlice->corner;
     const QVector3D b = a + m_pendingSlice->edgeX + m_pendingSlice->edgeY;
     m_camera.setSceneBounds(QVector3D(std::min(a.x(), b.x()), std::min(a.y(), b.y()), std::min(a.z(), b.z())),
                             QVector3D(std::max(a.x(), b.x()), std::max(a.y(), b.y()), std::max(a.z(), b.z())));
     return;
   }
-  m_triangleCount = m_pendingSurface->indices.size() / 3;
+  m_drawnTriangles = m_pendingSurface->indices.size() / 3;
+  m_triangleCount = m_mesh ? m_mesh->n_faces() : m_drawnTriangles;
   m_camera.setSceneBounds(m_pendingSurface->boundsMin, m_pendingSurface->boundsMax);
+  m_sliceShown = false;
+  if (m_mesh && m_sliceWithMesh && displayRank(*m_grid) == 3 && !isParametricSurface(*m_grid)) addSliceToMesh();
+}
+
+void Viewport::addSliceToMesh() {
+  m_pendingSlice = buildSlice(*m_grid, m_sliceIndex, m_sliceAxis);
+  m_sliceShown = true;
+  // The scene is the mesh and the slice's rectangle (the volume's extent along the other axes).
+  QVector3D lo = m_pendingSurface ? m_pendingSurface->boundsMin : m_pendingSlice->corner;
+  QVector3D hi = m_pendingSurface ? m_pendingSurface->boundsMax : m_pendingSlice->corner;
+  const QVector3D c = m_pendingSlice->corner;
+  for (const QVector3D& p : {c, c + m_pendingSlice->edgeX, c + m_pendingSlice->edgeY,
+                             c + m_pendingSlice->edgeX + m_pendingSlice->edgeY}) {
+    lo = QVector3D(std::min(lo.x(), p.x()), std::min(lo.y(), p.y()), std::min(lo.z(), p.z()));
+    hi = QVector3D(std::max(hi.x(), p.x()), std::max(hi.y(), p.y()), std::max(hi.z(), p.z()));
+  }
+  m_camera.setSceneBounds(lo, hi);
+}
+
+void Viewport::setCurve(std::shared_ptr<const mesh::CurveInsertion> adaptive, std::shared_ptr<const grid::Grid> reference) {
+  m_curve = std::move(adaptive);
+  m_curveReference = std::move(reference);
+  if (!m_grid || !isCurve(*m_grid)) return;
+  rebuildSurface();
+  fitUntouchedCamera();
+  rebuildOverlays();
+  emit sceneChanged();
+  update();
+}
+
+void Viewport::setSliceWithMesh(bool on) {
+  if (on == m_sliceWithMesh) return;
+  m_sliceWithMesh = on;
+  if (!m_grid || !m_mesh || displayRank(*m_grid) != 3) return;
+  rebuildSurface();
+  emit sceneChanged();
+  update();
+}
+
+DisplayDetail Viewport::displayDetail() const {
+  const double ratio = devicePixelRatioF();
+  const double heightPx = double(height()) * ratio;
+  const double visible = 2.0 * m_camera.distance() * std::tan(m_camera.verticalFieldOfView() * M_PI / 360.0);
+  DisplayDetail d;
+  d.pixelsPerUnit = visible > 0 && std::isfinite(visible) ? heightPx / visible : 0.0;
+  d.triangleBudget = displayTriangleBudget(double(width()) * double(height()) * ratio * ratio);
+  return d;
+}
+
+double Viewport::displayErrorPixels() const {
+  if (!m_displayMesh) return 0.0;
+  return m_displayMaxError * displayDetail().pixelsPerUnit * m_exaggeration;
+}
+
+void Viewport::checkDisplayDetail() {
+  // Only a display mesh coarser than the budget can get finer for a closer view: one made to
+  // the budget is already the finest drawn.
+  if (!m_displayMesh || m_detailRequested || m_drawnTriangles * 10 >= displayDetail().triangleBudget * 9) return;
+  const double now = displayErrorPixels();
+  if (now > 1.0 && now > 1.5 * m_displayBuiltErrorPixels) {
+    m_detailRequested = true;
+    emit displayDetailWanted();
+  }
 }
 
 void Viewport::resolveSlice() {
@@ -225,7 +343,14 @@ void Viewport::setSlice(int axis, long index) {
   m_sliceRequest = index;
   if (!m_grid || displayRank(*m_grid) != 3) return;
   resolveSlice();
-  if (m_mesh) return; // the slice shows again without the mesh
+  if (m_mesh) { // the slice moves through the mesh (or shows again without it)
+    if (m_sliceWithMesh && !isParametricSurface(*m_grid)) {
+      addSliceToMesh();
+      emit sceneChanged();
+      update();
+    }
+    return;
+  }
   rebuildSurface();
   if (axisChanged) {
     m_cameraTouched = false; // face the new slice
@@ -250,7 +375,9 @@ double Viewport::volumeValue(const std::array<double, 3>& p) const {
 void Viewport::fitUntouchedCamera() {
   // A volume's slice is seen from the top, its isosurface from the oblique home view; until the
   // user moves the camera, it follows what is shown.
-  const StandardView home = m_mode == DisplayMode::Slice ? sliceView(m_sliceAxis) : StandardView::Oblique;
+  const StandardView home = m_mode == DisplayMode::Slice ? sliceView(m_sliceAxis)
+                            : m_mode == DisplayMode::Curve ? StandardView::Top
+                                                           : StandardView::Oblique;
   if (m_cameraTouched || !m_grid) return;
   m_camera.setHomeView(home);
   m_camera.reset();
@@ -265,6 +392,7 @@ void Viewport::setVerticalExaggeration(double factor) {
   rebuildSurface();
   rebuildOverlays();
   emit sceneChanged();
+  checkDisplayDetail();
   update();
 }
 
@@ -331,7 +459,7 @@ bool Viewport::finishPolyline() {
 }
 
 double Viewport::valueAt(double x, double y) const {
-  if (!m_grid) return kNaN;
+  if (!m_grid || m_grid->dims.size() < 2 || m_mode == DisplayMode::Curve) return kNaN;
   if (displayRank(*m_grid) == 2) return bilinearValue(*m_grid, x, y);
   const std::size_t nx = m_grid->dims[0], ny = m_grid->dims[1];
   const long i = std::lround(x), j = std::lround(y);
@@ -394,6 +522,11 @@ void Viewport::rebuildOverlays() {
   }
   const QVector3D extent = m_camera.sceneExtent();
   const float marker = std::max(1e-6f, extent.length() * 0.006f);
+  if (m_mode == DisplayMode::Curve) {
+    m_pendingLines = buildCurveLines(m_curveReference ? *m_curveReference : *m_grid, *m_grid, m_curve.get(),
+                                     m_curveFrame, marker);
+    return;
+  }
   if (m_showIsolines && (m_frame.heightField || m_mode == DisplayMode::Mesh)) {
     const LineSet iso = buildPolylines(m_isolines, m_frame, kIsolineColor);
     lines.vertices.insert(lines.vertices.end(), iso.vertices.begin(), iso.vertices.end());
@@ -484,7 +617,7 @@ QPointF Viewport::widgetPosition(double x, double y, double z) const {
 }
 
 std::optional<std::array<double, 3>> Viewport::pick(const QPointF& pos) const {
-  if (!m_grid || width() <= 0 || height() <= 0) return std::nullopt;
+  if (!m_grid || width() <= 0 || height() <= 0 || m_mode == DisplayMode::Curve) return std::nullopt;
   bool invertible = false;
   const QMatrix4x4 inverse = viewProjection().inverted(&invertible);
   if (!invertible) return std::nullopt;
@@ -565,7 +698,8 @@ void Viewport::initializeGL() {
   });
   m_renderError.clear();
   try {
-    m_renderer.initialize();
+    const qreal ratio = devicePixelRatioF();
+    m_renderer.initialize(QSize(std::max(8, int(std::lround(width() * ratio))), std::max(8, int(std::lround(height() * ratio)))));
     if (m_reuploadNeeded) prepareReupload();
   } catch (const Error& e) {
     m_renderError = QString::fromStdString(e.what());
@@ -575,6 +709,7 @@ void Viewport::initializeGL() {
 
 void Viewport::releaseGl() {
   m_renderer.release();
+  m_colorBarKey.clear();
   m_reuploadNeeded = true; // a new context (e.g. after reparenting) starts without the scene
 }
 
@@ -609,43 +744,88 @@ void Viewport::resizeGL(int w, int h) {
 }
 
 void Viewport::paintGL() {
+  QElapsedTimer clock;
+  clock.start();
+  m_paintTiming = {};
+  auto finish = [this] {
+    if (m_paintProfiling && m_renderer.isInitialized()) QOpenGLContext::currentContext()->functions()->glFinish();
+  };
   if (m_renderer.isInitialized()) {
     if (m_pendingClear) m_renderer.clearScene();
-    if (m_pendingSurface) m_renderer.setSurface(*m_pendingSurface);
-    if (m_pendingSlice) m_renderer.setSlice(*m_pendingSlice);
-    if (m_pendingLines) m_renderer.setLines(*m_pendingLines);
+    if (m_pendingSurface) {
+      m_renderer.setSurface(*m_pendingSurface);
+      m_paintTiming.uploadedBytes += m_pendingSurface->vertices.size() * sizeof(SurfaceVertex) +
+                                     m_pendingSurface->indices.size() * sizeof(std::uint32_t);
+    }
+    if (m_pendingSlice) m_renderer.setSlice(*m_pendingSlice, m_mode == DisplayMode::Mesh);
+    if (m_pendingLines) {
+      m_renderer.setLines(*m_pendingLines);
+      m_paintTiming.uploadedBytes += m_pendingLines->vertices.size() * sizeof(LineVertex);
+    }
     m_pendingClear = false;
     m_pendingSurface.reset();
     m_pendingSlice.reset();
     m_pendingLines.reset();
   }
+  finish();
+  m_paintTiming.uploadMs = double(clock.nsecsElapsed()) / 1e6;
+  clock.restart();
+  if (m_renderer.isInitialized()) {
+    if (m_colorBar && m_grid && m_frame.heightField) {
+      paintColorBar();
+    } else if (!m_colorBarKey.isEmpty()) {
+      m_colorBarKey.clear();
+      m_renderer.setOverlayImage(QImage(), QPoint());
+    }
+  }
   const qreal ratio = devicePixelRatioF();
   m_renderer.render(m_camera, QSize(int(std::lround(width() * ratio)),
                                     int(std::lround(height() * ratio))));
-  if (m_colorBar && m_grid && m_frame.heightField) paintColorBar();
+  finish();
+  m_paintTiming.drawMs = double(clock.nsecsElapsed()) / 1e6;
 }
 
 void Viewport::paintColorBar() {
-  QPainter painter(this);
-  painter.setRenderHint(QPainter::Antialiasing);
-  const ColorMap colors = ColorMap::terrain();
+  // Drawn by the renderer as a screen-space textured quad: painting it with QPainter on the
+  // GL widget costs the GL paint engine's start-up (≈ 60–80 ms on llvmpipe at the first frame)
+  // and per-frame state changes; the image is made with the raster engine once per range / size.
+  const qreal ratio = devicePixelRatioF();
+  const auto [low, high] = valueRange();
   const int barWidth = 16, barHeight = std::min(220, height() / 2);
   const QRect bar(width() - barWidth - 64, height() - barHeight - 24, barWidth, barHeight);
-  QLinearGradient gradient(bar.bottomLeft(), bar.topLeft());
-  for (int k = 0; k <= 16; ++k) {
-    const QVector3D c = colors.map(k / 16.0);
-    gradient.setColorAt(k / 16.0, QColor::fromRgbF(c.x(), c.y(), c.z()));
+  const QRect box = bar.adjusted(-6, -14, 64, 10);
+  const QString key = QString("%1 %2 %3 %4 %5").arg(low, 0, 'g', 17).arg(high, 0, 'g', 17).arg(width()).arg(height()).arg(ratio);
+  if (key != m_colorBarKey) {
+    m_colorBarKey = key;
+    QImage image(QSize(int(std::ceil(box.width() * ratio)), int(std::ceil(box.height() * ratio))),
+                 QImage::Format_ARGB32_Premultiplied);
+    image.setDevicePixelRatio(ratio);
+    image.fill(Qt::transparent);
+    QPainter painter(&image);
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.translate(-box.topLeft());
+    const QColor backdrop = m_renderer.background();
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(backdrop);
+    painter.drawRoundedRect(box, 4, 4);
+    const ColorMap colors = ColorMap::terrain();
+    QLinearGradient gradient(bar.bottomLeft(), bar.topLeft());
+    for (int k = 0; k <= 16; ++k) {
+      const QVector3D c = colors.map(k / 16.0);
+      gradient.setColorAt(k / 16.0, QColor::fromRgbF(c.x(), c.y(), c.z()));
+    }
+    painter.fillRect(bar, gradient);
+    painter.setPen(QColor(230, 230, 235));
+    painter.setBrush(Qt::NoBrush);
+    painter.drawRect(bar);
+    QFont font = painter.font();
+    font.setPixelSize(12);
+    painter.setFont(font);
+    painter.drawText(QPoint(bar.right() + 6, bar.top() + 10), QString::number(high, 'g', 5));
+    painter.drawText(QPoint(bar.right() + 6, bar.bottom()), QString::number(low, 'g', 5));
+    painter.end();
+    m_renderer.setOverlayImage(image, QPoint(int(std::lround(box.left() * ratio)), int(std::lround(box.top() * ratio))));
   }
-  painter.fillRect(bar, gradient);
-  painter.setPen(QColor(230, 230, 235));
-  painter.drawRect(bar);
-  const auto [low, high] = valueRange();
-  QFont font = painter.font();
-  font.setPixelSize(12);
-  painter.setFont(font);
-  painter.drawText(QPoint(bar.right() + 6, bar.top() + 10), QString::number(high, 'g', 5));
-  painter.drawText(QPoint(bar.right() + 6, bar.bottom()), QString::number(low, 'g', 5));
-  painter.end();
 }
 
 bool Viewport::pressTool(QMouseEvent* event) {
@@ -844,6 +1024,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
   m_lastMouse = now;
   m_cameraTouched = true;
   emit cameraMoved();
+  checkDisplayDetail();
   event->accept();
   update();
 }
@@ -894,6 +1075,7 @@ void Viewport::wheelEvent(QWheelEvent* event) {
   }
   m_cameraTouched = true;
   emit cameraMoved();
+  checkDisplayDetail();
   event->accept();
   update();
 }

@@ -10,6 +10,7 @@
 /// errorReported signal).
 #include "splinewave/compress/compressor.hpp"
 #include "splinewave/grid/grid.hpp"
+#include "splinewave/mesh/curve_insertion.hpp"
 #include "splinewave/mesh/tet_mesh.hpp"
 #include "splinewave/mesh/tri_mesh.hpp"
 #include "splinewave/ui/project.hpp"
@@ -44,6 +45,8 @@ class StatisticsPanel;
 class TerrainReconstructor;
 struct PreparedSurface;
 struct DrawTarget;
+struct ChannelResult;
+struct ParametricStreams;
 
 /// Top-level window of splinewave-studio.
 class MainWindow : public QMainWindow {
@@ -117,6 +120,14 @@ public:
   const std::optional<std::array<std::size_t, 3>>& methodTriangles() const { return m_methodTriangles; }
   /// The isolines drawn on it.
   const std::vector<mesh::Polyline3>& isolines() const { return m_isolines; }
+  /// The viewport geometry prepared for reconstructionMesh() (its display mesh when large), or null.
+  const std::shared_ptr<const PreparedSurface>& reconstructionSurface() const { return m_reconstructionSurface; }
+  /// Parametric surfaces: the coordinate streams (null otherwise, or before compression).
+  const std::shared_ptr<const ParametricStreams>& parametricStreams() const { return m_parametricStreams; }
+  /// Curves: the adaptive segments of the reconstruction shown (null otherwise).
+  const std::shared_ptr<const mesh::CurveInsertion>& reconstructionCurve() const { return m_reconstructionCurve; }
+  /// Milliseconds the last clip-plane move took to filter the cached tetrahedra (−1: none yet).
+  double lastClipMs() const { return m_lastClipMs; }
   /// Channels of the reconstruction shown.
   int shownChannels() const { return m_shownChannels; }
   /// Shows the reconstruction from the first \p channels channels (−1: all), computed in the
@@ -207,6 +218,9 @@ private:
   void scheduleCompression();
   /// Frame and value range the viewport draws the dataset's reconstructions in.
   DrawTarget drawTarget() const;
+  /// Shows \p r: reconstruction, mesh and its prepared geometry, and (if r.implicitShown) its
+  /// isolines, interior volume and method counts; Statistics get its channel count and PSNR.
+  void applyChannelResult(const ChannelResult& r);
   /// Meshes and contours the channels shown again (reconstruction or implicit settings changed).
   void reconstructAgain();
   void applyGeometry(const std::vector<ConstraintPath>& constraints,
@@ -243,7 +257,18 @@ private:
   std::shared_ptr<const grid::Grid> m_dataset;
   std::shared_ptr<const std::vector<std::uint8_t>> m_stream;
   bool m_datasetIsStream = false;
-  bool m_parametric = false; ///< the dataset is a parametric surface (shown, not compressed)
+  bool m_parametric = false; ///< the dataset is a parametric surface
+  /// Its three coordinate streams once compressed (m_stream is the x stream, which the player
+  /// plays to pace the channels).
+  std::shared_ptr<const ParametricStreams> m_parametricStreams;
+  /// Compresses a parametric surface's coordinate grids in the background.
+  void requestParametricCompression();
+  /// Takes a finished compression: \p stream (the one the player plays), its report, the
+  /// reconstruction from all channels; the status bar says "\p what: bytes, PSNR (ms)".
+  void applyCompression(std::shared_ptr<const std::vector<std::uint8_t>> stream, const compress::CompressReport& report,
+                        double ms, const ChannelResult& result, const QString& what);
+  /// A background compression failed with \p message.
+  void compressionFailed(const QString& message);
   compress::CompressReport m_report;
   std::shared_ptr<const grid::Grid> m_reconstruction;
   std::shared_ptr<const mesh::TriMesh> m_reconstructionMesh;
@@ -251,6 +276,9 @@ private:
   std::shared_ptr<const mesh::TetMesh> m_interiorVolume;
   std::optional<std::array<std::size_t, 3>> m_methodTriangles;
   std::shared_ptr<const PreparedSurface> m_reconstructionSurface; ///< its viewport geometry
+  double m_statisticsPsnr = 0;  ///< PSNR of the reconstruction shown
+  std::shared_ptr<const mesh::CurveInsertion> m_reconstructionCurve; ///< curves: its adaptive segments
+  double m_lastClipMs = -1;     ///< time of the last clip-plane filtering
   std::shared_ptr<TerrainReconstructor> m_terrain; ///< meshes the channels of m_stream
   int m_shownChannels = 0;
   int m_plottedChannels = 0;
