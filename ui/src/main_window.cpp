@@ -659,7 +659,9 @@ void MainWindow::updateStatus() {
   case Viewport::DisplayMode::Mesh:
     parts << tr("vertical exaggeration ×%1").arg(number(m_viewport->verticalExaggeration()));
     parts << tr("%1 triangles").arg(m_viewport->triangleCount());
-    if (m_viewport->drawingDisplayMesh())
+    if (m_viewport->drawingDisplayMesh() && displayRank(*grid) == 3)
+      parts << tr("drawn as %1 (display surface on a coarser lattice)").arg(m_viewport->drawnTriangleCount());
+    else if (m_viewport->drawingDisplayMesh())
       parts << tr("drawn as %1 (display mesh, error %2 px)")
                    .arg(m_viewport->drawnTriangleCount())
                    .arg(m_viewport->displayErrorPixels(), 0, 'f', 1);

@@ -7,6 +7,7 @@
 #include "splinewave/ui/color_map.hpp"
 #include "splinewave/ui/curve_view.hpp"
 #include "splinewave/ui/display_lod.hpp"
+#include "splinewave/ui/isosurface_display.hpp"
 #include "splinewave/ui/implicit_reconstruction.hpp"
 #include "splinewave/ui/interior_volume_view.hpp"
 #include "splinewave/ui/latest_job.hpp"
@@ -82,6 +83,10 @@ struct DrawTarget {
     DisplayMesh shown;
     shown.mesh = m;
     if (frame.heightField) shown = terrainDisplayMesh(m, samples, constraints, frame.exaggeration, detail);
+    else if (displayRank(samples) == 3 && samples.components.empty() && !implicit.isovalues.empty() &&
+             !implicit.interiorVolume && !implicit.compareMethods)
+      shown = isosurfaceDisplayMesh(m, field, {samples.dims[0], samples.dims[1], samples.dims[2]}, implicit.isovalues.front(),
+                                    detail);
     p->simplified = shown.simplified;
     p->maxError = shown.maxError;
     p->pixelsPerDataUnit = detail.pixelsPerUnit * frame.exaggeration;
