@@ -42,7 +42,7 @@ private slots:
 
   void withinTheBudgetTheTrueSurfaceIsDrawn() {
     ui::DisplayDetail detail;
-    detail.triangleBudget = m_true->n_faces();
+    detail.isosurfaceBudget = m_true->n_faces();
     std::size_t stride = 0;
     const ui::DisplayMesh d = ui::isosurfaceDisplayMesh(m_true, m_field, m_dims, m_tau, detail, &stride);
     QCOMPARE(d.mesh.get(), m_true.get());
@@ -52,13 +52,13 @@ private slots:
 
   void aboveTheBudgetACoarserSurfaceOnTheLevelSet() {
     ui::DisplayDetail detail;
-    detail.triangleBudget = m_true->n_faces() / 6;
+    detail.isosurfaceBudget = m_true->n_faces() / 6;
     std::size_t stride = 0;
     const ui::DisplayMesh d = ui::isosurfaceDisplayMesh(m_true, m_field, m_dims, m_tau, detail, &stride);
     QVERIFY(d.simplified);
     QVERIFY(d.mesh && d.mesh.get() != m_true.get());
-    QVERIFY2(d.mesh->n_faces() > 0 && d.mesh->n_faces() <= detail.triangleBudget,
-             qPrintable(QString("%1 faces for a budget of %2").arg(d.mesh->n_faces()).arg(detail.triangleBudget)));
+    QVERIFY2(d.mesh->n_faces() > 0 && d.mesh->n_faces() <= detail.isosurfaceBudget,
+             qPrintable(QString("%1 faces for a budget of %2").arg(d.mesh->n_faces()).arg(detail.isosurfaceBudget)));
     QVERIFY(stride >= 2);
     // Every vertex lies in the grid and within half a coarse cell (s / 2 sample units) of the
     // B-spline's level set (linear contouring on a lattice of spacing s), and the display
@@ -99,9 +99,16 @@ private slots:
           std::size_t(m_true->n_faces()), std::size_t(d.mesh->n_faces()), stride, worst);
   }
 
+  void withoutABudgetTheTrueSurfaceIsDrawn() {
+    // The default (hardware rendering, screenshots): no isosurface budget.
+    const ui::DisplayMesh d = ui::isosurfaceDisplayMesh(m_true, m_field, m_dims, m_tau, ui::DisplayDetail{});
+    QCOMPARE(d.mesh.get(), m_true.get());
+    QVERIFY(!d.simplified);
+  }
+
   void nothingCoarserFitsGivesTheTrueSurface() {
     ui::DisplayDetail detail;
-    detail.triangleBudget = 1;
+    detail.isosurfaceBudget = 1;
     const ui::DisplayMesh d = ui::isosurfaceDisplayMesh(m_true, m_field, m_dims, m_tau, detail);
     QCOMPARE(d.mesh.get(), m_true.get());
     QVERIFY(!d.simplified);

@@ -16,8 +16,8 @@ DisplayMesh isosurfaceDisplayMesh(const std::shared_ptr<const mesh::TriMesh>& tr
   DisplayMesh out;
   out.mesh = trueMesh;
   if (stride) *stride = 1;
-  if (!trueMesh || dims.size() != 3 || trueMesh->n_faces() <= detail.triangleBudget) return out;
-  const std::size_t budget = std::max<std::size_t>(detail.triangleBudget, 1);
+  if (!trueMesh || dims.size() != 3 || trueMesh->n_faces() <= detail.isosurfaceBudget) return out;
+  const std::size_t budget = std::max<std::size_t>(detail.isosurfaceBudget, 1);
   // Triangles scale with the area of the surface in lattice cells, i.e. ~ 1/s².
   std::size_t s = std::max<std::size_t>(2, std::size_t(std::ceil(std::sqrt(double(trueMesh->n_faces()) / double(budget)))));
   const std::size_t smallest = *std::min_element(dims.begin(), dims.end());

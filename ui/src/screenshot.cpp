@@ -18,6 +18,7 @@
 namespace splinewave::ui {
 
 void sizeForScreenshot(MainWindow& window, const QSize& size) {
+  window.viewport()->setInteractiveLevelOfDetail(false); // one frame: draw every isosurface triangle
   const qreal ratio = window.devicePixelRatioF();
   window.viewport()->setFixedSize(QSize(int(std::ceil(size.width() / ratio)),
                                         int(std::ceil(size.height() / ratio))));

@@ -309,6 +309,9 @@ DisplayDetail Viewport::displayDetail() const {
   DisplayDetail d;
   d.pixelsPerUnit = visible > 0 && std::isfinite(visible) ? heightPx / visible : 0.0;
   d.triangleBudget = displayTriangleBudget(double(width()) * double(height()) * ratio * ratio);
+  // Isosurfaces: four times the terrain budget, and only where drawing them in full would stall
+  // the GUI thread for seconds (a software rasteriser) and the view is interactive.
+  if (m_softwareRenderer && m_interactiveLevelOfDetail) d.isosurfaceBudget = 4 * d.triangleBudget;
   return d;
 }
 
@@ -697,6 +700,11 @@ void Viewport::initializeGL() {
     doneCurrent();
   });
   m_renderError.clear();
+  if (const auto* name = reinterpret_cast<const char*>(context()->functions()->glGetString(GL_RENDERER))) {
+    const QString renderer = QString::fromLatin1(name);
+    m_softwareRenderer = renderer.contains("llvmpipe") || renderer.contains("softpipe") ||
+                         renderer.contains("SwiftShader") || renderer.contains("Software Rasterizer");
+  }
   try {
     const qreal ratio = devicePixelRatioF();
     m_renderer.initialize(QSize(std::max(8, int(std::lround(width() * ratio))), std::max(8, int(std::lround(height() * ratio)))));

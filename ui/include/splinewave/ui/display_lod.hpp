@@ -15,6 +15,7 @@
 #include "splinewave/mesh/tri_mesh.hpp"
 
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -30,6 +31,10 @@ inline constexpr std::size_t kMinDisplayTriangles = 20'000;
 struct DisplayDetail {
   double pixelsPerUnit = 0; ///< device pixels per local (world) unit at the camera's focal point; 0: unknown
   std::size_t triangleBudget = kMaxDisplayTriangles;
+  /// Triangles drawn at most for a volume isosurface (isosurface_display.hpp): unlimited unless
+  /// the viewport renders interactively on a software rasteriser (Mesa llvmpipe / softpipe),
+  /// where millions of triangles take seconds per frame.
+  std::size_t isosurfaceBudget = std::numeric_limits<std::size_t>::max();
   bool operator==(const DisplayDetail&) const = default;
 };
 

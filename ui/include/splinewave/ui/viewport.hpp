@@ -107,6 +107,11 @@ public:
   std::size_t drawnTriangleCount() const { return m_drawnTriangles; }
   /// True if a display mesh with fewer triangles than the mesh is drawn.
   bool drawingDisplayMesh() const { return m_displayMesh; }
+  /// Interactive views on a software rasteriser draw large isosurfaces as display surfaces
+  /// (isosurface_display.hpp); screenshots turn this off to draw every triangle.
+  void setInteractiveLevelOfDetail(bool on) { m_interactiveLevelOfDetail = on; }
+  /// True when OpenGL runs on a software rasteriser (Mesa llvmpipe / softpipe, SwiftShader).
+  bool softwareRenderer() const { return m_softwareRenderer; }
   /// Vertical error of the display mesh drawn, in device pixels at the focal point of the
   /// current camera (0 when the mesh itself is drawn).
   double displayErrorPixels() const;
@@ -279,6 +284,8 @@ private:
   std::size_t m_triangleCount = 0;
   std::size_t m_drawnTriangles = 0;
   bool m_displayMesh = false;        ///< a display mesh is drawn for m_mesh
+  bool m_softwareRenderer = false;   ///< GL_RENDERER is a software rasteriser (set in initializeGL)
+  bool m_interactiveLevelOfDetail = true;
   double m_displayMaxError = 0;      ///< its vertical error, data units
   double m_displayBuiltErrorPixels = 0; ///< that error on screen when it was made
   bool m_detailRequested = false;    ///< displayDetailWanted emitted for it
