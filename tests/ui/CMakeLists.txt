@@ -17,6 +17,7 @@ foreach(source ${SPLINEWAVE_UI_TESTS})
     SPLINEWAVE_SAMPLE_DEM="${SPLINEWAVE_SAMPLE_DATA_DIR}/terrain/jacksboro_fault_dem.tif"
     SPLINEWAVE_SAMPLE_DEM_FALLBACK="/work/shared/data/terrain/jacksboro_fault_dem.tif"
     SPLINEWAVE_TEST_OUTPUT_DIR="${SPLINEWAVE_UI_TEST_OUTPUT}"
+    SPLINEWAVE_SAMPLE_DATA_DIR="${SPLINEWAVE_SAMPLE_DATA_DIR}"
     SPLINEWAVE_UI_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines")
   add_test(NAME ui.${name}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh $<TARGET_FILE:ui_${name}>)
