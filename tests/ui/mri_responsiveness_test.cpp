@@ -39,9 +39,10 @@ private slots:
     monitor.start(5);
     QSignalSpy compressed(&window, &ui::MainWindow::compressionFinished);
     QVERIFY(compressed.wait(600000));
-    window.waitForIdle();
-    QTest::qWait(200);
+    QTest::qWait(200); // the first frame of the result
+    // Read before waitForIdle(), which blocks the event loop by design (tests, headless).
     const double computeStall = monitor.maxGapMs();
+    window.waitForIdle();
     ui::Viewport* v = window.viewport();
     QVERIFY(v->triangleCount() > 0);
     clock.restart();
