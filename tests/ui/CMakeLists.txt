@@ -24,6 +24,11 @@ foreach(source ${SPLINEWAVE_UI_TESTS})
   set_tests_properties(ui.${name} PROPERTIES TIMEOUT 60
                        ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test_output/xdg")
 endforeach()
+# The opt-in MRI measurement (~30 s when SPLINEWAVE_MRI_RESPONSIVENESS=1) runs like the studio
+# executable, with its glibc malloc tunables (core/src/util/allocator_tuning.cpp re-executes the
+# executables with them; test binaries do not).
+set_tests_properties(ui.mri_responsiveness_test PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test_output/xdg;GLIBC_TUNABLES=glibc.malloc.hugetlb=1:glibc.malloc.top_pad=1073741824")
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test_output/xdg)
 file(CHMOD ${CMAKE_BINARY_DIR}/test_output/xdg DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 
