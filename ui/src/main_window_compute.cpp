@@ -450,30 +450,8 @@ void MainWindow::requestParametricCompression() {
         result->grid = std::make_shared<const grid::Grid>(std::move(d.surface));
         result->mesh = parametricMesh(*result->grid, epsilon0);
         result->implicitShown = true;
-        // One report for the three streams: sizes and channel bytes summed, errors over all.
-        compress::CompressReport report = streams->reports[0];
-        report.dims = grid->dims;
-        report.originalBytes = report.compressedBytes = 0;
-        report.keptCoefficients = report.totalCoefficients = 0;
-        report.channels.resize(std::size_t(streams->channels));
-        for (auto& channel : report.channels) channel = {};
-        for (const compress::CompressReport& r : streams->reports) {
-          report.originalBytes += r.originalBytes;
-          report.compressedBytes += r.compressedBytes;
-          report.keptCoefficients += r.keptCoefficients;
-          report.totalCoefficients += r.totalCoefficients;
-          for (std::size_t c = 0; c < report.channels.size(); ++c) {
-            report.channels[c].bytes += r.channels[c].bytes;
-            report.channels[c].coefficients += r.channels[c].coefficients;
-            report.channels[c].nonzero += r.channels[c].nonzero;
-          }
-        }
-        const compress::ErrorStats error = compress::compareGrids(*grid, *result->grid);
-        report.psnrDb = result->psnr = error.psnrDb;
-        report.rmse = error.rmse;
-        report.maxAbsError = error.maxAbsError;
-        report.ratio = report.compressedBytes ? double(report.originalBytes) / double(report.compressedBytes) : 0;
-        report.bitsPerValue = 8.0 * double(report.compressedBytes) / double(std::max<std::size_t>(1, grid->values.size()));
+        const compress::CompressReport report = combinedReport(*streams, *grid, *result->grid);
+        result->psnr = report.psnrDb;
         return [this, streams, report, ms, result] {
           m_parametricStreams = streams;
           m_terrain.reset();

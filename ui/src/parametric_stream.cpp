@@ -66,4 +66,31 @@ DecodedSurface decodeSurface(const ParametricStreams& streams, int channels) {
   return out;
 }
 
+compress::CompressReport combinedReport(const ParametricStreams& streams, const grid::Grid& original,
+                                        const grid::Grid& decoded) {
+  compress::CompressReport report = streams.reports[0];
+  report.dims = original.dims;
+  report.originalBytes = report.compressedBytes = 0;
+  report.keptCoefficients = report.totalCoefficients = 0;
+  report.channels.assign(std::size_t(std::max(streams.channels, 0)), {});
+  for (const compress::CompressReport& r : streams.reports) {
+    report.originalBytes += r.originalBytes;
+    report.compressedBytes += r.compressedBytes;
+    report.keptCoefficients += r.keptCoefficients;
+    report.totalCoefficients += r.totalCoefficients;
+    for (std::size_t c = 0; c < report.channels.size(); ++c) {
+      report.channels[c].bytes += r.channels[c].bytes;
+      report.channels[c].coefficients += r.channels[c].coefficients;
+      report.channels[c].nonzero += r.channels[c].nonzero;
+    }
+  }
+  const compress::ErrorStats error = compress::compareGrids(original, decoded);
+  report.psnrDb = error.psnrDb;
+  report.rmse = error.rmse;
+  report.maxAbsError = error.maxAbsError;
+  report.ratio = report.compressedBytes ? double(report.originalBytes) / double(report.compressedBytes) : 0;
+  report.bitsPerValue = 8.0 * double(report.compressedBytes) / double(std::max<std::size_t>(1, original.values.size()));
+  return report;
+}
+
 } // namespace splinewave::ui

@@ -41,7 +41,6 @@ struct Prepared {
   std::vector<double> flat;     ///< Fig. 7 coefficients (normalised units)
   std::vector<double> weights;  ///< per band
   std::vector<std::uint32_t> bandOf;
-  double vmin = 0, vmax = 1;
   oracle::RejectionOrder order;
   wavelet::Pyramid pyramid;     ///< the transform (constraint values come from its finest field)
 };
@@ -92,13 +91,10 @@ namespace {
 /// Normalisation (§3.2), wavelet transform (§2.1) with \p levels (−1: default) and the oracle
 /// (§2.2–2.3) of \p work (no-data already filled) — everything that does not depend on the
 /// rejection count or the quantisation bits.
-Prepared prepare(const grid::Grid& work, double lo, double range, const CompressSettings& settings, int levels,
-                 std::map<std::string, double>& timings) {
+Prepared prepare(const grid::Grid& work, const std::vector<std::size_t>& activeDims, double lo, double range,
+                 const CompressSettings& settings, int levels, std::map<std::string, double>& timings) {
   Prepared p;
-  for (auto d : work.dims)
-    if (d > 1) p.activeDims.push_back(d);
-  p.vmin = lo;
-  p.vmax = lo + range;
+  p.activeDims = activeDims;
   auto t = Clock::now();
   grid::NdArray samples(p.activeDims);
   for (std::size_t i = 0; i < samples.size(); ++i) samples.data[i] = (work.values[i] - lo) / range;
@@ -142,25 +138,23 @@ struct Choice {
 /// payloadAt(hi) must not.
 std::size_t smallestFitting(std::size_t lo, double pLo, std::size_t hi, double pHi, double target,
                             const std::function<double(std::size_t)>& payloadAt) {
-  int stall = 0;
+  bool bisect = false;
+  int lastSide = 0; // +1: the fitting end moved last, −1: the other end, 0: after a bisection
   while (hi - lo > 1 && pHi < 0.995 * target) {
     std::size_t mid;
-    if (stall >= 2 || !(pLo > pHi)) {
+    if (bisect || !(pLo > pHi)) {
       mid = lo + (hi - lo) / 2;
-      stall = 0;
+      lastSide = 0;
     } else {
       const double f = (pLo - target) / (pLo - pHi);
       mid = lo + std::clamp<std::size_t>(std::size_t(std::llround(f * double(hi - lo))), 1, hi - lo - 1);
     }
     const double pm = payloadAt(mid);
-    if (pm <= target) {
-      stall = hi == mid ? stall : (stall < 0 ? 1 : stall + 1);
-      hi = mid, pHi = pm;
-    } else {
-      stall = stall > 0 ? -1 : stall - 1;
-      lo = mid, pLo = pm;
-    }
-    if (stall <= -2) stall = 2; // the same end moved twice: bisect next
+    const int side = pm <= target ? 1 : -1;
+    bisect = side == lastSide; // the same end moved twice in a row: bisect next
+    lastSide = side;
+    if (side > 0) hi = mid, pHi = pm;
+    else lo = mid, pLo = pm;
   }
   return hi;
 }
@@ -173,11 +167,10 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
   if (input.values.size() != input.size() || input.size() == 0) throw InvalidArgument("compress: grid has no samples");
   if (settings.quantBits != 0 && (settings.quantBits < 2 || settings.quantBits > 31))
     throw InvalidArgument("--bits: quantisation bits must be 2…31, got " + std::to_string(settings.quantBits));
-  {
-    std::size_t active = 0;
-    for (auto d : input.dims) active += d > 1;
-    if (active == 0) throw InvalidArgument("compress: the grid has a single sample");
-  }
+  std::vector<std::size_t> activeDims;
+  for (auto d : input.dims)
+    if (d > 1) activeDims.push_back(d);
+  if (activeDims.empty()) throw InvalidArgument("compress: the grid has a single sample");
 
   // No-data masked and filled smoothly; normalisation range over valid samples (§3.2).
   auto t = Clock::now();
@@ -197,9 +190,6 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
   std::vector<std::uint64_t> fieldDims(input.dims.begin(), input.dims.end());
   const std::size_t samplesCount = input.size();
   const std::vector<std::uint8_t> mask = compressMask(work.hasNoData() ? work.noData : std::vector<std::uint8_t>{});
-  std::vector<std::size_t> activeDims;
-  for (auto d : input.dims)
-    if (d > 1) activeDims.push_back(d);
 
   // Constraints: values come from the data (the finest spline interpolates the samples).
   auto fillConstraints = [&](const Prepared& p) {
@@ -428,7 +418,7 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
   Choice choice;
   std::vector<constraint::Polyline> constraints;
   for (int levels : levelCandidates) {
-    Prepared candidate = prepare(work, lo, range, settings, levels, timings);
+    Prepared candidate = prepare(work, activeDims, lo, range, settings, levels, timings);
     std::vector<constraint::Polyline> cons = fillConstraints(candidate);
     t = Clock::now();
     const Choice c = choose(candidate, cons);

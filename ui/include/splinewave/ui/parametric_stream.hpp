@@ -45,4 +45,10 @@ struct DecodedSurface {
 /// Decodes \p streams up to \p channels. Throws splinewave::Error if a stream does not decode.
 DecodedSurface decodeSurface(const ParametricStreams& streams, int channels);
 
+/// One report for the three streams: sizes, coefficient and per-channel counts summed, errors
+/// (PSNR, RMSE, max) of \p decoded against \p original over all three coordinates; the rest
+/// (levels, bits, timings) as the x stream's.
+compress::CompressReport combinedReport(const ParametricStreams& streams, const grid::Grid& original,
+                                        const grid::Grid& decoded);
+
 } // namespace splinewave::ui
