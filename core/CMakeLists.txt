@@ -1,4 +1,11 @@
-# splinewave_core — the engine. C++20, no Qt.
+# The engine, Qt-free, as one static library per dependency set (docs/ARCHITECTURE.md):
+#   splinewave_codec     grid wavelet oracle codec compress stream constraint util   Eigen, zlib
+#   splinewave_io        io (GDAL rasters, NIfTI, raw + sidecar)                      GDAL, NIfTI
+#   splinewave_geometry  mesh implicit parametric                                     OpenMesh, TetGen
+#   splinewave_app       app: the pipeline assembled once, the settings schema        all of the above
+# splinewave_core is an interface target linking all of them. Areas include only areas of their
+# own or a lower target (tests/layering_test.py checks it); the folder is the namespace
+# (core/src/wavelet -> splinewave::wavelet), one algorithm per file.
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(GDAL REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -14,14 +21,42 @@ find_path(SPLINEWAVE_NIFTI_INCLUDE nifti1_io.h PATH_SUFFIXES nifti REQUIRED)
 find_library(SPLINEWAVE_TET_LIB tet REQUIRED)
 find_path(SPLINEWAVE_TET_INCLUDE tetgen.h REQUIRED)
 
-# One algorithm per file; the folder is the namespace (core/src/wavelet -> splinewave::wavelet).
-file(GLOB_RECURSE SPLINEWAVE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(splinewave_core STATIC ${SPLINEWAVE_CORE_SOURCES})
-target_include_directories(splinewave_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                           PRIVATE ${SPLINEWAVE_NIFTI_INCLUDE} ${SPLINEWAVE_TET_INCLUDE})
-target_compile_definitions(splinewave_core PRIVATE TETLIBRARY)
-target_link_libraries(splinewave_core
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMeshCore
-  PRIVATE GDAL::GDAL ZLIB::ZLIB ${SPLINEWAVE_NIFTIIO_LIB} ${SPLINEWAVE_ZNZ_LIB}
-          ${SPLINEWAVE_TET_LIB} Threads::Threads)
-set_target_properties(splinewave_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The sources of the areas \p ARGN.
+function(splinewave_area_sources out)
+  set(sources)
+  foreach(area ${ARGN})
+    file(GLOB_RECURSE s CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/*.cpp)
+    list(APPEND sources ${s})
+  endforeach()
+  set(${out} ${sources} PARENT_SCOPE)
+endfunction()
+
+function(splinewave_library name)
+  cmake_parse_arguments(L "" "" "AREAS" ${ARGN})
+  splinewave_area_sources(sources ${L_AREAS})
+  add_library(${name} STATIC ${sources})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+splinewave_library(splinewave_codec AREAS grid wavelet oracle codec compress stream constraint util)
+target_link_libraries(splinewave_codec PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB Threads::Threads)
+
+splinewave_library(splinewave_io AREAS io)
+target_include_directories(splinewave_io PRIVATE ${SPLINEWAVE_NIFTI_INCLUDE})
+target_link_libraries(splinewave_io PUBLIC splinewave_codec
+  PRIVATE GDAL::GDAL ZLIB::ZLIB ${SPLINEWAVE_NIFTIIO_LIB} ${SPLINEWAVE_ZNZ_LIB})
+
+splinewave_library(splinewave_geometry AREAS mesh implicit parametric)
+target_include_directories(splinewave_geometry PRIVATE ${SPLINEWAVE_TET_INCLUDE})
+target_compile_definitions(splinewave_geometry PRIVATE TETLIBRARY)
+target_link_libraries(splinewave_geometry PUBLIC splinewave_codec OpenMeshCore PRIVATE ${SPLINEWAVE_TET_LIB} Threads::Threads)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/app)
+  splinewave_library(splinewave_app AREAS app)
+  target_link_libraries(splinewave_app PUBLIC splinewave_io splinewave_geometry splinewave_codec)
+  set(SPLINEWAVE_APP_TARGET splinewave_app)
+endif()
+
+add_library(splinewave_core INTERFACE)
+target_link_libraries(splinewave_core INTERFACE ${SPLINEWAVE_APP_TARGET} splinewave_io splinewave_geometry splinewave_codec)

@@ -34,3 +34,6 @@ endif()
 if(SPLINEWAVE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# The one-way layering of core (areas, targets, no include cycle, no Qt).
+add_test(NAME layering COMMAND ${SPLINEWAVE_VTK_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/check_layers.py ${CMAKE_SOURCE_DIR})

@@ -5,9 +5,10 @@
 // stream atomically and reporting sizes, errors and stage timings (human or --json).
 #include "cli_commands.hpp"
 #include "json_report.hpp"
+#include "settings_options.hpp"
 
 #include "splinewave/codec/huffman_table.hpp"
-#include "splinewave/compress/channel_coding.hpp"
+#include "splinewave/codec/channel_coding.hpp"
 #include "splinewave/compress/compressor.hpp"
 #include "splinewave/constraint/geojson.hpp"
 #include "splinewave/error.hpp"
@@ -34,13 +35,8 @@ namespace {
 
 struct CompressOptions {
   std::string input, output;
-  int order = 4;
-  int levels = -1;
   std::optional<double> keep, count, l2Error, psnr, bpp;
-  std::string oracle = "greedy";
-  std::string coder = "paper";
-  int bits = 12;
-  bool bitsGiven = false;
+  SettingOptions compression;
   std::vector<std::string> rois;
   std::string constraints;
   bool json = false;
@@ -146,7 +142,7 @@ std::vector<std::int32_t> quantizedVector(const std::vector<std::uint8_t>& bytes
   for (std::size_t c = 0; c < h.channels.size(); ++c) {
     std::vector<std::int32_t> q;
     const auto seg = std::span<const std::uint8_t>(bytes).subspan(std::size_t(h.channels[c].offset), std::size_t(h.channels[c].length));
-    if (auto st = compress::decodeChannel(h.coder, table, seg, c, plan.layout, previous, q); !st.ok)
+    if (auto st = codec::decodeChannel(h.coder, table, seg, c, plan.layout, previous, q); !st.ok)
       throw Error("--dump-quantized: channel " + std::to_string(c) + ": " + st.message);
     all.insert(all.end(), q.begin(), q.end());
     previous = std::move(q);
@@ -162,19 +158,14 @@ void runCompress(const CompressOptions& o) {
   std::size_t rank = 0;
   for (auto d : g.dims) rank += d > 1 ? 1 : 0;
 
-  compress::CompressSettings s;
-  s.order = o.order;
-  s.levels = o.levels;
-  if (o.oracle == "greedy") s.oracle = compress::OracleMethod::Greedy;
-  else if (o.oracle == "magnitude") s.oracle = compress::OracleMethod::Magnitude;
-  else s.oracle = compress::OracleMethod::None;
-  s.coder = o.coder == "context" ? stream::Coder::Context : stream::Coder::Paper;
-  if (o.keep) s.target = compress::TargetKind::KeepFraction, s.targetValue = *o.keep;
-  else if (o.count) s.target = compress::TargetKind::Count, s.targetValue = *o.count;
-  else if (o.l2Error) s.target = compress::TargetKind::L2Error, s.targetValue = *o.l2Error;
-  else if (o.psnr) s.target = compress::TargetKind::Psnr, s.targetValue = *o.psnr;
-  else if (o.bpp) s.target = compress::TargetKind::Bpp, s.targetValue = *o.bpp;
-  s.quantBits = o.bitsGiven ? o.bits : (o.psnr || o.bpp) ? 0 : 12;
+  // The targets are flags of their own on the command line; the schema has target + value.
+  nlohmann::json targetGiven = nlohmann::json::object();
+  const std::pair<const char*, const std::optional<double>*> targets[] = {
+      {"keep", &o.keep}, {"count", &o.count}, {"l2_error", &o.l2Error}, {"psnr", &o.psnr}, {"bpp", &o.bpp}};
+  for (const auto& [name, value] : targets)
+    if (value->has_value()) targetGiven = {{"target", name}, {"target_value", **value}};
+  const nlohmann::json settings = o.compression.values(targetGiven);
+  compress::CompressSettings s = app::compressionSettings(settings);
   for (const auto& text : o.rois) s.regions.push_back(parseRoi(text, rank));
   if (!o.constraints.empty()) {
     s.constraints = constraint::readGeoJsonConstraints(o.constraints, g);
@@ -215,8 +206,8 @@ void runCompress(const CompressOptions& o) {
     j["levels"] = report.levels;
     j["quant_bits"] = report.quantBits;
     j["order"] = s.order;
-    j["coder"] = o.coder;
-    j["oracle"] = s.target == compress::TargetKind::All ? "none" : o.oracle;
+    j["coder"] = settings["coder"];
+    j["oracle"] = s.target == compress::TargetKind::All ? "none" : settings["oracle"].get<std::string>();
     j["regions"] = s.regions.size();
     j["constraint_polylines"] = s.constraints.size();
     nlohmann::json channels = nlohmann::json::array();
@@ -247,9 +238,7 @@ Registrar registerCompress([](CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("compress", "Compress a grid into a .swv stream (B-spline wavelets, paper §3)");
   cmd->add_option("input", o->input, "Input grid (.tif and other GDAL rasters, .nii, .nii.gz, .raw/.json)")->required();
   cmd->add_option("-o,--output", o->output, "Output .swv stream (written atomically)")->required();
-  cmd->add_option("--order", o->order, "B-spline order k (degree k-1; 4 = cubic)")->default_val(4)->check(CLI::Range(2, 12));
-  cmd->add_option("--levels", o->levels, "Decomposition levels M (default: as many as the size allows; with --bpp / --psnr one more is also tried and the better kept)")
-      ->check(CLI::Range(0, 30));
+  addSettingOptions(cmd, app::kCompression, {"order", "levels", "bits", "oracle", "coder"}, o->compression);
   std::vector<CLI::Option*> targets;
   targets.push_back(cmd->add_option("--keep", o->keep, "Keep this fraction of the coefficients, (0, 1]"));
   targets.push_back(cmd->add_option("--count", o->count, "Keep this many coefficients"));
@@ -259,17 +248,6 @@ Registrar registerCompress([](CLI::App& app) {
   for (auto* a : targets)
     for (auto* b : targets)
       if (a != b) a->excludes(b);
-  cmd->add_option("--oracle", o->oracle, "Coefficient selection: greedy (paper §2.2), magnitude, none")
-      ->default_val("greedy")
-      ->check(CLI::IsMember({"greedy", "magnitude", "none"}));
-  cmd->add_option("--coder", o->coder,
-                  "Entropy coder of the channels: paper (§3.2 Huffman 2-tuples + zero runs) or context "
-                  "(context-modelling arithmetic coder, same integers, fewer bytes)")
-      ->default_val("paper")
-      ->check(CLI::IsMember({"paper", "context"}));
-  cmd->add_option("--bits", o->bits, "Quantisation bits n of eq. (8), 2..31 (default 12; with --psnr/--bpp 0 = search)")
-      ->check(CLI::Range(0, 31))
-      ->each([o](const std::string&) { o->bitsGiven = true; });
   cmd->add_option("--roi", o->rois,
                   "Region of interest (local oracle, §2.3), repeatable: \"cx,cy[,cz];rx,ry[,rz];angle;falloff[;strength]\" "
                   "in sample-index units (x = column 0..nx-1); angle in degrees (2-D: one angle counter-clockwise "

@@ -6,7 +6,7 @@
 #include "cli_commands.hpp"
 #include "json_report.hpp"
 
-#include "splinewave/compress/channel_coding.hpp"
+#include "splinewave/codec/channel_coding.hpp"
 #include "splinewave/codec/crc32.hpp"
 #include "splinewave/codec/huffman_table.hpp"
 #include "splinewave/error.hpp"
@@ -107,7 +107,7 @@ void runInfo(const InfoOptions& o) {
                       " is bad (byte offset " + std::to_string(s.offset) + ")";
     } else if (check.ok) {
       std::vector<std::int32_t> q;
-      const auto st = compress::decodeChannel(h.coder, table, std::span(bytes).subspan(std::size_t(s.offset), std::size_t(s.length)),
+      const auto st = codec::decodeChannel(h.coder, table, std::span(bytes).subspan(std::size_t(s.offset), std::size_t(s.length)),
                                               c, plan.layout, previous, q);
       if (!st.ok) {
         check.ok = false;

@@ -1,123 +1,102 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// `splinewave iso IN -o OUT.(obj|vtu) --tau T[,T2,…] [--method bspline|linear|mc] [--epsilon …] [--json]`:
+// `splinewave iso IN -o OUT --tau T[,T2,…] [--method bspline|linear|mc] [--epsilon …] [--json]`:
 // isolines of 2-D data (paper §5.1) and isosurfaces of volumes (§5.2), crossings found on the
 // continuous B-spline (or, for comparison, by linear interpolation / marching cubes). Without a
 // mesh option the full-resolution lattice is used; with one, the adaptive mesh of `mesh`.
 #include "cli_commands.hpp"
-#include "field_source.hpp"
-#include "geometry_output.hpp"
-#include "json_report.hpp"
-#include "mesh_builder.hpp"
+#include "geometry_command.hpp"
+#include "settings_options.hpp"
 
+#include "splinewave/app/implicit_extraction.hpp"
+#include "splinewave/app/terrain_meshing.hpp"
 #include "splinewave/error.hpp"
-#include "splinewave/implicit/grid_isosurface.hpp"
-#include "splinewave/implicit/isolines.hpp"
-#include "splinewave/implicit/marching_tetrahedra.hpp"
-#include "splinewave/implicit/method.hpp"
 
-#include <iostream>
+#include <algorithm>
 #include <memory>
+#include <sstream>
 
 namespace splinewave::cli {
 
 namespace {
 
 struct IsoOptions {
-  std::string input, output, method = "bspline";
-  std::vector<double> taus;
+  std::string input, output, constraints;
   std::size_t channels = 0;
   bool json = false;
-  MeshRequest request;
+  SettingOptions mesh, implicit;
 };
 
-void runIso(const IsoOptions& o) {
-  Stopwatch clock;
-  nlohmann::json timings = nlohmann::json::object();
-  if (o.taus.empty()) throw InvalidArgument("--tau: give at least one isovalue");
-  const implicit::Method method = implicit::parseMethod(o.method);
-  checkGeometryExtension(o.output, false);
-  const FieldSource source = openFieldSource(o.input, o.channels);
-  timings["read"] = clock.lap();
-  const grid::Grid& g = source.samples;
-  const wavelet::BSplineField field = source.fieldAt(source.stepsUsed - 1);
-  timings["field"] = clock.lap();
+[[noreturn]] void nothingFound(const grid::Grid& g, const char* what) {
+  const auto [lo, hi] = g.valueRange();
+  throw InvalidSetting("isovalues", std::string("no ") + what + " at any of the isovalues (data range " +
+                                        std::to_string(lo) + " … " + std::to_string(hi) + ")");
+}
 
-  nlohmann::json report = geometryReport(o.input, o.output, source);
-  report["tau"] = o.taus;
-  report["method"] = implicit::methodName(method);
-  if (g.rank() == 2 && g.components.empty()) {
-    const mesh::TriMesh m = implicitTriangleMesh(source, o.request, report, timings);
+void runIso(const IsoOptions& o) {
+  app::Stopwatch clock;
+  app::Report report;
+  const app::ImplicitSettings implicit = app::implicitSettings(o.implicit.values());
+  if (implicit.isovalues.empty()) throw InvalidSetting("isovalues", "give at least one isovalue");
+  const app::MeshSettings mesh = app::meshSettings(o.mesh.values());
+  app::checkGeometryPath(o.output, false);
+  const app::Source source = openInput(o.input, o.channels);
+  report.timings["read"] = clock.lap();
+  const grid::Grid& g = source.samples;
+  const wavelet::BSplineField field = source.finalField();
+  report.timings["field"] = clock.lap();
+  report.values = geometryReport(o.input, o.output, source);
+  report.values["tau"] = implicit.isovalues;
+  report.values["method"] = implicit::methodName(implicit.method);
+  report.values["adaptive_mesh"] = mesh.adaptive();
+  app::GeometryCounts counts;
+  double distance = 0;
+  if (source.kind == app::DatasetKind::Terrain) {
+    const mesh::TriMesh m = app::implicitTriangleMesh(source, mesh, o.constraints, report);
+    report.values["mesh_vertices"] = m.n_vertices();
+    report.values["mesh_triangles"] = m.n_faces();
     clock.lap();
-    const std::vector<mesh::Polyline3> lines = implicit::extractIsolines(m, &field, o.taus, method);
-    timings["isolines"] = clock.lap();
-    std::size_t points = 0, closed = 0;
-    for (const auto& l : lines) {
-      points += l.points.size();
-      closed += l.closed ? 1 : 0;
-    }
-    report["mesh_vertices"] = report["vertices"];
-    report["mesh_triangles"] = report["triangles"];
-    report["isolines"] = lines.size();
-    report["closed_isolines"] = closed;
-    report["isoline_points"] = points;
-    if (lines.empty()) {
-      const auto [lo, hi] = g.valueRange();
-      throw InvalidArgument("--tau: no isoline at any of the isovalues (data range " + std::to_string(lo) + " … " +
-                            std::to_string(hi) + ")");
-    }
-    writeGeometry(o.output, source, nullptr, nullptr, lines);
-  } else if (g.rank() == 3 && g.components.empty()) {
-    // One plain triangle set per τ, written straight out (no OpenMesh TriMesh for millions of
-    // triangles).
-    std::vector<implicit::IndexedSurface> surfaces;
-    if (wantsAdaptiveMesh(o.request)) {
-      if (method == implicit::Method::MarchingCubes)
-        throw InvalidArgument("--method mc runs on the full grid: drop --epsilon / --epsilon-rel / --max-triangles");
-      const mesh::TetMesh tets = buildVolumeMesh(source, o.request, report, timings);
-      clock.lap();
-      for (double tau : o.taus) surfaces.push_back(implicit::marchingTetrahedra(tets, &field, tau, method));
-    } else {
-      report["vertices"] = g.size();
-      report["tetrahedra"] = 0;
-      report["max_error"] = 0.0; // the lattice itself: every sample is a vertex
-      report["rms_error"] = 0.0;
-      grid::NdArray values(g.dims);
-      values.data = g.hasNoData() ? implicit::latticeValues(field, g.dims).data : g.values;
-      for (double tau : o.taus) surfaces.push_back(implicit::gridIsosurface(values, &field, tau, method));
-    }
-    timings["isosurface"] = clock.lap();
+    const std::vector<mesh::Polyline3> lines = app::isolines(m, field, implicit);
+    report.timings["isolines"] = clock.lap();
+    if (lines.empty()) nothingFound(g, "isoline");
+    std::size_t closed = 0;
+    for (const auto& l : lines) closed += l.closed ? 1 : 0;
+    report.values["closed_isolines"] = closed;
+    report.values["isolines"] = lines.size();
+    for (double tau : implicit.isovalues) distance = std::max(distance, app::levelSetDistance(lines, field, tau));
+    counts = app::writeGeometry(o.output, g, {.lines = lines});
+  } else if (source.kind == app::DatasetKind::Volume) {
+    const std::vector<implicit::IndexedSurface> surfaces = app::isosurfaces(source, mesh, o.constraints, implicit, report);
     std::vector<mesh::TriangleSet> sets;
-    std::size_t points = 0, triangles = 0;
     for (std::size_t i = 0; i < surfaces.size(); ++i) {
-      sets.push_back({surfaces[i].points, surfaces[i].triangles, o.taus[i]});
-      points += surfaces[i].points.size();
-      triangles += surfaces[i].triangles.size();
+      sets.push_back({surfaces[i].points, surfaces[i].triangles, implicit.isovalues[i]});
+      distance = std::max(distance, app::levelSetDistance(surfaces[i], field, implicit.isovalues[i]));
     }
-    report["mesh_vertices"] = report["vertices"];
-    report["surface_vertices"] = points;
-    report["triangles"] = triangles;
-    if (triangles == 0) {
-      const auto [lo, hi] = g.valueRange();
-      throw InvalidArgument("--tau: no isosurface at any of the isovalues (data range " + std::to_string(lo) + " … " +
-                            std::to_string(hi) + ")");
-    }
-    writeGeometry(o.output, source, nullptr, nullptr, {}, sets);
+    report.timings["distance"] = clock.lap();
+    counts = app::countGeometry({.triangleSets = sets});
+    if (counts.triangles == 0) nothingFound(g, "isosurface");
+    clock.lap();
+    counts = app::writeGeometry(o.output, g, {.triangleSets = sets});
   } else {
     throw InvalidArgument(o.input + ": iso needs 2-D data (isolines) or a volume (isosurfaces), dims " +
-                          dimsString(g.dims));
+                          app::dimsString(g.dims));
   }
-  timings["write"] = clock.lap();
-  report["timings_ms"] = timings;
-  if (o.json) {
-    printJson(report);
-    return;
-  }
-  std::cout << o.input << " -> " << o.output << ": ";
-  if (report.contains("isolines"))
-    std::cout << report["isolines"] << " isolines (" << report["closed_isolines"] << " closed), "
-              << report["isoline_points"] << " points\n";
+  report.timings["write"] = clock.lap();
+  putCounts(report.values, counts);
+  // How far the extracted vertices lie from the continuous function's level set, in samples
+  // (|f(v) − τ| / |∇f(v)| on the B-spline; the baselines' vertices are off by their method's error).
+  report.values["level_set_distance_max"] = app::jsonNumber(distance);
+  // Errors against the samples describe a mesh, not an isoline or isosurface: not reported.
+  report.values.erase("max_error");
+  report.values.erase("rms_error");
+  report.values.erase("samples_checked");
+  std::ostringstream summary;
+  summary << o.input << " -> " << o.output << ": ";
+  if (source.kind == app::DatasetKind::Terrain)
+    summary << counts.polylines << " isolines (" << report.values["closed_isolines"] << " closed), " << counts.vertices
+            << " points";
   else
-    std::cout << report["triangles"] << " triangles, " << report["surface_vertices"] << " vertices\n";
+    summary << counts.triangles << " triangles, " << counts.vertices << " vertices";
+  finishReport(report, o.json, summary.str());
 }
 
 Registrar registerIso([](CLI::App& app) {
@@ -125,13 +104,11 @@ Registrar registerIso([](CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("iso", "Isolines (2-D) or isosurfaces (3-D) on the continuous B-spline (paper §5)");
   cmd->add_option("input", o->input, "Input .swv stream or grid")->required();
   cmd->add_option("-o,--output", o->output, "Output (.obj or .vtu), world coordinates, written atomically")->required();
-  cmd->add_option("--tau", o->taus, "Isovalue(s), comma separated")->required()->delimiter(',');
-  cmd->add_option("--method", o->method,
-                  "bspline: crossings by bracketed search on the B-spline (default); linear: linear interpolation; "
-                  "mc: marching cubes (volumes, full grid)")
-      ->check(CLI::IsMember({"bspline", "linear", "mc"}));
+  addSettingOptions(cmd, app::kImplicit, {"isovalues", "method"}, o->implicit);
+  cmd->get_option("--tau")->required();
   cmd->add_option("--channels", o->channels, "Use only the first K channels (coarse to fine); default all");
-  addMeshOptions(cmd, o->request);
+  cmd->add_option("--constraints", o->constraints, "GeoJSON polylines kept densely in an adaptive mesh");
+  addMeshOptions(cmd, o->mesh);
   cmd->add_flag("--json", o->json, "Print one JSON object with the report on stdout");
   cmd->callback([o] { runIso(*o); });
 });

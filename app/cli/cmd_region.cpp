@@ -1,93 +1,83 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// `splinewave region IN -o OUT.(obj|vtu) --tau T --side interior|exterior [--method …] [--json]`:
+// `splinewave region IN -o OUT --tau T --side interior|exterior [--method …] [--json]`:
 // interior (f > τ) or exterior regions — triangles cut along the isoline for 2-D data (paper
 // Fig. 16a), tetrahedra cut along the isosurface by Table 3 for volumes (Fig. 16b).
 #include "cli_commands.hpp"
-#include "field_source.hpp"
-#include "geometry_output.hpp"
-#include "json_report.hpp"
-#include "mesh_builder.hpp"
+#include "geometry_command.hpp"
+#include "settings_options.hpp"
 
+#include "splinewave/app/implicit_extraction.hpp"
+#include "splinewave/app/terrain_meshing.hpp"
+#include "splinewave/app/volume_meshing.hpp"
 #include "splinewave/error.hpp"
-#include "splinewave/implicit/interior_volume.hpp"
-#include "splinewave/implicit/method.hpp"
-#include "splinewave/implicit/regions.hpp"
 
-#include <iostream>
 #include <memory>
+#include <sstream>
 
 namespace splinewave::cli {
 
 namespace {
 
 struct RegionOptions {
-  std::string input, output, side = "interior", method = "bspline";
-  double tau = 0.0;
+  std::string input, output, constraints;
   std::size_t channels = 0;
   bool json = false;
-  MeshRequest request;
+  SettingOptions mesh, implicit;
 };
 
-std::string emptySide(const RegionOptions& o, const grid::Grid& g) {
-  const auto [lo, hi] = g.valueRange();
-  return "--tau " + std::to_string(o.tau) + ": the " + o.side + " side is empty (data range " + std::to_string(lo) +
-         " … " + std::to_string(hi) + ")";
-}
-
 void runRegion(const RegionOptions& o) {
-  Stopwatch clock;
-  nlohmann::json timings = nlohmann::json::object();
-  const implicit::Method method = implicit::parseMethod(o.method);
-  if (method == implicit::Method::MarchingCubes)
-    throw InvalidArgument("--method mc: regions are cut on a mesh; use bspline or linear");
-  const bool interior = o.side == "interior";
-  const FieldSource source = openFieldSource(o.input, o.channels);
+  app::Stopwatch clock;
+  app::Report report;
+  const app::ImplicitSettings implicit = app::implicitSettings(o.implicit.values());
+  if (implicit.isovalues.size() != 1) throw InvalidSetting("isovalues", "a region takes exactly one isovalue");
+  const double tau = implicit.isovalues.front();
+  if (implicit.method == implicit::Method::MarchingCubes)
+    throw InvalidSetting("method", "regions are cut on a mesh: use bspline or linear");
+  const app::MeshSettings mesh = app::meshSettings(o.mesh.values());
+  const app::Source source = openInput(o.input, o.channels);
   const grid::Grid& g = source.samples;
-  checkGeometryExtension(o.output, g.rank() == 3);
-  timings["read"] = clock.lap();
-  const wavelet::BSplineField field = source.fieldAt(source.stepsUsed - 1);
-  timings["field"] = clock.lap();
-
-  nlohmann::json report = geometryReport(o.input, o.output, source);
-  report["tau"] = o.tau;
-  report["side"] = o.side;
-  report["method"] = implicit::methodName(method);
-  if (g.rank() == 2 && g.components.empty()) {
-    const mesh::TriMesh m = implicitTriangleMesh(source, o.request, report, timings);
+  app::checkGeometryPath(o.output, source.kind == app::DatasetKind::Volume);
+  report.timings["read"] = clock.lap();
+  const wavelet::BSplineField field = source.finalField();
+  report.timings["field"] = clock.lap();
+  report.values = geometryReport(o.input, o.output, source);
+  report.values["tau"] = tau;
+  report.values["side"] = implicit.interior ? "interior" : "exterior";
+  report.values["method"] = implicit::methodName(implicit.method);
+  const auto [lo, hi] = g.valueRange();
+  const std::string empty = "the " + std::string(implicit.interior ? "interior" : "exterior") +
+                            " side is empty (data range " + std::to_string(lo) + " … " + std::to_string(hi) + ")";
+  app::GeometryCounts counts;
+  if (source.kind == app::DatasetKind::Terrain) {
+    const mesh::TriMesh m = app::implicitTriangleMesh(source, mesh, o.constraints, report);
+    report.values["mesh_triangles"] = m.n_faces();
     clock.lap();
-    implicit::Regions r = implicit::splitRegions(m, &field, o.tau, method);
-    timings["split"] = clock.lap();
-    const mesh::TriMesh& chosen = interior ? r.interior : r.exterior;
-    report["mesh_triangles"] = report["triangles"];
-    report["vertices"] = chosen.n_vertices();
-    report["triangles"] = chosen.n_faces();
-    report["other_side_triangles"] = (interior ? r.exterior : r.interior).n_faces();
-    if (chosen.n_faces() == 0) throw InvalidArgument(emptySide(o, g));
-    writeGeometry(o.output, source, &chosen, nullptr, {});
-  } else if (g.rank() == 3 && g.components.empty()) {
-    const mesh::TetMesh tets = buildVolumeMesh(source, o.request, report, timings);
+    const implicit::Regions r = app::regions(m, field, tau, implicit.method);
+    report.timings["split"] = clock.lap();
+    const mesh::TriMesh& chosen = implicit.interior ? r.interior : r.exterior;
+    report.values["other_side_triangles"] = (implicit.interior ? r.exterior : r.interior).n_faces();
+    if (chosen.n_faces() == 0) throw InvalidSetting("isovalues", empty);
+    counts = app::writeGeometry(o.output, g, {.triangles = &chosen});
+  } else if (source.kind == app::DatasetKind::Volume) {
+    const mesh::TetMesh tets = app::buildVolumeMesh(source, mesh, o.constraints, report);
+    report.values["mesh_tetrahedra"] = tets.tetCount();
     clock.lap();
-    implicit::Volumes v = implicit::splitVolume(tets, &field, o.tau, method);
-    timings["split"] = clock.lap();
-    const mesh::TetMesh& chosen = interior ? v.interior : v.exterior;
-    report["mesh_tetrahedra"] = report["tetrahedra"];
-    report["vertices"] = chosen.pointCount();
-    report["tetrahedra"] = chosen.tetCount();
-    report["volume"] = mesh::totalVolume(chosen);
-    report["other_side_volume"] = mesh::totalVolume(interior ? v.exterior : v.interior);
-    if (chosen.tetCount() == 0) throw InvalidArgument(emptySide(o, g));
-    writeGeometry(o.output, source, nullptr, &chosen, {});
+    const implicit::Volumes v = app::volumes(tets, field, tau, implicit.method);
+    report.timings["split"] = clock.lap();
+    const mesh::TetMesh& chosen = implicit.interior ? v.interior : v.exterior;
+    report.values["volume"] = mesh::totalVolume(chosen);
+    report.values["other_side_volume"] = mesh::totalVolume(implicit.interior ? v.exterior : v.interior);
+    if (chosen.tetCount() == 0) throw InvalidSetting("isovalues", empty);
+    counts = app::writeGeometry(o.output, g, {.tetrahedra = &chosen});
   } else {
-    throw InvalidArgument(o.input + ": region needs 2-D data or a volume, dims " + dimsString(g.dims));
+    throw InvalidArgument(o.input + ": region needs 2-D data or a volume, dims " + app::dimsString(g.dims));
   }
-  timings["write"] = clock.lap();
-  report["timings_ms"] = timings;
-  if (o.json) {
-    printJson(report);
-    return;
-  }
-  std::cout << o.input << " -> " << o.output << ": " << o.side << " of τ = " << o.tau << ", " << report["triangles"]
-            << " triangles, " << report["tetrahedra"] << " tetrahedra\n";
+  report.timings["write"] = clock.lap();
+  putCounts(report.values, counts);
+  std::ostringstream summary;
+  summary << o.input << " -> " << o.output << ": " << report.values["side"].get<std::string>() << " of τ = " << tau
+          << ", " << counts.triangles << " triangles, " << counts.tetrahedra << " tetrahedra";
+  finishReport(report, o.json, summary.str());
 }
 
 Registrar registerRegion([](CLI::App& app) {
@@ -95,13 +85,11 @@ Registrar registerRegion([](CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("region", "Interior (f > τ) or exterior regions / volumes (paper §5, Fig. 16, Table 3)");
   cmd->add_option("input", o->input, "Input .swv stream or grid")->required();
   cmd->add_option("-o,--output", o->output, "Output (.obj or .vtu; volumes need .vtu), world coordinates")->required();
-  cmd->add_option("--tau", o->tau, "Isovalue τ")->required();
-  cmd->add_option("--side", o->side, "interior (f > τ, default) or exterior (f ≤ τ)")
-      ->check(CLI::IsMember({"interior", "exterior"}));
-  cmd->add_option("--method", o->method, "bspline (default) or linear crossings")
-      ->check(CLI::IsMember({"bspline", "linear"}));
+  addSettingOptions(cmd, app::kImplicit, {"isovalues", "side", "method"}, o->implicit);
+  cmd->get_option("--tau")->required();
   cmd->add_option("--channels", o->channels, "Use only the first K channels (coarse to fine); default all");
-  addMeshOptions(cmd, o->request);
+  cmd->add_option("--constraints", o->constraints, "GeoJSON polylines kept densely in the mesh");
+  addMeshOptions(cmd, o->mesh);
   cmd->add_flag("--json", o->json, "Print one JSON object with the report on stdout");
   cmd->callback([o] { runRegion(*o); });
 });

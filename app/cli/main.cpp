@@ -2,6 +2,7 @@
 // splinewave — the command-line tool. Each subcommand lives in its own file (cmd_*.cpp) and
 // registers itself through cli_commands.hpp.
 #include "cli_commands.hpp"
+#include "settings_options.hpp"
 
 #include "splinewave/error.hpp"
 #include "splinewave/util/allocator_tuning.hpp"
@@ -19,6 +20,10 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const splinewave::InvalidSetting& e) {
+    // The core names the setting; the command line says which flag that is.
+    std::cerr << "splinewave: " << splinewave::cli::flagOf(e.setting()) << ": " << e.what() << "\n";
+    return 1;
   } catch (const splinewave::Error& e) {
     std::cerr << "splinewave: " << e.what() << "\n";
     return 1;

@@ -12,7 +12,7 @@
 
 #include "splinewave/codec/coefficient_coder.hpp"
 #include "splinewave/codec/context_coder.hpp"
-#include "splinewave/compress/quantizer.hpp"
+#include "splinewave/codec/quantizer.hpp"
 #include "splinewave/io/grid_io.hpp"
 #include "splinewave/wavelet/channel_layout.hpp"
 #include "splinewave/wavelet/sample_transform.hpp"
@@ -164,8 +164,8 @@ const Dem& dem() {
     d.plan = wavelet::planTransform(dims, 4);
     d.layout = std::make_unique<wavelet::ChannelLayout>(d.plan.layout);
     d.flat = d.layout->flatten(wavelet::forwardTransform(d.samples, d.plan));
-    d.weights = compress::bandWeights(d.plan.layout);
-    d.bandOf = compress::bandOfCoefficient(*d.layout);
+    d.weights = codec::bandWeights(d.plan.layout);
+    d.bandOf = codec::bandOfCoefficient(*d.layout);
     return d;
   }();
   return d;
@@ -178,7 +178,7 @@ struct Quantised {
 
 Quantised quantiseDem(int bits, double scale) {
   const Dem& d = dem();
-  auto q = compress::quantize(d.flat, *d.layout, d.weights, bits, scale);
+  auto q = codec::quantize(d.flat, *d.layout, d.weights, bits, scale);
   Quantised out;
   out.channels.bands = bandShapes(d.plan.layout);
   out.channels.values = std::move(q.channels);
@@ -191,7 +191,7 @@ double psnr(const Quantised& q, int bits) {
   const Dem& d = dem();
   std::vector<double> flat(d.flat.size(), 0.0);
   for (std::size_t c = 0; c < q.channels.values.size(); ++c)
-    compress::dequantizeChannel(q.channels.values[c], c, *d.layout, d.weights, d.bandOf, bits, q.coeffMin, q.coeffMax, flat);
+    codec::dequantizeChannel(q.channels.values[c], c, *d.layout, d.weights, d.bandOf, bits, q.coeffMin, q.coeffMax, flat);
   const auto rec = wavelet::inverseTransform(d.layout->unflatten(flat), d.plan, d.plan.layout.levels);
   double se = 0;
   for (std::size_t i = 0; i < rec.size(); ++i) se += (rec.data[i] - d.samples.data[i]) * (rec.data[i] - d.samples.data[i]);

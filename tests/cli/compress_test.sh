@@ -53,7 +53,7 @@ check_json "$out/all.json" > "$out/all.kv" || fail "bad --json for keep-all: $(c
 [[ $(stat -c %s "$out/all.swv") == $(value bytes "$out/all.kv") ]] || fail "file size differs from compressed_bytes"
 
 # Keep 10 % with the greedy oracle; the dump has one int32 per coefficient.
-"$bin" compress "$dem" -o "$out/keep.swv" --keep 0.1 --bits 10 --json --dump-quantized "$out/keep.i32" > "$out/keep.json" ||
+"$bin" compress "$dem" -o "$out/keep.swv" --keep 0.1 --bits 10 --coder paper --json --dump-quantized "$out/keep.i32" > "$out/keep.json" ||
   fail "compress --keep 0.1"
 check_json "$out/keep.json" > "$out/keep.kv" || fail "bad --json for --keep"
 total=$(value total "$out/keep.kv")

@@ -76,7 +76,7 @@ PY
 size=$(stat -c %s "$out/dem.swv")
 head -c $((size * 6 / 10)) "$out/dem.swv" > "$out/cut.swv"
 if "$bin" mesh "$out/cut.swv" -o "$out/cut.obj" 2> "$out/cut.err"; then fail "a cut stream was meshed as if complete"; fi
-grep -q "byte offset" "$out/cut.err" && grep -q -- "--channels" "$out/cut.err" || fail "cut-stream message: $(cat "$out/cut.err")"
+grep -q "byte offset" "$out/cut.err" && grep -q -- "channels are complete" "$out/cut.err" || fail "cut-stream message: $(cat "$out/cut.err")"
 "$bin" mesh "$out/cut.swv" -o "$out/cut.obj" --channels 1 --json > "$out/cut.json" 2> "$out/cut_warn.err" || fail "mesh of the complete channel of a cut stream"
 python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['channels_used'] == 1 and j['triangles'] > 0, j" "$out/cut.json" || fail "cut-stream report"
 grep -q "warning" "$out/cut_warn.err" || fail "no warning for a cut stream"
@@ -114,7 +114,7 @@ done
 
 # Bad input: conflicting targets, unknown extension, missing file — clear messages, no output.
 if "$bin" mesh "$dem" -o "$out/x.obj" --epsilon 1 --max-triangles 10 2> "$out/err1.txt"; then fail "conflicting targets accepted"; fi
-grep -q "one of --epsilon" "$out/err1.txt" || fail "message for conflicting targets: $(cat "$out/err1.txt")"
+grep -q "give one of" "$out/err1.txt" || fail "message for conflicting targets: $(cat "$out/err1.txt")"
 if "$bin" mesh "$dem" -o "$out/x.stl" 2> "$out/err2.txt"; then fail ".stl accepted"; fi
 grep -q "x.stl" "$out/err2.txt" || fail "message for .stl: $(cat "$out/err2.txt")"
 if "$bin" mesh "$out/missing.tif" -o "$out/x.obj" 2> "$out/err3.txt"; then fail "missing input accepted"; fi

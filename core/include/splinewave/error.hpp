@@ -34,4 +34,18 @@ public:
   explicit InvalidArgument(const std::string& message) : Error(message) {}
 };
 
+/// A setting of the schema (app/settings.hpp) is out of range or inconsistent. what() is a
+/// sentence for any front end ("quantisation bits must be 2…31, got 40"); setting() is the
+/// schema's name ("bits"), which the command line turns into its flag ("--bits: …") and the
+/// studio into its widget's label.
+class InvalidSetting : public InvalidArgument {
+public:
+  InvalidSetting(std::string setting, const std::string& message)
+      : InvalidArgument(message), m_setting(std::move(setting)) {}
+  const std::string& setting() const { return m_setting; }
+
+private:
+  std::string m_setting;
+};
+
 } // namespace splinewave

@@ -5,9 +5,9 @@
 #include "splinewave/compress/compressor.hpp"
 
 #include "splinewave/codec/coefficient_coder.hpp"
-#include "splinewave/compress/channel_coding.hpp"
+#include "splinewave/codec/channel_coding.hpp"
 #include "splinewave/codec/crc32.hpp"
-#include "splinewave/compress/quantizer.hpp"
+#include "splinewave/codec/quantizer.hpp"
 #include "splinewave/compress/unsampled_coefficients.hpp"
 #include "splinewave/error.hpp"
 #include "splinewave/grid/fill_no_data.hpp"
@@ -58,10 +58,10 @@ std::vector<std::uint8_t> compressMask(const std::vector<std::uint8_t>& mask) {
 }
 
 /// The quantised channels for a rejection prefix and a bit count.
-QuantizedChannels quantizeWith(const Prepared& p, std::size_t rejections, int bits, double rangeScale = 1.0) {
+codec::QuantizedChannels quantizeWith(const Prepared& p, std::size_t rejections, int bits, double rangeScale = 1.0) {
   std::vector<double> flat = p.flat;
   for (std::size_t t = 0; t < rejections; ++t) flat[p.order.flat[t]] = 0.0;
-  return quantize(flat, *p.layout, p.weights, bits, rangeScale);
+  return codec::quantize(flat, *p.layout, p.weights, bits, rangeScale);
 }
 
 grid::Grid decodeToGrid(const std::vector<std::uint8_t>& bytes) { return stream::decodeGrid(bytes, "(in-memory stream)"); }
@@ -107,8 +107,8 @@ Prepared prepare(const grid::Grid& work, const std::vector<std::size_t>& activeD
   p.flat = p.layout->flatten(p.pyramid);
   // Coefficients no sample sees change no decoded value: zero them before the oracle.
   if (zeroUnsampledCoefficients(p.flat, p.plan) > 0) p.pyramid = p.layout->unflatten(p.flat);
-  p.weights = bandWeights(p.plan.layout);
-  p.bandOf = bandOfCoefficient(*p.layout);
+  p.weights = codec::bandWeights(p.plan.layout);
+  p.bandOf = codec::bandOfCoefficient(*p.layout);
   timings["transform"] += msSince(t);
 
   t = Clock::now();
@@ -166,7 +166,7 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
   std::map<std::string, double> timings;
   if (input.values.size() != input.size() || input.size() == 0) throw InvalidArgument("compress: grid has no samples");
   if (settings.quantBits != 0 && (settings.quantBits < 2 || settings.quantBits > 31))
-    throw InvalidArgument("--bits: quantisation bits must be 2…31, got " + std::to_string(settings.quantBits));
+    throw InvalidSetting("bits", "quantisation bits must be 2…31, got " + std::to_string(settings.quantBits));
   std::vector<std::size_t> activeDims;
   for (auto d : input.dims)
     if (d > 1) activeDims.push_back(d);
@@ -217,42 +217,42 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
     const std::size_t total = p.layout->size();
     auto measurePsnr = [&](std::size_t rej, int b, double scale = 1.0) {
       // Encode, decode and compare on the samples — the PSNR the user will see.
-      QuantizedChannels q = quantizeWith(p, rej, b, scale);
+      codec::QuantizedChannels q = quantizeWith(p, rej, b, scale);
       std::vector<double> flat(total);
       for (std::size_t c = 0; c < q.channels.size(); ++c)
-        dequantizeChannel(q.channels[c], c, *p.layout, p.weights, p.bandOf, b, q.coeffMin, q.coeffMax, flat);
+        codec::dequantizeChannel(q.channels[c], c, *p.layout, p.weights, p.bandOf, b, q.coeffMin, q.coeffMax, flat);
       const grid::NdArray rec = wavelet::inverseTransform(p.layout->unflatten(flat), p.plan, p.plan.layout.levels);
       grid::Grid decoded = input;
       for (std::size_t i = 0; i < rec.size(); ++i) decoded.values[i] = lo + range * rec.data[i];
       return compareGrids(input, decoded).psnrDb;
     };
     auto payloadOf = [&](std::size_t rej, int b, double scale) {
-      return double(payloadBytes(settings.coder, quantizeWith(p, rej, b, scale).channels, p.plan.layout));
+      return double(codec::payloadBytes(settings.coder, quantizeWith(p, rej, b, scale).channels, p.plan.layout));
     };
     switch (settings.target) {
     case TargetKind::All: break;
     case TargetKind::KeepFraction:
-      if (!(settings.targetValue > 0 && settings.targetValue <= 1)) throw InvalidArgument("--keep: fraction must be in (0, 1]");
+      if (!(settings.targetValue > 0 && settings.targetValue <= 1)) throw InvalidSetting("keep", "the kept fraction must be in (0, 1]");
       ch.rejections = oracle::rejectionsForCount(p.order, std::size_t(std::llround(settings.targetValue * double(total))), total);
       break;
     case TargetKind::Count:
-      if (!(settings.targetValue >= 1)) throw InvalidArgument("--count: must be ≥ 1");
+      if (!(settings.targetValue >= 1)) throw InvalidSetting("count", "the kept count must be ≥ 1");
       ch.rejections = oracle::rejectionsForCount(p.order, std::size_t(settings.targetValue), total);
       break;
     case TargetKind::L2Error: {
-      if (!(settings.targetValue >= 0)) throw InvalidArgument("--l2-error: must be ≥ 0");
+      if (!(settings.targetValue >= 0)) throw InvalidSetting("l2_error", "the L2 error bound must be ≥ 0");
       const double e = settings.targetValue / range;
       ch.rejections = oracle::rejectionsForError(p.order, e * e);
       break;
     }
     case TargetKind::Psnr: {
       const double target = settings.targetValue;
-      if (!(target > 0 && target < 400)) throw InvalidArgument("--psnr: target must be in (0, 400) dB");
+      if (!(target > 0 && target < 400)) throw InvalidSetting("psnr", "the target PSNR must be in (0, 400) dB");
       int bits = ch.bits;
       // Bits: quantisation noise alone ~10 dB under the target (MSE ≈ N Δ² / 12 in weighted units).
       if (settings.quantBits == 0) {
         const double mse = std::pow(10.0, -target / 10.0);
-        QuantizedChannels probe = quantizeWith(p, 0, 16);
+        codec::QuantizedChannels probe = quantizeWith(p, 0, 16);
         const double s = std::max(std::abs(probe.coeffMin), std::abs(probe.coeffMax));
         const double need = s * std::sqrt(10.0 * double(total) / (12.0 * mse));
         bits = std::clamp(int(std::ceil(std::log2(std::max(need, 1.0)))) + 1, 4, 31);
@@ -282,7 +282,7 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
       break;
     }
     case TargetKind::Bpp: {
-      if (!(settings.targetValue > 0)) throw InvalidArgument("--bpp: must be > 0");
+      if (!(settings.targetValue > 0)) throw InvalidSetting("bpp", "the bits per value must be > 0");
       const double budget = settings.targetValue * double(samplesCount) / 8.0;
       // Everything but the channel payloads has a size independent of the count and the bits.
       double overhead = double(mask.size());
@@ -301,7 +301,7 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
       }
       const double target = budget - overhead;
       if (target <= 0)
-        throw InvalidArgument("--bpp: the header and fixed sections alone take " + std::to_string(std::llround(overhead)) +
+        throw InvalidSetting("bpp", "the header and fixed sections alone take " + std::to_string(std::llround(overhead)) +
                               " bytes (" + std::to_string(8.0 * overhead / double(samplesCount)) +
                               " bits per value) for " + std::to_string(samplesCount) + " samples; the budget is " +
                               std::to_string(std::llround(budget)) + " bytes");
@@ -385,7 +385,7 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
       }
       if (ch.psnrDb == kNone) ch = underfill;
       if (!(ch.psnrDb > -std::numeric_limits<double>::infinity()))
-        throw InvalidArgument("--bpp: the rate is too low for even the coarsest channel (" + std::to_string(std::llround(target)) +
+        throw InvalidSetting("bpp", "the rate is too low for even the coarsest channel (" + std::to_string(std::llround(target)) +
                               " bytes left for the channels after " + std::to_string(std::llround(overhead)) +
                               " bytes of header and sections, at 2 bits of quantisation)");
       break;
@@ -434,10 +434,10 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
 
   // Quantise and code.
   t = Clock::now();
-  const QuantizedChannels q = quantizeWith(p, rejections, bits, rangeScale);
+  const codec::QuantizedChannels q = quantizeWith(p, rejections, bits, rangeScale);
   timings["quantize"] = msSince(t);
   t = Clock::now();
-  EncodedChannels encoded = encodeChannels(settings.coder, q.channels, p.plan.layout);
+  codec::EncodedChannels encoded = codec::encodeChannels(settings.coder, q.channels, p.plan.layout);
   const std::vector<std::vector<std::uint8_t>>& segments = encoded.segments;
   const std::vector<std::uint8_t> constraintBytes =
       constraints.empty() ? std::vector<std::uint8_t>{} : constraint::encodeConstraints(constraints, fieldDims);

@@ -13,7 +13,7 @@
 
 #include "splinewave/codec/double_coder.hpp"
 #include "splinewave/error.hpp"
-#include "splinewave/stream/byte_io.hpp"
+#include "splinewave/codec/byte_io.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -36,7 +36,7 @@ void validatePolyline(const Polyline& p, std::size_t index) {
 
 std::vector<std::uint8_t> encodeConstraints(const std::vector<Polyline>& polylines,
                                             const std::vector<std::uint64_t>& fieldDims) {
-  stream::ByteWriter w;
+  codec::ByteWriter w;
   w.put<std::uint32_t>(std::uint32_t(polylines.size()));
   for (std::size_t i = 0; i < polylines.size(); ++i) {
     const Polyline& p = polylines[i];
@@ -81,7 +81,7 @@ std::vector<std::uint8_t> encodeConstraints(const std::vector<Polyline>& polylin
 
 codec::Status decodeConstraints(std::span<const std::uint8_t> bytes, std::vector<Polyline>& out) {
   out.clear();
-  stream::ByteReader r(bytes);
+  codec::ByteReader r(bytes);
   const auto count = r.get<std::uint32_t>("polyline count");
   if (!r.status().ok) return r.status();
   // Each polyline needs at least ~100 header bytes: bound the count by the section size.

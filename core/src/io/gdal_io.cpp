@@ -3,7 +3,7 @@
 #include "splinewave/io/gdal_io.hpp"
 
 #include "splinewave/error.hpp"
-#include "splinewave/io/atomic_file.hpp"
+#include "splinewave/util/atomic_file.hpp"
 #include "splinewave/io/output_values.hpp"
 #include "splinewave/io/sample_codec.hpp"
 
@@ -203,7 +203,7 @@ void writeGdal(const grid::Grid& g, const std::string& path, const std::string& 
   if (GDALRasterIO(band, GF_Write, 0, 0, nx, ny, values.data(), nx, ny, GDT_Float64, 0, 0) != CE_None)
     throw FileError(path, "GDAL cannot fill the raster: " + errors.message("unknown error"));
 
-  AtomicFile tmp(path);
+  util::AtomicFile tmp(path);
   char** options = nullptr;
   if (driverName == "GTiff") {
     options = CSLSetNameValue(options, "COMPRESS", "DEFLATE");

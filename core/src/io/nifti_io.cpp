@@ -6,7 +6,7 @@
 #include "path_util.hpp"
 
 #include "splinewave/error.hpp"
-#include "splinewave/io/atomic_file.hpp"
+#include "splinewave/util/atomic_file.hpp"
 #include "splinewave/io/output_values.hpp"
 #include "splinewave/io/sample_codec.hpp"
 
@@ -359,7 +359,7 @@ void writeNifti(const grid::Grid& g, const std::string& path) {
   header.resize(header.size() + 4, 0); // no extensions
 
   const double sentinel = isFloatType(type) ? std::numeric_limits<double>::quiet_NaN() : lowestValue(type);
-  AtomicFile tmp(path);
+  util::AtomicFile tmp(path);
   {
     ZnzPtr f(znzopen(tmp.tempPath().c_str(), "wb", endsWith(path, ".gz") ? 1 : 0));
     if (!f) throw FileError(path, "cannot open the temporary file " + tmp.tempPath() + " for writing");

@@ -5,7 +5,7 @@
 #include "path_util.hpp"
 
 #include "splinewave/error.hpp"
-#include "splinewave/io/atomic_file.hpp"
+#include "splinewave/util/atomic_file.hpp"
 #include "splinewave/io/output_values.hpp"
 #include "splinewave/io/sample_codec.hpp"
 
@@ -188,7 +188,7 @@ void writeRaw(const grid::Grid& g, const std::string& path) {
   const std::vector<double> values = valuesWithSentinel(g, sentinel);
 
   {
-    AtomicFile tmp(paths.raw);
+    util::AtomicFile tmp(paths.raw);
     std::ofstream out(tmp.tempPath(), std::ios::binary | std::ios::trunc);
     if (!out) throw FileError(paths.raw, "cannot open the temporary file " + tmp.tempPath() + " for writing");
     const std::size_t sampleSize = grid::valueTypeSize(type);
@@ -219,7 +219,7 @@ void writeRaw(const grid::Grid& g, const std::string& path) {
   }
   if (!g.components.empty()) j["components"] = g.components;
 
-  AtomicFile tmp(paths.json);
+  util::AtomicFile tmp(paths.json);
   {
     std::ofstream out(tmp.tempPath(), std::ios::binary | std::ios::trunc);
     if (!out) throw FileError(paths.json, "cannot open the temporary file " + tmp.tempPath() + " for writing");

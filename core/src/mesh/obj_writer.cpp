@@ -6,7 +6,7 @@
 #include "splinewave/mesh/obj_writer.hpp"
 
 #include "splinewave/error.hpp"
-#include "splinewave/io/atomic_file.hpp"
+#include "splinewave/util/atomic_file.hpp"
 
 #include <charconv>
 #include <cstdio>
@@ -76,7 +76,7 @@ void writeObj(const std::string& path, const TriMesh* triangles, std::span<const
     text += '\n';
     vertexCount += line.points.size();
   }
-  io::AtomicFile file(path);
+  util::AtomicFile file(path);
   {
     std::ofstream out(file.tempPath(), std::ios::binary);
     out.write(text.data(), static_cast<std::streamsize>(text.size()));

@@ -3,7 +3,7 @@
 #include "splinewave/mesh/vtu_writer.hpp"
 
 #include "splinewave/error.hpp"
-#include "splinewave/io/atomic_file.hpp"
+#include "splinewave/util/atomic_file.hpp"
 
 #include <bit>
 #include <cstdint>
@@ -141,7 +141,7 @@ void writeVtu(const std::string& path, const VtuContent& content, const WorldTra
   const std::string head = xml.str();
   const std::string tail = "\n  </AppendedData>\n</VTKFile>\n";
 
-  io::AtomicFile file(path);
+  util::AtomicFile file(path);
   {
     std::ofstream out(file.tempPath(), std::ios::binary);
     out.write(head.data(), static_cast<std::streamsize>(head.size()));

@@ -3,10 +3,10 @@
 #include "splinewave/stream/stream_decoder.hpp"
 
 #include "splinewave/codec/coefficient_coder.hpp"
-#include "splinewave/compress/channel_coding.hpp"
+#include "splinewave/codec/channel_coding.hpp"
 #include "splinewave/codec/crc32.hpp"
 #include "splinewave/codec/huffman_table.hpp"
-#include "splinewave/compress/quantizer.hpp"
+#include "splinewave/codec/quantizer.hpp"
 #include "splinewave/error.hpp"
 #include "splinewave/stream/grid_metadata.hpp"
 
@@ -68,7 +68,7 @@ void StreamDecoder::State::process() {
     layout = std::make_unique<wavelet::ChannelLayout>(plan.layout);
     codec::parseTable(header.huffmanTable, table);
     weights = header.bandWeights;
-    bandOf = compress::bandOfCoefficient(*layout);
+    bandOf = codec::bandOfCoefficient(*layout);
     flat.assign(layout->size(), 0.0);
     headerReady = true;
   }
@@ -94,11 +94,11 @@ void StreamDecoder::State::process() {
     const Section& s = header.channels[c];
     if (!checkCrc(s, "channel " + std::to_string(c))) return;
     std::vector<std::int32_t> q;
-    if (auto st = compress::decodeChannel(header.coder, table, view(s), c, plan.layout, previousChannel, q); !st.ok) {
+    if (auto st = codec::decodeChannel(header.coder, table, view(s), c, plan.layout, previousChannel, q); !st.ok) {
       fail("channel " + std::to_string(c) + ": " + st.message, s.offset + st.byteOffset);
       return;
     }
-    compress::dequantizeChannel(q, c, *layout, weights, bandOf, header.quantBits, header.coeffMin, header.coeffMax, flat);
+    codec::dequantizeChannel(q, c, *layout, weights, bandOf, header.quantBits, header.coeffMin, header.coeffMax, flat);
     previousChannel = std::move(q);
     ++channelsDecoded;
   }
@@ -196,7 +196,7 @@ grid::Grid decodeGrid(std::span<const std::uint8_t> bytes, const std::string& na
   if (auto st = d.finish(); !st.ok) throw FileError(name, st.message + " (byte offset " + std::to_string(st.byteOffset) + ")");
   if (channels == 0) channels = d.header().channels.size();
   if (channels > d.header().channels.size())
-    throw InvalidArgument("--channels: the stream has " + std::to_string(d.header().channels.size()) + " channels");
+    throw InvalidSetting("channels", "the stream has " + std::to_string(d.header().channels.size()) + " channels");
   return d.grid(channels);
 }
 

@@ -6,7 +6,7 @@
 #include "splinewave/codec/crc32.hpp"
 #include "splinewave/codec/huffman_table.hpp"
 #include "splinewave/error.hpp"
-#include "splinewave/stream/byte_io.hpp"
+#include "splinewave/codec/byte_io.hpp"
 #include "splinewave/wavelet/sample_transform.hpp"
 
 #include <cmath>
@@ -37,12 +37,12 @@ std::uint64_t StreamHeader::streamSize() const {
 }
 
 namespace {
-void putSection(ByteWriter& w, const Section& s) {
+void putSection(codec::ByteWriter& w, const Section& s) {
   w.put<std::uint64_t>(s.offset);
   w.put<std::uint64_t>(s.length);
   w.put<std::uint32_t>(s.crc);
 }
-Section getSection(ByteReader& r, const char* field) {
+Section getSection(codec::ByteReader& r, const char* field) {
   Section s;
   s.offset = r.get<std::uint64_t>(field);
   s.length = r.get<std::uint64_t>(field);
@@ -52,7 +52,7 @@ Section getSection(ByteReader& r, const char* field) {
 } // namespace
 
 std::vector<std::uint8_t> serializeHeader(StreamHeader& h) {
-  ByteWriter w;
+  codec::ByteWriter w;
   w.putBytes(kMagic);
   w.put<std::uint16_t>(kVersion);
   w.put<std::uint32_t>(0); // headerSize, patched below
@@ -96,7 +96,7 @@ std::uint32_t peekHeaderSize(std::span<const std::uint8_t> prefix) {
 
 codec::Status parseHeader(std::span<const std::uint8_t> bytes, StreamHeader& h) {
   h = StreamHeader{};
-  ByteReader r(bytes);
+  codec::ByteReader r(bytes);
   auto magic = r.getBytes(4, "magic");
   if (!r.status().ok) return r.status();
   if (!std::equal(magic.begin(), magic.end(), kMagic.begin())) return codec::Status::failure("not a .swv stream (bad magic)", 0);
@@ -115,7 +115,7 @@ codec::Status parseHeader(std::span<const std::uint8_t> bytes, StreamHeader& h) 
   std::memcpy(&stored, bytes.data() + h.headerSize - 4, 4);
   const std::uint32_t actual = codec::crc32(bytes.first(h.headerSize - 4));
   if (stored != actual) return codec::Status::failure("header CRC mismatch", h.headerSize - 4);
-  ByteReader hr(bytes.first(h.headerSize - 4));
+  codec::ByteReader hr(bytes.first(h.headerSize - 4));
   hr.getBytes(10, "prefix");
   const auto rank = hr.get<std::uint8_t>("originalRank");
   if (rank == 0 || rank > kMaxRank) return codec::Status::failure("originalRank must be 1…8", 10);

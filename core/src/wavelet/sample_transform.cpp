@@ -57,14 +57,14 @@ int defaultLevels(const std::vector<std::size_t>& sampleDims, int order) {
 }
 
 TransformPlan planTransform(const std::vector<std::size_t>& sampleDims, int order, int levels) {
-  if (order < 2 || order > 12) throw InvalidArgument("--order: B-spline order must be 2…12, got " + std::to_string(order));
+  if (order < 2 || order > 12) throw InvalidSetting("order", "B-spline order must be 2…12, got " + std::to_string(order));
   if (sampleDims.empty()) throw InvalidArgument("transform: the grid has no axis with more than one sample");
   for (std::size_t a = 0; a < sampleDims.size(); ++a)
     if (sampleDims[a] < 2)
       throw InvalidArgument("transform: axis " + std::to_string(a) + " has " + std::to_string(sampleDims[a]) +
                             " sample(s); drop singleton axes first");
   if (levels < 0) levels = defaultLevels(sampleDims, order);
-  if (levels > 30) throw InvalidArgument("--levels: at most 30 levels, got " + std::to_string(levels));
+  if (levels > 30) throw InvalidSetting("levels", "at most 30 levels, got " + std::to_string(levels));
   TransformPlan plan;
   plan.sampleDims = sampleDims;
   plan.layout.order = order;
@@ -72,7 +72,7 @@ TransformPlan planTransform(const std::vector<std::size_t>& sampleDims, int orde
   for (std::size_t n : sampleDims) {
     const std::size_t n0 = coarseIntervalsFor(n, order, levels);
     if ((n0 << levels) > 4 * (n - 1) + std::size_t(order) + 8)
-      throw InvalidArgument("--levels: " + std::to_string(levels) + " levels need " + std::to_string(n0 << levels) +
+      throw InvalidSetting("levels", std::to_string(levels) + " levels need " + std::to_string(n0 << levels) +
                             " intervals for an axis of " + std::to_string(n) + " samples (too much padding)");
     plan.layout.coarseIntervals.push_back(n0);
   }

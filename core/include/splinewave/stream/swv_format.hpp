@@ -4,6 +4,7 @@
 /// The .swv stream header and channel index (paper Table 2, "header for encode"; DESIGN.md
 /// "Bitstream"). The byte-by-byte layout is documented in docs/swv-format.md and pinned by
 /// golden-byte tests. Every multi-byte field is little-endian.
+#include "splinewave/codec/coder_id.hpp"
 #include "splinewave/codec/status.hpp"
 #include "splinewave/grid/grid.hpp"
 #include "splinewave/wavelet/pyramid.hpp"
@@ -22,10 +23,8 @@ inline constexpr std::size_t kMaxRank = 8;      ///< axes of the original grid
 inline constexpr std::size_t kMaxMetadataBytes = 1 << 20;
 inline constexpr std::size_t kMaxConstraintBytes = std::size_t(1) << 30;
 
-/// Entropy coder of the channels.
-/// 0: the paper's Huffman / run-length coder (§3.2); 1: the context-modelling arithmetic
-/// coder of codec/context_coder.hpp (same integers, fewer bytes).
-enum class Coder : std::uint8_t { Paper = 0, Context = 1 };
+/// Entropy coder of the channels (codec/coder_id.hpp).
+using Coder = codec::Coder;
 /// The oracle that selected the coefficients (informational).
 enum class OracleKind : std::uint8_t { None = 0, Greedy = 1, Magnitude = 2 };
 

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Channel entropy coding with the paper's coder (§3.2) or the context-modelling coder.
-#include "splinewave/compress/channel_coding.hpp"
+#include "splinewave/codec/channel_coding.hpp"
 
 #include "splinewave/codec/coefficient_coder.hpp"
 #include "splinewave/codec/context_coder.hpp"
 
-namespace splinewave::compress {
+namespace splinewave::codec {
 
 namespace {
 std::vector<codec::BandShape> bandsOf(const wavelet::PyramidLayout& layout, std::size_t channel) {
@@ -19,10 +19,10 @@ std::vector<codec::BandShape> bandsOf(const wavelet::PyramidLayout& layout, std:
 }
 } // namespace
 
-EncodedChannels encodeChannels(stream::Coder coder, const std::vector<std::vector<std::int32_t>>& channels,
+EncodedChannels encodeChannels(Coder coder, const std::vector<std::vector<std::int32_t>>& channels,
                                const wavelet::PyramidLayout& layout) {
   EncodedChannels out;
-  if (coder == stream::Coder::Paper) {
+  if (coder == Coder::Paper) {
     codec::SymbolHistogram hist{};
     for (const auto& ch : channels) codec::accumulateHistogram(ch, hist);
     const codec::HuffmanTable table = codec::buildTable(hist);
@@ -43,9 +43,9 @@ EncodedChannels encodeChannels(stream::Coder coder, const std::vector<std::vecto
   return out;
 }
 
-std::uint64_t payloadBytes(stream::Coder coder, const std::vector<std::vector<std::int32_t>>& channels,
+std::uint64_t payloadBytes(Coder coder, const std::vector<std::vector<std::int32_t>>& channels,
                            const wavelet::PyramidLayout& layout) {
-  if (coder == stream::Coder::Paper) {
+  if (coder == Coder::Paper) {
     // Exact from the histograms: code lengths plus value bits, padded per channel.
     codec::SymbolHistogram total{};
     std::vector<codec::SymbolHistogram> per(channels.size());
@@ -71,11 +71,11 @@ std::uint64_t payloadBytes(stream::Coder coder, const std::vector<std::vector<st
   return bytes;
 }
 
-codec::Status decodeChannel(stream::Coder coder, const codec::HuffmanTable& table, std::span<const std::uint8_t> segment,
+codec::Status decodeChannel(Coder coder, const codec::HuffmanTable& table, std::span<const std::uint8_t> segment,
                             std::size_t channel, const wavelet::PyramidLayout& layout,
                             std::span<const std::int32_t> previous, std::vector<std::int32_t>& out) {
   const auto bands = bandsOf(layout, channel);
-  if (coder == stream::Coder::Paper) {
+  if (coder == Coder::Paper) {
     std::size_t count = 0;
     for (const auto& b : bands) count += grid::NdArray::count(b.dims);
     return codec::decodeChannel(table, segment, count, out);
@@ -85,4 +85,4 @@ codec::Status decodeChannel(stream::Coder coder, const codec::HuffmanTable& tabl
                                      out);
 }
 
-} // namespace splinewave::compress
+} // namespace splinewave::codec

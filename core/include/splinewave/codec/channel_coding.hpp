@@ -2,20 +2,20 @@
 #pragma once
 /// \file
 /// Entropy coding of a stream's quantised channels with either coder: the paper's Huffman /
-/// run-length coder (§3.2, one table for the stream, stream::Coder::Paper) or the
-/// context-modelling arithmetic coder (codec/context_coder.hpp, stream::Coder::Context), which
+/// run-length coder (§3.2, one table for the stream, Coder::Paper) or the
+/// context-modelling arithmetic coder (codec/context_coder.hpp, Coder::Context), which
 /// codes the same integers in fewer bytes. Both keep every channel an independent segment that
 /// needs only the previous channel, so progressive decoding is unchanged.
 #include "splinewave/codec/huffman_table.hpp"
 #include "splinewave/codec/status.hpp"
-#include "splinewave/stream/swv_format.hpp"
+#include "splinewave/codec/coder_id.hpp"
 #include "splinewave/wavelet/pyramid.hpp"
 
 #include <cstdint>
 #include <span>
 #include <vector>
 
-namespace splinewave::compress {
+namespace splinewave::codec {
 
 struct EncodedChannels {
   std::vector<std::vector<std::uint8_t>> segments; ///< one per channel
@@ -23,17 +23,17 @@ struct EncodedChannels {
 };
 
 /// Codes all channels of \p channels (Fig. 7 order) for the pyramid \p layout.
-EncodedChannels encodeChannels(stream::Coder coder, const std::vector<std::vector<std::int32_t>>& channels,
+EncodedChannels encodeChannels(Coder coder, const std::vector<std::vector<std::int32_t>>& channels,
                                const wavelet::PyramidLayout& layout);
 
 /// Total payload bytes encodeChannels() would produce (exact; cheaper for the paper's coder).
-std::uint64_t payloadBytes(stream::Coder coder, const std::vector<std::vector<std::int32_t>>& channels,
+std::uint64_t payloadBytes(Coder coder, const std::vector<std::vector<std::int32_t>>& channels,
                            const wavelet::PyramidLayout& layout);
 
 /// Decodes channel \p channel from \p segment into \p out (its coefficient count follows from
 /// \p layout). \p previous is channel − 1's decoded values (unused by the paper's coder).
-codec::Status decodeChannel(stream::Coder coder, const codec::HuffmanTable& table, std::span<const std::uint8_t> segment,
+Status decodeChannel(Coder coder, const HuffmanTable& table, std::span<const std::uint8_t> segment,
                             std::size_t channel, const wavelet::PyramidLayout& layout,
                             std::span<const std::int32_t> previous, std::vector<std::int32_t>& out);
 
-} // namespace splinewave::compress
+} // namespace splinewave::codec

@@ -5,7 +5,7 @@
 /// the target, so a reader never sees a half-written file and a failed write leaves the old one.
 #include <string>
 
-namespace splinewave::io {
+namespace splinewave::util {
 
 /// A temporary file `PATH.tmp-XXXXXX[suffix]` in the target's directory. The constructor creates
 /// it (empty, so the name is reserved); commit() renames it to the target; the destructor removes
@@ -33,4 +33,4 @@ private:
   bool m_committed = false;
 };
 
-} // namespace splinewave::io
+} // namespace splinewave::util

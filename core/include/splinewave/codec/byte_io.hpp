@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace splinewave::stream {
+namespace splinewave::codec {
 
 class ByteWriter {
 public:
@@ -71,4 +71,4 @@ private:
   codec::Status m_status;
 };
 
-} // namespace splinewave::stream
+} // namespace splinewave::codec

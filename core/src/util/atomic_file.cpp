@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Temporary file + rename (see atomic_file.hpp).
-#include "splinewave/io/atomic_file.hpp"
+#include "splinewave/util/atomic_file.hpp"
 
 #include "splinewave/error.hpp"
 
@@ -14,7 +14,7 @@
 #include <unistd.h>
 #include <vector>
 
-namespace splinewave::io {
+namespace splinewave::util {
 
 namespace {
 /// The process umask, read without changing it (Linux /proc; 022 if unavailable).
@@ -56,4 +56,4 @@ void AtomicFile::commit() {
   m_committed = true;
 }
 
-} // namespace splinewave::io
+} // namespace splinewave::util

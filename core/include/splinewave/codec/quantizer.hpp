@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace splinewave::compress {
+namespace splinewave::codec {
 
 /// Band weights: entry 0 for the coarse channel, then level j band b at 1 + j(2^D − 1) + b − 1.
 /// w = sqrt(mean of the diagonal of the band's Kronecker Gram matrix).
@@ -36,4 +36,4 @@ void dequantizeChannel(const std::vector<std::int32_t>& q, std::size_t channel, 
                        const std::vector<double>& weights, const std::vector<std::uint32_t>& bandOf, int bits,
                        double coeffMin, double coeffMax, std::vector<double>& flat);
 
-} // namespace splinewave::compress
+} // namespace splinewave::codec

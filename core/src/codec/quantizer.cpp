@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Eq. (8) quantisation with per-band weights (paper §3.2, Table 2 weightArr / min / maxValue).
-#include "splinewave/compress/quantizer.hpp"
+#include "splinewave/codec/quantizer.hpp"
 
 #include "splinewave/wavelet/operators.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace splinewave::compress {
+namespace splinewave::codec {
 
 namespace {
 double meanDiagonal(const wavelet::BandedRows& g) {
@@ -84,4 +84,4 @@ void dequantizeChannel(const std::vector<std::int32_t>& q, std::size_t channel, 
     flat[i] = double(q[o]) * step / weights[bandOf[i]];
 }
 
-} // namespace splinewave::compress
+} // namespace splinewave::codec

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Atomic replacement keeps ordinary file permissions.
-#include "splinewave/io/atomic_file.hpp"
+#include "splinewave/util/atomic_file.hpp"
 
 #include "core/test_data.hpp"
 
@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sys/stat.h>
 
-namespace splinewave::io {
+namespace splinewave::util {
 namespace {
 
 mode_t modeOf(const std::string& path) {
@@ -40,4 +40,4 @@ TEST(AtomicFile, NewFilesGetTheUmaskModeAndReplacedFilesKeepTheirs) {
 }
 
 } // namespace
-} // namespace splinewave::io
+} // namespace splinewave::util

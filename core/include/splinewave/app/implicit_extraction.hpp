@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#pragma once
+/// \file
+/// Implicit reconstructions (paper §5) for every front end: isolines of 2-D data on a triangle
+/// mesh, isosurfaces of volumes on the lattice or on adaptive tetrahedra, interior / exterior
+/// regions and volumes — crossings found on the continuous B-spline (or the linear / marching
+/// cubes baselines) — and how far the result lies from the spline's level set.
+#include "splinewave/app/report.hpp"
+#include "splinewave/app/settings.hpp"
+#include "splinewave/app/source.hpp"
+#include "splinewave/implicit/indexed_surface.hpp"
+#include "splinewave/implicit/interior_volume.hpp"
+#include "splinewave/implicit/regions.hpp"
+#include "splinewave/mesh/tet_mesh.hpp"
+#include "splinewave/mesh/tri_mesh.hpp"
+
+#include <vector>
+
+namespace splinewave::app {
+
+/// Isolines f = τ for every isovalue of \p implicit on \p mesh (a terrain mesh in sample-index
+/// coordinates) of the function \p field.
+std::vector<mesh::Polyline3> isolines(const mesh::TriMesh& mesh, const wavelet::BSplineField& field,
+                                      const ImplicitSettings& implicit);
+
+/// One isosurface per isovalue of a volume source: on the full lattice (every sample) unless
+/// \p mesh says adaptive, then by marching tetrahedra on buildVolumeMesh's tetrahedra (whose
+/// report keys go into \p report). Throws InvalidSetting("method") for marching cubes on an
+/// adaptive mesh.
+std::vector<implicit::IndexedSurface> isosurfaces(const Source& source, const MeshSettings& mesh,
+                                                  const std::string& geojsonPath, const ImplicitSettings& implicit,
+                                                  Report& report);
+
+/// The isosurface of one τ on the full lattice of \p field on a grid of \p dims samples with
+/// \p values at the samples (latticeValues of the field when empty).
+implicit::IndexedSurface latticeIsosurface(const wavelet::BSplineField& field, const std::vector<std::size_t>& dims,
+                                           const std::vector<double>& values, double tau, implicit::Method method);
+
+/// Largest distance estimate |f(v) − τ| / |∇f(v)| (sample units) over the vertices of \p surface
+/// on the B-spline \p field; 0 for an empty surface.
+double levelSetDistance(const implicit::IndexedSurface& surface, const wavelet::BSplineField& field, double tau);
+/// The same over the crossing points of polylines.
+double levelSetDistance(const std::vector<mesh::Polyline3>& lines, const wavelet::BSplineField& field, double tau);
+
+/// Interior (f > τ) and exterior triangles of \p mesh cut along the isoline (Fig. 16a).
+implicit::Regions regions(const mesh::TriMesh& mesh, const wavelet::BSplineField& field, double tau,
+                          implicit::Method method);
+/// Interior and exterior tetrahedra of \p tets cut along the isosurface (Table 3, Fig. 16b).
+implicit::Volumes volumes(const mesh::TetMesh& tets, const wavelet::BSplineField& field, double tau,
+                          implicit::Method method);
+
+} // namespace splinewave::app

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#pragma once
+/// \file
+/// The input of every reconstruction: a .swv stream (decoded progressively) or any grid the
+/// readers know (transformed losslessly), as a sequence of continuous B-spline functions, one per
+/// progressive step (level), plus the samples errors are measured against. A source is opened
+/// from a path (the command line), from a stream decoder that already holds the bytes (the
+/// studio, a network client) or from an in-memory grid.
+#include "splinewave/app/dataset_kind.hpp"
+#include "splinewave/constraint/polyline.hpp"
+#include "splinewave/grid/grid.hpp"
+#include "splinewave/stream/stream_decoder.hpp"
+#include "splinewave/wavelet/bspline_field.hpp"
+#include "splinewave/wavelet/sample_transform.hpp"
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace splinewave::app {
+
+struct Source {
+  std::string name;            ///< path or URL, for messages and reports
+  DatasetKind kind = DatasetKind::Unsupported;
+  bool fromStream = false;
+  /// Reference samples with the input's metadata (world transform, no-data): the grid itself,
+  /// or for a stream the decode of the channels used.
+  grid::Grid samples;
+  /// Progressive steps available (M + 1 levels); steps used (≤ available).
+  std::size_t stepsAvailable = 0, stepsUsed = 0;
+  /// The function after step s = 0 … stepsUsed − 1, in data units.
+  std::function<wavelet::BSplineField(std::size_t step)> fieldAt;
+  /// The transform plan (levels, padded sizes) of the function.
+  wavelet::TransformPlan plan;
+  /// The original data's value range (a stream header's min / max); unset for a grid, whose
+  /// samples are the original.
+  std::optional<double> range;
+  /// Constraint polylines carried by the stream (empty for a grid).
+  std::vector<constraint::Polyline> constraints;
+  /// Problems that did not stop the opening (a damaged stream whose first channels are intact).
+  std::vector<std::string> warnings;
+  /// The function after the last step used.
+  wavelet::BSplineField finalField() const { return fieldAt(stepsUsed - 1); }
+};
+
+/// True for a path the stream decoder reads (.swv).
+bool isStreamPath(const std::string& path);
+
+/// Opens \p path (.swv or a grid file); \p channels = 0 uses every step. A cut or damaged stream
+/// serves the channels that arrived intact when no more are asked for (with a warning).
+/// Throws FileError naming the file and byte offset, InvalidSetting("channels") when more
+/// channels are asked for than there are.
+Source openSource(const std::string& path, std::size_t channels = 0);
+
+/// A source over \p decoder (which has been fed; its complete channels are used), first
+/// \p channels channels (0: all decoded). Throws like openSource.
+Source streamSource(std::shared_ptr<const stream::StreamDecoder> decoder, std::size_t channels, std::string name);
+
+/// A source over the in-memory grid \p grid (transformed losslessly), first \p channels steps.
+Source gridSource(grid::Grid grid, std::size_t channels, std::string name);
+
+} // namespace splinewave::app

@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Isolines, isosurfaces and regions (paper §5) assembled once for the command line and the studio.
+#include "splinewave/app/implicit_extraction.hpp"
+
+#include "splinewave/app/volume_meshing.hpp"
+#include "splinewave/error.hpp"
+#include "splinewave/implicit/grid_isosurface.hpp"
+#include "splinewave/implicit/isolines.hpp"
+#include "splinewave/implicit/marching_tetrahedra.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace splinewave::app {
+
+namespace {
+
+double pointDistance(const wavelet::BSplineField& field, const std::array<double, 3>& p, std::size_t rank, double tau) {
+  std::array<double, 3> gradient{0, 0, 0};
+  const double f = field.valueAndGradient(std::span<const double>(p.data(), rank), std::span<double>(gradient.data(), rank));
+  double g2 = 0;
+  for (std::size_t a = 0; a < rank; ++a) g2 += gradient[a] * gradient[a];
+  const double d = std::abs(f - tau);
+  return g2 > 0 ? d / std::sqrt(g2) : (d > 0 ? INFINITY : 0.0);
+}
+
+} // namespace
+
+std::vector<mesh::Polyline3> isolines(const mesh::TriMesh& m, const wavelet::BSplineField& field,
+                                      const ImplicitSettings& implicit) {
+  return implicit::extractIsolines(m, &field, implicit.isovalues, implicit.method);
+}
+
+implicit::IndexedSurface latticeIsosurface(const wavelet::BSplineField& field, const std::vector<std::size_t>& dims,
+                                           const std::vector<double>& values, double tau, implicit::Method method) {
+  grid::NdArray lattice(dims);
+  lattice.data = values.empty() ? implicit::latticeValues(field, dims).data : values;
+  return implicit::gridIsosurface(lattice, &field, tau, method);
+}
+
+std::vector<implicit::IndexedSurface> isosurfaces(const Source& source, const MeshSettings& mesh,
+                                                  const std::string& geojsonPath, const ImplicitSettings& implicit,
+                                                  Report& report) {
+  const grid::Grid& g = source.samples;
+  const wavelet::BSplineField field = source.finalField();
+  std::vector<implicit::IndexedSurface> surfaces;
+  if (mesh.adaptive()) {
+    if (implicit.method == implicit::Method::MarchingCubes)
+      throw InvalidSetting("method", "marching cubes runs on the full grid: give no threshold, or use bspline / linear");
+    const mesh::TetMesh tets = buildVolumeMesh(source, mesh, geojsonPath, report);
+    report.values["mesh_tetrahedra"] = tets.tetCount();
+    Stopwatch clock;
+    for (double tau : implicit.isovalues) surfaces.push_back(implicit::marchingTetrahedra(tets, &field, tau, implicit.method));
+    report.timings["isosurface"] = clock.lap();
+    return surfaces;
+  }
+  Stopwatch clock;
+  const std::vector<std::size_t> dims(g.dims.begin(), g.dims.begin() + 3);
+  // With no-data the samples hold the smooth fill's holes: the lattice comes from the function.
+  const std::vector<double> values = g.hasNoData() ? std::vector<double>{} : g.values;
+  for (double tau : implicit.isovalues) surfaces.push_back(latticeIsosurface(field, dims, values, tau, implicit.method));
+  report.timings["isosurface"] = clock.lap();
+  return surfaces;
+}
+
+double levelSetDistance(const implicit::IndexedSurface& surface, const wavelet::BSplineField& field, double tau) {
+  double worst = 0;
+  for (const auto& p : surface.points) worst = std::max(worst, pointDistance(field, p, 3, tau));
+  return worst;
+}
+
+double levelSetDistance(const std::vector<mesh::Polyline3>& lines, const wavelet::BSplineField& field, double tau) {
+  double worst = 0;
+  for (const auto& l : lines) {
+    if (l.value != tau) continue;
+    for (const auto& p : l.points) worst = std::max(worst, pointDistance(field, {p[0], p[1], 0.0}, 2, tau));
+  }
+  return worst;
+}
+
+implicit::Regions regions(const mesh::TriMesh& m, const wavelet::BSplineField& field, double tau, implicit::Method method) {
+  if (method == implicit::Method::MarchingCubes)
+    throw InvalidSetting("method", "regions are cut on a mesh: use bspline or linear");
+  return implicit::splitRegions(m, &field, tau, method);
+}
+
+implicit::Volumes volumes(const mesh::TetMesh& tets, const wavelet::BSplineField& field, double tau,
+                          implicit::Method method) {
+  if (method == implicit::Method::MarchingCubes)
+    throw InvalidSetting("method", "regions are cut on a mesh: use bspline or linear");
+  return implicit::splitVolume(tets, &field, tau, method);
+}
+
+} // namespace splinewave::app

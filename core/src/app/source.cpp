@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Opening the input of a reconstruction: a .swv stream through the progressive decoder (§3.2)
+// or a grid through the lossless transform of wavelet::GridFunction.
+#include "splinewave/app/source.hpp"
+
+#include "splinewave/error.hpp"
+#include "splinewave/io/grid_io.hpp"
+#include "splinewave/util/file_bytes.hpp"
+#include "splinewave/wavelet/grid_function.hpp"
+
+namespace splinewave::app {
+
+namespace {
+
+std::size_t stepsFor(const std::string& name, std::size_t channels, std::size_t available) {
+  if (channels > available)
+    throw InvalidSetting("channels", std::to_string(channels) + " channels requested, " + name + " has " +
+                                         std::to_string(available));
+  return channels == 0 ? available : channels;
+}
+
+} // namespace
+
+bool isStreamPath(const std::string& path) {
+  return path.size() >= 4 && path.compare(path.size() - 4, 4, ".swv") == 0;
+}
+
+Source streamSource(std::shared_ptr<const stream::StreamDecoder> decoder, std::size_t channels, std::string name) {
+  Source s;
+  s.name = std::move(name);
+  if (auto st = decoder->finish(); !st.ok) {
+    // A cut or damaged stream still serves the channels that arrived intact when asked for no
+    // more than those (the progressive promise, §3.2); otherwise it is an error.
+    const bool prefixSuffices = channels > 0 && decoder->headerReady() && channels <= decoder->channelsDecoded();
+    if (!prefixSuffices)
+      throw FileError(s.name, st.message + " (byte offset " + std::to_string(st.byteOffset) + ")" +
+                                  (decoder->headerReady() && decoder->channelsDecoded() > 0
+                                       ? "; the first " + std::to_string(decoder->channelsDecoded()) +
+                                             " channels are complete: ask for at most " +
+                                             std::to_string(decoder->channelsDecoded()) + " channels"
+                                       : ""));
+    s.warnings.push_back(st.message + "; using the first " + std::to_string(channels) +
+                         " channels, which are complete");
+  }
+  s.fromStream = true;
+  s.stepsAvailable = decoder->header().channels.size();
+  s.stepsUsed = stepsFor(s.name, channels, s.stepsAvailable);
+  s.samples = decoder->grid(s.stepsUsed);
+  s.kind = classify(s.samples);
+  s.constraints = decoder->constraints();
+  s.plan = decoder->plan();
+  s.range = decoder->header().valueMax - decoder->header().valueMin;
+  s.fieldAt = [decoder](std::size_t step) { return decoder->field(step + 1); };
+  return s;
+}
+
+Source gridSource(grid::Grid grid, std::size_t channels, std::string name) {
+  Source s;
+  s.name = std::move(name);
+  s.samples = std::move(grid);
+  s.kind = classify(s.samples);
+  auto function = std::make_shared<wavelet::GridFunction>(s.samples);
+  s.stepsAvailable = std::size_t(function->finestLevel()) + 1;
+  s.stepsUsed = stepsFor(s.name, channels, s.stepsAvailable);
+  s.plan = function->plan();
+  s.fieldAt = [function](std::size_t step) { return function->field(int(step)); };
+  return s;
+}
+
+Source openSource(const std::string& path, std::size_t channels) {
+  if (isStreamPath(path)) {
+    auto decoder = std::make_shared<stream::StreamDecoder>();
+    decoder->feed(util::readFileBytes(path));
+    return streamSource(std::move(decoder), channels, path);
+  }
+  return gridSource(io::readGrid(path), channels, path);
+}
+
+} // namespace splinewave::app
