@@ -7,15 +7,11 @@
 #include "json_report.hpp"
 #include "settings_options.hpp"
 
-#include "splinewave/codec/huffman_table.hpp"
-#include "splinewave/codec/channel_coding.hpp"
 #include "splinewave/compress/compressor.hpp"
 #include "splinewave/constraint/geojson.hpp"
 #include "splinewave/error.hpp"
 #include "splinewave/io/grid_io.hpp"
-#include "splinewave/stream/swv_format.hpp"
-#include "splinewave/wavelet/channel_layout.hpp"
-#include "splinewave/wavelet/sample_transform.hpp"
+#include "splinewave/stream/stream_inspection.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -127,26 +123,15 @@ oracle::Region parseRoi(const std::string& text, std::size_t rank) {
   return r;
 }
 
-/// The quantised Fig. 7 vector of a stream (all channels concatenated), read back from the
-/// entropy-coded channels — exactly the integers the entropy coder compressed.
+/// The quantised Fig. 7 vector of a stream (all channels concatenated), read back by the
+/// stream inspection — exactly the integers the entropy coder compressed.
 std::vector<std::int32_t> quantizedVector(const std::vector<std::uint8_t>& bytes) {
-  stream::StreamHeader h;
-  if (auto st = stream::parseHeader(bytes, h); !st.ok) throw Error("--dump-quantized: own stream unreadable: " + st.message);
-  codec::HuffmanTable table;
-  if (h.coder == stream::Coder::Paper)
-    if (auto st = codec::parseTable(h.huffmanTable, table); !st.ok) throw Error("--dump-quantized: " + st.message);
-  const wavelet::TransformPlan plan = wavelet::planTransform(h.activeDims(), h.order, h.levels);
-  const wavelet::ChannelLayout layout(plan.layout);
-  std::vector<std::int32_t> all, previous;
-  all.reserve(layout.size());
-  for (std::size_t c = 0; c < h.channels.size(); ++c) {
-    std::vector<std::int32_t> q;
-    const auto seg = std::span<const std::uint8_t>(bytes).subspan(std::size_t(h.channels[c].offset), std::size_t(h.channels[c].length));
-    if (auto st = codec::decodeChannel(h.coder, table, seg, c, plan.layout, previous, q); !st.ok)
-      throw Error("--dump-quantized: channel " + std::to_string(c) + ": " + st.message);
-    all.insert(all.end(), q.begin(), q.end());
-    previous = std::move(q);
-  }
+  stream::StreamInspection in;
+  std::vector<std::vector<std::int32_t>> channels;
+  if (auto st = stream::inspectStream(bytes, in, &channels); !st.ok || !in.valid())
+    throw Error("own stream unreadable: " + (st.ok ? in.problems.front() : st.message));
+  std::vector<std::int32_t> all;
+  for (const auto& c : channels) all.insert(all.end(), c.begin(), c.end());
   return all;
 }
 

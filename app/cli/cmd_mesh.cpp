@@ -42,13 +42,7 @@ void runMesh(const MeshOptions& o) {
   switch (source.kind) {
   case app::DatasetKind::Curve:
   case app::DatasetKind::ParametricCurve: {
-    const mesh::CurveInsertion c = app::meshCurve(g, settings, report);
-    // Non-parametric curves go out as (x = i·spacing + origin, f, 0); parametric ones as points.
-    grid::Grid world = g;
-    world.components = source.kind == app::DatasetKind::Curve ? std::vector<std::string>{}
-                                                               : std::vector<std::string>{"x", "y", "z"};
-    const std::vector<mesh::Polyline3> lines = {c.polyline};
-    counts = app::writeGeometry(o.output, world, {.lines = lines});
+    counts = app::writeCurve(o.output, g, app::meshCurve(g, settings, report));
     break;
   }
   case app::DatasetKind::ParametricSurface: {

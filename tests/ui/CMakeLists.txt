@@ -15,10 +15,10 @@ foreach(source ${SPLINEWAVE_UI_TESTS})
   target_link_libraries(ui_${name} PRIVATE splinewave_ui Qt6::Test)
   target_compile_definitions(ui_${name} PRIVATE
     SPLINEWAVE_SAMPLE_DEM="${SPLINEWAVE_SAMPLE_DATA_DIR}/terrain/jacksboro_fault_dem.tif"
-    SPLINEWAVE_SAMPLE_DEM_FALLBACK="/work/shared/data/terrain/jacksboro_fault_dem.tif"
     SPLINEWAVE_TEST_OUTPUT_DIR="${SPLINEWAVE_UI_TEST_OUTPUT}"
     SPLINEWAVE_SAMPLE_DATA_DIR="${SPLINEWAVE_SAMPLE_DATA_DIR}"
-    SPLINEWAVE_UI_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines")
+    SPLINEWAVE_UI_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines"
+    SPLINEWAVE_CLI_BINARY="$<TARGET_FILE:splinewave>")
   add_test(NAME ui.${name}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh $<TARGET_FILE:ui_${name}>)
   set_tests_properties(ui.${name} PROPERTIES TIMEOUT 60

@@ -6,7 +6,6 @@
 set -uo pipefail
 studio=$1 data=$2 out=$3
 dem=$data/terrain/jacksboro_fault_dem.tif
-[[ -f $dem ]] || dem=/work/shared/data/terrain/jacksboro_fault_dem.tif
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 

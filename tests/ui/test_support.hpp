@@ -16,12 +16,8 @@
 
 namespace splinewave::ui::test {
 
-/// The sample DEM: sample_data/ in the source tree, else the shared data folder; empty if neither.
-inline QString sampleDem() {
-  for (const char* path : {SPLINEWAVE_SAMPLE_DEM, SPLINEWAVE_SAMPLE_DEM_FALLBACK})
-    if (QFileInfo::exists(path)) return path;
-  return {};
-}
+/// The sample DEM in the source tree's sample_data/ (empty if it is missing).
+inline QString sampleDem() { return QFileInfo::exists(SPLINEWAVE_SAMPLE_DEM) ? QString(SPLINEWAVE_SAMPLE_DEM) : QString(); }
 
 /// An n × n × n volume f = radius − distance from the centre: the ball of \p radius is f > 0
 /// and the sphere f = 0.

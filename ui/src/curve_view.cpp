@@ -2,6 +2,9 @@
 // Curves (1-D grids and parametric curves) as adaptive line segments over their samples.
 #include "splinewave/ui/curve_view.hpp"
 
+#include "splinewave/app/curve_meshing.hpp"
+#include "splinewave/app/dataset_kind.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -16,17 +19,11 @@ std::size_t pointCount(const grid::Grid& g) { return g.dims.empty() ? 0 : g.dims
 
 } // namespace
 
-bool isParametricCurve(const grid::Grid& g) {
-  return g.dims.size() == 2 && g.dims[0] >= 2 && (g.dims[1] == 2 || g.dims[1] == 3) &&
-         g.components.size() == g.dims[1] && g.values.size() == g.dims[0] * g.dims[1];
-}
+bool isParametricCurve(const grid::Grid& g) { return app::classify(g) == app::DatasetKind::ParametricCurve; }
 
 bool isCurve(const grid::Grid& g) {
-  if (isParametricCurve(g)) return true;
-  if (!g.components.empty() || g.dims.empty() || g.values.size() != g.size()) return false;
-  std::size_t longAxes = 0;
-  for (std::size_t d : g.dims) longAxes += d > 1 ? 1 : 0;
-  return longAxes == 1 && g.dims[0] >= 2;
+  const app::DatasetKind k = app::classify(g);
+  return k == app::DatasetKind::Curve || k == app::DatasetKind::ParametricCurve;
 }
 
 CurveFrame CurveFrame::of(const grid::Grid& g, std::pair<double, double> range) {
@@ -79,20 +76,10 @@ LineSet buildCurveLines(const grid::Grid& original, const grid::Grid& reconstruc
 }
 
 mesh::CurveInsertion adaptiveCurve(const grid::Grid& g, double epsilon0) {
-  double range = 0;
-  if (isParametricCurve(g)) {
-    const std::size_t n = g.dims[0];
-    for (std::size_t c = 0; c < g.dims[1]; ++c) {
-      const auto [lo, hi] = std::minmax_element(g.values.begin() + std::ptrdiff_t(c * n), g.values.begin() + std::ptrdiff_t((c + 1) * n));
-      range = std::max(range, *hi - *lo);
-    }
-  } else {
-    const auto [lo, hi] = g.valueRange();
-    range = hi - lo;
-  }
-  grid::Grid curve = g;
-  curve.dims = isParametricCurve(g) ? g.dims : std::vector<std::size_t>{pointCount(g)};
-  return mesh::insertCurvePoints(curve, std::max(0.0, epsilon0) * (range > 0 ? range : 1.0));
+  app::MeshSettings settings = app::meshSettings(app::defaults(app::kReconstruction));
+  settings.epsilonRel = std::max(0.0, epsilon0);
+  app::Report report;
+  return app::meshCurve(g, settings, report);
 }
 
 } // namespace splinewave::ui

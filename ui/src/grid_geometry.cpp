@@ -2,6 +2,8 @@
 // Height-field triangulation with finite-difference normals, and volume slice images.
 #include "splinewave/ui/grid_geometry.hpp"
 
+#include "splinewave/app/dataset_kind.hpp"
+
 #include "splinewave/ui/color_map.hpp"
 
 #include <QString>
@@ -54,11 +56,7 @@ double nearestNiceStep(double x) {
 
 } // namespace
 
-std::size_t displayRank(const grid::Grid& g) {
-  std::size_t rank = g.dims.size();
-  while (rank > 0 && g.dims[rank - 1] == 1) --rank;
-  return rank;
-}
+std::size_t displayRank(const grid::Grid& g) { return app::displayRank(g.dims); }
 
 bool isGeographic(const grid::Grid& g) {
   if (!g.geo) return false;

@@ -2,9 +2,9 @@
 // Isolines and isosurfaces for the studio (paper §5.1, §5.2) via the core's implicit module.
 #include "splinewave/ui/implicit_reconstruction.hpp"
 
+#include "splinewave/app/implicit_extraction.hpp"
 #include "splinewave/implicit/grid_isosurface.hpp"
 #include "splinewave/implicit/indexed_surface.hpp"
-#include "splinewave/implicit/isolines.hpp"
 #include "splinewave/mesh/uniform_grid_mesh.hpp"
 #include "splinewave/ui/grid_geometry.hpp"
 #include "splinewave/ui/interior_volume_view.hpp"
@@ -13,9 +13,8 @@
 namespace splinewave::ui {
 
 implicit::Method implicitMethod(const QString& name) {
-  if (name == "linear") return implicit::Method::Linear;
-  if (name == "marching_cubes") return implicit::Method::MarchingCubes;
-  return implicit::Method::BSpline;
+  // Version-1 projects spelled marching cubes "marching_cubes"; the schema says "mc".
+  return implicit::parseMethod(name == "marching_cubes" ? std::string("mc") : name.toStdString());
 }
 
 ImplicitResult reconstructImplicit(const ImplicitOptions& options, const grid::Grid& decoded,
@@ -31,7 +30,10 @@ ImplicitResult reconstructImplicit(const ImplicitOptions& options, const grid::G
       full = mesh::uniformGridTriMesh({decoded.dims[0], decoded.dims[1]}, decoded.values);
       terrain = &full;
     }
-    out.isolines = implicit::extractIsolines(*terrain, &field, options.isovalues, method);
+    app::ImplicitSettings settings;
+    settings.isovalues = options.isovalues;
+    settings.method = method;
+    out.isolines = app::isolines(*terrain, field, settings);
   } else if (rank == 3 && decoded.components.empty()) {
     const std::vector<std::size_t> dims(decoded.dims.begin(), decoded.dims.begin() + 3);
     const grid::NdArray values = implicit::latticeValues(field, dims);
@@ -49,7 +51,7 @@ ImplicitResult reconstructImplicit(const ImplicitOptions& options, const grid::G
       out.methodTriangles = c.triangles;
       return out;
     }
-    const implicit::IndexedSurface s = implicit::gridIsosurface(values, &field, tau, method);
+    const implicit::IndexedSurface s = app::latticeIsosurface(field, dims, values.data, tau, method);
     out.isosurface = std::make_shared<const mesh::TriMesh>(implicit::toTriMesh(s, tau));
   }
   return out;

@@ -3,23 +3,21 @@
 // its shrunken-tetrahedra display.
 #include "splinewave/ui/interior_volume_view.hpp"
 
-#include "splinewave/implicit/interior_volume.hpp"
-#include "splinewave/mesh/octree_refiner.hpp"
-#include "splinewave/mesh/octree_tet_split.hpp"
+#include "splinewave/app/implicit_extraction.hpp"
+#include "splinewave/app/volume_meshing.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace splinewave::ui {
 
 mesh::TetMesh interiorVolume(const wavelet::BSplineField& field, const std::vector<std::size_t>& dims, int levels,
                              double tau, implicit::Method method, double relativeEpsilon) {
-  mesh::OctreeRefineSettings settings;
-  settings.epsilon = relativeEpsilon;
-  settings.relativeEpsilon = true;
-  mesh::OctreeRefiner refiner(dims, levels, settings);
-  refiner.refineOneShot(field, mesh::OneShotCheck::PiecewiseLinear);
-  const mesh::TetMesh tets = mesh::octreeTetSplit(refiner);
-  return implicit::splitVolume(tets, &field, tau, method).interior;
+  app::MeshSettings settings = app::meshSettings(app::defaults(app::kReconstruction));
+  settings.epsilonRel = relativeEpsilon;
+  // NaN: the range of the field on the lattice (as the octree refiner measures it).
+  const mesh::TetMesh tets = app::volumeMesh(field, dims, levels, settings, std::numeric_limits<double>::quiet_NaN());
+  return app::volumes(tets, field, tau, method).interior;
 }
 
 bool keptByClip(const std::array<double, 3>& c, const std::vector<std::size_t>& dims, const VolumeClip& clip) {

@@ -355,9 +355,7 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
   // streams (parametric_stream.hpp) and played channel by channel.
   std::shared_ptr<const mesh::TriMesh> surface;
   if (isParametricSurface(*grid)) {
-    parametric::SurfaceInsertionSettings settings;
-    settings.epsilon0 = m_project.reconstruction.epsilon0;
-    surface = std::make_shared<const mesh::TriMesh>(parametric::insertSurfacePoints(*grid, settings).mesh);
+    surface = surfaceMesh(*grid, m_project.reconstruction.epsilon0);
   }
   m_viewport->setGrid(grid, true, surface); // throws before changing anything
   if (surface) m_viewport->setWireframe(true);

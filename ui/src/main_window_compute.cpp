@@ -138,9 +138,7 @@ namespace {
 
 /// The core's adaptive mesh of parametric surface \p g (paper §4.3) with ε0 \p epsilon0.
 std::shared_ptr<const mesh::TriMesh> parametricMesh(const grid::Grid& g, double epsilon0) {
-  parametric::SurfaceInsertionSettings settings;
-  settings.epsilon0 = epsilon0;
-  return std::make_shared<const mesh::TriMesh>(parametric::insertSurfacePoints(g, settings).mesh);
+  return surfaceMesh(g, epsilon0);
 }
 
 /// Reconstructs channel counts from + 1 … to from the first \p received bytes of \p stream with a

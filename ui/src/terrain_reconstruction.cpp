@@ -37,33 +37,25 @@ TerrainMeshing terrainMeshing(const Project& project, const grid::Grid& dataset,
 TerrainReconstructor::TerrainReconstructor(TerrainMeshing meshing) : m_meshing(std::move(meshing)) {}
 TerrainReconstructor::~TerrainReconstructor() = default;
 
+app::MeshSettings meshSettingsOf(const TerrainMeshing& meshing) {
+  app::MeshSettings s = app::meshSettings(app::defaults(app::kReconstruction));
+  s.epsilonRel = meshing.epsilon0;
+  s.progressive = meshing.progressive;
+  return s;
+}
+
 std::shared_ptr<const mesh::TriMesh> TerrainReconstructor::meshAt(const stream::StreamDecoder& decoder,
                                                                   int channels) {
   if (!m_meshing.enabled || channels < 1) return nullptr;
   const stream::StreamHeader& h = decoder.header();
-  const double range = h.valueMax - h.valueMin;
-  if (!m_meshing.progressive) {
-    mesh::InsertionSettings s;
-    s.target = mesh::ErrorTarget::RelativeToRange;
-    s.epsilon = m_meshing.epsilon0;
-    s.constraints = m_meshing.constraints;
+  if (!m_mesher) {
     const auto dims = h.activeDims();
-    const mesh::TerrainMesh t =
-        mesh::meshTerrain(decoder.field(std::size_t(channels)), dims[0], dims[1], s, decoder.noDataMask());
-    return std::make_shared<const mesh::TriMesh>(t.mesh);
+    m_mesher = std::make_unique<app::TerrainMesher>(meshSettingsOf(m_meshing), dims[0], dims[1], decoder.plan(),
+                                                    h.valueMax - h.valueMin, m_meshing.constraints,
+                                                    decoder.noDataMask());
   }
-  const int step = channels - 1;
-  if (!m_refiner || m_refiner->step() > step) {
-    mesh::ProgressiveSettings s;
-    s.target = mesh::ErrorTarget::RelativeToRange;
-    s.epsilon0 = m_meshing.epsilon0;
-    s.valueRange = range > 0 ? range : 0.0;
-    s.constraints = m_meshing.constraints;
-    s.noDataMask = decoder.noDataMask();
-    m_refiner = std::make_unique<mesh::ProgressiveRefiner>(decoder.plan(), std::move(s));
-  }
-  const mesh::TerrainMesh& t = m_refiner->refine(decoder.field(std::size_t(channels)), step);
-  return std::make_shared<const mesh::TriMesh>(t.mesh);
+  const mesh::TerrainMesh& t = m_mesher->meshAt(decoder.field(std::size_t(channels)), channels - 1);
+  return std::make_shared<const mesh::TriMesh>(app::dropNoData(t, m_mesher->settings()));
 }
 
 } // namespace splinewave::ui

@@ -83,4 +83,11 @@ mesh::CurveInsertion meshCurve(const grid::Grid& g, const MeshSettings& settings
   return c;
 }
 
+GeometryCounts writeCurve(const std::string& path, const grid::Grid& g, const mesh::CurveInsertion& c) {
+  grid::Grid world = g;
+  world.components = parametric(g) ? std::vector<std::string>{"x", "y", "z"} : std::vector<std::string>{};
+  const std::vector<mesh::Polyline3> lines = {c.polyline};
+  return writeGeometry(path, world, {.lines = lines});
+}
+
 } // namespace splinewave::app

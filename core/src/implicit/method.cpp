@@ -10,7 +10,7 @@ Method parseMethod(std::string_view name) {
   if (name == "bspline") return Method::BSpline;
   if (name == "linear") return Method::Linear;
   if (name == "mc") return Method::MarchingCubes;
-  throw InvalidArgument("method: expected bspline, linear or mc, got '" + std::string(name) + "'");
+  throw InvalidSetting("method", "crossing method must be one of bspline, linear, mc, not \"" + std::string(name) + "\"");
 }
 
 std::string methodName(Method method) {

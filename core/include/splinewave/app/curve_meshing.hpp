@@ -3,6 +3,7 @@
 /// \file
 /// Adaptive line segments of curves (paper §4.1): a 1-D grid (y-distance) or a parametric
 /// curve (dims {n, 2|3} with components; chord distance), with the true errors.
+#include "splinewave/app/geometry_output.hpp"
 #include "splinewave/app/report.hpp"
 #include "splinewave/app/settings.hpp"
 #include "splinewave/grid/grid.hpp"
@@ -19,5 +20,9 @@ double curveEpsilon(const grid::Grid& curve, const MeshSettings& settings);
 /// {n, 1, …} too); fills epsilon, segments, max_error and rms_error (the distance insertion
 /// uses, over every sample).
 mesh::CurveInsertion meshCurve(const grid::Grid& curve, const MeshSettings& settings, Report& report);
+
+/// Writes the adaptive polyline \p c of \p curve to \p path in world coordinates: a 1-D curve
+/// as (x = i · spacing + origin, f, 0), a parametric curve as its points.
+GeometryCounts writeCurve(const std::string& path, const grid::Grid& curve, const mesh::CurveInsertion& c);
 
 } // namespace splinewave::app

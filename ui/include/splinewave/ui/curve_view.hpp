@@ -45,7 +45,7 @@ LineSet buildCurveLines(const grid::Grid& original, const grid::Grid& reconstruc
                         const mesh::CurveInsertion* adaptive, const CurveFrame& frame, float marker);
 
 /// The adaptive segments of curve \p g with ε = \p epsilon0 × the value range (parametric: ×
-/// the largest coordinate range), as the CLI's `splinewave mesh` makes them.
+/// the points' bounding-box diagonal): app::meshCurve, as `splinewave mesh --epsilon-rel` makes them.
 mesh::CurveInsertion adaptiveCurve(const grid::Grid& g, double epsilon0);
 
 } // namespace splinewave::ui

@@ -1,54 +1,35 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #pragma once
 /// \file
-/// Parametric surfaces (dims {nu, nv, 3}, components x, y, z; paper §4.3, Fig. 17) compressed
-/// and streamed in the studio: each coordinate grid x(u, v), y(u, v), z(u, v) is compressed as a
-/// 2-D grid of its own (one .swv stream each: the transform then has levels along u and v, while
-/// the {nu, nv, 3} grid as one volume gets none because of its 3-sample axis), and channel c of
-/// the surface is channel c of all three, meshed by the core's parametric point insertion.
-#include "splinewave/compress/compressor.hpp"
-#include "splinewave/grid/grid.hpp"
+/// Parametric surfaces in the studio: the application layer's three coordinate streams
+/// (splinewave/app/parametric_streams.hpp) under the studio's names.
+#include "splinewave/app/dataset_kind.hpp"
+#include "splinewave/app/parametric_streams.hpp"
+#include "splinewave/app/surface_meshing.hpp"
 
-#include <array>
-#include <cstdint>
 #include <memory>
-#include <vector>
 
 namespace splinewave::ui {
 
-/// True for a parametric surface grid: dims {nu, nv, 3} with components x, y, z.
-bool isParametricSurface(const grid::Grid& g);
+using app::combinedReport;
+using app::compressSurface;
+using app::coordinateGrid;
+using app::DecodedSurface;
+using app::decodeSurface;
+using app::ParametricStreams;
 
-/// The three coordinate streams of one surface.
-struct ParametricStreams {
-  std::array<std::shared_ptr<const std::vector<std::uint8_t>>, 3> coordinates;
-  std::array<compress::CompressReport, 3> reports;
-  /// Channels of the surface: the fewest of the three streams'.
-  int channels = 0;
-  /// All bytes of the three streams.
-  std::uint64_t totalBytes() const;
-};
+/// True for a parametric surface grid (app::classify).
+inline bool isParametricSurface(const grid::Grid& g) {
+  return app::classify(g) == app::DatasetKind::ParametricSurface;
+}
 
-/// Coordinate \p c (0 … 2) of surface \p g as an nu × nv grid.
-grid::Grid coordinateGrid(const grid::Grid& g, std::size_t c);
-
-/// Compresses the three coordinate grids of \p surface with \p settings (constraints dropped).
-/// Throws InvalidArgument if \p surface is not a parametric surface, and what the core throws.
-ParametricStreams compressSurface(const grid::Grid& surface, const compress::CompressSettings& settings);
-
-/// The surface from the first \p channels channels (clamped to 1 … channels) of each stream.
-struct DecodedSurface {
-  grid::Grid surface;          ///< dims {nu, nv, 3}, components x, y, z
-  std::uint64_t bytes = 0;     ///< bytes of the three streams up to the end of that channel
-  int channels = 0;
-};
-/// Decodes \p streams up to \p channels. Throws splinewave::Error if a stream does not decode.
-DecodedSurface decodeSurface(const ParametricStreams& streams, int channels);
-
-/// One report for the three streams: sizes, coefficient and per-channel counts summed, errors
-/// (PSNR, RMSE, max) of \p decoded against \p original over all three coordinates; the rest
-/// (levels, bits, timings) as the x stream's.
-compress::CompressReport combinedReport(const ParametricStreams& streams, const grid::Grid& original,
-                                        const grid::Grid& decoded);
+/// The adaptive mesh of parametric surface \p g (paper §4.3) with ε = \p epsilon0 × the
+/// bounding-box diagonal: app::meshSurface, as `splinewave mesh --epsilon-rel ε0` makes it.
+inline std::shared_ptr<const mesh::TriMesh> surfaceMesh(const grid::Grid& g, double epsilon0) {
+  app::MeshSettings settings = app::meshSettings(app::defaults(app::kReconstruction));
+  settings.epsilonRel = epsilon0;
+  app::Report report;
+  return std::make_shared<const mesh::TriMesh>(app::meshSurface(g, settings, report).mesh);
+}
 
 } // namespace splinewave::ui

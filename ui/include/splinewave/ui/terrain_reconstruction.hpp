@@ -6,7 +6,7 @@
 /// the tree never shrinks) or one shot (mesh::meshTerrain on the current function) — with the
 /// project's ε0 and constraint polylines. Runs on a worker thread; not thread-safe itself.
 #include "splinewave/grid/grid.hpp"
-#include "splinewave/mesh/progressive_refiner.hpp"
+#include "splinewave/app/terrain_meshing.hpp"
 #include "splinewave/mesh/tri_mesh.hpp"
 #include "splinewave/stream/stream_decoder.hpp"
 #include "splinewave/ui/project.hpp"
@@ -28,6 +28,10 @@ struct TerrainMeshing {
 TerrainMeshing terrainMeshing(const Project& project, const grid::Grid& dataset,
                               const std::vector<constraint::Polyline>& decoded = {});
 
+/// The application layer's meshing settings for \p meshing (the schema's defaults otherwise: the
+/// studio meshes as `splinewave mesh --epsilon-rel ε0 [--progressive]` does).
+app::MeshSettings meshSettingsOf(const TerrainMeshing& meshing);
+
 /// Meshes successive channel counts of one stream.
 class TerrainReconstructor {
 public:
@@ -43,7 +47,7 @@ public:
 
 private:
   TerrainMeshing m_meshing;
-  std::unique_ptr<mesh::ProgressiveRefiner> m_refiner;
+  std::unique_ptr<app::TerrainMesher> m_mesher;
 };
 
 } // namespace splinewave::ui

@@ -1,18 +1,15 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Parametric surfaces as three coordinate streams.
-#include "splinewave/ui/parametric_stream.hpp"
+#include "splinewave/app/parametric_streams.hpp"
+
+#include "splinewave/app/dataset_kind.hpp"
 
 #include "splinewave/error.hpp"
 #include "splinewave/stream/stream_decoder.hpp"
 
 #include <algorithm>
 
-namespace splinewave::ui {
-
-bool isParametricSurface(const grid::Grid& g) {
-  return g.dims.size() == 3 && g.dims[2] == 3 && g.components == std::vector<std::string>{"x", "y", "z"} &&
-         g.values.size() == g.size();
-}
+namespace splinewave::app {
 
 std::uint64_t ParametricStreams::totalBytes() const {
   std::uint64_t n = 0;
@@ -30,7 +27,7 @@ grid::Grid coordinateGrid(const grid::Grid& g, std::size_t c) {
 }
 
 ParametricStreams compressSurface(const grid::Grid& surface, const compress::CompressSettings& settings) {
-  if (!isParametricSurface(surface)) throw InvalidArgument("not a parametric surface (dims nu × nv × 3, components x, y, z)");
+  if (classify(surface) != DatasetKind::ParametricSurface) throw InvalidArgument("not a parametric surface (dims nu × nv × 3, components x, y, z)");
   compress::CompressSettings s = settings;
   s.constraints.clear(); // polylines are drawn on terrain, not on (u, v)
   ParametricStreams out;
@@ -93,4 +90,4 @@ compress::CompressReport combinedReport(const ParametricStreams& streams, const 
   return report;
 }
 
-} // namespace splinewave::ui
+} // namespace splinewave::app
