@@ -159,6 +159,232 @@ std::size_t smallestFitting(std::size_t lo, double pLo, std::size_t hi, double p
   return hi;
 }
 
+/// One prepared transform and the data it came from: what every target's search measures.
+struct Search {
+  const Prepared& p;
+  const CompressSettings& settings;
+  const grid::Grid& input; ///< the original samples (PSNR is measured against them)
+  double lo = 0, range = 1; ///< the normalisation x' = (x − lo) / range
+
+  /// Encode, decode and compare on the samples — the PSNR the user will see.
+  double measurePsnr(std::size_t rej, int b, double scale = 1.0) const {
+    const std::size_t total = p.layout->size();
+    codec::QuantizedChannels q = quantizeWith(p, rej, b, scale);
+    std::vector<double> flat(total);
+    for (std::size_t c = 0; c < q.channels.size(); ++c)
+      codec::dequantizeChannel(q.channels[c], c, *p.layout, p.weights, p.bandOf, b, q.coeffMin, q.coeffMax, flat);
+    const grid::NdArray rec = wavelet::inverseTransform(p.layout->unflatten(flat), p.plan, p.plan.layout.levels);
+    grid::Grid decoded = input;
+    for (std::size_t i = 0; i < rec.size(); ++i) decoded.values[i] = lo + range * rec.data[i];
+    return compareGrids(input, decoded).psnrDb;
+  }
+  /// The channels' coded size for a rejection count, bits and range scale.
+  double payloadOf(std::size_t rej, int b, double scale) const {
+    return double(codec::payloadBytes(settings.coder, quantizeWith(p, rej, b, scale).channels, p.plan.layout));
+  }
+  int defaultBits() const { return settings.quantBits == 0 ? 12 : settings.quantBits; }
+};
+
+/// TargetKind::KeepFraction: the oracle's best kept fraction of the coefficients.
+Choice chooseKeepFraction(const Search& s) {
+  if (!(s.settings.targetValue > 0 && s.settings.targetValue <= 1))
+    throw InvalidSetting("keep", "the kept fraction must be in (0, 1]");
+  const std::size_t total = s.p.layout->size();
+  Choice ch;
+  ch.bits = s.defaultBits();
+  ch.rejections = oracle::rejectionsForCount(s.p.order, std::size_t(std::llround(s.settings.targetValue * double(total))), total);
+  return ch;
+}
+
+/// TargetKind::Count: the oracle's best kept count.
+Choice chooseCount(const Search& s) {
+  if (!(s.settings.targetValue >= 1)) throw InvalidSetting("count", "the kept count must be ≥ 1");
+  Choice ch;
+  ch.bits = s.defaultBits();
+  ch.rejections = oracle::rejectionsForCount(s.p.order, std::size_t(s.settings.targetValue), s.p.layout->size());
+  return ch;
+}
+
+/// TargetKind::L2Error: as many rejections as the L2 bound allows (eq. 6–7 bookkeeping).
+Choice chooseL2Error(const Search& s) {
+  if (!(s.settings.targetValue >= 0)) throw InvalidSetting("l2_error", "the L2 error bound must be ≥ 0");
+  const double e = s.settings.targetValue / s.range;
+  Choice ch;
+  ch.bits = s.defaultBits();
+  ch.rejections = oracle::rejectionsForError(s.p.order, e * e);
+  return ch;
+}
+
+/// TargetKind::Psnr: bits from the quantisation noise, the count by bisection on the measured
+/// PSNR, then a continuous step widening while the target still holds.
+Choice choosePsnr(const Search& s) {
+  const Prepared& p = s.p;
+  const CompressSettings& settings = s.settings;
+  const std::size_t total = p.layout->size();
+  auto measurePsnr = [&](std::size_t rej, int b, double scale = 1.0) { return s.measurePsnr(rej, b, scale); };
+  Choice ch;
+  ch.bits = s.defaultBits();
+  const double target = settings.targetValue;
+  if (!(target > 0 && target < 400)) throw InvalidSetting("psnr", "the target PSNR must be in (0, 400) dB");
+  int bits = ch.bits;
+  // Bits: quantisation noise alone ~10 dB under the target (MSE ≈ N Δ² / 12 in weighted units).
+  if (settings.quantBits == 0) {
+    const double mse = std::pow(10.0, -target / 10.0);
+    codec::QuantizedChannels probe = quantizeWith(p, 0, 16);
+    const double s = std::max(std::abs(probe.coeffMin), std::abs(probe.coeffMax));
+    const double need = s * std::sqrt(10.0 * double(total) / (12.0 * mse));
+    bits = std::clamp(int(std::ceil(std::log2(std::max(need, 1.0)))) + 1, 4, 31);
+  }
+  // Increase bits until keeping everything reaches the target, then bisect the count.
+  while (measurePsnr(0, bits) < target && bits < 31) ++bits;
+  std::size_t good = 0, bad = p.order.size() + 1; // PSNR(good) ≥ target
+  std::size_t guess = oracle::rejectionsForPsnr(p.order, target + 0.05);
+  if (guess > 0 && measurePsnr(guess, bits) >= target) good = guess;
+  else bad = std::max<std::size_t>(guess, 1);
+  while (bad - good > 1) {
+    const std::size_t mid = good + (bad - good) / 2;
+    if (measurePsnr(mid, bits) >= target) good = mid;
+    else bad = mid;
+  }
+  // Fine control: widen the quantiser range (a continuous step) while the target still holds.
+  double okScale = 1.0, failScale = 64.0;
+  for (int it = 0; it < 16; ++it) {
+    const double mid = std::sqrt(okScale * failScale);
+    if (measurePsnr(good, bits, mid) >= target) okScale = mid;
+    else failScale = mid;
+  }
+  ch.bits = bits;
+  ch.rejections = good;
+  ch.rangeScale = okScale;
+  ch.payload = s.payloadOf(good, bits, okScale);
+  return ch;
+}
+
+/// The bytes of everything but the channel payloads (header, index, mask, constraints): they do
+/// not depend on the count or the bits.
+double fixedSectionBytes(const Prepared& p, const grid::Grid& input, const std::vector<std::uint64_t>& fieldDims,
+                         std::size_t maskBytes, const std::vector<constraint::Polyline>& constraints) {
+  double overhead = double(maskBytes);
+  stream::StreamHeader draft;
+  draft.originalDims = fieldDims;
+  draft.coarseIntervals.assign(p.plan.layout.coarseIntervals.begin(), p.plan.layout.coarseIntervals.end());
+  draft.bandWeights = p.weights;
+  draft.spacing.assign(input.dims.size(), 1.0);
+  draft.origin.assign(input.dims.size(), 0.0);
+  draft.metadataJson = stream::metadataToJson(input);
+  draft.huffmanTable.assign(codec::kTableBytes, 0);
+  draft.channels.resize(p.layout->channelCount());
+  overhead += double(stream::serializeHeader(draft).size());
+  if (!constraints.empty()) overhead += double(constraint::encodeConstraints(constraints, fieldDims).size());
+  return overhead;
+}
+
+/// TargetKind::Bpp: the best measured PSNR among the counts and steps whose stream fills
+/// \p fixedBytes + payload ≤ the budget from below within 2 %, over a walk of bit widths.
+Choice chooseRate(const Search& s, double fixedBytes) {
+  const Prepared& p = s.p;
+  const CompressSettings& settings = s.settings;
+  const std::size_t samplesCount = s.input.size();
+  auto measurePsnr = [&](std::size_t rej, int b, double scale = 1.0) { return s.measurePsnr(rej, b, scale); };
+  auto payloadOf = [&](std::size_t rej, int b, double scale) { return s.payloadOf(rej, b, scale); };
+  Choice ch;
+  ch.bits = s.defaultBits();
+  if (!(settings.targetValue > 0)) throw InvalidSetting("bpp", "the bits per value must be > 0");
+  const double budget = settings.targetValue * double(samplesCount) / 8.0;
+  // Everything but the channel payloads has a size independent of the count and the bits.
+  const double overhead = fixedBytes;
+  const double target = budget - overhead;
+  if (target <= 0)
+    throw InvalidSetting("bpp", "the header and fixed sections alone take " + std::to_string(std::llround(overhead)) +
+                          " bytes (" + std::to_string(8.0 * overhead / double(samplesCount)) +
+                          " bits per value) for " + std::to_string(samplesCount) + " samples; the budget is " +
+                          std::to_string(std::llround(budget)) + " bytes");
+  constexpr double kNone = -std::numeric_limits<double>::infinity();
+  // "Met from below within 2 %": a choice fills the budget when its payload is ≥ 98 % of it
+  // (the header is exact). The best filling choice wins; an under-filling one only when no
+  // bit width can fill the budget.
+  const double filled = target - 0.02 * budget;
+  Choice underfill;
+  underfill.psnrDb = kNone;
+  auto consider = [&](std::size_t rej, int b, double scale, double payload) {
+    const double psnr = measurePsnr(rej, b, scale);
+    Choice& slot = payload >= filled ? ch : underfill;
+    if (psnr > slot.psnrDb) slot.psnrDb = psnr, slot.bits = b, slot.rejections = rej, slot.rangeScale = scale, slot.payload = payload;
+    return payload >= filled ? psnr : kNone;
+  };
+  struct AtBits {
+    double psnr = -std::numeric_limits<double>::infinity(); ///< best budget-filling PSNR
+    bool under = false; ///< keeping everything at this step stays below the budget
+  };
+  std::map<int, AtBits> tried;
+  // The best budget-filling PSNR at b bits.
+  auto atBits = [&](int b) {
+    if (auto it = tried.find(b); it != tried.end()) return it->second;
+    AtBits r;
+    // (a) The oracle decides: the largest kept set (fewest rejections) whose payload fits,
+    // at the step of b bits and at a step between b and b − 1 bits.
+    const std::size_t n = p.order.size();
+    for (double scale : {1.0, std::sqrt(2.0)}) {
+      if (target <= 0) continue;
+      const double pAll = payloadOf(n, b, scale);
+      if (pAll > target) continue;
+      const double pNone = payloadOf(0, b, scale);
+      std::size_t rej = 0;
+      double pay = pNone;
+      if (pNone > target) {
+        rej = smallestFitting(0, pNone, n, pAll, target, [&](std::size_t x) { return payloadOf(x, b, scale); });
+        pay = payloadOf(rej, b, scale);
+      }
+      r.psnr = std::max(r.psnr, consider(rej, b, scale, pay));
+    }
+    // (b) Quantisation decides: keep all, widen the step continuously (a dead-zone
+    // quantiser) between b and b − 1 bits (scale 1 … 2 on a 1/1024 grid of log2).
+    const double p1 = payloadOf(0, b, 1.0);
+    if (target > 0 && p1 <= target) {
+      r.psnr = std::max(r.psnr, consider(0, b, 1.0, p1));
+      r.under = p1 < filled;
+    } else if (target > 0) {
+      const double p2 = payloadOf(0, b, 2.0);
+      if (p2 <= target) {
+        auto scaleOf = [](std::size_t i) { return std::pow(2.0, double(i) / 1024.0); };
+        const std::size_t i = smallestFitting(0, p1, 1024, p2, target, [&](std::size_t k) { return payloadOf(0, b, scaleOf(k)); });
+        r.psnr = std::max(r.psnr, consider(0, b, scaleOf(i), payloadOf(0, b, scaleOf(i))));
+      }
+    }
+    tried[b] = r;
+    return r;
+  };
+  if (settings.quantBits != 0) {
+    atBits(settings.quantBits);
+  } else {
+    // PSNR against bits (each at its best count for the rate) has one broad peak with small
+    // wiggles: start from an estimate, climb while the budget cannot be filled, descend while
+    // nothing fits, then walk both ways from the best width until two widths in a row are
+    // worse — a handful of widths instead of all of them.
+    const int lowest = 2, highest = 31;
+    int b = std::clamp(int(std::lround(10.0 + 1.5 * std::log2(settings.targetValue))), lowest, highest);
+    AtBits r = atBits(b);
+    while (r.under && b < highest) r = atBits(++b);
+    while (!r.under && r.psnr == kNone && b > lowest) r = atBits(--b);
+    int best = b;
+    for (int dir : {+1, -1}) {
+      int misses = 0;
+      for (int k = best + dir; k >= lowest && k <= highest && misses < 2; k += dir) {
+        const AtBits x = atBits(k);
+        if (x.psnr > tried[best].psnr) best = k, misses = 0;
+        else ++misses;
+        if ((dir > 0 && !x.under && x.psnr == kNone) || (dir < 0 && x.under)) break;
+      }
+    }
+  }
+  if (ch.psnrDb == kNone) ch = underfill;
+  if (!(ch.psnrDb > -std::numeric_limits<double>::infinity()))
+    throw InvalidSetting("bpp", "the rate is too low for even the coarsest channel (" + std::to_string(std::llround(target)) +
+                          " bytes left for the channels after " + std::to_string(std::llround(overhead)) +
+                          " bytes of header and sections, at 2 bits of quantisation)");
+  return ch;
+}
+
 } // namespace
 
 std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSettings& settings, CompressReport* report) {
@@ -188,7 +414,6 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
   timings["normalize"] = msSince(t);
 
   std::vector<std::uint64_t> fieldDims(input.dims.begin(), input.dims.end());
-  const std::size_t samplesCount = input.size();
   const std::vector<std::uint8_t> mask = compressMask(work.hasNoData() ? work.noData : std::vector<std::uint8_t>{});
 
   // Constraints: values come from the data (the finest spline interpolates the samples).
@@ -212,186 +437,18 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
 
   // Choose the rejection count and the quantisation bits for one prepared transform.
   auto choose = [&](const Prepared& p, const std::vector<constraint::Polyline>& constraints) {
-    Choice ch;
-    ch.bits = settings.quantBits == 0 ? 12 : settings.quantBits;
-    const std::size_t total = p.layout->size();
-    auto measurePsnr = [&](std::size_t rej, int b, double scale = 1.0) {
-      // Encode, decode and compare on the samples — the PSNR the user will see.
-      codec::QuantizedChannels q = quantizeWith(p, rej, b, scale);
-      std::vector<double> flat(total);
-      for (std::size_t c = 0; c < q.channels.size(); ++c)
-        codec::dequantizeChannel(q.channels[c], c, *p.layout, p.weights, p.bandOf, b, q.coeffMin, q.coeffMax, flat);
-      const grid::NdArray rec = wavelet::inverseTransform(p.layout->unflatten(flat), p.plan, p.plan.layout.levels);
-      grid::Grid decoded = input;
-      for (std::size_t i = 0; i < rec.size(); ++i) decoded.values[i] = lo + range * rec.data[i];
-      return compareGrids(input, decoded).psnrDb;
-    };
-    auto payloadOf = [&](std::size_t rej, int b, double scale) {
-      return double(codec::payloadBytes(settings.coder, quantizeWith(p, rej, b, scale).channels, p.plan.layout));
-    };
+    const Search search{p, settings, input, lo, range};
     switch (settings.target) {
     case TargetKind::All: break;
-    case TargetKind::KeepFraction:
-      if (!(settings.targetValue > 0 && settings.targetValue <= 1)) throw InvalidSetting("keep", "the kept fraction must be in (0, 1]");
-      ch.rejections = oracle::rejectionsForCount(p.order, std::size_t(std::llround(settings.targetValue * double(total))), total);
-      break;
-    case TargetKind::Count:
-      if (!(settings.targetValue >= 1)) throw InvalidSetting("count", "the kept count must be ≥ 1");
-      ch.rejections = oracle::rejectionsForCount(p.order, std::size_t(settings.targetValue), total);
-      break;
-    case TargetKind::L2Error: {
-      if (!(settings.targetValue >= 0)) throw InvalidSetting("l2_error", "the L2 error bound must be ≥ 0");
-      const double e = settings.targetValue / range;
-      ch.rejections = oracle::rejectionsForError(p.order, e * e);
-      break;
+    case TargetKind::KeepFraction: return chooseKeepFraction(search);
+    case TargetKind::Count: return chooseCount(search);
+    case TargetKind::L2Error: return chooseL2Error(search);
+    case TargetKind::Psnr: return choosePsnr(search);
+    case TargetKind::Bpp: return chooseRate(search, fixedSectionBytes(p, input, fieldDims, mask.size(), constraints));
     }
-    case TargetKind::Psnr: {
-      const double target = settings.targetValue;
-      if (!(target > 0 && target < 400)) throw InvalidSetting("psnr", "the target PSNR must be in (0, 400) dB");
-      int bits = ch.bits;
-      // Bits: quantisation noise alone ~10 dB under the target (MSE ≈ N Δ² / 12 in weighted units).
-      if (settings.quantBits == 0) {
-        const double mse = std::pow(10.0, -target / 10.0);
-        codec::QuantizedChannels probe = quantizeWith(p, 0, 16);
-        const double s = std::max(std::abs(probe.coeffMin), std::abs(probe.coeffMax));
-        const double need = s * std::sqrt(10.0 * double(total) / (12.0 * mse));
-        bits = std::clamp(int(std::ceil(std::log2(std::max(need, 1.0)))) + 1, 4, 31);
-      }
-      // Increase bits until keeping everything reaches the target, then bisect the count.
-      while (measurePsnr(0, bits) < target && bits < 31) ++bits;
-      std::size_t good = 0, bad = p.order.size() + 1; // PSNR(good) ≥ target
-      std::size_t guess = oracle::rejectionsForPsnr(p.order, target + 0.05);
-      if (guess > 0 && measurePsnr(guess, bits) >= target) good = guess;
-      else bad = std::max<std::size_t>(guess, 1);
-      while (bad - good > 1) {
-        const std::size_t mid = good + (bad - good) / 2;
-        if (measurePsnr(mid, bits) >= target) good = mid;
-        else bad = mid;
-      }
-      // Fine control: widen the quantiser range (a continuous step) while the target still holds.
-      double okScale = 1.0, failScale = 64.0;
-      for (int it = 0; it < 16; ++it) {
-        const double mid = std::sqrt(okScale * failScale);
-        if (measurePsnr(good, bits, mid) >= target) okScale = mid;
-        else failScale = mid;
-      }
-      ch.bits = bits;
-      ch.rejections = good;
-      ch.rangeScale = okScale;
-      ch.payload = payloadOf(good, bits, okScale);
-      break;
-    }
-    case TargetKind::Bpp: {
-      if (!(settings.targetValue > 0)) throw InvalidSetting("bpp", "the bits per value must be > 0");
-      const double budget = settings.targetValue * double(samplesCount) / 8.0;
-      // Everything but the channel payloads has a size independent of the count and the bits.
-      double overhead = double(mask.size());
-      {
-        stream::StreamHeader draft;
-        draft.originalDims = fieldDims;
-        draft.coarseIntervals.assign(p.plan.layout.coarseIntervals.begin(), p.plan.layout.coarseIntervals.end());
-        draft.bandWeights = p.weights;
-        draft.spacing.assign(input.dims.size(), 1.0);
-        draft.origin.assign(input.dims.size(), 0.0);
-        draft.metadataJson = stream::metadataToJson(input);
-        draft.huffmanTable.assign(codec::kTableBytes, 0);
-        draft.channels.resize(p.layout->channelCount());
-        overhead += double(stream::serializeHeader(draft).size());
-        if (!constraints.empty()) overhead += double(constraint::encodeConstraints(constraints, fieldDims).size());
-      }
-      const double target = budget - overhead;
-      if (target <= 0)
-        throw InvalidSetting("bpp", "the header and fixed sections alone take " + std::to_string(std::llround(overhead)) +
-                              " bytes (" + std::to_string(8.0 * overhead / double(samplesCount)) +
-                              " bits per value) for " + std::to_string(samplesCount) + " samples; the budget is " +
-                              std::to_string(std::llround(budget)) + " bytes");
-      constexpr double kNone = -std::numeric_limits<double>::infinity();
-      // "Met from below within 2 %": a choice fills the budget when its payload is ≥ 98 % of it
-      // (the header is exact). The best filling choice wins; an under-filling one only when no
-      // bit width can fill the budget.
-      const double filled = target - 0.02 * budget;
-      Choice underfill;
-      underfill.psnrDb = kNone;
-      auto consider = [&](std::size_t rej, int b, double scale, double payload) {
-        const double psnr = measurePsnr(rej, b, scale);
-        Choice& slot = payload >= filled ? ch : underfill;
-        if (psnr > slot.psnrDb) slot.psnrDb = psnr, slot.bits = b, slot.rejections = rej, slot.rangeScale = scale, slot.payload = payload;
-        return payload >= filled ? psnr : kNone;
-      };
-      struct AtBits {
-        double psnr = -std::numeric_limits<double>::infinity(); ///< best budget-filling PSNR
-        bool under = false; ///< keeping everything at this step stays below the budget
-      };
-      std::map<int, AtBits> tried;
-      // The best budget-filling PSNR at b bits.
-      auto atBits = [&](int b) {
-        if (auto it = tried.find(b); it != tried.end()) return it->second;
-        AtBits r;
-        // (a) The oracle decides: the largest kept set (fewest rejections) whose payload fits,
-        // at the step of b bits and at a step between b and b − 1 bits.
-        const std::size_t n = p.order.size();
-        for (double scale : {1.0, std::sqrt(2.0)}) {
-          if (target <= 0) continue;
-          const double pAll = payloadOf(n, b, scale);
-          if (pAll > target) continue;
-          const double pNone = payloadOf(0, b, scale);
-          std::size_t rej = 0;
-          double pay = pNone;
-          if (pNone > target) {
-            rej = smallestFitting(0, pNone, n, pAll, target, [&](std::size_t x) { return payloadOf(x, b, scale); });
-            pay = payloadOf(rej, b, scale);
-          }
-          r.psnr = std::max(r.psnr, consider(rej, b, scale, pay));
-        }
-        // (b) Quantisation decides: keep all, widen the step continuously (a dead-zone
-        // quantiser) between b and b − 1 bits (scale 1 … 2 on a 1/1024 grid of log2).
-        const double p1 = payloadOf(0, b, 1.0);
-        if (target > 0 && p1 <= target) {
-          r.psnr = std::max(r.psnr, consider(0, b, 1.0, p1));
-          r.under = p1 < filled;
-        } else if (target > 0) {
-          const double p2 = payloadOf(0, b, 2.0);
-          if (p2 <= target) {
-            auto scaleOf = [](std::size_t i) { return std::pow(2.0, double(i) / 1024.0); };
-            const std::size_t i = smallestFitting(0, p1, 1024, p2, target, [&](std::size_t k) { return payloadOf(0, b, scaleOf(k)); });
-            r.psnr = std::max(r.psnr, consider(0, b, scaleOf(i), payloadOf(0, b, scaleOf(i))));
-          }
-        }
-        tried[b] = r;
-        return r;
-      };
-      if (settings.quantBits != 0) {
-        atBits(settings.quantBits);
-      } else {
-        // PSNR against bits (each at its best count for the rate) has one broad peak with small
-        // wiggles: start from an estimate, climb while the budget cannot be filled, descend while
-        // nothing fits, then walk both ways from the best width until two widths in a row are
-        // worse — a handful of widths instead of all of them.
-        const int lowest = 2, highest = 31;
-        int b = std::clamp(int(std::lround(10.0 + 1.5 * std::log2(settings.targetValue))), lowest, highest);
-        AtBits r = atBits(b);
-        while (r.under && b < highest) r = atBits(++b);
-        while (!r.under && r.psnr == kNone && b > lowest) r = atBits(--b);
-        int best = b;
-        for (int dir : {+1, -1}) {
-          int misses = 0;
-          for (int k = best + dir; k >= lowest && k <= highest && misses < 2; k += dir) {
-            const AtBits x = atBits(k);
-            if (x.psnr > tried[best].psnr) best = k, misses = 0;
-            else ++misses;
-            if ((dir > 0 && !x.under && x.psnr == kNone) || (dir < 0 && x.under)) break;
-          }
-        }
-      }
-      if (ch.psnrDb == kNone) ch = underfill;
-      if (!(ch.psnrDb > -std::numeric_limits<double>::infinity()))
-        throw InvalidSetting("bpp", "the rate is too low for even the coarsest channel (" + std::to_string(std::llround(target)) +
-                              " bytes left for the channels after " + std::to_string(std::llround(overhead)) +
-                              " bytes of header and sections, at 2 bits of quantisation)");
-      break;
-    }
-    }
-    return ch;
+    Choice all;
+    all.bits = search.defaultBits();
+    return all;
   };
 
   // Rate and PSNR targets without --levels also try one more level than the default (more
