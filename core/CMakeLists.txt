@@ -16,6 +16,7 @@ find_path(SPLINEWAVE_TET_INCLUDE tetgen.h REQUIRED)
 
 # One algorithm per file; the folder is the namespace (core/src/wavelet -> splinewave::wavelet).
 file(GLOB_RECURSE SPLINEWAVE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+include(${CMAKE_CURRENT_SOURCE_DIR}/net.cmake) # splinewave_net (takes src/net out of the list above)
 add_library(splinewave_core STATIC ${SPLINEWAVE_CORE_SOURCES})
 target_include_directories(splinewave_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${SPLINEWAVE_NIFTI_INCLUDE} ${SPLINEWAVE_TET_INCLUDE})

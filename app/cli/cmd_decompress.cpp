@@ -8,6 +8,7 @@
 
 #include "splinewave/error.hpp"
 #include "splinewave/io/grid_io.hpp"
+#include "splinewave/net/remote_stream.hpp"
 #include "splinewave/stream/stream_decoder.hpp"
 
 #include <iostream>
@@ -27,12 +28,13 @@ struct DecompressOptions {
 void runDecompress(const DecompressOptions& o) {
   Stopwatch clock;
   nlohmann::json timings = nlohmann::json::object();
-  const std::vector<std::uint8_t> bytes = readFileBytes(o.input);
+  const bool remote = net::isUrl(o.input); // http(s)://: only the channels used are fetched
+  const std::vector<std::uint8_t> bytes = remote ? net::readStream(o.input, o.channels) : readFileBytes(o.input);
   timings["read"] = clock.lap();
 
   stream::StreamDecoder decoder;
   decoder.feed(bytes);
-  if (auto st = decoder.finish(); !st.ok)
+  if (auto st = decoder.finish(); !st.ok && !(remote && o.channels > 0 && decoder.channelsDecoded() >= o.channels))
     throw FileError(o.input, st.message + " (byte offset " + std::to_string(st.byteOffset) + ")");
   timings["decode"] = clock.lap();
   const std::size_t total = decoder.header().channels.size();

@@ -10,6 +10,7 @@
 #include "splinewave/codec/crc32.hpp"
 #include "splinewave/codec/huffman_table.hpp"
 #include "splinewave/error.hpp"
+#include "splinewave/net/remote_stream.hpp"
 #include "splinewave/stream/swv_format.hpp"
 #include "splinewave/wavelet/channel_layout.hpp"
 #include "splinewave/wavelet/sample_transform.hpp"
@@ -70,7 +71,7 @@ SectionCheck checkSection(const std::vector<std::uint8_t>& bytes, const stream::
 }
 
 void runInfo(const InfoOptions& o) {
-  const std::vector<std::uint8_t> bytes = readFileBytes(o.input);
+  const std::vector<std::uint8_t> bytes = net::isUrl(o.input) ? net::readStream(o.input, 0) : readFileBytes(o.input);
   const std::uint32_t headerSize = stream::peekHeaderSize(bytes);
   if (bytes.size() >= 4 && !std::equal(stream::kMagic.begin(), stream::kMagic.end(), bytes.begin()))
     throw FileError(o.input, "not a .swv stream (bad magic) (byte offset 0)");

@@ -5,6 +5,7 @@
 
 #include "splinewave/error.hpp"
 #include "splinewave/io/grid_io.hpp"
+#include "splinewave/net/remote_stream.hpp"
 #include "splinewave/stream/stream_decoder.hpp"
 #include "splinewave/wavelet/grid_function.hpp"
 
@@ -30,9 +31,10 @@ void checkChannels(const std::string& path, std::size_t channels, std::size_t av
 FieldSource openFieldSource(const std::string& path, std::size_t channels) {
   FieldSource s;
   s.path = path;
-  if (isStreamPath(path)) {
+  const bool remote = net::isUrl(path); // http(s)://: only the channels used are fetched
+  if (remote || isStreamPath(path)) {
     auto decoder = std::make_shared<stream::StreamDecoder>();
-    decoder->feed(readFileBytes(path));
+    decoder->feed(remote ? net::readStream(path, channels) : readFileBytes(path));
     if (auto st = decoder->finish(); !st.ok) {
       // A cut or damaged stream still serves the channels that arrived intact when asked for
       // no more than those (the progressive promise, §3.2); otherwise it is an error.
@@ -43,8 +45,9 @@ FieldSource openFieldSource(const std::string& path, std::size_t channels) {
                                        ? "; --channels " + std::to_string(decoder->channelsDecoded()) +
                                              " uses the complete ones"
                                        : ""));
-      std::cerr << "splinewave: warning: " << path << ": " << st.message << "; using the first " << channels
-                << " channels, which are complete\n";
+      if (!remote)
+        std::cerr << "splinewave: warning: " << path << ": " << st.message << "; using the first " << channels
+                  << " channels, which are complete\n";
     }
     s.fromStream = true;
     s.stepsAvailable = decoder->header().channels.size();
