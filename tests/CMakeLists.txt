@@ -5,6 +5,7 @@ include(GoogleTest)
 file(GLOB_RECURSE SPLINEWAVE_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
 add_executable(splinewave_core_tests ${SPLINEWAVE_CORE_TESTS})
 target_link_libraries(splinewave_core_tests PRIVATE splinewave_core GTest::gtest GTest::gtest_main)
+target_link_libraries(splinewave_core_tests PRIVATE splinewave_net) # tests/core/net
 # VTK's Python bindings (Debian python3-vtk9) live in the system interpreter, not in a pyenv or
 # virtualenv one that may come first on PATH: export files are read back with VTK's own reader.
 find_program(SPLINEWAVE_VTK_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -28,6 +29,7 @@ foreach(script ${SPLINEWAVE_CLI_TESTS})
            ${CMAKE_BINARY_DIR}/test_output)
 endforeach()
 
+add_subdirectory(net) # real nginx on 127.0.0.1 (CTest fixture)
 if(SPLINEWAVE_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)
 endif()

@@ -190,15 +190,16 @@ std::uint64_t RemoteStream::Impl::groupEnd(std::uint64_t first, std::uint64_t en
   // for each request slot; always ends on a section boundary (or at the target).
   const std::uint64_t remaining = end - first;
   const std::uint64_t slots = std::uint64_t(std::max(1, opt.maxInFlight));
-  const std::uint64_t chunk = std::max<std::uint64_t>(opt.minRequestBytes, (remaining + slots - 1) / slots);
+  const std::uint64_t cap = std::max<std::uint64_t>(1, opt.maxRequestBytes);
+  const std::uint64_t chunk = std::min(cap, std::max<std::uint64_t>(opt.minRequestBytes, (remaining + slots - 1) / slots));
   if (first + chunk >= end) return end;
   const stream::StreamHeader& h = decoder->header();
   std::vector<std::uint64_t> ends{h.mask.offset + h.mask.length};
   for (const auto& c : h.channels) ends.push_back(c.offset + c.length);
   ends.push_back(h.constraints.offset + h.constraints.length);
   for (std::uint64_t e : ends)
-    if (e >= first + chunk) return std::min(e, end);
-  return end;
+    if (e >= first + chunk) return std::min({e, end, first + cap});
+  return std::min(end, first + cap);
 }
 
 void RemoteStream::Impl::start(std::unique_ptr<Transfer> t) {

@@ -80,6 +80,11 @@ void RoiService::work() {
   }
 }
 
+std::size_t RoiService::jobs() const {
+  std::lock_guard lock(m_mutex);
+  return m_inFlight.size();
+}
+
 RoiResult RoiService::request(const std::string& name, const RoiQuery& query) {
   using Kind = RoiResult::Kind;
   try {
@@ -150,6 +155,7 @@ RoiResult RoiService::request(const std::string& name, const RoiQuery& query) {
               s.target = compress::TargetKind::Bpp;
               s.targetValue = std::clamp(bpp, 0.05, 64.0);
             }
+            ++m_compressions;
             const std::vector<std::uint8_t> bytes = compress::compressGrid(g, s);
             std::filesystem::create_directories(m_cacheDir);
             io::AtomicFile out((m_cacheDir / file).string());

@@ -43,6 +43,7 @@ struct RemoteOptions {
   std::size_t speculativeBytes = 64 * 1024; ///< first request: bytes 0 … this − 1
   int maxInFlight = 4;                      ///< concurrent range requests
   std::uint64_t minRequestBytes = 256 * 1024; ///< adjacent channels are merged up to at least this
+  std::uint64_t maxRequestBytes = 8 << 20;  ///< a longer run is split (cheaper retries, CDN limits)
   int maxRetries = 5;                       ///< per open()/fetch() call, over all requests
   int retryDelayMs = 100;                   ///< first back-off, doubled per retry (capped at 2 s)
   ChangePolicy onChange = ChangePolicy::Restart;

@@ -9,6 +9,7 @@
 #include "splinewave/net/content_etag.hpp"
 #include "splinewave/net/roi_query.hpp"
 
+#include <atomic>
 #include <condition_variable>
 #include <deque>
 #include <filesystem>
@@ -43,6 +44,10 @@ public:
   RoiResult request(const std::string& name, const RoiQuery& query);
 
   const std::filesystem::path& cacheDir() const { return m_cacheDir; }
+  /// Distinct compressions queued or running now.
+  std::size_t jobs() const;
+  /// Compressions run since construction (a stored result or a shared job is not one).
+  std::size_t compressions() const { return m_compressions; }
 
 private:
   void work();
@@ -50,7 +55,8 @@ private:
   std::filesystem::path m_root, m_cacheDir;
   std::size_t m_maxJobs;
   ContentEtags& m_etags;
-  std::mutex m_mutex;
+  mutable std::mutex m_mutex;
+  std::atomic<std::size_t> m_compressions{0};
   std::condition_variable m_wake;
   bool m_stop = false;
   std::deque<std::function<void()>> m_queue;

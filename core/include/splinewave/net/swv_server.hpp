@@ -76,6 +76,8 @@ public:
 
   /// Routes one request (what the HTTP layer calls; public for tests and the fuzzer).
   HttpResponse handle(const HttpRequest& request);
+  /// The region-of-interest jobs (counters for tests and monitoring).
+  const RoiService& roiService() const { return *m_roi; }
 
 private:
   HttpResponse serveFile(const HttpRequest& r, const std::filesystem::path& file, bool immutable);
