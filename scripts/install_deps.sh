@@ -16,6 +16,8 @@ packages=(
   libcli11-dev nlohmann-json3-dev zlib1g-dev
   xvfb xauth libgl1-mesa-dri   # GUI tests under Xvfb on Mesa's software renderer
   python3 python3-numpy python3-vtk9   # VTU validation with VTK's own reader
+  libcurl4-openssl-dev libssl-dev libmicrohttpd-dev   # remote streams: client (libcurl), SHA-256, `serve`
+  nginx-light curl           # network tests: a real nginx on 127.0.0.1, curl for the serve tests
 )
 if [[ "${1:-}" == "--with-peers" ]]; then
   packages+=(zfp libopenjp2-tools gzip bzip2 zstd xz-utils clang libclang-rt-14-dev python3-pywt)
