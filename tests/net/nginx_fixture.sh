@@ -4,6 +4,7 @@
 # a background job (`nginx -p TMP -c CONF -g 'daemon off;'`). Locations:
 #   /       plain static files (gzip off, ETag on, CORS headers as docs/remote.md recommends)
 #   /slow/  the same files at limit_rate 256k per connection (a slow link)
+#   /mbps/  the same files at limit_rate 1m per connection (docs/remote.md's 1 MB/s link)
 #   /norange/ max_ranges 0: Range is ignored, every answer is 200 with the whole file
 # Access log: "$request_uri $status $body_bytes_sent \"$http_range\"" per request.
 # Usage: nginx_fixture.sh start WORK_DIR DATA_DIR   (writes WORK_DIR/port, WORK_DIR/nginx.pid)
@@ -46,6 +47,7 @@ http {
       add_header Access-Control-Expose-Headers "Content-Range, Content-Length, ETag" always;
     }
     location /slow/ { alias $data/; limit_rate 256k; }
+    location /mbps/ { alias $data/; limit_rate 1m; }
     location /norange/ { alias $data/; max_ranges 0; }
   }
 }

@@ -65,6 +65,10 @@ FileVersion ContentEtags::of(int fd) {
     }
   }
   v.etag = "\"sha256:" + hashFd(fd, v.size) + "\"";
+  struct stat after {};
+  if (::fstat(fd, &after) != 0 || after.st_size != st.st_size || after.st_mtim.tv_sec != st.st_mtim.tv_sec ||
+      after.st_mtim.tv_nsec != st.st_mtim.tv_nsec)
+    return v; // written while hashed: not remembered (the next request hashes the new version)
   std::lock_guard lock(m_mutex);
   if (m_hashes.size() > 4096) m_hashes.clear(); // bounded: versions of replaced files go away
   m_hashes[key] = v.etag;
