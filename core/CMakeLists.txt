@@ -2,6 +2,7 @@
 #   splinewave_codec     grid wavelet oracle codec compress stream constraint util   Eigen, zlib
 #   splinewave_io        io (GDAL rasters, NIfTI, raw + sidecar)                      GDAL, NIfTI
 #   splinewave_geometry  mesh implicit parametric                                     OpenMesh, TetGen
+#   splinewave_net       net (HTTP range client, `serve`)                            libcurl, libmicrohttpd
 #   splinewave_app       app: the pipeline assembled once, the settings schema        all of the above
 # splinewave_core is an interface target linking all of them. Areas include only areas of their
 # own or a lower target (tests/layering_test.py checks it); the folder is the namespace
@@ -52,11 +53,11 @@ target_include_directories(splinewave_geometry PRIVATE ${SPLINEWAVE_TET_INCLUDE}
 target_compile_definitions(splinewave_geometry PRIVATE TETLIBRARY)
 target_link_libraries(splinewave_geometry PUBLIC splinewave_codec OpenMeshCore PRIVATE ${SPLINEWAVE_TET_LIB} Threads::Threads)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/app)
-  splinewave_library(splinewave_app AREAS app)
-  target_link_libraries(splinewave_app PUBLIC splinewave_io splinewave_geometry splinewave_codec)
-  set(SPLINEWAVE_APP_TARGET splinewave_app)
-endif()
+include(${CMAKE_CURRENT_SOURCE_DIR}/net.cmake) # splinewave_net: libcurl client, libmicrohttpd server
+
+splinewave_library(splinewave_app AREAS app)
+target_link_libraries(splinewave_app PUBLIC splinewave_net splinewave_io splinewave_geometry splinewave_codec)
 
 add_library(splinewave_core INTERFACE)
-target_link_libraries(splinewave_core INTERFACE ${SPLINEWAVE_APP_TARGET} splinewave_io splinewave_geometry splinewave_codec)
+target_link_libraries(splinewave_core INTERFACE splinewave_app splinewave_net splinewave_io splinewave_geometry
+                      splinewave_codec)

@@ -13,8 +13,8 @@ TARGETS = {
     "codec": (0, {"grid", "wavelet", "oracle", "codec", "compress", "stream", "constraint", "util"}),
     "io": (1, {"io"}),
     "geometry": (1, {"mesh", "implicit", "parametric"}),
-    "net": (1, {"net"}),
-    "app": (2, {"app"}),
+    "net": (2, {"net"}),
+    "app": (3, {"app"}),
 }
 AREA_TARGET = {a: t for t, (_, areas) in TARGETS.items() for a in areas}
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]')

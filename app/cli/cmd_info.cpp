@@ -7,6 +7,7 @@
 #include "json_report.hpp"
 
 #include "splinewave/error.hpp"
+#include "splinewave/app/source.hpp"
 #include "splinewave/stream/stream_inspection.hpp"
 
 #include <algorithm>
@@ -27,7 +28,7 @@ struct InfoOptions {
 };
 
 void runInfo(const InfoOptions& o) {
-  const std::vector<std::uint8_t> bytes = readFileBytes(o.input);
+  const std::vector<std::uint8_t> bytes = app::readStreamBytes(o.input); // a file or an http(s) URL
   stream::StreamInspection in;
   if (auto st = stream::inspectStream(bytes, in); !st.ok)
     throw FileError(o.input, st.message + " (byte offset " + std::to_string(st.byteOffset) + ")");
@@ -123,7 +124,7 @@ void runInfo(const InfoOptions& o) {
 Registrar registerInfo([](CLI::App& app) {
   auto o = std::make_shared<InfoOptions>();
   CLI::App* cmd = app.add_subcommand("info", "Show and verify the header, channel index and sections of a .swv stream");
-  cmd->add_option("input", o->input, "Input .swv stream")->required();
+  cmd->add_option("input", o->input, "Input .swv stream (a file or an http(s):// URL)")->required();
   cmd->add_flag("--json", o->json, "Print one JSON object on stdout");
   cmd->callback([o] { runInfo(*o); });
 });

@@ -5,6 +5,7 @@
 
 #include "splinewave/error.hpp"
 #include "splinewave/io/grid_io.hpp"
+#include "splinewave/net/remote_stream.hpp"
 #include "splinewave/util/file_bytes.hpp"
 #include "splinewave/wavelet/grid_function.hpp"
 
@@ -67,11 +68,19 @@ Source gridSource(grid::Grid grid, std::size_t channels, std::string name) {
   return s;
 }
 
+std::vector<std::uint8_t> readStreamBytes(const std::string& path, std::size_t channels) {
+  return net::isUrl(path) ? net::readStream(path, channels) : util::readFileBytes(path);
+}
+
 Source openSource(const std::string& path, std::size_t channels) {
-  if (isStreamPath(path)) {
+  const bool remote = net::isUrl(path);
+  if (remote || isStreamPath(path)) {
     auto decoder = std::make_shared<stream::StreamDecoder>();
-    decoder->feed(util::readFileBytes(path));
-    return streamSource(std::move(decoder), channels, path);
+    // A URL is fetched only up to the channels used: the rest is missing by design, not damage.
+    decoder->feed(readStreamBytes(path, channels));
+    Source s = streamSource(std::move(decoder), channels, path);
+    if (remote) s.warnings.clear();
+    return s;
   }
   return gridSource(io::readGrid(path), channels, path);
 }

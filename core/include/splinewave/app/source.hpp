@@ -48,7 +48,12 @@ struct Source {
 /// True for a path the stream decoder reads (.swv).
 bool isStreamPath(const std::string& path);
 
-/// Opens \p path (.swv or a grid file); \p channels = 0 uses every step. A cut or damaged stream
+/// The bytes of the stream \p path: a file, or an http(s):// URL of which only the header, index
+/// and the first \p channels channels are fetched (0: all; net::readStream). Throws FileError /
+/// net::NetError naming the file or URL and the byte offset.
+std::vector<std::uint8_t> readStreamBytes(const std::string& path, std::size_t channels = 0);
+
+/// Opens \p path (.swv, an http(s):// URL of a stream, or a grid file); \p channels = 0 uses every step. A cut or damaged stream
 /// serves the channels that arrived intact when no more are asked for (with a warning).
 /// Throws FileError naming the file and byte offset, InvalidSetting("channels") when more
 /// channels are asked for than there are.
