@@ -39,6 +39,7 @@ void runIso(const IsoOptions& o) {
   const FieldSource source = openFieldSource(o.input, o.channels);
   timings["read"] = clock.lap();
   const grid::Grid& g = source.samples;
+  checkGeometryExtension(o.output, false, g.rank() == 2);
   const wavelet::BSplineField field = source.fieldAt(source.stepsUsed - 1);
   timings["field"] = clock.lap();
 
@@ -65,7 +66,7 @@ void runIso(const IsoOptions& o) {
       throw InvalidArgument("--tau: no isoline at any of the isovalues (data range " + std::to_string(lo) + " … " +
                             std::to_string(hi) + ")");
     }
-    writeGeometry(o.output, source, nullptr, nullptr, lines);
+    report["written"] = writtenReport(o.output, writeGeometry(o.output, source, nullptr, nullptr, lines));
   } else if (g.rank() == 3 && g.components.empty()) {
     // One plain triangle set per τ, written straight out (no OpenMesh TriMesh for millions of
     // triangles).
@@ -101,7 +102,7 @@ void runIso(const IsoOptions& o) {
       throw InvalidArgument("--tau: no isosurface at any of the isovalues (data range " + std::to_string(lo) + " … " +
                             std::to_string(hi) + ")");
     }
-    writeGeometry(o.output, source, nullptr, nullptr, {}, sets);
+    report["written"] = writtenReport(o.output, writeGeometry(o.output, source, nullptr, nullptr, {}, sets));
   } else {
     throw InvalidArgument(o.input + ": iso needs 2-D data (isolines) or a volume (isosurfaces), dims " +
                           dimsString(g.dims));
@@ -124,7 +125,7 @@ Registrar registerIso([](CLI::App& app) {
   auto o = std::make_shared<IsoOptions>();
   CLI::App* cmd = app.add_subcommand("iso", "Isolines (2-D) or isosurfaces (3-D) on the continuous B-spline (paper §5)");
   cmd->add_option("input", o->input, "Input .swv stream or grid")->required();
-  cmd->add_option("-o,--output", o->output, "Output (.obj or .vtu), world coordinates, written atomically")->required();
+  cmd->add_option("-o,--output", o->output, "Output (.obj, .vtu, .vtp, .ply or .stl; isolines: .obj, .vtu or .vtp), world coordinates, written atomically")->required();
   cmd->add_option("--tau", o->taus, "Isovalue(s), comma separated")->required()->delimiter(',');
   cmd->add_option("--method", o->method,
                   "bspline: crossings by bracketed search on the B-spline (default); linear: linear interpolation; "

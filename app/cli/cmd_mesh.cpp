@@ -85,7 +85,7 @@ void runCurve(const MeshOptions& o, const FieldSource& source, nlohmann::json& r
   } else {
     world.samples.components = {"x", "y", "z"}; // the points already are coordinates
   }
-  writeGeometry(o.output, world, nullptr, nullptr, lines);
+  report["written"] = writtenReport(o.output, writeGeometry(o.output, world, nullptr, nullptr, lines));
 }
 
 /// §4.3: dims {nu, nv, 3}, components x, y, z.
@@ -118,7 +118,7 @@ void runSurface(const MeshOptions& o, const FieldSource& source, nlohmann::json&
     sumSq += e.rmsError * e.rmsError;
   }
   report["rms_error"] = jsonNumber(std::sqrt(sumSq));
-  writeGeometry(o.output, source, &m.mesh, nullptr, {});
+  report["written"] = writtenReport(o.output, writeGeometry(o.output, source, &m.mesh, nullptr, {}));
 }
 
 void runMesh(const MeshOptions& o) {
@@ -134,6 +134,7 @@ void runMesh(const MeshOptions& o) {
   const bool parametric = !g.components.empty();
   if (g.rank() == 1 || (parametric && g.rank() == 2)) {
     report["kind"] = "curve";
+    checkGeometryExtension(o.output, false, true);
     runCurve(o, source, report);
     timings["mesh_and_write"] = clock.lap();
   } else if (parametric && g.rank() == 3) {
@@ -144,14 +145,14 @@ void runMesh(const MeshOptions& o) {
     report["kind"] = "terrain";
     mesh::TerrainMesh terrain = buildTerrainMesh(source, o.request, report, timings);
     Stopwatch write;
-    writeGeometry(o.output, source, &terrain.mesh, nullptr, {});
+    report["written"] = writtenReport(o.output, writeGeometry(o.output, source, &terrain.mesh, nullptr, {}));
     timings["write"] = write.lap();
   } else if (g.rank() == 3) {
     report["kind"] = "volume";
     checkGeometryExtension(o.output, true);
     const mesh::TetMesh tets = buildVolumeMesh(source, o.request, report, timings);
     Stopwatch write;
-    writeGeometry(o.output, source, nullptr, &tets, {});
+    report["written"] = writtenReport(o.output, writeGeometry(o.output, source, nullptr, &tets, {}));
     timings["write"] = write.lap();
   } else {
     throw InvalidArgument(o.input + ": mesh needs 1-, 2- or 3-D data (dims " + dimsString(g.dims) + ")");
@@ -171,7 +172,7 @@ Registrar registerMesh([](CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "mesh", "Adaptive polylines / triangles / tetrahedra by point insertion (paper §4), with true errors");
   cmd->add_option("input", o->input, "Input .swv stream or grid (GeoTIFF, NIfTI, raw + sidecar, …)")->required();
-  cmd->add_option("-o,--output", o->output, "Output mesh (.obj or .vtu), world coordinates, written atomically")
+  cmd->add_option("-o,--output", o->output, "Output mesh (.obj, .vtu, .vtp, .ply or .stl; volumes: .vtu; curves: .obj, .vtu or .vtp), world coordinates, written atomically")
       ->required();
   cmd->add_option("--channels", o->channels, "Use only the first K channels (coarse to fine); default all");
   addMeshOptions(cmd, o->request);

@@ -63,7 +63,7 @@ void runRegion(const RegionOptions& o) {
     report["triangles"] = chosen.n_faces();
     report["other_side_triangles"] = (interior ? r.exterior : r.interior).n_faces();
     if (chosen.n_faces() == 0) throw InvalidArgument(emptySide(o, g));
-    writeGeometry(o.output, source, &chosen, nullptr, {});
+    report["written"] = writtenReport(o.output, writeGeometry(o.output, source, &chosen, nullptr, {}));
   } else if (g.rank() == 3 && g.components.empty()) {
     const mesh::TetMesh tets = buildVolumeMesh(source, o.request, report, timings);
     clock.lap();
@@ -76,7 +76,7 @@ void runRegion(const RegionOptions& o) {
     report["volume"] = mesh::totalVolume(chosen);
     report["other_side_volume"] = mesh::totalVolume(interior ? v.exterior : v.interior);
     if (chosen.tetCount() == 0) throw InvalidArgument(emptySide(o, g));
-    writeGeometry(o.output, source, nullptr, &chosen, {});
+    report["written"] = writtenReport(o.output, writeGeometry(o.output, source, nullptr, &chosen, {}));
   } else {
     throw InvalidArgument(o.input + ": region needs 2-D data or a volume, dims " + dimsString(g.dims));
   }
@@ -94,7 +94,7 @@ Registrar registerRegion([](CLI::App& app) {
   auto o = std::make_shared<RegionOptions>();
   CLI::App* cmd = app.add_subcommand("region", "Interior (f > τ) or exterior regions / volumes (paper §5, Fig. 16, Table 3)");
   cmd->add_option("input", o->input, "Input .swv stream or grid")->required();
-  cmd->add_option("-o,--output", o->output, "Output (.obj or .vtu; volumes need .vtu), world coordinates")->required();
+  cmd->add_option("-o,--output", o->output, "Output (.obj, .vtu, .vtp, .ply or .stl; volumes need .vtu), world coordinates")->required();
   cmd->add_option("--tau", o->tau, "Isovalue τ")->required();
   cmd->add_option("--side", o->side, "interior (f > τ, default) or exterior (f ≤ τ)")
       ->check(CLI::IsMember({"interior", "exterior"}));

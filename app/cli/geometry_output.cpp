@@ -3,21 +3,12 @@
 
 #include "splinewave/constraint/geojson.hpp"
 #include "splinewave/error.hpp"
-#include "splinewave/mesh/obj_writer.hpp"
-#include "splinewave/mesh/vtu_writer.hpp"
+#include "splinewave/mesh/mesh_format.hpp"
 #include "splinewave/mesh/world_transform.hpp"
 
 #include <cmath>
 
 namespace splinewave::cli {
-
-namespace {
-
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-} // namespace
 
 std::vector<constraint::Polyline> gatherConstraints(const FieldSource& source, const std::string& geojsonPath,
                                                     const wavelet::BSplineField& field) {
@@ -34,22 +25,24 @@ std::vector<constraint::Polyline> gatherConstraints(const FieldSource& source, c
   return all;
 }
 
-void checkGeometryExtension(const std::string& path, bool needsVtu) {
-  if (endsWith(path, ".vtu")) return;
-  if (endsWith(path, ".obj")) {
-    if (needsVtu) throw InvalidArgument("--output " + path + ": tetrahedra need a .vtu file (OBJ holds no volumes)");
-    return;
-  }
-  throw InvalidArgument("--output " + path + ": unknown extension (use .obj or .vtu)");
+void checkGeometryExtension(const std::string& path, bool needsVtu, bool needsLines) {
+  mesh::checkMeshOutput(path, {needsVtu, needsLines});
 }
 
-void writeGeometry(const std::string& path, const FieldSource& source, const mesh::TriMesh* triangles,
-                   const mesh::TetMesh* tetrahedra, std::span<const mesh::Polyline3> lines,
-                   std::span<const mesh::TriangleSet> triangleSets) {
-  const mesh::WorldTransform transform = mesh::WorldTransform::forGrid(source.samples);
-  checkGeometryExtension(path, tetrahedra != nullptr && tetrahedra->tetCount() > 0);
-  if (endsWith(path, ".vtu")) mesh::writeVtu(path, {triangles, tetrahedra, lines, triangleSets}, transform);
-  else mesh::writeObj(path, triangles, lines, transform, triangleSets);
+mesh::MeshCounts writeGeometry(const std::string& path, const FieldSource& source, const mesh::TriMesh* triangles,
+                               const mesh::TetMesh* tetrahedra, std::span<const mesh::Polyline3> lines,
+                               std::span<const mesh::TriangleSet> triangleSets) {
+  return mesh::writeMesh(path, {triangles, tetrahedra, lines, triangleSets},
+                         mesh::WorldTransform::forGrid(source.samples));
+}
+
+nlohmann::json writtenReport(const std::string& path, const mesh::MeshCounts& counts) {
+  const auto format = mesh::meshFormatOf(path);
+  return {{"format", format ? mesh::meshFormatName(*format) : "?"},
+          {"points", counts.points},
+          {"triangles", counts.triangles},
+          {"tetrahedra", counts.tetrahedra},
+          {"polylines", counts.polylines}};
 }
 
 nlohmann::json geometryReport(const std::string& input, const std::string& output, const FieldSource& source) {

@@ -115,8 +115,8 @@ done
 # Bad input: conflicting targets, unknown extension, missing file — clear messages, no output.
 if "$bin" mesh "$dem" -o "$out/x.obj" --epsilon 1 --max-triangles 10 2> "$out/err1.txt"; then fail "conflicting targets accepted"; fi
 grep -q "one of --epsilon" "$out/err1.txt" || fail "message for conflicting targets: $(cat "$out/err1.txt")"
-if "$bin" mesh "$dem" -o "$out/x.stl" 2> "$out/err2.txt"; then fail ".stl accepted"; fi
-grep -q "x.stl" "$out/err2.txt" || fail "message for .stl: $(cat "$out/err2.txt")"
+if "$bin" mesh "$dem" -o "$out/x.off" 2> "$out/err2.txt"; then fail ".off accepted"; fi
+grep -q "x.off" "$out/err2.txt" || fail "message for .off: $(cat "$out/err2.txt")"
 if "$bin" mesh "$out/missing.tif" -o "$out/x.obj" 2> "$out/err3.txt"; then fail "missing input accepted"; fi
 grep -q "missing.tif" "$out/err3.txt" || fail "message for a missing file: $(cat "$out/err3.txt")"
 [ ! -e "$out/x.obj" ] || fail "a failed run left x.obj behind"

@@ -4,7 +4,7 @@
 
 #include "splinewave/error.hpp"
 #include "splinewave/io/grid_io.hpp"
-#include "splinewave/mesh/obj_writer.hpp"
+#include "splinewave/mesh/mesh_format.hpp"
 #include "splinewave/mesh/vtu_writer.hpp"
 #include "splinewave/mesh/world_transform.hpp"
 #include "splinewave/parametric/surface_insertion.hpp"
@@ -217,15 +217,15 @@ void MainWindow::createMenus() {
       reportError(tr("Export Failed"), QString::fromStdString(e.what()));
     }
   };
-  exportMenu->addAction(tr("&Mesh (OBJ, VTU)…"), this, [this, exportTo] {
-    exportTo(tr("Export Mesh"), tr("Meshes (*.obj *.vtu)"), [this](const QString& p) { exportMesh(p); });
+  exportMenu->addAction(tr("&Mesh (OBJ, VTU, VTP, PLY, STL)…"), this, [this, exportTo] {
+    exportTo(tr("Export Mesh"), tr("Meshes (*.obj *.vtu *.vtp *.ply *.stl)"), [this](const QString& p) { exportMesh(p); });
   });
   exportMenu->addAction(tr("Interior &Volume Tetrahedra (VTU)…"), this, [this, exportTo] {
     exportTo(tr("Export Interior Volume"), tr("VTK unstructured grid (*.vtu)"),
              [this](const QString& p) { exportInteriorVolume(p); });
   });
-  exportMenu->addAction(tr("&Isolines (OBJ)…"), this, [this, exportTo] {
-    exportTo(tr("Export Isolines"), tr("OBJ (*.obj)"), [this](const QString& p) { exportIsolines(p); });
+  exportMenu->addAction(tr("&Isolines (OBJ, VTU, VTP)…"), this, [this, exportTo] {
+    exportTo(tr("Export Isolines"), tr("Polylines (*.obj *.vtu *.vtp)"), [this](const QString& p) { exportIsolines(p); });
   });
   QAction* shot = exportMenu->addAction(tr("Viewport &Image (PNG)…"), this, &MainWindow::saveScreenshotDialog);
   shot->setShortcut(QKeySequence(Qt::Key_F12));
@@ -591,15 +591,12 @@ void MainWindow::exportReconstruction(const QString& path) const {
 
 void MainWindow::exportMesh(const QString& path) const {
   if (!m_dataset) throw FileError(path.toStdString(), "no dataset");
-  const mesh::WorldTransform transform = mesh::WorldTransform::forGrid(*m_dataset);
-  if (path.endsWith(".vtu", Qt::CaseInsensitive)) {
-    mesh::VtuContent content;
-    content.triangles = m_reconstructionMesh.get();
-    content.lines = m_isolines;
-    mesh::writeVtu(path.toStdString(), content, transform);
-  } else {
-    mesh::writeObj(path.toStdString(), m_reconstructionMesh.get(), m_isolines, transform);
-  }
+  // PLY and STL hold triangles only: the isolines go into the other formats (and Export ▸ Isolines).
+  const auto format = mesh::meshFormatOf(path.toStdString());
+  std::span<const mesh::Polyline3> lines = m_isolines;
+  if (format == mesh::MeshFormat::Ply || format == mesh::MeshFormat::Stl) lines = {};
+  mesh::writeMesh(path.toStdString(), {m_reconstructionMesh.get(), nullptr, lines, {}},
+                  mesh::WorldTransform::forGrid(*m_dataset));
 }
 
 void MainWindow::exportInteriorVolume(const QString& path) const {
@@ -613,7 +610,7 @@ void MainWindow::exportInteriorVolume(const QString& path) const {
 
 void MainWindow::exportIsolines(const QString& path) const {
   if (!m_dataset) throw FileError(path.toStdString(), "no dataset");
-  mesh::writeObj(path.toStdString(), nullptr, m_isolines, mesh::WorldTransform::forGrid(*m_dataset));
+  mesh::writeMesh(path.toStdString(), {nullptr, nullptr, m_isolines, {}}, mesh::WorldTransform::forGrid(*m_dataset));
 }
 
 void MainWindow::saveScreenshotDialog() {

@@ -56,4 +56,15 @@ void AtomicFile::commit() {
   m_committed = true;
 }
 
+void writeFileAtomically(const std::string& path, std::initializer_list<std::string_view> parts) {
+  AtomicFile file(path);
+  {
+    std::ofstream out(file.tempPath(), std::ios::binary);
+    for (std::string_view part : parts) out.write(part.data(), static_cast<std::streamsize>(part.size()));
+    out.close();
+    if (!out) throw FileError(path, "write failed (disk full?)");
+  }
+  file.commit();
+}
+
 } // namespace splinewave::io

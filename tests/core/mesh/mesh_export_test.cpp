@@ -4,6 +4,8 @@
 // world coordinates and orientation.
 #include <OpenMesh/Core/IO/MeshIO.hh>
 
+#include "core/command_output.hpp"
+#include "core/mesh/export_test_support.hpp"
 #include "core/test_data.hpp"
 #include "splinewave/mesh/obj_writer.hpp"
 #include "splinewave/mesh/vtu_writer.hpp"
@@ -18,25 +20,7 @@
 namespace splinewave::mesh {
 namespace {
 
-/// A 3×3-sample height field triangulated into 8 counter-clockwise triangles, z = value.
-TriMesh smallTerrain() {
-  TriMesh m;
-  auto value = valueProperty(m);
-  std::vector<OpenMesh::VertexHandle> v;
-  for (int j = 0; j < 3; ++j)
-    for (int i = 0; i < 3; ++i) {
-      const double f = 100.0 + i + 10.0 * j;
-      v.push_back(m.add_vertex(TriMesh::Point(i, j, f)));
-      m.property(value, v.back()) = f;
-    }
-  for (int j = 0; j < 2; ++j)
-    for (int i = 0; i < 2; ++i) {
-      const int a = i + 3 * j;
-      addTriangle(m, v[a], v[a + 1], v[a + 4]);
-      addTriangle(m, v[a], v[a + 4], v[a + 3]);
-    }
-  return m;
-}
+using test::smallTerrain;
 
 /// The unit cube as 2 of its 6 Kuhn tetrahedra (positively oriented), values = x + y + z.
 TetMesh twoTets() {
@@ -48,15 +32,8 @@ TetMesh twoTets() {
 }
 
 nlohmann::json vtkSummary(const std::string& path) {
-  const std::string command = std::string(SPLINEWAVE_VTK_PYTHON) + " " + SPLINEWAVE_VTK_SUMMARY + " '" + path + "'";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return nlohmann::json::object();
-  std::string out;
-  char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-  const int rc = pclose(pipe);
-  EXPECT_EQ(rc, 0) << command << " printed: " << out << " (is python3-vtk9 installed? scripts/install_deps.sh)";
-  return nlohmann::json::parse(out, nullptr, false);
+  return splinewave::test::commandJson(std::string(SPLINEWAVE_VTK_PYTHON) + " " + SPLINEWAVE_VTK_SUMMARY + " '" + path + "'",
+                                       " (is python3-vtk9 installed? scripts/install_deps.sh)");
 }
 
 grid::Grid northUpGeoGrid() {

@@ -3,7 +3,9 @@
 /// \file
 /// Atomic file replacement: write to a unique temporary next to the target, then rename it over
 /// the target, so a reader never sees a half-written file and a failed write leaves the old one.
+#include <initializer_list>
 #include <string>
+#include <string_view>
 
 namespace splinewave::io {
 
@@ -32,5 +34,9 @@ private:
   std::string m_tempPath;
   bool m_committed = false;
 };
+
+/// Writes the concatenation of \p parts to \p path atomically (an AtomicFile, then commit).
+/// Throws FileError naming \p path when it cannot be written.
+void writeFileAtomically(const std::string& path, std::initializer_list<std::string_view> parts);
 
 } // namespace splinewave::io

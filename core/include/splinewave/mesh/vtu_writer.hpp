@@ -7,6 +7,7 @@
 /// data (raw, UInt64 headers, little endian), Float64 points in world coordinates, Int64
 /// connectivity. A mirroring transform reverses triangle winding and swaps two tetrahedron
 /// vertices so volumes stay positive. Written atomically.
+#include "splinewave/mesh/mesh_content.hpp"
 #include "splinewave/mesh/tet_mesh.hpp"
 #include "splinewave/mesh/tri_mesh.hpp"
 #include "splinewave/mesh/triangle_set.hpp"
@@ -17,16 +18,11 @@
 
 namespace splinewave::mesh {
 
-/// What goes into one .vtu file; any part may be absent.
-struct VtuContent {
-  const TriMesh* triangles = nullptr;  ///< value property if present, else the point's z
-  const TetMesh* tetrahedra = nullptr;
-  std::span<const Polyline3> lines;    ///< value = Polyline3::value
-  std::span<const TriangleSet> triangleSets; ///< plain triangle sets, value = TriangleSet::value
-};
+/// What goes into one .vtu file (every part of MeshContent may be written).
+using VtuContent = MeshContent;
 
-/// Writes \p content to \p path. Throws FileError naming the path when it cannot be written,
-/// InvalidArgument when there is nothing to write.
-void writeVtu(const std::string& path, const VtuContent& content, const WorldTransform& transform);
+/// Writes \p content to \p path; returns what it wrote. Throws FileError naming the path when
+/// it cannot be written, InvalidArgument when there is nothing to write.
+MeshCounts writeVtu(const std::string& path, const VtuContent& content, const WorldTransform& transform);
 
 } // namespace splinewave::mesh
