@@ -10,6 +10,13 @@ find_package(Threads REQUIRED)
 find_library(SPLINEWAVE_NIFTIIO_LIB niftiio REQUIRED)
 find_library(SPLINEWAVE_ZNZ_LIB znz REQUIRED)
 find_path(SPLINEWAVE_NIFTI_INCLUDE nifti1_io.h PATH_SUFFIXES nifti REQUIRED)
+# GDCM (DICOM): Debian's GDCMConfig.cmake works but warns about 15 missing tool executables on
+# every configure; the libraries are found by hand instead.
+find_path(SPLINEWAVE_GDCM_INCLUDE gdcmImageReader.h PATH_SUFFIXES gdcm-3.0 REQUIRED)
+foreach(lib gdcmMSFF gdcmDSED gdcmCommon gdcmDICT gdcmIOD)
+  find_library(SPLINEWAVE_${lib}_LIB ${lib} REQUIRED)
+  list(APPEND SPLINEWAVE_GDCM_LIBS ${SPLINEWAVE_${lib}_LIB})
+endforeach()
 # TetGen has no CMake config.
 find_library(SPLINEWAVE_TET_LIB tet REQUIRED)
 find_path(SPLINEWAVE_TET_INCLUDE tetgen.h REQUIRED)
@@ -20,8 +27,9 @@ add_library(splinewave_core STATIC ${SPLINEWAVE_CORE_SOURCES})
 target_include_directories(splinewave_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${SPLINEWAVE_NIFTI_INCLUDE} ${SPLINEWAVE_TET_INCLUDE})
 target_compile_definitions(splinewave_core PRIVATE TETLIBRARY)
+set_source_files_properties(src/io/dicom_series.cpp PROPERTIES INCLUDE_DIRECTORIES ${SPLINEWAVE_GDCM_INCLUDE})
 target_link_libraries(splinewave_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMeshCore
   PRIVATE GDAL::GDAL ZLIB::ZLIB ${SPLINEWAVE_NIFTIIO_LIB} ${SPLINEWAVE_ZNZ_LIB}
-          ${SPLINEWAVE_TET_LIB} Threads::Threads)
+          ${SPLINEWAVE_TET_LIB} ${SPLINEWAVE_GDCM_LIBS} Threads::Threads)
 set_target_properties(splinewave_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -12,10 +12,12 @@ packages=(
   libtet1.5-dev            # TetGen tetrahedralization (AGPL-3.0+)
   libgdal-dev gdal-bin     # GeoTIFF and every other GDAL raster
   libnifti2-dev            # NIfTI-1/2 (niftiio, znz)
+  libgdcm-dev              # DICOM series (GDCM: parsing, pixel decoding)
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev zlib1g-dev
   xvfb xauth libgl1-mesa-dri   # GUI tests under Xvfb on Mesa's software renderer
   python3 python3-numpy python3-vtk9   # VTU validation with VTK's own reader
+  python3-pydicom teem-apps            # DICOM test series; NRRD read back by teem's unu
 )
 if [[ "${1:-}" == "--with-peers" ]]; then
   packages+=(zfp libopenjp2-tools gzip bzip2 zstd xz-utils clang libclang-rt-14-dev python3-pywt)

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// `splinewave convert IN -o OUT [--type T]`: reads any grid (GeoTIFF and other GDAL rasters,
-// NIfTI, raw + sidecar) and writes it in the format of OUT's extension.
+// `splinewave convert IN -o OUT [--type T] [--series UID]`: reads any grid (GeoTIFF and other
+// GDAL rasters, NIfTI, NRRD, MetaImage, a DICOM series folder, raw + sidecar) and writes it in the
+// format of OUT's extension.
 #include "cli_commands.hpp"
 
 #include "splinewave/error.hpp"
+#include "splinewave/io/dicom_series.hpp"
 #include "splinewave/io/grid_io.hpp"
 
 #include <iostream>
@@ -18,11 +20,17 @@ struct ConvertOptions {
   std::string input;
   std::string output;
   std::string type;
+  std::string series;
   bool quiet = false;
 };
 
 void runConvert(const ConvertOptions& o) {
-  grid::Grid g = io::readGrid(o.input);
+  grid::Grid g;
+  try {
+    g = io::readGrid(o.input, {o.series});
+  } catch (const io::SeveralDicomSeries& e) {
+    throw InvalidArgument(std::string(e.what()) + "\n(pick one with --series UID)");
+  }
   if (!o.type.empty()) {
     const auto type = grid::parseValueType(o.type);
     if (!type)
@@ -42,11 +50,12 @@ void runConvert(const ConvertOptions& o) {
 
 Registrar registerConvert([](CLI::App& app) {
   auto options = std::make_shared<ConvertOptions>();
-  CLI::App* cmd = app.add_subcommand("convert", "Convert a grid between GeoTIFF/GDAL, NIfTI and raw+JSON");
-  cmd->add_option("input", options->input, "Input grid (.tif, .asc, .hgt, .nii, .nii.gz, .raw/.json, ...)")
+  CLI::App* cmd = app.add_subcommand("convert", "Convert a grid between GeoTIFF/GDAL, NIfTI, NRRD, MetaImage and raw+JSON (DICOM series in)");
+  cmd->add_option("input", options->input, "Input grid (.tif, .asc, .hgt, .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd, .raw/.json, ...) or DICOM series folder / file")
       ->required();
-  cmd->add_option("-o,--output", options->output, "Output grid (.tif, .asc, .nii, .nii.gz or .raw)")->required();
+  cmd->add_option("-o,--output", options->output, "Output grid (.tif, .asc, .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd or .raw)")->required();
   cmd->add_option("--type", options->type, "Store as this value type instead of the input's");
+  cmd->add_option("--series", options->series, "DICOM: the SeriesInstanceUID to read from a folder of several series");
   cmd->add_flag("-q,--quiet", options->quiet, "Print nothing on success");
   cmd->callback([options] { runConvert(*options); });
 });

@@ -5,8 +5,11 @@
 #include "path_util.hpp"
 
 #include "splinewave/error.hpp"
+#include "splinewave/io/dicom_series.hpp"
 #include "splinewave/io/gdal_io.hpp"
+#include "splinewave/io/metaimage_io.hpp"
 #include "splinewave/io/nifti_io.hpp"
+#include "splinewave/io/nrrd_io.hpp"
 #include "splinewave/io/raw_io.hpp"
 
 #include <algorithm>
@@ -27,6 +30,8 @@ using detail::endsWith;
 
 bool isNiftiName(const std::string& lower) { return endsWith(lower, ".nii") || endsWith(lower, ".nii.gz"); }
 bool isRawName(const std::string& lower) { return endsWith(lower, ".raw") || endsWith(lower, ".json"); }
+bool isNrrdName(const std::string& lower) { return endsWith(lower, ".nrrd") || endsWith(lower, ".nhdr"); }
+bool isMetaImageName(const std::string& lower) { return endsWith(lower, ".mha") || endsWith(lower, ".mhd"); }
 
 /// True if the file starts like an uncompressed NIfTI-1/2 header (sizeof_hdr 348 or 540).
 bool looksLikeNifti(const std::string& path) {
@@ -40,13 +45,16 @@ bool looksLikeNifti(const std::string& path) {
 
 } // namespace
 
-grid::Grid readGrid(const std::string& path) {
+grid::Grid readGrid(const std::string& path, const ReadOptions& options) {
   const std::string lower = lowerCase(path);
   if (isRawName(lower)) return readRaw(path);
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw FileError(path, "file not found");
-  if (std::filesystem::is_directory(path, ec)) throw FileError(path, "is a directory, not a grid file");
+  if (std::filesystem::is_directory(path, ec) || endsWith(lower, ".dcm") || looksLikeDicom(path))
+    return readDicomSeries(path, options.dicomSeries);
   if (isNiftiName(lower) || looksLikeNifti(path)) return readNifti(path);
+  if (isNrrdName(lower)) return readNrrd(path);
+  if (isMetaImageName(lower)) return readMetaImage(path);
   return readGdal(path);
 }
 
@@ -56,7 +64,9 @@ void writeGrid(const grid::Grid& g, const std::string& path) {
   if (isRawName(lower)) return writeRaw(g, path);
   if (endsWith(lower, ".tif") || endsWith(lower, ".tiff")) return writeGdal(g, path, "GTiff");
   if (endsWith(lower, ".asc")) return writeGdal(g, path, "AAIGrid");
-  throw FileError(path, "unknown output format: use .tif/.tiff, .asc, .nii, .nii.gz or .raw");
+  if (isNrrdName(lower)) return writeNrrd(g, path);
+  if (isMetaImageName(lower)) return writeMetaImage(g, path);
+  throw FileError(path, "unknown output format: use .tif/.tiff, .asc, .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd or .raw");
 }
 
 } // namespace splinewave::io
