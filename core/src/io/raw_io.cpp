@@ -3,6 +3,7 @@
 #include "splinewave/io/raw_io.hpp"
 
 #include "path_util.hpp"
+#include "sample_payload.hpp"
 
 #include "splinewave/error.hpp"
 #include "splinewave/io/atomic_file.hpp"
@@ -182,7 +183,9 @@ grid::Grid readRaw(const std::string& path) {
 void writeRaw(const grid::Grid& g, const std::string& path) {
   const RawPaths paths = rawPaths(path);
   checkGridForWriting(g, paths.raw);
-  const grid::ValueType type = g.sourceType;
+  // The sidecar has no slope/intercept: scaled values (a NIfTI or DICOM slope) go out in a type
+  // that holds them instead of being clamped to the stored integer type.
+  const grid::ValueType type = detail::unscaledStorageType(g);
   const bool hasNoData = g.hasNoData();
   const double sentinel = noDataSentinel(g, type, true);
   const std::vector<double> values = valuesWithSentinel(g, sentinel);

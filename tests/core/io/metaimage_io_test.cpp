@@ -87,12 +87,7 @@ TEST(MetaImageIo, TwoDimensionalGridsKeepSpacingAndOrigin) {
 
 TEST(MetaImageIo, EveryBadHeaderGetsItsOwnMessage) {
   const std::string good = "NDims = 2\nDimSize = 2 2\nElementType = MET_UCHAR\n";
-  struct Case {
-    const char* name;
-    std::string text;
-    std::string expected;
-  };
-  const std::vector<Case> cases = {
+  const std::vector<test::BadFile> cases = {
       {"magic", "hello world\n", "not a MetaImage file: line 1 is not a 'Key = Value' line"},
       {"first", "Comment = x\n" + good + "ElementDataFile = LOCAL\n1234", "line 1 must be ObjectType or NDims"},
       {"object", "ObjectType = Mesh\n" + good + "ElementDataFile = LOCAL\n1234",
@@ -116,13 +111,7 @@ TEST(MetaImageIo, EveryBadHeaderGetsItsOwnMessage) {
       {"short", good + "ElementDataFile = LOCAL\n12", "holds 2 bytes, but the header needs 4"},
       {"zlib", good + "CompressedData = True\nElementDataFile = LOCAL\nxxxxxxxx", "corrupt compressed data"},
   };
-  for (const Case& c : cases) {
-    const std::string path = testOutputPath(std::string("bad_") + c.name + ".mha");
-    writeText(path, c.text);
-    const std::string message = readError(path);
-    EXPECT_NE(message.find(path + ": "), std::string::npos) << c.name << ": " << message;
-    EXPECT_NE(message.find(c.expected), std::string::npos) << c.name << ": " << message;
-  }
+  test::expectReadErrors(cases, ".mha");
 }
 
 } // namespace

@@ -126,12 +126,7 @@ TEST(NrrdIo, LpsTextDetachedHeaderIsReadIntoRas) {
 /// One bad header per case: the message names the file, the line and the field.
 TEST(NrrdIo, EveryBadHeaderGetsItsOwnMessage) {
   const std::string good = "type: uint8\ndimension: 2\nsizes: 2 2\nencoding: raw\n";
-  struct Case {
-    const char* name;
-    std::string text;
-    std::string expected;
-  };
-  const std::vector<Case> cases = {
+  const std::vector<test::BadFile> cases = {
       {"magic", "NRRX0004\n" + good + "\n1234", "not a NRRD file: line 1 must be the magic"},
       {"version", "NRRD0009\n" + good + "\n1234", "line 1: unsupported NRRD version 'NRRD0009'"},
       {"no_type", "NRRD0004\ndimension: 2\nsizes: 2 2\nencoding: raw\n\n1234", "missing required field 'type'"},
@@ -156,13 +151,7 @@ TEST(NrrdIo, EveryBadHeaderGetsItsOwnMessage) {
       {"gzip", "NRRD0004\ntype: uint8\ndimension: 2\nsizes: 2 2\nencoding: gzip\n\nnot gzip at all",
        "corrupt compressed data"},
   };
-  for (const Case& c : cases) {
-    const std::string path = testOutputPath(std::string("bad_") + c.name + ".nrrd");
-    writeText(path, c.text);
-    const std::string message = readError(path);
-    EXPECT_NE(message.find(path + ": "), std::string::npos) << c.name << ": " << message;
-    EXPECT_NE(message.find(c.expected), std::string::npos) << c.name << ": " << message;
-  }
+  test::expectReadErrors(cases, ".nrrd");
 }
 
 } // namespace
