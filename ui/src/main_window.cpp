@@ -3,6 +3,7 @@
 #include "splinewave/ui/main_window.hpp"
 
 #include "splinewave/error.hpp"
+#include "splinewave/io/dicom_series.hpp"
 #include "splinewave/io/grid_io.hpp"
 #include "splinewave/mesh/mesh_format.hpp"
 #include "splinewave/mesh/vtu_writer.hpp"
@@ -29,6 +30,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QGuiApplication>
+#include <QInputDialog>
 #include <QKeySequence>
 #include <QLabel>
 #include <QMenuBar>
@@ -70,7 +72,20 @@ std::shared_ptr<const grid::Grid> readDataset(const QString& path,
                                               std::shared_ptr<const std::vector<std::uint8_t>>& stream) {
   WaitCursor wait;
   const std::string file = path.toStdString();
-  if (!isStreamFile(path)) return std::make_shared<const grid::Grid>(io::readGrid(file));
+  if (!isStreamFile(path)) {
+    try {
+      return std::make_shared<const grid::Grid>(io::readGrid(file));
+    } catch (const io::SeveralDicomSeries& e) { // a DICOM folder of several series: ask which
+      QStringList uids;
+      for (const std::string& uid : e.uids()) uids << QString::fromStdString(uid);
+      bool ok = false;
+      const QString uid = QInputDialog::getItem(
+          QApplication::activeWindow(), QCoreApplication::translate("MainWindow", "Choose a DICOM Series"),
+          QString::fromStdString(e.what()), uids, 0, false, &ok);
+      if (!ok) throw;
+      return std::make_shared<const grid::Grid>(io::readGrid(file, {uid.toStdString()}));
+    }
+  }
   QFile in(path);
   if (!in.open(QIODevice::ReadOnly)) throw FileError(file, in.errorString().toStdString());
   const QByteArray bytes = in.readAll();
@@ -180,6 +195,11 @@ void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(tr("&Open…"), this, &MainWindow::showOpenDialog);
   open->setShortcut(QKeySequence::Open);
+  file->addAction(tr("Open &Folder (DICOM Series)…"), this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Open DICOM Series Folder"),
+                                                          QFileInfo(m_currentFile).absolutePath());
+    if (!dir.isEmpty()) openFile(dir);
+  });
   m_recentFiles = file->addMenu(tr("Open &Recent"));
   m_recentProjects = file->addMenu(tr("Recent &Projects"));
   file->addSeparator();
@@ -198,9 +218,10 @@ void MainWindow::createMenus() {
       reportError(tr("Export Failed"), QString::fromStdString(e.what()));
     }
   });
-  exportMenu->addAction(tr("&Decompressed Grid (GeoTIFF, NIfTI, raw)…"), this, [this] {
+  exportMenu->addAction(tr("&Decompressed Grid (GeoTIFF, NIfTI, NRRD, MetaImage, raw)…"), this, [this] {
     const QString path = QFileDialog::getSaveFileName(
-        this, tr("Export Decompressed Grid"), {}, tr("Grids (*.tif *.nii *.nii.gz *.raw *.asc)"));
+        this, tr("Export Decompressed Grid"), {},
+        tr("Grids (*.tif *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.raw *.asc)"));
     if (path.isEmpty()) return;
     try {
       exportReconstruction(path);
@@ -309,8 +330,8 @@ void MainWindow::createToolBar() {
 void MainWindow::showOpenDialog() {
   const QString path = QFileDialog::getOpenFileName(
       this, tr("Open"), QFileInfo(m_currentFile).absolutePath(),
-      tr("Projects, grids and streams (*.swproj *.swv *.tif *.tiff *.nii *.nii.gz *.raw *.json *.asc "
-         "*.hgt *.img *.dem);;All files (*)"));
+      tr("Projects, grids and streams (*.swproj *.swv *.tif *.tiff *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd "
+         "*.dcm *.raw *.json *.asc *.hgt *.img *.dem);;All files (*)"));
   if (!path.isEmpty()) openFile(path);
 }
 
