@@ -1,6 +1,6 @@
 # The engine, Qt-free, as one static library per dependency set (docs/ARCHITECTURE.md):
 #   splinewave_codec     grid wavelet oracle codec compress stream constraint util   Eigen, zlib
-#   splinewave_io        io (GDAL rasters, NIfTI, raw + sidecar)                      GDAL, NIfTI
+#   splinewave_io        io (GDAL rasters, NIfTI, NRRD, MetaImage, DICOM, raw)        GDAL, NIfTI, GDCM
 #   splinewave_geometry  mesh implicit parametric                                     OpenMesh, TetGen
 #   splinewave_net       net (HTTP range client, `serve`)                            libcurl, libmicrohttpd
 #   splinewave_app       app: the pipeline assembled once, the settings schema        all of the above
@@ -18,6 +18,13 @@ find_package(Threads REQUIRED)
 find_library(SPLINEWAVE_NIFTIIO_LIB niftiio REQUIRED)
 find_library(SPLINEWAVE_ZNZ_LIB znz REQUIRED)
 find_path(SPLINEWAVE_NIFTI_INCLUDE nifti1_io.h PATH_SUFFIXES nifti REQUIRED)
+# GDCM (DICOM): Debian's GDCMConfig.cmake works but warns about 15 missing tool executables on
+# every configure; the libraries are found by hand instead.
+find_path(SPLINEWAVE_GDCM_INCLUDE gdcmImageReader.h PATH_SUFFIXES gdcm-3.0 REQUIRED)
+foreach(lib gdcmMSFF gdcmDSED gdcmCommon gdcmDICT gdcmIOD)
+  find_library(SPLINEWAVE_${lib}_LIB ${lib} REQUIRED)
+  list(APPEND SPLINEWAVE_GDCM_LIBS ${SPLINEWAVE_${lib}_LIB})
+endforeach()
 # TetGen has no CMake config.
 find_library(SPLINEWAVE_TET_LIB tet REQUIRED)
 find_path(SPLINEWAVE_TET_INCLUDE tetgen.h REQUIRED)
@@ -45,8 +52,9 @@ target_link_libraries(splinewave_codec PUBLIC Eigen3::Eigen nlohmann_json::nlohm
 
 splinewave_library(splinewave_io AREAS io)
 target_include_directories(splinewave_io PRIVATE ${SPLINEWAVE_NIFTI_INCLUDE})
+set_source_files_properties(src/io/dicom_series.cpp PROPERTIES INCLUDE_DIRECTORIES ${SPLINEWAVE_GDCM_INCLUDE})
 target_link_libraries(splinewave_io PUBLIC splinewave_codec
-  PRIVATE GDAL::GDAL ZLIB::ZLIB ${SPLINEWAVE_NIFTIIO_LIB} ${SPLINEWAVE_ZNZ_LIB})
+  PRIVATE GDAL::GDAL ZLIB::ZLIB ${SPLINEWAVE_NIFTIIO_LIB} ${SPLINEWAVE_ZNZ_LIB} ${SPLINEWAVE_GDCM_LIBS})
 
 splinewave_library(splinewave_geometry AREAS mesh implicit parametric)
 target_include_directories(splinewave_geometry PRIVATE ${SPLINEWAVE_TET_INCLUDE})

@@ -40,6 +40,7 @@ void runIso(const IsoOptions& o) {
   const app::MeshSettings mesh = app::meshSettings(o.mesh.values());
   app::checkGeometryPath(o.output, false);
   const app::Source source = openInput(o.input, o.channels);
+  app::checkGeometryPath(o.output, false, source.kind == app::DatasetKind::Terrain); // isolines are polylines
   report.timings["read"] = clock.lap();
   const grid::Grid& g = source.samples;
   const wavelet::BSplineField field = source.finalField();
@@ -103,7 +104,7 @@ Registrar registerIso([](CLI::App& app) {
   auto o = std::make_shared<IsoOptions>();
   CLI::App* cmd = app.add_subcommand("iso", "Isolines (2-D) or isosurfaces (3-D) on the continuous B-spline (paper §5)");
   cmd->add_option("input", o->input, "Input .swv stream or grid")->required();
-  cmd->add_option("-o,--output", o->output, "Output (.obj or .vtu), world coordinates, written atomically")->required();
+  cmd->add_option("-o,--output", o->output, "Output (.obj, .vtu, .vtp, .ply or .stl; isolines: .obj, .vtu or .vtp), world coordinates, written atomically")->required();
   addSettingOptions(cmd, app::kImplicit, {"isovalues", "method"}, o->implicit);
   cmd->get_option("--tau")->required();
   cmd->add_option("--channels", o->channels, "Use only the first K channels (coarse to fine); default all");

@@ -34,6 +34,8 @@ void runMesh(const MeshOptions& o) {
   app::checkGeometryPath(o.output, false);
   const app::MeshSettings settings = app::meshSettings(o.mesh.values());
   const app::Source source = openInput(o.input, o.channels);
+  app::checkGeometryPath(o.output, false,
+                         source.kind == app::DatasetKind::Curve || source.kind == app::DatasetKind::ParametricCurve);
   report.timings["read"] = clock.lap();
   const grid::Grid& g = source.samples;
   report.values = geometryReport(o.input, o.output, source);
@@ -81,7 +83,7 @@ Registrar registerMesh([](CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "mesh", "Adaptive polylines / triangles / tetrahedra by point insertion (paper §4), with true errors");
   cmd->add_option("input", o->input, "Input .swv stream or grid (GeoTIFF, NIfTI, raw + sidecar, …)")->required();
-  cmd->add_option("-o,--output", o->output, "Output mesh (.obj or .vtu), world coordinates, written atomically")
+  cmd->add_option("-o,--output", o->output, "Output mesh (.obj, .vtu, .vtp, .ply or .stl; volumes: .vtu; curves: .obj, .vtu or .vtp), world coordinates, written atomically")
       ->required();
   cmd->add_option("--channels", o->channels, "Use only the first K channels (coarse to fine); default all");
   cmd->add_option("--constraints", o->constraints,

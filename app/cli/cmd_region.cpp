@@ -84,7 +84,7 @@ Registrar registerRegion([](CLI::App& app) {
   auto o = std::make_shared<RegionOptions>();
   CLI::App* cmd = app.add_subcommand("region", "Interior (f > τ) or exterior regions / volumes (paper §5, Fig. 16, Table 3)");
   cmd->add_option("input", o->input, "Input .swv stream or grid")->required();
-  cmd->add_option("-o,--output", o->output, "Output (.obj or .vtu; volumes need .vtu), world coordinates")->required();
+  cmd->add_option("-o,--output", o->output, "Output (.obj, .vtu, .vtp, .ply or .stl; volumes need .vtu), world coordinates")->required();
   addSettingOptions(cmd, app::kImplicit, {"isovalues", "side", "method"}, o->implicit);
   cmd->get_option("--tau")->required();
   cmd->add_option("--channels", o->channels, "Use only the first K channels (coarse to fine); default all");

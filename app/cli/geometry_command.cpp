@@ -30,6 +30,7 @@ void putCounts(nlohmann::json& report, const app::GeometryCounts& c) {
   report["tetrahedra"] = c.tetrahedra;
   report["polylines"] = c.polylines;
   report["segments"] = c.segments;
+  report["format"] = c.format;
 }
 
 void finishReport(app::Report& report, bool json, const std::string& summary) {

@@ -4,8 +4,7 @@
 
 #include "splinewave/constraint/geojson.hpp"
 #include "splinewave/error.hpp"
-#include "splinewave/mesh/obj_writer.hpp"
-#include "splinewave/mesh/vtu_writer.hpp"
+#include "splinewave/mesh/mesh_format.hpp"
 #include "splinewave/mesh/world_transform.hpp"
 
 #include <algorithm>
@@ -14,10 +13,6 @@
 namespace splinewave::app {
 
 namespace {
-
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 } // namespace
 
@@ -43,21 +38,30 @@ GeometryCounts countGeometry(const Geometry& g) {
   return c;
 }
 
-void checkGeometryPath(const std::string& path, bool volume) {
-  if (endsWith(path, ".vtu")) return;
-  if (endsWith(path, ".obj")) {
-    if (volume) throw InvalidSetting("output", path + ": tetrahedra need a .vtu file (OBJ holds no volumes)");
-    return;
+void checkGeometryPath(const std::string& path, bool volume, bool lines) {
+  try {
+    mesh::checkMeshOutput(path, {volume, lines}, "output file");
+  } catch (const InvalidSetting&) {
+    throw;
+  } catch (const InvalidArgument& e) {
+    throw InvalidSetting("output", e.what());
   }
-  throw InvalidSetting("output", path + ": unknown extension (use .obj or .vtu)");
 }
 
 GeometryCounts writeGeometry(const std::string& path, const grid::Grid& samples, const Geometry& g) {
-  const mesh::WorldTransform transform = mesh::WorldTransform::forGrid(samples);
-  checkGeometryPath(path, g.tetrahedra != nullptr && g.tetrahedra->tetCount() > 0);
-  if (endsWith(path, ".vtu")) mesh::writeVtu(path, {g.triangles, g.tetrahedra, g.lines, g.triangleSets}, transform);
-  else mesh::writeObj(path, g.triangles, g.lines, transform, g.triangleSets);
-  return countGeometry(g);
+  const bool volume = g.tetrahedra != nullptr && g.tetrahedra->tetCount() > 0;
+  checkGeometryPath(path, volume, !g.lines.empty());
+  const mesh::MeshCounts written =
+      mesh::writeMesh(path, {g.triangles, g.tetrahedra, g.lines, g.triangleSets}, mesh::WorldTransform::forGrid(samples));
+  // The writer's own counts: what the file holds.
+  GeometryCounts c = countGeometry(g);
+  c.vertices = written.points;
+  c.triangles = written.triangles;
+  c.tetrahedra = written.tetrahedra;
+  c.polylines = written.polylines;
+  const auto format = mesh::meshFormatOf(path);
+  c.format = format ? mesh::meshFormatName(*format) : "";
+  return c;
 }
 
 std::vector<constraint::Polyline> gatherConstraints(const Source& source, const std::string& geojsonPath,

@@ -2,7 +2,7 @@
 // On-disk cache of verified stream prefixes, keyed by URL and strong validator.
 #include "splinewave/net/channel_cache.hpp"
 
-#include "splinewave/io/atomic_file.hpp"
+#include "splinewave/util/atomic_file.hpp"
 #include "splinewave/net/content_hash.hpp"
 
 #include <filesystem>
@@ -45,7 +45,7 @@ bool storeCachedPrefix(const std::string& dir, const std::string& url, const Cac
     return false;
   try {
     std::filesystem::create_directories(dir);
-    io::AtomicFile file(cachedPrefixPath(dir, url));
+    util::AtomicFile file(cachedPrefixPath(dir, url));
     {
       std::ofstream out(file.tempPath(), std::ios::binary);
       out << kMagic << "\n" << url << "\n" << prefix.validator << "\n" << prefix.objectSize << "\n" << prefix.bytes.size() << "\n";

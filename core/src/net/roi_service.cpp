@@ -4,7 +4,7 @@
 
 #include "splinewave/compress/compressor.hpp"
 #include "splinewave/error.hpp"
-#include "splinewave/io/atomic_file.hpp"
+#include "splinewave/util/atomic_file.hpp"
 #include "splinewave/io/grid_io.hpp"
 #include "splinewave/net/content_hash.hpp"
 #include "splinewave/net/request_path.hpp"
@@ -158,7 +158,7 @@ RoiResult RoiService::request(const std::string& name, const RoiQuery& query) {
             ++m_compressions;
             const std::vector<std::uint8_t> bytes = compress::compressGrid(g, s);
             std::filesystem::create_directories(m_cacheDir);
-            io::AtomicFile out((m_cacheDir / file).string());
+            util::AtomicFile out((m_cacheDir / file).string());
             {
               std::ofstream f(out.tempPath(), std::ios::binary);
               f.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));

@@ -27,16 +27,19 @@ struct Geometry {
 /// The elements of a Geometry, as written.
 struct GeometryCounts {
   std::size_t vertices = 0, triangles = 0, tetrahedra = 0, polylines = 0, segments = 0;
+  std::string format; ///< "obj", "vtu", "vtp", "ply", "stl" (set by writeGeometry)
 };
 GeometryCounts countGeometry(const Geometry& g);
 
-/// Throws InvalidSetting("output") unless \p path's extension is a geometry format that can hold
-/// tetrahedra when \p volume (checked before any work).
-void checkGeometryPath(const std::string& path, bool volume);
+/// Throws InvalidSetting("output") unless \p path's extension is a geometry format (.obj, .vtu,
+/// .vtp, .ply, .stl; mesh/mesh_format.hpp) that can hold tetrahedra when \p volume and polylines
+/// when \p lines (checked before any work).
+void checkGeometryPath(const std::string& path, bool volume, bool lines = false);
 
-/// Writes \p geometry to \p path (.obj: triangles and polylines; .vtu: all) atomically, in the
-/// world coordinates of \p samples. Returns what was written. Throws InvalidSetting("output")
-/// for an unknown extension or content the format cannot hold, FileError when writing fails.
+/// Writes \p geometry to \p path in the format of its extension, atomically, in the world
+/// coordinates of \p samples. Returns what the file holds (the writer's counts). Throws
+/// InvalidSetting("output") for an unknown extension or content the format cannot hold,
+/// FileError when writing fails.
 GeometryCounts writeGeometry(const std::string& path, const grid::Grid& samples, const Geometry& geometry);
 
 /// The stream's constraints plus those of the GeoJSON file \p geojsonPath (if not empty), with
