@@ -30,6 +30,10 @@ class QMenu;
 class QUndoStack;
 class QActionGroup;
 
+namespace splinewave::app {
+struct ParametricStreams;
+}
+
 namespace splinewave::ui {
 
 class Viewport;
@@ -46,7 +50,7 @@ class TerrainReconstructor;
 struct PreparedSurface;
 struct DrawTarget;
 struct ChannelResult;
-struct ParametricStreams;
+using app::ParametricStreams; // splinewave/app/parametric_streams.hpp
 
 /// Top-level window of splinewave-studio.
 class MainWindow : public QMainWindow {
