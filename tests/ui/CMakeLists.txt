@@ -41,3 +41,5 @@ if(TARGET splinewave-studio)
   set_tests_properties(ui.studio_cli PROPERTIES TIMEOUT 120
                        ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test_output/xdg")
 endif()
+# Compresses the sample DEM at the default target PSNR (seconds on a loaded machine).
+set_tests_properties(ui.first_look_test PROPERTIES TIMEOUT 120)

@@ -42,6 +42,10 @@ private slots:
 
     ui::Project settings = window.project();
     settings.reconstruction.epsilon0 = 0.002; // fine enough that every step refines
+    // Keep 5 % (the studio's former default): every non-empty channel must raise the PSNR. (At
+    // the default target PSNR 45 dB the last channel of this DEM lowers it: 45.06 → 45.00 dB.)
+    settings.compression.target = "keep";
+    settings.compression.targetValue = 0.05;
     window.setProject(settings);
     ui::EventLoopMonitor monitor;
     QElapsedTimer clock;

@@ -89,6 +89,12 @@ private:
     m_window = std::make_unique<ui::MainWindow>();
     m_window->setErrorDialogsEnabled(false);
     m_window->resize(1300, 850);
+    // Keep 5 % (the studio's former default, which these checks were made for; a fixed budget
+    // shows the constraint's and the ellipse's effect on the mesh and error directly).
+    ui::Project settings = m_window->project();
+    settings.compression.target = "keep";
+    settings.compression.targetValue = 0.05;
+    m_window->setProject(settings);
     m_window->loadFile(ui::test::sampleDem());
     m_window->show();
     if (!QTest::qWaitForWindowExposed(m_window.get())) return nullptr;

@@ -99,7 +99,7 @@ double defaultExaggeration(const grid::Grid& g) {
 }
 
 SurfaceMesh buildHeightField(const grid::Grid& g, double exaggeration, std::size_t maxVertices,
-                             std::optional<std::pair<double, double>> valueRange) {
+                             std::optional<std::pair<double, double>> valueRange, const QString& colorMap) {
   assert(displayRank(g) == 2);
   assert(g.values.size() == g.dims[0] * g.dims[1]);
   const std::size_t nx = g.dims[0], ny = g.dims[1];
@@ -121,7 +121,7 @@ SurfaceMesh buildHeightField(const grid::Grid& g, double exaggeration, std::size
   const auto [low, high] = valueRange ? *valueRange : g.valueRange();
   const double range = high > low ? high - low : 1.0;
   const double sx = displaySpacing(g, 0), sy = displaySpacing(g, 1);
-  const ColorMap colors = ColorMap::terrain();
+  const ColorMap colors = ColorMap::named(colorMap, low, high);
 
   std::vector<std::uint8_t> valid(vx * vy);
   for (std::size_t b = 0; b < vy; ++b)

@@ -9,6 +9,7 @@
 #include "splinewave/mesh/world_transform.hpp"
 #include "splinewave/parametric/surface_insertion.hpp"
 #include "splinewave/stream/stream_decoder.hpp"
+#include "splinewave/ui/color_map.hpp"
 #include "splinewave/ui/grid_geometry.hpp"
 #include "splinewave/ui/latest_job.hpp"
 #include "splinewave/ui/panels.hpp"
@@ -28,6 +29,7 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFormLayout>
 #include <QGuiApplication>
 #include <QKeySequence>
 #include <QLabel>
@@ -35,6 +37,9 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QSaveFile>
+#include <QScreen>
+#include <QStyle>
+#include <QTabBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
@@ -60,6 +65,8 @@ public:
 QString number(double value) { return QString::number(value, 'g', 6); }
 
 constexpr int kMaxRecent = 8;
+/// QSettings key of the window geometry saved on close.
+constexpr const char* kGeometryKey = "window/geometry";
 
 bool isProjectFile(const QString& path) { return path.endsWith(".swproj", Qt::CaseInsensitive); }
 bool isStreamFile(const QString& path) { return path.endsWith(".swv", Qt::CaseInsensitive); }
@@ -119,7 +126,43 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                               "for comparison); interior means f > τ."));
   updateTitle();
   updateStatus();
+  restoreWindowGeometry();
+  showPanelFor(nullptr);
   m_viewport->setFocus();
+}
+
+void MainWindow::restoreWindowGeometry() {
+  // The last geometry (saved on close), else most of the screen, the viewport taking most of it.
+  if (restoreGeometry(QSettings().value(kGeometryKey).toByteArray())) return;
+  const QScreen* s = screen() ? screen() : QGuiApplication::primaryScreen();
+  if (!s) return;
+  const QRect available = s->availableGeometry();
+  const QSize size(int(available.width() * 0.85), int(available.height() * 0.85));
+  setGeometry(QStyle::alignedRect(Qt::LeftToRight, Qt::AlignCenter, size, available));
+  m_fitDocks = true; // on the first show, once the layout has its size
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  // The dock tabs keep their whole titles (scroll buttons when they do not fit).
+  for (QTabBar* bar : findChildren<QTabBar*>()) {
+    bar->setElideMode(Qt::ElideNone);
+    bar->setUsesScrollButtons(true);
+  }
+  if (!m_fitDocks) return;
+  m_fitDocks = false;
+  // Docks at most a fifth of the width each side (their contents allowing): the viewport gets
+  // the rest, some 60 % or more.
+  const int side = std::max(240, width() / 5);
+  auto* left = findChild<QDockWidget*>("compressionDock");
+  auto* right = findChild<QDockWidget*>("statisticsDock");
+  if (left && right) resizeDocks({left, right}, {side, side}, Qt::Horizontal);
+}
+
+void MainWindow::showPanelFor(const grid::Grid* dataset) {
+  // Slices are for volumes; everything else starts at its compression settings.
+  const bool volume = dataset && displayRank(*dataset) == 3 && !isParametricSurface(*dataset);
+  if (auto* dock = findChild<QDockWidget*>(volume ? "sliceDock" : "compressionDock")) dock->raise();
 }
 
 MainWindow::~MainWindow() {
@@ -153,6 +196,9 @@ void MainWindow::createDocks() {
   };
   QDockWidget* previousLeft = nullptr;
   for (const Dock& d : docks) {
+    // Narrow docks put a long field under its label rather than widening the dock (and
+    // narrowing the viewport).
+    for (QFormLayout* form : d.widget->findChildren<QFormLayout*>()) form->setRowWrapPolicy(QFormLayout::WrapLongRows);
     auto* dock = new QDockWidget(tr(d.title), this);
     dock->setObjectName(QString(d.name) + "Dock");
     dock->setWidget(d.widget);
@@ -273,6 +319,22 @@ void MainWindow::createMenus() {
     });
     connect(this, &MainWindow::projectChanged, a, [this, a, field = t.field] { a->setChecked(m_project.view.*field); });
   }
+  QMenu* maps = view->addMenu(tr("Colour &Map"));
+  auto* mapGroup = new QActionGroup(maps);
+  const std::pair<const char*, const char*> mapTitles[] = {{"terrain", "&Terrain"},
+                                                           {"bathymetry", "&Bathymetry (sea level at 0)"},
+                                                           {"grey", "&Grey"},
+                                                           {"viridis", "&Viridis (perceptually uniform)"}};
+  for (const auto& [name, title] : mapTitles) {
+    QAction* a = maps->addAction(tr(title));
+    a->setCheckable(true);
+    a->setData(QString(name));
+    a->setObjectName(QString("colorMap_") + name);
+    a->setChecked(m_project.view.colorMap == name);
+    mapGroup->addAction(a);
+    connect(a, &QAction::triggered, this, [this, map = QString(name)] { setColorMap(map); });
+    connect(this, &MainWindow::projectChanged, a, [this, a] { a->setChecked(m_project.view.colorMap == a->data().toString()); });
+  }
   view->addSeparator();
   QMenu* panels = view->addMenu(tr("&Panels"));
   for (QDockWidget* dock : findChildren<QDockWidget*>()) panels->addAction(dock->toggleViewAction());
@@ -392,6 +454,7 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
   }
   m_parametric = surface != nullptr;
   if (!m_parametric) applyView();
+  showPanelFor(m_dataset.get());
   updateTitle();
   updateStatus();
   emit fileOpened(path);
@@ -529,10 +592,12 @@ void MainWindow::updateTitle() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (maybeSave())
-    event->accept();
-  else
+  if (!maybeSave()) {
     event->ignore();
+    return;
+  }
+  QSettings().setValue(kGeometryKey, saveGeometry());
+  event->accept();
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
@@ -636,6 +701,14 @@ void MainWindow::scaleExaggeration(double factor) {
     return;
   m_viewport->setVerticalExaggeration(m_viewport->verticalExaggeration() * factor);
   markModified();
+}
+
+void MainWindow::setColorMap(const QString& name) {
+  if (m_project.view.colorMap == name || !colorMapNames().contains(name)) return;
+  m_project.view.colorMap = name;
+  markModified();
+  applyView();
+  if (auto* action = findChild<QAction*>("colorMap_" + name)) action->setChecked(true); // the menu follows
 }
 
 QString MainWindow::statusSummary() const { return m_summary->text(); }

@@ -92,15 +92,16 @@ struct DrawTarget {
     p->pixelsPerDataUnit = detail.pixelsPerUnit * frame.exaggeration;
     const auto regions = regionsFor(implicit, shown.mesh.get(), field, frame.heightField);
     if (!regions) {
-      p->surface = buildDisplaySurface(*shown.mesh, frame, range.first, range.second);
+      p->surface = buildDisplaySurface(*shown.mesh, frame, range.first, range.second, &samples);
       return p;
     }
     const ColorMap warm({{0.0, QVector3D(0.75f, 0.25f, 0.15f)}, {1.0, QVector3D(1.0f, 0.8f, 0.55f)}});
     const ColorMap cool({{0.0, QVector3D(0.1f, 0.25f, 0.6f)}, {1.0, QVector3D(0.6f, 0.8f, 1.0f)}});
+    const ColorMap tints = ColorMap::named(frame.colorMap, range.first, range.second);
     const SurfaceMesh in = buildTriMeshSurface(regions->interior, frame, range.first, range.second,
-                                               implicit.showInterior ? warm : ColorMap::terrain());
+                                               implicit.showInterior ? warm : tints, &samples);
     const SurfaceMesh out = buildTriMeshSurface(regions->exterior, frame, range.first, range.second,
-                                                implicit.showExterior ? cool : ColorMap::terrain());
+                                                implicit.showExterior ? cool : tints, &samples);
     p->surface = in;
     const auto offset = std::uint32_t(in.vertices.size());
     p->surface.vertices.insert(p->surface.vertices.end(), out.vertices.begin(), out.vertices.end());
@@ -323,6 +324,7 @@ void MainWindow::applyView() {
   }
   m_viewport->setOverlayVisibility(v.showConstraints, v.showRegions, v.showIsolines);
   m_viewport->setColorBarVisible(v.colorBar);
+  m_viewport->setColorMap(v.colorMap);
   m_viewport->setSlice(v.sliceAxis, v.sliceIndex);
   m_viewport->setSliceWithMesh(v.sliceWithSurface);
   m_viewport->setWireframe(m_viewport->wireframe() || v.wireframe);

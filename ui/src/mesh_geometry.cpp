@@ -42,8 +42,22 @@ void LineSet::addMarker(const QVector3D& p, float size, const QVector3D& color) 
     addPolyline({p - d, p + d}, false, color);
 }
 
+namespace {
+
+/// True where 2-D grid \p g has a no-data (or non-finite) sample nearest to sample-index (x, y);
+/// false outside the grid.
+bool noDataAt(const grid::Grid& g, double x, double y) {
+  const long i = std::lround(x), j = std::lround(y);
+  if (i < 0 || j < 0 || i >= long(g.dims[0]) || j >= long(g.dims[1])) return false;
+  const std::size_t k = std::size_t(i) + g.dims[0] * std::size_t(j);
+  return (!g.noData.empty() && g.noData[k]) || !std::isfinite(g.values[k]);
+}
+
+} // namespace
+
 SurfaceMesh buildTriMeshSurface(const mesh::TriMesh& mesh, const SampleFrame& frame, double low,
-                                double high, const ColorMap& colors) {
+                                double high, const ColorMap& colors, const grid::Grid* noDataOf) {
+  if (noDataOf && (displayRank(*noDataOf) != 2 || !noDataOf->hasNoData())) noDataOf = nullptr;
   SurfaceMesh out;
   const auto values = findValueProperty(mesh);
   const double range = high > low ? high - low : 1.0;
@@ -63,6 +77,24 @@ SurfaceMesh buildTriMeshSurface(const mesh::TriMesh& mesh, const SampleFrame& fr
       ++k;
     }
     if (k != 3) continue;
+    if (noDataOf) {
+      int masked = 0;
+      std::array<std::array<double, 2>, 3> corner{};
+      double cx = 0, cy = 0;
+      for (std::size_t c = 0; c < 3; ++c) {
+        const auto& p = mesh.point(mesh.vertex_handle(int(tri[c])));
+        corner[c] = {p[0], p[1]};
+        masked += noDataAt(*noDataOf, p[0], p[1]) ? 1 : 0;
+        cx += p[0] / 3.0;
+        cy += p[1] / 3.0;
+      }
+      bool drop = masked == 3 || noDataAt(*noDataOf, cx, cy);
+      // A triangle reaching into no-data from valid samples: also probe halfway to each corner
+      // (the coast keeps the triangles that mostly cover data, without spikes into no-data).
+      for (std::size_t c = 0; c < 3 && !drop && masked > 0; ++c)
+        drop = noDataAt(*noDataOf, (cx + corner[c][0]) / 2, (cy + corner[c][1]) / 2);
+      if (drop) continue;
+    }
     const QVector3D n = QVector3D::crossProduct(positions[tri[1]] - positions[tri[0]],
                                                 positions[tri[2]] - positions[tri[0]]);
     for (std::uint32_t i : tri) normals[i] += n; // |n| = twice the area: area weighting
@@ -78,10 +110,12 @@ SurfaceMesh buildTriMeshSurface(const mesh::TriMesh& mesh, const SampleFrame& fr
     if (n.isNull()) n = QVector3D(0, 0, 1);
     const QVector3D& p = positions[i];
     out.vertices[i] = SurfaceVertex{{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}, {c.x(), c.y(), c.z()}};
+    if (noDataOf && normals[i].isNull() && noDataAt(*noDataOf, mesh.point(v)[0], mesh.point(v)[1]))
+      continue; // a no-data vertex of no drawn face: not part of the scene's bounds
     lo = QVector3D(std::min(lo.x(), p.x()), std::min(lo.y(), p.y()), std::min(lo.z(), p.z()));
     hi = QVector3D(std::max(hi.x(), p.x()), std::max(hi.y(), p.y()), std::max(hi.z(), p.z()));
   }
-  if (out.vertices.empty()) lo = hi = QVector3D();
+  if (out.vertices.empty() || lo.x() > hi.x()) lo = hi = QVector3D();
   out.boundsMin = lo;
   out.boundsMax = hi;
   out.edges = uniqueEdges(out.indices);
@@ -102,10 +136,12 @@ void rescaleHeights(SurfaceMesh& surface, double from, double to) {
   surface.boundsMax.setZ(surface.boundsMax.z() * s);
 }
 
-SurfaceMesh buildDisplaySurface(const mesh::TriMesh& mesh, const SampleFrame& frame, double low, double high) {
+SurfaceMesh buildDisplaySurface(const mesh::TriMesh& mesh, const SampleFrame& frame, double low, double high,
+                                const grid::Grid* noDataOf) {
   const QVector3D bone(0.86f, 0.8f, 0.7f);
-  const ColorMap colors = frame.heightField ? ColorMap::terrain() : ColorMap({{0.0, bone}, {1.0, bone}});
-  return buildTriMeshSurface(mesh, frame, low, high, colors);
+  const ColorMap colors =
+      frame.heightField ? ColorMap::named(frame.colorMap, low, high) : ColorMap({{0.0, bone}, {1.0, bone}});
+  return buildTriMeshSurface(mesh, frame, low, high, colors, frame.heightField ? noDataOf : nullptr);
 }
 
 LineSet buildPolylines(const std::vector<mesh::Polyline3>& lines, const SampleFrame& frame,

@@ -11,6 +11,7 @@
 #include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -135,6 +136,12 @@ CompressionPanel::CompressionPanel(QWidget* parent) : SettingsPanel(parent) {
   for (QSpinBox* box : {m_order, m_levels, m_quantBits})
     connect(box, &QSpinBox::valueChanged, this, &CompressionPanel::changed);
   connect(m_targetValue, &QDoubleSpinBox::valueChanged, this, &CompressionPanel::changed);
+  // A new kind of target starts from its default value (45 dB is no kept fraction); connected
+  // before changed() so the one edit carries both.
+  connect(m_target, &QComboBox::currentIndexChanged, this, [this] {
+    const QSignalBlocker block(m_targetValue);
+    m_targetValue->setValue(defaultTargetValue(m_target->currentData().toString()));
+  });
   for (QComboBox* box : {m_oracle, m_target})
     connect(box, &QComboBox::currentIndexChanged, this, &CompressionPanel::changed);
   connect(m_localOracle, &QCheckBox::toggled, this, &CompressionPanel::changed);
@@ -357,12 +364,15 @@ void SlicePanel::store(Project& p) const {
 
 StreamPanel::StreamPanel(QWidget* parent) : SettingsPanel(parent) {
   auto* form = new QFormLayout(this);
-  auto* buttons = new QHBoxLayout;
+  auto* buttons = new QGridLayout; // two rows: a narrow dock leaves the viewport its width
   m_play = new QPushButton(tr("Play"), this);
   m_pause = new QPushButton(tr("Pause"), this);
   m_step = new QPushButton(tr("Step channel"), this);
   m_reset = new QPushButton(tr("Reset"), this);
-  for (QPushButton* b : {m_play, m_pause, m_step, m_reset}) buttons->addWidget(b);
+  buttons->addWidget(m_play, 0, 0);
+  buttons->addWidget(m_pause, 0, 1);
+  buttons->addWidget(m_step, 1, 0);
+  buttons->addWidget(m_reset, 1, 1);
   form->addRow(buttons);
   m_bandwidth = new QDoubleSpinBox(this);
   m_bandwidth->setRange(0.01, 1e6);
@@ -422,9 +432,19 @@ StatisticsPanel::StatisticsPanel(QWidget* parent) : QWidget(parent) {
   m_x->setLabelFormat("%d");
   m_yPsnr = new QValueAxis(chart);
   m_yPsnr->setTitleText(tr("PSNR (dB)"));
+  m_yPsnr->setLabelFormat("%d");
   m_yTriangles = new QValueAxis(chart);
   m_yTriangles->setTitleText(tr("triangles"));
   m_yTriangles->setLabelFormat("%d");
+  for (QValueAxis* axis : {m_x, m_yPsnr, m_yTriangles}) {
+    axis->setTickCount(5);
+    QFont font = axis->labelsFont();
+    font.setPointSizeF(font.pointSizeF() * 0.85); // a dock is narrow: labels must not be elided
+    axis->setLabelsFont(font);
+  }
+  m_x->setTickCount(3); // 0, half, all: five byte counts do not fit a dock's width
+  chart->setMargins(QMargins(2, 2, 2, 2));
+  chart->setBackgroundRoundness(0);
   chart->addAxis(m_x, Qt::AlignBottom);
   chart->addAxis(m_yPsnr, Qt::AlignLeft);
   chart->addAxis(m_yTriangles, Qt::AlignRight);
@@ -434,7 +454,7 @@ StatisticsPanel::StatisticsPanel(QWidget* parent) : QWidget(parent) {
   m_triangles->attachAxis(m_yTriangles);
   m_chart = new QChartView(chart, this);
   m_chart->setRenderHint(QPainter::Antialiasing);
-  m_chart->setMinimumHeight(220);
+  m_chart->setMinimumHeight(280); // room for the vertical axis titles, which Qt Charts elides
   layout->addWidget(m_chart, 1);
   m_report->setText(tr("Not compressed yet."));
   clearPlot();
@@ -466,16 +486,38 @@ void StatisticsPanel::setReconstruction(int channels, double psnr, std::size_t t
                          .arg(triangles));
 }
 
+namespace {
+
+/// The axis end 4 · step for values up to \p max with a 1-2-5 step (at least \p minStep): five
+/// ticks at round numbers, distinct even with an integer label format.
+double niceAxisEnd(double max, double minStep) {
+  const double raw = std::max(minStep, max / 4.0);
+  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+    if (m * decade >= raw) return 4.0 * m * decade;
+  return 40.0 * decade;
+}
+
+} // namespace
+
 void StatisticsPanel::clearPlot() {
   m_psnr->clear();
   m_triangles->clear();
-  m_x->setRange(0, 1);
+  // Before data: round ranges whose five tick labels differ (an integer axis over 0 … 1 read
+  // "0 0 0 0 0").
+  m_x->setRange(0, niceAxisEnd(10'000, 1));
   m_yPsnr->setRange(0, 60);
-  m_yTriangles->setRange(0, 1);
+  m_yPsnr->setTickCount(7);
+  m_yTriangles->setRange(0, niceAxisEnd(1'000, 1));
 }
 
 void StatisticsPanel::addPoint(quint64 bytes, double psnr, std::size_t triangles) {
   const double y = std::isfinite(psnr) ? psnr : 100.0; // lossless: off the usual scale
+  // One point per channel: a channel reported again (same byte count) replaces its point.
+  if (m_psnr->count() > 0 && m_psnr->at(m_psnr->count() - 1).x() == double(bytes)) {
+    m_psnr->remove(m_psnr->count() - 1);
+    m_triangles->remove(m_triangles->count() - 1);
+  }
   m_psnr->append(double(bytes), y);
   m_triangles->append(double(bytes), double(triangles));
   double maxX = 1, maxP = 1, maxT = 1, minP = 1e300;
@@ -485,9 +527,13 @@ void StatisticsPanel::addPoint(quint64 bytes, double psnr, std::size_t triangles
     minP = std::min(minP, p.y());
   }
   for (const QPointF& p : m_triangles->points()) maxT = std::max(maxT, p.y());
-  m_x->setRange(0, maxX * 1.05);
-  m_yPsnr->setRange(std::max(0.0, std::floor(minP / 10) * 10), std::ceil(maxP / 10) * 10 + 1);
-  m_yTriangles->setRange(0, maxT * 1.1);
+  m_x->setRange(0, niceAxisEnd(maxX * 1.05, 1));
+  // PSNR in 10 dB steps (a label every step).
+  const double low = std::max(0.0, std::floor(minP / 10) * 10);
+  const double high = std::max(low + 10, std::ceil(maxP / 10) * 10);
+  m_yPsnr->setRange(low, high);
+  m_yPsnr->setTickCount(std::clamp(int(std::lround((high - low) / 10)) + 1, 2, 11));
+  m_yTriangles->setRange(0, niceAxisEnd(maxT * 1.1, 1));
 }
 
 int StatisticsPanel::pointCount() const { return int(m_psnr->count()); }

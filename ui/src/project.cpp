@@ -2,6 +2,8 @@
 // The .swproj project file: versioned JSON, atomic saves, strict loading with named errors.
 #include "splinewave/ui/project.hpp"
 
+#include "splinewave/ui/color_map.hpp"
+
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -195,7 +197,8 @@ QByteArray projectToJson(const Project& p, const QString& projectDir) {
                              {"exaggeration", v.exaggeration},
                              {"slice_axis", v.sliceAxis},
                              {"slice_index", v.sliceIndex},
-                             {"slice_with_surface", v.sliceWithSurface}};
+                             {"slice_with_surface", v.sliceWithSurface},
+                             {"color_map", v.colorMap}};
   return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 
@@ -236,6 +239,7 @@ Project projectFromJson(const QByteArray& json, const QString& projectDir, const
   c.read("levels", p.compression.levels);
   c.read("oracle", p.compression.oracle, {"greedy", "magnitude", "none"});
   c.read("target", p.compression.target, {"all", "keep", "l2", "psnr"});
+  p.compression.targetValue = defaultTargetValue(p.compression.target);
   c.read("target_value", p.compression.targetValue);
   c.read("quant_bits", p.compression.quantBits);
   c.require(p.compression.quantBits >= 2 && p.compression.quantBits <= 31, "quant_bits",
@@ -298,6 +302,7 @@ Project projectFromJson(const QByteArray& json, const QString& projectDir, const
   v.read("slice_index", p.view.sliceIndex);
   v.require(p.view.sliceIndex >= -1, "slice_index", "must be ≥ −1");
   v.read("slice_with_surface", p.view.sliceWithSurface);
+  v.read("color_map", p.view.colorMap, colorMapNames());
   return p;
 }
 
@@ -327,6 +332,12 @@ Project loadProject(const QString& path) {
                                "file was not changed.")
                            .arg(path, p.datasetPath));
   return p;
+}
+
+double defaultTargetValue(const QString& target) {
+  if (target == "keep") return 0.05;
+  if (target == "psnr") return 45.0;
+  return 0.0;
 }
 
 compress::CompressSettings compressSettings(const Project& project) {

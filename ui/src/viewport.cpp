@@ -171,6 +171,18 @@ void Viewport::setMesh(std::shared_ptr<const mesh::TriMesh> mesh, std::shared_pt
   update();
 }
 
+void Viewport::setColorMap(const QString& name) {
+  const QString known = colorMapNames().contains(name) ? name : QString("terrain");
+  if (known == m_colorMap) return;
+  m_colorMap = known;
+  if (m_grid) {
+    rebuildSurface();
+    rebuildOverlays();
+    emit sceneChanged();
+    update();
+  }
+}
+
 void Viewport::setValueRange(std::optional<std::pair<double, double>> range) {
   m_valueRange = range;
   if (m_grid) {
@@ -183,7 +195,9 @@ void Viewport::setValueRange(std::optional<std::pair<double, double>> range) {
 SampleFrame Viewport::frameFor(const grid::Grid& g) const {
   const bool keep = m_exaggerationFixed && m_grid && displayRank(*m_grid) == displayRank(g);
   const double exaggeration = displayRank(g) != 2 ? 1.0 : keep ? m_exaggeration : defaultExaggeration(g);
-  return SampleFrame::of(g, exaggeration, m_valueRange ? m_valueRange->first : g.valueRange().first);
+  SampleFrame frame = SampleFrame::of(g, exaggeration, m_valueRange ? m_valueRange->first : g.valueRange().first);
+  frame.colorMap = m_colorMap;
+  return frame;
 }
 
 std::pair<double, double> Viewport::valueRange() const {
@@ -197,6 +211,7 @@ void Viewport::rebuildSurface() {
   if (!m_grid) return;
   const auto [low, high] = valueRange();
   m_frame = SampleFrame::of(*m_grid, m_exaggeration, low);
+  m_frame.colorMap = m_colorMap;
   m_displayMesh = false;
   m_displayMaxError = m_displayBuiltErrorPixels = 0;
   if (isCurve(*m_grid)) {
@@ -236,17 +251,17 @@ void Viewport::rebuildSurface() {
     } else if (m_frame.heightField && m_mesh->n_faces() > displayDetail().triangleBudget) {
       // Not prepared by a worker (rare): the display mesh here, rather than drawing every triangle.
       const DisplayMesh d = terrainDisplayMesh(m_mesh, *m_grid, {}, m_exaggeration, displayDetail());
-      m_pendingSurface = buildDisplaySurface(*d.mesh, m_frame, low, high);
+      m_pendingSurface = buildDisplaySurface(*d.mesh, m_frame, low, high, m_grid.get());
       m_displayMesh = d.simplified;
       m_displayMaxError = d.maxError;
       m_displayBuiltErrorPixels = d.errorPixels;
     } else {
-      m_pendingSurface = buildDisplaySurface(*m_mesh, m_frame, low, high);
+      m_pendingSurface = buildDisplaySurface(*m_mesh, m_frame, low, high, m_grid.get());
     }
     m_detailRequested = false;
   } else if (displayRank(*m_grid) == 2) {
     m_mode = DisplayMode::HeightField;
-    m_pendingSurface = buildHeightField(*m_grid, m_exaggeration, displayVertexBudget(), valueRange());
+    m_pendingSurface = buildHeightField(*m_grid, m_exaggeration, displayVertexBudget(), valueRange(), m_colorMap);
     m_surfaceStride = m_pendingSurface->stride;
   } else {
     m_mode = DisplayMode::Slice;
@@ -802,7 +817,13 @@ void Viewport::paintColorBar() {
   const int barWidth = 16, barHeight = std::min(220, height() / 2);
   const QRect bar(width() - barWidth - 64, height() - barHeight - 24, barWidth, barHeight);
   const QRect box = bar.adjusted(-6, -14, 64, 10);
-  const QString key = QString("%1 %2 %3 %4 %5").arg(low, 0, 'g', 17).arg(high, 0, 'g', 17).arg(width()).arg(height()).arg(ratio);
+  const QString key = QString("%1 %2 %3 %4 %5 %6")
+                          .arg(low, 0, 'g', 17)
+                          .arg(high, 0, 'g', 17)
+                          .arg(width())
+                          .arg(height())
+                          .arg(ratio)
+                          .arg(m_colorMap);
   if (key != m_colorBarKey) {
     m_colorBarKey = key;
     QImage image(QSize(int(std::ceil(box.width() * ratio)), int(std::ceil(box.height() * ratio))),
@@ -816,7 +837,7 @@ void Viewport::paintColorBar() {
     painter.setPen(Qt::NoPen);
     painter.setBrush(backdrop);
     painter.drawRoundedRect(box, 4, 4);
-    const ColorMap colors = ColorMap::terrain();
+    const ColorMap colors = ColorMap::named(m_colorMap, low, high);
     QLinearGradient gradient(bar.bottomLeft(), bar.topLeft());
     for (int k = 0; k <= 16; ++k) {
       const QVector3D c = colors.map(k / 16.0);

@@ -2,6 +2,8 @@
 #pragma once
 /// \file
 /// Piecewise-linear colour maps from a scalar in [0, 1] to RGB in [0, 1].
+#include <QString>
+#include <QStringList>
 #include <QVector3D>
 
 #include <vector>
@@ -24,6 +26,16 @@ public:
   static ColorMap terrain();
   /// Black to white.
   static ColorMap greyscale();
+  /// Viridis (perceptually uniform, dark violet to yellow), through its published colours at
+  /// t = 0, 0.1, …, 1.
+  static ColorMap viridis();
+  /// Bathymetry and topography for values low … high: blues below sea level (value 0), the
+  /// terrain tints above it, the coast at the position of 0 when the range crosses it; all blue
+  /// (deep to shallow) when high ≤ 0, all terrain when low ≥ 0.
+  static ColorMap bathymetry(double low, double high);
+  /// The studio's colour map named \p name (colorMapNames(): "terrain", "bathymetry", "grey",
+  /// "viridis"; anything else gives terrain) for values low … high.
+  static ColorMap named(const QString& name, double low, double high);
 
   /// Colour at \p t; t is clamped to [0, 1], NaN gives the first stop's colour.
   QVector3D map(double t) const;
@@ -31,5 +43,8 @@ public:
 private:
   std::vector<Stop> m_stops;
 };
+
+/// The names ColorMap::named() knows, in menu order (the project's view.color_map).
+const QStringList& colorMapNames();
 
 } // namespace splinewave::ui

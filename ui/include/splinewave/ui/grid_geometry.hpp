@@ -79,13 +79,15 @@ double defaultExaggeration(const grid::Grid& g);
 /// Triangulates a 2-D grid (displayRank 2) as a height field: two triangles per cell whose four
 /// corners are valid, one when exactly three are (no-data and non-finite samples are never
 /// drawn). Normals by central differences in world units (one-sided at borders and next to
-/// no-data), colours from ColorMap::terrain() by height. Grids with more than \p maxVertices
+/// no-data), colours from \p colorMap by height. Grids with more than \p maxVertices
 /// samples are subsampled by a uniform stride.
 /// \p range, if given, replaces the grid's own value range for the height offset and colours
-/// (so successive reconstructions of one dataset share heights and colours).
+/// (so successive reconstructions of one dataset share heights and colours). \p colorMap names
+/// the colours (ColorMap::named(), over that range).
 SurfaceMesh buildHeightField(const grid::Grid& g, double exaggeration,
                              std::size_t maxVertices = 4'000'000,
-                             std::optional<std::pair<double, double>> range = std::nullopt);
+                             std::optional<std::pair<double, double>> range = std::nullopt,
+                             const QString& colorMap = "terrain");
 
 /// Index of the middle slice along \p axis of a 3-D grid (dims[axis] / 2).
 std::size_t middleSlice(const grid::Grid& g, int axis = 2);

@@ -91,6 +91,9 @@ public:
   bool isModified() const { return m_modified; }
   /// Replaces the project's settings (as if typed into the panels); recompresses if needed.
   void setProject(const Project& project);
+  /// Colours the terrain with the colour map \p name (colorMapNames(); View ▸ Colour Map), saved
+  /// in the project's view.color_map. Unknown names are ignored.
+  void setColorMap(const QString& name);
 
   // ---- computing -------------------------------------------------------------------------
   /// Starts compressing the dataset with the project's settings in the background (a request
@@ -195,6 +198,7 @@ signals:
 
 protected:
   void closeEvent(QCloseEvent* event) override;
+  void showEvent(QShowEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 
@@ -203,6 +207,11 @@ private:
   void createDocks();
   void createMenus();
   void createToolBar();
+  /// The geometry saved on the last close, else 85 % of the available screen, centred.
+  void restoreWindowGeometry();
+  /// Brings the left dock's tab that fits \p dataset's kind to the front (Slice for volumes,
+  /// Compression otherwise).
+  void showPanelFor(const grid::Grid* dataset);
   void connectViewport();
   void connectPlayer();
   void updateStatus();
@@ -285,6 +294,7 @@ private:
   int m_compressionCount = 0;
   bool m_errorDialogs = true;
   bool m_autoCompress = true;
+  bool m_fitDocks = false; ///< narrow the docks on the first show (no saved geometry)
 };
 
 } // namespace splinewave::ui

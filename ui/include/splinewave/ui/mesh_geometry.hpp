@@ -24,6 +24,7 @@ struct SampleFrame {
   double low = 0.0;                       ///< value at height 0 (height fields)
   double exaggeration = 1.0;              ///< height per data unit (height fields)
   bool heightField = true;                ///< z is a data value (else a sample index)
+  QString colorMap = "terrain";           ///< height fields: ColorMap::named() of the values
 
   /// The frame of \p g as the viewport draws it (height field if displayRank 2).
   static SampleFrame of(const grid::Grid& g, double exaggeration, double low);
@@ -53,8 +54,13 @@ struct LineSet {
 /// \p mesh (sample-index coordinates) as a SurfaceMesh in \p frame: area-weighted vertex
 /// normals, colours from \p colors by the value property (by z for height fields without one)
 /// mapped from [low, high]. Degenerate faces are kept (normals ignore them).
+/// With \p noDataOf (the 2-D grid whose sample-index coordinates a terrain mesh uses), no-data
+/// is never drawn: a face is dropped when its three vertices lie on no-data samples (as the
+/// command line's mesh drops them), when the sample nearest its centroid is no-data (a large
+/// triangle spanning a no-data region between valid corners), or, for a face with a no-data
+/// corner, when the sample halfway from the centroid to a corner is (spikes along the coast).
 SurfaceMesh buildTriMeshSurface(const mesh::TriMesh& mesh, const SampleFrame& frame, double low,
-                                double high, const ColorMap& colors);
+                                double high, const ColorMap& colors, const grid::Grid* noDataOf = nullptr);
 
 /// A mesh's SurfaceMesh built ahead (on a worker thread) for a frame and value range; the
 /// viewport uses it instead of building its own when all three still match.
@@ -76,9 +82,11 @@ struct PreparedSurface {
 /// inverse transpose of the scaling), colours kept — so tints survive.
 void rescaleHeights(SurfaceMesh& surface, double from, double to);
 
-/// buildTriMeshSurface with the viewport's colours: hypsometric tints for height fields, one
-/// bone-white colour otherwise (isosurfaces, parametric surfaces).
-SurfaceMesh buildDisplaySurface(const mesh::TriMesh& mesh, const SampleFrame& frame, double low, double high);
+/// buildTriMeshSurface with the viewport's colours: frame.colorMap for height fields (no-data
+/// of \p noDataOf dropped as there), one bone-white colour otherwise (isosurfaces, parametric
+/// surfaces).
+SurfaceMesh buildDisplaySurface(const mesh::TriMesh& mesh, const SampleFrame& frame, double low, double high,
+                                const grid::Grid* noDataOf = nullptr);
 
 /// The isolines \p lines (sample-index (x, y, τ) or (x, y, z)) as segments in \p frame.
 LineSet buildPolylines(const std::vector<mesh::Polyline3>& lines, const SampleFrame& frame,

@@ -17,6 +17,10 @@ namespace splinewave::ui {
 
 /// The `.swproj` format version this build writes; files with a larger one are refused.
 inline constexpr int kProjectVersion = 1;
+/// The default target value of compression target \p target ("keep": 0.05, "psnr": 45 dB,
+/// "l2": 0, i.e. no bound; "all": unused): what a project without target_value, or the
+/// Compression panel after a change of target, uses.
+double defaultTargetValue(const QString& target);
 /// The JSON "format" tag of a project file.
 inline constexpr const char* kProjectFormatTag = "splinewave-studio-project";
 
@@ -25,8 +29,11 @@ struct CompressionOptions {
   int order = 4;               ///< B-spline order k (2 … 8)
   int levels = -1;             ///< −1: the core's default
   QString oracle = "greedy";   ///< "greedy" (L2), "magnitude" or "none"
-  QString target = "keep";     ///< "all", "keep" (fraction), "l2" (bound), "psnr" (dB)
-  double targetValue = 0.05;   ///< fraction for "keep", data units for "l2", dB for "psnr"
+  /// "all", "keep" (fraction), "l2" (bound), "psnr" (dB). The default is a quality target: a
+  /// fixed kept fraction gives very different qualities on different data (keep 5 % is
+  /// 24.3 dB on a masked DEM).
+  QString target = "psnr";
+  double targetValue = 45.0;   ///< fraction for "keep", data units for "l2", dB for "psnr"
   int quantBits = 12;          ///< 2 … 31
   bool localOracle = true;     ///< use the regions (ellipses) as local oracles
   bool operator==(const CompressionOptions&) const = default;
@@ -103,6 +110,9 @@ struct ViewOptions {
   int sliceAxis = 2;              ///< volumes: the slice shown is orthogonal to this axis (0 = x)
   int sliceIndex = -1;            ///< volumes: its index along sliceAxis; −1: the middle
   bool sliceWithSurface = true;   ///< volumes: the slice drawn in 3-D with the isosurface / interior volume
+  /// Colours of height fields and terrain meshes: "terrain", "bathymetry" (sea level at 0),
+  /// "grey" or "viridis" (colorMapNames(); projects without it: "terrain").
+  QString colorMap = "terrain";
   bool operator==(const ViewOptions&) const = default;
 };
 

@@ -77,6 +77,10 @@ public:
   void setValueRange(std::optional<std::pair<double, double>> range);
   /// The value range used for heights and colours.
   std::pair<double, double> valueRange() const;
+  /// Colours of height fields, terrain meshes and the colour bar: a name of colorMapNames()
+  /// (unknown names give "terrain"); rebuilds what is shown.
+  void setColorMap(const QString& name);
+  const QString& colorMap() const { return m_colorMap; }
   /// What is shown.
   DisplayMode displayMode() const { return m_mode; }
   /// The index of the slice shown along sliceAxis() (DisplayMode::Slice only).
@@ -304,6 +308,7 @@ private:
   std::vector<mesh::Polyline3> m_isolines;
   bool m_showConstraints = true, m_showRegions = true, m_showIsolines = true;
   bool m_colorBar = true;
+  QString m_colorMap = "terrain";
   QString m_colorBarKey; ///< range and size of the colour bar image the renderer has
 
   Tool m_tool = Tool::Navigate;
