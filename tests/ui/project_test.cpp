@@ -152,7 +152,7 @@ private slots:
       const char* expected;
     };
     QByteArray newer = good;
-    newer.replace("\"version\": 1", "\"version\": 99");
+    newer.replace("\"version\": 2", "\"version\": 99");
     QByteArray wrongType = good;
     wrongType.replace("\"order\": 2", "\"order\": \"two\"");
     QByteArray badEnum = good;

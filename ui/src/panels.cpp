@@ -2,6 +2,8 @@
 // The dockable panels: Dataset, Compression, Reconstruction, Implicit, Stream, Statistics.
 #include "splinewave/ui/panels.hpp"
 
+#include "splinewave/app/settings.hpp"
+
 #include "splinewave/ui/grid_geometry.hpp"
 
 #include <QChart>
@@ -42,6 +44,19 @@ QComboBox* combo(QWidget* parent, const QList<std::pair<QString, QString>>& item
 void selectData(QComboBox* box, const QString& key) {
   const int i = box->findData(key);
   if (i >= 0) box->setCurrentIndex(i);
+}
+
+/// Names \p w after the schema setting \p name of \p group (the widget is found by that name),
+/// gives it the schema's help as tooltip, and a spin box the schema's range.
+template <class W> W* schemaWidget(W* w, std::string_view group, const char* name) {
+  const app::SettingSpec& spec = app::settingSpec(group, name);
+  w->setObjectName(QString::fromStdString(spec.name));
+  w->setToolTip(QString::fromStdString(spec.help));
+  if constexpr (std::is_same_v<W, QSpinBox>)
+    w->setRange(int(std::max(spec.min, -1e9)), int(std::min(spec.max, 1e9)));
+  if constexpr (std::is_same_v<W, QDoubleSpinBox>)
+    w->setRange(std::max(spec.min, -1e12), std::min(spec.max, 1e12));
+  return w;
 }
 
 QLabel* wrapLabel(QWidget* parent) {
@@ -87,22 +102,27 @@ QString DatasetPanel::text() const { return m_label->text(); }
 
 CompressionPanel::CompressionPanel(QWidget* parent) : SettingsPanel(parent) {
   auto* form = new QFormLayout(this);
-  m_order = new QSpinBox(this);
-  m_order->setRange(2, 8);
-  m_order->setToolTip(tr("B-spline order k (degree k − 1); 4 is cubic"));
-  m_levels = new QSpinBox(this);
-  m_levels->setRange(-1, 16);
+  const auto C = app::kCompression;
+  m_order = schemaWidget(new QSpinBox(this), C, "order");
+  m_levels = schemaWidget(new QSpinBox(this), C, "levels");
   m_levels->setSpecialValueText(tr("auto"));
-  m_oracle = combo(this, {{tr("greedy L2"), "greedy"}, {tr("magnitude"), "magnitude"}, {tr("none"), "none"}});
-  m_target = combo(this, {{tr("keep fraction"), "keep"}, {tr("L2 error bound"), "l2"},
-                          {tr("target PSNR (dB)"), "psnr"}, {tr("keep all"), "all"}});
-  m_targetValue = new QDoubleSpinBox(this);
+  m_oracle = schemaWidget(combo(this, {{tr("greedy L2"), "greedy"}, {tr("magnitude"), "magnitude"}, {tr("none"), "none"}}),
+                          C, "oracle");
+  m_target = schemaWidget(combo(this, {{tr("keep fraction"), "keep"},
+                                       {tr("keep count"), "count"},
+                                       {tr("L2 error bound"), "l2_error"},
+                                       {tr("target PSNR (dB)"), "psnr"},
+                                       {tr("bits per value"), "bpp"},
+                                       {tr("keep all"), "all"}}),
+                          C, "target");
+  m_targetValue = schemaWidget(new QDoubleSpinBox(this), C, "target_value");
   m_targetValue->setDecimals(4);
-  m_targetValue->setRange(0, 1e9);
   m_targetValue->setSingleStep(0.01);
-  m_quantBits = new QSpinBox(this);
-  m_quantBits->setRange(2, 31);
-  m_localOracle = new QCheckBox(tr("use the ellipses (electronic magnifying glass)"), this);
+  m_quantBits = schemaWidget(new QSpinBox(this), C, "bits");
+  m_quantBits->setSpecialValueText(tr("auto"));
+  m_coder = schemaWidget(combo(this, {{tr("context (arithmetic)"), "context"}, {tr("paper (§3.2 Huffman)"), "paper"}}),
+                         C, "coder");
+  m_localOracle = schemaWidget(new QCheckBox(tr("use the ellipses (electronic magnifying glass)"), this), C, "local_oracle");
   m_width = new QDoubleSpinBox(this);
   m_width->setRange(0, 1000);
   m_width->setValue(2.0);
@@ -117,6 +137,7 @@ CompressionPanel::CompressionPanel(QWidget* parent) : SettingsPanel(parent) {
   form->addRow(tr("Target"), m_target);
   form->addRow(tr("Target value"), m_targetValue);
   form->addRow(tr("Quantisation bits"), m_quantBits);
+  form->addRow(tr("Entropy coder"), m_coder);
   form->addRow(tr("Local oracle"), m_localOracle);
   form->addRow(tr("Polyline width"), m_width);
   form->addRow(tr("Ellipse falloff"), m_falloff);
@@ -142,7 +163,7 @@ CompressionPanel::CompressionPanel(QWidget* parent) : SettingsPanel(parent) {
     const QSignalBlocker block(m_targetValue);
     m_targetValue->setValue(defaultTargetValue(m_target->currentData().toString()));
   });
-  for (QComboBox* box : {m_oracle, m_target})
+  for (QComboBox* box : {m_oracle, m_target, m_coder})
     connect(box, &QComboBox::currentIndexChanged, this, &CompressionPanel::changed);
   connect(m_localOracle, &QCheckBox::toggled, this, &CompressionPanel::changed);
   connect(m_compress, &QPushButton::clicked, this, &CompressionPanel::compressRequested);
@@ -159,6 +180,7 @@ void CompressionPanel::doLoad(const Project& p) {
   selectData(m_target, c.target);
   m_targetValue->setValue(c.targetValue);
   m_quantBits->setValue(c.quantBits);
+  selectData(m_coder, c.coder);
   m_localOracle->setChecked(c.localOracle);
 }
 
@@ -170,6 +192,7 @@ void CompressionPanel::store(Project& p) const {
   c.target = m_target->currentData().toString();
   c.targetValue = m_targetValue->value();
   c.quantBits = m_quantBits->value();
+  c.coder = m_coder->currentData().toString();
   c.localOracle = m_localOracle->isChecked();
 }
 
@@ -186,18 +209,43 @@ double CompressionPanel::newRegionFalloff() const { return m_falloff->value(); }
 
 ReconstructionPanel::ReconstructionPanel(QWidget* parent) : SettingsPanel(parent) {
   auto* form = new QFormLayout(this);
-  m_epsilon = new QDoubleSpinBox(this);
+  const auto R = app::kReconstruction;
+  m_epsilon = schemaWidget(new QDoubleSpinBox(this), R, "epsilon_rel");
   m_epsilon->setDecimals(5);
   m_epsilon->setRange(0, 1);
   m_epsilon->setSingleStep(0.001);
   m_epsilon->setToolTip(tr("ε0 of eq. (9), as a fraction of the value range"));
-  m_progressive = new QCheckBox(tr("refine per arriving channel"), this);
-  m_triangulation = combo(this, {{tr("adaptive (quadtree)"), "adaptive"}, {tr("every sample"), "full"}});
+  m_progressive = schemaWidget(new QCheckBox(tr("refine per arriving channel"), this), R, "progressive");
+  m_triangulation = schemaWidget(combo(this, {{tr("adaptive (quadtree)"), "adaptive"}, {tr("every sample"), "full"}}), R,
+                                 "triangulation");
+  m_epsilonAbs = schemaWidget(new QDoubleSpinBox(this), R, "epsilon");
+  m_epsilonAbs->setDecimals(4);
+  m_epsilonAbs->setRange(0, 1e12);
+  m_epsilonAbs->setSpecialValueText(tr("none (use ε0)"));
+  m_maxTriangles = schemaWidget(new QSpinBox(this), R, "max_triangles");
+  m_maxTriangles->setRange(0, 100000000);
+  m_maxTriangles->setSpecialValueText(tr("none (use ε0)"));
+  m_simplify = schemaWidget(new QCheckBox(tr("remove vertices within ε (one shot)"), this), R, "simplify");
+  m_splitTest = schemaWidget(combo(this, {{tr("every sample"), "all"}, {tr("paper (next-level vertices)"), "paper"}}), R,
+                             "split_test");
+  m_tets = schemaWidget(combo(this, {{tr("octree cell split"), "octree"}, {tr("TetGen (Delaunay)"), "tetgen"}}), R, "tets");
+  m_keepNoData = schemaWidget(new QCheckBox(tr("keep triangles on no-data"), this), R, "keep_no_data");
   m_note = wrapLabel(this);
   form->addRow(tr("ε0 (fraction of range)"), m_epsilon);
+  form->addRow(tr("ε (data units)"), m_epsilonAbs);
+  form->addRow(tr("Triangle budget"), m_maxTriangles);
   form->addRow(tr("Progressive"), m_progressive);
   form->addRow(tr("Triangulation"), m_triangulation);
+  form->addRow(tr("Simplify"), m_simplify);
+  form->addRow(tr("Split test"), m_splitTest);
+  form->addRow(tr("Tetrahedra"), m_tets);
+  form->addRow(tr("No-data"), m_keepNoData);
   form->addRow(m_note);
+  connect(m_maxTriangles, &QSpinBox::valueChanged, this, &ReconstructionPanel::changed);
+  connect(m_epsilonAbs, &QDoubleSpinBox::valueChanged, this, &ReconstructionPanel::changed);
+  for (QCheckBox* box : {m_simplify, m_keepNoData}) connect(box, &QCheckBox::toggled, this, &ReconstructionPanel::changed);
+  for (QComboBox* box : {m_splitTest, m_tets})
+    connect(box, &QComboBox::currentIndexChanged, this, &ReconstructionPanel::changed);
   connect(m_epsilon, &QDoubleSpinBox::valueChanged, this, &ReconstructionPanel::changed);
   connect(m_progressive, &QCheckBox::toggled, this, &ReconstructionPanel::changed);
   connect(m_triangulation, &QComboBox::currentIndexChanged, this, &ReconstructionPanel::changed);
@@ -207,12 +255,24 @@ void ReconstructionPanel::doLoad(const Project& p) {
   m_epsilon->setValue(p.reconstruction.epsilon0);
   m_progressive->setChecked(p.reconstruction.progressive);
   selectData(m_triangulation, p.reconstruction.triangulation);
+  m_maxTriangles->setValue(p.reconstruction.maxTriangles);
+  m_epsilonAbs->setValue(p.reconstruction.epsilon);
+  m_simplify->setChecked(p.reconstruction.simplify);
+  selectData(m_splitTest, p.reconstruction.splitTest);
+  selectData(m_tets, p.reconstruction.tets);
+  m_keepNoData->setChecked(p.reconstruction.keepNoData);
 }
 
 void ReconstructionPanel::store(Project& p) const {
   p.reconstruction.epsilon0 = m_epsilon->value();
   p.reconstruction.progressive = m_progressive->isChecked();
   p.reconstruction.triangulation = m_triangulation->currentData().toString();
+  p.reconstruction.maxTriangles = m_maxTriangles->value();
+  p.reconstruction.epsilon = m_epsilonAbs->value();
+  p.reconstruction.simplify = m_simplify->isChecked();
+  p.reconstruction.splitTest = m_splitTest->currentData().toString();
+  p.reconstruction.tets = m_tets->currentData().toString();
+  p.reconstruction.keepNoData = m_keepNoData->isChecked();
 }
 
 void ReconstructionPanel::setNote(const QString& note) { m_note->setText(note); }
@@ -221,10 +281,14 @@ void ReconstructionPanel::setNote(const QString& note) { m_note->setText(note); 
 
 ImplicitPanel::ImplicitPanel(QWidget* parent) : SettingsPanel(parent) {
   auto* form = new QFormLayout(this);
-  m_isovalues = new QLineEdit(this);
+  const auto I = app::kImplicit;
+  m_isovalues = schemaWidget(new QLineEdit(this), I, "isovalues");
   m_isovalues->setPlaceholderText(tr("e.g. 300, 350, 400"));
-  m_method = combo(this, {{tr("B-spline (binary search)"), "bspline"}, {tr("linear"), "linear"},
-                          {tr("marching cubes"), "marching_cubes"}});
+  m_method = schemaWidget(combo(this, {{tr("B-spline (binary search)"), "bspline"}, {tr("linear"), "linear"},
+                                       {tr("marching cubes"), "mc"}}),
+                          I, "method");
+  m_side = schemaWidget(combo(this, {{tr("interior f > τ"), "interior"}, {tr("exterior f ≤ τ"), "exterior"}}), I, "side");
+  m_side->setToolTip(tr("Which side Export ▸ Region writes: interior (f > τ) or exterior (f ≤ τ)"));
   m_interior = new QCheckBox(tr("f ≥ τ"), this);
   m_exterior = new QCheckBox(tr("f < τ"), this);
   m_volume = new QCheckBox(tr("shrunken tetrahedra f > τ (volumes)"), this);
@@ -239,6 +303,7 @@ ImplicitPanel::ImplicitPanel(QWidget* parent) : SettingsPanel(parent) {
   m_note = wrapLabel(this);
   form->addRow(tr("Isovalues"), m_isovalues);
   form->addRow(tr("Method"), m_method);
+  form->addRow(tr("Region side"), m_side);
   form->addRow(tr("Interior"), m_interior);
   form->addRow(tr("Exterior"), m_exterior);
   form->addRow(tr("Compare methods"), m_compare);
@@ -248,6 +313,7 @@ ImplicitPanel::ImplicitPanel(QWidget* parent) : SettingsPanel(parent) {
   form->addRow(m_note);
   connect(m_isovalues, &QLineEdit::editingFinished, this, &ImplicitPanel::changed);
   connect(m_method, &QComboBox::currentIndexChanged, this, &ImplicitPanel::changed);
+  connect(m_side, &QComboBox::currentIndexChanged, this, &ImplicitPanel::changed);
   connect(m_interior, &QCheckBox::toggled, this, &ImplicitPanel::changed);
   connect(m_exterior, &QCheckBox::toggled, this, &ImplicitPanel::changed);
   connect(m_volume, &QCheckBox::toggled, this, &ImplicitPanel::changed);
@@ -262,6 +328,7 @@ void ImplicitPanel::doLoad(const Project& p) {
   for (double v : p.implicit.isovalues) values << QString::number(v, 'g', 17);
   m_isovalues->setText(values.join(", "));
   selectData(m_method, p.implicit.method);
+  selectData(m_side, p.implicit.side);
   m_interior->setChecked(p.implicit.showInterior);
   m_exterior->setChecked(p.implicit.showExterior);
   m_volume->setChecked(p.implicit.interiorVolume);
@@ -278,6 +345,7 @@ void ImplicitPanel::store(Project& p) const {
     if (ok && std::isfinite(v)) p.implicit.isovalues.push_back(v);
   }
   p.implicit.method = m_method->currentData().toString();
+  p.implicit.side = m_side->currentData().toString();
   p.implicit.showInterior = m_interior->isChecked();
   p.implicit.showExterior = m_exterior->isChecked();
   p.implicit.interiorVolume = m_volume->isChecked();

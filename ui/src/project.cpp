@@ -2,6 +2,9 @@
 // The .swproj project file: versioned JSON, atomic saves, strict loading with named errors.
 #include "splinewave/ui/project.hpp"
 
+#include "splinewave/app/settings.hpp"
+#include "splinewave/error.hpp"
+
 #include "splinewave/ui/color_map.hpp"
 
 #include <QDir>
@@ -38,6 +41,7 @@ public:
   }
   QString name(const QString& key) const { return m_path.isEmpty() ? key : m_path + "." + key; }
   bool has(const QString& key) const { return m_object.contains(key); }
+  const QJsonObject& raw() const { return m_object; }
 
   void read(const QString& key, double& out) const {
     if (!has(key)) return;
@@ -139,6 +143,97 @@ EllipseRegion readRegion(const Reader& r) {
   return e;
 }
 
+
+QJsonObject toQt(const nlohmann::json& j) {
+  return QJsonDocument::fromJson(QByteArray::fromStdString(j.dump())).object();
+}
+
+nlohmann::json toJson(const QJsonObject& o) {
+  return nlohmann::json::parse(QJsonDocument(o).toJson(QJsonDocument::Compact).toStdString());
+}
+
+/// The studio's own keys of the implicit section (view state, not schema settings).
+const char* const kStudioImplicitKeys[] = {"show_interior", "show_exterior", "interior_volume",
+                                           "clip_axis",     "clip_position", "compare_methods"};
+
+/// Version-1 spellings of schema names and values.
+void upgradeVersion1(std::string_view group, nlohmann::json& o) {
+  auto rename = [&](const char* from, const char* to) {
+    if (o.contains(from)) {
+      o[to] = o[from];
+      o.erase(from);
+    }
+  };
+  if (group == app::kCompression) {
+    rename("quant_bits", "bits");
+    if (o.value("target", "") == "l2") o["target"] = "l2_error";
+  } else if (group == app::kReconstruction) {
+    rename("epsilon0", "epsilon_rel");
+  } else if (o.value("method", "") == "marching_cubes") {
+    o["method"] = "mc";
+  }
+}
+
+QString qs(const nlohmann::json& v) { return QString::fromStdString(v.get<std::string>()); }
+
+/// The validated schema values of \p group into \p p.
+void fillFromSchema(std::string_view group, const nlohmann::json& v, Project& p) {
+  if (group == app::kCompression) {
+    CompressionOptions& c = p.compression;
+    c.order = v["order"];
+    c.levels = v["levels"];
+    c.target = qs(v["target"]);
+    c.targetValue = v["target_value"];
+    c.quantBits = v["bits"];
+    c.oracle = qs(v["oracle"]);
+    c.coder = qs(v["coder"]);
+    c.localOracle = v["local_oracle"];
+  } else if (group == app::kReconstruction) {
+    ReconstructionOptions& r = p.reconstruction;
+    if (!v["epsilon_rel"].is_null()) r.epsilon0 = v["epsilon_rel"];
+    r.progressive = v["progressive"];
+    const std::string t = v["triangulation"];
+    r.triangulation = t == "full" ? "full" : "adaptive";
+    r.simplify = v["simplify"];
+    r.splitTest = qs(v["split_test"]);
+    r.tets = qs(v["tets"]);
+    r.keepNoData = v["keep_no_data"];
+    r.maxTriangles = v["max_triangles"];
+    r.epsilon = v["epsilon"].is_null() ? 0.0 : v["epsilon"].get<double>();
+  } else {
+    ImplicitOptions& i = p.implicit;
+    i.isovalues = v["isovalues"].get<std::vector<double>>();
+    i.method = qs(v["method"]);
+    i.side = qs(v["side"]);
+  }
+}
+
+/// Reads the compression, reconstruction and implicit sections through the settings schema:
+/// missing keys keep the studio's defaults; an unknown key, a wrong type or a value out of range
+/// is an error naming the field.
+void readSchemaGroups(const Reader& root, int version, Project& p) {
+  for (std::string_view group : {app::kCompression, app::kReconstruction, app::kImplicit}) {
+    const Reader section = root.object(QString::fromUtf8(group.data(), qsizetype(group.size())));
+    nlohmann::json o = toJson(section.raw());
+    if (version < 2) upgradeVersion1(group, o);
+    if (group == app::kImplicit)
+      for (const char* k : kStudioImplicitKeys) o.erase(k);
+    if (group == app::kCompression && o.contains("target") && !o.contains("target_value") && o["target"].is_string())
+      o["target_value"] = defaultTargetValue(qs(o["target"]));
+    nlohmann::json merged = schemaSettings(Project{}, group); // the studio's defaults
+    for (const auto& [k, v] : o.items()) merged[k] = v;
+    nlohmann::json values;
+    try {
+      values = app::validated(group, merged);
+      if (group == app::kCompression) app::compressionSettings(values);
+      if (group == app::kReconstruction) app::meshSettings(values);
+      if (group == app::kImplicit) app::implicitSettings(values);
+    } catch (const InvalidSetting& e) {
+      section.fail(QString::fromStdString(e.setting()), QString::fromStdString(e.what()));
+    }
+    fillFromSchema(group, values, p);
+  }
+}
 } // namespace
 
 QByteArray projectToJson(const Project& p, const QString& projectDir) {
@@ -340,25 +435,31 @@ double defaultTargetValue(const QString& target) {
   return 0.0;
 }
 
+nlohmann::json schemaSettings(const Project& p, std::string_view group) {
+  nlohmann::json j;
+  if (group == app::kCompression) {
+    const CompressionOptions& c = p.compression;
+    j = {{"order", c.order},          {"levels", c.levels},   {"target", c.target.toStdString()},
+         {"target_value", c.targetValue}, {"bits", c.quantBits}, {"oracle", c.oracle.toStdString()},
+         {"coder", c.coder.toStdString()}, {"local_oracle", c.localOracle}};
+  } else if (group == app::kReconstruction) {
+    const ReconstructionOptions& r = p.reconstruction;
+    j = {{"epsilon_rel", r.epsilon0},          {"progressive", r.progressive},
+         {"triangulation", r.triangulation.toStdString()}, {"simplify", r.simplify},
+         {"split_test", r.splitTest.toStdString()}, {"tets", r.tets.toStdString()},
+         {"keep_no_data", r.keepNoData},       {"max_triangles", r.maxTriangles}};
+    if (r.maxTriangles > 0 || r.epsilon > 0) j.erase("epsilon_rel"); // a budget or an absolute ε instead
+    if (r.epsilon > 0 && r.maxTriangles == 0) j["epsilon"] = r.epsilon;
+  } else {
+    const ImplicitOptions& i = p.implicit;
+    j = {{"isovalues", i.isovalues}, {"method", i.method.toStdString()}, {"side", i.side.toStdString()}};
+  }
+  return app::validated(group, j);
+}
+
 compress::CompressSettings compressSettings(const Project& project) {
   const CompressionOptions& o = project.compression;
-  compress::CompressSettings s;
-  s.order = o.order;
-  s.levels = o.levels;
-  s.quantBits = o.quantBits;
-  s.oracle = o.oracle == "magnitude" ? compress::OracleMethod::Magnitude
-             : o.oracle == "none"    ? compress::OracleMethod::None
-                                     : compress::OracleMethod::Greedy;
-  if (o.target == "keep") {
-    s.target = compress::TargetKind::KeepFraction;
-  } else if (o.target == "l2") {
-    s.target = compress::TargetKind::L2Error;
-  } else if (o.target == "psnr") {
-    s.target = compress::TargetKind::Psnr;
-  } else {
-    s.target = compress::TargetKind::All;
-  }
-  s.targetValue = o.targetValue;
+  compress::CompressSettings s = app::compressionSettings(schemaSettings(project, app::kCompression));
   if (o.localOracle) {
     for (const EllipseRegion& e : project.regions) {
       oracle::Region r;

@@ -17,6 +17,7 @@ TerrainMeshing terrainMeshing(const Project& project, const grid::Grid& dataset,
               project.reconstruction.triangulation == "adaptive";
   m.progressive = project.reconstruction.progressive;
   m.epsilon0 = project.reconstruction.epsilon0;
+  m.mesh = app::meshSettings(schemaSettings(project, app::kReconstruction));
   const compress::CompressSettings settings = compressSettings(project);
   m.constraints = settings.constraints;
   const bool lossless = decoded.size() == m.constraints.size();
@@ -38,8 +39,8 @@ TerrainReconstructor::TerrainReconstructor(TerrainMeshing meshing) : m_meshing(s
 TerrainReconstructor::~TerrainReconstructor() = default;
 
 app::MeshSettings meshSettingsOf(const TerrainMeshing& meshing) {
-  app::MeshSettings s = app::meshSettings(app::defaults(app::kReconstruction));
-  s.epsilonRel = meshing.epsilon0;
+  app::MeshSettings s = meshing.mesh;
+  if (!s.epsilon && s.maxTriangles == 0) s.epsilonRel = meshing.epsilon0;
   s.progressive = meshing.progressive;
   return s;
 }

@@ -102,6 +102,7 @@ private:
   QComboBox* m_target;
   QDoubleSpinBox* m_targetValue;
   QSpinBox* m_quantBits;
+  QComboBox* m_coder;
   QCheckBox* m_localOracle;
   QDoubleSpinBox* m_width;
   QDoubleSpinBox* m_falloff;
@@ -126,6 +127,12 @@ private:
   QDoubleSpinBox* m_epsilon;
   QCheckBox* m_progressive;
   QComboBox* m_triangulation;
+  QSpinBox* m_maxTriangles;
+  QDoubleSpinBox* m_epsilonAbs;
+  QCheckBox* m_simplify;
+  QComboBox* m_splitTest;
+  QComboBox* m_tets;
+  QCheckBox* m_keepNoData;
   QLabel* m_note;
 };
 
@@ -144,6 +151,7 @@ protected:
 private:
   QLineEdit* m_isovalues;
   QComboBox* m_method;
+  QComboBox* m_side;
   QCheckBox* m_interior;
   QCheckBox* m_exterior;
   QCheckBox* m_volume;

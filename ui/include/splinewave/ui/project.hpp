@@ -7,16 +7,22 @@
 /// to the project file's folder (so a project folder can move with its data).
 #include "splinewave/compress/compressor.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <QString>
 
 #include <array>
+#include <string_view>
 #include <stdexcept>
 #include <vector>
 
 namespace splinewave::ui {
 
 /// The `.swproj` format version this build writes; files with a larger one are refused.
-inline constexpr int kProjectVersion = 1;
+/// Version 2: the compression, reconstruction and implicit sections hold the settings schema's
+/// names (splinewave/app/settings.hpp); version-1 files (quant_bits, epsilon0, l2,
+/// marching_cubes) still open.
+inline constexpr int kProjectVersion = 2;
 /// The default target value of compression target \p target ("keep": 0.05, "psnr": 45 dB,
 /// "l2": 0, i.e. no bound; "all": unused): what a project without target_value, or the
 /// Compression panel after a change of target, uses.
@@ -24,18 +30,19 @@ double defaultTargetValue(const QString& target);
 /// The JSON "format" tag of a project file.
 inline constexpr const char* kProjectFormatTag = "splinewave-studio-project";
 
-/// Compression panel.
+/// Compression panel (the schema's compression group; names as there).
 struct CompressionOptions {
-  int order = 4;               ///< B-spline order k (2 … 8)
+  int order = 4;               ///< B-spline order k (2 … 12)
   int levels = -1;             ///< −1: the core's default
   QString oracle = "greedy";   ///< "greedy" (L2), "magnitude" or "none"
-  /// "all", "keep" (fraction), "l2" (bound), "psnr" (dB). The default is a quality target: a
+  /// "all", "keep" (fraction), "count", "l2_error" (bound), "psnr" (dB), "bpp". The default is a quality target: a
   /// fixed kept fraction gives very different qualities on different data (keep 5 % is
   /// 24.3 dB on a masked DEM).
   QString target = "psnr";
   double targetValue = 45.0;   ///< fraction for "keep", data units for "l2", dB for "psnr"
-  int quantBits = 12;          ///< 2 … 31
+  int quantBits = 0;           ///< 2 … 31; 0: 12, or searched for psnr / bpp targets
   bool localOracle = true;     ///< use the regions (ellipses) as local oracles
+  QString coder = "context";   ///< "context" or "paper" (§3.2)
   bool operator==(const CompressionOptions&) const = default;
 };
 
@@ -44,13 +51,19 @@ struct ReconstructionOptions {
   double epsilon0 = 0.01;               ///< ε0 of eq. (9), a fraction of the value range
   bool progressive = true;              ///< refine per arriving channel (else one-shot)
   QString triangulation = "adaptive";   ///< "adaptive" (quadtree) or "full" (every sample)
+  bool simplify = true;                 ///< one-shot terrain: guaranteed vertex removal
+  QString splitTest = "all";            ///< "all" or "paper"
+  QString tets = "octree";              ///< "octree" or "tetgen" (interior volumes)
+  bool keepNoData = false;              ///< keep triangles on no-data samples
+  int maxTriangles = 0;                 ///< a budget instead of ε0; 0: none
+  double epsilon = 0.0;                 ///< ε in data units instead of ε0; 0: use ε0
   bool operator==(const ReconstructionOptions&) const = default;
 };
 
 /// Implicit panel.
 struct ImplicitOptions {
   std::vector<double> isovalues;  ///< data units
-  QString method = "bspline";     ///< "bspline", "linear" or "marching_cubes"
+  QString method = "bspline";     ///< "bspline", "linear" or "mc" (version 1: "marching_cubes")
   bool showInterior = false;      ///< colour the region f ≥ τ
   bool showExterior = false;      ///< colour the region f < τ
   /// Volumes: show the interior volume f > τ of the first isovalue (adaptive tetrahedra cut
@@ -61,6 +74,7 @@ struct ImplicitOptions {
   /// Volumes: the B-spline, linear and marching-cubes isosurfaces side by side (Fig. 19)
   /// instead of the one of `method` (the interior volume, when on, takes precedence).
   bool compareMethods = false;
+  QString side = "interior";      ///< regions: "interior" (f > τ) or "exterior"
   bool operator==(const ImplicitOptions&) const = default;
 };
 
@@ -158,6 +172,10 @@ void saveProject(const Project& project, const QString& path);
 /// Reads \p path. Throws ProjectError: Unreadable, Corrupt, NewerVersion, or MissingDataset when
 /// the dataset it names does not exist. Never modifies the file.
 Project loadProject(const QString& path);
+
+/// The schema's JSON form of the project's settings group \p group (compression, reconstruction
+/// or implicit), validated.
+nlohmann::json schemaSettings(const Project& project, std::string_view group);
 
 /// The core's compression settings for \p project (regions only if localOracle; constraint
 /// values are filled in from the data by the compressor).

@@ -21,6 +21,9 @@ struct TerrainMeshing {
   bool progressive = true;
   double epsilon0 = 0.01;   ///< fraction of the value range
   std::vector<constraint::Polyline> constraints; ///< rank 2, values filled in
+  /// The rest of the project's reconstruction settings (simplify, split test, budget, …);
+  /// epsilon0 and progressive above take precedence.
+  app::MeshSettings mesh = app::meshSettings(app::defaults(app::kReconstruction));
 };
 
 /// The meshing of \p project for \p dataset (constraint values from the decoder's lossless
