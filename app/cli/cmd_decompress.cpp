@@ -65,7 +65,7 @@ Registrar registerDecompress([](CLI::App& app) {
   auto o = std::make_shared<DecompressOptions>();
   CLI::App* cmd = app.add_subcommand("decompress", "Decode a .swv stream back to a grid");
   cmd->add_option("input", o->input, "Input .swv stream")->required();
-  cmd->add_option("-o,--output", o->output, "Output grid (.tif, .asc, .nii, .nii.gz or .raw), written atomically")
+  cmd->add_option("-o,--output", o->output, "Output grid (.tif, .asc, .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd or .raw), written atomically")
       ->required();
   cmd->add_option("--channels", o->channels, "Use only the first K channels (coarse to fine); default all")
       ->check(CLI::Range(std::size_t(1), std::size_t(64)));

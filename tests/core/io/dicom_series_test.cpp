@@ -15,6 +15,8 @@
 
 #include <filesystem>
 
+#include <unistd.h>
+
 using namespace splinewave;
 using splinewave::test::sampleDataPath;
 using splinewave::test::testOutputPath;
@@ -24,7 +26,8 @@ namespace {
 class DicomSeries : public ::testing::Test {
 protected:
   static void SetUpTestSuite() {
-    s_dir = testOutputPath("dicom");
+    // One folder per process: ctest runs each test of the suite as its own process, maybe in parallel.
+    s_dir = testOutputPath("dicom_" + std::to_string(::getpid()));
     std::filesystem::remove_all(s_dir);
     const std::string script =
         (std::filesystem::path(SPLINEWAVE_VTK_SUMMARY).parent_path().parent_path() / "data" / "make_dicom_series.py").string();
@@ -33,6 +36,7 @@ protected:
                                " (is python3-pydicom installed? scripts/install_deps.sh)");
     s_mri = io::readGrid(sampleDataPath("volume/colin27_t1_1mm.nii.gz"));
   }
+  static void TearDownTestSuite() { std::filesystem::remove_all(s_dir); }
   static std::string dir(const std::string& c) { return s_dir + "/" + c; }
   static std::string error(const std::string& path, const std::string& series = "") {
     try {
@@ -155,7 +159,7 @@ TEST_F(DicomSeries, AnUndecodableTransferSyntaxIsNamed) {
 }
 
 TEST_F(DicomSeries, AFolderWithoutDicomFilesSaysSo) {
-  const std::string empty = testOutputPath("dicom_none");
+  const std::string empty = s_dir + "/none";
   std::filesystem::create_directories(empty);
   test::commandOutput("echo hello > '" + empty + "/notes.txt'");
   const std::string m = error(empty);

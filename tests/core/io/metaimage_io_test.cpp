@@ -23,7 +23,7 @@ namespace {
 
 TEST(MetaImageIo, CompressedMhaAndRawMhdRoundTripTheSampleMri) {
   const grid::Grid mri = io::readGrid(sampleDataPath("volume/colin27_t1_1mm.nii.gz"));
-  for (const char* name : {"mri.mha", "mri.mhd"}) {
+  for (const char* name : {"mha_mri.mha", "mha_mri.mhd"}) {
     SCOPED_TRACE(name);
     const std::string path = testOutputPath(name);
     io::writeGrid(mri, path);
@@ -35,11 +35,11 @@ TEST(MetaImageIo, CompressedMhaAndRawMhdRoundTripTheSampleMri) {
     EXPECT_EQ(back.origin, mri.origin);
     expectSameAffine(back, mri);
   }
-  EXPECT_LT(std::filesystem::file_size(testOutputPath("mri.mha")), std::filesystem::file_size(testOutputPath("mri.raw")));
+  EXPECT_LT(std::filesystem::file_size(testOutputPath("mha_mri.mha")), std::filesystem::file_size(testOutputPath("mha_mri.raw")));
 }
 
 TEST(MetaImageIo, ObliqueLpsHeaderIsReadIntoRasAndWrittenBackAsLps) {
-  const std::string path = testOutputPath("oblique.mha");
+  const std::string path = testOutputPath("mha_oblique.mha");
   writeText(path, "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = True\n"
                   "CompressedData = False\nTransformMatrix = 0 1 0 -1 0 0 0 0 1\nOffset = 5 6 7\n"
                   "ElementSpacing = 0.5 2 3\nDimSize = 2 1 1\nElementType = MET_SHORT\nElementDataFile = LOCAL\n");
@@ -58,7 +58,7 @@ TEST(MetaImageIo, ObliqueLpsHeaderIsReadIntoRasAndWrittenBackAsLps) {
   EXPECT_DOUBLE_EQ(a.linear[2][2], 3.0);
   EXPECT_DOUBLE_EQ(a.offset[0], -5.0);
   EXPECT_DOUBLE_EQ(a.offset[2], 7.0);
-  const std::string again = testOutputPath("oblique_again.mhd");
+  const std::string again = testOutputPath("mha_oblique_again.mhd");
   io::writeGrid(g, again);
   const grid::Grid back = io::readGrid(again);
   EXPECT_EQ(back.values, g.values);
@@ -67,7 +67,7 @@ TEST(MetaImageIo, ObliqueLpsHeaderIsReadIntoRasAndWrittenBackAsLps) {
   std::string text((std::istreambuf_iterator<char>(head)), {});
   EXPECT_NE(text.find("TransformMatrix = 0 1 0 -1 0 0 0 0 1\n"), std::string::npos) << text;
   EXPECT_NE(text.find("Offset = 5 6 7\n"), std::string::npos) << text;
-  EXPECT_NE(text.find("ElementDataFile = oblique_again.raw\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("ElementDataFile = mha_oblique_again.raw\n"), std::string::npos) << text;
 }
 
 TEST(MetaImageIo, TwoDimensionalGridsKeepSpacingAndOrigin) {
@@ -76,7 +76,7 @@ TEST(MetaImageIo, TwoDimensionalGridsKeepSpacingAndOrigin) {
   g.sourceType = grid::ValueType::Float64;
   g.spacing = {30, 40};
   g.origin = {500000.25, 4000000.5};
-  const std::string path = testOutputPath("dem.mha");
+  const std::string path = testOutputPath("mha_dem.mha");
   io::writeGrid(g, path);
   const grid::Grid back = io::readGrid(path);
   EXPECT_EQ(back.values, g.values);

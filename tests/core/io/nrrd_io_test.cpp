@@ -35,7 +35,7 @@ grid::Grid obliqueInt16Volume() {
 
 TEST(NrrdIo, GzipAttachedAndRawDetachedRoundTripValuesAndOrientation) {
   const grid::Grid g = obliqueInt16Volume();
-  for (const char* name : {"round.nrrd", "round.nhdr"}) {
+  for (const char* name : {"nrrd_round.nrrd", "nrrd_round.nhdr"}) {
     SCOPED_TRACE(name);
     const std::string path = testOutputPath(name);
     io::writeGrid(g, path);
@@ -50,8 +50,8 @@ TEST(NrrdIo, GzipAttachedAndRawDetachedRoundTripValuesAndOrientation) {
     }
     expectSameAffine(back, g);
   }
-  EXPECT_TRUE(std::filesystem::exists(testOutputPath("round.raw"))); // the .nhdr's data file
-  std::ifstream head(testOutputPath("round.nrrd"));
+  EXPECT_TRUE(std::filesystem::exists(testOutputPath("nrrd_round.raw"))); // the .nhdr's data file
+  std::ifstream head(testOutputPath("nrrd_round.nrrd"));
   std::string text((std::istreambuf_iterator<char>(head)), {});
   EXPECT_NE(text.find("encoding: gzip\n"), std::string::npos);
   EXPECT_NE(text.find("space: right-anterior-superior\n"), std::string::npos);
@@ -59,7 +59,7 @@ TEST(NrrdIo, GzipAttachedAndRawDetachedRoundTripValuesAndOrientation) {
 
 TEST(NrrdIo, SampleMriThroughNrrdAndBackToNiftiKeepsSamplesAndGeometry) {
   const grid::Grid mri = io::readGrid(sampleDataPath("volume/colin27_t1_1mm.nii.gz"));
-  const std::string nrrd = testOutputPath("mri.nrrd"), nifti = testOutputPath("mri_from_nrrd.nii.gz");
+  const std::string nrrd = testOutputPath("nrrd_mri.nrrd"), nifti = testOutputPath("nrrd_mri_back.nii.gz");
   io::writeGrid(mri, nrrd);
   const grid::Grid back = io::readGrid(nrrd);
   EXPECT_EQ(back.dims, mri.dims);
@@ -81,7 +81,7 @@ TEST(NrrdIo, PlainGridsKeepSpacingOriginAndNoData) {
   g.origin = {500000.0, -7.5};
   g.noData.assign(g.size(), 0);
   g.noData[4] = 1;
-  const std::string path = testOutputPath("plain.nrrd");
+  const std::string path = testOutputPath("nrrd_plain.nrrd");
   io::writeGrid(g, path);
   const grid::Grid back = io::readGrid(path);
   EXPECT_EQ(back.spacing, g.spacing);
@@ -99,7 +99,7 @@ TEST(NrrdIo, ScaledValuesAreStoredInATypeThatHoldsThem) {
   for (std::size_t i = 0; i < g.size(); ++i) g.values[i] = 2.0 * double(i) - 10.0; // slope 2, intercept −10
   g.medical = grid::MedicalGeometry{};
   g.medical->sclSlope = 2.0, g.medical->sclInter = -10.0;
-  const std::string path = testOutputPath("scaled.nhdr");
+  const std::string path = testOutputPath("nrrd_scaled.nhdr");
   io::writeGrid(g, path);
   const grid::Grid back = io::readGrid(path);
   EXPECT_EQ(back.sourceType, grid::ValueType::Int16);
@@ -107,12 +107,12 @@ TEST(NrrdIo, ScaledValuesAreStoredInATypeThatHoldsThem) {
 }
 
 TEST(NrrdIo, LpsTextDetachedHeaderIsReadIntoRas) {
-  const std::string data = testOutputPath("lps_text.txt");
+  const std::string data = testOutputPath("nrrd_lps_text.txt");
   writeText(data, "# a comment line\n1 2 3 4\n5 6 7 8\n");
-  const std::string path = testOutputPath("lps_text.nhdr");
+  const std::string path = testOutputPath("nrrd_lps_text.nhdr");
   writeText(path, "NRRD0005\n# hand-written\ntype: short\ndimension: 3\nsizes: 2 2 2\nencoding: ascii\n"
                   "space: left-posterior-superior\nspace directions: (2,0,0) (0,3,0) (0,0,4)\n"
-                  "space origin: (10,20,30)\nkey:=value\nline skip: 1\ndata file: lps_text.txt\n");
+                  "space origin: (10,20,30)\nkey:=value\nline skip: 1\ndata file: nrrd_lps_text.txt\n");
   const grid::Grid g = io::readGrid(path);
   EXPECT_EQ(g.values, (std::vector<double>{1, 2, 3, 4, 5, 6, 7, 8}));
   EXPECT_EQ(g.spacing, (std::vector<double>{2, 3, 4}));
