@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # `-o` picks the mesh format by extension in every geometry command: an isosurface of a reduced
-# copy of the sample MRI (every 4th voxel, made here) and a terrain mesh of the sample DEM written
+# copy of the sample MRI (every 6th voxel, made here) and a terrain mesh of the sample DEM written
 # as OBJ, VTU, VTP, PLY and STL, each read back by VTK's own reader (tests/export/mesh_summary.py)
 # with the counts --json reports under "written" and the OBJ's triangle corners; isolines in VTP;
 # clear errors for formats that cannot hold polylines or tetrahedra.
@@ -17,7 +17,7 @@ vtkpy=/usr/bin/python3
 [ -x "$vtkpy" ] || vtkpy=python3
 summary() { "$vtkpy" "$here/../export/mesh_summary.py" "$@"; }
 
-# A 46 x 55 x 46 head: every 4th voxel of the sample MRI, as raw + sidecar (spacing 4 mm).
+# A 31 x 37 x 31 head: every 6th voxel of the sample MRI, as raw + sidecar (spacing 6 mm).
 "$bin" convert "$data/volume/colin27_t1_1mm.nii.gz" -o "$out/mri.raw" -q || fail "convert MRI"
 python3 - "$out" <<'PY'
 import json, sys
@@ -26,13 +26,13 @@ meta = json.load(open(d + "/mri.json"))
 nx, ny, nz = meta["dims"]
 raw = open(d + "/mri.raw", "rb").read()
 small = bytearray()
-for z in range(0, nz, 4):
-    for y in range(0, ny, 4):
+for z in range(0, nz, 6):
+    for y in range(0, ny, 6):
         row = raw[(z * ny + y) * nx:(z * ny + y + 1) * nx]
-        small += row[::4]
-dims = [len(range(0, n, 4)) for n in (nx, ny, nz)]
+        small += row[::6]
+dims = [len(range(0, n, 6)) for n in (nx, ny, nz)]
 open(d + "/head.raw", "wb").write(small)
-json.dump({"dims": dims, "type": "uint8", "spacing": [4.0, 4.0, 4.0], "origin": meta["origin"]}, open(d + "/head.json", "w"))
+json.dump({"dims": dims, "type": "uint8", "spacing": [6.0, 6.0, 6.0], "origin": meta["origin"]}, open(d + "/head.json", "w"))
 PY
 
 check() { # FILE REPORT REFERENCE_OBJ
@@ -59,7 +59,7 @@ python3 - "$out/iso_vtp.json" "$out/head.vtp.vtk.json" <<'PY' || fail "isosurfac
 import json, sys
 j, s = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
 assert j["triangles"] > 1000, j["triangles"]
-b = s["bounds"]   # millimetres: origin (-90, -125, -71) + index x 4 mm, inside the 181 x 217 x 181 mm box
+b = s["bounds"]   # millimetres: origin (-90, -125, -71) + index x 6 mm, inside the 181 x 217 x 181 mm box
 assert -91 < b[0] < b[1] < 91 and -126 < b[2] < b[3] < 92 and -72 < b[4] < b[5] < 110, b
 assert abs(s["value_min"] - 80) < 1e-9 and abs(s["value_max"] - 80) < 1e-9
 PY
