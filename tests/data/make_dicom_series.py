@@ -14,6 +14,9 @@ describing them (UIDs, spacing, orientation, slope/intercept, what was removed):
                decoder) with encapsulated pixel data
   multiframe/  the first NSMALL slices as one enhanced multi-frame file, frames in shuffled order
                with their positions in the per-frame functional groups
+  legacy/      the first NSMALL slices as one legacy multi-frame file: one ImagePositionPatient
+               and SpacingBetweenSlices
+  rle/         the first NSMALL slices, RLE Lossless compressed (decoded by GDCM)
 
 Usage: make_dicom_series.py SAMPLE_MRI.nii.gz OUTDIR"""
 import gzip
@@ -28,7 +31,7 @@ import pydicom
 from pydicom.dataset import Dataset, FileMetaDataset
 from pydicom.encaps import encapsulate
 from pydicom.sequence import Sequence
-from pydicom.uid import ExplicitVRLittleEndian, generate_uid
+from pydicom.uid import ExplicitVRLittleEndian, RLELossless, generate_uid
 
 NSMALL = 12
 GAP_AT = 5
@@ -85,7 +88,7 @@ def save(ds, path, syntax=ExplicitVRLittleEndian):
     ds.save_as(path, write_like_original=False)
 
 
-def write_slices(folder, volume, series_uid, description, number, study, positions, names, syntax_at=None):
+def write_slices(folder, volume, series_uid, description, number, study, positions, names, syntax_at=None, rle=False):
     os.makedirs(folder, exist_ok=True)
     rows, cols = volume.shape[1], volume.shape[2]
     for k, (pos, name) in enumerate(zip(positions, names)):
@@ -109,7 +112,15 @@ def write_slices(folder, volume, series_uid, description, number, study, positio
         else:
             ds.PixelData = pixels
             ds["PixelData"].VR = "OW"
-            save(ds, os.path.join(folder, name))
+            if rle:
+                meta = FileMetaDataset()
+                meta.TransferSyntaxUID = ExplicitVRLittleEndian
+                ds.file_meta = meta
+                ds.is_little_endian, ds.is_implicit_VR = True, False
+                ds.compress(RLELossless)
+                save(ds, os.path.join(folder, name), RLELossless)
+            else:
+                save(ds, os.path.join(folder, name))
 
 
 def positions_for(n):
@@ -158,6 +169,24 @@ def write_multiframe(path, volume, study):
     save(ds, path)
 
 
+def write_legacy_multiframe(path, volume, study):
+    n, rows, cols = volume.shape
+    ds = base_dataset(study, generate_uid(), "legacy multi-frame", 10)
+    ds.SOPInstanceUID = generate_uid()
+    ds.InstanceNumber = 1
+    ds.Rows, ds.Columns = rows, cols
+    ds.NumberOfFrames = n
+    ds.PixelSpacing = [ROW_SPACING, COL_SPACING]
+    ds.SpacingBetweenSlices = SLICE_SPACING
+    ds.ImageOrientationPatient = [float(round(x, 10)) for x in list(ROW_DIR) + list(COL_DIR)]
+    ds.ImagePositionPatient = [float(round(x, 10)) for x in FIRST]
+    ds.RescaleSlope = SLOPE
+    ds.RescaleIntercept = INTERCEPT
+    ds.PixelData = volume.astype("<u2").tobytes()
+    ds["PixelData"].VR = "OW"
+    save(ds, path)
+
+
 def main(mri_path, out):
     volume = read_nifti(mri_path)
     rng = random.Random(2026)
@@ -183,6 +212,10 @@ def main(mri_path, out):
                  syntax_names, syntax_at=3)
     os.makedirs(os.path.join(out, "multiframe"), exist_ok=True)
     write_multiframe(os.path.join(out, "multiframe", "enhanced.dcm"), small, study)
+    os.makedirs(os.path.join(out, "legacy"), exist_ok=True)
+    write_legacy_multiframe(os.path.join(out, "legacy", "frames.dcm"), small, study)
+    write_slices(os.path.join(out, "rle"), small, generate_uid(), "rle", 11, study, positions_for(NSMALL),
+                 shuffled_names(NSMALL, rng), rle=True)
     with open(os.path.join(out, "README.txt"), "w") as f:  # a non-DICOM file the reader must skip
         f.write("test series written by make_dicom_series.py\n")
     print(json.dumps({

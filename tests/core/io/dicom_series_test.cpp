@@ -2,7 +2,8 @@
 // DICOM series read through GDCM, on series the test writes from the sample MRI with pydicom
 // (tests/data/make_dicom_series.py): shuffled file names, an oblique orientation, a different
 // spacing per axis, a rescale slope and intercept, two series in one folder, a removed slice,
-// a moved slice, an undecodable transfer syntax and an enhanced multi-frame file.
+// a moved slice, an undecodable transfer syntax, RLE compression, an enhanced and a legacy
+// multi-frame file.
 #include "splinewave/io/dicom_series.hpp"
 
 #include "core/command_output.hpp"
@@ -116,6 +117,19 @@ TEST_F(DicomSeries, MultiFrameFileWithShuffledFramesIsSortedByPosition) {
   const grid::Grid g = io::readGrid(dir("multiframe"));
   expectMriValues(g, s_info["nsmall"]);
   EXPECT_NEAR(g.spacing[2], 1.5, 1e-6);
+  expectAffine(g);
+}
+
+TEST_F(DicomSeries, LegacyMultiFrameFileStacksFramesSpacingBetweenSlicesApart) {
+  const grid::Grid g = io::readGrid(dir("legacy"));
+  expectMriValues(g, s_info["nsmall"]);
+  EXPECT_NEAR(g.spacing[2], 1.5, 1e-9);
+  expectAffine(g);
+}
+
+TEST_F(DicomSeries, RleCompressedSeriesIsDecoded) {
+  const grid::Grid g = io::readGrid(dir("rle"));
+  expectMriValues(g, s_info["nsmall"]);
   expectAffine(g);
 }
 
