@@ -2,7 +2,8 @@
 // DICOM series read through GDCM, on series the test writes from the sample MRI with pydicom
 // (tests/data/make_dicom_series.py): shuffled file names, an oblique orientation, a different
 // spacing per axis, a rescale slope and intercept, two series in one folder, a removed slice,
-// a moved slice, an undecodable transfer syntax and an enhanced multi-frame file.
+// a moved slice, an undecodable transfer syntax, RLE compression, an enhanced and a legacy
+// multi-frame file.
 #include "splinewave/io/dicom_series.hpp"
 
 #include "core/command_output.hpp"
@@ -15,6 +16,8 @@
 
 #include <filesystem>
 
+#include <unistd.h>
+
 using namespace splinewave;
 using splinewave::test::sampleDataPath;
 using splinewave::test::testOutputPath;
@@ -24,7 +27,8 @@ namespace {
 class DicomSeries : public ::testing::Test {
 protected:
   static void SetUpTestSuite() {
-    s_dir = testOutputPath("dicom");
+    // One folder per process: ctest runs each test of the suite as its own process, maybe in parallel.
+    s_dir = testOutputPath("dicom_" + std::to_string(::getpid()));
     std::filesystem::remove_all(s_dir);
     const std::string script =
         (std::filesystem::path(SPLINEWAVE_VTK_SUMMARY).parent_path().parent_path() / "data" / "make_dicom_series.py").string();
@@ -33,6 +37,7 @@ protected:
                                " (is python3-pydicom installed? scripts/install_deps.sh)");
     s_mri = io::readGrid(sampleDataPath("volume/colin27_t1_1mm.nii.gz"));
   }
+  static void TearDownTestSuite() { std::filesystem::remove_all(s_dir); }
   static std::string dir(const std::string& c) { return s_dir + "/" + c; }
   static std::string error(const std::string& path, const std::string& series = "") {
     try {
@@ -115,6 +120,19 @@ TEST_F(DicomSeries, MultiFrameFileWithShuffledFramesIsSortedByPosition) {
   expectAffine(g);
 }
 
+TEST_F(DicomSeries, LegacyMultiFrameFileStacksFramesSpacingBetweenSlicesApart) {
+  const grid::Grid g = io::readGrid(dir("legacy"));
+  expectMriValues(g, s_info["nsmall"]);
+  EXPECT_NEAR(g.spacing[2], 1.5, 1e-9);
+  expectAffine(g);
+}
+
+TEST_F(DicomSeries, RleCompressedSeriesIsDecoded) {
+  const grid::Grid g = io::readGrid(dir("rle"));
+  expectMriValues(g, s_info["nsmall"]);
+  expectAffine(g);
+}
+
 TEST_F(DicomSeries, SeveralSeriesAreListedAndOneIsPickedByUid) {
   try {
     io::readGrid(dir("two"));
@@ -155,7 +173,7 @@ TEST_F(DicomSeries, AnUndecodableTransferSyntaxIsNamed) {
 }
 
 TEST_F(DicomSeries, AFolderWithoutDicomFilesSaysSo) {
-  const std::string empty = testOutputPath("dicom_none");
+  const std::string empty = s_dir + "/none";
   std::filesystem::create_directories(empty);
   test::commandOutput("echo hello > '" + empty + "/notes.txt'");
   const std::string m = error(empty);
