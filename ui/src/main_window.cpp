@@ -15,6 +15,8 @@
 #include "splinewave/ui/parametric_stream.hpp"
 #include "splinewave/ui/screenshot.hpp"
 #include "splinewave/ui/stream_player.hpp"
+#include "splinewave/ui/network_stream_player.hpp"
+#include "splinewave/net/remote_stream.hpp"
 #include "splinewave/ui/terrain_reconstruction.hpp"
 #include "splinewave/ui/viewport.hpp"
 
@@ -179,6 +181,7 @@ void MainWindow::createDocks() {
 void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(tr("&Open…"), this, &MainWindow::showOpenDialog);
+  file->addAction(tr("Open &URL…"), this, &MainWindow::showOpenUrlDialog);
   open->setShortcut(QKeySequence::Open);
   m_recentFiles = file->addMenu(tr("Open &Recent"));
   m_recentProjects = file->addMenu(tr("Recent &Projects"));
@@ -328,6 +331,12 @@ void MainWindow::loadFile(const QString& path) {
 }
 
 bool MainWindow::openFile(const QString& path) {
+  if (net::isUrl(path.toStdString())) {
+    openUrl(path);
+    return true;
+  }
+  if (m_network) m_network->cancel(); // a file opened meanwhile wins over a stream still arriving
+  m_player->blockSignals(false);
   if (isProjectFile(path)) return openProject(path);
   try {
     loadFile(path);

@@ -350,6 +350,7 @@ void MainWindow::scheduleCompression() {
 void MainWindow::requestCompression() {
   m_compressDelay->stop();
   if (!m_dataset) return;
+  if (requestServerRoi()) return; // a remote stream: the server compresses for the region
   if (m_parametric) {
     requestParametricCompression();
     return;

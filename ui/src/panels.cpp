@@ -395,6 +395,19 @@ void StreamPanel::setProgress(quint64 bytes, quint64 total, int channels, int ch
   m_reset->setEnabled(total > 0);
 }
 
+void StreamPanel::setNetworkProgress(quint64 bytes, quint64 total, int channels, int channelCount, double bytesPerSecond,
+                                     const QString& source, bool receiving) {
+  m_received->setText(tr("%1 (%7)<br>received %2 of %3 bytes, %4 kB/s<br>channels decoded: %5 of %6")
+                          .arg(source.toHtmlEscaped())
+                          .arg(bytes)
+                          .arg(total)
+                          .arg(bytesPerSecond / 1000.0, 0, 'f', 1)
+                          .arg(channels)
+                          .arg(channelCount)
+                          .arg(receiving ? tr("receiving") : tr("done")));
+  for (QPushButton* b : {m_play, m_pause, m_step, m_reset}) b->setEnabled(false); // nothing to simulate
+}
+
 // ---- Statistics -------------------------------------------------------------------------
 
 StatisticsPanel::StatisticsPanel(QWidget* parent) : QWidget(parent) {

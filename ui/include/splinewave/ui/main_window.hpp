@@ -35,6 +35,7 @@ namespace splinewave::ui {
 class Viewport;
 class LatestJob;
 class StreamPlayer;
+class NetworkStreamPlayer;
 class DatasetPanel;
 class CompressionPanel;
 class ReconstructionPanel;
@@ -64,6 +65,11 @@ public:
   /// loadFile() for user actions (or openProject for .swproj): on error, reports it and returns
   /// false.
   bool openFile(const QString& path);
+  /// Opens a .swv stream by http(s) URL and shows it refining as its channels really arrive
+  /// (main_window_network.cpp); errors are reported when they happen.
+  void openUrl(const QString& url);
+  /// File ▸ Open URL… (asks for the URL).
+  void showOpenUrlDialog();
   /// Shows an in-memory grid under \p displayName (tests, generated data) as the dataset.
   /// Throws like Viewport::setGrid.
   void setGrid(std::shared_ptr<const grid::Grid> grid, const QString& displayName);
@@ -228,6 +234,9 @@ private:
   void pushGeometry(const QString& text, std::vector<ConstraintPath> constraints,
                     std::vector<EllipseRegion> regions);
   void channelArrived(int channels, quint64 bytes);
+  /// For a stream opened by URL with a region placed: asks its server for the region's stream
+  /// (GET /roi/NAME?…, `splinewave serve`) and plays that; false if the dataset is not remote.
+  bool requestServerRoi();
   void addRecent(const QString& key, const QString& path);
   void rebuildRecentMenus();
 
@@ -246,6 +255,7 @@ private:
   StreamPanel* m_streamPanel = nullptr;
   StatisticsPanel* m_statisticsPanel = nullptr;
   StreamPlayer* m_player = nullptr;
+  NetworkStreamPlayer* m_network = nullptr; ///< created by the first openUrl()
   LatestJob* m_compressJob = nullptr;
   LatestJob* m_reconstructJob = nullptr;
   QTimer* m_compressDelay = nullptr;

@@ -184,6 +184,10 @@ public:
   void store(Project& project) const override;
   /// Shows the playback state.
   void setProgress(quint64 bytes, quint64 total, int channels, int channelCount, bool playing);
+  /// Shows a real network read (bytes and bytes/s from \p source, still \p receiving or not);
+  /// the simulated-playback buttons are disabled.
+  void setNetworkProgress(quint64 bytes, quint64 total, int channels, int channelCount, double bytesPerSecond,
+                          const QString& source, bool receiving);
 
 signals:
   void playRequested();
