@@ -3,7 +3,8 @@
 # `splinewave serve` over real sockets on 127.0.0.1 (curl): catalogue, single and suffix ranges,
 # 416 with `bytes */N`, malformed Range (ignored: 200), If-Range, CORS, traversal attempts
 # (.., %2e%2e, absolute, a symlink out), ROI 303 → immutable stream that decodes, 400 with a
-# message, 429 when the job queue is full, oversized request headers; then a URL decode.
+# message, 429 when the job queue is full, oversized request headers, a stalled client cut off
+# after the idle timeout; then a URL decode.
 # Usage: bash serve_test.sh SPLINEWAVE_BINARY SAMPLE_DATA_DIR OUTPUT_DIR
 set -euo pipefail
 bin=$1 data=$2
@@ -17,7 +18,7 @@ echo secret > "$out/secret.swv"
 ln -s "$out/secret.swv" "$out/dir/link.swv"
 size=$(stat -c %s "$out/dir/dem.swv")
 
-"$bin" serve "$out/dir" --port 0 --max-jobs 1 --cache-dir "$out/cache" --exit-after 240 > "$out/serve.log" 2>&1 &
+"$bin" serve "$out/dir" --port 0 --max-jobs 1 --cache-dir "$out/cache" --timeout 2 --exit-after 240 > "$out/serve.log" 2>&1 &
 pid=$!
 trap 'kill $pid 2>/dev/null || true; wait $pid 2>/dev/null || true' EXIT
 for _ in $(seq 1 100); do grep -q "http://" "$out/serve.log" 2>/dev/null && break; sleep 0.1; done
@@ -51,6 +52,17 @@ for p in "/../secret.swv" "/%2e%2e/secret.swv" "/..%2fsecret.swv" "/%2F..%2F..%2
 done
 s=$(status -H "X-Big: $(head -c 40000 /dev/zero | tr '\0' a)" "$url/dem.swv")
 [[ $s == 431 || $s == 413 || $s == 400 || $s == 414 ]] || fail "oversized header answered $s"
+
+# A slow client (half a request line, then nothing) is disconnected after the idle timeout.
+python3 - "$port" <<'PY' || fail "a stalled client was not disconnected"
+import socket, sys, time
+s = socket.create_connection(("127.0.0.1", int(sys.argv[1])), timeout=10)
+s.sendall(b"GET /dem.swv HTTP/1.1\r\nHost: x\r\n")
+t0 = time.time()
+data = s.recv(4096)  # b"" once the server closes; a timeout here raises and fails the test
+assert data == b"" or data.startswith(b"HTTP/1.1 408"), data[:40]
+assert time.time() - t0 < 8, time.time() - t0
+PY
 
 roi="$url/roi/dem.swv?cx=200&cy=170&rx=40&ry=25&angle=30&falloff=4"
 [[ $(status "$roi") == 303 ]] || fail "ROI 303"

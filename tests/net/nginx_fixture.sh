@@ -19,8 +19,13 @@ start)
   if [[ -f "$work/nginx.pid" ]]; then kill "$(cat "$work/nginx.pid")" 2>/dev/null || true; fi
   rm -rf "$work"
   mkdir -p "$work/tmp" "$data"
+  # Started by root, nginx runs its workers as nobody, who may not traverse the build tree's
+  # parents (a home folder): keep them as the invoking user.
+  user_line=""
+  if [[ $(id -u) -eq 0 ]]; then user_line="user root;"; fi
   port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
   cat > "$work/nginx.conf" <<CONF
+$user_line
 worker_processes 1;
 pid $work/nginx.pid;
 error_log $work/error.log warn;

@@ -72,12 +72,25 @@ RoiQuery parseRoiQuery(const std::vector<std::pair<std::string, std::string>>& a
 
 std::string canonicalRoiQuery(const RoiQuery& q) {
   std::string s = "c=";
-  for (std::size_t i = 0; i < q.center.size(); ++i) s += (i ? "," : "") + shortest(q.center[i]);
+  auto list = [&s](const std::vector<double>& v) {
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (i) s += ',';
+      s += shortest(v[i]);
+    }
+  };
+  auto field = [&s](const char* name, double v) {
+    s += ';';
+    s += name;
+    s += '=';
+    s += shortest(v);
+  };
+  list(q.center);
   s += ";r=";
-  for (std::size_t i = 0; i < q.radii.size(); ++i) s += (i ? "," : "") + shortest(q.radii[i]);
-  s += ";angle=" + shortest(q.angleDegrees) + ";falloff=" + shortest(q.falloff);
-  if (q.psnr) s += ";psnr=" + shortest(*q.psnr);
-  if (q.bpp) s += ";bpp=" + shortest(*q.bpp);
+  list(q.radii);
+  field("angle", q.angleDegrees);
+  field("falloff", q.falloff);
+  if (q.psnr) field("psnr", *q.psnr);
+  if (q.bpp) field("bpp", *q.bpp);
   return s;
 }
 
