@@ -3,7 +3,8 @@
 // A small HTTP fault proxy for tests, on 127.0.0.1 only: forwards each request (one per
 // connection, `Connection: close`) to an upstream server on 127.0.0.1 and damages the next
 // `times` responses: truncate the body after N bytes, reset the connection (RST) after N bytes,
-// stall after N bytes, rewrite Content-Range (shifted by one byte) or replace the ETag. Every
+// stall after N bytes, flip the bits of body byte N, rewrite Content-Range (shifted by one byte)
+// or replace the ETag. Every
 // socket has a receive timeout and every stall is bounded, so the proxy always stops.
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -23,7 +24,7 @@ namespace splinewave::test {
 
 class FaultProxy {
 public:
-  enum class Kind { None, Truncate, Reset, Stall, RewriteContentRange, RewriteEtag };
+  enum class Kind { None, Truncate, Reset, Stall, RewriteContentRange, RewriteEtag, Corrupt };
 
   explicit FaultProxy(std::uint16_t upstreamPort) : m_upstream(upstreamPort) {
     m_listen = ::socket(AF_INET, SOCK_STREAM, 0);
@@ -179,7 +180,13 @@ private:
     sendAll(client, rhead.data(), rhead.size());
     const bool cut = kind == Kind::Truncate || kind == Kind::Reset || kind == Kind::Stall;
     std::uint64_t sent = 0;
+    std::string flipped;
     auto forward = [&](const char* p, std::size_t n) {
+      if (kind == Kind::Corrupt && after >= sent && after < sent + n) {
+        flipped.assign(p, n);
+        flipped[std::size_t(after - sent)] = char(~flipped[std::size_t(after - sent)]);
+        p = flipped.data();
+      }
       if (cut && sent + n > after) n = std::size_t(after - sent);
       if (n && !sendAll(client, p, n)) return false;
       sent += n;

@@ -100,6 +100,35 @@ TEST_F(RemoteStreamTest, TruncatedResetAndStalledResponsesResume) {
   }
 }
 
+TEST_F(RemoteStreamTest, AChannelDamagedInTransitIsFetchedAgainFromItsStart) {
+  test::FaultProxy proxy(server->port());
+  const stream::StreamHeader h = headerOf(s_bytes);
+  RemoteOptions o = quick();
+  o.speculativeBytes = 1024;
+  RemoteStream r;
+  r.open(url(proxy.port()), o);
+  // The next response starts at byte 1024; damage a byte inside the last channel.
+  const std::uint64_t at = h.channels.back().offset + 100 - 1024;
+  proxy.setFault(test::FaultProxy::Kind::Corrupt, at, 1);
+  r.fetch(0);
+  EXPECT_EQ(proxy.faultsApplied(), 1);
+  EXPECT_EQ(r.bytes(), s_bytes); // the CRC caught it; the channel came again, intact
+  EXPECT_GE(r.stats().retries, 1u);
+  EXPECT_TRUE(r.decoder().complete());
+  // Damage on every response: a clear error naming the CRC and the offset.
+  RemoteStream bad;
+  bad.open(url(proxy.port()), o);
+  proxy.setFault(test::FaultProxy::Kind::Corrupt, 0, -1);
+  try {
+    bad.fetch(0);
+    FAIL() << "no error";
+  } catch (const NetError& e) {
+    EXPECT_NE(std::string(e.what()).find("CRC"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("byte offset"), std::string::npos) << e.what();
+  }
+  proxy.setFault(test::FaultProxy::Kind::None);
+}
+
 TEST_F(RemoteStreamTest, AWrongContentRangeOnceIsRetriedAlwaysIsAClearError) {
   test::FaultProxy proxy(server->port());
   {
