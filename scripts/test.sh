@@ -3,7 +3,8 @@
 # GUI under Xvfb). Ends with ctest's summary. Extra arguments go to CMake's configure step
 # (for example -DSPLINEWAVE_BUILD_GUI=OFF, or -DSPLINEWAVE_SANITIZE=ON with a separate build dir
 # via SPLINEWAVE_BUILD_DIR=build-asan). In CI (CI=true) or with SPLINEWAVE_FUZZ_SECONDS=N it
-# first runs the stream-decoder fuzzer for 60 s (or N s) with clang, ASan and UBSan.
+# first runs the stream-decoder fuzzer for 60 s (or N s) with clang, ASan and UBSan, then the two
+# HTTP fuzzers for SPLINEWAVE_NET_FUZZ_SECONDS (default 20) each.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install_deps.sh
