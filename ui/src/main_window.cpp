@@ -72,6 +72,10 @@ std::shared_ptr<const grid::Grid> readDataset(const QString& path,
                                               std::shared_ptr<const std::vector<std::uint8_t>>& stream) {
   WaitCursor wait;
   const std::string file = path.toStdString();
+  if (net::isUrl(file)) { // all at once (the screenshot mode, projects); openUrl() plays it as it arrives
+    stream = std::make_shared<const std::vector<std::uint8_t>>(net::readStream(file, 0));
+    return std::make_shared<const grid::Grid>(stream::decodeGrid(*stream, file, 0));
+  }
   if (!isStreamFile(path)) return std::make_shared<const grid::Grid>(io::readGrid(file));
   QFile in(path);
   if (!in.open(QIODevice::ReadOnly)) throw FileError(file, in.errorString().toStdString());
