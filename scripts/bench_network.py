@@ -206,6 +206,8 @@ def main():
                 row[label + "_bytes"] = sum(int(l[2]) for l in lines)
                 j = json.loads(run([binary, "decompress", "http://127.0.0.1:%d/%s" % (link.port, name), "-o", os.path.join(work, "out.raw"), "--json"] + k))
                 row[label + "_ms_1mbps"] = j["timings_ms"]["read"]
+                j = json.loads(run([binary, "decompress", "http://127.0.0.1:%d/mbps/%s" % (port, name), "-o", os.path.join(work, "out.raw"), "--json"] + k))
+                row[label + "_ms_limit_rate"] = j["timings_ms"]["read"]
             row["first_arrival_ms_1mbps"] = first_bytes_ms(link.port, "/" + name, first_needed)
             rows.append(row)
             print("bench_network:", row, flush=True)
@@ -237,13 +239,15 @@ def main():
                "link (a pacing relay in front of nginx, shared by all connections, no burst — nginx's own `limit_rate 1m` "
                "sends the first megabyte at once): \"bytes arrived\" is when the first picture's bytes are in, the "
                "others are the client's whole read time (`decompress URL [--channels 1] --json`, timing \"read\", which "
-               "for the first picture includes the rest of the 64 KiB first request).\n")
-    out.append("| stream | bytes | channels | header + index | needed for the first picture | first picture: requests / bytes sent | first picture's bytes arrived | first picture read | whole: requests / bytes sent | whole read |")
-    out.append("|---|---|---|---|---|---|---|---|---|---|")
+               "for the first picture includes the rest of the 64 KiB first request). The last two columns are the same "
+               "reads over nginx's own `limit_rate 1m`, for comparison.\n")
+    out.append("| stream | bytes | channels | header + index | needed for the first picture | first picture: requests / bytes sent | first picture's bytes arrived | first picture read | whole: requests / bytes sent | whole read | limit_rate 1m: first picture | limit_rate 1m: whole |")
+    out.append("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        out.append("| %s | %d | %d | %d | %d | %d / %d | %.0f ms | %.0f ms | %d / %d | %.0f ms |" % (
+        out.append("| %s | %d | %d | %d | %d | %d / %d | %.0f ms | %.0f ms | %d / %d | %.0f ms | %.0f ms | %.0f ms |" % (
             r["name"], r["size"], r["channels"], r["header"], r["first_needed"], r["first_requests"], r["first_bytes"],
-            r["first_arrival_ms_1mbps"], r["first_ms_1mbps"], r["whole_requests"], r["whole_bytes"], r["whole_ms_1mbps"]))
+            r["first_arrival_ms_1mbps"], r["first_ms_1mbps"], r["whole_requests"], r["whole_bytes"], r["whole_ms_1mbps"],
+            r["first_ms_limit_rate"], r["whole_ms_limit_rate"]))
     out.append("\n## Load: %d concurrent clients x %d opens each\n" % (a.clients, a.opens))
     out.append("An open is the client's access pattern (bytes 0-65535, then the rest by one Range request). The load "
                "generator is Python threads on the same 2-core machine as the server, so these are lower bounds of "
