@@ -21,7 +21,8 @@ protected:
 
   static void SetUpTestSuite() { s_bytes = test::wavyStream(384); }
   void SetUp() override {
-    root = test::testOutputPath("net_remote_unit/root");
+    // One folder per test: ctest runs the tests of this fixture in parallel processes.
+    root = test::testOutputPath(std::string("net_remote_unit/") + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "/root");
     std::filesystem::remove_all(root.parent_path());
     std::filesystem::create_directories(root);
     test::writeBytes((root / "w.swv").string(), s_bytes);

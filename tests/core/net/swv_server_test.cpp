@@ -20,7 +20,8 @@ struct ServeFixture : ::testing::Test {
   std::filesystem::path root;
   std::vector<std::uint8_t> bytes;
   void SetUp() override {
-    root = test::testOutputPath("net_serve_unit/root");
+    // One folder per test: ctest runs the tests of this fixture in parallel processes.
+    root = test::testOutputPath(std::string("net_serve_unit/") + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "/root");
     std::filesystem::remove_all(root.parent_path());
     std::filesystem::create_directories(root);
     bytes = test::wavyStream(64, 12);
