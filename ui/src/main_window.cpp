@@ -17,6 +17,8 @@
 #include "splinewave/ui/parametric_stream.hpp"
 #include "splinewave/ui/screenshot.hpp"
 #include "splinewave/ui/stream_player.hpp"
+#include "splinewave/ui/network_stream_player.hpp"
+#include "splinewave/net/remote_stream.hpp"
 #include "splinewave/ui/terrain_reconstruction.hpp"
 #include "splinewave/ui/viewport.hpp"
 
@@ -79,6 +81,10 @@ std::shared_ptr<const grid::Grid> readDataset(const QString& path,
                                               std::shared_ptr<const std::vector<std::uint8_t>>& stream) {
   WaitCursor wait;
   const std::string file = path.toStdString();
+  if (net::isUrl(file)) { // all at once (the screenshot mode, projects); openUrl() plays it as it arrives
+    stream = std::make_shared<const std::vector<std::uint8_t>>(net::readStream(file, 0));
+    return std::make_shared<const grid::Grid>(stream::decodeGrid(*stream, file, 0));
+  }
   if (!isStreamFile(path)) {
     try {
       return std::make_shared<const grid::Grid>(io::readGrid(file));
@@ -240,6 +246,7 @@ void MainWindow::createDocks() {
 void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(tr("&Open…"), this, &MainWindow::showOpenDialog);
+  file->addAction(tr("Open &URL…"), this, &MainWindow::showOpenUrlDialog);
   open->setShortcut(QKeySequence::Open);
   file->addAction(tr("Open &Folder (DICOM Series)…"), this, [this] {
     const QString dir = QFileDialog::getExistingDirectory(this, tr("Open DICOM Series Folder"),
@@ -411,6 +418,12 @@ void MainWindow::loadFile(const QString& path) {
 }
 
 bool MainWindow::openFile(const QString& path) {
+  if (net::isUrl(path.toStdString())) {
+    openUrl(path);
+    return true;
+  }
+  if (m_network) m_network->cancel(); // a file opened meanwhile wins over a stream still arriving
+  m_player->blockSignals(false);
   if (isProjectFile(path)) return openProject(path);
   try {
     loadFile(path);
