@@ -43,3 +43,5 @@ if(TARGET splinewave-studio)
 endif()
 # Compresses the sample DEM at the default target PSNR (seconds on a loaded machine).
 set_tests_properties(ui.first_look_test PROPERTIES TIMEOUT 120)
+# Plays and exports the sample DEM: near 60 s on a machine shared by several builds.
+set_tests_properties(ui.studio_stream_test PROPERTIES TIMEOUT 120)

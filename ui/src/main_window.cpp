@@ -10,6 +10,7 @@
 #include "splinewave/parametric/surface_insertion.hpp"
 #include "splinewave/stream/stream_decoder.hpp"
 #include "splinewave/ui/color_map.hpp"
+#include "splinewave/ui/document.hpp"
 #include "splinewave/ui/grid_geometry.hpp"
 #include "splinewave/ui/latest_job.hpp"
 #include "splinewave/ui/panels.hpp"
@@ -89,9 +90,10 @@ std::shared_ptr<const grid::Grid> readDataset(const QString& path,
 } // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  m_document = new Document(this);
   m_viewport = new Viewport(this);
+  m_viewport->setDocument(m_document);
   setCentralWidget(m_viewport);
-  m_undo = new QUndoStack(this);
   m_player = new StreamPlayer(this);
   m_compressJob = new LatestJob(this);
   m_reconstructJob = new LatestJob(this);
@@ -108,6 +110,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   createDocks();
   createMenus();
   createToolBar();
+  connectDocument();
   connectViewport();
   connectPlayer();
   connect(m_compressJob, &LatestJob::busyChanged, m_compressionPanel, &CompressionPanel::setBusy);
@@ -118,7 +121,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setAcceptDrops(true);
   for (SettingsPanel* panel : std::initializer_list<SettingsPanel*>{
            m_compressionPanel, m_reconstructionPanel, m_implicitPanel, m_slicePanel, m_streamPanel})
-    panel->load(m_project);
+    panel->load(m_document->project());
   m_reconstructionPanel->setNote(tr("Adaptive quadtree / octree point insertion (paper §4); "
                                     "progressive refines with every arriving channel, "
                                     "ε(s) = ε0·e^(M−s)."));
@@ -281,9 +284,9 @@ void MainWindow::createMenus() {
   quit->setShortcut(QKeySequence::Quit);
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  QAction* undo = m_undo->createUndoAction(this, tr("&Undo"));
+  QAction* undo = undoStack()->createUndoAction(this, tr("&Undo"));
   undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = m_undo->createRedoAction(this, tr("&Redo"));
+  QAction* redo = undoStack()->createRedoAction(this, tr("&Redo"));
   redo->setShortcut(QKeySequence::Redo);
   edit->addAction(undo);
   edit->addAction(redo);
@@ -310,14 +313,15 @@ void MainWindow::createMenus() {
   for (const Toggle& t : toggles) {
     QAction* a = view->addAction(tr(t.text));
     a->setCheckable(true);
-    a->setChecked(m_project.view.*(t.field));
+    a->setChecked(m_document->view().*(t.field));
     connect(a, &QAction::toggled, this, [this, field = t.field](bool on) {
-      if (m_project.view.*field == on) return;
-      m_project.view.*field = on;
+      if (m_document->view().*field == on) return;
+      ViewOptions v = m_document->view();
+      v.*field = on;
+      m_document->setView(v);
       markModified();
-      applyView();
     });
-    connect(this, &MainWindow::projectChanged, a, [this, a, field = t.field] { a->setChecked(m_project.view.*field); });
+    connect(m_document, &Document::viewChanged, a, [this, a, field = t.field] { a->setChecked(m_document->view().*field); });
   }
   QMenu* maps = view->addMenu(tr("Colour &Map"));
   auto* mapGroup = new QActionGroup(maps);
@@ -330,10 +334,10 @@ void MainWindow::createMenus() {
     a->setCheckable(true);
     a->setData(QString(name));
     a->setObjectName(QString("colorMap_") + name);
-    a->setChecked(m_project.view.colorMap == name);
+    a->setChecked(m_document->view().colorMap == name);
     mapGroup->addAction(a);
     connect(a, &QAction::triggered, this, [this, map = QString(name)] { setColorMap(map); });
-    connect(this, &MainWindow::projectChanged, a, [this, a] { a->setChecked(m_project.view.colorMap == a->data().toString()); });
+    connect(m_document, &Document::viewChanged, a, [this, a] { a->setChecked(m_document->view().colorMap == a->data().toString()); });
   }
   view->addSeparator();
   QMenu* panels = view->addMenu(tr("&Panels"));
@@ -362,15 +366,15 @@ void MainWindow::createToolBar() {
     connect(a, &QAction::triggered, this, [this, tool = t.tool] { m_viewport->setTool(tool); });
   }
   bar->addSeparator();
-  bar->addAction(m_undo->createUndoAction(bar, tr("Undo")));
-  bar->addAction(m_undo->createRedoAction(bar, tr("Redo")));
+  bar->addAction(undoStack()->createUndoAction(bar, tr("Undo")));
+  bar->addAction(undoStack()->createRedoAction(bar, tr("Redo")));
 }
 
 // ---- files --------------------------------------------------------------------------------
 
 void MainWindow::showOpenDialog() {
   const QString path = QFileDialog::getOpenFileName(
-      this, tr("Open"), QFileInfo(m_currentFile).absolutePath(),
+      this, tr("Open"), QFileInfo(currentFile()).absolutePath(),
       tr("Projects, grids and streams (*.swproj *.swv *.tif *.tiff *.nii *.nii.gz *.raw *.json *.asc "
          "*.hgt *.img *.dem);;All files (*)"));
   if (!path.isEmpty()) openFile(path);
@@ -418,7 +422,7 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
   std::shared_ptr<const mesh::TriMesh> surface;
   if (isParametricSurface(*grid)) {
     parametric::SurfaceInsertionSettings settings;
-    settings.epsilon0 = m_project.reconstruction.epsilon0;
+    settings.epsilon0 = m_document->project().reconstruction.epsilon0;
     surface = std::make_shared<const mesh::TriMesh>(parametric::insertSurfacePoints(*grid, settings).mesh);
   }
   m_viewport->setGrid(grid, true, surface); // throws before changing anything
@@ -426,35 +430,29 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
   m_compressJob->cancel();
   m_reconstructJob->cancel();
   m_player->pause();
-  m_dataset = std::move(grid);
-  m_viewport->setValueRange(m_dataset->valueRange());
-  if (displayRank(*m_dataset) == 2) m_viewport->setVerticalExaggeration(m_viewport->verticalExaggeration());
-  m_currentFile = path;
-  m_project.datasetPath = QFileInfo(path).exists() ? QFileInfo(path).absoluteFilePath() : QString();
-  m_datasetIsStream = stream != nullptr;
-  m_reconstruction.reset();
-  m_reconstructionMesh.reset();
-  m_reconstructionCurve.reset();
-  m_parametricStreams.reset();
-  m_interiorVolume.reset();
-  m_methodTriangles.reset();
-  m_statisticsPanel->setMethodTriangles(std::nullopt);
+  m_viewport->setValueRange(grid->valueRange());
+  if (displayRank(*grid) == 2) m_viewport->setVerticalExaggeration(m_viewport->verticalExaggeration());
   m_terrain.reset();
-  m_shownChannels = 0;
   m_plottedChannels = 0;
+  m_statisticsPanel->setMethodTriangles(std::nullopt);
   m_statisticsPanel->clearPlot();
-  m_datasetPanel->setDataset(m_dataset.get(), path);
-  m_slicePanel->setDims(m_dataset && displayRank(*m_dataset) == 3 ? m_dataset->dims : std::vector<std::size_t>{});
-  m_slicePanel->load(m_project);
-  m_stream = stream;
+  m_document->setDataset(grid, path, stream); // the viewport follows
+  if (surface) {
+    DerivedResults r = m_document->results();
+    r.mesh = surface; // drawn until the first compression
+    m_document->setResults(std::move(r));
+  }
+  m_datasetPanel->setDataset(grid.get(), path);
+  m_slicePanel->setDims(displayRank(*grid) == 3 ? grid->dims : std::vector<std::size_t>{});
+  m_slicePanel->load(m_document->project());
   m_player->setStream(stream);
   if (stream) {
-    m_reconstruction = m_dataset;
-    m_shownChannels = int(m_player->channelCount());
+    DerivedResults r = m_document->results();
+    r.channels = int(m_player->channelCount());
+    m_document->setResults(std::move(r));
   }
-  m_parametric = surface != nullptr;
-  if (!m_parametric) applyView();
-  showPanelFor(m_dataset.get());
+  applyView();
+  showPanelFor(grid.get());
   updateTitle();
   updateStatus();
   emit fileOpened(path);
@@ -464,30 +462,25 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
 // ---- projects -----------------------------------------------------------------------------
 
 Project MainWindow::project() const {
-  Project p = m_project;
+  Project p = m_document->project();
   p.camera = m_viewport->cameraState();
-  if (m_dataset && displayRank(*m_dataset) == 2) p.view.exaggeration = m_viewport->verticalExaggeration();
+  if (dataset() && displayRank(*dataset()) == 2) p.view.exaggeration = m_viewport->verticalExaggeration();
   return p;
 }
 
 void MainWindow::setProject(const Project& project) {
-  const bool recompress = project.compression != m_project.compression ||
-                          project.constraints != m_project.constraints ||
-                          project.regions != m_project.regions;
-  const bool remesh = project.reconstruction != m_project.reconstruction || project.implicit != m_project.implicit;
-  const QString dataset = m_project.datasetPath;
-  m_project = project;
-  m_project.datasetPath = dataset;
+  const Project& current = m_document->project();
+  const bool recompress = project.compression != current.compression || project.constraints != current.constraints ||
+                          project.regions != current.regions;
+  const bool remesh = project.reconstruction != current.reconstruction || project.implicit != current.implicit;
+  m_document->setProject(project); // the viewport and the menus follow
   for (SettingsPanel* panel : std::initializer_list<SettingsPanel*>{
            m_compressionPanel, m_reconstructionPanel, m_implicitPanel, m_slicePanel, m_streamPanel})
-    panel->load(m_project);
-  m_player->setBandwidth(m_project.stream.bandwidthKBps);
-  m_viewport->setConstraints(m_project.constraints);
-  m_viewport->setRegions(m_project.regions);
-  if (m_project.view.exaggeration > 0 && m_dataset && displayRank(*m_dataset) == 2)
-    m_viewport->setVerticalExaggeration(m_project.view.exaggeration);
-  if (m_project.camera.valid) m_viewport->setCameraState(m_project.camera);
-  applyView();
+    panel->load(m_document->project());
+  m_player->setBandwidth(project.stream.bandwidthKBps);
+  if (project.view.exaggeration > 0 && dataset() && displayRank(*dataset()) == 2)
+    m_viewport->setVerticalExaggeration(project.view.exaggeration);
+  if (project.camera.valid) m_viewport->setCameraState(project.camera);
   markModified();
   emit projectChanged(m_projectPath);
   if (recompress)
@@ -501,17 +494,19 @@ void MainWindow::loadProject(const QString& path) {
   std::shared_ptr<const grid::Grid> grid;
   std::shared_ptr<const std::vector<std::uint8_t>> stream;
   if (!loaded.datasetPath.isEmpty()) grid = readDataset(loaded.datasetPath, stream);
-  m_undo->clear();
+  undoStack()->clear();
   if (grid) {
-    m_project.constraints = loaded.constraints; // so the first compression already uses them
-    m_project.regions = loaded.regions;
-    m_project.compression = loaded.compression;
+    Project first = m_document->project(); // so the first compression already uses them
+    first.constraints = loaded.constraints;
+    first.regions = loaded.regions;
+    first.compression = loaded.compression;
+    m_document->setProject(first);
     setDataset(grid, loaded.datasetPath, stream);
   }
   setProject(loaded);
-  m_project.datasetPath = loaded.datasetPath;
+  m_document->setDatasetPath(loaded.datasetPath);
   m_projectPath = QFileInfo(path).absoluteFilePath();
-  m_modified = false;
+  m_document->setModified(false);
   updateTitle();
   addRecent("recentProjects", m_projectPath);
   emit projectChanged(m_projectPath);
@@ -531,10 +526,12 @@ bool MainWindow::openProject(const QString& path) {
 }
 
 void MainWindow::saveProjectAs(const QString& path) {
-  ui::saveProject(project(), path);
+  const Project saved = project();
+  ui::saveProject(saved, path);
+  m_document->setCamera(saved.camera);
   m_projectPath = QFileInfo(path).absoluteFilePath();
-  m_modified = false;
-  m_undo->setClean();
+  m_document->setModified(false);
+  undoStack()->setClean();
   updateTitle();
   addRecent("recentProjects", m_projectPath);
   emit projectChanged(m_projectPath);
@@ -562,7 +559,7 @@ bool MainWindow::saveAs() {
 }
 
 bool MainWindow::maybeSave() {
-  if (!m_modified || !m_errorDialogs) return true;
+  if (!isModified() || !m_errorDialogs) return true;
   const auto answer = QMessageBox::warning(
       this, tr("Unsaved Changes"),
       tr("The project %1 has unsaved changes. Save them?")
@@ -572,23 +569,19 @@ bool MainWindow::maybeSave() {
   return answer == QMessageBox::Discard;
 }
 
-void MainWindow::markModified() {
-  if (!m_modified) {
-    m_modified = true;
-    updateTitle();
-  }
-}
+void MainWindow::markModified() { m_document->setModified(true); }
 
 void MainWindow::updateTitle() {
-  QString name = m_projectPath.isEmpty() ? (m_currentFile.isEmpty() ? QString() : QFileInfo(m_currentFile).fileName())
+  const QString& file = currentFile();
+  QString name = m_projectPath.isEmpty() ? (file.isEmpty() ? QString() : QFileInfo(file).fileName())
                                          : QFileInfo(m_projectPath).fileName();
   if (name.isEmpty()) {
     setWindowTitle(tr("Splinewave Studio"));
     return;
   }
-  if (!m_projectPath.isEmpty() && !m_currentFile.isEmpty())
-    name += " (" + QFileInfo(m_currentFile).fileName() + ")";
-  setWindowTitle(tr("%1%2 — Splinewave Studio").arg(name, m_modified ? "*" : ""));
+  if (!m_projectPath.isEmpty() && !file.isEmpty())
+    name += " (" + QFileInfo(file).fileName() + ")";
+  setWindowTitle(tr("%1%2 — Splinewave Studio").arg(name, isModified() ? "*" : ""));
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -637,48 +630,48 @@ void MainWindow::rebuildRecentMenus() {
 // ---- export -------------------------------------------------------------------------------
 
 void MainWindow::exportStream(const QString& path) const {
-  if (!m_stream) throw FileError(path.toStdString(), "nothing compressed yet");
-  if (m_parametricStreams)
+  const auto& stream = compressedStream();
+  if (!stream) throw FileError(path.toStdString(), "nothing compressed yet");
+  if (parametricStreams())
     throw FileError(path.toStdString(), "a parametric surface is compressed as three coordinate streams (x, y, z); "
                                         "exporting them as one .swv is not supported");
   QSaveFile out(path);
   if (!out.open(QIODevice::WriteOnly) ||
-      out.write(reinterpret_cast<const char*>(m_stream->data()), qint64(m_stream->size())) !=
-          qint64(m_stream->size()) ||
+      out.write(reinterpret_cast<const char*>(stream->data()), qint64(stream->size())) != qint64(stream->size()) ||
       !out.commit())
     throw FileError(path.toStdString(), out.errorString().toStdString());
 }
 
 void MainWindow::exportReconstruction(const QString& path) const {
-  if (!m_reconstruction) throw FileError(path.toStdString(), "no reconstruction to export");
-  io::writeGrid(*m_reconstruction, path.toStdString());
+  if (!reconstruction()) throw FileError(path.toStdString(), "no reconstruction to export");
+  io::writeGrid(*reconstruction(), path.toStdString());
 }
 
 void MainWindow::exportMesh(const QString& path) const {
-  if (!m_dataset) throw FileError(path.toStdString(), "no dataset");
-  const mesh::WorldTransform transform = mesh::WorldTransform::forGrid(*m_dataset);
+  if (!dataset()) throw FileError(path.toStdString(), "no dataset");
+  const mesh::WorldTransform transform = mesh::WorldTransform::forGrid(*dataset());
   if (path.endsWith(".vtu", Qt::CaseInsensitive)) {
     mesh::VtuContent content;
-    content.triangles = m_reconstructionMesh.get();
-    content.lines = m_isolines;
+    content.triangles = reconstructionMesh().get();
+    content.lines = isolines();
     mesh::writeVtu(path.toStdString(), content, transform);
   } else {
-    mesh::writeObj(path.toStdString(), m_reconstructionMesh.get(), m_isolines, transform);
+    mesh::writeObj(path.toStdString(), reconstructionMesh().get(), isolines(), transform);
   }
 }
 
 void MainWindow::exportInteriorVolume(const QString& path) const {
-  if (!m_dataset) throw FileError(path.toStdString(), "no dataset");
-  if (!m_interiorVolume)
+  if (!dataset()) throw FileError(path.toStdString(), "no dataset");
+  if (!interiorVolume())
     throw InvalidArgument("no interior volume: tick \"Interior volume\" in the Implicit panel of a volume with an isovalue");
   mesh::VtuContent content;
-  content.tetrahedra = m_interiorVolume.get();
-  mesh::writeVtu(path.toStdString(), content, mesh::WorldTransform::forGrid(*m_dataset));
+  content.tetrahedra = interiorVolume().get();
+  mesh::writeVtu(path.toStdString(), content, mesh::WorldTransform::forGrid(*dataset()));
 }
 
 void MainWindow::exportIsolines(const QString& path) const {
-  if (!m_dataset) throw FileError(path.toStdString(), "no dataset");
-  mesh::writeObj(path.toStdString(), nullptr, m_isolines, mesh::WorldTransform::forGrid(*m_dataset));
+  if (!dataset()) throw FileError(path.toStdString(), "no dataset");
+  mesh::writeObj(path.toStdString(), nullptr, isolines(), mesh::WorldTransform::forGrid(*dataset()));
 }
 
 void MainWindow::saveScreenshotDialog() {
@@ -704,18 +697,18 @@ void MainWindow::scaleExaggeration(double factor) {
 }
 
 void MainWindow::setColorMap(const QString& name) {
-  if (m_project.view.colorMap == name || !colorMapNames().contains(name)) return;
-  m_project.view.colorMap = name;
+  if (m_document->view().colorMap == name || !colorMapNames().contains(name)) return;
+  ViewOptions v = m_document->view();
+  v.colorMap = name;
+  m_document->setView(v); // the viewport and the menu follow
   markModified();
-  applyView();
-  if (auto* action = findChild<QAction*>("colorMap_" + name)) action->setChecked(true); // the menu follows
 }
 
 QString MainWindow::statusSummary() const { return m_summary->text(); }
 QString MainWindow::probeText() const { return m_probe->text(); }
 
 void MainWindow::updateStatus() {
-  const auto& grid = m_dataset ? m_dataset : m_viewport->grid();
+  const auto& grid = dataset() ? dataset() : m_viewport->grid();
   if (!grid) {
     m_summary->setText(tr("No grid — File ▸ Open…"));
     return;
@@ -752,7 +745,7 @@ void MainWindow::updateStatus() {
   case Viewport::DisplayMode::Empty:
     break;
   }
-  if (m_shownChannels > 0) parts << tr("%1 channels").arg(m_shownChannels);
+  if (shownChannels() > 0) parts << tr("%1 channels").arg(shownChannels());
   m_summary->setText(parts.join("   ·   "));
 }
 

@@ -25,32 +25,12 @@
 #include <QLabel>
 #include <QStatusBar>
 #include <QTimer>
-#include <QUndoCommand>
 #include <QUndoStack>
 
 #include <optional>
 #include <span>
 
 namespace splinewave::ui {
-
-/// Undoable replacement of the project's constraint polylines and ellipses.
-class GeometryCommand : public QUndoCommand {
-public:
-  GeometryCommand(MainWindow* window, const QString& text, std::vector<ConstraintPath> beforeC,
-                  std::vector<EllipseRegion> beforeR, std::vector<ConstraintPath> afterC,
-                  std::vector<EllipseRegion> afterR)
-      : QUndoCommand(text), m_window(window), m_beforeC(std::move(beforeC)), m_beforeR(std::move(beforeR)),
-        m_afterC(std::move(afterC)), m_afterR(std::move(afterR)) {}
-  void undo() override { m_window->applyGeometry(m_beforeC, m_beforeR); }
-  void redo() override { m_window->applyGeometry(m_afterC, m_afterR); }
-
-private:
-  MainWindow* m_window;
-  std::vector<ConstraintPath> m_beforeC;
-  std::vector<EllipseRegion> m_beforeR;
-  std::vector<ConstraintPath> m_afterC;
-  std::vector<EllipseRegion> m_afterR;
-};
 
 /// Interior / exterior of \p mesh at the first isovalue if the Implicit panel asks for colouring.
 std::optional<implicit::Regions> regionsFor(const ImplicitOptions& o, const mesh::TriMesh* mesh,
@@ -195,12 +175,26 @@ std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& 
 
 } // namespace
 
+void MainWindow::connectDocument() {
+  Document* d = m_document;
+  connect(d, &Document::modifiedChanged, this, &MainWindow::updateTitle);
+  connect(d, &Document::viewChanged, this, &MainWindow::applyView);
+  connect(d, &Document::resultsChanged, this, &MainWindow::applyView);
+  connect(d, &Document::geometryChanged, this, [this](bool constraints, bool regions) {
+    markModified(); // the viewport draws them itself
+    // Ellipses matter to the compressor only as local oracles.
+    if (constraints || (regions && m_document->project().compression.localOracle)) scheduleCompression();
+  });
+}
+
 void MainWindow::connectViewport() {
   Viewport* v = m_viewport;
   // Zoomed in on a display mesh coarser than the budget: prepare a finer one in the background.
   connect(v, &Viewport::displayDetailWanted, this, [this] {
-    if (m_stream && !m_player->playing() && m_shownChannels > 0) showChannels(m_shownChannels);
+    if (compressedStream() && !m_player->playing() && shownChannels() > 0) showChannels(shownChannels());
   });
+  // The document holds the camera pose the project saves.
+  connect(v, &Viewport::cameraMoved, m_document, [this] { m_document->setCamera(m_viewport->cameraState()); });
   connect(v, &Viewport::probed, this, [this](bool valid, double x, double y, double value) {
     if (!valid) {
       m_probe->setText({});
@@ -208,157 +202,110 @@ void MainWindow::connectViewport() {
     }
     m_probe->setText(tr("x %1  y %2  value %3").arg(x, 0, 'f', 2).arg(y, 0, 'f', 2).arg(value, 0, 'g', 6));
   });
-  connect(v, &Viewport::constraintFinished, this, [this](const ConstraintPath& path) {
-    auto c = m_project.constraints;
-    c.push_back(path);
-    pushGeometry(tr("Add Polyline"), std::move(c), m_project.regions);
-  });
-  connect(v, &Viewport::constraintVertexMoved, this, [this](int index, int vertex, std::array<double, 2> to) {
-    auto c = m_project.constraints;
-    if (index < 0 || index >= int(c.size()) || vertex < 0 || vertex >= int(c[std::size_t(index)].points.size())) return;
-    c[std::size_t(index)].points[std::size_t(vertex)] = to;
-    pushGeometry(tr("Move Polyline Vertex"), std::move(c), m_project.regions);
-  });
-  connect(v, &Viewport::constraintDeleteRequested, this, [this](int index) {
-    auto c = m_project.constraints;
-    if (index < 0 || index >= int(c.size())) return;
-    c.erase(c.begin() + index);
-    pushGeometry(tr("Delete Polyline"), std::move(c), m_project.regions);
-  });
-  connect(v, &Viewport::regionEdited, this, [this](int index, const EllipseRegion& e) {
-    auto r = m_project.regions;
-    if (index < 0 || index >= int(r.size())) {
-      r.push_back(e);
-      pushGeometry(tr("Place Ellipse"), m_project.constraints, std::move(r));
-    } else {
-      r[std::size_t(index)] = e;
-      pushGeometry(tr("Edit Ellipse"), m_project.constraints, std::move(r));
-    }
-  });
-  connect(v, &Viewport::regionDeleteRequested, this, [this](int index) {
-    auto r = m_project.regions;
-    if (index < 0 || index >= int(r.size())) return;
-    r.erase(r.begin() + index);
-    pushGeometry(tr("Delete Ellipse"), m_project.constraints, std::move(r));
-  });
+  // The tools push their undo commands on the document themselves; the panel's width and
+  // falloff apply to new shapes and to the one selected.
   connect(m_compressionPanel, &CompressionPanel::constraintWidthChanged, this, [this](double width) {
     m_viewport->setNewConstraintWidth(width);
     const int i = m_viewport->selectedConstraint();
-    if (i < 0 || i >= int(m_project.constraints.size()) || m_project.constraints[std::size_t(i)].width == width) return;
-    auto c = m_project.constraints;
+    auto c = m_document->constraints();
+    if (i < 0 || i >= int(c.size()) || c[std::size_t(i)].width == width) return;
     c[std::size_t(i)].width = width;
-    pushGeometry(tr("Change Polyline Width"), std::move(c), m_project.regions);
+    m_document->editGeometry(tr("Change Polyline Width"), std::move(c), m_document->regions());
   });
   connect(m_compressionPanel, &CompressionPanel::regionFalloffChanged, this, [this](double falloff) {
     m_viewport->setNewRegionFalloff(falloff);
     const int i = m_viewport->selectedRegion();
-    if (i < 0 || i >= int(m_project.regions.size()) || m_project.regions[std::size_t(i)].falloff == falloff) return;
-    auto r = m_project.regions;
+    auto r = m_document->regions();
+    if (i < 0 || i >= int(r.size()) || r[std::size_t(i)].falloff == falloff) return;
     r[std::size_t(i)].falloff = falloff;
-    pushGeometry(tr("Change Ellipse Falloff"), m_project.constraints, std::move(r));
+    m_document->editGeometry(tr("Change Ellipse Falloff"), m_document->constraints(), std::move(r));
   });
 }
 
-void MainWindow::pushGeometry(const QString& text, std::vector<ConstraintPath> constraints,
-                              std::vector<EllipseRegion> regions) {
-  m_undo->push(new GeometryCommand(this, text, m_project.constraints, m_project.regions,
-                                   std::move(constraints), std::move(regions)));
-}
-
-void MainWindow::applyGeometry(const std::vector<ConstraintPath>& constraints,
-                               const std::vector<EllipseRegion>& regions) {
-  const bool regionsMatter = m_project.compression.localOracle && regions != m_project.regions;
-  const bool recompress = constraints != m_project.constraints || regionsMatter;
-  m_project.constraints = constraints;
-  m_project.regions = regions;
-  m_viewport->setConstraints(constraints);
-  m_viewport->setRegions(regions);
-  markModified();
-  if (recompress) scheduleCompression();
-}
-
 void MainWindow::panelEdited(bool recompress) {
-  Project p = m_project;
+  const Project& current = m_document->project();
+  Project p = current;
   for (SettingsPanel* panel : std::initializer_list<SettingsPanel*>{
            m_compressionPanel, m_reconstructionPanel, m_implicitPanel, m_slicePanel, m_streamPanel})
     panel->store(p);
-  recompress = recompress && p.compression != m_project.compression;
-  bool remesh = p.reconstruction != m_project.reconstruction || p.implicit != m_project.implicit;
+  recompress = recompress && p.compression != current.compression;
+  bool remesh = p.reconstruction != current.reconstruction || p.implicit != current.implicit;
   // Only the interior volume's clip plane moved: filter the cached tetrahedra here (they change
   // only with τ, the method or the data), no background job.
   ImplicitOptions unclipped = p.implicit;
-  unclipped.clipAxis = m_project.implicit.clipAxis;
-  unclipped.clipPosition = m_project.implicit.clipPosition;
-  const bool clipOnly = remesh && p.reconstruction == m_project.reconstruction && unclipped == m_project.implicit;
-  m_project = p;
-  if (clipOnly && !recompress && m_interiorVolume && m_reconstruction) {
+  unclipped.clipAxis = current.implicit.clipAxis;
+  unclipped.clipPosition = current.implicit.clipPosition;
+  const bool clipOnly = remesh && p.reconstruction == current.reconstruction && unclipped == current.implicit;
+  m_document->setSettings(p.compression, p.reconstruction, p.implicit, p.stream);
+  m_document->setView(p.view);
+  const DerivedResults& results = m_document->results();
+  if (clipOnly && !recompress && results.interiorVolume && results.reconstruction) {
     remesh = false;
     QElapsedTimer clock;
     clock.start();
-    const std::vector<std::size_t> dims(m_reconstruction->dims.begin(), m_reconstruction->dims.begin() + 3);
-    m_reconstructionMesh = std::make_shared<const mesh::TriMesh>(
-        shrunkenTetrahedra(*m_interiorVolume, dims, VolumeClip{p.implicit.clipAxis, p.implicit.clipPosition}));
-    m_reconstructionSurface.reset(); // the viewport builds the (small, unlit-colour) surface
+    const std::vector<std::size_t> dims(results.reconstruction->dims.begin(), results.reconstruction->dims.begin() + 3);
+    DerivedResults r = results;
+    r.mesh = std::make_shared<const mesh::TriMesh>(
+        shrunkenTetrahedra(*r.interiorVolume, dims, VolumeClip{p.implicit.clipAxis, p.implicit.clipPosition}));
+    r.surface.reset(); // the viewport builds the (small, unlit-colour) surface
     m_lastClipMs = double(clock.nsecsElapsed()) / 1e6;
-    applyView();
-    m_statisticsPanel->setReconstruction(m_shownChannels, m_statisticsPsnr, m_viewport->triangleCount());
+    m_document->setResults(std::move(r));
+    m_statisticsPanel->setReconstruction(shownChannels(), m_document->results().psnr, m_viewport->triangleCount());
     updateStatus();
   }
   if (remesh && !recompress) reconstructAgain();
-  m_player->setBandwidth(m_project.stream.bandwidthKBps);
+  m_player->setBandwidth(p.stream.bandwidthKBps);
   markModified();
-  applyView();
   if (recompress) scheduleCompression();
 }
 
 void MainWindow::applyView() {
-  const ViewOptions& v = m_project.view;
-  if (m_parametric) { // the surface mesh of the reconstruction, once there is one, with its edges
+  const ViewOptions& v = m_document->view();
+  const DerivedResults& results = m_document->results();
+  m_viewport->setColorMap(v.colorMap);
+  if (m_document->isParametric()) { // the surface mesh of the reconstruction, once there is one, with its edges
     m_viewport->setSliceWithMesh(false);
-    if (!m_reconstruction || !m_reconstructionMesh || !v.showReconstruction) return;
-    if (m_reconstruction != m_viewport->grid())
-      m_viewport->setGrid(m_reconstruction, false, m_reconstructionMesh);
-    else if (m_reconstructionMesh != m_viewport->mesh())
-      m_viewport->setMesh(m_reconstructionMesh);
+    if (!results.reconstruction || !results.mesh || !v.showReconstruction) return;
+    if (results.reconstruction != m_viewport->grid())
+      m_viewport->setGrid(results.reconstruction, false, results.mesh);
+    else if (results.mesh != m_viewport->mesh())
+      m_viewport->setMesh(results.mesh);
     return;
   }
   m_viewport->setOverlayVisibility(v.showConstraints, v.showRegions, v.showIsolines);
   m_viewport->setColorBarVisible(v.colorBar);
-  m_viewport->setColorMap(v.colorMap);
   m_viewport->setSlice(v.sliceAxis, v.sliceIndex);
   m_viewport->setSliceWithMesh(v.sliceWithSurface);
   m_viewport->setWireframe(m_viewport->wireframe() || v.wireframe);
-  const bool reconstruction = v.showReconstruction && m_reconstruction;
-  const auto& shown = reconstruction ? m_reconstruction : m_dataset;
-  const auto mesh = reconstruction ? m_reconstructionMesh : nullptr;
-  const auto prepared = reconstruction ? m_reconstructionSurface : nullptr;
-  m_viewport->setIsolines(reconstruction ? m_isolines : std::vector<mesh::Polyline3>{});
+  const auto shown = m_document->shownGrid();
+  const auto mesh = m_document->shownMesh();
   if (shown && shown != m_viewport->grid())
-    m_viewport->setGrid(shown, false, mesh, prepared);
+    m_viewport->setGrid(shown, false, mesh, m_document->shownSurface());
   else if (shown && mesh != m_viewport->mesh())
-    m_viewport->setMesh(mesh, prepared);
-  if (shown && isCurve(*shown)) m_viewport->setCurve(reconstruction ? m_reconstructionCurve : nullptr, m_dataset);
+    m_viewport->setMesh(mesh, m_document->shownSurface());
+  if (shown && isCurve(*shown))
+    m_viewport->setCurve(m_document->showingReconstruction() ? results.curve : nullptr, dataset());
 }
 
 DrawTarget MainWindow::drawTarget() const {
-  return DrawTarget{m_viewport->frameFor(*m_dataset), m_viewport->valueRange(), m_viewport->displayDetail()};
+  return DrawTarget{m_viewport->frameFor(*dataset()), m_viewport->valueRange(), m_viewport->displayDetail()};
 }
 
 void MainWindow::scheduleCompression() {
-  if (!m_dataset || !m_autoCompress) return;
+  if (!dataset() || !m_autoCompress) return;
   m_compressDelay->start();
 }
 
 void MainWindow::requestCompression() {
   m_compressDelay->stop();
-  if (!m_dataset) return;
-  if (m_parametric) {
+  if (!dataset()) return;
+  if (m_document->isParametric()) {
     requestParametricCompression();
     return;
   }
-  const std::shared_ptr<const grid::Grid> grid = m_dataset;
-  const compress::CompressSettings settings = compressSettings(m_project);
-  const Project project = m_project;
+  const std::shared_ptr<const grid::Grid> grid = dataset();
+  const Project project = m_document->project();
+  const compress::CompressSettings settings = compressSettings(project);
   statusBar()->showMessage(tr("Compressing…"));
   m_compressJob->submit(
       [this, grid, settings, project, target = drawTarget()]() -> LatestJob::Apply {
@@ -408,14 +355,20 @@ void MainWindow::compressionFailed(const QString& message) {
 
 void MainWindow::applyCompression(std::shared_ptr<const std::vector<std::uint8_t>> stream,
                                   const compress::CompressReport& report, double ms, const ChannelResult& result,
-                                  const QString& what) {
+                                  const QString& what, std::shared_ptr<const ParametricStreams> parametric) {
   m_player->pause();
   m_reconstructJob->cancel();
-  m_stream = std::move(stream);
-  m_report = report;
-  ++m_compressionCount;
-  m_player->setStream(m_stream);
-  m_player->setBandwidth(m_project.stream.bandwidthKBps);
+  DerivedResults r = m_document->results();
+  r.stream = std::move(stream);
+  r.report = report;
+  r.parametricStreams = std::move(parametric);
+  ++r.compressions;
+  {
+    const QSignalBlocker block(m_document); // applyChannelResult signals once
+    m_document->setResults(std::move(r));
+  }
+  m_player->setStream(compressedStream());
+  m_player->setBandwidth(m_document->project().stream.bandwidthKBps);
   m_statisticsPanel->setReport(report, ms);
   m_statisticsPanel->clearPlot();
   m_plottedChannels = 0;
@@ -428,16 +381,16 @@ void MainWindow::applyCompression(std::shared_ptr<const std::vector<std::uint8_t
                                .arg(ms, 0, 'f', 0),
                            8000);
   emit compressionFinished();
-  emit reconstructionShown(m_shownChannels);
+  emit reconstructionShown(shownChannels());
   // The project's "channels" setting (e.g. a project saved showing the first K).
-  const int wanted = m_project.stream.channels;
-  if (wanted > 0 && wanted < m_shownChannels) showChannels(wanted);
+  const int wanted = m_document->project().stream.channels;
+  if (wanted > 0 && wanted < shownChannels()) showChannels(wanted);
 }
 
 void MainWindow::requestParametricCompression() {
-  const std::shared_ptr<const grid::Grid> grid = m_dataset;
-  const compress::CompressSettings settings = compressSettings(m_project);
-  const double epsilon0 = m_project.reconstruction.epsilon0;
+  const std::shared_ptr<const grid::Grid> grid = dataset();
+  const compress::CompressSettings settings = compressSettings(m_document->project());
+  const double epsilon0 = m_document->project().reconstruction.epsilon0;
   statusBar()->showMessage(tr("Compressing the coordinate grids…"));
   m_compressJob->submit(
       [this, grid, settings, epsilon0]() -> LatestJob::Apply {
@@ -455,9 +408,8 @@ void MainWindow::requestParametricCompression() {
         const compress::CompressReport report = combinedReport(*streams, *grid, *result->grid);
         result->psnr = report.psnrDb;
         return [this, streams, report, ms, result] {
-          m_parametricStreams = streams;
           m_terrain.reset();
-          applyCompression(streams->coordinates[0], report, ms, *result, tr("Compressed the x, y, z grids"));
+          applyCompression(streams->coordinates[0], report, ms, *result, tr("Compressed the x, y, z grids"), streams);
         };
       },
       [this](const QString& message) { compressionFailed(message); });
@@ -533,21 +485,22 @@ void MainWindow::connectPlayer() {
 }
 
 void MainWindow::channelArrived(int channels, quint64 bytes) {
-  if (!m_stream || !m_dataset) return;
-  const auto stream = m_stream;
-  const auto original = m_dataset;
+  if (!compressedStream() || !dataset()) return;
+  const auto stream = compressedStream();
+  const auto original = dataset();
   const int from = m_plottedChannels;
-  if (!m_terrain) m_terrain = std::make_shared<TerrainReconstructor>(terrainMeshing(m_project, *m_dataset));
+  const Project& project = m_document->project();
+  if (!m_terrain) m_terrain = std::make_shared<TerrainReconstructor>(terrainMeshing(project, *original));
   const auto terrain = m_terrain;
-  const ImplicitOptions implicit = m_project.implicit;
+  const ImplicitOptions implicit = project.implicit;
   m_reconstructJob->submit(
       [this, stream, original, bytes, from, channels, terrain, implicit, target = drawTarget(),
-       epsilon0 = m_project.reconstruction.epsilon0, parametric = m_parametricStreams]() -> LatestJob::Apply {
+       epsilon0 = project.reconstruction.epsilon0, parametric = parametricStreams()]() -> LatestJob::Apply {
         auto results = std::make_shared<std::vector<ChannelResult>>(
             reconstructChannels(*stream, bytes, from, channels, *original, terrain.get(), implicit, target, epsilon0,
                                 parametric.get()));
         return [this, results, stream] {
-          if (stream != m_stream || results->empty()) return; // recompressed meanwhile
+          if (stream != compressedStream() || results->empty()) return; // recompressed meanwhile
           for (const ChannelResult& r : *results) {
             if (r.channels <= m_plottedChannels) continue;
             applyChannelResult(r);
@@ -555,7 +508,7 @@ void MainWindow::channelArrived(int channels, quint64 bytes) {
             m_plottedChannels = r.channels;
           }
           updateStatus();
-          emit reconstructionShown(m_shownChannels);
+          emit reconstructionShown(shownChannels());
         };
       },
       [this](const QString& message) {
@@ -564,37 +517,39 @@ void MainWindow::channelArrived(int channels, quint64 bytes) {
       });
 }
 
-void MainWindow::applyChannelResult(const ChannelResult& r) {
-  m_reconstruction = r.grid;
-  m_reconstructionMesh = r.mesh;
-  m_reconstructionSurface = r.prepared;
-  m_reconstructionCurve = r.curve;
-  if (r.implicitShown) {
-    m_isolines = r.isolines;
-    m_interiorVolume = r.interiorVolume;
-    m_methodTriangles = r.methodTriangles;
-    m_statisticsPanel->setMethodTriangles(r.methodTriangles);
+void MainWindow::applyChannelResult(const ChannelResult& c) {
+  DerivedResults r = m_document->results();
+  r.reconstruction = c.grid;
+  r.mesh = c.mesh;
+  r.surface = c.prepared;
+  r.curve = c.curve;
+  if (c.implicitShown) {
+    r.isolines = c.isolines;
+    r.interiorVolume = c.interiorVolume;
+    r.methodTriangles = c.methodTriangles;
+    m_statisticsPanel->setMethodTriangles(c.methodTriangles);
   }
-  m_shownChannels = r.channels;
-  m_statisticsPsnr = r.psnr;
-  applyView();
-  m_statisticsPanel->setReconstruction(r.channels, r.psnr, m_viewport->triangleCount());
+  r.channels = c.channels;
+  r.psnr = c.psnr;
+  m_document->setResults(std::move(r)); // the viewport follows
+  m_statisticsPanel->setReconstruction(c.channels, c.psnr, m_viewport->triangleCount());
 }
 
 void MainWindow::reconstructAgain() {
   m_terrain.reset();
-  if (m_stream && !m_player->playing()) showChannels(m_shownChannels > 0 ? m_shownChannels : -1);
+  if (compressedStream() && !m_player->playing()) showChannels(shownChannels() > 0 ? shownChannels() : -1);
 }
 
 void MainWindow::showChannels(int channels) {
-  if (!m_stream || !m_dataset) return;
-  const auto stream = m_stream;
-  const auto original = m_dataset;
-  const TerrainMeshing meshing = terrainMeshing(m_project, *m_dataset);
-  const ImplicitOptions implicit = m_project.implicit;
+  if (!compressedStream() || !dataset()) return;
+  const auto stream = compressedStream();
+  const auto original = dataset();
+  const Project& project = m_document->project();
+  const TerrainMeshing meshing = terrainMeshing(project, *original);
+  const ImplicitOptions implicit = project.implicit;
   m_reconstructJob->submit(
       [this, stream, original, channels, meshing, implicit, target = drawTarget(),
-       epsilon0 = m_project.reconstruction.epsilon0, parametric = m_parametricStreams]() -> LatestJob::Apply {
+       epsilon0 = project.reconstruction.epsilon0, parametric = parametricStreams()]() -> LatestJob::Apply {
         // The channel count is in the header: feed only until it is parsed instead of decoding
         // the whole stream once more before reconstructChannels decodes it.
         stream::StreamDecoder probe;
@@ -608,10 +563,10 @@ void MainWindow::showChannels(int channels) {
             reconstructChannels(*stream, stream->size(), c - 1, c, *original, &terrain, implicit, target, epsilon0,
                                 parametric.get()));
         return [this, results, stream] {
-          if (stream != m_stream || results->empty()) return;
+          if (stream != compressedStream() || results->empty()) return;
           applyChannelResult(results->back());
           updateStatus();
-          emit reconstructionShown(m_shownChannels);
+          emit reconstructionShown(shownChannels());
         };
       },
       [this](const QString& message) { emit errorReported(message); });

@@ -3,6 +3,8 @@
 // polyline and ellipse tools, camera interaction, lazy upload.
 #include "splinewave/ui/viewport.hpp"
 
+#include "splinewave/ui/document.hpp"
+
 #include "splinewave/error.hpp"
 #include "splinewave/ui/color_map.hpp"
 #include "splinewave/ui/parametric_stream.hpp"
@@ -26,19 +28,13 @@ namespace splinewave::ui {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kPickRadiusPixels = 9.0;
 
 /// The standard view facing a slice orthogonal to \p axis.
 StandardView sliceView(int axis) {
   return axis == 0 ? StandardView::Right : axis == 1 ? StandardView::Front : StandardView::Top;
 }
-const QVector3D kConstraintColor(0.95f, 0.2f, 0.85f);
-const QVector3D kSelectedColor(1.0f, 0.95f, 0.2f);
-const QVector3D kDraftColor(0.2f, 0.95f, 1.0f);
-const QVector3D kRegionColor(1.0f, 0.55f, 0.1f);
 const QVector3D kIsolineColor(1.0f, 1.0f, 1.0f);
 
-double pixelDistance(const QPointF& a, const QPointF& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
 
 } // namespace
 
@@ -46,7 +42,49 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent) {
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(64, 64);
   setMouseTracking(true); // the data probe follows the cursor
+  m_polylineTool = std::make_unique<PolylineTool>(*this, m_document);
+  m_ellipseTool = std::make_unique<EllipseTool>(*this, m_document);
+  setDocument(new Document(this)); // until the owner sets its own
   createViewActions();
+}
+
+void Viewport::setDocument(Document* document) {
+  if (!document || document == m_document) return;
+  for (auto& c : m_documentConnections) disconnect(c);
+  m_document = document;
+  m_documentConnections[0] = connect(document, &Document::geometryChanged, this, [this] {
+    m_polylineTool->geometryChanged();
+    m_ellipseTool->geometryChanged();
+    toolChanged();
+  });
+  // The isolines drawn are the document's (of the reconstruction shown).
+  m_documentConnections[1] = connect(document, &Document::resultsChanged, this, &Viewport::toolChanged);
+  m_documentConnections[2] = connect(document, &Document::viewChanged, this, &Viewport::toolChanged);
+  m_polylineTool->reset();
+  m_ellipseTool->reset();
+  m_polylineTool->clearSelection();
+  m_ellipseTool->clearSelection();
+  toolChanged();
+}
+
+const std::vector<ConstraintPath>& Viewport::constraints() const { return m_document->constraints(); }
+const std::vector<EllipseRegion>& Viewport::regions() const { return m_document->regions(); }
+
+void Viewport::toolChanged() {
+  rebuildOverlays();
+  update();
+}
+
+ui::Tool* Viewport::activeTool() const {
+  switch (m_tool) {
+  case Tool::Polyline:
+    return m_polylineTool.get();
+  case Tool::Ellipse:
+    return m_ellipseTool.get();
+  case Tool::Navigate:
+    break;
+  }
+  return nullptr;
 }
 
 Viewport::~Viewport() {
@@ -414,26 +452,6 @@ void Viewport::setVerticalExaggeration(double factor) {
   update();
 }
 
-void Viewport::setConstraints(const std::vector<ConstraintPath>& constraints) {
-  m_constraints = constraints;
-  if (m_selectedConstraint >= int(m_constraints.size())) m_selectedConstraint = -1;
-  rebuildOverlays();
-  update();
-}
-
-void Viewport::setRegions(const std::vector<EllipseRegion>& regions) {
-  m_regions = regions;
-  if (m_selectedRegion >= int(m_regions.size())) m_selectedRegion = -1;
-  rebuildOverlays();
-  update();
-}
-
-void Viewport::setIsolines(const std::vector<mesh::Polyline3>& isolines) {
-  m_isolines = isolines;
-  rebuildOverlays();
-  update();
-}
-
 void Viewport::setOverlayVisibility(bool constraints, bool regions, bool isolines) {
   m_showConstraints = constraints;
   m_showRegions = regions;
@@ -456,24 +474,12 @@ void Viewport::setColorBarVisible(bool on) {
 
 void Viewport::setTool(Tool tool) {
   m_tool = tool;
-  m_draft.clear();
-  m_preview.reset();
+  m_polylineTool->reset();
+  m_ellipseTool->reset();
   m_drag = Drag::None;
   setCursor(tool == Tool::Navigate ? Qt::ArrowCursor : Qt::CrossCursor);
   rebuildOverlays();
   update();
-}
-
-bool Viewport::finishPolyline() {
-  if (m_draft.empty()) return false;
-  ConstraintPath path;
-  path.points = m_draft;
-  path.width = m_newWidth;
-  m_draft.clear();
-  rebuildOverlays();
-  update();
-  emit constraintFinished(path);
-  return true;
 }
 
 double Viewport::valueAt(double x, double y) const {
@@ -511,27 +517,6 @@ std::vector<QVector3D> Viewport::drape(const std::vector<std::array<double, 2>>&
   return out;
 }
 
-std::vector<std::array<double, 2>> Viewport::ellipseOutline(const EllipseRegion& e) const {
-  std::vector<std::array<double, 2>> points;
-  const double c = std::cos(e.rotation), s = std::sin(e.rotation);
-  constexpr int kSegments = 72;
-  for (int k = 0; k < kSegments; ++k) {
-    const double t = 2 * 3.14159265358979323846 * k / kSegments;
-    const double u = e.semiAxes[0] * std::cos(t), v = e.semiAxes[1] * std::sin(t);
-    points.push_back({e.center[0] + c * u - s * v, e.center[1] + s * u + c * v});
-  }
-  return points;
-}
-
-std::array<std::array<double, 2>, 4> Viewport::handles(const EllipseRegion& e) const {
-  const double c = std::cos(e.rotation), s = std::sin(e.rotation);
-  const auto& m = e.center;
-  return {{{m[0], m[1]},
-           {m[0] + c * e.semiAxes[0], m[1] + s * e.semiAxes[0]},
-           {m[0] - s * e.semiAxes[1], m[1] + c * e.semiAxes[1]},
-           {m[0] - c * e.semiAxes[0], m[1] - s * e.semiAxes[0]}}};
-}
-
 void Viewport::rebuildOverlays() {
   LineSet lines;
   if (!m_grid) {
@@ -546,38 +531,39 @@ void Viewport::rebuildOverlays() {
     return;
   }
   if (m_showIsolines && (m_frame.heightField || m_mode == DisplayMode::Mesh)) {
-    const LineSet iso = buildPolylines(m_isolines, m_frame, kIsolineColor);
+    const LineSet iso = buildPolylines(m_document->shownIsolines(), m_frame, kIsolineColor);
     lines.vertices.insert(lines.vertices.end(), iso.vertices.begin(), iso.vertices.end());
   }
+  const auto& constraints = m_document->constraints();
   if (m_showConstraints) {
-    for (std::size_t i = 0; i < m_constraints.size(); ++i) {
-      std::vector<std::array<double, 2>> points = m_constraints[i].points;
-      if (m_drag == Drag::Vertex && int(i) == m_selectedConstraint && m_vertexPreview &&
-          m_dragVertex >= 0 && m_dragVertex < int(points.size()))
-        points[std::size_t(m_dragVertex)] = *m_vertexPreview;
-      const QVector3D color = int(i) == m_selectedConstraint ? kSelectedColor : kConstraintColor;
-      lines.addPolyline(drape(points, m_constraints[i].closed), false, color);
-      for (const auto& q : points) lines.addMarker(drape({q}, false).front(), marker, color);
+    for (std::size_t i = 0; i < constraints.size(); ++i) {
+      if (m_polylineTool->drawsConstraint(i)) continue; // selected: the tool draws it
+      lines.addPolyline(drape(constraints[i].points, constraints[i].closed), false, kConstraintOverlayColor);
+      for (const auto& q : constraints[i].points)
+        lines.addMarker(drape({q}, false).front(), marker, kConstraintOverlayColor);
     }
   }
-  if (!m_draft.empty()) {
-    lines.addPolyline(drape(m_draft, false), false, kDraftColor);
-    for (const auto& q : m_draft) lines.addMarker(drape({q}, false).front(), marker, kDraftColor);
+  const auto& regions = m_document->regions();
+  if (m_showRegions) {
+    for (std::size_t i = 0; i < regions.size(); ++i)
+      if (!m_ellipseTool->drawsRegion(i))
+        lines.addPolyline(drape(EllipseTool::outline(regions[i]), true), true, kRegionOverlayColor);
   }
-  if (m_showRegions || m_preview) {
-    for (std::size_t i = 0; i < m_regions.size(); ++i) {
-      if (m_preview && int(i) == m_selectedRegion && m_drag == Drag::Handle) continue;
-      const QVector3D color = int(i) == m_selectedRegion ? kSelectedColor : kRegionColor;
-      lines.addPolyline(drape(ellipseOutline(m_regions[i]), true), true, color);
-      if (m_tool == Tool::Ellipse && int(i) == m_selectedRegion)
-        for (const auto& h : handles(m_regions[i])) lines.addMarker(drape({h}, false).front(), marker * 1.5f, color);
+  /// The tools draw their selection and preview through the drape.
+  struct Painter : OverlayPainter {
+    const Viewport& view;
+    LineSet& lines;
+    float marker;
+    Painter(const Viewport& v, LineSet& l, float m) : view(v), lines(l), marker(m) {}
+    void polyline(const std::vector<std::array<double, 2>>& points, bool closed, const QVector3D& color) override {
+      lines.addPolyline(view.drape(points, closed), false, color); // the drape closes it
     }
-    if (m_preview) {
-      lines.addPolyline(drape(ellipseOutline(*m_preview), true), true, kSelectedColor);
-      for (const auto& h : handles(*m_preview))
-        lines.addMarker(drape({h}, false).front(), marker * 1.5f, kSelectedColor);
+    void markers(const std::vector<std::array<double, 2>>& points, float scale, const QVector3D& color) override {
+      for (const auto& q : points) lines.addMarker(view.drape({q}, false).front(), marker * scale, color);
     }
-  }
+  } painter(*this, lines, marker);
+  m_polylineTool->paint(painter, m_tool == Tool::Polyline);
+  m_ellipseTool->paint(painter, m_tool == Tool::Ellipse);
   m_pendingLines = std::move(lines);
 }
 
@@ -857,140 +843,16 @@ void Viewport::paintColorBar() {
   }
 }
 
-bool Viewport::pressTool(QMouseEvent* event) {
-  const QPointF pos = event->position();
-  if (m_tool == Tool::Polyline) {
-    for (std::size_t i = 0; i < m_constraints.size() && m_showConstraints; ++i) {
-      const auto& points = m_constraints[i].points;
-      for (std::size_t v = 0; v < points.size(); ++v) {
-        if (pixelDistance(widgetPosition(points[v][0], points[v][1]), pos) <= kPickRadiusPixels) {
-          m_selectedConstraint = int(i);
-          m_selectedRegion = -1;
-          m_dragVertex = int(v);
-          m_vertexPreview.reset();
-          m_drag = Drag::Vertex;
-          rebuildOverlays();
-          update();
-          return true;
-        }
-      }
-    }
-    if (const auto hit = pick(pos)) {
-      const std::array<double, 2> p{(*hit)[0], (*hit)[1]};
-      m_selectedConstraint = -1;
-      if (m_draft.empty() || pixelDistance(widgetPosition(m_draft.back()[0], m_draft.back()[1]), pos) > 2.0)
-        m_draft.push_back(p);
-      rebuildOverlays();
-      update();
-    }
-    return true;
-  }
-  // Ellipse tool: a handle of the selected region, else a new ellipse or a selection.
-  if (m_selectedRegion >= 0 && m_selectedRegion < int(m_regions.size())) {
-    const auto hs = handles(m_regions[std::size_t(m_selectedRegion)]);
-    const Handle kinds[4] = {Handle::Center, Handle::Axis0, Handle::Axis1, Handle::Rotate};
-    for (int k = 3; k >= 0; --k) {
-      if (pixelDistance(widgetPosition(hs[std::size_t(k)][0], hs[std::size_t(k)][1]), pos) <= kPickRadiusPixels) {
-        m_drag = Drag::Handle;
-        m_dragHandle = kinds[k];
-        m_preview = m_regions[std::size_t(m_selectedRegion)];
-        if (const auto hit = pick(pos)) m_dragStart = {(*hit)[0], (*hit)[1]};
-        return true;
-      }
-    }
-  }
-  if (const auto hit = pick(pos)) {
-    m_drag = Drag::NewEllipse;
-    m_dragStart = {(*hit)[0], (*hit)[1]};
-    EllipseRegion e;
-    e.center = m_dragStart;
-    e.semiAxes = {1, 1};
-    e.falloff = m_newFalloff;
-    m_preview = e;
-  }
-  return true;
-}
-
-void Viewport::moveTool(const QPointF& pos) {
-  const auto hit = pick(pos);
-  if (!hit) return;
-  const std::array<double, 2> p{(*hit)[0], (*hit)[1]};
-  if (m_drag == Drag::Vertex) {
-    m_vertexPreview = p;
-  } else if (m_drag == Drag::NewEllipse && m_preview) {
-    m_preview->semiAxes = {std::max(1.0, std::abs(p[0] - m_dragStart[0])),
-                           std::max(1.0, std::abs(p[1] - m_dragStart[1]))};
-  } else if (m_drag == Drag::Handle && m_preview && m_selectedRegion >= 0) {
-    const EllipseRegion& base = m_regions[std::size_t(m_selectedRegion)];
-    const double dx = p[0] - base.center[0], dy = p[1] - base.center[1];
-    const double c = std::cos(base.rotation), s = std::sin(base.rotation);
-    switch (m_dragHandle) {
-    case Handle::Center:
-      m_preview->center = {base.center[0] + p[0] - m_dragStart[0], base.center[1] + p[1] - m_dragStart[1]};
-      break;
-    case Handle::Axis0:
-      m_preview->semiAxes[0] = std::max(1.0, dx * c + dy * s);
-      break;
-    case Handle::Axis1:
-      m_preview->semiAxes[1] = std::max(1.0, -dx * s + dy * c);
-      break;
-    case Handle::Rotate: // the −axis-0 end follows the cursor
-      m_preview->rotation = std::atan2(-dy, -dx);
-      break;
-    }
-  }
-  rebuildOverlays();
-  update();
-}
-
-void Viewport::releaseTool(const QPointF& pos) {
-  moveTool(pos);
-  const Drag drag = m_drag;
-  m_drag = Drag::None;
-  if (drag == Drag::Vertex) {
-    const int index = m_selectedConstraint, vertex = m_dragVertex;
-    const auto to = m_vertexPreview;
-    m_vertexPreview.reset();
-    m_dragVertex = -1;
-    rebuildOverlays();
-    update();
-    if (to && index >= 0 && m_constraints[std::size_t(index)].points[std::size_t(vertex)] != *to)
-      emit constraintVertexMoved(index, vertex, *to);
-    return;
-  }
-  std::optional<EllipseRegion> edited = std::move(m_preview);
-  m_preview.reset();
-  if (drag == Drag::NewEllipse && edited) {
-    if (edited->semiAxes[0] <= 1.0 && edited->semiAxes[1] <= 1.0) {
-      // A click, not a drag: select the ellipse under it (if any).
-      m_selectedRegion = -1;
-      for (std::size_t i = 0; i < m_regions.size(); ++i) {
-        const EllipseRegion& e = m_regions[i];
-        const double c = std::cos(e.rotation), s = std::sin(e.rotation);
-        const double dx = edited->center[0] - e.center[0], dy = edited->center[1] - e.center[1];
-        const double u = (dx * c + dy * s) / e.semiAxes[0], v = (-dx * s + dy * c) / e.semiAxes[1];
-        if (u * u + v * v <= 1) m_selectedRegion = int(i);
-      }
-      rebuildOverlays();
-      update();
-      return;
-    }
-    m_selectedRegion = int(m_regions.size()); // the owner appends it
-    rebuildOverlays();
-    emit regionEdited(-1, *edited);
-  } else if (drag == Drag::Handle && edited) {
-    rebuildOverlays();
-    emit regionEdited(m_selectedRegion, *edited);
-  }
-  update();
-}
-
 void Viewport::mousePressEvent(QMouseEvent* event) {
   m_lastMouse = event->position().toPoint();
   const bool shift = event->modifiers() & Qt::ShiftModifier;
   switch (event->button()) {
   case Qt::LeftButton:
-    if (m_tool != Tool::Navigate && !shift && pressTool(event)) {
+    if (ui::Tool* tool = activeTool(); tool && !shift && tool->mousePress(event->position())) {
+      // One selection at a time: a press with one tool drops the other's.
+      (tool == m_polylineTool.get() ? static_cast<ui::Tool*>(m_ellipseTool.get()) : m_polylineTool.get())->clearSelection();
+      m_drag = Drag::Tool;
+      toolChanged();
       event->accept();
       return;
     }
@@ -1010,8 +872,7 @@ void Viewport::mousePressEvent(QMouseEvent* event) {
 }
 
 void Viewport::mouseDoubleClickEvent(QMouseEvent* event) {
-  if (m_tool == Tool::Polyline && event->button() == Qt::LeftButton) {
-    finishPolyline();
+  if (ui::Tool* tool = activeTool(); tool && event->button() == Qt::LeftButton && tool->mouseDoubleClick(event->position())) {
     event->accept();
     return;
   }
@@ -1040,10 +901,8 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
   case Drag::Zoom: // dragging up zooms in, as in ParaView
     m_camera.zoom(std::pow(1.01, double(now.y() - m_lastMouse.y())));
     break;
-  case Drag::Vertex:
-  case Drag::NewEllipse:
-  case Drag::Handle:
-    moveTool(event->position());
+  case Drag::Tool:
+    if (ui::Tool* tool = activeTool()) tool->mouseMove(event->position());
     m_lastMouse = now;
     event->accept();
     return;
@@ -1059,23 +918,18 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
 }
 
 void Viewport::mouseReleaseEvent(QMouseEvent* event) {
-  if (m_drag == Drag::Vertex || m_drag == Drag::NewEllipse || m_drag == Drag::Handle)
-    releaseTool(event->position());
+  if (m_drag == Drag::Tool) {
+    m_drag = Drag::None; // before the tool's command redraws
+    if (ui::Tool* tool = activeTool()) tool->mouseRelease(event->position());
+  }
   m_drag = Drag::None;
   event->accept();
 }
 
 void Viewport::keyPressEvent(QKeyEvent* event) {
-  if (event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace) {
-    if (m_selectedConstraint >= 0) emit constraintDeleteRequested(m_selectedConstraint);
-    else if (m_selectedRegion >= 0) emit regionDeleteRequested(m_selectedRegion);
-    event->accept();
-    return;
-  }
-  if (event->key() == Qt::Key_Escape && !m_draft.empty()) {
-    m_draft.clear();
-    rebuildOverlays();
-    update();
+  // The selection's tool takes Delete whichever tool is active (a polyline first); Escape
+  // drops the draft polyline.
+  if (m_polylineTool->key(event->key()) || m_ellipseTool->key(event->key())) {
     event->accept();
     return;
   }

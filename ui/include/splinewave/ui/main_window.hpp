@@ -13,6 +13,7 @@
 #include "splinewave/mesh/curve_insertion.hpp"
 #include "splinewave/mesh/tet_mesh.hpp"
 #include "splinewave/mesh/tri_mesh.hpp"
+#include "splinewave/ui/document.hpp"
 #include "splinewave/ui/project.hpp"
 
 #include <QMainWindow>
@@ -68,7 +69,7 @@ public:
   /// Throws like Viewport::setGrid.
   void setGrid(std::shared_ptr<const grid::Grid> grid, const QString& displayName);
   /// The dataset (original samples, or the full decode of an opened stream); null if none.
-  const std::shared_ptr<const grid::Grid>& dataset() const { return m_dataset; }
+  const std::shared_ptr<const grid::Grid>& dataset() const { return m_document->dataset(); }
 
   // ---- projects --------------------------------------------------------------------------
   /// Reads the project \p path and its dataset and applies both; once compressed, the
@@ -88,7 +89,7 @@ public:
   /// Path of the current project file; empty while untitled.
   const QString& projectPath() const { return m_projectPath; }
   /// True if something changed since the last save or load.
-  bool isModified() const { return m_modified; }
+  bool isModified() const { return m_document->isModified(); }
   /// Replaces the project's settings (as if typed into the panels); recompresses if needed.
   void setProject(const Project& project);
   /// Colours the terrain with the colour map \p name (colorMapNames(); View ▸ Colour Map), saved
@@ -107,48 +108,50 @@ public:
   /// Blocks until every background job finished and its result is applied (tests, headless).
   void waitForIdle();
   /// The last compressed stream (null before the first compression).
-  const std::shared_ptr<const std::vector<std::uint8_t>>& compressedStream() const { return m_stream; }
+  const std::shared_ptr<const std::vector<std::uint8_t>>& compressedStream() const { return m_document->results().stream; }
   /// Report of the last compression.
-  const compress::CompressReport& compressReport() const { return m_report; }
+  const compress::CompressReport& compressReport() const { return m_document->results().report; }
   /// The reconstruction shown (null if none).
-  const std::shared_ptr<const grid::Grid>& reconstruction() const { return m_reconstruction; }
+  const std::shared_ptr<const grid::Grid>& reconstruction() const { return m_document->results().reconstruction; }
   /// Its adaptive mesh (2-D; null for the "every sample" triangulation) or isosurface (3-D).
-  const std::shared_ptr<const mesh::TriMesh>& reconstructionMesh() const { return m_reconstructionMesh; }
+  const std::shared_ptr<const mesh::TriMesh>& reconstructionMesh() const { return m_document->results().mesh; }
   /// The interior volume f > τ of the first isovalue (3-D with the Implicit panel's "interior
   /// volume"; sample-index coordinates, unclipped), null otherwise. Its shrunken tetrahedra
   /// (clipped) are reconstructionMesh().
-  const std::shared_ptr<const mesh::TetMesh>& interiorVolume() const { return m_interiorVolume; }
+  const std::shared_ptr<const mesh::TetMesh>& interiorVolume() const { return m_document->results().interiorVolume; }
   /// Triangles of the B-spline, linear and marching-cubes isosurfaces shown side by side
   /// (Implicit panel "compare methods", volumes); nullopt otherwise.
-  const std::optional<std::array<std::size_t, 3>>& methodTriangles() const { return m_methodTriangles; }
+  const std::optional<std::array<std::size_t, 3>>& methodTriangles() const { return m_document->results().methodTriangles; }
   /// The isolines drawn on it.
-  const std::vector<mesh::Polyline3>& isolines() const { return m_isolines; }
+  const std::vector<mesh::Polyline3>& isolines() const { return m_document->results().isolines; }
   /// The viewport geometry prepared for reconstructionMesh() (its display mesh when large), or null.
-  const std::shared_ptr<const PreparedSurface>& reconstructionSurface() const { return m_reconstructionSurface; }
+  const std::shared_ptr<const PreparedSurface>& reconstructionSurface() const { return m_document->results().surface; }
   /// Parametric surfaces: the coordinate streams (null otherwise, or before compression).
-  const std::shared_ptr<const ParametricStreams>& parametricStreams() const { return m_parametricStreams; }
+  const std::shared_ptr<const ParametricStreams>& parametricStreams() const { return m_document->results().parametricStreams; }
   /// Curves: the adaptive segments of the reconstruction shown (null otherwise).
-  const std::shared_ptr<const mesh::CurveInsertion>& reconstructionCurve() const { return m_reconstructionCurve; }
+  const std::shared_ptr<const mesh::CurveInsertion>& reconstructionCurve() const { return m_document->results().curve; }
   /// Milliseconds the last clip-plane move took to filter the cached tetrahedra (−1: none yet).
   double lastClipMs() const { return m_lastClipMs; }
   /// Channels of the reconstruction shown.
-  int shownChannels() const { return m_shownChannels; }
+  int shownChannels() const { return m_document->results().channels; }
   /// Shows the reconstruction from the first \p channels channels (−1: all), computed in the
   /// background.
   void showChannels(int channels);
   /// Completed compressions (each applied result counts once).
-  int compressionCount() const { return m_compressionCount; }
+  int compressionCount() const { return m_document->results().compressions; }
 
   // ---- parts -----------------------------------------------------------------------------
   Viewport* viewport() const { return m_viewport; }
   StreamPlayer* streamPlayer() const { return m_player; }
-  QUndoStack* undoStack() const { return m_undo; }
+  QUndoStack* undoStack() const { return m_document->undoStack(); }
+  /// The document the window shows (dataset, settings, geometry, results, undo stack).
+  Document* document() const { return m_document; }
   CompressionPanel* compressionPanel() const { return m_compressionPanel; }
   StreamPanel* streamPanel() const { return m_streamPanel; }
   StatisticsPanel* statisticsPanel() const { return m_statisticsPanel; }
   DatasetPanel* datasetPanel() const { return m_datasetPanel; }
   /// Path (or display name) of the dataset shown; empty if none.
-  const QString& currentFile() const { return m_currentFile; }
+  const QString& currentFile() const { return m_document->datasetName(); }
   /// The text of the status bar's permanent summary (dims, value range, …).
   QString statusSummary() const;
   /// The data probe's text in the status bar.
@@ -203,7 +206,6 @@ protected:
   void dropEvent(QDropEvent* event) override;
 
 private:
-  friend class GeometryCommand;
   void createDocks();
   void createMenus();
   void createToolBar();
@@ -212,6 +214,7 @@ private:
   /// Brings the left dock's tab that fits \p dataset's kind to the front (Slice for volumes,
   /// Compression otherwise).
   void showPanelFor(const grid::Grid* dataset);
+  void connectDocument();
   void connectViewport();
   void connectPlayer();
   void updateStatus();
@@ -223,6 +226,7 @@ private:
   void setDataset(std::shared_ptr<const grid::Grid> grid, const QString& path,
                   std::shared_ptr<const std::vector<std::uint8_t>> stream);
   void panelEdited(bool recompress);
+  /// The view options of the document on the viewport (overlay toggles, colour map, slice).
   void applyView();
   void scheduleCompression();
   /// Frame and value range the viewport draws the dataset's reconstructions in.
@@ -232,18 +236,25 @@ private:
   void applyChannelResult(const ChannelResult& r);
   /// Meshes and contours the channels shown again (reconstruction or implicit settings changed).
   void reconstructAgain();
-  void applyGeometry(const std::vector<ConstraintPath>& constraints,
-                     const std::vector<EllipseRegion>& regions);
-  void pushGeometry(const QString& text, std::vector<ConstraintPath> constraints,
-                    std::vector<EllipseRegion> regions);
   void channelArrived(int channels, quint64 bytes);
   void addRecent(const QString& key, const QString& path);
   void rebuildRecentMenus();
+  /// Compresses a parametric surface's coordinate grids in the background.
+  void requestParametricCompression();
+  /// Takes a finished compression: \p stream (the one the player plays), its report, the
+  /// reconstruction from all channels; the status bar says "\p what: bytes, PSNR (ms)".
+  void applyCompression(std::shared_ptr<const std::vector<std::uint8_t>> stream, const compress::CompressReport& report,
+                        double ms, const ChannelResult& result, const QString& what,
+                        std::shared_ptr<const ParametricStreams> parametric = nullptr);
+  /// A background compression failed with \p message.
+  void compressionFailed(const QString& message);
 
+  // The document: every piece of state the window shows.
+  Document* m_document = nullptr;
+  // Widgets and parts.
   Viewport* m_viewport = nullptr;
   QLabel* m_summary = nullptr;
   QLabel* m_probe = nullptr;
-  QUndoStack* m_undo = nullptr;
   QActionGroup* m_tools = nullptr;
   QMenu* m_recentFiles = nullptr;
   QMenu* m_recentProjects = nullptr;
@@ -255,43 +266,17 @@ private:
   StreamPanel* m_streamPanel = nullptr;
   StatisticsPanel* m_statisticsPanel = nullptr;
   StreamPlayer* m_player = nullptr;
+  // Background work: jobs, the compression delay, and the progressive reconstructor that
+  // follows the played stream channel by channel (state of a running computation, not of the
+  // document).
   LatestJob* m_compressJob = nullptr;
   LatestJob* m_reconstructJob = nullptr;
   QTimer* m_compressDelay = nullptr;
-
-  Project m_project;
-  QString m_projectPath;
-  bool m_modified = false;
-  QString m_currentFile;
-  std::shared_ptr<const grid::Grid> m_dataset;
-  std::shared_ptr<const std::vector<std::uint8_t>> m_stream;
-  bool m_datasetIsStream = false;
-  bool m_parametric = false; ///< the dataset is a parametric surface
-  /// Its three coordinate streams once compressed (m_stream is the x stream, which the player
-  /// plays to pace the channels).
-  std::shared_ptr<const ParametricStreams> m_parametricStreams;
-  /// Compresses a parametric surface's coordinate grids in the background.
-  void requestParametricCompression();
-  /// Takes a finished compression: \p stream (the one the player plays), its report, the
-  /// reconstruction from all channels; the status bar says "\p what: bytes, PSNR (ms)".
-  void applyCompression(std::shared_ptr<const std::vector<std::uint8_t>> stream, const compress::CompressReport& report,
-                        double ms, const ChannelResult& result, const QString& what);
-  /// A background compression failed with \p message.
-  void compressionFailed(const QString& message);
-  compress::CompressReport m_report;
-  std::shared_ptr<const grid::Grid> m_reconstruction;
-  std::shared_ptr<const mesh::TriMesh> m_reconstructionMesh;
-  std::vector<mesh::Polyline3> m_isolines;
-  std::shared_ptr<const mesh::TetMesh> m_interiorVolume;
-  std::optional<std::array<std::size_t, 3>> m_methodTriangles;
-  std::shared_ptr<const PreparedSurface> m_reconstructionSurface; ///< its viewport geometry
-  double m_statisticsPsnr = 0;  ///< PSNR of the reconstruction shown
-  std::shared_ptr<const mesh::CurveInsertion> m_reconstructionCurve; ///< curves: its adaptive segments
+  std::shared_ptr<TerrainReconstructor> m_terrain;
+  int m_plottedChannels = 0;    ///< channels plotted in the Statistics chart
   double m_lastClipMs = -1;     ///< time of the last clip-plane filtering
-  std::shared_ptr<TerrainReconstructor> m_terrain; ///< meshes the channels of m_stream
-  int m_shownChannels = 0;
-  int m_plottedChannels = 0;
-  int m_compressionCount = 0;
+  // The file and the window's behaviour.
+  QString m_projectPath;
   bool m_errorDialogs = true;
   bool m_autoCompress = true;
   bool m_fitDocks = false; ///< narrow the docks on the first show (no saved geometry)

@@ -24,6 +24,7 @@
 #include "splinewave/ui/mesh_geometry.hpp"
 #include "splinewave/ui/project.hpp"
 #include "splinewave/ui/scene_renderer.hpp"
+#include "splinewave/ui/tool.hpp"
 
 #include <QOpenGLWidget>
 #include <QPoint>
@@ -36,6 +37,8 @@
 class QAction;
 
 namespace splinewave::ui {
+
+class Document;
 
 /// OpenGL viewport showing one grid or mesh, with overlays and editing tools.
 class Viewport : public QOpenGLWidget {
@@ -128,14 +131,18 @@ public:
   /// Rebuilds the height field with \p factor (> 0) and refits the camera's scene bounds.
   void setVerticalExaggeration(double factor);
 
-  /// Overlays, in sample-index coordinates: constraint polylines, ellipses, isolines.
-  void setConstraints(const std::vector<ConstraintPath>& constraints);
-  void setRegions(const std::vector<EllipseRegion>& regions);
-  void setIsolines(const std::vector<mesh::Polyline3>& isolines);
-  const std::vector<ConstraintPath>& constraints() const { return m_constraints; }
-  const std::vector<EllipseRegion>& regions() const { return m_regions; }
+  /// The document whose polylines, ellipses and isolines the viewport draws (sample-index
+  /// coordinates) and on which its tools push their undo commands. Without one the viewport uses
+  /// a document of its own. The viewport keeps no copy: it reads the document when it draws.
+  void setDocument(Document* document);
+  Document* document() const { return m_document; }
+  /// The overlays drawn: the document's polylines and ellipses.
+  const std::vector<ConstraintPath>& constraints() const;
+  const std::vector<EllipseRegion>& regions() const;
   /// Which overlays are drawn.
   void setOverlayVisibility(bool constraints, bool regions, bool isolines);
+  bool constraintsShown() const { return m_showConstraints; }
+  bool regionsShown() const { return m_showRegions; }
   /// Edges over the surface (the E key).
   void setWireframe(bool on);
   bool wireframe() const { return m_renderer.wireframe(); }
@@ -146,17 +153,23 @@ public:
   /// The tool of the left mouse button.
   void setTool(Tool tool);
   Tool tool() const { return m_tool; }
+  /// The tools (tool.hpp): they turn the left button and the keys into undo commands on the
+  /// document.
+  PolylineTool& polylineTool() const { return *m_polylineTool; }
+  EllipseTool& ellipseTool() const { return *m_ellipseTool; }
   /// Width (samples) of polylines the Polyline tool finishes.
-  void setNewConstraintWidth(double width) { m_newWidth = width; }
+  void setNewConstraintWidth(double width) { m_polylineTool->setNewWidth(width); }
   /// Falloff (samples) of ellipses the Ellipse tool places.
-  void setNewRegionFalloff(double falloff) { m_newFalloff = falloff; }
+  void setNewRegionFalloff(double falloff) { m_ellipseTool->setNewFalloff(falloff); }
   /// Points of the unfinished polyline.
-  const std::vector<std::array<double, 2>>& draftPolyline() const { return m_draft; }
+  const std::vector<std::array<double, 2>>& draftPolyline() const { return m_polylineTool->draft(); }
   /// Finishes the unfinished polyline (as Enter does); false if it has no point.
-  bool finishPolyline();
+  bool finishPolyline() { return m_polylineTool->finish(); }
   /// Index of the selected constraint (−1: none) and region (−1: none).
-  int selectedConstraint() const { return m_selectedConstraint; }
-  int selectedRegion() const { return m_selectedRegion; }
+  int selectedConstraint() const { return m_polylineTool->selected(); }
+  int selectedRegion() const { return m_ellipseTool->selected(); }
+  /// A tool's preview or selection changed: draws the overlays again.
+  void toolChanged();
 
   /// The camera (call update() after changing it directly).
   Camera& camera() { return m_camera; }
@@ -215,16 +228,6 @@ signals:
   void renderFailed(const QString& message);
   /// The data under the cursor: sample-index point (x, y, value or z); valid = false off the data.
   void probed(bool valid, double x, double y, double value);
-  /// The Polyline tool finished a polyline.
-  void constraintFinished(const ConstraintPath& path);
-  /// A vertex of constraint \p index was dragged to \p to.
-  void constraintVertexMoved(int index, int vertex, std::array<double, 2> to);
-  /// Delete was pressed with constraint \p index selected.
-  void constraintDeleteRequested(int index);
-  /// The Ellipse tool placed (\p index = −1) or edited region \p index.
-  void regionEdited(int index, const EllipseRegion& region);
-  /// Delete was pressed with region \p index selected.
-  void regionDeleteRequested(int index);
   /// The user moved the camera.
   void cameraMoved();
   /// The display mesh drawn was made for a coarser view than the current one (zoomed in, or a
@@ -244,8 +247,7 @@ protected:
   void keyPressEvent(QKeyEvent* event) override;
 
 private:
-  enum class Drag { None, Rotate, Pan, Zoom, Vertex, NewEllipse, Handle };
-  enum class Handle { Center, Axis0, Axis1, Rotate };
+  enum class Drag { None, Rotate, Pan, Zoom, Tool };
 
   void createViewActions();
   void rebuildSurface();
@@ -258,11 +260,8 @@ private:
   std::size_t displayVertexBudget() const;
   static constexpr std::size_t kMinDisplayVertices = 65'536;
   std::vector<QVector3D> drape(const std::vector<std::array<double, 2>>& points, bool closed) const;
-  std::vector<std::array<double, 2>> ellipseOutline(const EllipseRegion& e) const;
-  std::array<std::array<double, 2>, 4> handles(const EllipseRegion& e) const;
-  bool pressTool(QMouseEvent* event);
-  void moveTool(const QPointF& pos);
-  void releaseTool(const QPointF& pos);
+  /// The tool of the left button (null for Navigate).
+  ui::Tool* activeTool() const;
 
   std::shared_ptr<const grid::Grid> m_grid;
   std::shared_ptr<const mesh::TriMesh> m_mesh;
@@ -303,23 +302,16 @@ private:
   bool m_pendingClear = false;
   bool m_reuploadNeeded = false; ///< the GL context was lost since the last upload
 
-  std::vector<ConstraintPath> m_constraints;
-  std::vector<EllipseRegion> m_regions;
-  std::vector<mesh::Polyline3> m_isolines;
+  Document* m_document = nullptr; ///< observed, never copied
+  QMetaObject::Connection m_documentConnections[3];
   bool m_showConstraints = true, m_showRegions = true, m_showIsolines = true;
   bool m_colorBar = true;
   QString m_colorMap = "terrain";
   QString m_colorBarKey; ///< range and size of the colour bar image the renderer has
 
   Tool m_tool = Tool::Navigate;
-  double m_newWidth = 2.0, m_newFalloff = 4.0;
-  std::vector<std::array<double, 2>> m_draft;
-  int m_selectedConstraint = -1, m_selectedRegion = -1;
-  int m_dragVertex = -1;
-  std::array<double, 2> m_dragStart{0, 0};
-  Handle m_dragHandle = Handle::Center;
-  std::optional<EllipseRegion> m_preview; ///< the ellipse being placed or edited
-  std::optional<std::array<double, 2>> m_vertexPreview;
+  std::unique_ptr<PolylineTool> m_polylineTool;
+  std::unique_ptr<EllipseTool> m_ellipseTool;
 
   Camera m_camera;
   SceneRenderer m_renderer;
