@@ -27,6 +27,7 @@ struct IsoOptions {
   std::vector<double> taus;
   std::size_t channels = 0;
   bool json = false;
+  double surfaceTolerance = implicit::kDefaultSurfaceTolerance;
   MeshRequest request;
 };
 
@@ -75,7 +76,8 @@ void runIso(const IsoOptions& o) {
         throw InvalidArgument("--method mc runs on the full grid: drop --epsilon / --epsilon-rel / --max-triangles");
       const mesh::TetMesh tets = buildVolumeMesh(source, o.request, report, timings);
       clock.lap();
-      for (double tau : o.taus) surfaces.push_back(implicit::marchingTetrahedra(tets, &field, tau, method));
+      report["surface_tolerance"] = method == implicit::Method::BSpline ? o.surfaceTolerance : 0.0;
+      for (double tau : o.taus) surfaces.push_back(implicit::marchingTetrahedra(tets, &field, tau, method, o.surfaceTolerance));
     } else {
       report["vertices"] = g.size();
       report["tetrahedra"] = 0;
@@ -83,6 +85,7 @@ void runIso(const IsoOptions& o) {
       report["rms_error"] = 0.0;
       grid::NdArray values(g.dims);
       values.data = g.hasNoData() ? implicit::latticeValues(field, g.dims).data : g.values;
+      report["surface_tolerance"] = method == implicit::Method::BSpline ? o.surfaceTolerance : 0.0;
       for (double tau : o.taus) surfaces.push_back(implicit::gridIsosurface(values, &field, tau, method));
     }
     timings["isosurface"] = clock.lap();
@@ -130,6 +133,10 @@ Registrar registerIso([](CLI::App& app) {
                   "bspline: crossings by bracketed search on the B-spline (default); linear: linear interpolation; "
                   "mc: marching cubes (volumes, full grid)")
       ->check(CLI::IsMember({"bspline", "linear", "mc"}));
+  cmd->add_option("--surface-tolerance", o->surfaceTolerance,
+                  "Adaptive volume meshes, bspline: refine where τ crosses until the triangles are within this many "
+                  "samples of the B-spline's level set (default 0.01; 0: the mesh as it is)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--channels", o->channels, "Use only the first K channels (coarse to fine); default all");
   addMeshOptions(cmd, o->request);
   cmd->add_flag("--json", o->json, "Print one JSON object with the report on stdout");

@@ -23,6 +23,7 @@ namespace {
 struct RegionOptions {
   std::string input, output, side = "interior", method = "bspline";
   double tau = 0.0;
+  double surfaceTolerance = implicit::kDefaultSurfaceTolerance;
   std::size_t channels = 0;
   bool json = false;
   MeshRequest request;
@@ -65,16 +66,22 @@ void runRegion(const RegionOptions& o) {
     if (chosen.n_faces() == 0) throw InvalidArgument(emptySide(o, g));
     writeGeometry(o.output, source, &chosen, nullptr, {});
   } else if (g.rank() == 3 && g.components.empty()) {
-    const mesh::TetMesh tets = buildVolumeMesh(source, o.request, report, timings);
+    MeshRequest request = o.request;
+    request.isovalue = o.tau;
+    const mesh::TetMesh tets = buildVolumeMesh(source, request, report, timings);
     clock.lap();
-    implicit::Volumes v = implicit::splitVolume(tets, &field, o.tau, method);
+    implicit::Volumes v = implicit::splitVolume(tets, &field, o.tau, method, o.surfaceTolerance);
     timings["split"] = clock.lap();
     const mesh::TetMesh& chosen = interior ? v.interior : v.exterior;
     report["mesh_tetrahedra"] = report["tetrahedra"];
     report["vertices"] = chosen.pointCount();
     report["tetrahedra"] = chosen.tetCount();
-    report["volume"] = mesh::totalVolume(chosen);
-    report["other_side_volume"] = mesh::totalVolume(interior ? v.exterior : v.interior);
+    // Sample-index units (voxels); the function's sides, and the output tetrahedra's volume.
+    report["volume"] = interior ? v.interiorVolume : v.exteriorVolume;
+    report["other_side_volume"] = interior ? v.exteriorVolume : v.interiorVolume;
+    report["mesh_volume"] = mesh::totalVolume(chosen);
+    report["surface_tolerance"] = v.tolerance;
+    report["bisected_edges"] = v.refinement.bisectedEdges;
     if (chosen.tetCount() == 0) throw InvalidArgument(emptySide(o, g));
     writeGeometry(o.output, source, nullptr, &chosen, {});
   } else {
@@ -100,6 +107,10 @@ Registrar registerRegion([](CLI::App& app) {
       ->check(CLI::IsMember({"interior", "exterior"}));
   cmd->add_option("--method", o->method, "bspline (default) or linear crossings")
       ->check(CLI::IsMember({"bspline", "linear"}));
+  cmd->add_option("--surface-tolerance", o->surfaceTolerance,
+                  "Volumes, bspline: refine where τ crosses until the cut is within this many samples of the "
+                  "B-spline's level set, volumes exact to it (default 0.01; 0: the mesh as it is)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--channels", o->channels, "Use only the first K channels (coarse to fine); default all");
   addMeshOptions(cmd, o->request);
   cmd->add_flag("--json", o->json, "Print one JSON object with the report on stdout");

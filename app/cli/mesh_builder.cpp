@@ -148,6 +148,7 @@ mesh::TetMesh buildVolumeMesh(const FieldSource& source, const MeshRequest& r, n
   os.relativeEpsilon = target == mesh::ErrorTarget::RelativeToRange;
   os.valueRange = valueRange(g);
   os.constraints = constraints;
+  os.isovalue = r.isovalue;
   mesh::OctreeRefiner refiner(g.dims, source.plan.layout.levels, os);
   if (r.progressive) {
     if (target == mesh::ErrorTarget::TriangleBudget)

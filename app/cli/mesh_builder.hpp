@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -27,6 +28,9 @@ struct MeshRequest {
   std::string tets = "octree";   ///< octree | tetgen
   double defaultEpsilonRel = 0.005;       ///< height fields, curves, surfaces
   double defaultVolumeEpsilonRel = 0.1;  ///< volumes (paper Fig. 19: ε0 = 0.1); MRI noise makes small ε costly
+  /// Volumes, one-shot octree: refine until the mesh sees the level set f = τ at every sample
+  /// (OctreeRefineSettings::isovalue); NaN: off.
+  double isovalue = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Adds the mesh options to \p cmd, storing into \p r (which must outlive the parse).

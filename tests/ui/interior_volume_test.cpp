@@ -53,9 +53,9 @@ private slots:
     QVERIFY(volume->tetCount() > 0);
     const double expected = 4.0 / 3.0 * std::numbers::pi * std::pow(kRadius, 3);
     const double v = mesh::totalVolume(*volume);
-    // ε = 0.1 × range leaves tetrahedra of several samples, whose planar cuts are chords of
-    // the sphere: about 12 % less than the ball.
-    QVERIFY2(std::abs(v - expected) < 0.2 * expected, qPrintable(QString("volume %1 vs %2").arg(v).arg(expected)));
+    // ε = 0.1 × range leaves tetrahedra of several samples, but those the sphere crosses are
+    // refined until their planar cuts are within 0.01 samples of it (issue 14).
+    QVERIFY2(std::abs(v - expected) < 0.01 * expected, qPrintable(QString("volume %1 vs %2").arg(v).arg(expected)));
     // Every tetrahedron drawn as its 4 faces, shrunken: no face shares a vertex with another tetrahedron.
     QVERIFY(window.reconstructionMesh());
     QCOMPARE(window.reconstructionMesh()->n_faces(), 4 * volume->tetCount());

@@ -16,6 +16,7 @@ mesh::TetMesh interiorVolume(const wavelet::BSplineField& field, const std::vect
   mesh::OctreeRefineSettings settings;
   settings.epsilon = relativeEpsilon;
   settings.relativeEpsilon = true;
+  settings.isovalue = tau;
   mesh::OctreeRefiner refiner(dims, levels, settings);
   refiner.refineOneShot(field, mesh::OneShotCheck::PiecewiseLinear);
   const mesh::TetMesh tets = mesh::octreeTetSplit(refiner);

@@ -3,7 +3,9 @@
 // 5 base cases, a tetrahedron splits into up to 3 primitives per side.
 #include "splinewave/implicit/interior_volume.hpp"
 
+#include "splinewave/implicit/cut_surface_volume.hpp"
 #include "splinewave/implicit/tet_mesh_crossings.hpp"
+#include "splinewave/error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -109,9 +111,52 @@ struct SideBuilder {
   }
 };
 
+/// The volume between the cut surface of one tetrahedron (case \p bits, its triangles as
+/// splitTetrahedron makes them) and the level set (levelSetHeightIntegral).
+double cutCorrection(unsigned bits, const Points& p, const std::array<std::uint64_t, 10>& keys,
+                     const wavelet::BSplineField& field, double tau) {
+  std::vector<int> in, out;
+  for (int i = 0; i < 4; ++i) ((bits >> i) & 1u ? in : out).push_back(i);
+  if (in.empty() || out.empty()) return 0.0;
+  std::array<double, 3> toward{0, 0, 0};
+  for (int k = 0; k < 3; ++k) {
+    for (int i : out) toward[std::size_t(k)] += p[std::size_t(i)][std::size_t(k)] / double(out.size());
+    for (int i : in) toward[std::size_t(k)] -= p[std::size_t(i)][std::size_t(k)] / double(in.size());
+  }
+  auto tri = [&](int a, int b, int c) {
+    return levelSetHeightIntegral(field, tau, p[std::size_t(a)], p[std::size_t(b)], p[std::size_t(c)], toward);
+  };
+  if (in.size() == 1 || out.size() == 1) {
+    const int lone = in.size() == 1 ? in[0] : out[0];
+    int c[3], n = 0;
+    for (int i = 0; i < 4; ++i)
+      if (i != lone) c[n++] = edgePoint(lone, i);
+    return tri(c[0], c[1], c[2]);
+  }
+  // Two and two: the quadrilateral pr, ps, qs, qr, split (as both prisms split it) along the
+  // diagonal through its minimum-key vertex.
+  const int pr = edgePoint(in[0], out[0]), ps = edgePoint(in[0], out[1]), qr = edgePoint(in[1], out[0]),
+            qs = edgePoint(in[1], out[1]);
+  const auto key = [&](int v) { return keys[std::size_t(v)]; };
+  if (std::min(key(pr), key(qs)) < std::min(key(ps), key(qr))) return tri(pr, ps, qs) + tri(pr, qs, qr);
+  return tri(ps, qs, qr) + tri(ps, qr, pr);
+}
+
 } // namespace
 
-Volumes splitVolume(const mesh::TetMesh& mesh, const wavelet::BSplineField* field, double tau, Method method) {
+Volumes splitVolume(const mesh::TetMesh& input, const wavelet::BSplineField* field, double tau, Method method,
+                    double tolerance) {
+  if (!std::isfinite(tolerance)) throw InvalidArgument("tolerance: must be finite");
+  const bool exact = method == Method::BSpline && tolerance > 0;
+  Volumes result;
+  mesh::TetMesh refined;
+  if (exact) {
+    if (field == nullptr || field->rank() != 3) throw InvalidArgument("field: the B-spline method needs a 3-D field");
+    refined = refineAlongLevelSet(input, *field, tau, tolerance, &result.refinement);
+    result.tolerance = tolerance;
+  }
+  const mesh::TetMesh& mesh = exact ? refined : input;
+  double correction = 0.0;
   TetMeshCrossings crossings(mesh, field, tau, method);
   SideBuilder sides[2];
   for (auto& side : sides) side.original.assign(mesh.points.size(), ~0u);
@@ -138,6 +183,7 @@ Volumes splitVolume(const mesh::TetMesh& mesh, const wavelet::BSplineField* fiel
       }
     }
     const TetPieces pieces = splitTetrahedron(bits, points, keys);
+    if (exact && bits != 0 && bits != 15) correction += cutCorrection(bits, points, keys, *field, tau);
     const std::vector<std::array<int, 4>>* lists[2] = {&pieces.interior, &pieces.exterior};
     for (int s = 0; s < 2; ++s) {
       SideBuilder& side = sides[s];
@@ -159,7 +205,11 @@ Volumes splitVolume(const mesh::TetMesh& mesh, const wavelet::BSplineField* fiel
       }
     }
   }
-  return Volumes{std::move(sides[0].mesh), std::move(sides[1].mesh)};
+  result.interiorVolume = mesh::totalVolume(sides[0].mesh) + correction;
+  result.exteriorVolume = mesh::totalVolume(sides[1].mesh) - correction;
+  result.interior = std::move(sides[0].mesh);
+  result.exterior = std::move(sides[1].mesh);
+  return result;
 }
 
 } // namespace splinewave::implicit

@@ -8,8 +8,11 @@
 
 namespace splinewave::implicit {
 
-IndexedSurface marchingTetrahedra(const mesh::TetMesh& mesh, const wavelet::BSplineField* field, double tau,
-                                  Method method) {
+IndexedSurface marchingTetrahedra(const mesh::TetMesh& input, const wavelet::BSplineField* field, double tau,
+                                  Method method, double tolerance) {
+  const bool refine = method == Method::BSpline && tolerance > 0 && field != nullptr && field->rank() == 3;
+  const mesh::TetMesh refined = refine ? refineAlongLevelSet(input, *field, tau, tolerance) : mesh::TetMesh{};
+  const mesh::TetMesh& mesh = refine ? refined : input;
   TetMeshCrossings crossings(mesh, field, tau, method);
   const TetCaseTable& table = tetCaseTable();
   const auto& edges = tetEdges();
@@ -30,8 +33,9 @@ IndexedSurface marchingTetrahedra(const mesh::TetMesh& mesh, const wavelet::BSpl
   return out;
 }
 
-mesh::TriMesh isosurface(const mesh::TetMesh& mesh, const wavelet::BSplineField* field, double tau, Method method) {
-  return toTriMesh(marchingTetrahedra(mesh, field, tau, method), tau);
+mesh::TriMesh isosurface(const mesh::TetMesh& mesh, const wavelet::BSplineField* field, double tau, Method method,
+                         double tolerance) {
+  return toTriMesh(marchingTetrahedra(mesh, field, tau, method, tolerance), tau);
 }
 
 } // namespace splinewave::implicit

@@ -273,12 +273,13 @@ OctreeStepReport OctreeRefiner::refineOneShot(const wavelet::BSplineField& field
   }
   report.splits += applyConstraints(1);
   if (check == OneShotCheck::PiecewiseLinear) {
-    // Split where the tetrahedra of the (balanced) tree miss a sample by more than ε; a
+    // Split where the tetrahedra of the (balanced) tree miss a sample by more than ε (or put it
+    // on the wrong side of the isovalue); a
     // neighbour's refinement can change a leaf's tetrahedra, so check again until none does.
     const SampleValue value = [this](std::uint32_t x, std::uint32_t y, std::uint32_t z) { return this->value(x, y, z); };
     while (true) {
       report.splits += balanceOctree(m_tree);
-      const auto bad = octreeTetSplitErrorLeaves(m_tree, value, report.epsilon);
+      const auto bad = octreeTetSplitErrorLeaves(m_tree, value, report.epsilon, nullptr, m_settings.isovalue);
       if (bad.empty()) break;
       for (std::size_t i : bad) report.splits += m_tree.split(i) ? 1 : 0;
     }

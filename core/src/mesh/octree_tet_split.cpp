@@ -200,13 +200,15 @@ std::size_t balanceOctree(Octree& tree) {
 }
 
 std::vector<std::size_t> octreeTetSplitErrorLeaves(const Octree& t, const SampleValue& value, double epsilon,
-                                                   double* maxError) {
+                                                   double* maxError, double isovalue) {
+  const bool sides = std::isfinite(isovalue);
   std::vector<std::size_t> bad;
   double worstAll = 0;
   for (std::size_t i : t.leaves()) {
     const OctreeNode& n = t.node(i);
     if (t.cellSize(n) < 2) continue; // every sample of a unit cell is a vertex
     double worst = 0;
+    bool wrongSide = false;
     leafTets(t, n, inspect(t, n), [&](const Point& a, const Point& b, const Point& c, const Point& d) {
       const std::int64_t e[3][3] = {{std::int64_t(b[0]) - a[0], std::int64_t(b[1]) - a[1], std::int64_t(b[2]) - a[2]},
                                     {std::int64_t(c[0]) - a[0], std::int64_t(c[1]) - a[1], std::int64_t(c[2]) - a[2]},
@@ -233,10 +235,12 @@ std::vector<std::size_t> octreeTetSplitErrorLeaves(const Octree& t, const Sample
             if (l0 < 0 || l1 < 0 || l2 < 0 || l3 < 0) continue;
             const double inv = 1.0 / double(vol < 0 ? -vol : vol);
             const double lin = (double(l0) * fa + double(l1) * fb + double(l2) * fc + double(l3) * fd) * inv;
-            worst = std::max(worst, std::abs(value(x, y, z) - lin));
+            const double f = value(x, y, z);
+            worst = std::max(worst, std::abs(f - lin));
+            if (sides && ((f > isovalue && lin < isovalue) || (f < isovalue && lin > isovalue))) wrongSide = true;
           }
     });
-    if (worst > epsilon) bad.push_back(i);
+    if (worst > epsilon || wrongSide) bad.push_back(i);
     worstAll = std::max(worstAll, worst);
   }
   if (maxError) *maxError = worstAll;

@@ -3,6 +3,7 @@
 /// \file
 /// Interior and exterior volumes of a tetrahedral mesh cut along the isosurface f = τ (paper
 /// §5.2, Fig. 16b, Table 3).
+#include "splinewave/implicit/level_set_refinement.hpp"
 #include "splinewave/implicit/method.hpp"
 #include "splinewave/mesh/tet_mesh.hpp"
 #include "splinewave/wavelet/bspline_field.hpp"
@@ -38,14 +39,24 @@ TetPieces splitTetrahedron(unsigned interiorBits, const std::array<std::array<do
 struct Volumes {
   mesh::TetMesh interior; ///< f > τ
   mesh::TetMesh exterior; ///< f ≤ τ
+  /// The volumes of the two sides of the function's level set: for Method::BSpline with a
+  /// tolerance > 0 the pieces' volumes corrected, per cut triangle, by the volume between it and
+  /// the B-spline's level set (levelSetHeightIntegral); otherwise the pieces' volumes (for
+  /// Method::Linear exactly the sides of the linear interpolant). They sum to the mesh's volume.
+  double interiorVolume = 0.0, exteriorVolume = 0.0;
+  double tolerance = 0.0;                ///< the surface tolerance used (sample spacings; 0: none)
+  LevelSetRefinementReport refinement;   ///< what refineAlongLevelSet did
 };
 
 /// Cuts every tetrahedron of \p mesh (positively oriented) along f = τ with splitTetrahedron,
-/// crossings as in marchingTetrahedra (\p method, \p field rank 3 for BSpline). Original points
-/// keep their values, crossing points get value τ; each side lists only the points it uses. The
-/// two sides' volumes sum to mesh::totalVolume(mesh) and both meshes are conforming.
-/// Throws InvalidArgument for BSpline without a rank-3 field.
+/// crossings as in marchingTetrahedra (\p method, \p field rank 3 for BSpline). For BSpline with
+/// \p tolerance > 0 (sample spacings) the mesh is first refined with refineAlongLevelSet, so the
+/// cut follows the B-spline's level set within the tolerance, and the reported volumes are
+/// corrected to the level set itself (see Volumes). Original points keep their values, crossing
+/// points get value τ; each side lists only the points it uses. The two sides' meshes sum to
+/// mesh::totalVolume(mesh) and both are conforming. Throws InvalidArgument for BSpline without a
+/// rank-3 field or a tolerance that is not finite.
 Volumes splitVolume(const mesh::TetMesh& mesh, const wavelet::BSplineField* field, double tau,
-                    Method method = Method::BSpline);
+                    Method method = Method::BSpline, double tolerance = kDefaultSurfaceTolerance);
 
 } // namespace splinewave::implicit

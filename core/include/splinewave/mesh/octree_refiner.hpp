@@ -46,6 +46,10 @@ struct OctreeRefineSettings {
   /// Rank-3 constraint polylines (sample-index coordinates, width in samples): every lattice
   /// vertex within width of the path is kept (at each step, the lattice of that step).
   std::vector<constraint::Polyline> constraints;
+  /// One-shot PiecewiseLinear only: an isovalue τ whose level set the mesh must see at every
+  /// sample — leaves are also split until the octree split puts no sample strictly on the other
+  /// side of τ than the field does (interior volumes and isosurfaces, paper §5.2). NaN: off.
+  double isovalue = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// What one-shot insertion compares with the trilinear interpolant of a cell.

@@ -24,6 +24,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <vector>
 
 namespace splinewave::mesh {
@@ -51,9 +52,12 @@ using SampleValue = std::function<double(std::uint32_t, std::uint32_t, std::uint
 /// (balanceOctree): for every leaf, the largest |value(p) − L(p)| over the samples p in its
 /// closed box, L the linear interpolant of \p value on the leaf's tetrahedra. Returns the
 /// indices of the leaves whose error exceeds \p epsilon; \p maxError (optional) receives the
-/// largest error of all samples.
+/// largest error of all samples. With a finite \p isovalue τ a leaf is also returned when L puts
+/// one of its samples strictly on the other side of τ than value() does (a piece of the level
+/// set f = τ that the tetrahedra would miss); NaN: no side check.
 std::vector<std::size_t> octreeTetSplitErrorLeaves(const Octree& tree, const SampleValue& value, double epsilon,
-                                                   double* maxError = nullptr);
+                                                   double* maxError = nullptr,
+                                                   double isovalue = std::numeric_limits<double>::quiet_NaN());
 
 /// The conforming tetrahedral mesh of \p refiner's tree (balanced on a copy): points in
 /// sample-index coordinates, values = refiner.value() at each point (the current field),

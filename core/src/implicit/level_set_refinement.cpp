@@ -1,0 +1,214 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Paper §5.2 (crossings on the B-spline) with issue 14's refinement: tetrahedra crossed by
+// f = τ are bisected at their longest edge, conformingly (an edge is split in every
+// tetrahedron around it), until the linear cut of each follows the B-spline's level set within
+// the tolerance.
+#include "splinewave/implicit/level_set_refinement.hpp"
+
+#include "splinewave/error.hpp"
+#include "splinewave/implicit/edge_crossing.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace splinewave::implicit {
+namespace {
+
+using Point = std::array<double, 3>;
+constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+
+std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
+  return a < b ? (std::uint64_t(a) << 32) | b : (std::uint64_t(b) << 32) | a;
+}
+
+double distance2(const Point& a, const Point& b) {
+  const double x = a[0] - b[0], y = a[1] - b[1], z = a[2] - b[2];
+  return x * x + y * y + z * z;
+}
+
+Point midpoint(const Point& a, const Point& b) {
+  return {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])};
+}
+
+class Refinement {
+public:
+  Refinement(mesh::TetMesh& mesh, const wavelet::BSplineField& field, double tau, double tolerance)
+      : m_mesh(mesh), m_field(field), m_tau(tau), m_tolerance(tolerance) {
+    m_interior.resize(mesh.points.size());
+    for (std::size_t i = 0; i < m_interior.size(); ++i) m_interior[i] = isInterior(mesh.values[i], tau);
+  }
+
+  bool cut(std::size_t t) const {
+    const auto& v = m_mesh.tets[t];
+    const int n = m_interior[v[0]] + m_interior[v[1]] + m_interior[v[2]] + m_interior[v[3]];
+    return n != 0 && n != 4;
+  }
+
+  /// The cut test of the header on tetrahedron \p t (which must be cut).
+  bool fails(std::size_t t) {
+    const auto& v = m_mesh.tets[t];
+    Point poly[4];
+    int n = 0;
+    for (const auto& e : kEdges) {
+      const std::uint32_t a = v[std::size_t(e[0])], b = v[std::size_t(e[1])];
+      if (m_interior[a] != m_interior[b]) {
+        poly[n++] = crossing(a, b);
+      } else {
+        const Point m = midpoint(m_mesh.points[a], m_mesh.points[b]);
+        if (isInterior(m_field.value(m), m_tau) != bool(m_interior[a])) return true;
+      }
+    }
+    Point centroid{0, 0, 0};
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < 3; ++k) centroid[std::size_t(k)] += poly[i][std::size_t(k)] / n;
+    if (farFromLevelSet(centroid)) return true;
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j)
+        if (farFromLevelSet(midpoint(poly[i], poly[j]))) return true;
+    return false;
+  }
+
+  /// Local numbers of the longest edge of \p t (ties: the smaller edge key) and its squared length.
+  std::pair<int, double> longestEdge(std::size_t t) const {
+    const auto& v = m_mesh.tets[t];
+    int best = -1;
+    double bestLen = -1;
+    std::uint64_t bestKey = 0;
+    for (int e = 0; e < 6; ++e) {
+      const std::uint32_t a = v[std::size_t(kEdges[e][0])], b = v[std::size_t(kEdges[e][1])];
+      const double len = distance2(m_mesh.points[a], m_mesh.points[b]);
+      const std::uint64_t key = edgeKey(a, b);
+      if (len > bestLen || (len == bestLen && key < bestKey)) best = e, bestLen = len, bestKey = key;
+    }
+    return {best, bestLen};
+  }
+
+  /// Marks edge (a, b) for bisection: its midpoint becomes a point now.
+  void mark(std::uint32_t a, std::uint32_t b) {
+    const auto [it, fresh] = m_marked.try_emplace(edgeKey(a, b), std::uint32_t(m_mesh.points.size()));
+    if (!fresh) return;
+    const Point m = midpoint(m_mesh.points[a], m_mesh.points[b]);
+    const double f = m_field.value(m);
+    m_mesh.points.push_back(m);
+    m_mesh.values.push_back(f);
+    m_interior.push_back(isInterior(f, m_tau));
+    m_flag.resize(m_mesh.points.size(), 0);
+    m_flag[a] = m_flag[b] = 1;
+  }
+
+  bool anyMarked() const { return !m_marked.empty(); }
+  std::size_t markedCount() const { return m_marked.size(); }
+
+  /// Splits every tetrahedron that contains a marked edge (recursively, so that children split
+  /// the other marked edges they contain); appends the cut tetrahedra among the results to \p cut.
+  void splitMarked(std::vector<std::uint32_t>& cutOut) {
+    m_flag.resize(m_mesh.points.size(), 0);
+    const std::size_t n = m_mesh.tets.size();
+    for (std::size_t t = 0; t < n; ++t) {
+      const auto& v = m_mesh.tets[t];
+      if (m_flag[v[0]] + m_flag[v[1]] + m_flag[v[2]] + m_flag[v[3]] < 2) continue;
+      splitRecursively(t, false, cutOut);
+    }
+    m_marked.clear();
+    std::fill(m_flag.begin(), m_flag.end(), 0);
+  }
+
+private:
+  void splitRecursively(std::size_t t, bool isNew, std::vector<std::uint32_t>& cutOut) {
+    const auto v = m_mesh.tets[t];
+    int best = -1;
+    double bestLen = -1;
+    std::uint32_t mid = 0;
+    for (int e = 0; e < 6; ++e) {
+      const std::uint32_t a = v[std::size_t(kEdges[e][0])], b = v[std::size_t(kEdges[e][1])];
+      if (!m_flag[a] || !m_flag[b]) continue;
+      const auto it = m_marked.find(edgeKey(a, b));
+      if (it == m_marked.end()) continue;
+      const double len = distance2(m_mesh.points[a], m_mesh.points[b]);
+      if (len > bestLen) best = e, bestLen = len, mid = it->second;
+    }
+    if (best < 0) {
+      if (isNew && cut(t)) cutOut.push_back(std::uint32_t(t));
+      return;
+    }
+    // Replacing one end of the edge by its midpoint keeps the orientation (half the volume).
+    auto first = v, second = v;
+    first[std::size_t(kEdges[best][1])] = mid;
+    second[std::size_t(kEdges[best][0])] = mid;
+    m_mesh.tets[t] = first;
+    m_mesh.tets.push_back(second);
+    const std::size_t other = m_mesh.tets.size() - 1;
+    splitRecursively(t, true, cutOut);
+    splitRecursively(other, true, cutOut);
+  }
+
+  const Point& crossing(std::uint32_t a, std::uint32_t b) {
+    const auto [it, fresh] = m_crossings.try_emplace(edgeKey(a, b));
+    if (fresh) {
+      const Point& p0 = m_mesh.points[a];
+      const Point& p1 = m_mesh.points[b];
+      const double s = bsplineCrossing(m_field, p0, p1, m_interior[a] != 0, m_tau);
+      it->second = {p0[0] + s * (p1[0] - p0[0]), p0[1] + s * (p1[1] - p0[1]), p0[2] + s * (p1[2] - p0[2])};
+    }
+    return it->second;
+  }
+
+  bool farFromLevelSet(const Point& x) const {
+    double g[3];
+    const double f = m_field.valueAndGradient(x, g);
+    return std::abs(f - m_tau) > m_tolerance * std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+  }
+
+  mesh::TetMesh& m_mesh;
+  const wavelet::BSplineField& m_field;
+  double m_tau, m_tolerance;
+  std::vector<std::uint8_t> m_interior, m_flag;
+  std::unordered_map<std::uint64_t, std::uint32_t> m_marked;
+  std::unordered_map<std::uint64_t, Point> m_crossings;
+};
+
+} // namespace
+
+mesh::TetMesh refineAlongLevelSet(const mesh::TetMesh& mesh, const wavelet::BSplineField& field, double tau,
+                                  double tolerance, LevelSetRefinementReport* report) {
+  if (field.rank() != 3)
+    throw InvalidArgument("field: level-set refinement needs a 3-D field, got rank " + std::to_string(field.rank()));
+  if (mesh.values.size() != mesh.points.size()) throw InvalidArgument("mesh: one value per point expected");
+  if (!std::isfinite(tolerance)) throw InvalidArgument("tolerance: must be finite");
+  LevelSetRefinementReport rep;
+  mesh::TetMesh out = mesh;
+  if (tolerance > 0) {
+    Refinement r(out, field, tau, tolerance);
+    std::vector<std::uint32_t> candidates, next;
+    for (std::size_t t = 0; t < out.tets.size(); ++t)
+      if (r.cut(t)) candidates.push_back(std::uint32_t(t));
+    const double tol2 = tolerance * tolerance;
+    while (!candidates.empty()) {
+      for (std::uint32_t t : candidates) {
+        if (!r.fails(t)) continue;
+        const auto [e, len2] = r.longestEdge(t);
+        if (len2 <= tol2) {
+          ++rep.tinyTetrahedra;
+          continue;
+        }
+        const auto& v = out.tets[t];
+        r.mark(v[std::size_t(kEdges[e][0])], v[std::size_t(kEdges[e][1])]);
+      }
+      if (!r.anyMarked()) break;
+      ++rep.rounds;
+      rep.bisectedEdges += r.markedCount();
+      next.clear();
+      r.splitMarked(next);
+      candidates.swap(next);
+    }
+    for (std::size_t t = 0; t < out.tets.size(); ++t) rep.cutTetrahedra += r.cut(t) ? 1 : 0;
+  }
+  if (report) *report = rep;
+  return out;
+}
+
+} // namespace splinewave::implicit
