@@ -95,15 +95,19 @@ mesh::TerrainMesh buildTerrainMesh(const FieldSource& source, const MeshRequest&
       Stopwatch step;
       const wavelet::BSplineField f = source.fieldAt(s);
       const double fieldMs = step.lap();
-      const mesh::TerrainMesh& m = refiner.refine(f, int(s));
+      // The step's refinement ends with its lattice triangles (what a viewer uploads); the
+      // OpenMesh mesh is built once, after the last step.
+      const std::vector<mesh::LatticeTriangle>& tris = refiner.refineLattice(f, int(s));
       steps.push_back({{"step", s},
                        {"epsilon", jsonNumber(refiner.threshold(int(s)))},
-                       {"triangles", m.mesh.n_faces()},
-                       {"vertices", m.mesh.n_vertices()},
+                       {"triangles", tris.size()},
+                       {"vertices", refiner.tree().keptCount()},
                        {"field_ms", fieldMs},
                        {"refine_ms", step.lap()}});
     }
+    Stopwatch build;
     terrain = refiner.mesh();
+    timings["triangle_mesh"] = build.lap();
     report["steps"] = steps;
     report["epsilon"] = jsonNumber(refiner.threshold(int(source.stepsUsed) - 1));
   } else {

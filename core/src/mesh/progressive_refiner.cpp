@@ -15,6 +15,8 @@
 namespace splinewave::mesh {
 namespace {
 
+constexpr std::size_t kPreallocationBytes = std::size_t(64) << 20;
+
 // Value range of one component, or the bounding-box diagonal of three, over the lattice of stride.
 double latticeRange(const LatticeValues& v, std::int32_t stride) {
   double sum = 0.0;
@@ -51,6 +53,15 @@ ProgressiveRefiner::ProgressiveRefiner(std::size_t n0, std::size_t n1, int level
   m_values.n1 = n1;
   m_values.components = components;
   m_values.values.assign(n0 * n1 * components, 0.0);
+  // The final step may refine to every sample: room for that tree and its triangles is taken
+  // (and touched) now rather than while a channel is being refined, up to a memory cap.
+  const std::size_t leaves = (n0 - 1) * (n1 - 1);
+  const std::size_t cells = leaves + leaves / 3 + 4 * m_tree.cells().size() + 64;
+  if (cells * sizeof(QuadCell) + 2 * leaves * sizeof(LatticeTriangle) <= kPreallocationBytes) {
+    m_tree.reserveCells(cells);
+    m_triangles.resize(2 * leaves);
+    m_triangles.clear();
+  }
 }
 
 ProgressiveRefiner::ProgressiveRefiner(const wavelet::TransformPlan& plan, ProgressiveSettings settings)
@@ -102,7 +113,10 @@ const std::vector<LatticeTriangle>& ProgressiveRefiner::refineLattice(std::span<
                       step, stride, nullptr, &m_triangles);
   }
   m_step = step;
-  if (!guarantee || m_settings.target == ErrorTarget::TriangleBudget) m_triangles = triangulateLeaves(m_tree, &m_values, stride);
+  if (!guarantee || m_settings.target == ErrorTarget::TriangleBudget) {
+    m_triangles.clear(); // keeps the buffer
+    triangulateLeaves(m_tree, &m_values, stride, m_triangles);
+  }
   m_meshValid = false;
   return m_triangles;
 }

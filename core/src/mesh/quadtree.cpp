@@ -28,6 +28,14 @@ Quadtree::Quadtree(std::size_t n0, std::size_t n1, int levels) : m_n0(n0), m_n1(
       m_roots.push_back(addCell(std::int32_t(a * h), std::int32_t(b * h), 0));
 }
 
+void Quadtree::reserveCells(std::size_t count) {
+  if (count <= m_cells.capacity()) return;
+  const std::size_t used = m_cells.size();
+  m_cells.reserve(count);
+  m_cells.resize(count); // touch every page now
+  m_cells.resize(used);
+}
+
 void Quadtree::keep(std::int32_t x, std::int32_t y) {
   std::uint8_t& k = m_kept[std::size_t(x) + m_n0 * std::size_t(y)];
   if (k) return;

@@ -66,16 +66,34 @@ void refineToThreshold(Quadtree& tree, const LatticeValues& values, const std::v
   local.splits = refineByTest(tree, tree.leaves(), model, test, maxLevel);
   if (guarantee) {
     // Pass 1 checks every triangle; later passes only the leaves that changed: new leaves and the
-    // leaves around their corners (whose sides may have gained vertices).
-    std::vector<LatticeTriangle> tris = triangulateLeaves(tree, &values, stride);
+    // leaves around their corners (whose sides may have gained vertices). With the all-sample
+    // test (and one weight for all components) every leaf was tested at these values against the
+    // better of its two diagonals, which is the one triangulateLeaf takes when the leaf has no
+    // extra boundary vertex — exactly its 2 triangles: only the leaves fanned around a finer
+    // neighbour's vertices (3 or more triangles) need the triangle check.
+    const bool uniformWeight =
+        std::all_of(model.weight.begin(), model.weight.end(), [&](double w) { return w == model.weight[0]; });
+    const bool testedLeaves = test == SplitTest::AllSamples && uniformWeight;
+    std::vector<LatticeTriangle> own;
+    std::vector<LatticeTriangle>& tris = triangles ? *triangles : own; // the caller's buffer, reused
+    tris.clear();
+    triangulateLeaves(tree, &values, stride, tris);
     std::size_t checkFrom = 0;
     std::vector<std::uint8_t> dirty;
     while (true) {
       ++local.repairPasses;
       std::vector<std::int32_t> bad;
-      for (std::size_t t = checkFrom; t < tris.size(); ++t)
-        if ((bad.empty() || bad.back() != tris[t].cell) && detail::triangleError(tris[t].v, model) > 1.0)
-          bad.push_back(tris[t].cell);
+      for (std::size_t t = checkFrom; t < tris.size();) {
+        std::size_t end = t + 1;
+        while (end < tris.size() && tris[end].cell == tris[t].cell) ++end;
+        if (!testedLeaves || end - t != 2)
+          for (std::size_t u = t; u < end; ++u)
+            if (detail::triangleError(tris[u].v, model) > 1.0) {
+              bad.push_back(tris[u].cell);
+              break;
+            }
+        t = end;
+      }
       std::sort(bad.begin(), bad.end());
       bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
       const std::size_t cellsBefore = tree.cells().size();
@@ -115,7 +133,6 @@ void refineToThreshold(Quadtree& tree, const LatticeValues& values, const std::v
       checkFrom = tris.size();
       for (std::int32_t c : redo) triangulateLeaf(tree, c, &values, stride, tris);
     }
-    if (triangles) *triangles = std::move(tris);
   }
   if (report) {
     report->splits += local.splits;

@@ -100,12 +100,17 @@ void triangulateLeaf(const Quadtree& tree, std::int32_t c, const LatticeValues* 
   }
 }
 
-std::vector<LatticeTriangle> triangulateLeaves(const Quadtree& tree, const LatticeValues* values, std::int32_t stride) {
-  std::vector<LatticeTriangle> out;
-  out.reserve(tree.triangleCount());
+void triangulateLeaves(const Quadtree& tree, const LatticeValues* values, std::int32_t stride,
+                       std::vector<LatticeTriangle>& out) {
+  out.reserve(out.size() + tree.triangleCount());
   const auto& cells = tree.cells();
   for (std::size_t ci = 0; ci < cells.size(); ++ci)
     if (cells[ci].isLeaf()) triangulateLeaf(tree, std::int32_t(ci), values, stride, out);
+}
+
+std::vector<LatticeTriangle> triangulateLeaves(const Quadtree& tree, const LatticeValues* values, std::int32_t stride) {
+  std::vector<LatticeTriangle> out;
+  triangulateLeaves(tree, values, stride, out);
   return out;
 }
 

@@ -33,6 +33,11 @@ public:
   /// 0 … 30). Throws InvalidArgument naming the parameter otherwise.
   Quadtree(std::size_t n0, std::size_t n1, int levels);
 
+  /// Reserves room for \p count cells and writes it once, so that growing to that many cells
+  /// later neither reallocates nor faults in fresh pages (for refiners with a per-step time
+  /// budget, called before the first step). No-op when the room is already there.
+  void reserveCells(std::size_t count);
+
   std::size_t n0() const { return m_n0; }
   std::size_t n1() const { return m_n1; }
   /// M: roots are level 0, cells of one sample interval are level ≤ M.

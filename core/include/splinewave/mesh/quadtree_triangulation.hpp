@@ -34,6 +34,10 @@ struct LatticeTriangle {
 std::vector<LatticeTriangle> triangulateLeaves(const Quadtree& tree, const LatticeValues* values = nullptr,
                                                std::int32_t stride = 1);
 
+/// triangulateLeaves, appended to \p out (whose capacity is reused).
+void triangulateLeaves(const Quadtree& tree, const LatticeValues* values, std::int32_t stride,
+                       std::vector<LatticeTriangle>& out);
+
 /// The triangles of one leaf \p c (as triangulateLeaves makes them), appended to \p out.
 void triangulateLeaf(const Quadtree& tree, std::int32_t c, const LatticeValues* values, std::int32_t stride,
                      std::vector<LatticeTriangle>& out);
