@@ -82,6 +82,8 @@ void runRegion(const RegionOptions& o) {
     report["mesh_volume"] = mesh::totalVolume(chosen);
     report["surface_tolerance"] = v.tolerance;
     report["bisected_edges"] = v.refinement.bisectedEdges;
+    report["unresolved_tetrahedra"] = v.refinement.unresolvedTetrahedra;
+    report["unresolved_deviation"] = v.refinement.unresolvedDeviation;
     if (chosen.tetCount() == 0) throw InvalidArgument(emptySide(o, g));
     writeGeometry(o.output, source, nullptr, &chosen, {});
   } else {

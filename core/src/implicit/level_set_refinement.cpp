@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -65,11 +66,29 @@ public:
     Point centroid{0, 0, 0};
     for (int i = 0; i < n; ++i)
       for (int k = 0; k < 3; ++k) centroid[std::size_t(k)] += poly[i][std::size_t(k)] / n;
-    if (farFromLevelSet(centroid)) return true;
+    double nearest2 = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n; ++i) nearest2 = std::min(nearest2, distance2(centroid, poly[i]));
+    if (deviation(centroid, nearest2) > m_tolerance) return true;
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j)
-        if (farFromLevelSet(midpoint(poly[i], poly[j]))) return true;
+        if (deviation(midpoint(poly[i], poly[j]), 0.25 * distance2(poly[i], poly[j])) > m_tolerance) return true;
     return false;
+  }
+
+  /// The largest deviation estimate of fails() over tetrahedron \p t's test points (0 if uncut).
+  double worstDeviation(std::size_t t) {
+    const auto& v = m_mesh.tets[t];
+    Point poly[4];
+    int n = 0;
+    for (const auto& e : kEdges) {
+      const std::uint32_t a = v[std::size_t(e[0])], b = v[std::size_t(e[1])];
+      if (m_interior[a] != m_interior[b]) poly[n++] = crossing(a, b);
+    }
+    double worst = 0;
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j)
+        worst = std::max(worst, deviation(midpoint(poly[i], poly[j]), 0.25 * distance2(poly[i], poly[j])));
+    return worst;
   }
 
   /// Local numbers of the longest edge of \p t (ties: the smaller edge key) and its squared length.
@@ -157,10 +176,14 @@ private:
     return it->second;
   }
 
-  bool farFromLevelSet(const Point& x) const {
+  /// Distance estimate from \p x to the level set: the first-order |f − τ| / |∇f|, but at most
+  /// the distance to a crossing (squared: \p crossing2), which lies on the level set.
+  double deviation(const Point& x, double crossing2) const {
     double g[3];
     const double f = m_field.valueAndGradient(x, g);
-    return std::abs(f - m_tau) > m_tolerance * std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    const double grad = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    const double bound = std::sqrt(crossing2);
+    return std::abs(f - m_tau) >= bound * grad ? bound : std::abs(f - m_tau) / grad;
   }
 
   mesh::TetMesh& m_mesh;
@@ -186,13 +209,16 @@ mesh::TetMesh refineAlongLevelSet(const mesh::TetMesh& mesh, const wavelet::BSpl
     std::vector<std::uint32_t> candidates, next;
     for (std::size_t t = 0; t < out.tets.size(); ++t)
       if (r.cut(t)) candidates.push_back(std::uint32_t(t));
-    const double tol2 = tolerance * tolerance;
+    const double shortest = std::max(tolerance, kMinimumEdge), shortest2 = shortest * shortest;
     while (!candidates.empty()) {
       for (std::uint32_t t : candidates) {
         if (!r.fails(t)) continue;
         const auto [e, len2] = r.longestEdge(t);
-        if (len2 <= tol2) {
-          ++rep.tinyTetrahedra;
+        if (len2 <= shortest2) {
+          if (len2 > tolerance * tolerance) {
+            ++rep.unresolvedTetrahedra;
+            rep.unresolvedDeviation = std::max(rep.unresolvedDeviation, r.worstDeviation(t));
+          }
           continue;
         }
         const auto& v = out.tets[t];

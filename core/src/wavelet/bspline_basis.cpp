@@ -54,6 +54,28 @@ std::size_t BSplineBasis::evaluate(double u, double* out) const {
 void BSplineBasis::derivatives(double u, std::size_t s, int nDerivs, double* ders) const {
   const int k = m_order, p = k - 1;
   assert(nDerivs <= p);
+  if (k == 4 && nDerivs <= 1 && s >= 5 && s + 3 < m_knots.size()) {
+    // Interior cubic span on uniform knots (the clamped ends excepted): the closed form of the
+    // uniform cubic B-spline, t ∈ [0, 1] across the span.
+    const double* t = m_knots.data() + s;
+    const double h = t[1] - t[0];
+    const double tol = 1e-12 * h;
+    if (h > 0 && std::abs(t[-2] - t[-1] - (t[-1] - t[0])) <= tol && std::abs(t[-1] - t[0] + h) <= tol &&
+        std::abs(t[2] - t[1] - h) <= tol && std::abs(t[3] - t[2] - h) <= tol) {
+      const double x = (u - t[0]) / h, y = 1.0 - x, x2 = x * x, x3 = x2 * x;
+      ders[0] = y * y * y / 6.0;
+      ders[1] = (3.0 * x3 - 6.0 * x2 + 4.0) / 6.0;
+      ders[2] = (-3.0 * x3 + 3.0 * x2 + 3.0 * x + 1.0) / 6.0;
+      ders[3] = x3 / 6.0;
+      if (nDerivs == 1) {
+        ders[4] = -0.5 * y * y / h;
+        ders[5] = (1.5 * x2 - 2.0 * x) / h;
+        ders[6] = (-1.5 * x2 + x + 0.5) / h;
+        ders[7] = 0.5 * x2 / h;
+      }
+      return;
+    }
+  }
   double ndu[32][32], a[2][32], left[32], right[32];
   ndu[0][0] = 1.0;
   for (int j = 1; j <= p; ++j) {

@@ -43,6 +43,31 @@ double BSplineField::valueAndGradient(std::span<const double> x, std::span<doubl
       dw[a][t] = wantGrad ? ders[k + t] * m_toUnit[a] : 0.0;
     }
   }
+  if (rank == 3) {
+    // Separable sums, innermost axis first: the k³ products once, not once per derivative.
+    const std::size_t n0 = m_coefficients.dims[0], n01 = n0 * m_coefficients.dims[1];
+    double f = 0.0, g0 = 0.0, g1 = 0.0, g2 = 0.0;
+    for (std::size_t c = 0; c < k; ++c) {
+      double s = 0.0, s0 = 0.0, s1 = 0.0; // Σ_b w1 Σ_a w0 c, Σ_b w1 Σ_a dw0 c, Σ_b dw1 Σ_a w0 c
+      for (std::size_t b = 0; b < k; ++b) {
+        const double* row = m_coefficients.data.data() + first[0] + n0 * (first[1] + b) + n01 * (first[2] + c);
+        double r = 0.0, r0 = 0.0;
+        for (std::size_t a = 0; a < k; ++a) {
+          r += w[0][a] * row[a];
+          r0 += dw[0][a] * row[a];
+        }
+        s += w[1][b] * r;
+        s0 += w[1][b] * r0;
+        s1 += dw[1][b] * r;
+      }
+      f += w[2][c] * s;
+      g0 += w[2][c] * s0;
+      g1 += w[2][c] * s1;
+      g2 += dw[2][c] * s;
+    }
+    if (wantGrad) gradient[0] = g0, gradient[1] = g1, gradient[2] = g2;
+    return f;
+  }
   // Odometer over the k^D neighbouring coefficients.
   double f = 0.0, grad[kMaxRank] = {};
   std::size_t idx[kMaxRank] = {};

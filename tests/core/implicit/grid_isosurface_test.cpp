@@ -79,7 +79,7 @@ TEST(GridIsosurface, LatticePathEqualsMarchingTetrahedraOnTheKuhnMesh) {
   const mesh::TetMesh tets = mesh::uniformGridTetMesh(g.samples.dims, g.samples.data);
   for (Method m : {Method::BSpline, Method::Linear}) {
     const IndexedSurface fast = gridIsosurface(g.samples, &g.field, 0.45, m);
-    const IndexedSurface slow = marchingTetrahedra(tets, &g.field, 0.45, m);
+    const IndexedSurface slow = marchingTetrahedra(tets, &g.field, 0.45, m, 0.0); // the mesh as it is
     ASSERT_EQ(fast.points.size(), slow.points.size());
     ASSERT_EQ(fast.triangles.size(), slow.triangles.size());
     // Every vertex of one has a vertex of the other within 1e-9 (nearest neighbour, brute force).

@@ -4,10 +4,14 @@
 // MRI.
 #include "../test_data.hpp"
 #include "splinewave/implicit/grid_isosurface.hpp"
+#include "splinewave/implicit/interior_volume.hpp"
 #include "splinewave/implicit/interpolating_field.hpp"
 #include "splinewave/implicit/isolines.hpp"
 #include "splinewave/implicit/regions.hpp"
+#include "splinewave/mesh/octree_refiner.hpp"
+#include "splinewave/mesh/octree_tet_split.hpp"
 #include "splinewave/mesh/uniform_grid_mesh.hpp"
+#include "splinewave/wavelet/sample_transform.hpp"
 
 #include "tri_mesh_checks.hpp"
 
@@ -94,6 +98,38 @@ TEST(RealData, MriIsosurfacesAreWatertight) {
     ASSERT_GT(s.triangles.size(), 10000u);
     EXPECT_EQ(unmatchedInsideEdges(s, dims), 0u) << methodName(method);
   }
+}
+
+TEST(RealData, MriInteriorAndExteriorVolumesFillTheBox) {
+  // Default settings of `splinewave region` (ε_rel = 0.1, the level set seen at every sample,
+  // cuts within 0.01 samples of the B-spline, volumes corrected to it) on a block of the MRI.
+  const grid::Grid mri = io::readGrid(test::sampleDataPath("volume/colin27_t1_1mm.nii.gz"));
+  const std::vector<std::size_t> lo = {0, 60, 60}, dims = {48, 40, 36};
+  grid::NdArray block(dims);
+  for (std::size_t k = 0; k < dims[2]; ++k)
+    for (std::size_t j = 0; j < dims[1]; ++j)
+      for (std::size_t i = 0; i < dims[0]; ++i)
+        block.data[i + dims[0] * (j + dims[1] * k)] =
+            mri.values[(lo[0] + i) + mri.dims[0] * ((lo[1] + j) + mri.dims[1] * (lo[2] + k))];
+  const wavelet::BSplineField field = interpolatingField(block);
+  mesh::OctreeRefineSettings settings;
+  settings.epsilon = 0.1;
+  settings.relativeEpsilon = true;
+  settings.isovalue = 40.0;
+  mesh::OctreeRefiner refiner(dims, wavelet::planTransform(dims, 4).layout.levels, settings);
+  refiner.refineOneShot(field, mesh::OneShotCheck::PiecewiseLinear);
+  const mesh::TetMesh tets = mesh::octreeTetSplit(refiner);
+  const Volumes v = splitVolume(tets, &field, 40.0);
+  const double box = double(dims[0] - 1) * double(dims[1] - 1) * double(dims[2] - 1);
+  std::printf("%zu tetrahedra → %zu + %zu; %zu edges bisected in %zu rounds, %zu cut, %zu unresolved (≤ %.3g)\n"
+              "interior %.6f + exterior %.6f − box = %.3g\n",
+              tets.tetCount(), v.interior.tetCount(), v.exterior.tetCount(), v.refinement.bisectedEdges,
+              v.refinement.rounds, v.refinement.cutTetrahedra, v.refinement.unresolvedTetrahedra,
+              v.refinement.unresolvedDeviation, v.interiorVolume, v.exteriorVolume, v.interiorVolume + v.exteriorVolume - box);
+  EXPECT_GT(v.interiorVolume, 0.05 * box);
+  EXPECT_GT(v.exteriorVolume, 0.05 * box);
+  EXPECT_NEAR(v.interiorVolume + v.exteriorVolume, box, 1e-11 * box);
+  EXPECT_NEAR(mesh::totalVolume(v.interior) + mesh::totalVolume(v.exterior), box, 1e-11 * box);
 }
 
 } // namespace

@@ -20,19 +20,29 @@ struct LevelSetRefinementReport {
   std::size_t rounds = 0;         ///< marking rounds until no cut tetrahedron failed
   std::size_t bisectedEdges = 0;  ///< edges split (each one new point)
   std::size_t cutTetrahedra = 0;  ///< tetrahedra of the result that f = τ crosses
-  std::size_t tinyTetrahedra = 0; ///< cut tetrahedra left failing because their longest edge ≤ tolerance
+  /// Cut tetrahedra left failing at the shortest edge kMinimumEdge (those below the tolerance
+  /// pass by their size) and the largest deviation estimate among them (sample spacings).
+  std::size_t unresolvedTetrahedra = 0;
+  double unresolvedDeviation = 0.0;
 };
+
+/// Tetrahedra are not bisected below this longest edge (sample spacings): the level set of a
+/// cubic B-spline bends on a scale of samples, and near its critical points (∇f → 0, where a
+/// first-order estimate fails) refinement would otherwise go on down to the tolerance.
+inline constexpr double kMinimumEdge = 1.0 / 16.0;
 
 /// Conforming edge bisection of \p mesh (positively oriented, values = f at the points) along
 /// f = τ of \p field (rank 3, sample-index coordinates). A tetrahedron is *cut* when its vertices
 /// lie on both sides (f > τ interior, as in edge_crossing.hpp); its cut polygon joins the
 /// B-spline crossings of its cut edges. A cut tetrahedron fails when, at the midpoints of the
 /// polygon's vertex pairs or at its centroid, the first-order distance |f − τ| / |∇f| to the
-/// level set exceeds \p tolerance, or when the midpoint of one of its uncut edges lies on the
-/// other side (the edge crosses twice). Each round bisects the longest edge of every failing
-/// tetrahedron whose longest edge is longer than \p tolerance (below that the polygon is within
-/// the tolerance of the crossings it joins), in every tetrahedron that contains the edge — so
-/// the result conforms wherever \p mesh did, and every tetrahedron stays positively oriented.
+/// level set exceeds \p tolerance (the estimate is capped by the distance to the nearest
+/// crossing, which lies on the level set), or when the midpoint of one of its uncut edges lies
+/// on the other side (the edge crosses twice). Each round bisects the longest edge of every
+/// failing tetrahedron whose longest edge is longer than max(\p tolerance, kMinimumEdge) (below
+/// the tolerance the polygon is within it of the crossings it joins; between the two the
+/// tetrahedron is reported unresolved), in every tetrahedron that contains the edge — so the
+/// result conforms wherever \p mesh did, and every tetrahedron stays positively oriented.
 /// The new points get the B-spline's values. \p tolerance ≤ 0 returns \p mesh unchanged.
 /// Throws InvalidArgument for a field of rank ≠ 3, values.size() ≠ points.size() or a
 /// tolerance that is not finite.
