@@ -51,18 +51,10 @@ public:
 
   /// The cut test of the header on tetrahedron \p t (which must be cut).
   bool fails(std::size_t t) {
-    const auto& v = m_mesh.tets[t];
     Point poly[4];
-    int n = 0;
-    for (const auto& e : kEdges) {
-      const std::uint32_t a = v[std::size_t(e[0])], b = v[std::size_t(e[1])];
-      if (m_interior[a] != m_interior[b]) {
-        poly[n++] = crossing(a, b);
-      } else {
-        const Point m = midpoint(m_mesh.points[a], m_mesh.points[b]);
-        if (isInterior(m_field.value(m), m_tau) != bool(m_interior[a])) return true;
-      }
-    }
+    bool twice = false;
+    const int n = cutPolygon(t, poly, &twice);
+    if (twice) return true;
     Point centroid{0, 0, 0};
     for (int i = 0; i < n; ++i)
       for (int k = 0; k < 3; ++k) centroid[std::size_t(k)] += poly[i][std::size_t(k)] / n;
@@ -77,13 +69,8 @@ public:
 
   /// The largest deviation estimate of fails() over tetrahedron \p t's test points (0 if uncut).
   double worstDeviation(std::size_t t) {
-    const auto& v = m_mesh.tets[t];
     Point poly[4];
-    int n = 0;
-    for (const auto& e : kEdges) {
-      const std::uint32_t a = v[std::size_t(e[0])], b = v[std::size_t(e[1])];
-      if (m_interior[a] != m_interior[b]) poly[n++] = crossing(a, b);
-    }
+    const int n = cutPolygon(t, poly, nullptr);
     double worst = 0;
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j)
@@ -137,6 +124,24 @@ public:
   }
 
 private:
+  /// The crossings of tetrahedron \p t's cut edges into \p poly (returns their number); with
+  /// \p twice, whether an uncut edge's midpoint lies on the other side (stops there).
+  int cutPolygon(std::size_t t, Point* poly, bool* twice) {
+    const auto& v = m_mesh.tets[t];
+    int n = 0;
+    for (const auto& e : kEdges) {
+      const std::uint32_t a = v[std::size_t(e[0])], b = v[std::size_t(e[1])];
+      if (m_interior[a] != m_interior[b]) {
+        poly[n++] = crossing(a, b);
+      } else if (twice && isInterior(m_field.value(midpoint(m_mesh.points[a], m_mesh.points[b])), m_tau) !=
+                              bool(m_interior[a])) {
+        *twice = true;
+        return n;
+      }
+    }
+    return n;
+  }
+
   void splitRecursively(std::size_t t, bool isNew, std::vector<std::uint32_t>& cutOut) {
     const auto v = m_mesh.tets[t];
     int best = -1;

@@ -80,17 +80,23 @@ std::size_t unmatchedInsideEdges(const IndexedSurface& s, const std::vector<std:
   return bad;
 }
 
-TEST(RealData, MriIsosurfacesAreWatertight) {
-  const grid::Grid mri = io::readGrid(test::sampleDataPath("volume/colin27_t1_1mm.nii.gz"));
-  ASSERT_EQ(mri.rank(), 3u);
-  // A block through the middle of the head keeps the test quick; τ = 40 is a sample value.
-  const std::vector<std::size_t> lo = {40, 50, 40}, dims = {100, 110, 90};
+/// The block of \p dims samples of \p mri from corner \p lo.
+grid::NdArray mriBlock(const grid::Grid& mri, const std::vector<std::size_t>& lo, const std::vector<std::size_t>& dims) {
   grid::NdArray block(dims);
   for (std::size_t k = 0; k < dims[2]; ++k)
     for (std::size_t j = 0; j < dims[1]; ++j)
       for (std::size_t i = 0; i < dims[0]; ++i)
         block.data[i + dims[0] * (j + dims[1] * k)] =
             mri.values[(lo[0] + i) + mri.dims[0] * ((lo[1] + j) + mri.dims[1] * (lo[2] + k))];
+  return block;
+}
+
+TEST(RealData, MriIsosurfacesAreWatertight) {
+  const grid::Grid mri = io::readGrid(test::sampleDataPath("volume/colin27_t1_1mm.nii.gz"));
+  ASSERT_EQ(mri.rank(), 3u);
+  // A block through the middle of the head keeps the test quick; τ = 40 is a sample value.
+  const std::vector<std::size_t> lo = {40, 50, 40}, dims = {100, 110, 90};
+  const grid::NdArray block = mriBlock(mri, lo, dims);
   ASSERT_GT(std::count(block.data.begin(), block.data.end(), 40.0), 100);
   const wavelet::BSplineField field = interpolatingField(block);
   for (Method method : {Method::BSpline, Method::Linear, Method::MarchingCubes}) {
@@ -105,12 +111,7 @@ TEST(RealData, MriInteriorAndExteriorVolumesFillTheBox) {
   // cuts within 0.01 samples of the B-spline, volumes corrected to it) on a block of the MRI.
   const grid::Grid mri = io::readGrid(test::sampleDataPath("volume/colin27_t1_1mm.nii.gz"));
   const std::vector<std::size_t> lo = {0, 60, 60}, dims = {48, 40, 36};
-  grid::NdArray block(dims);
-  for (std::size_t k = 0; k < dims[2]; ++k)
-    for (std::size_t j = 0; j < dims[1]; ++j)
-      for (std::size_t i = 0; i < dims[0]; ++i)
-        block.data[i + dims[0] * (j + dims[1] * k)] =
-            mri.values[(lo[0] + i) + mri.dims[0] * ((lo[1] + j) + mri.dims[1] * (lo[2] + k))];
+  const grid::NdArray block = mriBlock(mri, lo, dims);
   const wavelet::BSplineField field = interpolatingField(block);
   mesh::OctreeRefineSettings settings;
   settings.epsilon = 0.1;
