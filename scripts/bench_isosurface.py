@@ -2,13 +2,15 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
 """Isosurface benchmark on the MRI (paper §5.2, Figs. 19, 20): the B-spline marching tetrahedra at
 full resolution, linear marching tetrahedra and marching cubes of splinewave (through
-tests/bench/isosurface_bench), against VTK's vtkMarchingCubes and vtkFlyingEdges3D, all on one
-core in one run; prints a markdown table (triangles, vertices, best time of N rounds).
+tests/bench/isosurface_bench), against VTK's vtkMarchingCubes and vtkFlyingEdges3D, on the same
+cores in one run; prints a markdown table (triangles, vertices, best time of N rounds).
 
 Usage: scripts/bench_isosurface.py [--bench build/bin/isosurface_bench]
-       [--volume sample_data/volume/colin27_t1_1mm.nii.gz] [--tau 40] [--rounds 3]
+       [--volume sample_data/volume/colin27_t1_1mm.nii.gz] [--tau 40] [--rounds 3] [--threads 1]
 Needs python3-vtk9 (Debian's /usr/bin/python3). Rounds alternate VTK and splinewave so that both
-see the same machine load; the process and its children are pinned to one CPU.
+see the same machine load; the process and its children are pinned to --threads CPUs, VTK runs
+its SMP tools on that many threads (STDThread backend; Sequential for 1) and splinewave's
+extraction as many.
 """
 import os
 import sys
@@ -26,13 +28,13 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def single_thread():
-    vtk.vtkMultiThreader.SetGlobalMaximumNumberOfThreads(1)
-    vtk.vtkSMPTools.SetBackend("Sequential")
-    vtk.vtkSMPTools.Initialize(1)
+def use_threads(n):
+    vtk.vtkMultiThreader.SetGlobalMaximumNumberOfThreads(n)
+    vtk.vtkSMPTools.SetBackend("Sequential" if n == 1 else "STDThread")
+    vtk.vtkSMPTools.Initialize(n)
     if hasattr(os, "sched_setaffinity"):
         cpus = sorted(os.sched_getaffinity(0))
-        os.sched_setaffinity(0, {cpus[0]})
+        os.sched_setaffinity(0, set(cpus[:n]))
 
 
 def read_volume(path):
@@ -61,10 +63,11 @@ def main():
     parser.add_argument("--volume", default=os.path.join(ROOT, "sample_data", "volume", "colin27_t1_1mm.nii.gz"))
     parser.add_argument("--tau", type=float, default=40.0)
     parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--threads", type=int, default=1)
     args = parser.parse_args()
     if not os.path.exists(args.bench):
         sys.exit(f"{args.bench}: not built (cmake --build build --target isosurface_bench)")
-    single_thread()
+    use_threads(max(1, args.threads))
     image = read_volume(args.volume)
 
     best = {}  # name -> (ms, triangles, vertices)
@@ -78,7 +81,7 @@ def main():
     for _ in range(args.rounds):
         keep("vtkMarchingCubes", *time_vtk(vtk.vtkMarchingCubes, image, args.tau))
         keep("vtkFlyingEdges3D", *time_vtk(vtk.vtkFlyingEdges3D, image, args.tau))
-        run = subprocess.run([args.bench, args.volume, str(args.tau), "1"], check=True, capture_output=True, text=True)
+        run = subprocess.run([args.bench, args.volume, str(args.tau), "1", str(max(1, args.threads))], check=True, capture_output=True, text=True)
         result = json.loads(run.stdout)
         interpolation = min(interpolation or 1e300, result["interpolation_ms"])
         for key, m in result["methods"].items():
@@ -95,7 +98,7 @@ def main():
     }
     dims = image.GetDimensions()
     print(f"Isosurface of {os.path.basename(args.volume)} ({dims[0]}×{dims[1]}×{dims[2]}) at τ = {args.tau:g}, "
-          f"one core, best of {args.rounds} rounds")
+          f"{args.threads} thread(s), best of {args.rounds} rounds")
     print()
     print("| method | triangles | vertices | time (ms) | × vtkMarchingCubes | + TriMesh (ms) |")
     print("|---|---:|---:|---:|---:|---:|")

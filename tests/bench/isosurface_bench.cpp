@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Full-resolution isosurface of a volume (paper §5.2, Figs. 19, 20): the B-spline marching
-// tetrahedra, linear marching tetrahedra and marching cubes, one thread, best of R runs; prints
-// one JSON object. Called by scripts/bench_isosurface.py, which adds VTK's extractors.
-// Run: build/bin/isosurface_bench [VOLUME [TAU [REPEATS]]]   (default: the sample MRI, 40, 3)
+// tetrahedra, linear marching tetrahedra and marching cubes, on T threads (default 1), best of R
+// runs; prints one JSON object. Called by scripts/bench_isosurface.py, which adds VTK's extractors.
+// Run: build/bin/isosurface_bench [VOLUME [TAU [REPEATS [THREADS]]]]   (default: the sample MRI, 40, 3, 1)
 #include "splinewave/implicit/grid_isosurface.hpp"
 #include "splinewave/implicit/interpolating_field.hpp"
 #include "splinewave/io/grid_io.hpp"
@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   const std::string path = argc > 1 ? argv[1] : std::string(SPLINEWAVE_SAMPLE_DATA_DIR) + "/volume/colin27_t1_1mm.nii.gz";
   const double tau = argc > 2 ? std::stod(argv[2]) : 40.0;
   const int repeats = argc > 3 ? std::max(1, std::stoi(argv[3])) : 3;
+  const unsigned threads = argc > 4 ? unsigned(std::max(1, std::stoi(argv[4]))) : 1u;
 
   auto start = std::chrono::steady_clock::now();
   const grid::Grid grid = io::readGrid(path);
@@ -39,9 +40,9 @@ int main(int argc, char** argv) {
   const wavelet::BSplineField field = implicit::interpolatingField(samples);
   const double interpolateMs = msSince(start);
 
-  std::printf("{\"volume\": \"%s\", \"dims\": [%zu, %zu, %zu], \"tau\": %g, \"repeats\": %d, \"read_ms\": %.1f, "
+  std::printf("{\"volume\": \"%s\", \"dims\": [%zu, %zu, %zu], \"tau\": %g, \"repeats\": %d, \"threads\": %u, \"read_ms\": %.1f, "
               "\"interpolation_ms\": %.1f, \"methods\": {",
-              path.c_str(), grid.dims[0], grid.dims[1], grid.dims[2], tau, repeats, readMs, interpolateMs);
+              path.c_str(), grid.dims[0], grid.dims[1], grid.dims[2], tau, repeats, threads, readMs, interpolateMs);
   const implicit::Method methods[] = {implicit::Method::BSpline, implicit::Method::Linear, implicit::Method::MarchingCubes};
   for (int m = 0; m < 3; ++m) {
     double best = 1e300;
@@ -49,7 +50,7 @@ int main(int argc, char** argv) {
     for (int r = 0; r < repeats; ++r) {
       surface = {};
       start = std::chrono::steady_clock::now();
-      surface = implicit::gridIsosurface(samples, &field, tau, methods[m]);
+      surface = implicit::gridIsosurface(samples, &field, tau, methods[m], threads);
       best = std::min(best, msSince(start));
     }
     start = std::chrono::steady_clock::now();

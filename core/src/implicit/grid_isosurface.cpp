@@ -10,7 +10,12 @@
 #include "splinewave/implicit/edge_crossing.hpp"
 #include "splinewave/implicit/lattice_edge_spline.hpp"
 
+#include <atomic>
 #include <cstdint>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <utility>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -25,8 +30,90 @@ grid::NdArray latticeValues(const wavelet::BSplineField& field, const std::vecto
   return field.evaluateLattice(coords);
 }
 
+namespace {
+
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+/// The surface of the cube layers k0 … k1 − 1, vertices numbered locally in order of first use.
+/// Vertices on the bottom plane z = k0 are listed in \p shared (slab index, local id) when
+/// \p bottomShared (another chunk, below, makes them first); \p topSlab receives the top plane's
+/// slab (slab index → local id, kNone where unused).
+struct Chunk {
+  IndexedSurface surface;
+  std::vector<std::pair<std::size_t, std::uint32_t>> shared;
+  std::vector<std::uint32_t> topSlab;
+  std::vector<std::uint32_t> global; ///< local id → output id
+};
+
+struct Extraction {
+  std::size_t nx, ny, nz, plane;
+  const double* f;
+  const std::uint8_t* inside;
+  const LatticeEdgeSpline* spline;
+  const CubeCaseTable* table;
+  double tau;
+
+  void run(std::size_t k0, std::size_t k1, bool bottomShared, Chunk& chunk) const {
+    const auto& edges = cubeEdges();
+    IndexedSurface& out = chunk.surface;
+    // Edge → vertex caches for the slab of the cube layer's bottom (z = k) and top (z = k + 1),
+    // 7 directions per lattice point. Only the slots used are reset.
+    std::vector<std::uint32_t> bottom(plane * 7, kNone), top(plane * 7, kNone);
+    std::vector<std::size_t> bottomUsed, topUsed;
+    std::size_t k = k0;
+    auto vertex = [&](std::size_t i, std::size_t j, const CubeEdge& e) -> std::uint32_t {
+      const std::size_t ox = i + (e.from & 1), oy = j + ((e.from >> 1) & 1), oz = k + ((e.from >> 2) & 1);
+      const bool upper = (e.from >> 2) & 1;
+      const std::size_t index = (ox + nx * oy) * 7 + (e.dir - 1);
+      std::uint32_t& slot = (upper ? top : bottom)[index];
+      if (slot != kNone) return slot;
+      (upper ? topUsed : bottomUsed).push_back(index);
+      const std::size_t p0 = ox + nx * oy + plane * oz;
+      const std::size_t p1 = p0 + (e.dir & 1) + nx * ((e.dir >> 1) & 1) + plane * ((e.dir >> 2) & 1);
+      const bool in0 = inside[p0] != 0;
+      const double t = spline ? spline->crossing({ox, oy, oz}, e.dir, in0, tau) : linearCrossing(f[p0], f[p1], tau);
+      slot = std::uint32_t(out.points.size());
+      if (!upper && (e.dir & 4u) == 0 && k == k0 && bottomShared) chunk.shared.emplace_back(index, slot); // in-plane
+      out.points.push_back({double(ox) + t * (e.dir & 1), double(oy) + t * ((e.dir >> 1) & 1),
+                            double(oz) + t * ((e.dir >> 2) & 1)});
+      return slot;
+    };
+    // A lattice column (i, j…j+1, k…k+1) as 4 bits y + 2z; a cube's case interleaves two columns.
+    static constexpr unsigned kSpread[16] = {0x00, 0x01, 0x04, 0x05, 0x10, 0x11, 0x14, 0x15,
+                                             0x40, 0x41, 0x44, 0x45, 0x50, 0x51, 0x54, 0x55};
+    for (; k < k1; ++k) {
+      for (std::size_t j = 0; j + 1 < ny; ++j) {
+        const std::uint8_t* r00 = &inside[nx * j + plane * k];
+        const std::uint8_t *r10 = r00 + nx, *r01 = r00 + plane, *r11 = r00 + plane + nx;
+        unsigned left = unsigned(r00[0]) | unsigned(r10[0]) << 1 | unsigned(r01[0]) << 2 | unsigned(r11[0]) << 3;
+        for (std::size_t i = 0; i + 1 < nx; ++i) {
+          const unsigned right =
+              unsigned(r00[i + 1]) | unsigned(r10[i + 1]) << 1 | unsigned(r01[i + 1]) << 2 | unsigned(r11[i + 1]) << 3;
+          const unsigned bits = kSpread[left] | kSpread[right] << 1;
+          left = right;
+          if (bits == 0 || bits == 255) continue;
+          for (std::uint32_t t = table->offset[bits]; t < table->offset[bits + 1]; ++t) {
+            const auto& tri = table->triangles[t];
+            out.triangles.push_back({vertex(i, j, edges[tri[0]]), vertex(i, j, edges[tri[1]]), vertex(i, j, edges[tri[2]])});
+          }
+        }
+      }
+      if (k + 1 == k1) break; // keep the top slab for the chunk above
+      // The top slab becomes the next layer's bottom; its in-plane edges stay valid, the vertical
+      // ones were never filled (they start at the top slab and belong to the next layer).
+      for (std::size_t index : bottomUsed) bottom[index] = kNone;
+      bottomUsed.clear();
+      bottom.swap(top);
+      bottomUsed.swap(topUsed);
+    }
+    chunk.topSlab = std::move(top);
+  }
+};
+
+} // namespace
+
 IndexedSurface gridIsosurface(const grid::NdArray& values, const wavelet::BSplineField* field, double tau,
-                              Method method) {
+                              Method method, unsigned threads) {
   if (values.rank() != 3) throw InvalidArgument("values: a 3-D grid is required");
   const std::size_t nx = values.dims[0], ny = values.dims[1], nz = values.dims[2];
   if (nx < 2 || ny < 2 || nz < 2) throw InvalidArgument("values: every extent must be at least 2");
@@ -35,68 +122,63 @@ IndexedSurface gridIsosurface(const grid::NdArray& values, const wavelet::BSplin
     if (field == nullptr) throw InvalidArgument("field: the B-spline method needs a field");
     spline.emplace(*field, std::array<std::size_t, 3>{nx, ny, nz});
   }
-  const CubeCaseTable& table = method == Method::MarchingCubes ? marchingCubesTable() : kuhnTetrahedraTable();
-  const auto& edges = cubeEdges();
-  const std::size_t plane = nx * ny;
   const double* f = values.data.data();
-
   std::vector<std::uint8_t> inside(values.size());
   for (std::size_t i = 0; i < values.size(); ++i) inside[i] = f[i] > tau;
+  const Extraction ex{nx, ny, nz, nx * ny, f, inside.data(), spline ? &*spline : nullptr,
+                      method == Method::MarchingCubes ? &marchingCubesTable() : &kuhnTetrahedraTable(), tau};
+
+  // Chunks of cube layers, extracted in parallel and joined in order: a chunk's bottom-plane
+  // vertices are the chunk below's top-plane ones (every crossed edge of a plane belongs to
+  // cubes on both sides), so dropping them from the chunk above gives exactly the vertex order
+  // of one pass over all layers, whatever the number of threads.
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t layers = nz - 1;
+  const std::size_t chunks = std::min<std::size_t>(layers, threads == 1 ? 1 : 4 * std::size_t(threads));
+  std::vector<Chunk> parts(chunks);
+  auto layerStart = [&](std::size_t c) { return c * layers / chunks; };
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failureMutex;
+  auto worker = [&] {
+    try {
+      for (std::size_t c; (c = next.fetch_add(1)) < chunks;) ex.run(layerStart(c), layerStart(c + 1), c > 0, parts[c]);
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(failureMutex);
+      if (!failure) failure = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads && t < chunks; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& th : pool) th.join();
+  if (failure) std::rethrow_exception(failure);
 
   IndexedSurface out;
-  // Edge → vertex caches for the slab of the cube layer's bottom (z = k) and top (z = k + 1),
-  // 7 directions per lattice point; kNone = not computed yet. Only the slots used are reset.
-  constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
-  std::vector<std::uint32_t> bottom(plane * 7, kNone), top(plane * 7, kNone);
-  std::vector<std::size_t> bottomUsed, topUsed;
-
-  auto vertex = [&](std::size_t i, std::size_t j, std::size_t k, const CubeEdge& e) -> std::uint32_t {
-    const std::size_t ox = i + (e.from & 1), oy = j + ((e.from >> 1) & 1), oz = k + ((e.from >> 2) & 1);
-    const bool upper = (e.from >> 2) & 1;
-    const std::size_t index = (ox + nx * oy) * 7 + (e.dir - 1);
-    std::uint32_t& slot = (upper ? top : bottom)[index];
-    if (slot != kNone) return slot;
-    (upper ? topUsed : bottomUsed).push_back(index);
-    const std::size_t p0 = ox + nx * oy + plane * oz;
-    const std::size_t p1 = p0 + (e.dir & 1) + nx * ((e.dir >> 1) & 1) + plane * ((e.dir >> 2) & 1);
-    const bool in0 = inside[p0] != 0;
-    const double t = spline ? spline->crossing({ox, oy, oz}, e.dir, in0, tau) : linearCrossing(f[p0], f[p1], tau);
-    slot = std::uint32_t(out.points.size());
-    out.points.push_back({double(ox) + t * (e.dir & 1), double(oy) + t * ((e.dir >> 1) & 1),
-                          double(oz) + t * ((e.dir >> 2) & 1)});
-    return slot;
-  };
-
-  // A lattice column (i, j…j+1, k…k+1) as 4 bits y + 2z; a cube's case interleaves two columns.
-  static constexpr unsigned kSpread[16] = {0x00, 0x01, 0x04, 0x05, 0x10, 0x11, 0x14, 0x15,
-                                           0x40, 0x41, 0x44, 0x45, 0x50, 0x51, 0x54, 0x55};
-  for (std::size_t k = 0; k + 1 < nz; ++k) {
-    for (std::size_t j = 0; j + 1 < ny; ++j) {
-      const std::uint8_t* r00 = &inside[nx * j + plane * k];
-      const std::uint8_t *r10 = r00 + nx, *r01 = r00 + plane, *r11 = r00 + plane + nx;
-      unsigned left = unsigned(r00[0]) | unsigned(r10[0]) << 1 | unsigned(r01[0]) << 2 | unsigned(r11[0]) << 3;
-      for (std::size_t i = 0; i + 1 < nx; ++i) {
-        const unsigned right =
-            unsigned(r00[i + 1]) | unsigned(r10[i + 1]) << 1 | unsigned(r01[i + 1]) << 2 | unsigned(r11[i + 1]) << 3;
-        const unsigned bits = kSpread[left] | kSpread[right] << 1;
-        left = right;
-        if (bits == 0 || bits == 255) continue;
-        for (std::uint32_t t = table.offset[bits]; t < table.offset[bits + 1]; ++t) {
-          const auto& tri = table.triangles[t];
-          out.triangles.push_back({vertex(i, j, k, edges[tri[0]]), vertex(i, j, k, edges[tri[1]]),
-                                   vertex(i, j, k, edges[tri[2]])});
-        }
-      }
-    }
-    // The top slab becomes the next layer's bottom; its in-plane edges stay valid, the vertical
-    // ones were never filled (they start at the top slab and belong to the next layer).
-    for (std::size_t index : bottomUsed) bottom[index] = kNone;
-    bottomUsed.clear();
-    bottom.swap(top);
-    bottomUsed.swap(topUsed);
+  std::size_t points = 0, triangles = 0;
+  for (Chunk& c : parts) {
+    c.global.assign(c.surface.points.size(), kNone);
+    for (const auto& [index, local] : c.shared) c.global[local] = kNone - 1; // resolved below
+    for (std::uint32_t& g : c.global)
+      if (g == kNone) g = std::uint32_t(points++);
+    triangles += c.surface.triangles.size();
   }
-  if (out.points.size() > std::numeric_limits<std::uint32_t>::max())
+  if (points > std::numeric_limits<std::uint32_t>::max() - 2)
     throw InvalidArgument("values: more than 2^32 isosurface vertices");
+  out.points.resize(points);
+  out.triangles.reserve(triangles);
+  for (std::size_t c = 0; c < chunks; ++c) {
+    Chunk& part = parts[c];
+    for (const auto& [index, local] : part.shared) {
+      const std::uint32_t below = parts[c - 1].topSlab[index];
+      if (below == kNone) throw InvalidArgument("gridIsosurface: a shared plane vertex is missing (internal error)");
+      part.global[local] = parts[c - 1].global[below];
+    }
+    for (std::size_t i = 0; i < part.surface.points.size(); ++i) out.points[part.global[i]] = part.surface.points[i];
+    for (const auto& t : part.surface.triangles)
+      out.triangles.push_back({part.global[t[0]], part.global[t[1]], part.global[t[2]]});
+    if (c > 0) parts[c - 1] = Chunk{}; // its memory is no longer needed
+  }
   return out;
 }
 

@@ -94,6 +94,19 @@ TEST(GridIsosurface, LatticePathEqualsMarchingTetrahedraOnTheKuhnMesh) {
   }
 }
 
+TEST(GridIsosurface, SameOutputForEveryThreadCount) {
+  const auto g = test::gaussianField({23, 19, 29}, {11.3, 9.8, 14.1}, 6.0);
+  for (Method m : {Method::BSpline, Method::Linear, Method::MarchingCubes}) {
+    const IndexedSurface one = gridIsosurface(g.samples, &g.field, 0.4, m, 1);
+    ASSERT_GT(one.triangles.size(), 1000u);
+    for (unsigned threads : {2u, 3u, 7u}) {
+      const IndexedSurface many = gridIsosurface(g.samples, &g.field, 0.4, m, threads);
+      EXPECT_EQ(many.points, one.points) << methodName(m) << " " << threads;
+      EXPECT_EQ(many.triangles, one.triangles) << methodName(m) << " " << threads;
+    }
+  }
+}
+
 TEST(GridIsosurface, RejectsWrongInput) {
   grid::NdArray flat({4, 4}, 0.0);
   EXPECT_THROW(gridIsosurface(flat, nullptr, 0.5, Method::Linear), InvalidArgument);

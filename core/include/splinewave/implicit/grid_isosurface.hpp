@@ -23,13 +23,16 @@ namespace splinewave::implicit {
 ///   of LatticeEdgeSpline.
 /// - Method::Linear: the same marching tetrahedra with linear interpolation (\p field unused).
 /// - Method::MarchingCubes: marching cubes (12 axis edges, marchingCubesTable()), linear.
-/// Memory: the output plus two slabs of edge→vertex indices (7 · nx · ny each). At a τ that
+/// Memory: the output, up to twice while the chunks are joined, plus two slabs of edge→vertex
+/// indices (7 · nx · ny each) per chunk being extracted. At a τ that
 /// is not a sample value, marching cubes gives exactly VTK's vtkMarchingCubes / vtkFlyingEdges3D
 /// triangle and vertex counts (measured on the MRI at τ = 39.5); at a sample value VTK counts
 /// f = τ as inside, this namespace as outside.
+/// \p threads (0: one per hardware thread) extract chunks of cube layers in parallel; the
+/// output is the same for every thread count (vertices in order of first use over the layers).
 /// Throws InvalidArgument for a wrong rank or dims, or BSpline without a rank-3 field.
 IndexedSurface gridIsosurface(const grid::NdArray& values, const wavelet::BSplineField* field, double tau,
-                              Method method = Method::BSpline);
+                              Method method = Method::BSpline, unsigned threads = 0);
 
 /// \p field's values at the lattice points (i, j, k), 0 ≤ i < dims[0] …: the vertex values a
 /// coarser-level field gives the lattice (separable evaluation).
