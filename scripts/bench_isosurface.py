@@ -91,6 +91,7 @@ def main():
     reference = best["vtkMarchingCubes"][0]
     labels = {
         "bspline": "splinewave B-spline marching tetrahedra (Kuhn lattice)",
+        "bspline-mc": "splinewave B-spline marching cubes",
         "linear": "splinewave linear marching tetrahedra (Kuhn lattice)",
         "mc": "splinewave marching cubes (linear)",
         "vtkMarchingCubes": "VTK vtkMarchingCubes",
@@ -102,7 +103,7 @@ def main():
     print()
     print("| method | triangles | vertices | time (ms) | × vtkMarchingCubes | + TriMesh (ms) |")
     print("|---|---:|---:|---:|---:|---:|")
-    for key in ["bspline", "linear", "mc", "vtkMarchingCubes", "vtkFlyingEdges3D"]:
+    for key in ["bspline", "bspline-mc", "linear", "mc", "vtkMarchingCubes", "vtkFlyingEdges3D"]:
         ms, tris, verts = best[key]
         conversion = f"{extra[key]:.0f}" if key in extra else "–"
         print(f"| {labels[key]} | {tris:,} | {verts:,} | {ms:.0f} | {ms / reference:.2f} | {conversion} |")

@@ -47,6 +47,7 @@ void runIso(const IsoOptions& o) {
   report["tau"] = o.taus;
   report["method"] = implicit::methodName(method);
   if (g.rank() == 2 && g.components.empty()) {
+    if (method == implicit::Method::BSplineCubes) throw InvalidArgument("--method bspline-mc: volumes only");
     const mesh::TriMesh m = implicitTriangleMesh(source, o.request, report, timings);
     clock.lap();
     const std::vector<mesh::Polyline3> lines = implicit::extractIsolines(m, &field, o.taus, method);
@@ -72,8 +73,9 @@ void runIso(const IsoOptions& o) {
     // triangles).
     std::vector<implicit::IndexedSurface> surfaces;
     if (wantsAdaptiveMesh(o.request)) {
-      if (method == implicit::Method::MarchingCubes)
-        throw InvalidArgument("--method mc runs on the full grid: drop --epsilon / --epsilon-rel / --max-triangles");
+      if (method == implicit::Method::MarchingCubes || method == implicit::Method::BSplineCubes)
+        throw InvalidArgument("--method " + o.method +
+                              " runs on the full grid: drop --epsilon / --epsilon-rel / --max-triangles");
       const mesh::TetMesh tets = buildVolumeMesh(source, o.request, report, timings);
       clock.lap();
       report["surface_tolerance"] = method == implicit::Method::BSpline ? o.surfaceTolerance : 0.0;
@@ -85,7 +87,6 @@ void runIso(const IsoOptions& o) {
       report["rms_error"] = 0.0;
       grid::NdArray values(g.dims);
       values.data = g.hasNoData() ? implicit::latticeValues(field, g.dims).data : g.values;
-      report["surface_tolerance"] = method == implicit::Method::BSpline ? o.surfaceTolerance : 0.0;
       for (double tau : o.taus) surfaces.push_back(implicit::gridIsosurface(values, &field, tau, method));
     }
     timings["isosurface"] = clock.lap();
@@ -131,8 +132,9 @@ Registrar registerIso([](CLI::App& app) {
   cmd->add_option("--tau", o->taus, "Isovalue(s), comma separated")->required()->delimiter(',');
   cmd->add_option("--method", o->method,
                   "bspline: crossings by bracketed search on the B-spline (default); linear: linear interpolation; "
-                  "mc: marching cubes (volumes, full grid)")
-      ->check(CLI::IsMember({"bspline", "linear", "mc"}));
+                  "mc: marching cubes (volumes, full grid); bspline-mc: marching cubes with the B-spline crossings "
+                  "(volumes, full grid: a third of the vertices of bspline's tetrahedra, the fastest)")
+      ->check(CLI::IsMember({"bspline", "linear", "mc", "bspline-mc"}));
   cmd->add_option("--surface-tolerance", o->surfaceTolerance,
                   "Adaptive volume meshes, bspline: refine where τ crosses until the triangles are within this many "
                   "samples of the B-spline's level set (default 0.01; 0: the mesh as it is)")

@@ -39,7 +39,7 @@ void runRegion(const RegionOptions& o) {
   Stopwatch clock;
   nlohmann::json timings = nlohmann::json::object();
   const implicit::Method method = implicit::parseMethod(o.method);
-  if (method == implicit::Method::MarchingCubes)
+  if (method == implicit::Method::MarchingCubes || method == implicit::Method::BSplineCubes)
     throw InvalidArgument("--method mc: regions are cut on a mesh; use bspline or linear");
   const bool interior = o.side == "interior";
   const FieldSource source = openFieldSource(o.input, o.channels);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Full-resolution isosurface of a volume (paper §5.2, Figs. 19, 20): the B-spline marching
-// tetrahedra, linear marching tetrahedra and marching cubes, on T threads (default 1), best of R
+// tetrahedra and marching cubes, linear marching tetrahedra and marching cubes, on T threads (default 1), best of R
 // runs; prints one JSON object. Called by scripts/bench_isosurface.py, which adds VTK's extractors.
 // Run: build/bin/isosurface_bench [VOLUME [TAU [REPEATS [THREADS]]]]   (default: the sample MRI, 40, 3, 1)
 #include "splinewave/implicit/grid_isosurface.hpp"
@@ -43,8 +43,9 @@ int main(int argc, char** argv) {
   std::printf("{\"volume\": \"%s\", \"dims\": [%zu, %zu, %zu], \"tau\": %g, \"repeats\": %d, \"threads\": %u, \"read_ms\": %.1f, "
               "\"interpolation_ms\": %.1f, \"methods\": {",
               path.c_str(), grid.dims[0], grid.dims[1], grid.dims[2], tau, repeats, threads, readMs, interpolateMs);
-  const implicit::Method methods[] = {implicit::Method::BSpline, implicit::Method::Linear, implicit::Method::MarchingCubes};
-  for (int m = 0; m < 3; ++m) {
+  const implicit::Method methods[] = {implicit::Method::BSpline, implicit::Method::BSplineCubes, implicit::Method::Linear,
+                                      implicit::Method::MarchingCubes};
+  for (int m = 0; m < 4; ++m) {
     double best = 1e300;
     implicit::IndexedSurface surface;
     for (int r = 0; r < repeats; ++r) {

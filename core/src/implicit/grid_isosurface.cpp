@@ -118,7 +118,7 @@ IndexedSurface gridIsosurface(const grid::NdArray& values, const wavelet::BSplin
   const std::size_t nx = values.dims[0], ny = values.dims[1], nz = values.dims[2];
   if (nx < 2 || ny < 2 || nz < 2) throw InvalidArgument("values: every extent must be at least 2");
   std::optional<LatticeEdgeSpline> spline;
-  if (method == Method::BSpline) {
+  if (method == Method::BSpline || method == Method::BSplineCubes) {
     if (field == nullptr) throw InvalidArgument("field: the B-spline method needs a field");
     spline.emplace(*field, std::array<std::size_t, 3>{nx, ny, nz});
   }
@@ -126,7 +126,8 @@ IndexedSurface gridIsosurface(const grid::NdArray& values, const wavelet::BSplin
   std::vector<std::uint8_t> inside(values.size());
   for (std::size_t i = 0; i < values.size(); ++i) inside[i] = f[i] > tau;
   const Extraction ex{nx, ny, nz, nx * ny, f, inside.data(), spline ? &*spline : nullptr,
-                      method == Method::MarchingCubes ? &marchingCubesTable() : &kuhnTetrahedraTable(), tau};
+                      method == Method::MarchingCubes || method == Method::BSplineCubes ? &marchingCubesTable()
+                                                                                         : &kuhnTetrahedraTable(), tau};
 
   // Chunks of cube layers, extracted in parallel and joined in order: a chunk's bottom-plane
   // vertices are the chunk below's top-plane ones (every crossed edge of a plane belongs to

@@ -10,7 +10,8 @@ Method parseMethod(std::string_view name) {
   if (name == "bspline") return Method::BSpline;
   if (name == "linear") return Method::Linear;
   if (name == "mc") return Method::MarchingCubes;
-  throw InvalidArgument("method: expected bspline, linear or mc, got '" + std::string(name) + "'");
+  if (name == "bspline-mc") return Method::BSplineCubes;
+  throw InvalidArgument("method: expected bspline, linear, mc or bspline-mc, got '" + std::string(name) + "'");
 }
 
 std::string methodName(Method method) {
@@ -18,6 +19,7 @@ std::string methodName(Method method) {
   case Method::BSpline: return "bspline";
   case Method::Linear: return "linear";
   case Method::MarchingCubes: return "mc";
+  case Method::BSplineCubes: return "bspline-mc";
   }
   return "bspline";
 }

@@ -13,6 +13,7 @@ namespace splinewave::implicit {
 TetMeshCrossings::TetMeshCrossings(const mesh::TetMesh& mesh, const wavelet::BSplineField* field, double tau,
                                    Method method)
     : m_mesh(mesh), m_field(field), m_tau(tau), m_method(method) {
+  if (method == Method::BSplineCubes) throw InvalidArgument("method: bspline-mc is for full grids (gridIsosurface)");
   if (method == Method::BSpline && (field == nullptr || field->rank() != 3))
     throw InvalidArgument("field: the B-spline method needs a 3-D field");
   if (mesh.values.size() != mesh.points.size()) throw InvalidArgument("mesh: one value per point expected");

@@ -17,6 +17,7 @@ std::vector<double> vertexValues(const mesh::TriMesh& mesh) {
 
 TriMeshCrossings triMeshCrossings(const mesh::TriMesh& mesh, const wavelet::BSplineField* field,
                                   const std::vector<double>& values, double tau, Method method) {
+  if (method == Method::BSplineCubes) throw InvalidArgument("method: bspline-mc is for full grids (gridIsosurface)");
   if (method == Method::BSpline && (field == nullptr || field->rank() != 2))
     throw InvalidArgument("field: the B-spline method needs a 2-D field");
   if (values.size() != mesh.n_vertices()) throw InvalidArgument("values: one per mesh vertex expected");

@@ -51,6 +51,22 @@ TEST_F(SphereField, BSplineVerticesAreAHundredTimesCloserThanMarchingCubes) {
   EXPECT_EQ(spline.triangles.size(), linear.triangles.size());
 }
 
+TEST_F(SphereField, BSplineCubesHaveTheTopologyOfMarchingCubesAndTheSplinesPrecision) {
+  const double tau = 0.4;
+  const IndexedSurface cubes = gridIsosurface(g->samples, &g->field, tau, Method::BSplineCubes);
+  const IndexedSurface mc = gridIsosurface(g->samples, nullptr, tau, Method::MarchingCubes);
+  const IndexedSurface tets = gridIsosurface(g->samples, &g->field, tau, Method::BSpline);
+  EXPECT_EQ(cubes.points.size(), mc.points.size());
+  EXPECT_EQ(cubes.triangles, mc.triangles);
+  const double eCubes = rmsRadiusError(cubes, *g, tau), eMc = rmsRadiusError(mc, *g, tau),
+               eTets = rmsRadiusError(tets, *g, tau);
+  std::printf("RMS vertex error: bspline-mc %.3g, bspline %.3g, mc %.3g\n", eCubes, eTets, eMc);
+  EXPECT_LT(eCubes * 100.0, eMc);
+  double worst = 0.0;
+  for (const auto& p : cubes.points) worst = std::max(worst, std::abs(g->field.value(p) - tau));
+  EXPECT_LT(worst, 1e-11);
+}
+
 TEST_F(SphereField, BSplineVerticesLieOnTheSplineLevelSet) {
   const double tau = 0.3;
   const IndexedSurface s = gridIsosurface(g->samples, &g->field, tau, Method::BSpline);
@@ -62,7 +78,7 @@ TEST_F(SphereField, BSplineVerticesLieOnTheSplineLevelSet) {
 
 TEST_F(SphereField, SurfacesAreClosedAndNormalsPointTowardDecreasingF) {
   const double tau = 0.55;
-  for (Method m : {Method::BSpline, Method::Linear, Method::MarchingCubes}) {
+  for (Method m : {Method::BSpline, Method::Linear, Method::MarchingCubes, Method::BSplineCubes}) {
     const IndexedSurface s = gridIsosurface(g->samples, &g->field, tau, m);
     EXPECT_EQ(test::unmatchedEdges(s), 0u) << methodName(m);
     // f decreases away from the center: −∇f points outward.
@@ -96,7 +112,7 @@ TEST(GridIsosurface, LatticePathEqualsMarchingTetrahedraOnTheKuhnMesh) {
 
 TEST(GridIsosurface, SameOutputForEveryThreadCount) {
   const auto g = test::gaussianField({23, 19, 29}, {11.3, 9.8, 14.1}, 6.0);
-  for (Method m : {Method::BSpline, Method::Linear, Method::MarchingCubes}) {
+  for (Method m : {Method::BSpline, Method::Linear, Method::MarchingCubes, Method::BSplineCubes}) {
     const IndexedSurface one = gridIsosurface(g.samples, &g.field, 0.4, m, 1);
     ASSERT_GT(one.triangles.size(), 1000u);
     for (unsigned threads : {2u, 3u, 7u}) {

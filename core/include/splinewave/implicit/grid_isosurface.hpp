@@ -23,6 +23,7 @@ namespace splinewave::implicit {
 ///   of LatticeEdgeSpline.
 /// - Method::Linear: the same marching tetrahedra with linear interpolation (\p field unused).
 /// - Method::MarchingCubes: marching cubes (12 axis edges, marchingCubesTable()), linear.
+/// - Method::BSplineCubes: the same marching cubes with the BSpline crossings.
 /// Memory: the output, up to twice while the chunks are joined, plus two slabs of edge→vertex
 /// indices (7 · nx · ny each) per chunk being extracted. At a τ that
 /// is not a sample value, marching cubes gives exactly VTK's vtkMarchingCubes / vtkFlyingEdges3D

@@ -13,9 +13,13 @@ namespace splinewave::implicit {
 /// - Linear: linear interpolation of the two vertex values (the classic baseline).
 /// - MarchingCubes: on a grid, Lorensen–Cline marching cubes with linear interpolation; on an
 ///   existing triangle or tetrahedral mesh it means the same as Linear.
-enum class Method { BSpline, Linear, MarchingCubes };
+/// - BSplineCubes: on a grid, marching cubes with the BSpline crossings on its 12 axis edges —
+///   vertices on the B-spline's level set like BSpline, a third of the vertices and triangles of
+///   its Kuhn tetrahedra (grids only: the mesh crossings reject it).
+enum class Method { BSpline, Linear, MarchingCubes, BSplineCubes };
 
-/// "bspline", "linear", "mc" → Method; throws InvalidArgument naming \p name otherwise.
+/// "bspline", "linear", "mc", "bspline-mc" → Method; throws InvalidArgument naming \p name
+/// otherwise.
 Method parseMethod(std::string_view name);
 /// The name parseMethod accepts for \p method.
 std::string methodName(Method method);
