@@ -41,6 +41,16 @@ public:
       : m_mesh(mesh), m_field(field), m_tau(tau), m_tolerance(tolerance) {
     m_interior.resize(mesh.points.size());
     for (std::size_t i = 0; i < m_interior.size(); ++i) m_interior[i] = isInterior(mesh.values[i], tau);
+    // Point → tetrahedra of the input (counting sort); later ones go to linked lists.
+    m_start.assign(mesh.points.size() + 1, 0);
+    for (const auto& t : mesh.tets)
+      for (std::uint32_t v : t) ++m_start[v + 1];
+    for (std::size_t i = 1; i < m_start.size(); ++i) m_start[i] += m_start[i - 1];
+    m_list.resize(m_start.back());
+    std::vector<std::size_t> fill(m_start.begin(), m_start.end() - 1);
+    for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+      for (std::uint32_t v : mesh.tets[t]) m_list[fill[v]++] = std::uint32_t(t);
+    m_head.assign(mesh.points.size(), -1);
   }
 
   bool cut(std::size_t t) const {
@@ -102,8 +112,10 @@ public:
     m_mesh.points.push_back(m);
     m_mesh.values.push_back(f);
     m_interior.push_back(isInterior(f, m_tau));
+    m_head.push_back(-1);
     m_flag.resize(m_mesh.points.size(), 0);
     m_flag[a] = m_flag[b] = 1;
+    m_order.emplace_back(a, b);
   }
 
   bool anyMarked() const { return !m_marked.empty(); }
@@ -112,15 +124,25 @@ public:
   /// Splits every tetrahedron that contains a marked edge (recursively, so that children split
   /// the other marked edges they contain); appends the cut tetrahedra among the results to \p cut.
   void splitMarked(std::vector<std::uint32_t>& cutOut) {
-    m_flag.resize(m_mesh.points.size(), 0);
-    const std::size_t n = m_mesh.tets.size();
-    for (std::size_t t = 0; t < n; ++t) {
-      const auto& v = m_mesh.tets[t];
-      if (m_flag[v[0]] + m_flag[v[1]] + m_flag[v[2]] + m_flag[v[3]] < 2) continue;
-      splitRecursively(t, false, cutOut);
+    std::vector<std::uint32_t> around;
+    for (const auto& [a, b] : m_order) {
+      // The tetrahedra that contain the edge now: those around a (its lists may name slots that
+      // no longer contain a) that also contain b.
+      around.clear();
+      auto take = [&](std::uint32_t t) {
+        const auto& v = m_mesh.tets[t];
+        const bool hasA = v[0] == a || v[1] == a || v[2] == a || v[3] == a;
+        const bool hasB = v[0] == b || v[1] == b || v[2] == b || v[3] == b;
+        if (hasA && hasB) around.push_back(t);
+      };
+      if (a < m_start.size() - 1)
+        for (std::size_t i = m_start[a]; i < m_start[a + 1]; ++i) take(m_list[i]);
+      for (std::int32_t n = m_head[a]; n >= 0; n = m_nodes[std::size_t(n)].second) take(m_nodes[std::size_t(n)].first);
+      for (std::uint32_t t : around) splitRecursively(t, false, cutOut);
     }
+    for (const auto& [a, b] : m_order) m_flag[a] = m_flag[b] = 0;
+    m_order.clear();
     m_marked.clear();
-    std::fill(m_flag.begin(), m_flag.end(), 0);
   }
 
 private:
@@ -166,8 +188,16 @@ private:
     m_mesh.tets[t] = first;
     m_mesh.tets.push_back(second);
     const std::size_t other = m_mesh.tets.size() - 1;
+    // The slot t gained the midpoint; the new slot has all of second's points.
+    link(mid, std::uint32_t(t));
+    for (std::uint32_t p : second) link(p, std::uint32_t(other));
     splitRecursively(t, true, cutOut);
     splitRecursively(other, true, cutOut);
+  }
+
+  void link(std::uint32_t point, std::uint32_t tet) {
+    m_nodes.emplace_back(tet, m_head[point]);
+    m_head[point] = std::int32_t(m_nodes.size() - 1);
   }
 
   const Point& crossing(std::uint32_t a, std::uint32_t b) {
@@ -196,6 +226,11 @@ private:
   double m_tau, m_tolerance;
   std::vector<std::uint8_t> m_interior, m_flag;
   std::unordered_map<std::uint64_t, std::uint32_t> m_marked;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> m_order; ///< marked edges in marking order
+  std::vector<std::size_t> m_start;                             ///< input tetrahedra per point (CSR)
+  std::vector<std::uint32_t> m_list;
+  std::vector<std::int32_t> m_head;                             ///< per point: newest linked node, −1
+  std::vector<std::pair<std::uint32_t, std::int32_t>> m_nodes;  ///< (tetrahedron, next node)
   std::unordered_map<std::uint64_t, Point> m_crossings;
 };
 
