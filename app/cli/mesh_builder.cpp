@@ -13,6 +13,7 @@
 #include "splinewave/mesh/tetgen_tetrahedralize.hpp"
 
 #include <cmath>
+#include <ctime>
 
 namespace splinewave::cli {
 
@@ -30,6 +31,13 @@ std::pair<mesh::ErrorTarget, double> errorTarget(const MeshRequest& r, bool volu
   const double rel = r.epsilonRel.value_or(volume ? r.defaultVolumeEpsilonRel : r.defaultEpsilonRel);
   if (!(rel >= 0)) throw InvalidArgument("--epsilon-rel: must be ≥ 0");
   return {mesh::ErrorTarget::RelativeToRange, rel};
+}
+
+/// CPU time of the calling thread in milliseconds.
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
 
 double valueRange(const grid::Grid& g) {
@@ -96,14 +104,18 @@ mesh::TerrainMesh buildTerrainMesh(const FieldSource& source, const MeshRequest&
       const wavelet::BSplineField f = source.fieldAt(s);
       const double fieldMs = step.lap();
       // The step's refinement ends with its lattice triangles (what a viewer uploads); the
-      // OpenMesh mesh is built once, after the last step.
+      // OpenMesh mesh is built once, after the last step. CPU time too: wall time on a shared
+      // machine says little.
+      const double cpu0 = threadCpuMs();
       const std::vector<mesh::LatticeTriangle>& tris = refiner.refineLattice(f, int(s));
+      const double cpuMs = threadCpuMs() - cpu0;
       steps.push_back({{"step", s},
                        {"epsilon", jsonNumber(refiner.threshold(int(s)))},
                        {"triangles", tris.size()},
                        {"vertices", refiner.tree().keptCount()},
                        {"field_ms", fieldMs},
-                       {"refine_ms", step.lap()}});
+                       {"refine_ms", step.lap()},
+                       {"refine_cpu_ms", cpuMs}});
     }
     Stopwatch build;
     terrain = refiner.mesh();
