@@ -83,6 +83,13 @@ box = (23 * 0.5) ** 3
 assert abs(vi["tet_volume"] + ve["tet_volume"] - box) < 1e-6 * box, (vi["tet_volume"], ve["tet_volume"], box)
 ball = 4 / 3 * math.pi * r ** 3
 assert abs(vi["tet_volume"] - ball) < 0.02 * ball, (vi["tet_volume"], ball)
+# The reported volumes (sample units) are the B-spline's sides, within 0.1 % of the ball (radius
+# 6 samples), with the surface tolerance; interior + exterior = the box (23³ samples).
+ji, je = json.load(open(d + "/ball_interior.json")), json.load(open(d + "/ball_exterior.json"))
+exact = 4 / 3 * math.pi * 6 ** 3
+assert ji["surface_tolerance"] == 0.01 and abs(ji["volume"] - exact) < 1e-3 * exact, (ji["volume"], exact)
+assert abs(ji["volume"] + je["volume"] - 23 ** 3) < 1e-9 * 23 ** 3, (ji["volume"], je["volume"])
+assert ji["volume"] == je["other_side_volume"], (ji["volume"], je["other_side_volume"])
 PY
 
 # Bad options.
