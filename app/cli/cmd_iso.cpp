@@ -105,7 +105,7 @@ Registrar registerIso([](CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("iso", "Isolines (2-D) or isosurfaces (3-D) on the continuous B-spline (paper §5)");
   cmd->add_option("input", o->input, "Input .swv stream or grid")->required();
   cmd->add_option("-o,--output", o->output, "Output (.obj, .vtu, .vtp, .ply or .stl; isolines: .obj, .vtu or .vtp), world coordinates, written atomically")->required();
-  addSettingOptions(cmd, app::kImplicit, {"isovalues", "method"}, o->implicit);
+  addSettingOptions(cmd, app::kImplicit, {"isovalues", "method", "surface_tolerance"}, o->implicit);
   cmd->get_option("--tau")->required();
   cmd->add_option("--channels", o->channels, "Use only the first K channels (coarse to fine); default all");
   cmd->add_option("--constraints", o->constraints, "GeoJSON polylines kept densely in an adaptive mesh");

@@ -31,7 +31,7 @@ void runRegion(const RegionOptions& o) {
   const app::ImplicitSettings implicit = app::implicitSettings(o.implicit.values());
   if (implicit.isovalues.size() != 1) throw InvalidSetting("isovalues", "a region takes exactly one isovalue");
   const double tau = implicit.isovalues.front();
-  if (implicit.method == implicit::Method::MarchingCubes)
+  if (implicit.method == implicit::Method::MarchingCubes || implicit.method == implicit::Method::BSplineCubes)
     throw InvalidSetting("method", "regions are cut on a mesh: use bspline or linear");
   const app::MeshSettings mesh = app::meshSettings(o.mesh.values());
   const app::Source source = openInput(o.input, o.channels);
@@ -59,14 +59,21 @@ void runRegion(const RegionOptions& o) {
     if (chosen.n_faces() == 0) throw InvalidSetting("isovalues", empty);
     counts = app::writeGeometry(o.output, g, {.triangles = &chosen});
   } else if (source.kind == app::DatasetKind::Volume) {
-    const mesh::TetMesh tets = app::buildVolumeMesh(source, mesh, o.constraints, report);
+    // The octree also sees the level set at every sample.
+    const mesh::TetMesh tets = app::buildVolumeMesh(source, mesh, o.constraints, report, tau);
     report.values["mesh_tetrahedra"] = tets.tetCount();
     clock.lap();
-    const implicit::Volumes v = app::volumes(tets, field, tau, implicit.method);
+    const implicit::Volumes v = app::volumes(tets, field, tau, implicit.method, implicit.surfaceTolerance);
     report.timings["split"] = clock.lap();
     const mesh::TetMesh& chosen = implicit.interior ? v.interior : v.exterior;
-    report.values["volume"] = mesh::totalVolume(chosen);
-    report.values["other_side_volume"] = mesh::totalVolume(implicit.interior ? v.exterior : v.interior);
+    // Sample-index units (voxels): the function's sides, and the output tetrahedra's volume.
+    report.values["volume"] = implicit.interior ? v.interiorVolume : v.exteriorVolume;
+    report.values["other_side_volume"] = implicit.interior ? v.exteriorVolume : v.interiorVolume;
+    report.values["mesh_volume"] = mesh::totalVolume(chosen);
+    report.values["surface_tolerance"] = v.tolerance;
+    report.values["bisected_edges"] = v.refinement.bisectedEdges;
+    report.values["unresolved_tetrahedra"] = v.refinement.unresolvedTetrahedra;
+    report.values["unresolved_deviation"] = v.refinement.unresolvedDeviation;
     if (chosen.tetCount() == 0) throw InvalidSetting("isovalues", empty);
     counts = app::writeGeometry(o.output, g, {.tetrahedra = &chosen});
   } else {
@@ -85,7 +92,7 @@ Registrar registerRegion([](CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("region", "Interior (f > τ) or exterior regions / volumes (paper §5, Fig. 16, Table 3)");
   cmd->add_option("input", o->input, "Input .swv stream or grid")->required();
   cmd->add_option("-o,--output", o->output, "Output (.obj, .vtu, .vtp, .ply or .stl; volumes need .vtu), world coordinates")->required();
-  addSettingOptions(cmd, app::kImplicit, {"isovalues", "side", "method"}, o->implicit);
+  addSettingOptions(cmd, app::kImplicit, {"isovalues", "side", "method", "surface_tolerance"}, o->implicit);
   cmd->get_option("--tau")->required();
   cmd->add_option("--channels", o->channels, "Use only the first K channels (coarse to fine); default all");
   cmd->add_option("--constraints", o->constraints, "GeoJSON polylines kept densely in the mesh");

@@ -15,9 +15,11 @@ mesh::TetMesh interiorVolume(const wavelet::BSplineField& field, const std::vect
                              double tau, implicit::Method method, double relativeEpsilon) {
   app::MeshSettings settings = app::meshSettings(app::defaults(app::kReconstruction));
   settings.epsilonRel = relativeEpsilon;
-  // NaN: the range of the field on the lattice (as the octree refiner measures it).
-  const mesh::TetMesh tets = app::volumeMesh(field, dims, levels, settings, std::numeric_limits<double>::quiet_NaN());
-  return app::volumes(tets, field, tau, method).interior;
+  // NaN: the range of the field on the lattice (as the octree refiner measures it); the octree
+  // sees the level set τ at every sample, the cut follows the spline within the default tolerance.
+  const mesh::TetMesh tets =
+      app::volumeMesh(field, dims, levels, settings, std::numeric_limits<double>::quiet_NaN(), tau);
+  return app::volumes(tets, field, tau, method, implicit::kDefaultSurfaceTolerance).interior;
 }
 
 bool keptByClip(const std::array<double, 3>& c, const std::vector<std::size_t>& dims, const VolumeClip& clip) {

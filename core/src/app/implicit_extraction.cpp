@@ -28,6 +28,8 @@ double pointDistance(const wavelet::BSplineField& field, const std::array<double
 
 std::vector<mesh::Polyline3> isolines(const mesh::TriMesh& m, const wavelet::BSplineField& field,
                                       const ImplicitSettings& implicit) {
+  if (implicit.method == implicit::Method::BSplineCubes)
+    throw InvalidSetting("method", "bspline-mc is for volumes; isolines take bspline or linear");
   return implicit::extractIsolines(m, &field, implicit.isovalues, implicit.method);
 }
 
@@ -45,12 +47,14 @@ std::vector<implicit::IndexedSurface> isosurfaces(const Source& source, const Me
   const wavelet::BSplineField field = source.finalField();
   std::vector<implicit::IndexedSurface> surfaces;
   if (mesh.adaptive()) {
-    if (implicit.method == implicit::Method::MarchingCubes)
+    if (implicit.method == implicit::Method::MarchingCubes || implicit.method == implicit::Method::BSplineCubes)
       throw InvalidSetting("method", "marching cubes runs on the full grid: give no threshold, or use bspline / linear");
     const mesh::TetMesh tets = buildVolumeMesh(source, mesh, geojsonPath, report);
     report.values["mesh_tetrahedra"] = tets.tetCount();
+    report.values["surface_tolerance"] = implicit.method == implicit::Method::BSpline ? implicit.surfaceTolerance : 0.0;
     Stopwatch clock;
-    for (double tau : implicit.isovalues) surfaces.push_back(implicit::marchingTetrahedra(tets, &field, tau, implicit.method));
+    for (double tau : implicit.isovalues)
+      surfaces.push_back(implicit::marchingTetrahedra(tets, &field, tau, implicit.method, implicit.surfaceTolerance));
     report.timings["isosurface"] = clock.lap();
     return surfaces;
   }
@@ -79,16 +83,16 @@ double levelSetDistance(const std::vector<mesh::Polyline3>& lines, const wavelet
 }
 
 implicit::Regions regions(const mesh::TriMesh& m, const wavelet::BSplineField& field, double tau, implicit::Method method) {
-  if (method == implicit::Method::MarchingCubes)
+  if (method == implicit::Method::MarchingCubes || method == implicit::Method::BSplineCubes)
     throw InvalidSetting("method", "regions are cut on a mesh: use bspline or linear");
   return implicit::splitRegions(m, &field, tau, method);
 }
 
 implicit::Volumes volumes(const mesh::TetMesh& tets, const wavelet::BSplineField& field, double tau,
-                          implicit::Method method) {
-  if (method == implicit::Method::MarchingCubes)
+                          implicit::Method method, double tolerance) {
+  if (method == implicit::Method::MarchingCubes || method == implicit::Method::BSplineCubes)
     throw InvalidSetting("method", "regions are cut on a mesh: use bspline or linear");
-  return implicit::splitVolume(tets, &field, tau, method);
+  return implicit::splitVolume(tets, &field, tau, method, tolerance);
 }
 
 } // namespace splinewave::app

@@ -83,9 +83,14 @@ std::vector<SettingSpec> buildSchema() {
 
       make(I, "isovalues", "isovalues", T::RealList, json::array(), -kInf, kInf, {}, "",
            "Isovalue(s) τ in data units, comma separated", "tau"),
-      make(I, "method", "crossing method", T::Choice, "bspline", -kInf, kInf, {"bspline", "linear", "mc"}, "bspline",
+      make(I, "method", "crossing method", T::Choice, "bspline", -kInf, kInf, {"bspline", "linear", "mc", "bspline-mc"},
+           "bspline",
            "bspline: crossings by bracketed search on the continuous B-spline; linear: linear interpolation; "
-           "mc: marching cubes (volumes, full grid)"),
+           "mc: marching cubes (volumes, full grid); bspline-mc: marching cubes with the B-spline crossings "
+           "(volumes, full grid, the fastest)"),
+      make(I, "surface_tolerance", "surface tolerance", T::Real, implicit::kDefaultSurfaceTolerance, 0, kInf, {}, "",
+           "Volumes on adaptive meshes, bspline: refine where τ crosses until the cut is within this many samples "
+           "of the B-spline's level set (volumes exact to it); 0: the mesh as it is"),
       make(I, "side", "region side", T::Choice, "interior", -kInf, kInf, {"interior", "exterior"}, "interior",
            "Regions: interior (f > τ) or exterior (f ≤ τ)"),
   };
@@ -271,6 +276,7 @@ ImplicitSettings implicitSettings(const json& i) {
   s.isovalues = i.at("isovalues").get<std::vector<double>>();
   s.method = implicit::parseMethod(i.at("method").get<std::string>());
   s.interior = i.at("side").get<std::string>() == "interior";
+  s.surfaceTolerance = i.at("surface_tolerance").get<double>();
   return s;
 }
 

@@ -8,6 +8,8 @@
 #include "splinewave/mesh/mesh_error.hpp"
 #include "splinewave/mesh/uniform_grid_mesh.hpp"
 
+#include <ctime>
+
 namespace splinewave::app {
 
 namespace {
@@ -40,17 +42,7 @@ const mesh::TerrainMesh& TerrainMesher::meshAt(const wavelet::BSplineField& fiel
   const auto [target, epsilon] = errorTarget(m_settings);
   const mesh::TerrainMesh* result = nullptr;
   if (m_settings.progressive) {
-    if (!m_refiner || m_refiner->step() > step) {
-      mesh::ProgressiveSettings ps;
-      ps.target = target;
-      ps.epsilon0 = epsilon;
-      ps.maxTriangles = m_settings.maxTriangles;
-      ps.splitTest = m_settings.splitTest;
-      ps.constraints = m_constraints;
-      ps.noDataMask = m_noData;
-      if (target == mesh::ErrorTarget::RelativeToRange) ps.valueRange = m_range > 0 ? m_range : 0.0;
-      m_refiner = std::make_unique<mesh::ProgressiveRefiner>(m_plan, std::move(ps));
-    }
+    prepareRefiner(step);
     result = &m_refiner->refine(field, step);
     m_epsilon = m_refiner->threshold(step);
   } else {
@@ -73,6 +65,42 @@ const mesh::TerrainMesh& TerrainMesher::meshAt(const wavelet::BSplineField& fiel
                    {"refine_ms", clock.lap()}};
   return *result;
 }
+
+void TerrainMesher::prepareRefiner(int step) {
+  if (m_refiner && m_refiner->step() <= step) return;
+  const auto [target, epsilon] = errorTarget(m_settings);
+  mesh::ProgressiveSettings ps;
+  ps.target = target;
+  ps.epsilon0 = epsilon;
+  ps.maxTriangles = m_settings.maxTriangles;
+  ps.splitTest = m_settings.splitTest;
+  ps.constraints = m_constraints;
+  ps.noDataMask = m_noData;
+  if (target == mesh::ErrorTarget::RelativeToRange) ps.valueRange = m_range > 0 ? m_range : 0.0;
+  m_refiner = std::make_unique<mesh::ProgressiveRefiner>(m_plan, std::move(ps));
+}
+
+const std::vector<mesh::LatticeTriangle>& TerrainMesher::refineLattice(const wavelet::BSplineField& field, int step,
+                                                                      nlohmann::json* stepReport) {
+  Stopwatch clock;
+  prepareRefiner(step);
+  // CPU time too: wall time on a shared machine says little.
+  timespec t0{}, t1{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
+  const std::vector<mesh::LatticeTriangle>& tris = m_refiner->refineLattice(field, step);
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
+  m_epsilon = m_refiner->threshold(step);
+  if (stepReport)
+    *stepReport = {{"step", step},
+                   {"epsilon", jsonNumber(m_epsilon)},
+                   {"triangles", tris.size()},
+                   {"vertices", m_refiner->tree().keptCount()},
+                   {"refine_ms", clock.lap()},
+                   {"refine_cpu_ms", double(t1.tv_sec - t0.tv_sec) * 1e3 + double(t1.tv_nsec - t0.tv_nsec) * 1e-6}};
+  return tris;
+}
+
+const mesh::TerrainMesh& TerrainMesher::finalMesh() { return m_settings.progressive ? m_refiner->mesh() : m_oneShot; }
 
 mesh::TriMesh dropNoData(const mesh::TerrainMesh& terrain, const MeshSettings& settings) {
   mesh::TriMesh m = terrain.mesh;
@@ -99,10 +127,14 @@ mesh::TriMesh buildTerrainMesh(const Source& source, const MeshSettings& setting
       const wavelet::BSplineField f = s + 1 == source.stepsUsed ? final : source.fieldAt(s);
       const double fieldMs = step.lap();
       nlohmann::json st;
-      terrain = &mesher.meshAt(f, int(s), &st);
+      // The step's refinement ends with its lattice triangles; the mesh is built once, after the last.
+      mesher.refineLattice(f, int(s), &st);
       st["field_ms"] = fieldMs;
       steps.push_back(st);
     }
+    Stopwatch build;
+    terrain = &mesher.finalMesh();
+    report.timings["triangle_mesh"] = build.lap();
     report.values["steps"] = steps;
   } else {
     terrain = &mesher.meshAt(final, int(source.stepsUsed) - 1);

@@ -15,8 +15,9 @@ namespace splinewave::app {
 namespace {
 
 mesh::OctreeRefineSettings octreeSettings(const MeshSettings& s, double range,
-                                          std::vector<constraint::Polyline> constraints) {
+                                          std::vector<constraint::Polyline> constraints, double isovalue) {
   mesh::OctreeRefineSettings os;
+  os.isovalue = isovalue;
   os.relativeEpsilon = !s.epsilon.has_value() && s.maxTriangles == 0;
   os.epsilon = s.epsilon ? *s.epsilon : s.epsilonRel.value_or(s.defaultVolumeEpsilonRel);
   os.valueRange = range;
@@ -36,15 +37,15 @@ mesh::TetMesh tetrahedralize(const mesh::OctreeRefiner& refiner, const MeshSetti
 } // namespace
 
 mesh::TetMesh volumeMesh(const wavelet::BSplineField& field, const std::vector<std::size_t>& dims, int levels,
-                         const MeshSettings& settings, double range) {
-  mesh::OctreeRefiner refiner(dims, levels, octreeSettings(settings, range, {}));
+                         const MeshSettings& settings, double range, double isovalue) {
+  mesh::OctreeRefiner refiner(dims, levels, octreeSettings(settings, range, {}, isovalue));
   if (settings.maxTriangles > 0) refiner.refineToBudget(field, settings.maxTriangles);
   else refiner.refineOneShot(field, oneShotCheck(settings));
   return tetrahedralize(refiner, settings);
 }
 
 mesh::TetMesh buildVolumeMesh(const Source& source, const MeshSettings& settings, const std::string& geojsonPath,
-                              Report& report) {
+                              Report& report, double isovalue) {
   Stopwatch clock;
   const grid::Grid& g = source.samples;
   const wavelet::BSplineField final = source.finalField();
@@ -52,7 +53,7 @@ mesh::TetMesh buildVolumeMesh(const Source& source, const MeshSettings& settings
   report.timings["field"] = clock.lap();
 
   const std::vector<std::size_t> dims(g.dims.begin(), g.dims.begin() + 3);
-  mesh::OctreeRefiner refiner(dims, source.plan.layout.levels, octreeSettings(settings, valueRange(source), constraints));
+  mesh::OctreeRefiner refiner(dims, source.plan.layout.levels, octreeSettings(settings, valueRange(source), constraints, isovalue));
   if (settings.progressive) {
     if (settings.maxTriangles > 0)
       throw InvalidSetting("max_triangles", "a tetrahedron budget is one-shot only: drop progressive refinement");

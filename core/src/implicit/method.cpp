@@ -10,7 +10,8 @@ Method parseMethod(std::string_view name) {
   if (name == "bspline") return Method::BSpline;
   if (name == "linear") return Method::Linear;
   if (name == "mc") return Method::MarchingCubes;
-  throw InvalidSetting("method", "crossing method must be one of bspline, linear, mc, not \"" + std::string(name) + "\"");
+  if (name == "bspline-mc") return Method::BSplineCubes;
+  throw InvalidSetting("method", "crossing method must be one of bspline, linear, mc, bspline-mc, not \"" + std::string(name) + "\"");
 }
 
 std::string methodName(Method method) {
@@ -18,6 +19,7 @@ std::string methodName(Method method) {
   case Method::BSpline: return "bspline";
   case Method::Linear: return "linear";
   case Method::MarchingCubes: return "mc";
+  case Method::BSplineCubes: return "bspline-mc";
   }
   return "bspline";
 }

@@ -46,7 +46,10 @@ double levelSetDistance(const std::vector<mesh::Polyline3>& lines, const wavelet
 implicit::Regions regions(const mesh::TriMesh& mesh, const wavelet::BSplineField& field, double tau,
                           implicit::Method method);
 /// Interior and exterior tetrahedra of \p tets cut along the isosurface (Table 3, Fig. 16b).
+/// With \p tolerance > 0 and the B-spline method the tetrahedra τ crosses are bisected until the
+/// cut is within the tolerance (samples) of the level set, and the reported side volumes are the
+/// spline's (implicit::splitVolume).
 implicit::Volumes volumes(const mesh::TetMesh& tets, const wavelet::BSplineField& field, double tau,
-                          implicit::Method method);
+                          implicit::Method method, double tolerance = implicit::kDefaultSurfaceTolerance);
 
 } // namespace splinewave::app

@@ -7,6 +7,7 @@
 /// makes its flags from it (`--name-with-dashes`), `.swproj` files store its JSON form, and the
 /// studio's widgets are checked against it. An unknown name is an error everywhere.
 #include "splinewave/compress/compressor.hpp"
+#include "splinewave/implicit/level_set_refinement.hpp"
 #include "splinewave/implicit/method.hpp"
 #include "splinewave/mesh/quadtree_insertion.hpp"
 
@@ -98,6 +99,7 @@ struct ImplicitSettings {
   std::vector<double> isovalues;
   implicit::Method method = implicit::Method::BSpline;
   bool interior = true; ///< regions: f > τ (else f ≤ τ)
+  double surfaceTolerance = implicit::kDefaultSurfaceTolerance; ///< samples; 0: no level-set refinement
 };
 ImplicitSettings implicitSettings(const nlohmann::json& implicit);
 

@@ -34,6 +34,12 @@ public:
   /// Fills \p stepReport (step, epsilon, triangles, vertices, refine_ms) when given. The mesh
   /// still holds no-data triangles (see dropNoData).
   const mesh::TerrainMesh& meshAt(const wavelet::BSplineField& field, int step, nlohmann::json* stepReport = nullptr);
+  /// Progressive only: refines to \p step and returns its lattice triangles (what a viewer
+  /// uploads) without building the OpenMesh mesh; \p stepReport as meshAt's plus refine_cpu_ms.
+  /// finalMesh() builds the mesh of the last step once.
+  const std::vector<mesh::LatticeTriangle>& refineLattice(const wavelet::BSplineField& field, int step,
+                                                         nlohmann::json* stepReport = nullptr);
+  const mesh::TerrainMesh& finalMesh();
   /// ε of the last mesh in data units.
   double epsilon() const { return m_epsilon; }
   const MeshSettings& settings() const { return m_settings; }
@@ -46,6 +52,7 @@ private:
   std::vector<constraint::Polyline> m_constraints;
   std::vector<std::uint8_t> m_noData;
   std::unique_ptr<mesh::ProgressiveRefiner> m_refiner;
+  void prepareRefiner(int step);
   mesh::TerrainMesh m_oneShot;
   double m_epsilon = 0;
 };
