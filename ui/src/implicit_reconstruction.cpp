@@ -39,7 +39,7 @@ ImplicitResult reconstructImplicit(const ImplicitOptions& options, const grid::G
     const grid::NdArray values = implicit::latticeValues(field, dims);
     const double tau = options.isovalues.front();
     if (options.interiorVolume && levels >= 1) {
-      auto volume = std::make_shared<const mesh::TetMesh>(interiorVolume(field, dims, levels, tau, method));
+      auto volume = std::make_shared<const mesh::TetMesh>(interiorVolume(field, dims, levels, tau, method, kInteriorVolumeEpsilon, options.surfaceTolerance));
       out.isosurface = std::make_shared<const mesh::TriMesh>(
           shrunkenTetrahedra(*volume, dims, VolumeClip{options.clipAxis, options.clipPosition}));
       out.interiorVolume = std::move(volume);

@@ -12,14 +12,14 @@
 namespace splinewave::ui {
 
 mesh::TetMesh interiorVolume(const wavelet::BSplineField& field, const std::vector<std::size_t>& dims, int levels,
-                             double tau, implicit::Method method, double relativeEpsilon) {
+                             double tau, implicit::Method method, double relativeEpsilon, double surfaceTolerance) {
   app::MeshSettings settings = app::meshSettings(app::defaults(app::kReconstruction));
   settings.epsilonRel = relativeEpsilon;
   // NaN: the range of the field on the lattice (as the octree refiner measures it); the octree
   // sees the level set τ at every sample, the cut follows the spline within the default tolerance.
   const mesh::TetMesh tets =
       app::volumeMesh(field, dims, levels, settings, std::numeric_limits<double>::quiet_NaN(), tau);
-  return app::volumes(tets, field, tau, method, implicit::kDefaultSurfaceTolerance).interior;
+  return app::volumes(tets, field, tau, method, surfaceTolerance).interior;
 }
 
 bool keptByClip(const std::array<double, 3>& c, const std::vector<std::size_t>& dims, const VolumeClip& clip) {

@@ -285,10 +285,15 @@ ImplicitPanel::ImplicitPanel(QWidget* parent) : SettingsPanel(parent) {
   m_isovalues = schemaWidget(new QLineEdit(this), I, "isovalues");
   m_isovalues->setPlaceholderText(tr("e.g. 300, 350, 400"));
   m_method = schemaWidget(combo(this, {{tr("B-spline (binary search)"), "bspline"}, {tr("linear"), "linear"},
-                                       {tr("marching cubes"), "mc"}}),
+                                       {tr("marching cubes"), "mc"}, {tr("marching cubes, B-spline crossings"), "bspline-mc"}}),
                           I, "method");
   m_side = schemaWidget(combo(this, {{tr("interior f > τ"), "interior"}, {tr("exterior f ≤ τ"), "exterior"}}), I, "side");
   m_side->setToolTip(tr("Which side Export ▸ Region writes: interior (f > τ) or exterior (f ≤ τ)"));
+  m_surfaceTolerance = schemaWidget(new QDoubleSpinBox(this), I, "surface_tolerance");
+  m_surfaceTolerance->setDecimals(4);
+  m_surfaceTolerance->setRange(0, 10);
+  m_surfaceTolerance->setSingleStep(0.01);
+  m_surfaceTolerance->setSuffix(tr(" samples"));
   m_interior = new QCheckBox(tr("f ≥ τ"), this);
   m_exterior = new QCheckBox(tr("f < τ"), this);
   m_volume = new QCheckBox(tr("shrunken tetrahedra f > τ (volumes)"), this);
@@ -304,6 +309,7 @@ ImplicitPanel::ImplicitPanel(QWidget* parent) : SettingsPanel(parent) {
   form->addRow(tr("Isovalues"), m_isovalues);
   form->addRow(tr("Method"), m_method);
   form->addRow(tr("Region side"), m_side);
+  form->addRow(tr("Surface tolerance"), m_surfaceTolerance);
   form->addRow(tr("Interior"), m_interior);
   form->addRow(tr("Exterior"), m_exterior);
   form->addRow(tr("Compare methods"), m_compare);
@@ -314,6 +320,7 @@ ImplicitPanel::ImplicitPanel(QWidget* parent) : SettingsPanel(parent) {
   connect(m_isovalues, &QLineEdit::editingFinished, this, &ImplicitPanel::changed);
   connect(m_method, &QComboBox::currentIndexChanged, this, &ImplicitPanel::changed);
   connect(m_side, &QComboBox::currentIndexChanged, this, &ImplicitPanel::changed);
+  connect(m_surfaceTolerance, &QDoubleSpinBox::valueChanged, this, &ImplicitPanel::changed);
   connect(m_interior, &QCheckBox::toggled, this, &ImplicitPanel::changed);
   connect(m_exterior, &QCheckBox::toggled, this, &ImplicitPanel::changed);
   connect(m_volume, &QCheckBox::toggled, this, &ImplicitPanel::changed);
@@ -329,6 +336,7 @@ void ImplicitPanel::doLoad(const Project& p) {
   m_isovalues->setText(values.join(", "));
   selectData(m_method, p.implicit.method);
   selectData(m_side, p.implicit.side);
+  m_surfaceTolerance->setValue(p.implicit.surfaceTolerance);
   m_interior->setChecked(p.implicit.showInterior);
   m_exterior->setChecked(p.implicit.showExterior);
   m_volume->setChecked(p.implicit.interiorVolume);
@@ -346,6 +354,7 @@ void ImplicitPanel::store(Project& p) const {
   }
   p.implicit.method = m_method->currentData().toString();
   p.implicit.side = m_side->currentData().toString();
+  p.implicit.surfaceTolerance = m_surfaceTolerance->value();
   p.implicit.showInterior = m_interior->isChecked();
   p.implicit.showExterior = m_exterior->isChecked();
   p.implicit.interiorVolume = m_volume->isChecked();

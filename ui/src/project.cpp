@@ -205,6 +205,7 @@ void fillFromSchema(std::string_view group, const nlohmann::json& v, Project& p)
     i.isovalues = v["isovalues"].get<std::vector<double>>();
     i.method = qs(v["method"]);
     i.side = qs(v["side"]);
+    i.surfaceTolerance = v["surface_tolerance"];
   }
 }
 
@@ -452,7 +453,10 @@ nlohmann::json schemaSettings(const Project& p, std::string_view group) {
     if (r.epsilon > 0 && r.maxTriangles == 0) j["epsilon"] = r.epsilon;
   } else {
     const ImplicitOptions& i = p.implicit;
-    j = {{"isovalues", i.isovalues}, {"method", i.method.toStdString()}, {"side", i.side.toStdString()}};
+    j = {{"isovalues", i.isovalues},
+         {"method", i.method.toStdString()},
+         {"side", i.side.toStdString()},
+         {"surface_tolerance", i.surfaceTolerance}};
   }
   return app::validated(group, j);
 }

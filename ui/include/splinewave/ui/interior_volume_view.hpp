@@ -26,7 +26,7 @@ inline constexpr double kInteriorVolumeEpsilon = 0.1;
 /// core throws.
 mesh::TetMesh interiorVolume(const wavelet::BSplineField& field, const std::vector<std::size_t>& dims, int levels,
                              double tau, implicit::Method method,
-                             double relativeEpsilon = kInteriorVolumeEpsilon);
+                             double relativeEpsilon = kInteriorVolumeEpsilon, double surfaceTolerance = 0.01);
 
 /// An axis-aligned clip plane: tetrahedra whose centroid lies beyond \p position (a fraction
 /// 0 … 1 of the grid's extent along \p axis, 0 = x) are dropped; position 1 keeps everything.

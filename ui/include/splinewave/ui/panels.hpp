@@ -152,6 +152,7 @@ private:
   QLineEdit* m_isovalues;
   QComboBox* m_method;
   QComboBox* m_side;
+  QDoubleSpinBox* m_surfaceTolerance;
   QCheckBox* m_interior;
   QCheckBox* m_exterior;
   QCheckBox* m_volume;

@@ -75,6 +75,7 @@ struct ImplicitOptions {
   /// instead of the one of `method` (the interior volume, when on, takes precedence).
   bool compareMethods = false;
   QString side = "interior";      ///< regions: "interior" (f > τ) or "exterior"
+  double surfaceTolerance = 0.01; ///< interior volumes: the cut within this many samples of the level set
   bool operator==(const ImplicitOptions&) const = default;
 };
 
