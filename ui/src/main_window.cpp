@@ -253,7 +253,7 @@ void MainWindow::createMenus() {
   open->setShortcut(QKeySequence::Open);
   file->addAction(tr("Open &Folder (DICOM Series)…"), this, [this] {
     const QString dir = QFileDialog::getExistingDirectory(this, tr("Open DICOM Series Folder"),
-                                                          QFileInfo(m_currentFile).absolutePath());
+                                                          QFileInfo(currentFile()).absolutePath());
     if (!dir.isEmpty()) openFile(dir);
   });
   m_recentFiles = file->addMenu(tr("Open &Recent"));

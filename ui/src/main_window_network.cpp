@@ -33,13 +33,14 @@ std::shared_ptr<const grid::Grid> decodePrefix(const std::vector<std::uint8_t>& 
 } // namespace
 
 bool MainWindow::requestServerRoi() {
-  if (!m_network || m_currentFile != m_network->url()) return false;
+  if (!m_network || currentFile() != m_network->url()) return false;
   QUrl url(m_network->url());
-  if (!m_project.compression.localOracle || m_project.regions.empty()) return true; // nothing to ask for
+  const Project& project = m_document->project();
+  if (!project.compression.localOracle || project.regions.empty()) return true; // nothing to ask for
   // The stream's name on the server: /NAME.swv, or /roi/NAME of an earlier region.
   QString name = url.path();
   if (name.startsWith("/roi/")) name = name.mid(4);
-  const EllipseRegion& e = m_project.regions.back(); // the server takes one region per request
+  const EllipseRegion& e = project.regions.back(); // the server takes one region per request
   QUrlQuery q;
   auto add = [&q](const char* key, double v) { q.addQueryItem(key, QString::number(v, 'g', 10)); };
   add("cx", e.center[0]);
@@ -48,7 +49,7 @@ bool MainWindow::requestServerRoi() {
   add("ry", e.semiAxes[1]);
   add("angle", e.rotation * 180.0 / 3.14159265358979323846);
   add("falloff", e.falloff);
-  if (m_project.compression.target == "psnr") add("psnr", m_project.compression.targetValue);
+  if (project.compression.target == "psnr") add("psnr", project.compression.targetValue);
   url.setPath("/roi" + name);
   url.setQuery(q);
   openUrl(url.toString());
@@ -76,7 +77,7 @@ void MainWindow::openUrl(const QString& url) {
       panel();
       const auto buffer = m_network->buffer();
       if (!buffer) return;
-      if (m_stream != buffer) { // the first picture: the dataset is what arrived so far
+      if (compressedStream() != buffer) { // the first picture: the dataset is what arrived so far
         m_player->blockSignals(true); // the simulated player stays silent (openFile of a file unblocks it)
         try {
           setDataset(decodePrefix(*buffer, bytes, channels), m_network->url(), buffer);
@@ -86,7 +87,6 @@ void MainWindow::openUrl(const QString& url) {
           return;
         }
         m_player->setStream(nullptr); // the network plays it, not the simulated player
-        m_shownChannels = channels;
         m_plottedChannels = 0;
         panel();
       }
@@ -95,9 +95,10 @@ void MainWindow::openUrl(const QString& url) {
     connect(m_network, &NetworkStreamPlayer::finished, this, [this, panel] {
       panel();
       const auto buffer = m_network->buffer();
-      if (!buffer || m_stream != buffer) return;
+      if (!buffer || compressedStream() != buffer) return;
       try {
-        m_dataset = decodePrefix(*buffer, buffer->size(), m_network->channelCount()); // the full decode: the reference
+        // the full decode: the reference the statistics compare with
+        m_document->setReferenceDataset(decodePrefix(*buffer, buffer->size(), m_network->channelCount()));
       } catch (const std::exception& e) {
         reportError(tr("Stream"), QString::fromStdString(e.what()));
         return;

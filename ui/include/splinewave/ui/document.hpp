@@ -24,10 +24,14 @@
 
 class QUndoStack;
 
+namespace splinewave::app {
+struct ParametricStreams;
+}
+
 namespace splinewave::ui {
 
 struct PreparedSurface;
-struct ParametricStreams;
+using app::ParametricStreams; // splinewave/app/parametric_streams.hpp
 
 /// What the studio derived from the dataset and the settings: the compressed stream and its
 /// report, and the reconstruction shown (from the first `channels` channels) with its meshes and
@@ -76,6 +80,10 @@ public:
   /// Emits datasetChanged() then resultsChanged().
   void setDataset(std::shared_ptr<const grid::Grid> grid, const QString& name,
                   std::shared_ptr<const std::vector<std::uint8_t>> stream = nullptr);
+
+  /// Replaces the dataset by a more complete decode of the same stream (a network stream whose
+  /// last byte arrived) without clearing the results; emits nothing (the views show results).
+  void setReferenceDataset(std::shared_ptr<const grid::Grid> grid) { m_dataset = std::move(grid); }
 
   // ---- settings --------------------------------------------------------------------------
   /// The project: every setting, the polylines, ellipses, isovalues, camera and view.
