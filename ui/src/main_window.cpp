@@ -451,7 +451,6 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
     r.channels = int(m_player->channelCount());
     m_document->setResults(std::move(r));
   }
-  applyView();
   showPanelFor(grid.get());
   updateTitle();
   updateStatus();

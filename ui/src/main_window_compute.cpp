@@ -178,8 +178,7 @@ std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& 
 void MainWindow::connectDocument() {
   Document* d = m_document;
   connect(d, &Document::modifiedChanged, this, &MainWindow::updateTitle);
-  connect(d, &Document::viewChanged, this, &MainWindow::applyView);
-  connect(d, &Document::resultsChanged, this, &MainWindow::applyView);
+  // The viewport shows the document itself (Viewport::setDocument).
   connect(d, &Document::geometryChanged, this, [this](bool constraints, bool regions) {
     markModified(); // the viewport draws them itself
     // Ellipses matter to the compressor only as local oracles.
@@ -257,34 +256,6 @@ void MainWindow::panelEdited(bool recompress) {
   m_player->setBandwidth(p.stream.bandwidthKBps);
   markModified();
   if (recompress) scheduleCompression();
-}
-
-void MainWindow::applyView() {
-  const ViewOptions& v = m_document->view();
-  const DerivedResults& results = m_document->results();
-  m_viewport->setColorMap(v.colorMap);
-  if (m_document->isParametric()) { // the surface mesh of the reconstruction, once there is one, with its edges
-    m_viewport->setSliceWithMesh(false);
-    if (!results.reconstruction || !results.mesh || !v.showReconstruction) return;
-    if (results.reconstruction != m_viewport->grid())
-      m_viewport->setGrid(results.reconstruction, false, results.mesh);
-    else if (results.mesh != m_viewport->mesh())
-      m_viewport->setMesh(results.mesh);
-    return;
-  }
-  m_viewport->setOverlayVisibility(v.showConstraints, v.showRegions, v.showIsolines);
-  m_viewport->setColorBarVisible(v.colorBar);
-  m_viewport->setSlice(v.sliceAxis, v.sliceIndex);
-  m_viewport->setSliceWithMesh(v.sliceWithSurface);
-  m_viewport->setWireframe(m_viewport->wireframe() || v.wireframe);
-  const auto shown = m_document->shownGrid();
-  const auto mesh = m_document->shownMesh();
-  if (shown && shown != m_viewport->grid())
-    m_viewport->setGrid(shown, false, mesh, m_document->shownSurface());
-  else if (shown && mesh != m_viewport->mesh())
-    m_viewport->setMesh(mesh, m_document->shownSurface());
-  if (shown && isCurve(*shown))
-    m_viewport->setCurve(m_document->showingReconstruction() ? results.curve : nullptr, dataset());
 }
 
 DrawTarget MainWindow::drawTarget() const {

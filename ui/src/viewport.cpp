@@ -58,13 +58,44 @@ void Viewport::setDocument(Document* document) {
     toolChanged();
   });
   // The isolines drawn are the document's (of the reconstruction shown).
-  m_documentConnections[1] = connect(document, &Document::resultsChanged, this, &Viewport::toolChanged);
-  m_documentConnections[2] = connect(document, &Document::viewChanged, this, &Viewport::toolChanged);
+  m_documentConnections[1] = connect(document, &Document::resultsChanged, this, &Viewport::showDocument);
+  m_documentConnections[2] = connect(document, &Document::viewChanged, this, &Viewport::showDocument);
+  m_documentConnections[3] = connect(document, &Document::datasetChanged, this, &Viewport::showDocument);
   m_polylineTool->reset();
   m_ellipseTool->reset();
   m_polylineTool->clearSelection();
   m_ellipseTool->clearSelection();
   toolChanged();
+}
+
+void Viewport::showDocument() {
+  // What the document shows now: its view options, and its reconstruction (or dataset) with
+  // its mesh. The geometry is rebuilt only for a grid or mesh other than the one it was built
+  // from (m_grid / m_mesh are the sources of the geometry on the GPU, not a second state).
+  const Document& d = *m_document;
+  const ViewOptions& v = d.view();
+  setColorMap(v.colorMap);
+  const auto shown = d.shownGrid();
+  const auto mesh = d.shownMesh();
+  if (d.isParametric()) { // the surface mesh of the reconstruction, once there is one, with its edges
+    setSliceWithMesh(false);
+    if (!d.showingReconstruction() || !mesh) return;
+    if (shown != m_grid)
+      setGrid(shown, false, mesh);
+    else if (mesh != m_mesh)
+      setMesh(mesh);
+    return;
+  }
+  setOverlayVisibility(v.showConstraints, v.showRegions, v.showIsolines); // also redraws the isolines
+  setColorBarVisible(v.colorBar);
+  setSlice(v.sliceAxis, v.sliceIndex);
+  setSliceWithMesh(v.sliceWithSurface);
+  setWireframe(wireframe() || v.wireframe);
+  if (shown && shown != m_grid)
+    setGrid(shown, false, mesh, d.shownSurface());
+  else if (shown && mesh != m_mesh)
+    setMesh(mesh, d.shownSurface());
+  if (shown && isCurve(*shown)) setCurve(d.showingReconstruction() ? d.results().curve : nullptr, d.dataset());
 }
 
 const std::vector<ConstraintPath>& Viewport::constraints() const { return m_document->constraints(); }

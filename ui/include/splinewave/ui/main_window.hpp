@@ -226,8 +226,6 @@ private:
   void setDataset(std::shared_ptr<const grid::Grid> grid, const QString& path,
                   std::shared_ptr<const std::vector<std::uint8_t>> stream);
   void panelEdited(bool recompress);
-  /// The view options of the document on the viewport (overlay toggles, colour map, slice).
-  void applyView();
   void scheduleCompression();
   /// Frame and value range the viewport draws the dataset's reconstructions in.
   DrawTarget drawTarget() const;

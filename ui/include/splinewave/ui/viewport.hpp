@@ -303,7 +303,10 @@ private:
   bool m_reuploadNeeded = false; ///< the GL context was lost since the last upload
 
   Document* m_document = nullptr; ///< observed, never copied
-  QMetaObject::Connection m_documentConnections[3];
+  QMetaObject::Connection m_documentConnections[4];
+  /// Shows the document's view options and its grid and mesh (on its dataset, results and view
+  /// signals).
+  void showDocument();
   bool m_showConstraints = true, m_showRegions = true, m_showIsolines = true;
   bool m_colorBar = true;
   QString m_colorMap = "terrain";
