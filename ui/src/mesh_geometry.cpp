@@ -92,7 +92,8 @@ SurfaceMesh buildTriMeshSurface(const mesh::TriMesh& mesh, const SampleFrame& fr
       // A triangle reaching into no-data from valid samples: also probe halfway to each corner
       // (the coast keeps the triangles that mostly cover data, without spikes into no-data).
       for (std::size_t c = 0; c < 3 && !drop && masked > 0; ++c)
-        drop = noDataAt(*noDataOf, (cx + corner[c][0]) / 2, (cy + corner[c][1]) / 2);
+        for (double t : {0.5, 0.75})
+          drop = drop || noDataAt(*noDataOf, cx + t * (corner[c][0] - cx), cy + t * (corner[c][1] - cy));
       if (drop) continue;
     }
     const QVector3D n = QVector3D::crossProduct(positions[tri[1]] - positions[tri[0]],

@@ -58,7 +58,8 @@ struct LineSet {
 /// is never drawn: a face is dropped when its three vertices lie on no-data samples (as the
 /// command line's mesh drops them), when the sample nearest its centroid is no-data (a large
 /// triangle spanning a no-data region between valid corners), or, for a face with a no-data
-/// corner, when the sample halfway from the centroid to a corner is (spikes along the coast).
+/// corner, when the sample halfway or three quarters of the way from the centroid to a corner is
+/// (spikes along the coast).
 SurfaceMesh buildTriMeshSurface(const mesh::TriMesh& mesh, const SampleFrame& frame, double low,
                                 double high, const ColorMap& colors, const grid::Grid* noDataOf = nullptr);
 
