@@ -306,14 +306,13 @@ private slots:
       double compressMs = 0;
       QStringList stages;
       for (const auto& [stage, t] : r.timingsMs) {
-        compressMs += t;
-        stages << QString("%1 %2").arg(QString::fromStdString(stage)).arg(t, 0, 'f', 0);
+        if (stage == "total") compressMs = t;
+        else stages << QString("%1 %2").arg(QString::fromStdString(stage)).arg(t, 0, 'f', 0);
       }
-      qInfo() << stages;
       ui::test::recordMeasurement(QString("sample DEM at the default target PSNR 45 dB: %1 dB, %2 bytes, %3 bits/value; "
-                                          "compressor stages %4 ms, file to reconstruction shown %5 ms")
+                                          "compressor %4 ms (%6 ms), file to reconstruction shown %5 ms (background jobs run at nice +10)")
                                       .arg(r.psnrDb, 0, 'f', 2).arg(r.compressedBytes).arg(r.bitsPerValue, 0, 'f', 3)
-                                      .arg(compressMs, 0, 'f', 0).arg(ms, 0, 'f', 0));
+                                      .arg(compressMs, 0, 'f', 0).arg(ms, 0, 'f', 0).arg(stages.join(", ")));
     }
     // A project that names "keep" without a value keeps its old default fraction.
     QByteArray json = ui::projectToJson(ui::Project{}, SPLINEWAVE_TEST_OUTPUT_DIR);
