@@ -129,15 +129,23 @@ public:
       // The tetrahedra that contain the edge now: those around a (its lists may name slots that
       // no longer contain a) that also contain b.
       around.clear();
-      auto take = [&](std::uint32_t t) {
+      auto has = [&](std::uint32_t t, std::uint32_t p) {
         const auto& v = m_mesh.tets[t];
-        const bool hasA = v[0] == a || v[1] == a || v[2] == a || v[3] == a;
-        const bool hasB = v[0] == b || v[1] == b || v[2] == b || v[3] == b;
-        if (hasA && hasB) around.push_back(t);
+        return v[0] == p || v[1] == p || v[2] == p || v[3] == p;
       };
       if (a < m_start.size() - 1)
-        for (std::size_t i = m_start[a]; i < m_start[a + 1]; ++i) take(m_list[i]);
-      for (std::int32_t n = m_head[a]; n >= 0; n = m_nodes[std::size_t(n)].second) take(m_nodes[std::size_t(n)].first);
+        for (std::size_t i = m_start[a]; i < m_start[a + 1]; ++i)
+          if (has(m_list[i], a) && has(m_list[i], b)) around.push_back(m_list[i]);
+      // Linked nodes whose slot lost a are unlinked on the way, keeping the lists short.
+      for (std::int32_t* link = &m_head[a]; *link >= 0;) {
+        const auto& node = m_nodes[std::size_t(*link)];
+        if (!has(node.first, a)) {
+          *link = node.second;
+          continue;
+        }
+        if (has(node.first, b)) around.push_back(node.first);
+        link = &m_nodes[std::size_t(*link)].second;
+      }
       for (std::uint32_t t : around) splitRecursively(t, false, cutOut);
     }
     for (const auto& [a, b] : m_order) m_flag[a] = m_flag[b] = 0;
