@@ -84,6 +84,7 @@ void runRegion(const RegionOptions& o) {
     report["bisected_edges"] = v.refinement.bisectedEdges;
     report["unresolved_tetrahedra"] = v.refinement.unresolvedTetrahedra;
     report["unresolved_deviation"] = v.refinement.unresolvedDeviation;
+    report["refinement_budget_reached"] = v.refinement.budgetReached;
     if (chosen.tetCount() == 0) throw InvalidArgument(emptySide(o, g));
     writeGeometry(o.output, source, nullptr, &chosen, {});
   } else {

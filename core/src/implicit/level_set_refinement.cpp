@@ -258,11 +258,14 @@ mesh::TetMesh refineAlongLevelSet(const mesh::TetMesh& mesh, const wavelet::BSpl
     for (std::size_t t = 0; t < out.tets.size(); ++t)
       if (r.cut(t)) candidates.push_back(std::uint32_t(t));
     const double shortest = std::max(tolerance, kMinimumEdge), shortest2 = shortest * shortest;
+    const std::size_t budget = kBudgetFactor * mesh.tets.size() + kBudgetExtra;
     while (!candidates.empty()) {
+      const bool full = out.tets.size() >= budget;
+      rep.budgetReached = rep.budgetReached || full;
       for (std::uint32_t t : candidates) {
         if (!r.fails(t)) continue;
         const auto [e, len2] = r.longestEdge(t);
-        if (len2 <= shortest2) {
+        if (len2 <= shortest2 || full) {
           if (len2 > tolerance * tolerance) {
             ++rep.unresolvedTetrahedra;
             rep.unresolvedDeviation = std::max(rep.unresolvedDeviation, r.worstDeviation(t));

@@ -105,6 +105,7 @@ TEST(LevelSetRefinement, AnalyticInteriorVolumesAreExactAtDefaultSettings) {
     EXPECT_LT(std::abs(rel), 1e-3) << shape.name << " " << shape.volume;
     EXPECT_NEAR(v.interiorVolume + v.exteriorVolume, whole, 1e-10 * whole);
     EXPECT_EQ(v.tolerance, kDefaultSurfaceTolerance);
+    EXPECT_FALSE(v.refinement.budgetReached);
   }
 }
 

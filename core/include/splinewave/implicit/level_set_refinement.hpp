@@ -24,7 +24,15 @@ struct LevelSetRefinementReport {
   /// pass by their size) and the largest deviation estimate among them (sample spacings).
   std::size_t unresolvedTetrahedra = 0;
   double unresolvedDeviation = 0.0;
+  /// True when the tetrahedron budget (kBudgetFactor × the input's + kBudgetExtra) stopped the
+  /// refinement: the cut tetrahedra still failing then are counted unresolved too.
+  bool budgetReached = false;
 };
+
+/// The refinement's tetrahedron budget: kBudgetFactor × the input's count + kBudgetExtra. Where
+/// the B-spline hovers at τ over a region (plateaus of integer data at τ, ∇f → 0) the level set
+/// has structure down to any scale; the budget keeps time and memory bounded there.
+inline constexpr std::size_t kBudgetFactor = 3, kBudgetExtra = std::size_t(1) << 20;
 
 /// Tetrahedra are not bisected below this longest edge (sample spacings): the level set of a
 /// cubic B-spline bends on a scale of samples, and near its critical points (∇f → 0, where a
@@ -43,7 +51,9 @@ inline constexpr double kMinimumEdge = 1.0 / 16.0;
 /// the tolerance the polygon is within it of the crossings it joins; between the two the
 /// tetrahedron is reported unresolved), in every tetrahedron that contains the edge — so the
 /// result conforms wherever \p mesh did, and every tetrahedron stays positively oriented.
-/// The new points get the B-spline's values. \p tolerance ≤ 0 returns \p mesh unchanged.
+/// The new points get the B-spline's values. Rounds stop marking once the mesh has reached the
+/// budget (kBudgetFactor); the rest is reported unresolved. \p tolerance ≤ 0 returns \p mesh
+/// unchanged.
 /// Throws InvalidArgument for a field of rank ≠ 3, values.size() ≠ points.size() or a
 /// tolerance that is not finite.
 mesh::TetMesh refineAlongLevelSet(const mesh::TetMesh& mesh, const wavelet::BSplineField& field, double tau,
