@@ -74,6 +74,7 @@ void runRegion(const RegionOptions& o) {
     report.values["bisected_edges"] = v.refinement.bisectedEdges;
     report.values["unresolved_tetrahedra"] = v.refinement.unresolvedTetrahedra;
     report.values["unresolved_deviation"] = v.refinement.unresolvedDeviation;
+    report.values["refinement_budget_reached"] = v.refinement.budgetReached;
     if (chosen.tetCount() == 0) throw InvalidSetting("isovalues", empty);
     counts = app::writeGeometry(o.output, g, {.tetrahedra = &chosen});
   } else {
