@@ -31,6 +31,11 @@ void putCounts(nlohmann::json& report, const app::GeometryCounts& c) {
   report["polylines"] = c.polylines;
   report["segments"] = c.segments;
   report["format"] = c.format;
+  report["written"] = {{"format", c.format},
+                       {"points", c.vertices},
+                       {"triangles", c.triangles},
+                       {"tetrahedra", c.tetrahedra},
+                       {"polylines", c.polylines}};
 }
 
 void finishReport(app::Report& report, bool json, const std::string& summary) {

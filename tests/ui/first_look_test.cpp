@@ -315,8 +315,12 @@ private slots:
                                       .arg(compressMs, 0, 'f', 0).arg(ms, 0, 'f', 0).arg(stages.join(", ")));
     }
     // A project that names "keep" without a value keeps its old default fraction.
-    QByteArray json = ui::projectToJson(ui::Project{}, SPLINEWAVE_TEST_OUTPUT_DIR);
-    json.replace("\"target\": \"psnr\"", "\"target\": \"keep\"").replace("\"target_value\": 45", "\"unused\": 45");
+    QJsonObject root = QJsonDocument::fromJson(ui::projectToJson(ui::Project{}, SPLINEWAVE_TEST_OUTPUT_DIR)).object();
+    QJsonObject compression = root["compression"].toObject();
+    compression["target"] = "keep";
+    compression.remove("target_value");
+    root["compression"] = compression;
+    const QByteArray json = QJsonDocument(root).toJson();
     const ui::Project old = ui::projectFromJson(json, SPLINEWAVE_TEST_OUTPUT_DIR, "old.swproj");
     QCOMPARE(old.compression.target, QString("keep"));
     QCOMPARE(old.compression.targetValue, 0.05);

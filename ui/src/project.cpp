@@ -243,24 +243,18 @@ QByteArray projectToJson(const Project& p, const QString& projectDir) {
   root["version"] = kProjectVersion;
   root["dataset"] = p.datasetPath.isEmpty() ? QString() : QDir(projectDir).relativeFilePath(p.datasetPath);
 
-  const CompressionOptions& c = p.compression;
-  root["compression"] = QJsonObject{{"order", c.order},           {"levels", c.levels},
-                                    {"oracle", c.oracle},         {"target", c.target},
-                                    {"target_value", c.targetValue}, {"quant_bits", c.quantBits},
-                                    {"local_oracle", c.localOracle}};
-  const ReconstructionOptions& r = p.reconstruction;
-  root["reconstruction"] = QJsonObject{{"epsilon0", r.epsilon0},
-                                       {"progressive", r.progressive},
-                                       {"triangulation", r.triangulation}};
+  // The settings groups in the schema's JSON form (app/settings.hpp), plus the studio's own keys.
+  root["compression"] = toQt(schemaSettings(p, app::kCompression));
+  root["reconstruction"] = toQt(schemaSettings(p, app::kReconstruction));
+  QJsonObject implicit = toQt(schemaSettings(p, app::kImplicit));
   const ImplicitOptions& im = p.implicit;
-  root["implicit"] = QJsonObject{{"isovalues", toArray(im.isovalues.data(), im.isovalues.size())},
-                                 {"method", im.method},
-                                 {"show_interior", im.showInterior},
-                                 {"show_exterior", im.showExterior},
-                                 {"interior_volume", im.interiorVolume},
-                                 {"clip_axis", im.clipAxis},
-                                 {"clip_position", im.clipPosition},
-                                 {"compare_methods", im.compareMethods}};
+  implicit["show_interior"] = im.showInterior;
+  implicit["show_exterior"] = im.showExterior;
+  implicit["interior_volume"] = im.interiorVolume;
+  implicit["clip_axis"] = im.clipAxis;
+  implicit["clip_position"] = im.clipPosition;
+  implicit["compare_methods"] = im.compareMethods;
+  root["implicit"] = implicit;
   root["stream"] = QJsonObject{{"bandwidth_kBps", p.stream.bandwidthKBps},
                                {"channels", p.stream.channels}};
   QJsonArray constraints;
@@ -329,27 +323,8 @@ Project projectFromJson(const QByteArray& json, const QString& projectDir, const
   if (!dataset.isEmpty())
     p.datasetPath = QDir::cleanPath(QDir(projectDir).absoluteFilePath(dataset));
 
-  const Reader c = root.object("compression");
-  c.read("order", p.compression.order);
-  c.require(p.compression.order >= 2 && p.compression.order <= 12, "order", "must be 2 … 12");
-  c.read("levels", p.compression.levels);
-  c.read("oracle", p.compression.oracle, {"greedy", "magnitude", "none"});
-  c.read("target", p.compression.target, {"all", "keep", "l2", "psnr"});
-  p.compression.targetValue = defaultTargetValue(p.compression.target);
-  c.read("target_value", p.compression.targetValue);
-  c.read("quant_bits", p.compression.quantBits);
-  c.require(p.compression.quantBits >= 2 && p.compression.quantBits <= 31, "quant_bits",
-            "must be 2 … 31");
-  c.read("local_oracle", p.compression.localOracle);
-
-  const Reader r = root.object("reconstruction");
-  r.read("epsilon0", p.reconstruction.epsilon0);
-  r.read("progressive", p.reconstruction.progressive);
-  r.read("triangulation", p.reconstruction.triangulation, {"adaptive", "full"});
-
+  readSchemaGroups(root, version, p);
   const Reader im = root.object("implicit");
-  im.read("isovalues", p.implicit.isovalues);
-  im.read("method", p.implicit.method, {"bspline", "linear", "marching_cubes"});
   im.read("show_interior", p.implicit.showInterior);
   im.read("show_exterior", p.implicit.showExterior);
   im.read("interior_volume", p.implicit.interiorVolume);
