@@ -18,7 +18,8 @@ foreach(source ${SPLINEWAVE_UI_TESTS})
     SPLINEWAVE_TEST_OUTPUT_DIR="${SPLINEWAVE_UI_TEST_OUTPUT}"
     SPLINEWAVE_SAMPLE_DATA_DIR="${SPLINEWAVE_SAMPLE_DATA_DIR}"
     SPLINEWAVE_UI_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines"
-    SPLINEWAVE_CLI_BINARY="$<TARGET_FILE:splinewave>")
+    SPLINEWAVE_CLI_BINARY="$<TARGET_FILE:splinewave>"
+    SPLINEWAVE_NET_WORK="${CMAKE_BINARY_DIR}/test_output/nginx")
   add_test(NAME ui.${name}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh $<TARGET_FILE:ui_${name}>)
   set_tests_properties(ui.${name} PROPERTIES TIMEOUT 60
@@ -29,6 +30,8 @@ endforeach()
 # executables with them; test binaries do not).
 set_tests_properties(ui.mri_responsiveness_test PROPERTIES TIMEOUT 300
                      ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test_output/xdg;GLIBC_TUNABLES=glibc.malloc.hugetlb=1:glibc.malloc.top_pad=1073741824")
+# The studio over a slow link needs the real nginx of tests/net (its CTest fixture).
+set_tests_properties(ui.network_slow_link_test PROPERTIES FIXTURES_REQUIRED nginx RESOURCE_LOCK nginx_data TIMEOUT 120)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test_output/xdg)
 file(CHMOD ${CMAKE_BINARY_DIR}/test_output/xdg DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 
