@@ -8,6 +8,7 @@
 
 #include "splinewave/error.hpp"
 #include "splinewave/io/grid_io.hpp"
+#include "splinewave/app/source.hpp"
 #include "splinewave/net/remote_stream.hpp"
 #include "splinewave/stream/stream_decoder.hpp"
 
@@ -29,7 +30,7 @@ void runDecompress(const DecompressOptions& o) {
   Stopwatch clock;
   nlohmann::json timings = nlohmann::json::object();
   const bool remote = net::isUrl(o.input); // http(s)://: only the channels used are fetched
-  const std::vector<std::uint8_t> bytes = remote ? net::readStream(o.input, o.channels) : readFileBytes(o.input);
+  const std::vector<std::uint8_t> bytes = app::readStreamBytes(o.input, o.channels);
   timings["read"] = clock.lap();
 
   stream::StreamDecoder decoder;

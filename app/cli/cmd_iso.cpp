@@ -43,7 +43,7 @@ void runIso(const IsoOptions& o) {
   app::checkGeometryPath(o.output, false, source.kind == app::DatasetKind::Terrain); // isolines are polylines
   report.timings["read"] = clock.lap();
   const grid::Grid& g = source.samples;
-  const wavelet::BSplineField field = source.finalField();
+  const wavelet::BSplineField& field = source.finalField();
   report.timings["field"] = clock.lap();
   report.values = geometryReport(o.input, o.output, source);
   report.values["tau"] = implicit.isovalues;

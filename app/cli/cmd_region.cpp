@@ -38,7 +38,7 @@ void runRegion(const RegionOptions& o) {
   const grid::Grid& g = source.samples;
   app::checkGeometryPath(o.output, source.kind == app::DatasetKind::Volume);
   report.timings["read"] = clock.lap();
-  const wavelet::BSplineField field = source.finalField();
+  const wavelet::BSplineField& field = source.finalField();
   report.timings["field"] = clock.lap();
   report.values = geometryReport(o.input, o.output, source);
   report.values["tau"] = tau;

@@ -51,7 +51,7 @@ ImplicitResult reconstructImplicit(const ImplicitOptions& options, const grid::G
       out.methodTriangles = c.triangles;
       return out;
     }
-    const implicit::IndexedSurface s = app::latticeIsosurface(field, dims, values.data, tau, method);
+    const implicit::IndexedSurface s = app::latticeIsosurface(field, values, tau, method);
     out.isosurface = std::make_shared<const mesh::TriMesh>(implicit::toTriMesh(s, tau));
   }
   return out;

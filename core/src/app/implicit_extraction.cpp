@@ -33,10 +33,8 @@ std::vector<mesh::Polyline3> isolines(const mesh::TriMesh& m, const wavelet::BSp
   return implicit::extractIsolines(m, &field, implicit.isovalues, implicit.method);
 }
 
-implicit::IndexedSurface latticeIsosurface(const wavelet::BSplineField& field, const std::vector<std::size_t>& dims,
-                                           const std::vector<double>& values, double tau, implicit::Method method) {
-  grid::NdArray lattice(dims);
-  lattice.data = values.empty() ? implicit::latticeValues(field, dims).data : values;
+implicit::IndexedSurface latticeIsosurface(const wavelet::BSplineField& field, const grid::NdArray& lattice, double tau,
+                                           implicit::Method method) {
   return implicit::gridIsosurface(lattice, &field, tau, method);
 }
 
@@ -44,7 +42,7 @@ std::vector<implicit::IndexedSurface> isosurfaces(const Source& source, const Me
                                                   const std::string& geojsonPath, const ImplicitSettings& implicit,
                                                   Report& report) {
   const grid::Grid& g = source.samples;
-  const wavelet::BSplineField field = source.finalField();
+  const wavelet::BSplineField& field = source.finalField();
   std::vector<implicit::IndexedSurface> surfaces;
   if (mesh.adaptive()) {
     if (implicit.method == implicit::Method::MarchingCubes || implicit.method == implicit::Method::BSplineCubes)
@@ -61,8 +59,9 @@ std::vector<implicit::IndexedSurface> isosurfaces(const Source& source, const Me
   Stopwatch clock;
   const std::vector<std::size_t> dims(g.dims.begin(), g.dims.begin() + 3);
   // With no-data the samples hold the smooth fill's holes: the lattice comes from the function.
-  const std::vector<double> values = g.hasNoData() ? std::vector<double>{} : g.values;
-  for (double tau : implicit.isovalues) surfaces.push_back(latticeIsosurface(field, dims, values, tau, implicit.method));
+  grid::NdArray lattice(dims);
+  lattice.data = g.hasNoData() ? implicit::latticeValues(field, dims).data : g.values;
+  for (double tau : implicit.isovalues) surfaces.push_back(latticeIsosurface(field, lattice, tau, implicit.method));
   report.timings["isosurface"] = clock.lap();
   return surfaces;
 }

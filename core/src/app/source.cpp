@@ -26,7 +26,8 @@ bool isStreamPath(const std::string& path) {
   return path.size() >= 4 && path.compare(path.size() - 4, 4, ".swv") == 0;
 }
 
-Source streamSource(std::shared_ptr<const stream::StreamDecoder> decoder, std::size_t channels, std::string name) {
+Source streamSource(std::shared_ptr<const stream::StreamDecoder> decoder, std::size_t channels, std::string name,
+                    bool prefixOnly) {
   Source s;
   s.name = std::move(name);
   if (auto st = decoder->finish(); !st.ok) {
@@ -40,7 +41,8 @@ Source streamSource(std::shared_ptr<const stream::StreamDecoder> decoder, std::s
                                              " channels are complete: ask for at most " +
                                              std::to_string(decoder->channelsDecoded()) + " channels"
                                        : ""));
-    s.warnings.push_back(st.message + "; using the first " + std::to_string(channels) +
+    if (!prefixOnly)
+      s.warnings.push_back(st.message + "; using the first " + std::to_string(channels) +
                          " channels, which are complete");
   }
   s.fromStream = true;
@@ -78,9 +80,7 @@ Source openSource(const std::string& path, std::size_t channels) {
     auto decoder = std::make_shared<stream::StreamDecoder>();
     // A URL is fetched only up to the channels used: the rest is missing by design, not damage.
     decoder->feed(readStreamBytes(path, channels));
-    Source s = streamSource(std::move(decoder), channels, path);
-    if (remote) s.warnings.clear();
-    return s;
+    return streamSource(std::move(decoder), channels, path, remote);
   }
   return gridSource(io::readGrid(path), channels, path);
 }

@@ -25,8 +25,9 @@ std::pair<mesh::ErrorTarget, double> errorTarget(const MeshSettings& s) {
 
 double valueRange(const Source& source) {
   // A stream's samples are its decode; the range thresholds refer to is the original data's.
+  if (source.range) return *source.range;
   const auto [lo, hi] = source.samples.valueRange();
-  return source.range ? *source.range : hi - lo;
+  return hi - lo;
 }
 
 TerrainMesher::TerrainMesher(const MeshSettings& settings, std::size_t n0, std::size_t n1, wavelet::TransformPlan plan,
@@ -114,7 +115,7 @@ mesh::TriMesh buildTerrainMesh(const Source& source, const MeshSettings& setting
   Stopwatch clock;
   const grid::Grid& g = source.samples;
   const std::size_t n0 = g.dims[0], n1 = g.dims[1];
-  const wavelet::BSplineField final = source.finalField();
+  const wavelet::BSplineField& final = source.finalField();
   std::vector<constraint::Polyline> constraints = gatherConstraints(source, geojsonPath, final);
   report.timings["field"] = clock.lap();
 

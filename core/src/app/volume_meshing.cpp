@@ -48,7 +48,7 @@ mesh::TetMesh buildVolumeMesh(const Source& source, const MeshSettings& settings
                               Report& report, double isovalue) {
   Stopwatch clock;
   const grid::Grid& g = source.samples;
-  const wavelet::BSplineField final = source.finalField();
+  const wavelet::BSplineField& final = source.finalField();
   const std::vector<constraint::Polyline> constraints = gatherConstraints(source, geojsonPath, final);
   report.timings["field"] = clock.lap();
 

@@ -31,10 +31,10 @@ std::vector<implicit::IndexedSurface> isosurfaces(const Source& source, const Me
                                                   const std::string& geojsonPath, const ImplicitSettings& implicit,
                                                   Report& report);
 
-/// The isosurface of one τ on the full lattice of \p field on a grid of \p dims samples with
-/// \p values at the samples (latticeValues of the field when empty).
-implicit::IndexedSurface latticeIsosurface(const wavelet::BSplineField& field, const std::vector<std::size_t>& dims,
-                                           const std::vector<double>& values, double tau, implicit::Method method);
+/// The isosurface of one τ on the full lattice: \p lattice holds the values at every sample (the
+/// samples, or implicit::latticeValues of \p field), crossings on \p field.
+implicit::IndexedSurface latticeIsosurface(const wavelet::BSplineField& field, const grid::NdArray& lattice, double tau,
+                                           implicit::Method method);
 
 /// Largest distance estimate |f(v) − τ| / |∇f(v)| (sample units) over the vertices of \p surface
 /// on the B-spline \p field; 0 for an empty surface.

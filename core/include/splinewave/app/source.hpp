@@ -41,8 +41,15 @@ struct Source {
   std::vector<constraint::Polyline> constraints;
   /// Problems that did not stop the opening (a damaged stream whose first channels are intact).
   std::vector<std::string> warnings;
-  /// The function after the last step used.
-  wavelet::BSplineField finalField() const { return fieldAt(stepsUsed - 1); }
+  /// The function after the last step used, computed on first use and shared by copies of the
+  /// source (not thread-safe).
+  const wavelet::BSplineField& finalField() const {
+    if (!*finalCache) *finalCache = std::make_shared<const wavelet::BSplineField>(fieldAt(stepsUsed - 1));
+    return **finalCache;
+  }
+  /// finalField()'s slot (one per opened source, shared by its copies).
+  std::shared_ptr<std::shared_ptr<const wavelet::BSplineField>> finalCache =
+      std::make_shared<std::shared_ptr<const wavelet::BSplineField>>();
 };
 
 /// True for a path the stream decoder reads (.swv).
@@ -60,8 +67,10 @@ std::vector<std::uint8_t> readStreamBytes(const std::string& path, std::size_t c
 Source openSource(const std::string& path, std::size_t channels = 0);
 
 /// A source over \p decoder (which has been fed; its complete channels are used), first
-/// \p channels channels (0: all decoded). Throws like openSource.
-Source streamSource(std::shared_ptr<const stream::StreamDecoder> decoder, std::size_t channels, std::string name);
+/// \p channels channels (0: all decoded). \p prefixOnly: only those channels were fetched (a URL),
+/// so the missing rest is no damage worth a warning. Throws like openSource.
+Source streamSource(std::shared_ptr<const stream::StreamDecoder> decoder, std::size_t channels, std::string name,
+                    bool prefixOnly = false);
 
 /// A source over the in-memory grid \p grid (transformed losslessly), first \p channels steps.
 Source gridSource(grid::Grid grid, std::size_t channels, std::string name);
