@@ -15,6 +15,16 @@
 
 Pure Python (numpy is not required). Deterministic: rerunning gives identical bytes.
 Usage: python3 scripts/make_sample_data.py [SAMPLE_DATA_DIR]   (default: sample_data/)
+
+Large data (issue 12: memory and the studio at scale), generated, never committed:
+  python3 scripts/make_sample_data.py --large [OUT_DIR] [--splinewave BIN]
+      (default OUT_DIR build/large, BIN build/bin/splinewave; needs numpy: Debian python3-numpy,
+      run with /usr/bin/python3) writes
+  dem_10x.tif    2015 x 688   the sample DEM mirrored 5 x 2  (1.39 M samples, 10x)
+  dem_100x.tif   4030 x 3440  the sample DEM mirrored 10 x 10 (13.9 M samples, 100x)
+  mri_8x.nii.gz  362 x 434 x 362  the sample MRI upsampled 2x per axis, trilinear (56.9 M voxels,
+                 uint8, 0.5 mm)
+  Mirroring (every other tile flipped) keeps the terrain continuous across tile borders.
 """
 import json
 import math
@@ -94,7 +104,92 @@ def spiral_point(t):
     return r * math.cos(theta), r * math.sin(theta)
 
 
+def run(*args):
+    import subprocess
+    subprocess.run([str(a) for a in args], check=True, stdout=subprocess.DEVNULL)
+
+
+def read_raw(base):
+    """A raw grid written by `splinewave convert`: (numpy array [z][y][x], sidecar)."""
+    import numpy as np
+    meta = json.load(open(base + ".json"))
+    data = np.fromfile(base + ".raw", dtype=np.dtype(meta["type"]).newbyteorder("<"))
+    return data.reshape(list(reversed(meta["dims"]))), meta
+
+
+def write_raw(base, array, meta):
+    meta = dict(meta, dims=list(reversed(array.shape)))
+    array.astype(np.dtype(meta["type"]).newbyteorder("<")).tofile(base + ".raw")
+    with open(base + ".json", "w") as f:
+        json.dump(meta, f, indent=2)
+
+
+def mirrored(a, tiles_x, tiles_y):
+    """a tiled tiles_x by tiles_y times, every other tile flipped so that borders meet."""
+    import numpy as np
+    rows = []
+    for ty in range(tiles_y):
+        row = [a[::-1 if ty % 2 else 1, ::-1 if tx % 2 else 1] for tx in range(tiles_x)]
+        rows.append(np.concatenate(row, axis=1))
+    return np.concatenate(rows, axis=0)
+
+
+def upsampled(a, factor):
+    """Trilinear upsampling of a by factor per axis (n samples -> factor n, end points kept)."""
+    import numpy as np
+    out = a.astype(np.float32)
+    for axis in range(out.ndim):
+        n = out.shape[axis]
+        x = np.linspace(0, n - 1, factor * n, dtype=np.float64)
+        i0 = np.minimum(np.floor(x).astype(np.int64), n - 2)
+        w = (x - i0).astype(np.float32)
+        shape = [1] * out.ndim
+        shape[axis] = -1
+        w = w.reshape(shape)
+        out = np.take(out, i0, axis=axis) * (1 - w) + np.take(out, i0 + 1, axis=axis) * w
+    return out
+
+
+def make_large(out, splinewave):
+    global np
+    try:
+        import numpy as np
+    except ImportError:
+        sys.exit("make_sample_data.py --large needs numpy (Debian python3-numpy; run with /usr/bin/python3)")
+    here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "sample_data")
+    os.makedirs(out, exist_ok=True)
+    tmp = os.path.join(out, "tmp")
+    os.makedirs(tmp, exist_ok=True)
+    run(splinewave, "convert", os.path.join(here, "terrain", "jacksboro_fault_dem.tif"), "-o",
+        os.path.join(tmp, "dem.raw"), "-q")
+    dem, meta = read_raw(os.path.join(tmp, "dem"))
+    for name, tx, ty in (("dem_10x", 5, 2), ("dem_100x", 10, 10)):
+        write_raw(os.path.join(tmp, name), mirrored(dem, tx, ty), meta)
+        run(splinewave, "convert", os.path.join(tmp, name + ".raw"), "-o", os.path.join(out, name + ".tif"), "-q")
+    run(splinewave, "convert", os.path.join(here, "volume", "colin27_t1_1mm.nii.gz"), "-o",
+        os.path.join(tmp, "mri.raw"), "-q")
+    mri, meta = read_raw(os.path.join(tmp, "mri"))
+    big = np.clip(np.rint(upsampled(mri, 2)), 0, 255).astype(np.uint8)
+    meta = dict(meta, spacing=[s / 2 for s in meta.get("spacing", [1, 1, 1])])
+    write_raw(os.path.join(tmp, "mri_8x"), big, meta)
+    run(splinewave, "convert", os.path.join(tmp, "mri_8x.raw"), "-o", os.path.join(out, "mri_8x.nii.gz"), "-q")
+    for f in os.listdir(tmp):
+        os.remove(os.path.join(tmp, f))
+    os.rmdir(tmp)
+    print("wrote dem_10x.tif, dem_100x.tif, mri_8x.nii.gz under", out)
+
+
 def main():
+    if "--large" in sys.argv:
+        args = [a for a in sys.argv[1:] if a != "--large"]
+        splinewave = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "bin", "splinewave")
+        if "--splinewave" in args:
+            i = args.index("--splinewave")
+            splinewave = args[i + 1]
+            del args[i:i + 2]
+        out = args[0] if args else os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "large")
+        make_large(os.path.normpath(out), splinewave)
+        return
     root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "sample_data")
     root = os.path.normpath(root)
     write_grid(os.path.join(root, "parametric", "goblet"), [100, 100, 3], goblet(),

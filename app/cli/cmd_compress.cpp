@@ -7,10 +7,13 @@
 #include "json_report.hpp"
 #include "settings_options.hpp"
 
+#include "splinewave/app/dataset_kind.hpp"
+#include "splinewave/app/parametric_streams.hpp"
 #include "splinewave/compress/compressor.hpp"
 #include "splinewave/constraint/geojson.hpp"
 #include "splinewave/error.hpp"
 #include "splinewave/io/grid_io.hpp"
+#include "splinewave/stream/component_bundle.hpp"
 #include "splinewave/stream/stream_inspection.hpp"
 
 #include <cerrno>
@@ -21,6 +24,7 @@
 #include <memory>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -36,6 +40,7 @@ struct CompressOptions {
   std::vector<std::string> rois;
   std::string constraints;
   bool json = false;
+  bool asVolume = false;
   std::string dumpQuantized;
 };
 
@@ -125,14 +130,45 @@ oracle::Region parseRoi(const std::string& text, std::size_t rank) {
 
 /// The quantised Fig. 7 vector of a stream (all channels concatenated), read back by the
 /// stream inspection — exactly the integers the entropy coder compressed.
-std::vector<std::int32_t> quantizedVector(const std::vector<std::uint8_t>& bytes) {
+/// For a component bundle, the components' vectors one after another.
+std::vector<std::int32_t> quantizedVector(std::span<const std::uint8_t> bytes) {
+  std::vector<std::int32_t> all;
+  if (stream::isComponentBundle(bytes)) {
+    std::vector<stream::BundleComponent> parts;
+    if (auto st = stream::readComponentBundle(bytes, parts); !st.ok) throw Error("own bundle unreadable: " + st.message);
+    for (const auto& p : parts) {
+      const auto q = quantizedVector(bytes.subspan(std::size_t(p.offset), std::size_t(p.length)));
+      all.insert(all.end(), q.begin(), q.end());
+    }
+    return all;
+  }
   stream::StreamInspection in;
   std::vector<std::vector<std::int32_t>> channels;
   if (auto st = stream::inspectStream(bytes, in, &channels); !st.ok || !in.valid())
     throw Error("own stream unreadable: " + (st.ok ? in.problems.front() : st.message));
-  std::vector<std::int32_t> all;
   for (const auto& c : channels) all.insert(all.end(), c.begin(), c.end());
   return all;
+}
+
+/// A parametric surface as three coordinate streams in one component bundle (the studio's
+/// compression, app/parametric_streams.hpp); \p report gets the combined sizes and errors.
+std::vector<std::uint8_t> compressParametric(const grid::Grid& g, const compress::CompressSettings& s,
+                                             compress::CompressReport& report, nlohmann::json& streamBytes) {
+  if (!s.constraints.empty())
+    throw InvalidArgument("--constraints: polylines are drawn on terrain; a parametric surface takes none "
+                          "(or compress it --as-volume)");
+  const app::ParametricStreams streams = app::compressSurface(g, s);
+  std::vector<std::uint8_t> bytes = app::bundleSurface(streams);
+  report = app::combinedReport(streams, g, app::decodeSurface(streams, streams.channels).surface);
+  report.compressedBytes = bytes.size();
+  report.ratio = double(report.originalBytes) / double(bytes.size());
+  report.bitsPerValue = 8.0 * double(bytes.size()) / double(std::max<std::size_t>(1, g.values.size()));
+  report.timingsMs.clear();
+  for (const auto& r : streams.reports)
+    for (const auto& [stage, ms] : r.timingsMs) report.timingsMs[stage] += ms;
+  streamBytes = nlohmann::json::object();
+  for (std::size_t c = 0; c < 3; ++c) streamBytes[std::string(1, "xyz"[c])] = streams.coordinates[c]->size();
+  return bytes;
 }
 
 void runCompress(const CompressOptions& o) {
@@ -140,8 +176,10 @@ void runCompress(const CompressOptions& o) {
   std::map<std::string, double> timings;
   const grid::Grid g = io::readGrid(o.input);
   timings["read"] = clock.lap();
+  const bool parametric = !o.asVolume && app::classify(g) == app::DatasetKind::ParametricSurface;
   std::size_t rank = 0;
   for (auto d : g.dims) rank += d > 1 ? 1 : 0;
+  if (parametric) rank = 2; // regions are in (u, v)
 
   // The targets are flags of their own on the command line; the schema has target + value.
   nlohmann::json targetGiven = nlohmann::json::object();
@@ -158,7 +196,9 @@ void runCompress(const CompressOptions& o) {
   }
 
   compress::CompressReport report;
-  const std::vector<std::uint8_t> bytes = compress::compressGrid(g, s, &report);
+  nlohmann::json streamBytes;
+  const std::vector<std::uint8_t> bytes =
+      parametric ? compressParametric(g, s, report, streamBytes) : compress::compressGrid(g, s, &report);
   clock.lap();
   for (const auto& [stage, ms] : report.timingsMs) timings[stage == "total" ? "compress" : stage] = ms;
   writeFileAtomic(o.output, bytes);
@@ -195,6 +235,7 @@ void runCompress(const CompressOptions& o) {
     j["oracle"] = s.target == compress::TargetKind::All ? "none" : settings["oracle"].get<std::string>();
     j["regions"] = s.regions.size();
     j["constraint_polylines"] = s.constraints.size();
+    if (parametric) j["coordinate_streams"] = streamBytes; // a component bundle of x, y, z
     nlohmann::json channels = nlohmann::json::array();
     for (const auto& c : report.channels)
       channels.push_back({{"bytes", c.bytes}, {"coefficients", c.coefficients}, {"nonzero", c.nonzero}});
@@ -215,6 +256,9 @@ void runCompress(const CompressOptions& o) {
   out << "  kept " << report.keptCoefficients << " of " << report.totalCoefficients << " coefficients, " << report.levels
       << " levels, " << report.quantBits << " quantisation bits, " << report.channels.size() << " channels, "
       << std::setprecision(0) << timings["compress"] << " ms\n";
+  if (parametric)
+    out << "  parametric surface: three coordinate streams x, y, z (" << streamBytes["x"] << ", " << streamBytes["y"]
+        << ", " << streamBytes["z"] << " bytes) in one component bundle\n";
   std::cout << out.str();
 }
 
@@ -244,6 +288,9 @@ Registrar registerCompress([](CLI::App& app) {
                   "coordinates (optional property \"width\" in world units, optional last coordinate = value), "
                   "kept losslessly (§3.3)");
   cmd->add_flag("--json", o->json, "Print one JSON object with the report on stdout");
+  cmd->add_flag("--as-volume", o->asVolume,
+                "Compress a parametric surface (nu x nv x 3, components x, y, z) as one grid instead of three "
+                "coordinate streams (paper §4.3: each coordinate a 2-D grid of its own)");
   cmd->add_option("--dump-quantized", o->dumpQuantized,
                   "Also write the quantised Fig. 7 coefficient vector (all channels) as little-endian int32");
   cmd->callback([o] { runCompress(*o); });

@@ -10,6 +10,7 @@
 #include "splinewave/io/grid_io.hpp"
 #include "splinewave/app/source.hpp"
 #include "splinewave/net/remote_stream.hpp"
+#include "splinewave/stream/component_bundle.hpp"
 #include "splinewave/stream/stream_decoder.hpp"
 
 #include <iostream>
@@ -26,12 +27,38 @@ struct DecompressOptions {
   bool json = false;
 };
 
+void report(const DecompressOptions& o, const grid::Grid& g, std::size_t used, std::size_t total, std::size_t bytes,
+            const nlohmann::json& timings) {
+  if (o.json) {
+    nlohmann::json j;
+    j["input"] = o.input;
+    j["output"] = o.output;
+    j["dims"] = g.dims;
+    j["channels_used"] = used;
+    j["channels_total"] = total;
+    j["bytes_read"] = bytes;
+    j["timings_ms"] = timings;
+    printJson(j);
+    return;
+  }
+  std::cout << o.input << " -> " << o.output << ": " << dimsString(g.dims) << ", " << used << " of " << total
+            << " channels, " << bytes << " bytes read\n";
+}
+
 void runDecompress(const DecompressOptions& o) {
   Stopwatch clock;
   nlohmann::json timings = nlohmann::json::object();
   const bool remote = net::isUrl(o.input); // http(s)://: only the channels used are fetched
   const std::vector<std::uint8_t> bytes = app::readStreamBytes(o.input, o.channels);
   timings["read"] = clock.lap();
+  if (stream::isComponentBundle(bytes)) { // a parametric surface's x, y, z streams
+    const app::Source surface = app::surfaceSource(bytes, o.channels, o.input);
+    timings["decode"] = clock.lap();
+    io::writeGrid(surface.samples, o.output);
+    timings["write"] = clock.lap();
+    report(o, surface.samples, surface.stepsUsed, surface.stepsAvailable, bytes.size(), timings);
+    return;
+  }
 
   stream::StreamDecoder decoder;
   decoder.feed(bytes);
@@ -47,21 +74,7 @@ void runDecompress(const DecompressOptions& o) {
   timings["reconstruct"] = clock.lap();
   io::writeGrid(g, o.output);
   timings["write"] = clock.lap();
-
-  if (o.json) {
-    nlohmann::json j;
-    j["input"] = o.input;
-    j["output"] = o.output;
-    j["dims"] = g.dims;
-    j["channels_used"] = used;
-    j["channels_total"] = total;
-    j["bytes_read"] = bytes.size();
-    j["timings_ms"] = timings;
-    printJson(j);
-    return;
-  }
-  std::cout << o.input << " -> " << o.output << ": " << dimsString(g.dims) << ", " << used << " of " << total
-            << " channels, " << bytes.size() << " bytes read\n";
+  report(o, g, used, total, bytes.size(), timings);
 }
 
 Registrar registerDecompress([](CLI::App& app) {

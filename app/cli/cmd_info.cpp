@@ -8,6 +8,7 @@
 
 #include "splinewave/error.hpp"
 #include "splinewave/app/source.hpp"
+#include "splinewave/stream/component_bundle.hpp"
 #include "splinewave/stream/stream_inspection.hpp"
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <span>
 #include <sstream>
 #include <string>
 
@@ -27,8 +29,42 @@ struct InfoOptions {
   bool json = false;
 };
 
+/// A component bundle (a parametric surface's x, y, z streams): the directory and, per
+/// component, its stream's dims, channels and whether every section checks.
+void runBundleInfo(const InfoOptions& o, std::span<const std::uint8_t> bytes) {
+  std::vector<stream::BundleComponent> parts;
+  if (auto st = stream::readComponentBundle(bytes, parts); !st.ok)
+    throw FileError(o.input, st.message + " (byte offset " + std::to_string(st.byteOffset) + ")");
+  nlohmann::json components = nlohmann::json::array();
+  std::ostringstream text;
+  text << o.input << ": component bundle (" << parts.size() << " streams), " << bytes.size() << " bytes\n";
+  std::vector<std::string> problems;
+  for (const auto& p : parts) {
+    stream::StreamInspection in;
+    const auto st = stream::inspectStream(bytes.subspan(std::size_t(p.offset), std::size_t(p.length)), in);
+    const bool ok = st.ok && in.valid();
+    if (!st.ok) problems.push_back(p.name + ": " + st.message + " (byte offset " + std::to_string(p.offset + st.byteOffset) + ")");
+    else
+      for (const auto& problem : in.problems) problems.push_back(p.name + ": " + problem);
+    std::vector<std::size_t> dims(in.header.originalDims.begin(), in.header.originalDims.end());
+    components.push_back({{"name", p.name}, {"offset", p.offset}, {"length", p.length}, {"dims", dims},
+                          {"channels", in.header.channels.size()}, {"order", in.header.order},
+                          {"coder", stream::coderName(in.header.coder)}, {"valid", ok}});
+    text << "  " << std::left << std::setw(4) << p.name << "offset " << std::setw(10) << p.offset << std::setw(10)
+         << p.length << " bytes, dims " << dimsString(dims) << ", " << in.header.channels.size() << " channels, "
+         << (ok ? "ok" : "damaged") << "\n";
+  }
+  if (o.json)
+    printJson({{"file", o.input}, {"file_bytes", bytes.size()}, {"bundle", true}, {"components", components},
+               {"valid", problems.empty()}, {"problems", problems}});
+  else
+    std::cout << text.str();
+  if (!problems.empty()) throw FileError(o.input, problems.front());
+}
+
 void runInfo(const InfoOptions& o) {
   const std::vector<std::uint8_t> bytes = app::readStreamBytes(o.input); // a file or an http(s) URL
+  if (stream::isComponentBundle(bytes)) return runBundleInfo(o, bytes);
   stream::StreamInspection in;
   if (auto st = stream::inspectStream(bytes, in); !st.ok)
     throw FileError(o.input, st.message + " (byte offset " + std::to_string(st.byteOffset) + ")");

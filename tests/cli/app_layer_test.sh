@@ -73,4 +73,31 @@ grep -q -- "--method: crossing method must be one of bspline, linear, mc" "$out/
 if "$bin" compress "$dem" -o "$out/x.swv" --keep 2 2> "$out/e3.txt"; then fail "--keep 2 accepted"; fi
 grep -q -- "--keep: the kept fraction must be in (0, 1]" "$out/e3.txt" || fail "keep message: $(cat "$out/e3.txt")"
 [[ ! -e "$out/x.swv" && ! -e "$out/x.obj" ]] || fail "output written on error"
+
+# A parametric surface compresses as the studio does: three coordinate streams (x, y, z) in one
+# component bundle, which info, decompress and mesh read; --as-volume keeps the one-grid way.
+goblet=$data/parametric/goblet.json
+"$bin" compress "$goblet" -o "$out/goblet.swv" --psnr 45 --json > "$out/goblet.json" || fail "compress goblet"
+"$bin" compress "$goblet" -o "$out/goblet_volume.swv" --psnr 45 --as-volume --json > "$out/goblet_volume.json" ||
+  fail "compress goblet --as-volume"
+$py - "$out/goblet.json" "$out/goblet_volume.json" "$out/goblet.swv" <<'PY' || fail "goblet report"
+import json, os, sys
+j, v = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+assert set(j["coordinate_streams"]) == {"x", "y", "z"}, j
+assert j["compressed_bytes"] == os.path.getsize(sys.argv[3]) > sum(j["coordinate_streams"].values())
+assert "coordinate_streams" not in v
+# The target holds for the whole surface, and levels along u and v pay: fewer bytes.
+assert 45 <= j["psnr_db"] < 46 and v["psnr_db"] >= 45, (j["psnr_db"], v["psnr_db"])
+assert j["compressed_bytes"] < 0.6 * v["compressed_bytes"], (j["compressed_bytes"], v["compressed_bytes"])
+PY
+"$bin" info "$out/goblet.swv" --json > "$out/goblet_info.json" || fail "info goblet"
+$py -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['bundle'] and [c['name'] for c in j['components']]==['x','y','z'] and all(c['valid'] and c['dims']==[100,100] for c in j['components']), j" "$out/goblet_info.json" || fail "info bundle"
+"$bin" decompress "$out/goblet.swv" -o "$out/goblet_back.json" --channels 2 --json > "$out/goblet_back_report.json" || fail "decompress goblet"
+$py -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['dims']==[100,100,3] and j['channels_used']==2, j" "$out/goblet_back_report.json" || fail "decompress bundle"
+"$bin" mesh "$out/goblet.swv" -o "$out/goblet.obj" --json > "$out/goblet_mesh.json" || fail "mesh goblet bundle"
+[[ $(count "$out/goblet.obj" f) -gt 100 ]] || fail "goblet mesh empty"
+if "$bin" iso "$out/goblet.swv" -o "$out/g.obj" --tau 0 2> "$out/e4.txt"; then fail "iso of a parametric surface accepted"; fi
+head -c 100 "$out/goblet.swv" > "$out/goblet_cut.swv"
+if "$bin" info "$out/goblet_cut.swv" 2> "$out/e5.txt"; then fail "cut bundle accepted"; fi
+grep -q "goblet_cut.swv.*exceeds the file.*byte offset" "$out/e5.txt" || fail "cut bundle message: $(cat "$out/e5.txt")"
 echo "app_layer_test: all checks passed"

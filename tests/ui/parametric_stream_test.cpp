@@ -2,6 +2,7 @@
 // Parametric surfaces (the goblet, paper §4.3, Fig. 17) compressed as three coordinate streams
 // and played channel by channel like terrain: each channel's surface is meshed by the core's
 // parametric point insertion, PSNR rises and the adaptive mesh gains triangles.
+#include "splinewave/app/source.hpp"
 #include "splinewave/error.hpp"
 #include "splinewave/ui/main_window.hpp"
 #include "splinewave/ui/panels.hpp"
@@ -12,6 +13,8 @@
 #include "splinewave/ui/viewport.hpp"
 #include "splinewave/io/grid_io.hpp"
 #include "test_support.hpp"
+
+#include "splinewave/app/source.hpp"
 
 #include <QtTest>
 
@@ -99,11 +102,15 @@ private slots:
     QCOMPARE(quint64(psnr.back().x()), quint64(window.parametricStreams()->totalBytes()));
     QVERIFY2(triangles.back() > triangles.front(), qPrintable(counts.join(", ")));
     QCOMPARE(errors.count(), 0);
-    // One .swv cannot hold the three streams: a clear refusal, no file.
+    // The three streams export as one component bundle (as `splinewave compress` writes it),
+    // which reads back as the surface of all channels.
     const QString swv = QDir(SPLINEWAVE_TEST_OUTPUT_DIR).filePath("goblet.swv");
     QFile::remove(swv);
-    QVERIFY_THROWS_EXCEPTION(FileError, window.exportStream(swv));
-    QVERIFY(!QFile::exists(swv));
+    window.exportStream(swv);
+    const app::Source back = app::openSource(swv.toStdString());
+    QCOMPARE(back.kind, app::DatasetKind::ParametricSurface);
+    QCOMPARE(int(back.stepsAvailable), window.parametricStreams()->channels);
+    QCOMPARE(back.samples.values, window.reconstruction()->values);
   }
 };
 

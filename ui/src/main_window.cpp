@@ -9,8 +9,12 @@
 #include "splinewave/mesh/vtu_writer.hpp"
 #include "splinewave/mesh/world_transform.hpp"
 #include "splinewave/parametric/surface_insertion.hpp"
+#include "splinewave/app/source.hpp"
+#include "splinewave/stream/component_bundle.hpp"
 #include "splinewave/stream/stream_decoder.hpp"
 #include "splinewave/ui/color_map.hpp"
+#include "splinewave/ui/computation.hpp"
+#include "splinewave/ui/draw_target.hpp"
 #include "splinewave/ui/document.hpp"
 #include "splinewave/ui/grid_geometry.hpp"
 #include "splinewave/ui/latest_job.hpp"
@@ -104,6 +108,8 @@ std::shared_ptr<const grid::Grid> readDataset(const QString& path,
   if (!in.open(QIODevice::ReadOnly)) throw FileError(file, in.errorString().toStdString());
   const QByteArray bytes = in.readAll();
   auto data = std::make_shared<std::vector<std::uint8_t>>(bytes.begin(), bytes.end());
+  if (stream::isComponentBundle(*data)) // a parametric surface's x, y, z streams: its surface, compressed anew
+    return std::make_shared<const grid::Grid>(app::surfaceSource(*data, 0, file).samples);
   stream = data;
   return std::make_shared<const grid::Grid>(stream::decodeGrid(*data, file, 0));
 }
@@ -116,12 +122,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   m_viewport->setDocument(m_document);
   setCentralWidget(m_viewport);
   m_player = new StreamPlayer(this);
-  m_compressJob = new LatestJob(this);
-  m_reconstructJob = new LatestJob(this);
-  m_compressDelay = new QTimer(this);
-  m_compressDelay->setSingleShot(true);
-  m_compressDelay->setInterval(150);
-  connect(m_compressDelay, &QTimer::timeout, this, &MainWindow::requestCompression);
+  m_computation = new Computation(m_document, [this] { return drawTarget(); }, this);
 
   m_probe = new QLabel(this);
   m_probe->setMinimumWidth(260);
@@ -132,9 +133,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   createMenus();
   createToolBar();
   connectDocument();
+  connectComputation();
   connectViewport();
   connectPlayer();
-  connect(m_compressJob, &LatestJob::busyChanged, m_compressionPanel, &CompressionPanel::setBusy);
   connect(m_viewport, &Viewport::sceneChanged, this, &MainWindow::updateStatus);
   connect(m_viewport, &Viewport::renderFailed, this, [this](const QString& message) {
     statusBar()->showMessage(tr("OpenGL unavailable: %1").arg(message));
@@ -191,8 +192,7 @@ void MainWindow::showPanelFor(const grid::Grid* dataset) {
 
 MainWindow::~MainWindow() {
   m_player->pause();
-  m_compressJob->cancel();
-  m_reconstructJob->cancel();
+  m_computation->cancelAll();
 }
 
 void MainWindow::createDocks() {
@@ -238,10 +238,8 @@ void MainWindow::createDocks() {
   }
   for (SettingsPanel* panel : std::initializer_list<SettingsPanel*>{m_compressionPanel, m_streamPanel,
                                                                     m_reconstructionPanel, m_implicitPanel,
-                                                                    m_slicePanel}) {
-    const bool recompress = panel == m_compressionPanel;
-    connect(panel, &SettingsPanel::edited, this, [this, recompress] { panelEdited(recompress); });
-  }
+                                                                    m_slicePanel})
+    connect(panel, &SettingsPanel::edited, this, &MainWindow::panelEdited);
   connect(m_compressionPanel, &CompressionPanel::compressRequested, this, &MainWindow::requestCompression);
   connect(m_compressionPanel, &CompressionPanel::cancelRequested, this, &MainWindow::cancelCompression);
 }
@@ -459,16 +457,12 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
   }
   m_viewport->setGrid(grid, true, surface); // throws before changing anything
   if (surface) m_viewport->setWireframe(true);
-  m_compressJob->cancel();
-  m_reconstructJob->cancel();
   m_player->pause();
   m_viewport->setValueRange(grid->valueRange());
   if (displayRank(*grid) == 2) m_viewport->setVerticalExaggeration(m_viewport->verticalExaggeration());
-  m_terrain.reset();
-  m_plottedChannels = 0;
   m_statisticsPanel->setMethodTriangles(std::nullopt);
   m_statisticsPanel->clearPlot();
-  m_document->setDataset(grid, path, stream); // the viewport follows
+  m_document->setDataset(grid, path, stream); // the viewport and the computation follow
   if (surface) {
     DerivedResults r = m_document->results();
     r.mesh = surface; // drawn until the first compression
@@ -487,7 +481,6 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
   updateTitle();
   updateStatus();
   emit fileOpened(path);
-  if (!stream) scheduleCompression();
 }
 
 // ---- projects -----------------------------------------------------------------------------
@@ -500,11 +493,7 @@ Project MainWindow::project() const {
 }
 
 void MainWindow::setProject(const Project& project) {
-  const Project& current = m_document->project();
-  const bool recompress = project.compression != current.compression || project.constraints != current.constraints ||
-                          project.regions != current.regions;
-  const bool remesh = project.reconstruction != current.reconstruction || project.implicit != current.implicit;
-  m_document->setProject(project); // the viewport and the menus follow
+  m_document->setProject(project); // the viewport, the menus and the computation follow
   for (SettingsPanel* panel : std::initializer_list<SettingsPanel*>{
            m_compressionPanel, m_reconstructionPanel, m_implicitPanel, m_slicePanel, m_streamPanel})
     panel->load(m_document->project());
@@ -514,10 +503,6 @@ void MainWindow::setProject(const Project& project) {
   if (project.camera.valid) m_viewport->setCameraState(project.camera);
   markModified();
   emit projectChanged(m_projectPath);
-  if (recompress)
-    scheduleCompression();
-  else if (remesh)
-    reconstructAgain();
 }
 
 void MainWindow::loadProject(const QString& path) {
@@ -663,12 +648,11 @@ void MainWindow::rebuildRecentMenus() {
 void MainWindow::exportStream(const QString& path) const {
   const auto& stream = compressedStream();
   if (!stream) throw FileError(path.toStdString(), "nothing compressed yet");
-  if (parametricStreams())
-    throw FileError(path.toStdString(), "a parametric surface is compressed as three coordinate streams (x, y, z); "
-                                        "exporting them as one .swv is not supported");
+  // A parametric surface: its three coordinate streams as one component bundle (as `compress` writes).
+  const std::vector<std::uint8_t> bytes = parametricStreams() ? app::bundleSurface(*parametricStreams()) : *stream;
   QSaveFile out(path);
   if (!out.open(QIODevice::WriteOnly) ||
-      out.write(reinterpret_cast<const char*>(stream->data()), qint64(stream->size())) != qint64(stream->size()) ||
+      out.write(reinterpret_cast<const char*>(bytes.data()), qint64(bytes.size())) != qint64(bytes.size()) ||
       !out.commit())
     throw FileError(path.toStdString(), out.errorString().toStdString());
 }

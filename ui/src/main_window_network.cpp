@@ -6,6 +6,7 @@
 // again against the full decode (the reference a local stream has from the start).
 #include "splinewave/error.hpp"
 #include "splinewave/stream/stream_decoder.hpp"
+#include "splinewave/ui/computation.hpp"
 #include "splinewave/ui/main_window.hpp"
 #include "splinewave/ui/network_stream_player.hpp"
 #include "splinewave/ui/panels.hpp"
@@ -87,10 +88,10 @@ void MainWindow::openUrl(const QString& url) {
           return;
         }
         m_player->setStream(nullptr); // the network plays it, not the simulated player
-        m_plottedChannels = 0;
+        m_computation->restartProgression();
         panel();
       }
-      channelArrived(channels, bytes);
+      m_computation->channelArrived(channels, bytes);
     });
     connect(m_network, &NetworkStreamPlayer::finished, this, [this, panel] {
       panel();
@@ -103,10 +104,9 @@ void MainWindow::openUrl(const QString& url) {
         reportError(tr("Stream"), QString::fromStdString(e.what()));
         return;
       }
-      m_terrain.reset();
+      m_computation->restartProgression();
       m_statisticsPanel->clearPlot();
-      m_plottedChannels = 0;
-      channelArrived(m_network->channelCount(), buffer->size());
+      m_computation->channelArrived(m_network->channelCount(), buffer->size());
       statusBar()->showMessage(tr("%1: %2 bytes received, %3 kB/s")
                                    .arg(m_network->url())
                                    .arg(m_network->totalBytes())

@@ -5,9 +5,11 @@
 #include "splinewave/app/dataset_kind.hpp"
 
 #include "splinewave/error.hpp"
+#include "splinewave/stream/component_bundle.hpp"
 #include "splinewave/stream/stream_decoder.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace splinewave::app {
 
@@ -32,9 +34,18 @@ ParametricStreams compressSurface(const grid::Grid& surface, const compress::Com
   s.constraints.clear(); // polylines are drawn on terrain, not on (u, v)
   ParametricStreams out;
   out.channels = -1;
+  const auto [low, high] = surface.valueRange();
   for (std::size_t c = 0; c < 3; ++c) {
+    const grid::Grid coordinate = coordinateGrid(surface, c);
+    compress::CompressSettings sc = s;
+    // A PSNR target is over the whole surface (its range R): with each coordinate's mean square
+    // error at most R² 10^(−P/10), so is their mean. On a coordinate of range r that is the
+    // PSNR P − 20 log10(R / r).
+    const auto [cl, ch] = coordinate.valueRange();
+    if (s.target == compress::TargetKind::Psnr && ch > cl && high > low)
+      sc.targetValue = s.targetValue - 20.0 * std::log10((high - low) / (ch - cl));
     out.coordinates[c] = std::make_shared<const std::vector<std::uint8_t>>(
-        compress::compressGrid(coordinateGrid(surface, c), s, &out.reports[c]));
+        compress::compressGrid(coordinate, sc, &out.reports[c]));
     const int n = int(out.reports[c].channels.size());
     out.channels = out.channels < 0 ? n : std::min(out.channels, n);
   }
@@ -88,6 +99,38 @@ compress::CompressReport combinedReport(const ParametricStreams& streams, const 
   report.ratio = report.compressedBytes ? double(report.originalBytes) / double(report.compressedBytes) : 0;
   report.bitsPerValue = 8.0 * double(report.compressedBytes) / double(std::max<std::size_t>(1, original.values.size()));
   return report;
+}
+
+std::vector<std::uint8_t> bundleSurface(const ParametricStreams& streams) {
+  std::vector<std::span<const std::uint8_t>> parts;
+  for (const auto& c : streams.coordinates) {
+    if (!c) throw InvalidArgument("bundleSurface: a coordinate stream is missing");
+    parts.emplace_back(*c);
+  }
+  return stream::writeComponentBundle({"x", "y", "z"}, parts);
+}
+
+ParametricStreams surfaceFromBundle(std::span<const std::uint8_t> bytes, const std::string& name) {
+  std::vector<stream::BundleComponent> parts;
+  if (auto st = stream::readComponentBundle(bytes, parts); !st.ok)
+    throw FileError(name, st.message + " (byte offset " + std::to_string(st.byteOffset) + ")");
+  if (parts.size() != 3 || parts[0].name != "x" || parts[1].name != "y" || parts[2].name != "z")
+    throw FileError(name, "a component bundle of " + std::to_string(parts.size()) +
+                              " components; a parametric surface has the components x, y, z");
+  ParametricStreams out;
+  out.channels = -1;
+  for (std::size_t c = 0; c < 3; ++c) {
+    const auto part = bytes.subspan(std::size_t(parts[c].offset), std::size_t(parts[c].length));
+    stream::StreamDecoder decoder;
+    decoder.feed(part);
+    if (auto st = decoder.finish(); !st.ok)
+      throw FileError(name, "component " + parts[c].name + ": " + st.message + " (byte offset " +
+                                std::to_string(parts[c].offset + st.byteOffset) + ")");
+    const int n = int(decoder.channelsDecoded());
+    out.channels = out.channels < 0 ? n : std::min(out.channels, n);
+    out.coordinates[c] = std::make_shared<const std::vector<std::uint8_t>>(part.begin(), part.end());
+  }
+  return out;
 }
 
 } // namespace splinewave::app

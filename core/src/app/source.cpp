@@ -5,7 +5,9 @@
 
 #include "splinewave/error.hpp"
 #include "splinewave/io/grid_io.hpp"
+#include "splinewave/app/parametric_streams.hpp"
 #include "splinewave/net/remote_stream.hpp"
+#include "splinewave/stream/component_bundle.hpp"
 #include "splinewave/util/file_bytes.hpp"
 #include "splinewave/wavelet/grid_function.hpp"
 
@@ -57,6 +59,25 @@ Source streamSource(std::shared_ptr<const stream::StreamDecoder> decoder, std::s
   return s;
 }
 
+Source surfaceSource(std::span<const std::uint8_t> bytes, std::size_t channels, std::string name) {
+  Source s;
+  s.name = std::move(name);
+  const ParametricStreams streams = surfaceFromBundle(bytes, s.name);
+  s.fromStream = true;
+  s.stepsAvailable = std::size_t(streams.channels);
+  s.stepsUsed = stepsFor(s.name, channels, s.stepsAvailable);
+  s.samples = decodeSurface(streams, int(s.stepsUsed)).surface;
+  s.kind = classify(s.samples);
+  stream::StreamDecoder x;
+  x.feed(*streams.coordinates[0]);
+  s.plan = x.plan();
+  s.fieldAt = [name = s.name](std::size_t) -> wavelet::BSplineField {
+    throw InvalidArgument(name + ": a parametric surface is three coordinate functions x(u, v), y(u, v), z(u, v), "
+                                 "not one field");
+  };
+  return s;
+}
+
 Source gridSource(grid::Grid grid, std::size_t channels, std::string name) {
   Source s;
   s.name = std::move(name);
@@ -77,9 +98,11 @@ std::vector<std::uint8_t> readStreamBytes(const std::string& path, std::size_t c
 Source openSource(const std::string& path, std::size_t channels) {
   const bool remote = net::isUrl(path);
   if (remote || isStreamPath(path)) {
-    auto decoder = std::make_shared<stream::StreamDecoder>();
     // A URL is fetched only up to the channels used: the rest is missing by design, not damage.
-    decoder->feed(readStreamBytes(path, channels));
+    const std::vector<std::uint8_t> bytes = readStreamBytes(path, remote ? channels : 0);
+    if (stream::isComponentBundle(bytes)) return surfaceSource(bytes, channels, path);
+    auto decoder = std::make_shared<stream::StreamDecoder>();
+    decoder->feed(bytes);
     return streamSource(std::move(decoder), channels, path, remote);
   }
   return gridSource(io::readGrid(path), channels, path);

@@ -176,12 +176,12 @@ wavelet::BSplineField StreamDecoder::field(std::size_t channels) const {
 grid::Grid StreamDecoder::grid(std::size_t channels) const {
   const State& s = *m_state;
   assert(channels >= 1 && channels <= s.channelsDecoded);
-  const grid::NdArray rec = wavelet::inverseTransform(pyramid(channels), s.plan, int(channels) - 1);
+  grid::NdArray rec = wavelet::inverseTransform(pyramid(channels), s.plan, int(channels) - 1);
   grid::Grid g;
   g.dims.assign(s.header.originalDims.begin(), s.header.originalDims.end());
   const double range = s.header.valueMax > s.header.valueMin ? s.header.valueMax - s.header.valueMin : 1.0;
-  g.values.resize(rec.size());
-  for (std::size_t i = 0; i < rec.size(); ++i) g.values[i] = s.header.valueMin + range * rec.data[i];
+  for (double& x : rec.data) x = s.header.valueMin + range * x; // in place: one copy of the samples
+  g.values = std::move(rec.data);
   g.spacing = s.header.spacing;
   g.origin = s.header.origin;
   g.sourceType = s.header.sourceType;

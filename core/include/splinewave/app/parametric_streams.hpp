@@ -13,6 +13,8 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
+#include <string>
 #include <vector>
 
 namespace splinewave::app {
@@ -48,5 +50,14 @@ DecodedSurface decodeSurface(const ParametricStreams& streams, int channels);
 /// (levels, bits, timings) as the x stream's.
 compress::CompressReport combinedReport(const ParametricStreams& streams, const grid::Grid& original,
                                         const grid::Grid& decoded);
+
+/// The three streams as one file: a component bundle (stream/component_bundle.hpp) with the
+/// components x, y, z — what `compress` writes for a parametric surface.
+std::vector<std::uint8_t> bundleSurface(const ParametricStreams& streams);
+
+/// The streams of the bundle \p bytes read from \p name (reports left empty). Throws FileError
+/// naming \p name and the byte offset (of the bundle, or of the component stream that does not
+/// decode), or when the components are not x, y, z.
+ParametricStreams surfaceFromBundle(std::span<const std::uint8_t> bytes, const std::string& name);
 
 } // namespace splinewave::app

@@ -16,6 +16,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,11 @@ Source openSource(const std::string& path, std::size_t channels = 0);
 /// so the missing rest is no damage worth a warning. Throws like openSource.
 Source streamSource(std::shared_ptr<const stream::StreamDecoder> decoder, std::size_t channels, std::string name,
                     bool prefixOnly = false);
+
+/// A source over a parametric surface's component bundle \p bytes (bundleSurface): samples are
+/// the surface from the first \p channels channels of its three coordinate streams (0: all);
+/// it has no single field (fieldAt throws InvalidArgument). Throws like openSource.
+Source surfaceSource(std::span<const std::uint8_t> bytes, std::size_t channels, std::string name);
 
 /// A source over the in-memory grid \p grid (transformed losslessly), first \p channels steps.
 Source gridSource(grid::Grid grid, std::size_t channels, std::string name);

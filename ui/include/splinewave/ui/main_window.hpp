@@ -48,13 +48,13 @@ class ImplicitPanel;
 class SlicePanel;
 class StreamPanel;
 class StatisticsPanel;
-class TerrainReconstructor;
+class Computation;
 struct PreparedSurface;
 struct DrawTarget;
-struct ChannelResult;
 using app::ParametricStreams; // splinewave/app/parametric_streams.hpp
 
-/// Top-level window of splinewave-studio.
+/// Top-level window of splinewave-studio. It holds the Document (the state), the Computation
+/// (every background job, computation.hpp) and the views, and wires them (main_window_wiring.cpp).
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
@@ -141,7 +141,7 @@ public:
   /// Curves: the adaptive segments of the reconstruction shown (null otherwise).
   const std::shared_ptr<const mesh::CurveInsertion>& reconstructionCurve() const { return m_document->results().curve; }
   /// Milliseconds the last clip-plane move took to filter the cached tetrahedra (−1: none yet).
-  double lastClipMs() const { return m_lastClipMs; }
+  double lastClipMs() const;
   /// Channels of the reconstruction shown.
   int shownChannels() const { return m_document->results().channels; }
   /// Shows the reconstruction from the first \p channels channels (−1: all), computed in the
@@ -172,7 +172,7 @@ public:
   void setErrorDialogsEnabled(bool enabled) { m_errorDialogs = enabled; }
   /// Recompress automatically after every change of a compression setting, polyline or ellipse
   /// (default true).
-  void setAutoCompress(bool on) { m_autoCompress = on; }
+  void setAutoCompress(bool on);
 
   // ---- export ----------------------------------------------------------------------------
   /// Writes the compressed stream (.swv) to \p path. Throws FileError.
@@ -225,6 +225,7 @@ private:
   /// Compression otherwise).
   void showPanelFor(const grid::Grid* dataset);
   void connectDocument();
+  void connectComputation();
   void connectViewport();
   void connectPlayer();
   void updateStatus();
@@ -235,30 +236,15 @@ private:
   void markModified();
   void setDataset(std::shared_ptr<const grid::Grid> grid, const QString& path,
                   std::shared_ptr<const std::vector<std::uint8_t>> stream);
-  void panelEdited(bool recompress);
-  void scheduleCompression();
+  /// A panel was edited: its settings go to the document (the computation follows).
+  void panelEdited();
   /// Frame and value range the viewport draws the dataset's reconstructions in.
   DrawTarget drawTarget() const;
-  /// Shows \p r: reconstruction, mesh and its prepared geometry, and (if r.implicitShown) its
-  /// isolines, interior volume and method counts; Statistics get its channel count and PSNR.
-  void applyChannelResult(const ChannelResult& r);
-  /// Meshes and contours the channels shown again (reconstruction or implicit settings changed).
-  void reconstructAgain();
-  void channelArrived(int channels, quint64 bytes);
   /// For a stream opened by URL with a region placed: asks its server for the region's stream
   /// (GET /roi/NAME?…, `splinewave serve`) and plays that; false if the dataset is not remote.
   bool requestServerRoi();
   void addRecent(const QString& key, const QString& path);
   void rebuildRecentMenus();
-  /// Compresses a parametric surface's coordinate grids in the background.
-  void requestParametricCompression();
-  /// Takes a finished compression: \p stream (the one the player plays), its report, the
-  /// reconstruction from all channels; the status bar says "\p what: bytes, PSNR (ms)".
-  void applyCompression(std::shared_ptr<const std::vector<std::uint8_t>> stream, const compress::CompressReport& report,
-                        double ms, const ChannelResult& result, const QString& what,
-                        std::shared_ptr<const ParametricStreams> parametric = nullptr);
-  /// A background compression failed with \p message.
-  void compressionFailed(const QString& message);
 
   // The document: every piece of state the window shows.
   Document* m_document = nullptr;
@@ -277,20 +263,12 @@ private:
   StreamPanel* m_streamPanel = nullptr;
   StatisticsPanel* m_statisticsPanel = nullptr;
   StreamPlayer* m_player = nullptr;
-  // Background work: jobs, the compression delay, and the progressive reconstructor that
-  // follows the played stream channel by channel (state of a running computation, not of the
-  // document).
+  // The background work (compression, reconstruction) and the network player.
+  Computation* m_computation = nullptr;
   NetworkStreamPlayer* m_network = nullptr; ///< created by the first openUrl()
-  LatestJob* m_compressJob = nullptr;
-  LatestJob* m_reconstructJob = nullptr;
-  QTimer* m_compressDelay = nullptr;
-  std::shared_ptr<TerrainReconstructor> m_terrain;
-  int m_plottedChannels = 0;    ///< channels plotted in the Statistics chart
-  double m_lastClipMs = -1;     ///< time of the last clip-plane filtering
   // The file and the window's behaviour.
   QString m_projectPath;
   bool m_errorDialogs = true;
-  bool m_autoCompress = true;
   bool m_fitDocks = false; ///< narrow the docks on the first show (no saved geometry)
 };
 

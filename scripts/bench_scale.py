@@ -1,0 +1,127 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: AGPL-3.0-or-later
+"""Scale benchmark (issue 12): wall time and peak RSS of every command on the DEM at 1x, 10x and
+100x the samples and the MRI at 1x and 8x, against the bounds the issue sets (peak RSS at most
+4x the float32 size of the input for compress / decompress / iso; mesh / region 4x plus their
+output; time per sample flat within 1.5x across sizes), plus the studio's first picture
+(--screenshot --channels 1) and all channels (--screenshot) under Xvfb.
+
+Usage: /usr/bin/python3 scripts/bench_scale.py [--build build] [--large build/large]
+           [--only dem|mri] [--skip-studio] [--timeout S] [--markdown]
+The large data comes from `scripts/make_sample_data.py --large` (made here if missing).
+Prints a Markdown table (docs/benchmarks-scale.md holds a dated run).
+"""
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+
+
+def measure(cmd, timeout, env=None):
+    """(wall seconds, peak RSS bytes, ok, stderr tail) of cmd under /usr/bin/time."""
+    timed = ["/usr/bin/time", "-f", "%e %M"] + cmd
+    start = time.monotonic()
+    try:
+        p = subprocess.run(timed, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, timeout=timeout, env=env)
+    except subprocess.TimeoutExpired:
+        return time.monotonic() - start, None, False, "timeout after %d s" % timeout
+    lines = p.stderr.strip().splitlines()
+    try:
+        wall, kb = lines[-1].split()
+        return float(wall), int(kb) * 1024, p.returncode == 0, "\n".join(lines[-3:-1])
+    except (IndexError, ValueError):
+        return time.monotonic() - start, None, False, p.stderr[-300:]
+
+
+def datasets(large, only):
+    dem = os.path.join(ROOT, "sample_data", "terrain", "jacksboro_fault_dem.tif")
+    mri = os.path.join(ROOT, "sample_data", "volume", "colin27_t1_1mm.nii.gz")
+    out = []
+    if only in (None, "dem"):
+        out += [("DEM 1x", dem, 403 * 344, "dem"), ("DEM 10x", os.path.join(large, "dem_10x.tif"), 2015 * 688, "dem"),
+                ("DEM 100x", os.path.join(large, "dem_100x.tif"), 4030 * 3440, "dem")]
+    if only in (None, "mri"):
+        out += [("MRI 1x", mri, 181 * 217 * 181, "mri"), ("MRI 8x", os.path.join(large, "mri_8x.nii.gz"), 362 * 434 * 362, "mri")]
+    return out
+
+
+def commands(kind, bin_, src, tmp):
+    swv = os.path.join(tmp, "s.swv")
+    if kind == "dem":
+        return [("compress", [bin_, "compress", src, "-o", swv], 0),
+                ("decompress", [bin_, "decompress", swv, "-o", os.path.join(tmp, "back.tif")], 0),
+                ("iso --tau 500", [bin_, "iso", swv, "-o", os.path.join(tmp, "iso.obj"), "--tau", "500"], 0),
+                ("mesh --epsilon 5", [bin_, "mesh", swv, "-o", os.path.join(tmp, "m.obj"), "--epsilon", "5"], 1),
+                ("region --tau 500", [bin_, "region", swv, "-o", os.path.join(tmp, "r.obj"), "--tau", "500"], 1)]
+    return [("compress", [bin_, "compress", src, "-o", swv], 0),
+            ("decompress", [bin_, "decompress", swv, "-o", os.path.join(tmp, "back.nii.gz")], 0),
+            ("iso --tau 40", [bin_, "iso", swv, "-o", os.path.join(tmp, "iso.obj"), "--tau", "40"], 0),
+            ("mesh (tetrahedra)", [bin_, "mesh", swv, "-o", os.path.join(tmp, "m.vtu")], 1),
+            ("region --tau 40", [bin_, "region", swv, "-o", os.path.join(tmp, "r.vtu"), "--tau", "40"], 1)]
+
+
+def output_bytes(tmp, name):
+    for f in ("m.obj", "m.vtu", "r.obj", "r.vtu"):
+        p = os.path.join(tmp, f)
+        if name.startswith(("mesh", "region")) and f[0] == name[0] and os.path.exists(p):
+            return os.path.getsize(p)
+    return 0
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--build", default=os.path.join(ROOT, "build"))
+    ap.add_argument("--large", default=None)
+    ap.add_argument("--only", choices=["dem", "mri"])
+    ap.add_argument("--skip-studio", action="store_true")
+    ap.add_argument("--skip", action="append", default=[], help="skip commands starting with this (repeatable)")
+    ap.add_argument("--timeout", type=int, default=1200)
+    a = ap.parse_args()
+    bin_ = os.path.join(a.build, "bin", "splinewave")
+    studio = os.path.join(a.build, "bin", "splinewave-studio")
+    large = a.large or os.path.join(a.build, "large")
+    if not os.path.exists(os.path.join(large, "mri_8x.nii.gz")):
+        subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "make_sample_data.py"), "--large", large,
+                        "--splinewave", bin_], check=True)
+    xvfb = shutil.which("xvfb-run")
+    rev = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
+    print("# bench_scale: %s, commit %s, %d cores, load %.2f" % (time.strftime("%Y-%m-%d %H:%M"), rev, os.cpu_count(),
+                                                              os.getloadavg()[0]))
+    print()
+    print("| data | samples | command | wall s | µs / sample | peak RSS MB | × float32 input | bound | within |")
+    print("|---|---:|---|---:|---:|---:|---:|---:|---|")
+    for label, src, n, kind in datasets(large, a.only):
+        f32 = 4.0 * n
+        with tempfile.TemporaryDirectory() as tmp:
+            cmds = commands(kind, bin_, src, tmp)
+            if not a.skip_studio and xvfb:
+                swv = os.path.join(tmp, "s.swv")
+                png = os.path.join(tmp, "shot.png")
+                x = [xvfb, "-a", "-s", "-screen 0 1600x1000x24"]
+                cmds += [("studio --screenshot --channels 1", x + [studio, "--screenshot", png, "--channels", "1", swv], -1),
+                         ("studio --screenshot (all channels)", x + [studio, "--screenshot", png, swv], -1)]
+            for name, cmd, output in cmds:
+                if any(name.startswith(s) for s in a.skip):
+                    continue
+                wall, rss, ok, err = measure(cmd, a.timeout)
+                if rss is None or not ok:
+                    print("| %s | %d | %s | %s | | | | | failed: %s |" % (label, n, name, "%.1f" % wall, err.replace("|", "/")[:120]))
+                    sys.stdout.flush()
+                    continue
+                extra = output_bytes(tmp, name) if output == 1 else 0
+                ratio = rss / f32
+                bound = "" if output < 0 else ("4× + output" if output else "4×")
+                within = "" if output < 0 else ("yes" if rss <= 4 * f32 + extra else "no")
+                print("| %s | %d | %s | %.2f | %.3f | %.0f | %.1f | %s | %s |" %
+                      (label, n, name, wall, 1e6 * wall / n, rss / 1e6, ratio, bound, within))
+                sys.stdout.flush()
+
+
+if __name__ == "__main__":
+    main()

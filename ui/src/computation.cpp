@@ -1,0 +1,248 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "splinewave/ui/computation.hpp"
+
+#include "splinewave/ui/channel_reconstruction.hpp"
+#include "splinewave/ui/document.hpp"
+#include "splinewave/ui/draw_target.hpp"
+#include "splinewave/ui/interior_volume_view.hpp"
+#include "splinewave/ui/latest_job.hpp"
+#include "splinewave/ui/terrain_reconstruction.hpp"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QSignalBlocker>
+#include <QTimer>
+
+#include <algorithm>
+#include <utility>
+
+namespace splinewave::ui {
+
+Computation::Computation(Document* document, TargetProvider target, QObject* parent)
+    : QObject(parent), m_document(document), m_target(std::move(target)), m_seen(document->project()) {
+  m_compressJob = new LatestJob(this);
+  m_reconstructJob = new LatestJob(this);
+  m_compressDelay = new QTimer(this);
+  m_compressDelay->setSingleShot(true);
+  m_compressDelay->setInterval(150);
+  connect(m_compressDelay, &QTimer::timeout, this, &Computation::requestCompression);
+  connect(m_compressJob, &LatestJob::busyChanged, this, &Computation::busyChanged);
+
+  auto pending = [this] {
+    if (m_reactionPending) return;
+    m_reactionPending = true;
+    QTimer::singleShot(0, this, [this] {
+      if (m_reactionPending) react();
+    });
+  };
+  connect(document, &Document::settingsChanged, this, [this, pending] {
+    // A moved clip plane is applied at once (it only filters the cached tetrahedra); the rest
+    // waits for the other signals of the same change.
+    if (!m_reactionPending && clipOnly(m_seen, m_document->project())) react();
+    else pending();
+  });
+  connect(document, &Document::geometryChanged, this, [this, pending](bool constraints, bool regions) {
+    // Ellipses matter to the compressor only as local oracles.
+    if (constraints || (regions && m_document->project().compression.localOracle)) m_compressWanted = true;
+    pending();
+  });
+  connect(document, &Document::datasetChanged, this, [this] {
+    cancelAll();
+    restartProgression();
+    m_seen = m_document->project();
+    m_reactionPending = m_compressWanted = false;
+    if (m_document->dataset() && !m_document->datasetIsStream()) scheduleCompression();
+  });
+}
+
+Computation::~Computation() { cancelAll(); }
+
+DrawTarget Computation::target() const { return m_target(); }
+
+bool Computation::clipOnly(const Project& before, const Project& now) const {
+  ImplicitOptions unclipped = now.implicit;
+  unclipped.clipAxis = before.implicit.clipAxis;
+  unclipped.clipPosition = before.implicit.clipPosition;
+  return now.compression == before.compression && now.reconstruction == before.reconstruction &&
+         unclipped == before.implicit && !(now.implicit == before.implicit) && m_document->results().interiorVolume &&
+         m_document->results().reconstruction;
+}
+
+void Computation::react() {
+  m_reactionPending = false;
+  const Project& now = m_document->project();
+  const Project before = std::exchange(m_seen, now);
+  const bool recompress = std::exchange(m_compressWanted, false) || now.compression != before.compression;
+  if (recompress) {
+    scheduleCompression();
+    return;
+  }
+  if (now.reconstruction == before.reconstruction && now.implicit == before.implicit) return;
+  // Only the interior volume's clip plane moved: filter the cached tetrahedra here (they change
+  // only with τ, the method or the data), no background job.
+  const DerivedResults& results = m_document->results();
+  if (clipOnly(before, now)) {
+    QElapsedTimer clock;
+    clock.start();
+    const std::vector<std::size_t> dims(results.reconstruction->dims.begin(), results.reconstruction->dims.begin() + 3);
+    DerivedResults r = results;
+    r.mesh = std::make_shared<const mesh::TriMesh>(
+        shrunkenTetrahedra(*r.interiorVolume, dims, VolumeClip{now.implicit.clipAxis, now.implicit.clipPosition}));
+    r.surface.reset(); // the viewport builds the (small, unlit-colour) surface
+    m_lastClipMs = double(clock.nsecsElapsed()) / 1e6;
+    m_document->setResults(std::move(r));
+    emit resultShown(false, 0);
+    return;
+  }
+  reconstructAgain();
+}
+
+void Computation::scheduleCompression() {
+  if (!m_document->dataset() || !m_autoCompress) return;
+  m_compressDelay->start();
+}
+
+void Computation::requestCompression() {
+  m_compressDelay->stop();
+  const std::shared_ptr<const grid::Grid> dataset = m_document->dataset();
+  if (!dataset) return;
+  if (m_handler && m_handler()) return;
+  const Project project = m_document->project();
+  const bool parametric = m_document->isParametric();
+  emit compressionStarted(parametric ? tr("Compressing the coordinate grids…") : tr("Compressing…"));
+  m_compressJob->submit(
+      [this, dataset, project, parametric, target = target()]() -> LatestJob::Apply {
+        auto result = std::make_shared<const CompressionResult>(compressDataset(*dataset, project, target));
+        return [this, result, project, dataset, parametric] {
+          // The player plays the new stream from its start: a fresh progressive mesh follows it.
+          m_terrain = parametric ? nullptr : std::make_shared<TerrainReconstructor>(terrainMeshing(project, *dataset));
+          m_reconstructJob->cancel();
+          DerivedResults r = m_document->results();
+          r.stream = result->stream;
+          r.report = result->report;
+          r.parametricStreams = result->parametric;
+          ++r.compressions;
+          {
+            const QSignalBlocker block(m_document); // apply() signals once
+            m_document->setResults(std::move(r));
+          }
+          m_plottedChannels = 0;
+          emit streamReplaced(result->report, result->ms);
+          apply(result->shown);
+          emit resultShown(false, result->shown.bytes);
+          emit compressionFinished(parametric ? tr("Compressed the x, y, z grids") : tr("Compressed"), result->report,
+                                   result->ms);
+          emit reconstructionShown(m_document->results().channels);
+          // The project's "channels" setting (e.g. a project saved showing the first K).
+          const int wanted = m_document->project().stream.channels;
+          if (wanted > 0 && wanted < m_document->results().channels) showChannels(wanted);
+        };
+      },
+      [this](const QString& message) { emit compressionFailed(message); });
+}
+
+void Computation::cancelCompression() {
+  m_compressDelay->stop();
+  m_compressJob->cancel();
+}
+
+void Computation::cancelAll() {
+  m_compressDelay->stop();
+  m_compressJob->cancel();
+  m_reconstructJob->cancel();
+}
+
+bool Computation::compressing() const { return m_compressDelay->isActive() || m_compressJob->busy(); }
+
+bool Computation::isBusy() const { return m_reactionPending || compressing() || m_reconstructJob->busy(); }
+
+void Computation::waitForIdle() {
+  while (isBusy()) {
+    if (m_reactionPending) react();
+    if (m_compressDelay->isActive()) requestCompression();
+    m_compressJob->waitForIdle();
+    m_reconstructJob->waitForIdle();
+    QCoreApplication::processEvents();
+  }
+}
+
+void Computation::restartProgression() {
+  m_terrain.reset();
+  m_plottedChannels = 0;
+}
+
+void Computation::apply(const ChannelResult& c) {
+  DerivedResults r = m_document->results();
+  r.reconstruction = c.grid;
+  r.mesh = c.mesh;
+  r.surface = c.prepared;
+  r.curve = c.curve;
+  if (c.implicitShown) {
+    r.isolines = c.isolines;
+    r.interiorVolume = c.interiorVolume;
+    r.methodTriangles = c.methodTriangles;
+  }
+  r.channels = c.channels;
+  r.psnr = c.psnr;
+  m_document->setResults(std::move(r)); // the viewport follows
+}
+
+void Computation::channelArrived(int channels, quint64 bytes) {
+  const auto stream = m_document->results().stream;
+  const auto original = m_document->dataset();
+  if (!stream || !original) return;
+  const int from = m_plottedChannels;
+  const Project& project = m_document->project();
+  if (!m_terrain) m_terrain = std::make_shared<TerrainReconstructor>(terrainMeshing(project, *original));
+  const auto terrain = m_terrain;
+  m_reconstructJob->submit(
+      [this, stream, original, bytes, from, channels, terrain, implicit = project.implicit, target = target(),
+       epsilon0 = project.reconstruction.epsilon0,
+       parametric = m_document->results().parametricStreams]() -> LatestJob::Apply {
+        auto results = std::make_shared<const std::vector<ChannelResult>>(reconstructChannels(
+            *stream, bytes, from, channels, *original, terrain.get(), implicit, target, epsilon0, parametric.get()));
+        return [this, results, stream] {
+          if (stream != m_document->results().stream || results->empty()) return; // recompressed meanwhile
+          for (const ChannelResult& r : *results) {
+            if (r.channels <= m_plottedChannels) continue;
+            apply(r);
+            emit resultShown(true, r.bytes);
+            m_plottedChannels = r.channels;
+          }
+          emit reconstructionShown(m_document->results().channels);
+        };
+      },
+      [this](const QString& message) { emit reconstructionFailed(message); });
+}
+
+void Computation::reconstructAgain() {
+  m_terrain.reset();
+  const int shown = m_document->results().channels;
+  if (m_document->results().stream && !(m_playing && m_playing())) showChannels(shown > 0 ? shown : -1);
+}
+
+void Computation::showChannels(int channels) {
+  const auto stream = m_document->results().stream;
+  const auto original = m_document->dataset();
+  if (!stream || !original) return;
+  const Project& project = m_document->project();
+  m_reconstructJob->submit(
+      [this, stream, original, channels, meshing = terrainMeshing(project, *original), implicit = project.implicit,
+       target = target(), epsilon0 = project.reconstruction.epsilon0,
+       parametric = m_document->results().parametricStreams]() -> LatestJob::Apply {
+        const int all = streamChannelCount(*stream);
+        const int c = channels < 0 ? all : std::clamp(channels, 1, std::max(all, 1));
+        TerrainReconstructor terrain(meshing);
+        auto results = std::make_shared<const std::vector<ChannelResult>>(reconstructChannels(
+            *stream, stream->size(), c - 1, c, *original, &terrain, implicit, target, epsilon0, parametric.get()));
+        return [this, results, stream] {
+          if (stream != m_document->results().stream || results->empty()) return;
+          apply(results->back());
+          emit resultShown(false, results->back().bytes);
+          emit reconstructionShown(m_document->results().channels);
+        };
+      },
+      [this](const QString& message) { emit reconstructionFailed(message); });
+}
+
+} // namespace splinewave::ui

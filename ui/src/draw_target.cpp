@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "splinewave/ui/draw_target.hpp"
+
+#include "splinewave/implicit/regions.hpp"
+#include "splinewave/ui/color_map.hpp"
+#include "splinewave/ui/curve_view.hpp"
+#include "splinewave/ui/grid_geometry.hpp"
+#include "splinewave/ui/implicit_reconstruction.hpp"
+#include "splinewave/ui/isosurface_display.hpp"
+
+#include <algorithm>
+#include <optional>
+
+namespace splinewave::ui {
+
+namespace {
+
+/// Interior / exterior of \p mesh at the first isovalue if the Implicit panel asks for colouring.
+std::optional<implicit::Regions> regionsFor(const ImplicitOptions& o, const mesh::TriMesh* mesh,
+                                            const wavelet::BSplineField& field, bool heightField) {
+  if (!mesh || !heightField || o.isovalues.empty() || !(o.showInterior || o.showExterior)) return std::nullopt;
+  return implicit::splitRegions(*mesh, &field, o.isovalues.front(), implicitMethod(o.method));
+}
+
+} // namespace
+
+std::shared_ptr<const PreparedSurface> DrawTarget::prepare(const std::shared_ptr<const mesh::TriMesh>& m,
+                                                           const grid::Grid& samples,
+                                                           const std::vector<constraint::Polyline>& constraints,
+                                                           const ImplicitOptions& implicit,
+                                                           const wavelet::BSplineField& field) const {
+  if (!m) return nullptr;
+  auto p = std::make_shared<PreparedSurface>();
+  p->source = m.get();
+  p->frame = frame;
+  p->low = range.first;
+  p->high = range.second;
+  DisplayMesh shown;
+  shown.mesh = m;
+  if (frame.heightField) shown = terrainDisplayMesh(m, samples, constraints, frame.exaggeration, detail);
+  else if (displayRank(samples) == 3 && samples.components.empty() && !implicit.isovalues.empty() &&
+           !implicit.interiorVolume && !implicit.compareMethods)
+    shown = isosurfaceDisplayMesh(m, field, {samples.dims[0], samples.dims[1], samples.dims[2]}, implicit.isovalues.front(),
+                                  detail);
+  p->simplified = shown.simplified;
+  p->maxError = shown.maxError;
+  p->pixelsPerDataUnit = detail.pixelsPerUnit * frame.exaggeration;
+  const auto regions = regionsFor(implicit, shown.mesh.get(), field, frame.heightField);
+  if (!regions) {
+    p->surface = buildDisplaySurface(*shown.mesh, frame, range.first, range.second, &samples);
+    return p;
+  }
+  const ColorMap warm({{0.0, QVector3D(0.75f, 0.25f, 0.15f)}, {1.0, QVector3D(1.0f, 0.8f, 0.55f)}});
+  const ColorMap cool({{0.0, QVector3D(0.1f, 0.25f, 0.6f)}, {1.0, QVector3D(0.6f, 0.8f, 1.0f)}});
+  const ColorMap tints = ColorMap::named(frame.colorMap, range.first, range.second);
+  const SurfaceMesh in = buildTriMeshSurface(regions->interior, frame, range.first, range.second,
+                                             implicit.showInterior ? warm : tints, &samples);
+  const SurfaceMesh out = buildTriMeshSurface(regions->exterior, frame, range.first, range.second,
+                                              implicit.showExterior ? cool : tints, &samples);
+  p->surface = in;
+  const auto offset = std::uint32_t(in.vertices.size());
+  p->surface.vertices.insert(p->surface.vertices.end(), out.vertices.begin(), out.vertices.end());
+  for (std::uint32_t i : out.indices) p->surface.indices.push_back(i + offset);
+  for (std::uint32_t i : out.edges) p->surface.edges.push_back(i + offset);
+  if (!in.empty() && !out.empty()) {
+    p->surface.boundsMin = QVector3D(std::min(in.boundsMin.x(), out.boundsMin.x()), std::min(in.boundsMin.y(), out.boundsMin.y()),
+                                     std::min(in.boundsMin.z(), out.boundsMin.z()));
+    p->surface.boundsMax = QVector3D(std::max(in.boundsMax.x(), out.boundsMax.x()), std::max(in.boundsMax.y(), out.boundsMax.y()),
+                                     std::max(in.boundsMax.z(), out.boundsMax.z()));
+  } else if (in.empty()) {
+    p->surface.boundsMin = out.boundsMin;
+    p->surface.boundsMax = out.boundsMax;
+  }
+  return p;
+}
+
+} // namespace splinewave::ui
