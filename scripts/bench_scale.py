@@ -94,7 +94,13 @@ def main():
     print("# bench_scale: %s, commit %s, %d cores, load %.2f" % (time.strftime("%Y-%m-%d %H:%M"), rev, os.cpu_count(),
                                                               os.getloadavg()[0]))
     print()
-    print("| data | samples | command | wall s | µs / sample | peak RSS MB | × float32 input | bound | within |")
+    # The process's own footprint (GDAL, NIfTI, OpenMesh, … loaded): `splinewave settings`.
+    _, base, _, _ = measure([bin_, "settings"], 60)
+    base = base or 0
+    print("Peak RSS less the %.0f MB of `splinewave settings` (the libraries loaded) is compared with the" % (base / 1e6))
+    print("float32 size of the input.")
+    print()
+    print("| data | samples | command | wall s | µs / sample | peak RSS MB | (RSS − base) / float32 | bound | within |")
     print("|---|---:|---|---:|---:|---:|---:|---:|---|")
     for label, src, n, kind in datasets(large, a.only):
         f32 = 4.0 * n
@@ -115,9 +121,9 @@ def main():
                     sys.stdout.flush()
                     continue
                 extra = output_bytes(tmp, name) if output == 1 else 0
-                ratio = rss / f32
+                ratio = (rss - base) / f32
                 bound = "" if output < 0 else ("4× + output" if output else "4×")
-                within = "" if output < 0 else ("yes" if rss <= 4 * f32 + extra else "no")
+                within = "" if output < 0 else ("yes" if rss - base <= 4 * f32 + extra else "no")
                 print("| %s | %d | %s | %.2f | %.3f | %.0f | %.1f | %s | %s |" %
                       (label, n, name, wall, 1e6 * wall / n, rss / 1e6, ratio, bound, within))
                 sys.stdout.flush()

@@ -102,6 +102,8 @@ void StreamDecoder::State::process() {
     previousChannel = std::move(q);
     ++channelsDecoded;
   }
+  // The last channel's values are context for no further channel.
+  if (channelsDecoded == header.channels.size()) std::vector<std::int32_t>().swap(previousChannel);
   if (channelsDecoded == header.channels.size() && !constraintsDone && has(header.constraints)) {
     if (!checkCrc(header.constraints, "constraints")) return;
     if (header.constraints.length > 0)
@@ -153,10 +155,8 @@ codec::Status StreamDecoder::finish() const {
 wavelet::Pyramid StreamDecoder::pyramid(std::size_t channels) const {
   const State& s = *m_state;
   assert(s.headerReady && channels <= s.channelsDecoded);
-  std::vector<double> flat = s.flat;
-  if (channels < s.layout->channelCount())
-    std::fill(flat.begin() + std::ptrdiff_t(s.layout->channelBegin(channels)), flat.end(), 0.0);
-  return s.layout->unflatten(flat);
+  const std::size_t used = channels < s.layout->channelCount() ? s.layout->channelBegin(channels) : s.flat.size();
+  return s.layout->unflatten(s.flat, used); // no copy of the coefficient vector
 }
 
 wavelet::BSplineField StreamDecoder::field(std::size_t channels) const {
@@ -176,7 +176,9 @@ wavelet::BSplineField StreamDecoder::field(std::size_t channels) const {
 grid::Grid StreamDecoder::grid(std::size_t channels) const {
   const State& s = *m_state;
   assert(channels >= 1 && channels <= s.channelsDecoded);
-  grid::NdArray rec = wavelet::inverseTransform(pyramid(channels), s.plan, int(channels) - 1);
+  // The pyramid is freed once the field is synthesised, before the samples are evaluated.
+  const wavelet::BSplineField field = [&] { return wavelet::fieldAtLevel(pyramid(channels), s.plan, int(channels) - 1); }();
+  grid::NdArray rec = wavelet::evaluateAtSamples(field, s.plan);
   grid::Grid g;
   g.dims.assign(s.header.originalDims.begin(), s.header.originalDims.end());
   const double range = s.header.valueMax > s.header.valueMin ? s.header.valueMax - s.header.valueMin : 1.0;

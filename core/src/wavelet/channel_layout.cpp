@@ -58,20 +58,26 @@ std::vector<double> ChannelLayout::flatten(const Pyramid& pyr) const {
   return flat;
 }
 
-Pyramid ChannelLayout::unflatten(const std::vector<double>& flat) const {
-  assert(flat.size() == size());
+Pyramid ChannelLayout::unflatten(const std::vector<double>& flat) const { return unflatten(flat, flat.size()); }
+
+Pyramid ChannelLayout::unflatten(std::span<const double> flat, std::size_t used) const {
+  assert(flat.size() == size() && used <= flat.size());
+  std::size_t at = 0;
+  // Copies the next a.size() entries (those below used; NdArray starts zero).
+  auto fill = [&](grid::NdArray& a) {
+    const std::size_t n = at < used ? std::min(a.size(), used - at) : 0;
+    std::copy_n(flat.begin() + std::ptrdiff_t(at), n, a.data.begin());
+    at += a.size();
+  };
   Pyramid pyr;
   pyr.layout = m_layout;
   pyr.coarse = grid::NdArray(m_layout.scalingDims(0));
-  auto it = flat.begin();
-  std::copy(it, it + std::ptrdiff_t(pyr.coarse.size()), pyr.coarse.data.begin());
-  it += std::ptrdiff_t(pyr.coarse.size());
+  fill(pyr.coarse);
   pyr.details.resize(std::size_t(m_layout.levels));
   for (int j = 0; j < m_layout.levels; ++j)
     for (std::size_t b = 1; b <= m_layout.bandCount(); ++b) {
       grid::NdArray band(m_layout.bandDims(j, b));
-      std::copy(it, it + std::ptrdiff_t(band.size()), band.data.begin());
-      it += std::ptrdiff_t(band.size());
+      fill(band);
       pyr.details[std::size_t(j)].push_back(std::move(band));
     }
   return pyr;

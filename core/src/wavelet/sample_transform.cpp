@@ -122,7 +122,10 @@ BSplineField fieldAtLevel(const Pyramid& pyramid, const TransformPlan& plan, int
 }
 
 grid::NdArray inverseTransform(const Pyramid& pyramid, const TransformPlan& plan, int level) {
-  const BSplineField field = fieldAtLevel(pyramid, plan, level);
+  return evaluateAtSamples(fieldAtLevel(pyramid, plan, level), plan);
+}
+
+grid::NdArray evaluateAtSamples(const BSplineField& field, const TransformPlan& plan) {
   std::vector<std::vector<double>> coords(plan.sampleDims.size());
   for (std::size_t a = 0; a < coords.size(); ++a) {
     coords[a].resize(plan.sampleDims[a]);

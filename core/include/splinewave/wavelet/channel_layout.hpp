@@ -8,6 +8,7 @@
 #include "splinewave/wavelet/pyramid.hpp"
 
 #include <cstddef>
+#include <span>
 #include <vector>
 
 namespace splinewave::wavelet {
@@ -44,6 +45,9 @@ public:
   std::vector<double> flatten(const Pyramid& pyramid) const;
   /// The inverse of flatten.
   Pyramid unflatten(const std::vector<double>& flat) const;
+  /// The pyramid of the first \p used entries of \p flat (the rest zero): a channel prefix
+  /// without a copy of the vector.
+  Pyramid unflatten(std::span<const double> flat, std::size_t used) const;
 
 private:
   PyramidLayout m_layout;

@@ -45,5 +45,7 @@ BSplineField fieldAtLevel(const Pyramid& pyramid, const TransformPlan& plan, int
 
 /// Values at the original sample sites (dims plan.sampleDims) of the level-\p level function.
 grid::NdArray inverseTransform(const Pyramid& pyramid, const TransformPlan& plan, int level);
+/// \p field evaluated at the samples of \p plan (sample i at x = i on every axis).
+grid::NdArray evaluateAtSamples(const BSplineField& field, const TransformPlan& plan);
 
 } // namespace splinewave::wavelet
