@@ -52,12 +52,8 @@ void runIso(const IsoOptions& o) {
   app::GeometryCounts counts;
   double distance = 0;
   if (source.kind == app::DatasetKind::Terrain) {
-    const mesh::TriMesh m = app::implicitTriangleMesh(source, mesh, o.constraints, report);
-    report.values["mesh_vertices"] = m.n_vertices();
-    report.values["mesh_triangles"] = m.n_faces();
+    const std::vector<mesh::Polyline3> lines = app::terrainIsolines(source, mesh, o.constraints, implicit, report);
     clock.lap();
-    const std::vector<mesh::Polyline3> lines = app::isolines(m, field, implicit);
-    report.timings["isolines"] = clock.lap();
     if (lines.empty()) nothingFound(g, "isoline");
     std::size_t closed = 0;
     for (const auto& l : lines) closed += l.closed ? 1 : 0;

@@ -2,10 +2,12 @@
 // Isolines, isosurfaces and regions (paper §5) assembled once for the command line and the studio.
 #include "splinewave/app/implicit_extraction.hpp"
 
+#include "splinewave/app/terrain_meshing.hpp"
 #include "splinewave/app/volume_meshing.hpp"
 #include "splinewave/error.hpp"
 #include "splinewave/implicit/grid_isosurface.hpp"
 #include "splinewave/implicit/isolines.hpp"
+#include "splinewave/implicit/lattice_isolines.hpp"
 #include "splinewave/implicit/marching_tetrahedra.hpp"
 
 #include <algorithm>
@@ -31,6 +33,32 @@ std::vector<mesh::Polyline3> isolines(const mesh::TriMesh& m, const wavelet::BSp
   if (implicit.method == implicit::Method::BSplineCubes)
     throw InvalidSetting("method", "bspline-mc is for volumes; isolines take bspline or linear");
   return implicit::extractIsolines(m, &field, implicit.isovalues, implicit.method);
+}
+
+std::vector<mesh::Polyline3> terrainIsolines(const Source& source, const MeshSettings& mesh, const std::string& geojsonPath,
+                                             const ImplicitSettings& implicit, Report& report) {
+  const wavelet::BSplineField& field = source.finalField();
+  if (mesh.adaptive()) {
+    const mesh::TriMesh m = implicitTriangleMesh(source, mesh, geojsonPath, report);
+    report.values["mesh_vertices"] = m.n_vertices();
+    report.values["mesh_triangles"] = m.n_faces();
+    Stopwatch clock;
+    std::vector<mesh::Polyline3> lines = isolines(m, field, implicit);
+    report.timings["isolines"] = clock.lap();
+    return lines;
+  }
+  if (implicit.method == implicit::Method::BSplineCubes)
+    throw InvalidSetting("method", "bspline-mc is for volumes; isolines take bspline or linear");
+  const grid::Grid& g = source.samples;
+  const std::size_t nx = g.dims[0], ny = g.dims[1];
+  report.values["epsilon"] = 0.0; // every sample is a vertex: the lattice itself
+  report.values["mesh_vertices"] = nx * ny;
+  report.values["mesh_triangles"] = 2 * (nx - 1) * (ny - 1);
+  Stopwatch clock;
+  std::vector<mesh::Polyline3> lines =
+      implicit::latticeIsolines({nx, ny}, g.values, &field, implicit.isovalues, implicit.method);
+  report.timings["isolines"] = clock.lap();
+  return lines;
 }
 
 implicit::IndexedSurface latticeIsosurface(const wavelet::BSplineField& field, const grid::NdArray& lattice, double tau,

@@ -23,6 +23,14 @@ namespace splinewave::app {
 std::vector<mesh::Polyline3> isolines(const mesh::TriMesh& mesh, const wavelet::BSplineField& field,
                                       const ImplicitSettings& implicit);
 
+/// Isolines for every isovalue of \p implicit of a terrain source's final function: on its
+/// adaptive mesh (buildTerrainMesh, constraints from \p geojsonPath) when \p mesh says adaptive,
+/// else on the full lattice of samples without building a mesh (implicit::latticeIsolines: the
+/// same lines as on the every-sample triangulation, at a fraction of its memory). Reports
+/// `mesh_vertices` / `mesh_triangles` of the triangulation used and the timings.
+std::vector<mesh::Polyline3> terrainIsolines(const Source& source, const MeshSettings& mesh, const std::string& geojsonPath,
+                                             const ImplicitSettings& implicit, Report& report);
+
 /// One isosurface per isovalue of a volume source: on the full lattice (every sample) unless
 /// \p mesh says adaptive, then by marching tetrahedra on buildVolumeMesh's tetrahedra (whose
 /// report keys go into \p report). Throws InvalidSetting("method") for marching cubes on an
