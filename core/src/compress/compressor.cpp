@@ -25,6 +25,7 @@
 #include <cstdlib>
 #include <functional>
 #include <limits>
+#include <optional>
 
 namespace splinewave::compress {
 
@@ -96,13 +97,14 @@ Prepared prepare(const grid::Grid& work, const std::vector<std::size_t>& activeD
   Prepared p;
   p.activeDims = activeDims;
   auto t = Clock::now();
-  grid::NdArray samples(p.activeDims);
-  for (std::size_t i = 0; i < samples.size(); ++i) samples.data[i] = (work.values[i] - lo) / range;
-  timings["normalize"] += msSince(t);
-
-  t = Clock::now();
   p.plan = wavelet::planTransform(p.activeDims, settings.order, levels);
-  p.pyramid = wavelet::forwardTransform(samples, p.plan);
+  {
+    grid::NdArray samples(p.activeDims); // freed once transformed
+    for (std::size_t i = 0; i < samples.size(); ++i) samples.data[i] = (work.values[i] - lo) / range;
+    timings["normalize"] += msSince(t);
+    t = Clock::now();
+    p.pyramid = wavelet::forwardTransform(samples, p.plan);
+  }
   p.layout = std::make_unique<wavelet::ChannelLayout>(p.plan.layout);
   p.flat = p.layout->flatten(p.pyramid);
   // Coefficients no sample sees change no decoded value: zero them before the oracle.
@@ -116,7 +118,8 @@ Prepared prepare(const grid::Grid& work, const std::vector<std::size_t>& activeD
   if (!settings.regions.empty())
     local = std::make_unique<oracle::Weights>(p.plan.layout, p.plan.finestIntervals(), settings.regions);
   const bool needOrder = settings.target != TargetKind::All;
-  if (!needOrder || settings.oracle == OracleMethod::None) p.order = oracle::noneOrder(p.pyramid, local.get());
+  if (!needOrder) return p; // every coefficient is kept: no rejection order
+  if (settings.oracle == OracleMethod::None) p.order = oracle::noneOrder(p.pyramid, local.get());
   else if (settings.oracle == OracleMethod::Greedy) p.order = oracle::greedyOrder(p.pyramid, local.get());
   else p.order = oracle::magnitudeOrder(p.pyramid, local.get());
   timings["oracle"] += msSince(t);
@@ -400,16 +403,22 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
 
   // No-data masked and filled smoothly; normalisation range over valid samples (§3.2).
   auto t = Clock::now();
-  grid::Grid work = input;
-  for (std::size_t i = 0; i < work.values.size(); ++i)
-    if (!std::isfinite(work.values[i])) {
-      if (work.noData.empty()) work.noData.assign(work.values.size(), 0);
-      work.noData[i] = 1;
-    }
+  // A working copy only when no-data cells must be filled; otherwise the input itself.
+  const bool nonFinite = std::any_of(input.values.begin(), input.values.end(), [](double v) { return !std::isfinite(v); });
+  std::optional<grid::Grid> filled;
+  if (nonFinite || input.hasNoData()) filled = input;
+  grid::Grid* copy = filled ? &*filled : nullptr;
+  if (copy)
+    for (std::size_t i = 0; i < copy->values.size(); ++i)
+      if (!std::isfinite(copy->values[i])) {
+        if (copy->noData.empty()) copy->noData.assign(copy->values.size(), 0);
+        copy->noData[i] = 1;
+      }
+  const grid::Grid& work = copy ? *copy : input;
   if (work.noDataCount() == work.size()) throw InvalidArgument("compress: every sample is no-data");
   const auto valueRange = work.valueRange();
   const double lo = valueRange.first, hi = valueRange.second;
-  if (work.hasNoData()) grid::fillNoData(work);
+  if (copy && copy->hasNoData()) grid::fillNoData(*copy);
   const double range = hi > lo ? hi - lo : 1.0;
   timings["normalize"] = msSince(t);
 
@@ -477,6 +486,7 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
   for (int levels : levelCandidates) {
     Prepared candidate = prepare(work, activeDims, lo, range, settings, levels, timings);
     std::vector<constraint::Polyline> cons = fillConstraints(candidate);
+    candidate.pyramid = {}; // the oracle and the constraint values are done with it
     t = Clock::now();
     const Choice c = choose(candidate, cons);
     timings["search"] += msSince(t);
@@ -491,11 +501,21 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
 
   // Quantise and code.
   t = Clock::now();
-  const codec::QuantizedChannels q = quantizeWith(p, rejections, bits, rangeScale);
+  codec::QuantizedChannels q = quantizeWith(p, rejections, bits, rangeScale);
   timings["quantize"] = msSince(t);
   t = Clock::now();
   codec::EncodedChannels encoded = codec::encodeChannels(settings.coder, q.channels, p.plan.layout);
   const std::vector<std::vector<std::uint8_t>>& segments = encoded.segments;
+  std::vector<CompressReport::Channel> channelStats;
+  for (std::size_t c = 0; c < segments.size(); ++c) {
+    CompressReport::Channel ch;
+    ch.bytes = segments[c].size();
+    ch.coefficients = q.channels[c].size();
+    ch.nonzero = std::size_t(std::count_if(q.channels[c].begin(), q.channels[c].end(), [](std::int32_t v) { return v != 0; }));
+    channelStats.push_back(ch);
+  }
+  const double coeffMin = q.coeffMin, coeffMax = q.coeffMax;
+  q = {}; // the stream's bytes are all that is needed from here on
   const std::vector<std::uint8_t> constraintBytes =
       constraints.empty() ? std::vector<std::uint8_t>{} : constraint::encodeConstraints(constraints, fieldDims);
   timings["encode"] = msSince(t);
@@ -513,8 +533,8 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
   for (auto n : p.plan.layout.coarseIntervals) h.coarseIntervals.push_back(std::uint32_t(n));
   h.valueMin = lo;
   h.valueMax = hi;
-  h.coeffMin = q.coeffMin;
-  h.coeffMax = q.coeffMax;
+  h.coeffMin = coeffMin;
+  h.coeffMax = coeffMax;
   h.bandWeights = p.weights;
   h.spacing = input.spacing;
   h.origin = input.origin;
@@ -537,6 +557,9 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
   out.insert(out.end(), mask.begin(), mask.end());
   for (const auto& s : segments) out.insert(out.end(), s.begin(), s.end());
   out.insert(out.end(), constraintBytes.begin(), constraintBytes.end());
+  const int levelsUsed = h.levels;
+  encoded = {};
+  p = Prepared{}; // verification decodes the stream: release the transform first
 
   if (report) {
     t = Clock::now();
@@ -555,15 +578,9 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
     r.maxAbsError = e.maxAbsError;
     r.totalCoefficients = total;
     r.keptCoefficients = total - rejections;
-    r.levels = h.levels;
+    r.levels = levelsUsed;
     r.quantBits = bits;
-    for (std::size_t c = 0; c < segments.size(); ++c) {
-      CompressReport::Channel ch;
-      ch.bytes = segments[c].size();
-      ch.coefficients = q.channels[c].size();
-      ch.nonzero = std::size_t(std::count_if(q.channels[c].begin(), q.channels[c].end(), [](std::int32_t v) { return v != 0; }));
-      r.channels.push_back(ch);
-    }
+    r.channels = std::move(channelStats);
     timings["total"] = msSince(tStart);
     r.timingsMs = timings;
   }
