@@ -7,6 +7,7 @@
 #include "splinewave/error.hpp"
 #include "splinewave/util/allocator_tuning.hpp"
 #include "splinewave/ui/main_window.hpp"
+#include "splinewave/ui/latest_job.hpp"
 #include "splinewave/ui/screenshot.hpp"
 #include "splinewave/ui/studio_options.hpp"
 #include "splinewave/ui/surface_format.hpp"
@@ -51,6 +52,7 @@ int main(int argc, char* argv[]) {
 
   splinewave::ui::MainWindow window;
   if (!options.screenshotPath.isEmpty()) {
+    splinewave::ui::LatestJob::setLowerPriority(false); // headless: nothing to keep responsive
     window.setErrorDialogsEnabled(false);
     QString backgroundError;
     QObject::connect(&window, &splinewave::ui::MainWindow::errorReported, &window,

@@ -41,6 +41,28 @@ private slots:
     QVERIFY(!job.busy());
   }
 
+  void progressIsShownEvenWhenSuperseded() {
+    // Channels arriving faster than they are reconstructed: each finished step still counts.
+    LatestJob job;
+    QList<int> applied;
+    auto work = [&](int id, int sleepMs) {
+      return [&applied, id, sleepMs]() -> LatestJob::Apply {
+        QThread::msleep(sleepMs);
+        return [&applied, id] { applied << id; };
+      };
+    };
+    job.submit(work(1, 150), {}, true); // runs, superseded by 3 while it runs: still applied
+    job.submit(work(2, 0), {}, true);   // waits, replaced before it starts: never runs
+    job.submit(work(3, 0), {}, true);
+    QTRY_VERIFY(!job.busy());
+    QCOMPARE(applied, (QList<int>{1, 3}));
+    // A cancelled one is not.
+    job.submit(work(4, 50), {}, true);
+    job.cancel();
+    job.waitForIdle();
+    QCOMPARE(applied, (QList<int>{1, 3}));
+  }
+
   void cancelledResultIsDiscarded() {
     LatestJob job;
     bool applied = false;

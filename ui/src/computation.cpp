@@ -212,7 +212,8 @@ void Computation::channelArrived(int channels, quint64 bytes) {
           emit reconstructionShown(m_document->results().channels);
         };
       },
-      [this](const QString& message) { emit reconstructionFailed(message); });
+      [this](const QString& message) { emit reconstructionFailed(message); },
+      true); // channels arriving faster than they are meshed: every finished step is still shown
 }
 
 void Computation::reconstructAgain() {

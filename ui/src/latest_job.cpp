@@ -2,6 +2,8 @@
 // Newest-request-wins background jobs on the global thread pool, results applied on the GUI thread.
 #include "splinewave/ui/latest_job.hpp"
 
+#include <atomic>
+
 #include <QCoreApplication>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -20,11 +22,14 @@ namespace splinewave::ui {
 
 namespace {
 
+std::atomic<bool> g_lowerPriority{true};
+
 /// Lowers the calling pool thread's scheduling priority once (Linux: nice +10 for this thread
 /// only, inherited by threads it starts), so that on a busy machine the GUI thread and the
 /// renderer's threads get the cores first. QThread::setPriority has no effect under Linux's
 /// default scheduler.
 void lowerWorkerPriority() {
+  if (!g_lowerPriority.load()) return;
 #ifdef __linux__
   thread_local bool lowered = false;
   if (lowered) return;
@@ -36,6 +41,8 @@ void lowerWorkerPriority() {
 
 } // namespace
 
+void LatestJob::setLowerPriority(bool lower) { g_lowerPriority = lower; }
+
 LatestJob::LatestJob(QObject* parent) : QObject(parent) {
   connect(&m_watcher, &QFutureWatcher<Apply>::finished, this, &LatestJob::finished);
 }
@@ -45,9 +52,9 @@ LatestJob::~LatestJob() {
   m_watcher.waitForFinished(); // the job captures data the owner may free next
 }
 
-void LatestJob::submit(Work work, ErrorHandler onError) {
+void LatestJob::submit(Work work, ErrorHandler onError, bool applyIfSuperseded) {
   const bool wasBusy = busy();
-  Pending pending{std::move(work), std::move(onError), ++m_generation};
+  Pending pending{std::move(work), std::move(onError), ++m_generation, applyIfSuperseded};
   if (m_running) {
     m_queued = std::move(pending);
   } else {
@@ -66,6 +73,7 @@ void LatestJob::cancel() {
 void LatestJob::start(Pending pending) {
   m_running = true;
   m_runningGeneration = pending.generation;
+  m_runningKeep = pending.applyIfSuperseded;
   m_runningOnError = pending.onError;
   Work work = std::move(pending.work);
   m_watcher.setFuture(QtConcurrent::run([work = std::move(work)]() -> Apply {
@@ -85,7 +93,8 @@ void LatestJob::finished() {
   m_running = false;
   Apply apply = m_watcher.result();
   ErrorHandler onError = std::move(m_runningOnError);
-  const bool current = m_runningGeneration == m_generation && m_runningGeneration > m_cancelledUpTo;
+  const bool current =
+      (m_runningGeneration == m_generation || m_runningKeep) && m_runningGeneration > m_cancelledUpTo;
   if (m_queued) {
     Pending next = std::move(*m_queued);
     m_queued.reset();

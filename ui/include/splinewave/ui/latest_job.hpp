@@ -28,11 +28,17 @@ public:
   using ErrorHandler = std::function<void(const QString&)>;
 
   explicit LatestJob(QObject* parent = nullptr);
+  /// Whether jobs run at a lower priority (nice +10, the default: an interactive GUI gets the
+  /// cores first). A headless run (--screenshot) has no GUI to keep responsive and turns it off.
+  static void setLowerPriority(bool lower);
   ~LatestJob() override;
 
   /// Queues \p work, replacing any queued job; starts it now if nothing runs. \p onError (GUI
   /// thread) receives the message of an exception thrown by \p work.
-  void submit(Work work, ErrorHandler onError = {});
+  /// \p applyIfSuperseded: the result is still applied when a later request supersedes the job
+  /// while it runs (not when it is cancelled) — for progress that only grows, such as the
+  /// channels of a stream arriving faster than they are reconstructed.
+  void submit(Work work, ErrorHandler onError = {}, bool applyIfSuperseded = false);
   /// Drops the queued job and discards the running one's result when it finishes.
   void cancel();
   /// True while a job runs or waits.
@@ -55,6 +61,7 @@ private:
     Work work;
     ErrorHandler onError;
     quint64 generation;
+    bool applyIfSuperseded = false;
   };
   void start(Pending pending);
   void finished();
@@ -62,6 +69,7 @@ private:
   QFutureWatcher<Apply> m_watcher;
   bool m_running = false;
   quint64 m_runningGeneration = 0;
+  bool m_runningKeep = false;
   ErrorHandler m_runningOnError;
   std::optional<Pending> m_queued;
   quint64 m_generation = 0;
