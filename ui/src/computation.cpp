@@ -167,6 +167,7 @@ void Computation::waitForIdle() {
 }
 
 void Computation::restartProgression() {
+  m_reconstructJob->cancel(); // a step of the previous progression is not shown in the new one
   m_terrain.reset();
   m_plottedChannels = 0;
 }
