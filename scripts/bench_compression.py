@@ -15,8 +15,12 @@ markdown tables (docs/benchmarks-compression.md holds a run of it).
   (5) Transform bound: N-term PSNR of our coefficients without quantisation against CDF 9/7
       (pywt, python3-pywt) at the counts (2) kept.
 
+  (6) Default settings against SPERR (--sperr2d / --sperr3d; said when absent) and OpenJPEG (2-D)
+      in the same run: each peer at 0.25 / 0.5 / 1 / 2 bits per value, then ours with --psnr at the
+      peer's PSNR (default, and each --coder), as ratios of bytes (--only anchors runs just this).
+
 Usage: scripts/bench_compression.py [--binary build-cli/bin/splinewave] [--data sample_data]
-       [--work DIR] [--dem-only]
+       [--work DIR] [--dem-only] [--only SECTION] [--sperr2d PATH] [--sperr3d PATH]
 Needs numpy (python3-numpy), pywt (python3-pywt, for (5)), gzip, bzip2, zstd, xz, zfp, opj_compress/opj_decompress
 (scripts/install_deps.sh --with-peers). Takes ~30-45 minutes on 2 shared cores (the MRI rate searches dominate).
 """
@@ -373,21 +377,109 @@ class Bench:
                 "(keep every coefficient, 12 bits) with each coder.\n\n" + "\n".join(speed) + "\n")
 
 
+    # (6) ------------------------------------------------------------------------------------
+    def sperr(self, name, rate):
+        """SPERR (NCAR/SPERR, sperr2d / sperr3d given with --sperr2d / --sperr3d) at a fixed rate
+        on float32 input; returns (bytes, PSNR of its float32 output) or None when absent."""
+        exe = self.sperr_bins.get(len(self.dims[name]))
+        if not exe:
+            return None
+        f32 = self.path(name + ".f32")
+        if not os.path.exists(f32):
+            self.orig[name].astype(np.float32).tofile(f32)
+        stream = self.path("%s_%g.sperr" % (name, rate))
+        dec = self.path("%s_%g_sperr.f32" % (name, rate))
+        dims = [str(d) for d in self.dims[name]]
+        run([exe, "-c", "--ftype", "32", "--dims"] + dims + ["--bpp", str(rate), "--bitstream", stream, f32])
+        run([exe, "-d", "--decomp_f", dec, stream])
+        out = np.fromfile(dec, dtype="<f4").astype(np.float64).reshape(self.orig[name].shape)
+        return os.path.getsize(stream), psnr(self.orig[name], out)[0]
+
+    ANCHOR_ROWS = [("default", []), ("`--coder bitplane`", ["--coder", "bitplane"]),
+                   ("`--coder context`", ["--coder", "context"]), ("`--coder paper`", ["--coder", "paper"])]
+
+    def anchors(self, name, rows):
+        """Each peer at each anchor rate, then ours with `--psnr` at the peer's PSNR: bytes and
+        the decoded PSNR (decompress's output in the source type), as a ratio of the peer's bytes."""
+        log("anchors: " + name)
+        peers = []
+        for rate in RATES:
+            sp = self.sperr(name, rate)
+            if sp is not None:
+                peers.append(("SPERR", rate, sp[0], sp[1]))
+            if self.orig[name].ndim == 2:
+                p, bpp = self.openjpeg(name, rate)
+                peers.append(("OpenJPEG", rate, int(round(bpp * self.samples(name) / 8)), p))
+        if len(self.dims[name]) not in self.sperr_bins:
+            self.notes.append("(6) %s: SPERR absent (pass --sperr%dd PATH); %s" % (
+                name.upper(), len(self.dims[name]),
+                "OpenJPEG only" if self.orig[name].ndim == 2 else "no peer (OpenJPEG codes 2-D images only)"))
+        elif self.orig[name].ndim != 2:
+            self.notes.append("(6) %s: OpenJPEG codes 2-D images only; SPERR is the peer" % name.upper())
+        lines = ["| anchor | peer: bytes, PSNR | " + " | ".join("%s: bytes, PSNR, ratio" % r[0] for r in rows) + " |",
+                 "|---|---|" + "---|" * len(rows)]
+        worst = {r[0]: {} for r in rows}
+        for peer, rate, pbytes, ppsnr in peers:
+            cells = []
+            for label, extra in rows:
+                tag = "an_%s_%g_%s" % (peer, rate, "_".join(extra).replace("-", "") or "default")
+                t0 = time.perf_counter()
+                j = self.compress(name, tag, ["--psnr", "%.2f" % ppsnr] + extra)
+                dt = time.perf_counter() - t0
+                p, _, _ = self.decompress_score(name, j["file"])
+                ratio = j["compressed_bytes"] / pbytes
+                worst[label][rate] = max(worst[label].get(rate, 0), ratio)
+                log("  %s %s %g bpv (%.2f dB, %d B) %s: %d B, %.2f dB, %.2fx, %.0f s" % (
+                    name, peer, rate, ppsnr, pbytes, label, j["compressed_bytes"], p, ratio, dt))
+                cells.append("%d, %.2f, **%.2f×** (%.0f s)" % (j["compressed_bytes"], p, ratio, dt))
+            lines.append("| %g bpv | %s: %d, %.2f | %s |" % (rate, peer, pbytes, ppsnr, " | ".join(cells)))
+        summary = ["| ours | " + " | ".join("%g bpv" % r for r in RATES) + " |", "|---|" + "---:|" * len(RATES)]
+        for label, _ in rows:
+            summary.append("| %s | %s |" % (label, " | ".join(
+                "%.2f×" % worst[label][r] if r in worst[label] else "—" for r in RATES)))
+        shape = "×".join(str(d) for d in self.dims[name])
+        return ("### (6) Default settings against the peers, %s (%s)\n\nEach peer at each anchor rate, then "
+                "`splinewave compress IN -o OUT --psnr P` at the peer's PSNR P (given to 0.01 dB): our bytes, our "
+                "decoded PSNR (the `decompress` output in the source type, scored here) and the ratio of our bytes "
+                "to the peer's (≤ 1.00 means we are smaller), with our compress time.\n\n%s\n\nWorst ratio "
+                "against the peers at each anchor:\n\n%s\n" % (name.upper(), shape, "\n".join(lines), "\n".join(summary)))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--binary", default="build-cli/bin/splinewave")
     ap.add_argument("--data", default="sample_data")
     ap.add_argument("--work", default=None, help="scratch folder (default: a new temporary folder)")
     ap.add_argument("--dem-only", action="store_true", help="skip the MRI (quick check)")
-    ap.add_argument("--only", choices=["table1", "rd", "bound", "paper"],
-                    help="run one section: (1), (2) + (5), (5) (needs the (2) runs) or (3)+(4)")
+    ap.add_argument("--only", choices=["table1", "rd", "bound", "paper", "anchors"],
+                    help="run one section: (1), (2) + (5), (5) (needs the (2) runs), (3)+(4) or (6)")
+    ap.add_argument("--sperr2d", default=None, help="SPERR's sperr2d (NCAR/SPERR, built in a scratch folder)")
+    ap.add_argument("--sperr3d", default=None, help="SPERR's sperr3d")
+    ap.add_argument("--anchor-rows", default="default,bitplane,context,paper",
+                    help="(6): which of ours to run at the peers' PSNR (default,bitplane,context,paper)")
     args = ap.parse_args()
     for tool in ["gzip", "bzip2", "zstd", "xz", "zfp", "opj_compress", "opj_decompress"]:
         if not shutil.which(tool):
             sys.exit("missing %s: run scripts/install_deps.sh --with-peers" % tool)
     t0 = time.perf_counter()
     b = Bench(args)
+    b.sperr_bins = {}
+    for rank, exe in ((2, args.sperr2d), (3, args.sperr3d)):
+        if exe and os.access(exe, os.X_OK):
+            b.sperr_bins[rank] = os.path.abspath(exe)
+        else:
+            log("SPERR %dd: %s" % (rank, "not executable: " + exe if exe else "absent (no --sperr%dd)" % rank))
     out = []
+    if args.only == "anchors":
+        wanted = args.anchor_rows.split(",")
+        rows = [r for r in Bench.ANCHOR_ROWS if (r[1][-1] if r[1] else "default") in wanted]
+        for name in (["dem"] if b.dem_only else ["dem", "mri"]):
+            out.append(b.anchors(name, rows))
+        if b.notes:
+            out.append("Notes:\n\n" + "\n".join("- " + n for n in b.notes) + "\n")
+        out.append("Total benchmark time: %.0f s (work folder %s).\n" % (time.perf_counter() - t0, b.work))
+        print("\n".join(out))
+        return
     if not b.dem_only and args.only in (None, "table1"):
         out.append(b.table1())
     if args.only == "table1":

@@ -51,19 +51,33 @@ void runInfo(const InfoOptions& o) {
     channels.push_back(jc);
     text << "  " << std::left << std::setw(9) << c << std::setw(14) << cs.section.offset << std::setw(14)
          << cs.section.length << std::setw(12) << stream::hex32(cs.section.crc) << std::setw(14) << cs.coefficients
-         << std::setw(14) << (cs.ok ? std::to_string(cs.nonzero) : "-") << (cs.ok ? "ok" : cs.problem) << "\n";
+         << std::setw(14) << (cs.ok ? std::to_string(cs.nonzero) : "-") << (cs.ok ? "ok" : cs.problem) << "\n";    if (c < h.passes.size()) {
+      // Bit-plane channels: where each pass ends (a client may stop at any of them).
+      const codec::BitplanePasses& p = h.passes[c];
+      jc["top_plane"] = p.topPlane;
+      jc["pass_ends"] = p.ends;
+      jc["partial_pass_bytes"] = cs.section.length - (p.ends.empty() ? 0 : p.ends.back());
+      text << "           passes (top plane " << p.topPlane << ", " << p.ends.size() << " of "
+           << codec::bitplanePassCount(p.topPlane) << " complete";
+      if (cs.section.length > (p.ends.empty() ? 0 : p.ends.back())) text << " + part of the next";
+      text << "), ends at bytes:";
+      for (auto e : p.ends) text << " " << e;
+      text << "\n";
+    }
   }
+  const int version = h.coder == stream::Coder::Bitplane ? stream::kBitplaneVersion : stream::kVersion;
   std::vector<std::size_t> dims(h.originalDims.begin(), h.originalDims.end());
   const char* coder = h.coder == stream::Coder::Paper     ? "paper (§3.2 Huffman 2-tuples + zero runs)"
                       : h.coder == stream::Coder::Context ? "context (context-modelling arithmetic coder)"
-                                                          : "unknown";
+                      : h.coder == stream::Coder::Bitplane ? "bitplane (embedded SPECK-style bit-plane coder)"
+                                                           : "unknown";
   if (o.json) {
     nlohmann::json j;
     j["file"] = o.input;
     j["file_bytes"] = bytes.size();
     j["stream_bytes"] = h.streamSize();
     j["header_bytes"] = h.headerSize;
-    j["version"] = stream::kVersion;
+    j["version"] = version;
     j["dims"] = dims;
     j["source_type"] = grid::valueTypeName(h.sourceType);
     j["order"] = h.order;
@@ -89,7 +103,7 @@ void runInfo(const InfoOptions& o) {
     printJson(j);
   } else {
     std::ostringstream out;
-    out << o.input << ": .swv version " << stream::kVersion << ", " << bytes.size() << " bytes (header + index "
+    out << o.input << ": .swv version " << version << ", " << bytes.size() << " bytes (header + index "
         << h.headerSize << ")\n";
     out << "  dims " << dimsString(dims) << ", source type " << grid::valueTypeName(h.sourceType) << "\n";
     out << "  order " << h.order << " (degree " << h.order - 1 << "), " << h.levels << " levels, coarse intervals";

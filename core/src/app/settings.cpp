@@ -53,9 +53,10 @@ std::vector<SettingSpec> buildSchema() {
            "Quantisation bits n of eq. (8), 2…31; 0: 12, or searched for psnr and bpp targets"),
       make(C, "oracle", "oracle", T::Choice, "greedy", -kInf, kInf, {"greedy", "magnitude", "none"}, "greedy",
            "Coefficient selection: greedy L2 (paper §2.2), magnitude, none"),
-      make(C, "coder", "entropy coder", T::Choice, "context", -kInf, kInf, {"paper", "context"}, "paper",
-           "Entropy coder of the channels: paper (§3.2 Huffman 2-tuples + zero runs) or context (context-"
-           "modelling arithmetic coder of the same integers, ≈ 0.67× the bytes)"),
+      make(C, "coder", "entropy coder", T::Choice, "context", -kInf, kInf, {"paper", "context", "bitplane"}, "paper",
+           "Entropy coder of the channels: paper (§3.2 Huffman 2-tuples + zero runs), context (context-"
+           "modelling arithmetic coder of the same integers, ≈ 0.67× the bytes) or bitplane (embedded SPECK-style "
+           "bit-plane coder: every channel rate-scalable; psnr / bpp targets met by truncation, no oracle)"),
       make(C, "local_oracle", "local oracle", T::Bool, true, -kInf, kInf, {}, "yes",
            "Use the regions of interest (ellipses) as local oracles (§2.3)"),
 
@@ -228,7 +229,8 @@ compress::CompressSettings compressionSettings(const json& c) {
   s.oracle = oracle == "greedy" ? compress::OracleMethod::Greedy
              : oracle == "magnitude" ? compress::OracleMethod::Magnitude
                                      : compress::OracleMethod::None;
-  s.coder = c.at("coder").get<std::string>() == "paper" ? stream::Coder::Paper : stream::Coder::Context;
+  const std::string coder = c.at("coder").get<std::string>();
+  s.coder = coder == "paper" ? stream::Coder::Paper : coder == "bitplane" ? stream::Coder::Bitplane : stream::Coder::Context;
   const std::string target = c.at("target").get<std::string>();
   s.targetValue = c.at("target_value").get<double>();
   using K = compress::TargetKind;

@@ -7,8 +7,7 @@
 
 namespace splinewave::codec {
 
-namespace {
-std::vector<codec::BandShape> bandsOf(const wavelet::PyramidLayout& layout, std::size_t channel) {
+std::vector<BandShape> channelBands(const wavelet::PyramidLayout& layout, std::size_t channel) {
   std::vector<codec::BandShape> bands;
   if (channel == 0) {
     bands.push_back({layout.scalingDims(0)});
@@ -17,7 +16,12 @@ std::vector<codec::BandShape> bandsOf(const wavelet::PyramidLayout& layout, std:
   }
   return bands;
 }
-} // namespace
+
+std::vector<std::uint8_t> unusedHuffmanTable() {
+  codec::SymbolHistogram eob{};
+  eob[codec::kEobSymbol] = 1;
+  return codec::serializeTable(codec::buildTable(eob));
+}
 
 EncodedChannels encodeChannels(Coder coder, const std::vector<std::vector<std::int32_t>>& channels,
                                const wavelet::PyramidLayout& layout) {
@@ -30,16 +34,22 @@ EncodedChannels encodeChannels(Coder coder, const std::vector<std::vector<std::i
     out.huffmanTable = codec::serializeTable(table);
     return out;
   }
+  if (coder == Coder::Bitplane) {
+    for (std::size_t c = 0; c < channels.size(); ++c) {
+      out.passes.emplace_back();
+      out.segments.push_back(encodeChannelBitplane(channels[c], channelBands(layout, c), out.passes.back()));
+    }
+    out.huffmanTable = unusedHuffmanTable();
+    return out;
+  }
   for (std::size_t c = 0; c < channels.size(); ++c) {
-    const auto bands = bandsOf(layout, c);
-    const auto parentBands = c == 0 ? std::vector<codec::BandShape>{} : bandsOf(layout, c - 1);
+    const auto bands = channelBands(layout, c);
+    const auto parentBands = c == 0 ? std::vector<codec::BandShape>{} : channelBands(layout, c - 1);
     const std::span<const std::int32_t> parent = c == 0 ? std::span<const std::int32_t>{} : std::span(channels[c - 1]);
     out.segments.push_back(codec::encodeChannelContext(channels[c], bands, parent, parentBands));
   }
   // The header's table field is unused by this coder: store a valid table (EOB only).
-  codec::SymbolHistogram eob{};
-  eob[codec::kEobSymbol] = 1;
-  out.huffmanTable = codec::serializeTable(codec::buildTable(eob));
+  out.huffmanTable = unusedHuffmanTable();
   return out;
 }
 
@@ -73,14 +83,22 @@ std::uint64_t payloadBytes(Coder coder, const std::vector<std::vector<std::int32
 
 codec::Status decodeChannel(Coder coder, const codec::HuffmanTable& table, std::span<const std::uint8_t> segment,
                             std::size_t channel, const wavelet::PyramidLayout& layout,
-                            std::span<const std::int32_t> previous, std::vector<std::int32_t>& out) {
-  const auto bands = bandsOf(layout, channel);
+                            std::span<const std::int32_t> previous, std::vector<std::int32_t>& out,
+                            const BitplanePasses* passes) {
+  const auto bands = channelBands(layout, channel);
+  if (coder == Coder::Bitplane) {
+    if (!passes) {
+      out.clear();
+      return Status::failure("bit-plane channel without its pass index", 0);
+    }
+    return decodeChannelBitplane(segment, bands, *passes, out);
+  }
   if (coder == Coder::Paper) {
     std::size_t count = 0;
     for (const auto& b : bands) count += grid::NdArray::count(b.dims);
     return codec::decodeChannel(table, segment, count, out);
   }
-  const auto parentBands = channel == 0 ? std::vector<codec::BandShape>{} : bandsOf(layout, channel - 1);
+  const auto parentBands = channel == 0 ? std::vector<codec::BandShape>{} : channelBands(layout, channel - 1);
   return codec::decodeChannelContext(segment, bands, channel == 0 ? std::span<const std::int32_t>{} : previous, parentBands,
                                      out);
 }

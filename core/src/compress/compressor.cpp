@@ -8,6 +8,7 @@
 #include "splinewave/codec/channel_coding.hpp"
 #include "splinewave/codec/crc32.hpp"
 #include "splinewave/codec/quantizer.hpp"
+#include "splinewave/compress/embedded_truncation.hpp"
 #include "splinewave/compress/unsampled_coefficients.hpp"
 #include "splinewave/error.hpp"
 #include "splinewave/grid/fill_no_data.hpp"
@@ -25,6 +26,7 @@
 #include <cstdlib>
 #include <functional>
 #include <limits>
+#include <optional>
 
 namespace splinewave::compress {
 
@@ -65,6 +67,14 @@ codec::QuantizedChannels quantizeWith(const Prepared& p, std::size_t rejections,
 }
 
 grid::Grid decodeToGrid(const std::vector<std::uint8_t>& bytes) { return stream::decodeGrid(bytes, "(in-memory stream)"); }
+
+/// Bit-plane streams meet rate and PSNR targets by truncating one embedded coding (no oracle,
+/// no count search): embedded_truncation.hpp.
+bool embeddedTarget(const CompressSettings& s) {
+  return s.coder == stream::Coder::Bitplane && (s.target == TargetKind::Bpp || s.target == TargetKind::Psnr);
+}
+/// Quantisation bits of an embedded coding: fine enough that truncation, not the step, decides.
+constexpr int kEmbeddedBits = 24;
 
 } // namespace
 
@@ -115,7 +125,7 @@ Prepared prepare(const grid::Grid& work, const std::vector<std::size_t>& activeD
   std::unique_ptr<oracle::Weights> local;
   if (!settings.regions.empty())
     local = std::make_unique<oracle::Weights>(p.plan.layout, p.plan.finestIntervals(), settings.regions);
-  const bool needOrder = settings.target != TargetKind::All;
+  const bool needOrder = settings.target != TargetKind::All && !embeddedTarget(settings);
   if (!needOrder || settings.oracle == OracleMethod::None) p.order = oracle::noneOrder(p.pyramid, local.get());
   else if (settings.oracle == OracleMethod::Greedy) p.order = oracle::greedyOrder(p.pyramid, local.get());
   else p.order = oracle::magnitudeOrder(p.pyramid, local.get());
@@ -130,6 +140,7 @@ struct Choice {
   double rangeScale = 1.0;
   double psnrDb = -std::numeric_limits<double>::infinity(); ///< measured (rate targets only)
   double payload = 0;                                         ///< channel bytes (rate and PSNR targets)
+  std::optional<codec::EncodedChannels> encoded;              ///< embedded targets: the cut channels
 };
 
 /// Smallest x in [lo, hi] (integers) with fits(x), for a payload that decreases with x: false
@@ -168,14 +179,18 @@ struct Search {
 
   /// Encode, decode and compare on the samples — the PSNR the user will see.
   double measurePsnr(std::size_t rej, int b, double scale = 1.0) const {
-    const std::size_t total = p.layout->size();
     codec::QuantizedChannels q = quantizeWith(p, rej, b, scale);
-    std::vector<double> flat(total);
-    for (std::size_t c = 0; c < q.channels.size(); ++c)
-      codec::dequantizeChannel(q.channels[c], c, *p.layout, p.weights, p.bandOf, b, q.coeffMin, q.coeffMax, flat);
+    return psnrOfChannels(q.channels, b, q.coeffMin, q.coeffMax);
+  }
+  /// The PSNR of quantised channels after decoding to the source's type (what `decompress` writes).
+  double psnrOfChannels(const std::vector<std::vector<std::int32_t>>& channels, int b, double coeffMin,
+                        double coeffMax) const {
+    std::vector<double> flat(p.layout->size());
+    for (std::size_t c = 0; c < channels.size(); ++c)
+      codec::dequantizeChannel(channels[c], c, *p.layout, p.weights, p.bandOf, b, coeffMin, coeffMax, flat);
     const grid::NdArray rec = wavelet::inverseTransform(p.layout->unflatten(flat), p.plan, p.plan.layout.levels);
     grid::Grid decoded = input;
-    for (std::size_t i = 0; i < rec.size(); ++i) decoded.values[i] = lo + range * rec.data[i];
+    for (std::size_t i = 0; i < rec.size(); ++i) decoded.values[i] = input.outputValue(lo + range * rec.data[i]);
     return compareGrids(input, decoded).psnrDb;
   }
   /// The channels' coded size for a rejection count, bits and range scale.
@@ -263,7 +278,8 @@ Choice choosePsnr(const Search& s) {
 /// The bytes of everything but the channel payloads (header, index, mask, constraints): they do
 /// not depend on the count or the bits.
 double fixedSectionBytes(const Prepared& p, const grid::Grid& input, const std::vector<std::uint64_t>& fieldDims,
-                         std::size_t maskBytes, const std::vector<constraint::Polyline>& constraints) {
+                         std::size_t maskBytes, const std::vector<constraint::Polyline>& constraints,
+                         stream::Coder coder = stream::Coder::Paper, const std::vector<codec::BitplanePasses>& passes = {}) {
   double overhead = double(maskBytes);
   stream::StreamHeader draft;
   draft.originalDims = fieldDims;
@@ -274,6 +290,8 @@ double fixedSectionBytes(const Prepared& p, const grid::Grid& input, const std::
   draft.metadataJson = stream::metadataToJson(input);
   draft.huffmanTable.assign(codec::kTableBytes, 0);
   draft.channels.resize(p.layout->channelCount());
+  draft.coder = coder;
+  draft.passes = passes;
   overhead += double(stream::serializeHeader(draft).size());
   if (!constraints.empty()) overhead += double(constraint::encodeConstraints(constraints, fieldDims).size());
   return overhead;
@@ -385,6 +403,111 @@ Choice chooseRate(const Search& s, double fixedBytes) {
   return ch;
 }
 
+/// An embedded (bit-plane) coding of the prepared transform: every coefficient kept,
+/// quantised finely, coded lazily in the global pass order.
+struct Embedded {
+  int bits = kEmbeddedBits;
+  codec::QuantizedChannels q;
+  std::unique_ptr<EmbeddedChannels> coding;
+  Embedded(const Search& s) {
+    bits = s.settings.quantBits != 0 ? s.settings.quantBits : kEmbeddedBits;
+    q = quantizeWith(s.p, 0, bits);
+    coding = std::make_unique<EmbeddedChannels>(q.channels, s.p.plan.layout);
+  }
+  /// The decoded PSNR of the cut at \p budget bytes.
+  double psnrAt(const Search& s, std::uint64_t budget) const {
+    const codec::EncodedChannels cut = coding->cut(budget);
+    std::vector<std::vector<std::int32_t>> decoded(cut.segments.size());
+    std::vector<std::int32_t> none;
+    for (std::size_t c = 0; c < cut.segments.size(); ++c) {
+      const codec::Status st = codec::decodeChannel(stream::Coder::Bitplane, codec::HuffmanTable{}, cut.segments[c], c,
+                                                    s.p.plan.layout, none, decoded[c], &cut.passes[c]);
+      if (!st.ok) throw Error("bit-plane channel " + std::to_string(c) + " does not decode: " + st.message);
+    }
+    return s.psnrOfChannels(decoded, bits, q.coeffMin, q.coeffMax);
+  }
+  /// Choice with the cut at \p budget.
+  Choice choice(std::uint64_t budget) const {
+    Choice ch;
+    ch.bits = bits;
+    ch.encoded = coding->cut(budget);
+    ch.payload = double(budget);
+    return ch;
+  }
+};
+
+/// TargetKind::Bpp with the bit-plane coder: the cut whose whole stream (header and pass table
+/// included) fills the budget.
+Choice chooseEmbeddedRate(const Search& s, const std::function<double(const std::vector<codec::BitplanePasses>&)>& fixedBytes) {
+  if (!(s.settings.targetValue > 0)) throw InvalidSetting("bpp", "the bits per value must be > 0");
+  const double budget = s.settings.targetValue * double(s.input.size()) / 8.0;
+  const double overhead = fixedBytes({});
+  if (budget - overhead <= 0)
+    throw InvalidSetting("bpp", "the header and fixed sections alone take " + std::to_string(std::llround(overhead)) +
+                                    " bytes; the budget is " + std::to_string(std::llround(budget)) + " bytes");
+  Embedded e(s);
+  e.coding->codeUntil(std::uint64_t(budget), -1.0);
+  std::uint64_t payload = std::min<std::uint64_t>(std::uint64_t(budget - overhead), e.coding->codedBytes());
+  // The pass table grows with the passes kept: shrink the cut until the whole stream fits.
+  for (int it = 0; it < 8; ++it) {
+    const double total = fixedBytes(e.coding->cut(payload).passes) + double(payload);
+    if (total <= budget || payload == 0) break;
+    payload -= std::min<std::uint64_t>(payload, std::uint64_t(std::ceil(total - budget)));
+  }
+  Choice ch = e.choice(payload);
+  ch.psnrDb = e.psnrAt(s, payload);
+  return ch;
+}
+
+/// TargetKind::Psnr with the bit-plane coder: the smallest cut whose decoded PSNR (in the
+/// source's type) reaches the target, from the passes' distortion account and a few decodes.
+Choice chooseEmbeddedPsnr(const Search& s) {
+  const double target = s.settings.targetValue;
+  if (!(target > 0 && target < 400)) throw InvalidSetting("psnr", "the target PSNR must be in (0, 400) dB");
+  Embedded e(s);
+  // Weighted integer units: an integer step costs step² of (normalised) squared L2 error.
+  const double sMax = std::max(std::abs(e.q.coeffMin), std::abs(e.q.coeffMax));
+  const double step = sMax > 0 ? sMax / std::ldexp(1.0, e.bits - 1) : 1.0;
+  const double mseTarget = std::pow(10.0, -target / 10.0);
+  const double dTarget = mseTarget / (step * step);
+  double margin = 8.0; // code ~9 dB past the estimate
+  e.coding->codeUntil(std::numeric_limits<std::uint64_t>::max(), dTarget / margin);
+  std::map<std::uint64_t, double> measured;
+  auto psnr = [&](std::uint64_t b) {
+    if (auto it = measured.find(b); it != measured.end()) return it->second;
+    return measured[b] = e.psnrAt(s, b);
+  };
+  // Bracket [lo, hi]: psnr(lo) < target ≤ psnr(hi).
+  std::uint64_t hi = e.coding->codedBytes();
+  while (psnr(hi) < target && margin < 1e6) {
+    margin *= 16;
+    e.coding->codeUntil(std::numeric_limits<std::uint64_t>::max(), dTarget / margin);
+    if (e.coding->codedBytes() == hi) break; // every pass is coded
+    hi = e.coding->codedBytes();
+  }
+  if (psnr(hi) < target) return e.choice(hi); // the finest coding falls short: keep it all
+  std::uint64_t guess = std::clamp<std::uint64_t>(e.coding->budgetFor(dTarget), 1, hi);
+  std::uint64_t lo = 0;
+  double pLo = -std::numeric_limits<double>::infinity(), pHi = psnr(hi);
+  // Interpolate in log bytes (PSNR is close to linear in log rate), bisect when it stalls.
+  for (int it = 0; it < 24 && hi - lo > std::max<std::uint64_t>(4, hi / 2000); ++it) {
+    if (pHi - target <= 0.02) break;
+    const std::uint64_t b = std::clamp<std::uint64_t>(guess, lo + 1, hi - 1);
+    const double pb = psnr(b);
+    if (pb >= target) hi = b, pHi = pb;
+    else lo = b, pLo = pb;
+    if (std::isfinite(pLo) && lo > 0 && pHi > pLo) {
+      const double f = (target + 0.01 - pLo) / (pHi - pLo);
+      const double lb = std::log(double(lo)) + f * (std::log(double(hi)) - std::log(double(lo)));
+      guess = std::uint64_t(std::llround(std::exp(lb)));
+      if (guess <= lo || guess >= hi || it % 3 == 2) guess = lo + (hi - lo) / 2;
+    } else {
+      guess = std::max<std::uint64_t>(1, std::uint64_t(double(hi) * std::pow(10.0, -(pHi - target) / 20.0)));
+    }
+  }
+  return e.choice(hi);
+}
+
 } // namespace
 
 std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSettings& settings, CompressReport* report) {
@@ -443,8 +566,13 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
     case TargetKind::KeepFraction: return chooseKeepFraction(search);
     case TargetKind::Count: return chooseCount(search);
     case TargetKind::L2Error: return chooseL2Error(search);
-    case TargetKind::Psnr: return choosePsnr(search);
-    case TargetKind::Bpp: return chooseRate(search, fixedSectionBytes(p, input, fieldDims, mask.size(), constraints));
+    case TargetKind::Psnr: return embeddedTarget(settings) ? chooseEmbeddedPsnr(search) : choosePsnr(search);
+    case TargetKind::Bpp:
+      if (embeddedTarget(settings))
+        return chooseEmbeddedRate(search, [&](const std::vector<codec::BitplanePasses>& passes) {
+          return fixedSectionBytes(p, input, fieldDims, mask.size(), constraints, settings.coder, passes);
+        });
+      return chooseRate(search, fixedSectionBytes(p, input, fieldDims, mask.size(), constraints));
     }
     Choice all;
     all.bits = search.defaultBits();
@@ -494,7 +622,8 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
   const codec::QuantizedChannels q = quantizeWith(p, rejections, bits, rangeScale);
   timings["quantize"] = msSince(t);
   t = Clock::now();
-  codec::EncodedChannels encoded = codec::encodeChannels(settings.coder, q.channels, p.plan.layout);
+  codec::EncodedChannels encoded =
+      choice.encoded ? std::move(*choice.encoded) : codec::encodeChannels(settings.coder, q.channels, p.plan.layout);
   const std::vector<std::vector<std::uint8_t>>& segments = encoded.segments;
   const std::vector<std::uint8_t> constraintBytes =
       constraints.empty() ? std::vector<std::uint8_t>{} : constraint::encodeConstraints(constraints, fieldDims);
@@ -523,6 +652,7 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
   h.metadataJson = stream::metadataToJson(input);
   h.huffmanTable = encoded.huffmanTable;
   h.coder = settings.coder;
+  h.passes = encoded.passes;
   h.channels.resize(segments.size());
   h.headerSize = std::uint32_t(stream::serializeHeader(h).size()); // sizes do not depend on offsets
   std::uint64_t offset = h.headerSize;
@@ -540,7 +670,8 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
 
   if (report) {
     t = Clock::now();
-    const grid::Grid decoded = decodeToGrid(out);
+    grid::Grid decoded = decodeToGrid(out);
+    for (double& v : decoded.values) v = input.outputValue(v); // what `decompress` writes
     const ErrorStats e = compareGrids(input, decoded);
     timings["verify"] = msSince(t);
     CompressReport& r = *report;
@@ -555,13 +686,24 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
     r.maxAbsError = e.maxAbsError;
     r.totalCoefficients = total;
     r.keptCoefficients = total - rejections;
+    std::vector<std::vector<std::int32_t>> coded = q.channels;
+    if (h.coder == stream::Coder::Bitplane) {
+      // What the (possibly truncated) segments hold: the significant coefficients of the cut.
+      std::size_t nonzero = 0;
+      for (std::size_t c = 0; c < segments.size(); ++c) {
+        std::vector<std::int32_t> none;
+        if (codec::decodeChannel(h.coder, codec::HuffmanTable{}, segments[c], c, p.plan.layout, none, coded[c], &h.passes[c]))
+          nonzero += std::size_t(std::count_if(coded[c].begin(), coded[c].end(), [](std::int32_t v) { return v != 0; }));
+      }
+      r.keptCoefficients = nonzero;
+    }
     r.levels = h.levels;
     r.quantBits = bits;
     for (std::size_t c = 0; c < segments.size(); ++c) {
       CompressReport::Channel ch;
       ch.bytes = segments[c].size();
       ch.coefficients = q.channels[c].size();
-      ch.nonzero = std::size_t(std::count_if(q.channels[c].begin(), q.channels[c].end(), [](std::int32_t v) { return v != 0; }));
+      ch.nonzero = std::size_t(std::count_if(coded[c].begin(), coded[c].end(), [](std::int32_t v) { return v != 0; }));
       r.channels.push_back(ch);
     }
     timings["total"] = msSince(tStart);

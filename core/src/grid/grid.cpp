@@ -4,9 +4,42 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <limits>
 
 namespace splinewave::grid {
+
+namespace {
+template <typename T> double clampRound(double v) {
+  if (std::isnan(v)) return 0.0;
+  const double r = std::nearbyint(v);
+  return std::clamp(r, double(std::numeric_limits<T>::lowest()), double(std::numeric_limits<T>::max()));
+}
+} // namespace
+
+double storableValue(double v, ValueType type) {
+  switch (type) {
+  case ValueType::UInt8: return clampRound<std::uint8_t>(v);
+  case ValueType::Int8: return clampRound<std::int8_t>(v);
+  case ValueType::UInt16: return clampRound<std::uint16_t>(v);
+  case ValueType::Int16: return clampRound<std::int16_t>(v);
+  case ValueType::UInt32: return clampRound<std::uint32_t>(v);
+  case ValueType::Int32: return clampRound<std::int32_t>(v);
+  case ValueType::Float32:
+    if (std::isfinite(v) && std::fabs(v) > double(std::numeric_limits<float>::max()))
+      return v > 0 ? double(std::numeric_limits<float>::max()) : double(std::numeric_limits<float>::lowest());
+    return double(float(v));
+  case ValueType::Float64: return v;
+  }
+  return v;
+}
+
+double Grid::outputValue(double v) const {
+  const bool scaled = medical && medical->sclSlope != 0 && std::isfinite(medical->sclSlope) &&
+                      !(medical->sclSlope == 1 && medical->sclInter == 0);
+  if (!scaled) return storableValue(v, sourceType);
+  return storableValue((v - medical->sclInter) / medical->sclSlope, sourceType) * medical->sclSlope + medical->sclInter;
+}
 
 std::size_t valueTypeSize(ValueType type) {
   switch (type) {

@@ -42,32 +42,9 @@ template <typename T> void encodeAs(const double* in, std::size_t n, ValueType t
     storeSample<T>(static_cast<T>(storableValue(in[i], type)), swap, bytes + i * sizeof(T));
 }
 
-template <typename T> double clampRound(double v) {
-  if (std::isnan(v)) return 0.0;
-  const double r = std::nearbyint(v);
-  return std::clamp(r, double(std::numeric_limits<T>::lowest()), double(std::numeric_limits<T>::max()));
-}
-
 } // namespace
 
 bool isFloatType(ValueType type) { return type == ValueType::Float32 || type == ValueType::Float64; }
-
-double storableValue(double v, ValueType type) {
-  switch (type) {
-  case ValueType::UInt8: return clampRound<std::uint8_t>(v);
-  case ValueType::Int8: return clampRound<std::int8_t>(v);
-  case ValueType::UInt16: return clampRound<std::uint16_t>(v);
-  case ValueType::Int16: return clampRound<std::int16_t>(v);
-  case ValueType::UInt32: return clampRound<std::uint32_t>(v);
-  case ValueType::Int32: return clampRound<std::int32_t>(v);
-  case ValueType::Float32:
-    if (std::isfinite(v) && std::fabs(v) > double(std::numeric_limits<float>::max()))
-      return v > 0 ? double(std::numeric_limits<float>::max()) : double(std::numeric_limits<float>::lowest());
-    return double(float(v));
-  case ValueType::Float64: return v;
-  }
-  return v;
-}
 
 double lowestValue(ValueType type) {
   switch (type) {

@@ -94,7 +94,9 @@ void StreamDecoder::State::process() {
     const Section& s = header.channels[c];
     if (!checkCrc(s, "channel " + std::to_string(c))) return;
     std::vector<std::int32_t> q;
-    if (auto st = codec::decodeChannel(header.coder, table, view(s), c, plan.layout, previousChannel, q); !st.ok) {
+    if (auto st = codec::decodeChannel(header.coder, table, view(s), c, plan.layout, previousChannel, q,
+                                         c < header.passes.size() ? &header.passes[c] : nullptr);
+        !st.ok) {
       fail("channel " + std::to_string(c) + ": " + st.message, s.offset + st.byteOffset);
       return;
     }

@@ -43,7 +43,7 @@ std::string hex32(std::uint32_t v) {
 }
 
 std::string coderName(Coder c) {
-  return c == Coder::Paper ? "paper" : c == Coder::Context ? "context" : "unknown";
+  return c == Coder::Paper ? "paper" : c == Coder::Context ? "context" : c == Coder::Bitplane ? "bitplane" : "unknown";
 }
 
 std::string oracleName(OracleKind k) {
@@ -92,7 +92,8 @@ codec::Status inspectStream(std::span<const std::uint8_t> bytes, StreamInspectio
     } else if (cs.ok) {
       std::vector<std::int32_t> q;
       const auto seg = bytes.subspan(std::size_t(cs.section.offset), std::size_t(cs.section.length));
-      const auto st = codec::decodeChannel(h.coder, table, seg, c, plan.layout, previous, q);
+      const auto st = codec::decodeChannel(h.coder, table, seg, c, plan.layout, previous, q,
+                                           c < h.passes.size() ? &h.passes[c] : nullptr);
       if (!st.ok) {
         cs.ok = false;
         cs.problem = "channel " + std::to_string(c) + ": " + st.message + " at byte offset " +

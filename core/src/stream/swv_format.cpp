@@ -42,6 +42,24 @@ void putSection(codec::ByteWriter& w, const Section& s) {
   w.put<std::uint64_t>(s.length);
   w.put<std::uint32_t>(s.crc);
 }
+/// LEB128 unsigned varint (7 bits a byte, low first), at most 10 bytes.
+void putVarint(codec::ByteWriter& w, std::uint64_t v) {
+  while (v >= 0x80) {
+    w.put<std::uint8_t>(std::uint8_t(v | 0x80));
+    v >>= 7;
+  }
+  w.put<std::uint8_t>(std::uint8_t(v));
+}
+std::uint64_t getVarint(codec::ByteReader& r, const char* field) {
+  std::uint64_t v = 0;
+  for (int shift = 0; shift < 64 && r.status().ok; shift += 7) {
+    const auto b = r.get<std::uint8_t>(field);
+    v |= std::uint64_t(b & 0x7F) << shift;
+    if (!(b & 0x80)) return v;
+  }
+  if (r.status().ok) r.fail(std::string(field) + ": varint longer than 10 bytes", 1);
+  return 0;
+}
 Section getSection(codec::ByteReader& r, const char* field) {
   Section s;
   s.offset = r.get<std::uint64_t>(field);
@@ -53,8 +71,9 @@ Section getSection(codec::ByteReader& r, const char* field) {
 
 std::vector<std::uint8_t> serializeHeader(StreamHeader& h) {
   codec::ByteWriter w;
+  const bool bitplane = h.coder == Coder::Bitplane;
   w.putBytes(kMagic);
-  w.put<std::uint16_t>(kVersion);
+  w.put<std::uint16_t>(bitplane ? kBitplaneVersion : kVersion);
   w.put<std::uint32_t>(0); // headerSize, patched below
   w.put<std::uint8_t>(std::uint8_t(h.originalDims.size()));
   w.put<std::uint8_t>(std::uint8_t(h.coarseIntervals.size()));
@@ -81,6 +100,16 @@ std::vector<std::uint8_t> serializeHeader(StreamHeader& h) {
   w.put<std::uint32_t>(std::uint32_t(h.channels.size()));
   for (const auto& c : h.channels) putSection(w, c);
   putSection(w, h.constraints);
+  if (bitplane) {
+    // Pass table: per channel i8 top plane, varint pass count, varint deltas of the pass ends.
+    for (std::size_t c = 0; c < h.channels.size(); ++c) {
+      const codec::BitplanePasses p = c < h.passes.size() ? h.passes[c] : codec::BitplanePasses{};
+      w.put<std::int8_t>(std::int8_t(p.topPlane));
+      putVarint(w, p.ends.size());
+      std::uint64_t last = 0;
+      for (auto e : p.ends) putVarint(w, e - last), last = e;
+    }
+  }
   h.headerSize = std::uint32_t(w.size() + 4);
   w.patch<std::uint32_t>(6, h.headerSize);
   w.put<std::uint32_t>(codec::crc32(w.bytes()));
@@ -101,9 +130,9 @@ codec::Status parseHeader(std::span<const std::uint8_t> bytes, StreamHeader& h) 
   if (!r.status().ok) return r.status();
   if (!std::equal(magic.begin(), magic.end(), kMagic.begin())) return codec::Status::failure("not a .swv stream (bad magic)", 0);
   const auto version = r.get<std::uint16_t>("version");
-  if (r.status().ok && version != kVersion)
+  if (r.status().ok && version != kVersion && version != kBitplaneVersion)
     return codec::Status::failure("unsupported .swv version " + std::to_string(version) + " (this build reads " +
-                                      std::to_string(kVersion) + ")", 4);
+                                      std::to_string(kVersion) + " and " + std::to_string(kBitplaneVersion) + ")", 4);
   h.headerSize = r.get<std::uint32_t>("headerSize");
   if (!r.status().ok) return r.status();
   if (h.headerSize < 64 || h.headerSize > (1u << 24)) return codec::Status::failure("headerSize out of range", 6);
@@ -128,7 +157,11 @@ codec::Status parseHeader(std::span<const std::uint8_t> bytes, StreamHeader& h) 
   h.quantBits = hr.get<std::uint8_t>("quantBits");
   if (h.quantBits < 2 || h.quantBits > 31) return codec::Status::failure("quantBits must be 2…31", 14);
   const auto coder = hr.get<std::uint8_t>("coder");
-  if (coder > std::uint8_t(Coder::Context)) return codec::Status::failure("unknown coder " + std::to_string(coder), 15);
+  if (coder > std::uint8_t(Coder::Bitplane)) return codec::Status::failure("unknown coder " + std::to_string(coder), 15);
+  if ((coder == std::uint8_t(Coder::Bitplane)) != (version == kBitplaneVersion))
+    return codec::Status::failure("coder " + std::to_string(coder) + " in a version-" + std::to_string(version) +
+                                      " stream (the bit-plane coder, and only it, needs version 2)",
+                                  15);
   h.coder = Coder(coder);
   const auto oracle = hr.get<std::uint8_t>("oracle");
   if (oracle > 2) return codec::Status::failure("unknown oracle " + std::to_string(oracle), 16);
@@ -198,6 +231,31 @@ codec::Status parseHeader(std::span<const std::uint8_t> bytes, StreamHeader& h) 
   }
   for (std::size_t c = 0; c < channelCount && hr.status().ok; ++c) h.channels.push_back(getSection(hr, "channel index"));
   h.constraints = getSection(hr, "constraints section");
+  if (h.coder == Coder::Bitplane) {
+    for (std::size_t c = 0; c < h.channels.size() && hr.status().ok; ++c) {
+      const std::size_t at = hr.position();
+      codec::BitplanePasses p;
+      p.topPlane = hr.get<std::int8_t>("pass table top plane");
+      const std::uint64_t count = getVarint(hr, "pass table count");
+      if (!hr.status().ok) break;
+      if (p.topPlane < -1 || p.topPlane > codec::kBitplaneMaxPlane || count > codec::bitplanePassCount(p.topPlane))
+        return codec::Status::failure("channel " + std::to_string(c) + " pass table: top plane " +
+                                          std::to_string(p.topPlane) + " with " + std::to_string(count) + " passes",
+                                      at);
+      std::uint64_t end = 0;
+      for (std::uint64_t i = 0; i < count && hr.status().ok; ++i) {
+        const std::uint64_t delta = getVarint(hr, "pass table end");
+        end += delta;
+        if (hr.status().ok && (end > h.channels[c].length || end < 5))
+          return codec::Status::failure("channel " + std::to_string(c) + " pass " + std::to_string(i) + " ends at " +
+                                            std::to_string(end) + ", outside its " +
+                                            std::to_string(h.channels[c].length) + "-byte segment",
+                                        at);
+        p.ends.push_back(end);
+      }
+      h.passes.push_back(std::move(p));
+    }
+  }
   if (!hr.status().ok) return hr.status();
   if (hr.position() != h.headerSize - 4) return codec::Status::failure("header has trailing bytes", hr.position());
   // Sections must tile the stream in order: header, mask, channels, constraints.

@@ -62,8 +62,16 @@ TEST(Compressor, KeepFractionKeepsThatManyCoefficients) {
 }
 
 /// Target-PSNR mode on a real file: every target met within ±0.1 dB, as measured on the decode.
+/// \p g decoded from \p bytes as `decompress` writes it: in the source's value type.
+grid::Grid decodedAsWritten(const grid::Grid& g, const std::vector<std::uint8_t>& bytes) {
+  grid::Grid d = stream::decodeGrid(bytes, "test");
+  for (double& v : d.values) v = g.outputValue(v);
+  return d;
+}
+
 void expectPsnrTargetsMet(const std::string& relative, std::initializer_list<double> targets,
-                          OracleMethod oracle = OracleMethod::Greedy, int levels = -1) {
+                          OracleMethod oracle = OracleMethod::Greedy, int levels = -1,
+                          stream::Coder coder = stream::Coder::Paper) {
   const std::string path = test::sampleDataPath(relative);
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not present";
   const grid::Grid g = io::readGrid(path);
@@ -74,9 +82,10 @@ void expectPsnrTargetsMet(const std::string& relative, std::initializer_list<dou
     s.quantBits = 0;
     s.oracle = oracle;
     s.levels = levels;
+    s.coder = coder;
     CompressReport r;
     const auto bytes = compressGrid(g, s, &r);
-    const double measured = compareGrids(g, stream::decodeGrid(bytes, "test")).psnrDb;
+    const double measured = compareGrids(g, decodedAsWritten(g, bytes)).psnrDb;
     EXPECT_NEAR(measured, target, 0.1) << relative << ", target " << target;
     EXPECT_NEAR(r.psnrDb, measured, 1e-9);
   }
@@ -93,6 +102,55 @@ TEST(Compressor, TargetPsnrLandsWithinATenthOfADecibelOnTheMri) {
   // The default levels are given explicitly: the level search (tried with M and M + 1, covered on
   // the DEM) would double the run.
   expectPsnrTargetsMet("volume/colin27_t1_1mm.nii.gz", {44.0}, OracleMethod::Magnitude, 3);
+}
+
+TEST(Compressor, BitplanePsnrTargetLandsWithinATenthOfADecibelOnTheDecodedDem) {
+  expectPsnrTargetsMet("terrain/jacksboro_fault_dem.tif", {35.0, 42.0, 50.0}, OracleMethod::Greedy, -1,
+                       stream::Coder::Bitplane);
+}
+
+TEST(Compressor, BitplanePsnrTargetLandsWithinATenthOfADecibelOnTheDecodedMri) {
+  expectPsnrTargetsMet("volume/colin27_t1_1mm.nii.gz", {44.0}, OracleMethod::Greedy, 3, stream::Coder::Bitplane);
+}
+
+TEST(Compressor, BitplaneRateTargetIsMetByTruncationFromBelow) {
+  const grid::Grid g = synthetic({257, 193});
+  double previous = 0;
+  for (double bpp : {0.25, 0.5, 1.0, 2.0}) {
+    CompressSettings s;
+    s.target = TargetKind::Bpp;
+    s.targetValue = bpp;
+    s.quantBits = 0;
+    s.coder = stream::Coder::Bitplane;
+    CompressReport r;
+    const auto bytes = compressGrid(g, s, &r);
+    EXPECT_LE(r.bitsPerValue, bpp) << bpp;
+    EXPECT_GE(r.bitsPerValue, 0.995 * bpp) << bpp;
+    EXPECT_GT(r.psnrDb, previous) << bpp;
+    previous = r.psnrDb;
+    EXPECT_NEAR(compareGrids(g, decodedAsWritten(g, bytes)).psnrDb, r.psnrDb, 1e-9);
+  }
+}
+
+TEST(Compressor, BitplaneStreamIsVersionTwoWithAPassTable) {
+  const grid::Grid g = synthetic({65, 49});
+  CompressSettings s;
+  s.coder = stream::Coder::Bitplane;
+  s.quantBits = 16;
+  const auto bytes = compressGrid(g, s);
+  stream::StreamHeader h;
+  ASSERT_TRUE(stream::parseHeader(bytes, h).ok);
+  EXPECT_EQ(bytes[4], 2);
+  EXPECT_EQ(h.coder, stream::Coder::Bitplane);
+  ASSERT_EQ(h.passes.size(), h.channels.size());
+  for (std::size_t c = 0; c < h.channels.size(); ++c) {
+    EXPECT_EQ(h.passes[c].ends.size(), codec::bitplanePassCount(h.passes[c].topPlane));
+    EXPECT_EQ(h.passes[c].ends.empty() ? 0u : h.passes[c].ends.back(), h.channels[c].length);
+  }
+  EXPECT_GT(compareGrids(g, stream::decodeGrid(bytes, "test")).psnrDb, 60.0);
+  // The paper's and the context coder's streams stay version 1.
+  s.coder = stream::Coder::Context;
+  EXPECT_EQ(compressGrid(g, s)[4], 1);
 }
 
 TEST(Compressor, RateTargetIsMetFromBelowWithinTwoPercent) {

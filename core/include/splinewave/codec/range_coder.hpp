@@ -38,6 +38,11 @@ public:
   void encodeDirectBits(std::uint32_t value, int count);
   /// Flushes the coder and returns the bytes; the encoder must not be used afterwards.
   std::vector<std::uint8_t> finish();
+  /// Bytes a decoder consumes (RangeDecoder::byteOffset()) once it has decoded every bit coded so
+  /// far: the bytes emitted, the pending carry bytes and the 4 bytes of the low end. It equals
+  /// the size finish() would return now, and any prefix of the final stream that long decodes
+  /// every bit coded so far (later bytes only refine the code value inside the current range).
+  std::uint64_t decodableSize() const { return m_bytes.size() + m_cacheSize + 4; }
 
 private:
   void shiftLow();

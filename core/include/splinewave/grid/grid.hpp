@@ -22,6 +22,9 @@ std::size_t valueTypeSize(ValueType type);
 const char* valueTypeName(ValueType type);
 /// Parses valueTypeName()'s spelling; std::nullopt for anything else.
 std::optional<ValueType> parseValueType(const std::string& name);
+/// \p v as it will read back after storing it as \p type: integers are rounded to nearest and
+/// clamped to the type's range (NaN becomes 0), float32 is rounded to float precision.
+double storableValue(double v, ValueType type);
 
 /// GDAL-style georeference of a 2-D raster: world x = gt[0] + i*gt[1] + j*gt[2],
 /// world y = gt[3] + i*gt[4] + j*gt[5] at pixel corner (i, j); projection as WKT.
@@ -78,6 +81,9 @@ struct Grid {
 
   /// A grid of \p dims filled with \p value, spacing 1, origin 0.
   static Grid filled(std::vector<std::size_t> dims, double value = 0.0);
+  /// \p v as a writer of this grid stores it and a reader reads it back: storableValue() in
+  /// sourceType, through the NIfTI intensity scaling when medical has one.
+  double outputValue(double v) const;
 };
 
 /// Largest product of dims a grid may have (2^34 samples, 128 GiB of float64): readers and

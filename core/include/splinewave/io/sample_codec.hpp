@@ -24,9 +24,8 @@ void decodeSamples(const unsigned char* bytes, std::size_t count, grid::ValueTyp
 void encodeSamples(const double* in, std::size_t count, grid::ValueType type, bool swapBytes,
                    unsigned char* bytes);
 
-/// \p v as it will read back after storing it as \p type: integers are rounded to nearest and
-/// clamped to the type's range (NaN becomes 0), float32 is rounded to float precision.
-double storableValue(double v, grid::ValueType type);
+/// storableValue() is grid::storableValue (grid/grid.hpp), found here by argument lookup.
+using grid::storableValue;
 
 /// The smallest value of an integer \p type, or the lowest finite value of a float type
 /// (used as a no-data sentinel when a grid has no-data cells but no noDataValue).

@@ -46,7 +46,7 @@ struct StreamInspection {
 codec::Status inspectStream(std::span<const std::uint8_t> bytes, StreamInspection& out,
                             std::vector<std::vector<std::int32_t>>* quantized = nullptr);
 
-/// "paper" / "context"; "none" / "greedy" / "magnitude"; "0x1234abcd".
+/// "paper" / "context" / "bitplane"; "none" / "greedy" / "magnitude"; "0x1234abcd".
 std::string coderName(Coder coder);
 std::string oracleName(OracleKind oracle);
 std::string hex32(std::uint32_t value);

@@ -4,6 +4,7 @@
 /// The .swv stream header and channel index (paper Table 2, "header for encode"; DESIGN.md
 /// "Bitstream"). The byte-by-byte layout is documented in docs/swv-format.md and pinned by
 /// golden-byte tests. Every multi-byte field is little-endian.
+#include "splinewave/codec/bitplane_coder.hpp"
 #include "splinewave/codec/coder_id.hpp"
 #include "splinewave/codec/status.hpp"
 #include "splinewave/grid/grid.hpp"
@@ -18,7 +19,11 @@
 namespace splinewave::stream {
 
 inline constexpr std::array<std::uint8_t, 4> kMagic{'S', 'W', 'V', '1'};
+/// Version 1: the paper's and the context coder's streams. Version 2 = version 1 plus the
+/// bit-plane pass table after the constraints entry (coder 2 only); a writer uses the lowest
+/// version that describes its stream, so paper / context streams keep their version-1 bytes.
 inline constexpr std::uint16_t kVersion = 1;
+inline constexpr std::uint16_t kBitplaneVersion = 2;
 inline constexpr std::size_t kMaxRank = 8;      ///< axes of the original grid
 inline constexpr std::size_t kMaxMetadataBytes = 1 << 20;
 inline constexpr std::size_t kMaxConstraintBytes = std::size_t(1) << 30;
@@ -53,6 +58,9 @@ struct StreamHeader {
   Section mask;                             ///< no-data mask (zlib), length 0 if none
   std::vector<Section> channels;            ///< M + 1 channels, Fig. 7 order
   Section constraints;                      ///< §3.3 section, length 0 if none
+  /// Coder::Bitplane only (version 2): per channel its top plane and the prefix length (from
+  /// the channel's first byte) that decodes each complete pass; a client may stop at any pass.
+  std::vector<codec::BitplanePasses> passes;
   std::uint32_t headerSize = 0;             ///< bytes of header + index (incl. header CRC)
 
   std::size_t activeRank() const { return coarseIntervals.size(); }
@@ -72,7 +80,9 @@ std::vector<std::uint8_t> serializeHeader(StreamHeader& h);
 std::uint32_t peekHeaderSize(std::span<const std::uint8_t> prefix);
 
 /// Parses and validates a header from \p bytes (which must hold at least headerSize bytes).
-/// Rejects, before any allocation, wrong magic/version, rank > 8, a dims product > 2^34,
+/// Reads versions 1 and 2. Rejects, before any allocation, wrong magic/version, coder 2 in a
+/// version-1 stream, a pass table whose top plane is outside −1…30, with more ends than passes,
+/// a pass end beyond its channel, rank > 8, a dims product > 2^34,
 /// order outside 2…12, levels > 30, quantBits outside 2…31, unknown coder, inconsistent
 /// coarse intervals, non-finite normalisation, an invalid Huffman table, sections that are not
 /// contiguous in the order mask, channels, constraints, and a header CRC mismatch. The status

@@ -42,7 +42,7 @@ struct CompressionOptions {
   double targetValue = 45.0;   ///< fraction for "keep", data units for "l2", dB for "psnr"
   int quantBits = 0;           ///< 2 … 31; 0: 12, or searched for psnr / bpp targets
   bool localOracle = true;     ///< use the regions (ellipses) as local oracles
-  QString coder = "context";   ///< "context" or "paper" (§3.2)
+  QString coder = "context";   ///< "context", "paper" (§3.2) or "bitplane"
   bool operator==(const CompressionOptions&) const = default;
 };
 
