@@ -90,7 +90,9 @@ struct DecoderIo {
 inline std::uint32_t magnitudeOf(std::int32_t v) { return v < 0 ? std::uint32_t(-std::int64_t(v)) : std::uint32_t(v); }
 inline double sq(double x) { return x * x; }
 /// Reconstruction of a coefficient with known bits \p mag down to plane \p lowest.
-inline std::uint32_t reconstruct(std::uint32_t mag, int lowest) { return lowest >= 1 ? mag | (1u << (lowest - 1)) : mag; }
+inline std::uint32_t reconstruct(std::uint32_t mag, int lowest) {
+  return lowest >= 3 ? mag + 3u * (1u << (lowest - 3)) : lowest >= 1 ? mag | (1u << (lowest - 1)) : mag;
+}
 
 /// The coder state shared by encoder and decoder; Io supplies (or consumes) the decisions.
 template <class Io> struct Speck {

@@ -12,9 +12,6 @@
 #include "splinewave/codec/channel_coding.hpp"
 #include "splinewave/error.hpp"
 
-#define GOLDEN_SEGMENT 0
-#define GOLDEN_ENDS 0
-
 namespace splinewave::codec {
 namespace {
 
@@ -143,7 +140,9 @@ TEST(BitplaneCoder, AnyBytePrefixDecodesToACoarserQuantisation) {
       EXPECT_TRUE(out[i] == 0 || (out[i] > 0) == (values[i] > 0)) << len << " at " << i;
       EXPECT_LE(std::abs(double(out[i])), 1.5 * std::abs(double(values[i])) + 1) << len << " at " << i;
     }
-    if (len == seg.size()) EXPECT_EQ(out, values);
+    if (len == seg.size()) {
+      EXPECT_EQ(out, values);
+    }
   }
 }
 
@@ -176,10 +175,10 @@ TEST(BitplaneCoder, GoldenBytes) {
   const std::vector<std::int32_t> values = {5, -3, 0, 0, 1, 0, 0, -9, 2, 0, 0, 0, 0, 4};
   BitplanePasses passes;
   const auto seg = encodeChannelBitplane(values, bands, passes);
-  const std::vector<std::uint8_t> golden = {GOLDEN_SEGMENT};
+  const std::vector<std::uint8_t> golden = {0x00, 0x85, 0x3d, 0xca, 0xc8, 0xe2, 0x6c, 0xd2, 0x41, 0x17};
   EXPECT_EQ(seg, golden);
   EXPECT_EQ(passes.topPlane, 3);
-  EXPECT_EQ(passes.ends, (std::vector<std::uint64_t>{GOLDEN_ENDS}));
+  EXPECT_EQ(passes.ends, (std::vector<std::uint64_t>{5, 7, 7, 8, 9, 10, 10}));
 }
 
 TEST(BitplaneCoder, CorruptBytesNeverCrashOrHang) {
@@ -224,8 +223,10 @@ TEST_F(RejectFixture, RejectsMoreEndsThanPasses) {
 }
 
 TEST_F(RejectFixture, RejectsDecreasingEnds) {
-  std::swap(passes.ends[1], passes.ends[2]);
-  if (passes.ends[1] == passes.ends[2]) GTEST_SKIP();
+  std::size_t k = 0;
+  while (k + 1 < passes.ends.size() && passes.ends[k] == passes.ends[k + 1]) ++k;
+  ASSERT_LT(k + 1, passes.ends.size());
+  std::swap(passes.ends[k], passes.ends[k + 1]);
   EXPECT_FALSE(decode().ok);
 }
 
