@@ -77,6 +77,23 @@ cmp -s "$out/keep.i32" "$out/ctx.i32" || fail "--coder context quantised differe
 "$bin" info "$out/ctx.swv" > /dev/null || fail "info on a context-coded stream"
 "$bin" decompress "$out/ctx.swv" -o "$out/ctx.tif" > /dev/null || fail "decompress a context-coded stream"
 
+# The bit-plane coder: --bpp by truncation (from below), --psnr on the decoded int16 file, info
+# lists each channel's passes, version 2.
+"$bin" compress "$dem" -o "$out/bp.swv" --bpp 0.5 --coder bitplane --json > "$out/bp.json" || fail "compress --coder bitplane --bpp 0.5"
+check_json "$out/bp.json" > "$out/bp.kv" || fail "bad --json for --coder bitplane"
+ge 0.5 "$(value bpp "$out/bp.kv")" || fail "--coder bitplane --bpp 0.5 gave $(value bpp "$out/bp.kv") bits/value"
+ge "$(value bpp "$out/bp.kv")" 0.499 || fail "--coder bitplane --bpp 0.5 left the budget unfilled"
+"$bin" info "$out/bp.swv" > "$out/bp.info" || fail "info on a bit-plane stream"
+grep -q "version 2" "$out/bp.info" || fail "bit-plane stream is not version 2"
+grep -q "passes (top plane" "$out/bp.info" || fail "info does not list the passes"
+"$bin" info --json "$out/bp.swv" | python3 -c "import json,sys; j=json.load(sys.stdin); assert j['version'] == 2 and 'pass_ends' in j['channels'][0]" ||
+  fail "info --json lacks the pass ends"
+"$bin" compress "$dem" -o "$out/bp_psnr.swv" --psnr 42 --coder bitplane --json > "$out/bp_psnr.json" || fail "compress --coder bitplane --psnr 42"
+check_json "$out/bp_psnr.json" > "$out/bp_psnr.kv" || fail "bad --json for --coder bitplane --psnr"
+ge "$(value psnr "$out/bp_psnr.kv")" 42 || fail "--coder bitplane --psnr 42 gave $(value psnr "$out/bp_psnr.kv") dB"
+ge 42.1 "$(value psnr "$out/bp_psnr.kv")" || fail "--coder bitplane --psnr 42 overshot: $(value psnr "$out/bp_psnr.kv") dB"
+"$bin" decompress "$out/bp_psnr.swv" -o "$out/bp_psnr.tif" > /dev/null || fail "decompress a bit-plane stream"
+
 # PSNR target (bits searched) and rate target, magnitude oracle.
 "$bin" compress "$dem" -o "$out/psnr.swv" --psnr 40 --json > "$out/psnr.json" || fail "compress --psnr 40"
 check_json "$out/psnr.json" > "$out/psnr.kv" || fail "bad --json for --psnr"

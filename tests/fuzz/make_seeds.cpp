@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// Writes a few small valid .swv streams (1-, 2-, 3-D, no-data, constraints, both coders) as the seed
+// Writes a few small valid .swv streams (1-, 2-, 3-D, no-data, constraints, all three coders, a bit-plane stream cut inside a pass) as the seed
 // corpus of the decoder fuzzer. Usage: make_seeds OUTPUT_DIR
 #include "splinewave/compress/compressor.hpp"
 
@@ -12,12 +12,20 @@ int main(int argc, char** argv) {
   if (argc != 2) return 2;
   int index = 0;
   for (auto dims : {std::vector<std::size_t>{40}, std::vector<std::size_t>{13, 11}, std::vector<std::size_t>{7, 6, 5}}) {
-    for (int variant = 0; variant < 4; ++variant) {
+    for (int variant = 0; variant < 6; ++variant) {
       grid::Grid g = grid::Grid::filled(dims, 0.0);
       for (std::size_t i = 0; i < g.size(); ++i) g.values[i] = std::sin(0.3 * double(i)) * 50.0 + double(i % 7);
       compress::CompressSettings s;
-      s.quantBits = 6 + 3 * variant;
+      s.quantBits = 6 + 3 * (variant % 4);
       if (variant == 3) s.coder = stream::Coder::Context;
+      if (variant >= 4) s.coder = stream::Coder::Bitplane; // 4: every pass, 5: cut for a rate (a partial pass)
+      if (variant == 5) {
+        // Just under the whole stream: the cut ends inside a pass.
+        const double all = double(compress::compressGrid(g, s).size());
+        s.quantBits = 0;
+        s.target = compress::TargetKind::Bpp;
+        s.targetValue = 8.0 * (all - 3.0) / double(g.size());
+      }
       if (variant == 1) {
         g.noData.assign(g.size(), 0);
         g.noData[g.size() / 2] = 1;

@@ -54,7 +54,7 @@ struct Significant {
 };
 
 struct BandModels {
-  std::array<BitModel, 40> setSig{}; ///< by bit width of the box volume
+  std::array<std::array<BitModel, 3>, 40> setSig{}; ///< by bit width of the box volume, significant neighbours
   std::array<BitModel, 4> coefSig{}; ///< by significant neighbours 0 / 1 / 2 / 3+
   std::array<BitModel, 3> sign{};    ///< by the previous neighbour along axis 0: none / + / −
   std::array<BitModel, 2> refine{};  ///< first refinement or later
@@ -168,13 +168,29 @@ template <class Io> struct Speck {
     return std::min(n, 3);
   }
 
+  /// Significant coefficients just outside the box's first corner along each axis, before and
+  /// after it (0 / 1 / 2+): busy surroundings make a significant box likelier.
+  int boxNeighbourClass(const Box& b) const {
+    const BandGeometry& g = bands[b.band];
+    const std::size_t idx = flatIndex(b);
+    const std::size_t plane = std::size_t(g.d0) * g.d1;
+    int n = 0;
+    if (b.x > 0) n += state[idx - 1] != 0;
+    if (b.x + b.sx < g.d0) n += state[idx + b.sx] != 0;
+    if (b.y > 0) n += state[idx - g.d0] != 0;
+    if (b.y + b.sy < g.d1) n += state[idx + std::size_t(b.sy) * g.d0] != 0;
+    if (b.z > 0) n += state[idx - plane] != 0;
+    if (b.z + b.sz < g.d2) n += state[idx + std::size_t(b.sz) * plane] != 0;
+    return std::min(n, 2);
+  }
+
   /// Codes "max |v| over the box ≥ 2^n".
   unsigned codeSignificance(const Box& b, int n) {
     BandModels& m = models[b.band];
     const unsigned s = Io::kDecode ? 0u : unsigned((b.maxMag >> n) != 0);
     const std::uint64_t v = b.volume();
     if (v == 1) return io.bit(m.coefSig[std::size_t(neighbourClass(b, flatIndex(b)))], s);
-    return io.bit(m.setSig[std::size_t(std::min<int>(int(std::bit_width(v)), 39))], s);
+    return io.bit(m.setSig[std::size_t(std::min<int>(int(std::bit_width(v)), 39))][std::size_t(boxNeighbourClass(b))], s);
   }
 
   /// A coefficient found significant at plane n: its sign, then the LSP.

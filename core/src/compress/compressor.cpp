@@ -279,8 +279,10 @@ Choice choosePsnr(const Search& s) {
 /// not depend on the count or the bits.
 double fixedSectionBytes(const Prepared& p, const grid::Grid& input, const std::vector<std::uint64_t>& fieldDims,
                          std::size_t maskBytes, const std::vector<constraint::Polyline>& constraints,
-                         stream::Coder coder = stream::Coder::Paper, const std::vector<codec::BitplanePasses>& passes = {}) {
+                         stream::Coder coder = stream::Coder::Paper, const codec::EncodedChannels* cut = nullptr) {
   double overhead = double(maskBytes);
+  const std::vector<std::uint8_t> constraintBytes =
+      constraints.empty() ? std::vector<std::uint8_t>{} : constraint::encodeConstraints(constraints, fieldDims);
   stream::StreamHeader draft;
   draft.originalDims = fieldDims;
   draft.coarseIntervals.assign(p.plan.layout.coarseIntervals.begin(), p.plan.layout.coarseIntervals.end());
@@ -290,10 +292,17 @@ double fixedSectionBytes(const Prepared& p, const grid::Grid& input, const std::
   draft.metadataJson = stream::metadataToJson(input);
   draft.huffmanTable.assign(codec::kTableBytes, 0);
   draft.channels.resize(p.layout->channelCount());
+  // Version 2 codes section lengths as varints: the draft carries the real ones.
   draft.coder = coder;
-  draft.passes = passes;
+  draft.mask.length = maskBytes;
+  draft.constraints.length = constraintBytes.size();
+  if (cut) {
+    draft.passes = cut->passes;
+    for (std::size_t c = 0; c < cut->segments.size() && c < draft.channels.size(); ++c)
+      draft.channels[c].length = cut->segments[c].size();
+  }
   overhead += double(stream::serializeHeader(draft).size());
-  if (!constraints.empty()) overhead += double(constraint::encodeConstraints(constraints, fieldDims).size());
+  overhead += double(constraintBytes.size());
   return overhead;
 }
 
@@ -438,10 +447,10 @@ struct Embedded {
 
 /// TargetKind::Bpp with the bit-plane coder: the cut whose whole stream (header and pass table
 /// included) fills the budget.
-Choice chooseEmbeddedRate(const Search& s, const std::function<double(const std::vector<codec::BitplanePasses>&)>& fixedBytes) {
+Choice chooseEmbeddedRate(const Search& s, const std::function<double(const codec::EncodedChannels*)>& fixedBytes) {
   if (!(s.settings.targetValue > 0)) throw InvalidSetting("bpp", "the bits per value must be > 0");
   const double budget = s.settings.targetValue * double(s.input.size()) / 8.0;
-  const double overhead = fixedBytes({});
+  const double overhead = fixedBytes(nullptr);
   if (budget - overhead <= 0)
     throw InvalidSetting("bpp", "the header and fixed sections alone take " + std::to_string(std::llround(overhead)) +
                                     " bytes; the budget is " + std::to_string(std::llround(budget)) + " bytes");
@@ -450,7 +459,8 @@ Choice chooseEmbeddedRate(const Search& s, const std::function<double(const std:
   std::uint64_t payload = std::min<std::uint64_t>(std::uint64_t(budget - overhead), e.coding->codedBytes());
   // The pass table grows with the passes kept: shrink the cut until the whole stream fits.
   for (int it = 0; it < 8; ++it) {
-    const double total = fixedBytes(e.coding->cut(payload).passes) + double(payload);
+    const codec::EncodedChannels cut = e.coding->cut(payload);
+    const double total = fixedBytes(&cut) + double(payload);
     if (total <= budget || payload == 0) break;
     payload -= std::min<std::uint64_t>(payload, std::uint64_t(std::ceil(total - budget)));
   }
@@ -569,8 +579,8 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
     case TargetKind::Psnr: return embeddedTarget(settings) ? chooseEmbeddedPsnr(search) : choosePsnr(search);
     case TargetKind::Bpp:
       if (embeddedTarget(settings))
-        return chooseEmbeddedRate(search, [&](const std::vector<codec::BitplanePasses>& passes) {
-          return fixedSectionBytes(p, input, fieldDims, mask.size(), constraints, settings.coder, passes);
+        return chooseEmbeddedRate(search, [&](const codec::EncodedChannels* cut) {
+          return fixedSectionBytes(p, input, fieldDims, mask.size(), constraints, settings.coder, cut);
         });
       return chooseRate(search, fixedSectionBytes(p, input, fieldDims, mask.size(), constraints));
     }
@@ -654,6 +664,10 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
   h.coder = settings.coder;
   h.passes = encoded.passes;
   h.channels.resize(segments.size());
+  // Lengths first (version 2 codes them as varints), then the header size, then the offsets.
+  h.mask.length = mask.size();
+  for (std::size_t c = 0; c < segments.size(); ++c) h.channels[c].length = segments[c].size();
+  h.constraints.length = constraintBytes.size();
   h.headerSize = std::uint32_t(stream::serializeHeader(h).size()); // sizes do not depend on offsets
   std::uint64_t offset = h.headerSize;
   h.mask = {offset, mask.size(), codec::crc32(mask)};

@@ -7,9 +7,12 @@
 #include "splinewave/codec/huffman_table.hpp"
 #include "splinewave/error.hpp"
 #include "splinewave/codec/byte_io.hpp"
+#include "splinewave/codec/channel_coding.hpp"
 #include "splinewave/wavelet/sample_transform.hpp"
 
 #include <cmath>
+
+#include <zlib.h>
 
 namespace splinewave::stream {
 
@@ -60,6 +63,16 @@ std::uint64_t getVarint(codec::ByteReader& r, const char* field) {
   if (r.status().ok) r.fail(std::string(field) + ": varint longer than 10 bytes", 1);
   return 0;
 }
+void putCompactSection(codec::ByteWriter& w, const Section& s) {
+  putVarint(w, s.length);
+  w.put<std::uint32_t>(s.crc);
+}
+Section getCompactSection(codec::ByteReader& r, const char* field) {
+  Section s;
+  s.length = getVarint(r, field);
+  s.crc = r.get<std::uint32_t>(field);
+  return s;
+}
 Section getSection(codec::ByteReader& r, const char* field) {
   Section s;
   s.offset = r.get<std::uint64_t>(field);
@@ -93,13 +106,32 @@ std::vector<std::uint8_t> serializeHeader(StreamHeader& h) {
   for (double x : h.bandWeights) w.put<double>(x);
   for (double x : h.spacing) w.put<double>(x);
   for (double x : h.origin) w.put<double>(x);
-  w.put<std::uint32_t>(std::uint32_t(h.metadataJson.size()));
-  w.putBytes(std::span(reinterpret_cast<const std::uint8_t*>(h.metadataJson.data()), h.metadataJson.size()));
-  w.putBytes(h.huffmanTable);
-  putSection(w, h.mask);
-  w.put<std::uint32_t>(std::uint32_t(h.channels.size()));
-  for (const auto& c : h.channels) putSection(w, c);
-  putSection(w, h.constraints);
+  const std::span<const std::uint8_t> meta(reinterpret_cast<const std::uint8_t*>(h.metadataJson.data()),
+                                          h.metadataJson.size());
+  if (!bitplane) {
+    w.put<std::uint32_t>(std::uint32_t(meta.size()));
+    w.putBytes(meta);
+    w.putBytes(h.huffmanTable);
+    putSection(w, h.mask);
+    w.put<std::uint32_t>(std::uint32_t(h.channels.size()));
+    for (const auto& c : h.channels) putSection(w, c);
+    putSection(w, h.constraints);
+  } else {
+    // Version 2 is compact (a bit-plane stream at 0.25 bits per value is a few kB): the metadata
+    // zlib-compressed, no Huffman table, sections as varint length + CRC (offsets follow from
+    // the order the sections tile the stream in).
+    uLongf zlen = compressBound(uLong(meta.size()));
+    std::vector<std::uint8_t> z(zlen);
+    if (compress2(z.data(), &zlen, meta.data(), uLong(meta.size()), 9) != Z_OK) throw Error("zlib failed on the metadata");
+    z.resize(zlen);
+    w.put<std::uint32_t>(std::uint32_t(meta.size()));
+    w.put<std::uint32_t>(std::uint32_t(z.size()));
+    w.putBytes(z);
+    putCompactSection(w, h.mask);
+    w.put<std::uint32_t>(std::uint32_t(h.channels.size()));
+    for (const auto& c : h.channels) putCompactSection(w, c);
+    putCompactSection(w, h.constraints);
+  }
   if (bitplane) {
     // Pass table: per channel i8 top plane, varint pass count, varint deltas of the pass ends.
     for (std::size_t c = 0; c < h.channels.size(); ++c) {
@@ -209,28 +241,63 @@ codec::Status parseHeader(std::span<const std::uint8_t> bytes, StreamHeader& h) 
   }
   for (std::size_t a = 0; a < rank; ++a) h.spacing.push_back(hr.get<double>("spacing"));
   for (std::size_t a = 0; a < rank; ++a) h.origin.push_back(hr.get<double>("origin"));
+  const bool compact = h.coder == Coder::Bitplane;
   const auto metaLen = hr.get<std::uint32_t>("metadata length");
   if (hr.status().ok && metaLen > kMaxMetadataBytes) {
     hr.fail("metadata length too large", 4);
     return hr.status();
   }
-  auto meta = hr.getBytes(metaLen, "metadata");
-  h.metadataJson.assign(meta.begin(), meta.end());
-  auto table = hr.getBytes(codec::kTableBytes, "huffTable");
-  if (!hr.status().ok) return hr.status();
-  codec::HuffmanTable parsed;
-  const std::size_t tableOffset = hr.position() - codec::kTableBytes;
-  if (auto st = codec::parseTable(table, parsed); !st.ok)
-    return codec::Status::failure("invalid Huffman table: " + st.message, tableOffset + st.byteOffset);
-  h.huffmanTable.assign(table.begin(), table.end());
-  h.mask = getSection(hr, "mask section");
-  const auto channelCount = hr.get<std::uint32_t>("channel count");
-  if (hr.status().ok && channelCount != std::uint32_t(h.levels) + 1) {
-    hr.fail("channel count " + std::to_string(channelCount) + " != levels + 1", 4);
-    return hr.status();
+  if (compact) {
+    const auto zLen = hr.get<std::uint32_t>("compressed metadata length");
+    if (hr.status().ok && zLen > 2 * kMaxMetadataBytes) {
+      hr.fail("compressed metadata length too large", 4);
+      return hr.status();
+    }
+    const std::size_t at = hr.position();
+    auto z = hr.getBytes(zLen, "compressed metadata");
+    if (!hr.status().ok) return hr.status();
+    std::string json(metaLen, '\0');
+    uLongf len = uLongf(metaLen);
+    if (metaLen > 0 && (uncompress(reinterpret_cast<Bytef*>(json.data()), &len, z.data(), uLong(z.size())) != Z_OK ||
+                        len != metaLen))
+      return codec::Status::failure("metadata: corrupt zlib data", at);
+    h.metadataJson = std::move(json);
+    h.huffmanTable = codec::unusedHuffmanTable();
+    h.mask = getCompactSection(hr, "mask section");
+    const auto channelCount = hr.get<std::uint32_t>("channel count");
+    if (hr.status().ok && channelCount != std::uint32_t(h.levels) + 1) {
+      hr.fail("channel count " + std::to_string(channelCount) + " != levels + 1", 4);
+      return hr.status();
+    }
+    for (std::size_t c = 0; c < channelCount && hr.status().ok; ++c) h.channels.push_back(getCompactSection(hr, "channel index"));
+    h.constraints = getCompactSection(hr, "constraints section");
+    // Offsets: the sections tile the stream from the end of the header on.
+    std::uint64_t offset = h.headerSize;
+    auto place = [&](Section& sec) {
+      sec.offset = offset;
+      offset += std::min<std::uint64_t>(sec.length, std::uint64_t(1) << 41);
+    };
+    place(h.mask);
+    for (auto& c : h.channels) place(c);
+    place(h.constraints);
   }
-  for (std::size_t c = 0; c < channelCount && hr.status().ok; ++c) h.channels.push_back(getSection(hr, "channel index"));
-  h.constraints = getSection(hr, "constraints section");
+  auto table = compact ? std::span<const std::uint8_t>{} : hr.getBytes(codec::kTableBytes, "huffTable");
+  if (!hr.status().ok) return hr.status();
+  if (!compact) {
+    codec::HuffmanTable parsed;
+    const std::size_t tableOffset = hr.position() - codec::kTableBytes;
+    if (auto st = codec::parseTable(table, parsed); !st.ok)
+      return codec::Status::failure("invalid Huffman table: " + st.message, tableOffset + st.byteOffset);
+    h.huffmanTable.assign(table.begin(), table.end());
+    h.mask = getSection(hr, "mask section");
+    const auto channelCount = hr.get<std::uint32_t>("channel count");
+    if (hr.status().ok && channelCount != std::uint32_t(h.levels) + 1) {
+      hr.fail("channel count " + std::to_string(channelCount) + " != levels + 1", 4);
+      return hr.status();
+    }
+    for (std::size_t c = 0; c < channelCount && hr.status().ok; ++c) h.channels.push_back(getSection(hr, "channel index"));
+    h.constraints = getSection(hr, "constraints section");
+  }
   if (h.coder == Coder::Bitplane) {
     for (std::size_t c = 0; c < h.channels.size() && hr.status().ok; ++c) {
       const std::size_t at = hr.position();

@@ -143,6 +143,73 @@ TEST(StreamDecoder, RejectsOutOfRangeHeaderFieldsBeforeAllocating) {
   EXPECT_NE(d.status().message.find("magic"), std::string::npos);
 }
 
+TEST(StreamDecoder, EveryTruncationOfABitplaneStreamIsReported) {
+  const auto bytes = smallStream(true, Coder::Bitplane);
+  EXPECT_EQ(bytes[4], 2); // version 2
+  StreamDecoder full;
+  ASSERT_TRUE(full.feed(bytes));
+  ASSERT_TRUE(full.finish().ok) << full.finish().message;
+  for (std::size_t cut = 0; cut < bytes.size(); ++cut) {
+    StreamDecoder d;
+    d.feed(std::span(bytes).first(cut));
+    EXPECT_FALSE(d.finish().ok) << "cut " << cut;
+    if (d.channelsDecoded() > 0) {
+      EXPECT_EQ(d.grid(d.channelsDecoded()).values, full.grid(d.channelsDecoded()).values);
+    }
+  }
+}
+
+TEST(StreamDecoder, AFlippedBitInAnyByteOfABitplaneStreamIsReported) {
+  const auto bytes = smallStream(true, Coder::Bitplane);
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    auto bad = bytes;
+    bad[i] ^= std::uint8_t(1u << (i % 8));
+    StreamDecoder d;
+    d.feed(bad);
+    ASSERT_FALSE(d.finish().ok) << "flip in byte " << i << " went unnoticed";
+  }
+}
+
+TEST(StreamDecoder, RejectsABitplaneCoderInAVersionOneStream) {
+  auto bytes = smallStream(false, Coder::Bitplane);
+  const std::uint16_t v1 = 1;
+  const auto st = parse(patched(bytes, 4, &v1, 2));
+  EXPECT_FALSE(st.ok);
+  EXPECT_NE(st.message.find("version"), std::string::npos) << st.message;
+  EXPECT_EQ(st.byteOffset, 15u);
+  // And a context stream claiming version 2.
+  auto ctx = smallStream(false, Coder::Context);
+  const std::uint16_t v2 = 2;
+  EXPECT_FALSE(parse(patched(ctx, 4, &v2, 2)).ok);
+}
+
+TEST(StreamDecoder, RejectsABadPassTable) {
+  const auto bytes = smallStream(false, Coder::Bitplane);
+  StreamHeader h;
+  ASSERT_TRUE(parseHeader(bytes, h).ok);
+  ASSERT_FALSE(h.passes.empty());
+  // The pass table ends the header: its first entry starts after the constraints entry. Find the
+  // first channel's top-plane byte by searching back from the CRC for the serialised table.
+  std::size_t tableBytes = 0;
+  for (const auto& p : h.passes) {
+    tableBytes += 2; // top plane, count (< 128)
+    std::uint64_t last = 0;
+    for (auto e : p.ends) tableBytes += e - last < 128 ? 1 : e - last < 16384 ? 2 : 3, last = e;
+  }
+  const std::size_t at = h.headerSize - 4 - tableBytes;
+  ASSERT_EQ(std::int8_t(bytes[at]), h.passes[0].topPlane);
+  const std::int8_t top31 = 31;
+  const auto st = parse(patched(bytes, at, &top31, 1));
+  EXPECT_NE(st.message.find("pass table"), std::string::npos) << st.message;
+  EXPECT_EQ(st.byteOffset, at);
+  // A first pass end beyond the channel's segment.
+  const std::uint8_t far = 0x7F;
+  const auto st2 = parse(patched(bytes, at + 2, &far, 1));
+  if (h.channels[0].length < 0x7F) {
+    EXPECT_NE(st2.message.find("outside"), std::string::npos) << st2.message;
+  }
+}
+
 TEST(StreamDecoder, GoldenBytesPinTheFormat) {
   const auto bytes = smallStream();
   // Magic, version 1, then rank 2, active rank 2, order 4, levels 2, quantBits 10, coder 0,

@@ -20,12 +20,15 @@
 ///    without a decision); a significant single coefficient codes its sign and joins the list
 ///    of significant coefficients (LSP) — then, for n < T, a refinement pass codes bit n of every
 ///    coefficient that was significant before plane n;
-///  - contexts: set significance by band and log2 of the box volume; coefficient significance
-///    by band and the number of significant neighbours (±1 along each axis, 0 / 1 / 2 / 3+); sign
-///    by band and the sign of the previous neighbour along axis 0; refinement by band, first or
-///    later refinement, and whether a neighbour is significant;
-///  - reconstruction of a coefficient known down to plane p ≥ 1: its known bits plus 2^(p−1)
-///    (the middle of its interval); p = 0 is exact.
+///  - contexts: set significance by band, log2 of the box volume and the significant
+///    coefficients just outside the box's first corner along each axis (0 / 1 / 2+); coefficient
+///    significance by band and the number of significant neighbours (±1 along each axis,
+///    0 / 1 / 2 / 3+); sign by band and the sign of the previous neighbour along axis 0;
+///    refinement by band and first or later refinement;
+///  - reconstruction of a coefficient known down to plane p: its known bits plus 3·2^(p−3) for
+///    p ≥ 3 (3/8 of its interval of width 2^p: wavelet magnitudes fall off inside an interval, so
+///    its lower part is likelier; measured +0.2–0.3 dB over the middle on the DEM), plus 2^(p−1)
+///    for p = 1, 2; p = 0 is exact.
 ///
 /// Passes: pass 0 is the sorting pass of plane T; then pass 2i − 1 is the sorting pass and pass
 /// 2i the refinement pass of plane T − i, 2T + 1 passes in all. The encoder records after every
