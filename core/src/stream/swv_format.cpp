@@ -280,6 +280,9 @@ codec::Status parseHeader(std::span<const std::uint8_t> bytes, StreamHeader& h) 
     place(h.mask);
     for (auto& c : h.channels) place(c);
     place(h.constraints);
+  } else {
+    auto meta = hr.getBytes(metaLen, "metadata");
+    h.metadataJson.assign(meta.begin(), meta.end());
   }
   auto table = compact ? std::span<const std::uint8_t>{} : hr.getBytes(codec::kTableBytes, "huffTable");
   if (!hr.status().ok) return hr.status();
