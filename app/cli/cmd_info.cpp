@@ -48,7 +48,6 @@ void runInfo(const InfoOptions& o) {
     jc["index"] = c;
     jc["coefficients"] = cs.coefficients;
     if (cs.ok) jc["nonzero"] = cs.nonzero;
-    channels.push_back(jc);
     text << "  " << std::left << std::setw(9) << c << std::setw(14) << cs.section.offset << std::setw(14)
          << cs.section.length << std::setw(12) << stream::hex32(cs.section.crc) << std::setw(14) << cs.coefficients
          << std::setw(14) << (cs.ok ? std::to_string(cs.nonzero) : "-") << (cs.ok ? "ok" : cs.problem) << "\n";    if (c < h.passes.size()) {
@@ -64,6 +63,7 @@ void runInfo(const InfoOptions& o) {
       for (auto e : p.ends) text << " " << e;
       text << "\n";
     }
+    channels.push_back(jc);
   }
   const int version = h.coder == stream::Coder::Bitplane ? stream::kBitplaneVersion : stream::kVersion;
   std::vector<std::size_t> dims(h.originalDims.begin(), h.originalDims.end());

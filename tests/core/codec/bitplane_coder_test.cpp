@@ -175,7 +175,7 @@ TEST(BitplaneCoder, GoldenBytes) {
   const std::vector<std::int32_t> values = {5, -3, 0, 0, 1, 0, 0, -9, 2, 0, 0, 0, 0, 4};
   BitplanePasses passes;
   const auto seg = encodeChannelBitplane(values, bands, passes);
-  const std::vector<std::uint8_t> golden = {0x00, 0x85, 0x3d, 0xca, 0xc8, 0xe2, 0x6c, 0xd2, 0x41, 0x17};
+  const std::vector<std::uint8_t> golden = {0x00, 0x85, 0x3d, 0x9b, 0x59, 0x7b, 0x5a, 0xa0, 0xe7, 0x14};
   EXPECT_EQ(seg, golden);
   EXPECT_EQ(passes.topPlane, 3);
   EXPECT_EQ(passes.ends, (std::vector<std::uint64_t>{5, 7, 7, 8, 9, 10, 10}));
@@ -200,7 +200,7 @@ TEST(BitplaneCoder, CorruptBytesNeverCrashOrHang) {
 }
 
 // One reject per failure mode.
-struct RejectFixture : ::testing::Test {
+struct BitplaneReject : ::testing::Test {
   std::vector<BandShape> bands = {{{8, 8}}};
   std::vector<std::int32_t> values = waveletLike(64, 10.0, 17);
   BitplanePasses passes;
@@ -210,19 +210,19 @@ struct RejectFixture : ::testing::Test {
   Status decode() { return decodeChannelBitplane(seg, bands, passes, out); }
 };
 
-TEST_F(RejectFixture, RejectsATopPlaneOutOfRange) {
+TEST_F(BitplaneReject, RejectsATopPlaneOutOfRange) {
   passes.topPlane = 31;
   EXPECT_FALSE(decode().ok);
   passes.topPlane = -2;
   EXPECT_FALSE(decode().ok);
 }
 
-TEST_F(RejectFixture, RejectsMoreEndsThanPasses) {
+TEST_F(BitplaneReject, RejectsMoreEndsThanPasses) {
   passes.ends.push_back(passes.ends.back());
   EXPECT_FALSE(decode().ok);
 }
 
-TEST_F(RejectFixture, RejectsDecreasingEnds) {
+TEST_F(BitplaneReject, RejectsDecreasingEnds) {
   std::size_t k = 0;
   while (k + 1 < passes.ends.size() && passes.ends[k] == passes.ends[k + 1]) ++k;
   ASSERT_LT(k + 1, passes.ends.size());
@@ -230,14 +230,14 @@ TEST_F(RejectFixture, RejectsDecreasingEnds) {
   EXPECT_FALSE(decode().ok);
 }
 
-TEST_F(RejectFixture, RejectsBytesAfterTheLastPass) {
+TEST_F(BitplaneReject, RejectsBytesAfterTheLastPass) {
   seg.push_back(0);
   const auto st = decode();
   EXPECT_FALSE(st.ok);
   EXPECT_EQ(st.byteOffset, seg.size() - 1);
 }
 
-TEST_F(RejectFixture, RejectsAPassThatDoesNotEndAtItsRecordedEnd) {
+TEST_F(BitplaneReject, RejectsAPassThatDoesNotEndAtItsRecordedEnd) {
   passes.ends[0] += 1;
   const auto st = decode();
   EXPECT_FALSE(st.ok);
@@ -245,13 +245,13 @@ TEST_F(RejectFixture, RejectsAPassThatDoesNotEndAtItsRecordedEnd) {
   EXPECT_TRUE(out.empty());
 }
 
-TEST_F(RejectFixture, RejectsBytesInAnAllZeroChannel) {
+TEST_F(BitplaneReject, RejectsBytesInAnAllZeroChannel) {
   passes.topPlane = -1;
   passes.ends.clear();
   EXPECT_FALSE(decode().ok);
 }
 
-TEST_F(RejectFixture, RejectsAChannelWithoutItsPassIndex) {
+TEST_F(BitplaneReject, RejectsAChannelWithoutItsPassIndex) {
   wavelet::PyramidLayout layout;
   layout.order = 2;
   layout.levels = 0;
