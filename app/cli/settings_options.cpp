@@ -49,7 +49,7 @@ void addSettingOptions(CLI::App* cmd, std::string_view group, std::initializer_l
 
 void addMeshOptions(CLI::App* cmd, SettingOptions& out) {
   addSettingOptions(cmd, app::kReconstruction,
-                    {"epsilon", "epsilon_rel", "max_triangles", "progressive", "simplify", "split_test", "tets",
+                    {"epsilon", "epsilon_rel", "max_triangles", "progressive", "simplify", "mesher", "split_test", "tets",
                      "keep_no_data", "triangulation"},
                     out);
 }

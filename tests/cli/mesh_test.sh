@@ -85,6 +85,35 @@ grep -q "warning" "$out/cut_warn.err" || fail "no warning for a cut stream"
 "$bin" mesh "$dem" -o "$out/budget.obj" --max-triangles 5000 --json > "$out/budget.json" || fail "mesh --max-triangles"
 eval "$(check "$out/budget.json" - 5000)"
 
+# Terrain meshers: greedy insertion (the default) has fewer triangles than the paper's quadtree
+# (--mesher quadtree), both within ε; constraint polylines fall back to the quadtree, saying why.
+"$bin" mesh "$dem" -o "$out/greedy.obj" --epsilon 5 --json > "$out/greedy.json" || fail "mesh (greedy)"
+eval "$(check "$out/greedy.json" 5)"
+tg=$triangles
+"$bin" mesh "$dem" -o "$out/quad.obj" --epsilon 5 --mesher quadtree --json > "$out/quad.json" || fail "mesh --mesher quadtree"
+eval "$(check "$out/quad.json" 5)"
+[ "$tg" -lt "$triangles" ] || fail "greedy gives $tg triangles, not fewer than the quadtree's $triangles"
+python3 - "$dem" "$out/line.geojson" <<'PY'
+import json, subprocess, sys
+try:
+    gt = json.loads(subprocess.run(["gdalinfo", "-json", sys.argv[1]], capture_output=True, check=True).stdout)["geoTransform"]
+except Exception:
+    gt = [0, 1, 0, 0, 0, 1]
+world = lambda i, j: [gt[0] + (i + 0.5) * gt[1] + (j + 0.5) * gt[2], gt[3] + (i + 0.5) * gt[4] + (j + 0.5) * gt[5]]
+json.dump({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {},
+           "geometry": {"type": "LineString", "coordinates": [world(10, 10), world(200, 150)]}}]}, open(sys.argv[2], "w"))
+PY
+"$bin" mesh "$dem" -o "$out/lined.obj" --epsilon 5 --constraints "$out/line.geojson" --json > "$out/lined.json" ||
+  fail "mesh --constraints"
+eval "$(check "$out/lined.json" 5)"
+python3 - "$out/greedy.json" "$out/quad.json" "$out/lined.json" <<'PY' || fail "mesher not reported"
+import json, sys
+g, q, c = (json.load(open(p)) for p in sys.argv[1:])
+assert g["mesher"] == "greedy" and "mesher_fallback" not in g, g
+assert q["mesher"] == "quadtree" and "mesher_fallback" not in q, q
+assert c["mesher"] == "quadtree" and "constraint" in c["mesher_fallback"] and c["constraint_polylines"] == 1, c
+PY
+
 # A volume: a 20³ ball as raw + sidecar meshed into tetrahedra (octree split and TetGen), read
 # back by VTK: positive volumes filling the box, error bound held.
 python3 - "$out/ball.raw" <<'PY'

@@ -70,6 +70,9 @@ std::vector<SettingSpec> buildSchema() {
       make(R, "simplify", "guaranteed simplification", T::Bool, true, -kInf, kInf, {}, "no",
            "One-shot terrain: afterwards remove vertices greedily while every sample stays within ε (0.30× the "
            "triangles at ε = 5 m on the DEM); progressive meshes never simplify (the tree keeps growing)"),
+      make(R, "mesher", "terrain mesher", T::Choice, "greedy", -kInf, kInf, {"greedy", "quadtree"}, "quadtree",
+           "One-shot terrain: greedy (worst sample first into a Delaunay triangulation; fewer triangles than hmm "
+           "in less time) or quadtree (the paper's §4.2 insertion); constraints and progression use the quadtree"),
       make(R, "split_test", "split test", T::Choice, "all", -kInf, kInf, {"all", "paper"}, "paper",
            "all: every sample of a cell against its triangles (guarantees ε); paper: next-level vertices against "
            "the bilinear interpolant"),
@@ -263,6 +266,7 @@ MeshSettings meshSettings(const json& r) {
   m.progressive = r.at("progressive").get<bool>();
   m.simplify = r.at("simplify").get<bool>();
   m.keepNoData = r.at("keep_no_data").get<bool>();
+  m.mesher = r.at("mesher").get<std::string>() == "quadtree" ? TerrainMethod::Quadtree : TerrainMethod::Greedy;
   m.splitTest = r.at("split_test").get<std::string>() == "paper" ? mesh::SplitTest::NextLevelVertices
                                                                  : mesh::SplitTest::AllSamples;
   m.tets = r.at("tets").get<std::string>() == "tetgen" ? Tetrahedralization::TetGen : Tetrahedralization::Octree;

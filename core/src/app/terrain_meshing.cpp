@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Adaptive terrain meshes for every front end (paper §4.2, eq. 9): thresholds from the settings,
-// progressive refinement or one-shot insertion (+ guaranteed simplification), true errors.
+// progressive refinement or one-shot insertion (greedy or quadtree, + guaranteed simplification),
+// true errors.
 #include "splinewave/app/terrain_meshing.hpp"
 
 #include "splinewave/app/geometry_output.hpp"
 #include "splinewave/error.hpp"
+#include "splinewave/mesh/greedy_insertion.hpp"
 #include "splinewave/mesh/mesh_error.hpp"
 #include "splinewave/mesh/uniform_grid_mesh.hpp"
 
@@ -13,6 +15,9 @@
 namespace splinewave::app {
 
 namespace {
+
+constexpr const char* kProgressiveFallback =
+    "progressive refinement grows the quadtree channel by channel (greedy insertion is one-shot)";
 
 /// The threshold settings as the core's target and value.
 std::pair<mesh::ErrorTarget, double> errorTarget(const MeshSettings& s) {
@@ -42,11 +47,30 @@ const mesh::TerrainMesh& TerrainMesher::meshAt(const wavelet::BSplineField& fiel
   Stopwatch clock;
   const auto [target, epsilon] = errorTarget(m_settings);
   const mesh::TerrainMesh* result = nullptr;
+  m_fallback.clear();
   if (m_settings.progressive) {
     prepareRefiner(step);
     result = &m_refiner->refine(field, step);
     m_epsilon = m_refiner->threshold(step);
+    m_mesherUsed = "quadtree_progressive";
+    if (m_settings.mesher == TerrainMethod::Greedy)
+      m_fallback = kProgressiveFallback;
+  } else if (m_settings.mesher == TerrainMethod::Greedy && m_constraints.empty()) {
+    mesh::InsertionSettings is;
+    is.target = target;
+    is.epsilon = epsilon;
+    is.maxTriangles = m_settings.maxTriangles;
+    is.simplify = m_settings.simplify;
+    mesh::LatticeValues heights;
+    mesh::evaluateOnLattice(field, m_n0, m_n1, 1, heights);
+    m_oneShot = mesh::meshTerrainGreedy(heights, is, m_noData);
+    m_epsilon = m_oneShot.epsilon;
+    m_mesherUsed = "greedy";
+    result = &m_oneShot;
   } else {
+    m_mesherUsed = "quadtree";
+    if (m_settings.mesher == TerrainMethod::Greedy)
+      m_fallback = "constraint polylines are forced into the quadtree (greedy insertion takes none)";
     mesh::InsertionSettings is;
     is.target = target;
     is.epsilon = epsilon;
@@ -85,6 +109,8 @@ const std::vector<mesh::LatticeTriangle>& TerrainMesher::refineLattice(const wav
                                                                       nlohmann::json* stepReport) {
   Stopwatch clock;
   prepareRefiner(step);
+  m_mesherUsed = "quadtree_progressive";
+  m_fallback = m_settings.mesher == TerrainMethod::Greedy ? kProgressiveFallback : "";
   // CPU time too: wall time on a shared machine says little.
   timespec t0{}, t1{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
@@ -143,6 +169,8 @@ mesh::TriMesh buildTerrainMesh(const Source& source, const MeshSettings& setting
   }
   report.values["epsilon"] = jsonNumber(mesher.epsilon());
   report.values["simplified"] = settings.simplify && !settings.progressive;
+  report.values["mesher"] = mesher.mesherUsed();
+  if (!mesher.mesherFallback().empty()) report.values["mesher_fallback"] = mesher.mesherFallback();
   report.timings["insert"] = clock.lap();
 
   // True errors against every valid sample, before no-data triangles are dropped.

@@ -208,6 +208,19 @@ TerrainMesh buildTerrainMesh(Quadtree tree, const LatticeValues& values, std::in
   return out;
 }
 
+double thresholdInDataUnits(const LatticeValues& heights, const InsertionSettings& settings,
+                            const std::vector<std::uint8_t>& noDataMask) {
+  if (!(settings.epsilon >= 0)) throw InvalidArgument("meshTerrain: epsilon must be ≥ 0");
+  if (settings.target != ErrorTarget::RelativeToRange) return settings.epsilon;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (std::size_t i = 0; i < heights.n0 * heights.n1; ++i) {
+    if (!noDataMask.empty() && noDataMask[i]) continue;
+    lo = std::min(lo, heights.values[i]);
+    hi = std::max(hi, heights.values[i]);
+  }
+  return settings.epsilon * (hi > lo ? hi - lo : 0.0);
+}
+
 TerrainMesh meshTerrain(const LatticeValues& heights, const InsertionSettings& settings,
                         const std::vector<std::uint8_t>& noDataMask) {
   if (heights.components != 1) throw InvalidArgument("meshTerrain: heights must have one component");
@@ -222,17 +235,7 @@ TerrainMesh meshTerrain(const LatticeValues& heights, const InsertionSettings& s
   if (settings.target == ErrorTarget::TriangleBudget) {
     refineToBudget(tree, heights, settings.maxTriangles, settings.splitTest, levels, 1, &report);
   } else {
-    if (!(settings.epsilon >= 0)) throw InvalidArgument("meshTerrain: epsilon must be ≥ 0");
-    eps = settings.epsilon;
-    if (settings.target == ErrorTarget::RelativeToRange) {
-      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-      for (std::size_t i = 0; i < heights.values.size(); ++i) {
-        if (!noDataMask.empty() && noDataMask[i]) continue;
-        lo = std::min(lo, heights.values[i]);
-        hi = std::max(hi, heights.values[i]);
-      }
-      eps *= hi > lo ? hi - lo : 0.0;
-    }
+    eps = thresholdInDataUnits(heights, settings, noDataMask);
     refineToThreshold(tree, heights, {eps}, settings.splitTest, settings.guarantee, levels, 1, &report, &tris);
   }
   TerrainMesh out = buildTerrainMesh(std::move(tree), heights, 1, settings.constraints, noDataMask,

@@ -64,6 +64,8 @@ TEST(Settings, TypedViewsFollowTheSchema) {
 
   const MeshSettings m = meshSettings(defaults(kReconstruction));
   EXPECT_TRUE(m.simplify);
+  EXPECT_EQ(m.mesher, TerrainMethod::Greedy);
+  EXPECT_EQ(meshSettings(validated(kReconstruction, {{"mesher", "quadtree"}})).mesher, TerrainMethod::Quadtree);
   EXPECT_FALSE(m.adaptive());
   EXPECT_TRUE(meshSettings(validated(kReconstruction, {{"epsilon", 5}})).adaptive());
   EXPECT_FALSE(meshSettings(validated(kReconstruction, {{"epsilon", 5}, {"triangulation", "full"}})).adaptive());

@@ -74,6 +74,8 @@ compress::CompressSettings compressionSettings(const nlohmann::json& compression
 
 enum class Tetrahedralization { Octree, TetGen };
 enum class Triangulation { Auto, Adaptive, Full };
+/// One-shot terrain meshing: greedy insertion (mesh/greedy_insertion.hpp) or the paper's quadtree.
+enum class TerrainMethod { Greedy, Quadtree };
 
 /// Meshing (paper §4): threshold, progression and the mesh kind's choices.
 struct MeshSettings {
@@ -84,6 +86,7 @@ struct MeshSettings {
   bool simplify = true;              ///< one-shot terrain: guaranteed vertex removal afterwards
   bool keepNoData = false;
   mesh::SplitTest splitTest = mesh::SplitTest::AllSamples;
+  TerrainMethod mesher = TerrainMethod::Greedy; ///< one-shot terrain without constraints
   Tetrahedralization tets = Tetrahedralization::Octree;
   Triangulation triangulation = Triangulation::Auto;
   double defaultEpsilonRel = 0.005;       ///< curves, terrain, parametric surfaces

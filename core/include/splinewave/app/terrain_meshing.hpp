@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #pragma once
 /// \file
-/// Adaptive terrain meshes (paper §4.2, quadtree point insertion): progressive per arriving
-/// channel (eq. 9, the tree never shrinks) or one shot on the current function with optional
-/// guaranteed simplification — for the command line's `mesh`, `iso`, `region` and the studio's
+/// Adaptive terrain meshes: progressive per arriving channel (paper §4.2, quadtree point
+/// insertion, eq. 9, the tree never shrinks) or one shot on the current function — by greedy
+/// insertion (the default) or the quadtree — with optional guaranteed simplification — for the command line's `mesh`, `iso`, `region` and the studio's
 /// stream player alike.
 #include "splinewave/app/report.hpp"
 #include "splinewave/app/settings.hpp"
@@ -42,6 +42,11 @@ public:
   const mesh::TerrainMesh& finalMesh();
   /// ε of the last mesh in data units.
   double epsilon() const { return m_epsilon; }
+  /// The method of the last mesh: "greedy", "quadtree" or "quadtree_progressive".
+  const std::string& mesherUsed() const { return m_mesherUsed; }
+  /// Why the settings' mesher was not used (empty when it was): greedy insertion takes no
+  /// constraint polylines and does not refine progressively, the quadtree does both.
+  const std::string& mesherFallback() const { return m_fallback; }
   const MeshSettings& settings() const { return m_settings; }
 
 private:
@@ -55,6 +60,7 @@ private:
   void prepareRefiner(int step);
   mesh::TerrainMesh m_oneShot;
   double m_epsilon = 0;
+  std::string m_mesherUsed, m_fallback;
 };
 
 /// \p terrain's mesh without the triangles whose three vertices are no-data samples (unless
@@ -63,7 +69,8 @@ mesh::TriMesh dropNoData(const mesh::TerrainMesh& terrain, const MeshSettings& s
 
 /// The adaptive terrain mesh of a 2-D source after all its steps used, constraints from the
 /// stream plus \p geojsonPath; fills report keys (epsilon, steps, max_error, rms_error,
-/// samples_checked — true errors against every valid sample —, removed_vertices,
+/// samples_checked — true errors against every valid sample —, removed_vertices, mesher,
+/// mesher_fallback (when the settings' mesher could not be used),
 /// constraint_polylines, full_grid_triangles) and timings. No-data triangles are dropped unless
 /// kept.
 mesh::TriMesh buildTerrainMesh(const Source& source, const MeshSettings& settings, const std::string& geojsonPath,

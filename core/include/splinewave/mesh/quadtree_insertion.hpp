@@ -106,6 +106,12 @@ TerrainMesh meshTerrain(const grid::Grid& grid, const InsertionSettings& setting
 TerrainMesh meshTerrain(const wavelet::BSplineField& field, std::size_t n0, std::size_t n1,
                         const InsertionSettings& settings, const std::vector<std::uint8_t>& noDataMask = {});
 
+/// The threshold of \p settings (Absolute or RelativeToRange) in data units: ε, or ε · (max − min)
+/// of component 0 of \p heights over the samples not flagged in \p noDataMask (empty: all).
+/// Throws InvalidArgument for a negative or NaN ε.
+double thresholdInDataUnits(const LatticeValues& heights, const InsertionSettings& settings,
+                            const std::vector<std::uint8_t>& noDataMask = {});
+
 /// One-shot insertion on lattice values (1 component). The core of both overloads above.
 TerrainMesh meshTerrain(const LatticeValues& heights, const InsertionSettings& settings,
                         const std::vector<std::uint8_t>& noDataMask = {});

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#pragma once
+/// \file
+/// Greedy point insertion on a height field's sample lattice with an incrementally maintained
+/// Delaunay triangulation (the terrain approximation of Garland & Heckbert, "Fast Polygonal
+/// Approximation of Terrains and Height Fields", 1995, the method hmm implements; our own code):
+/// start from the two triangles of the grid's rectangle, give every triangle its worst sample
+/// (found by rasterising the triangle over the lattice), and repeatedly insert the worst sample
+/// of the worst triangle, restoring the Delaunay condition by edge flips and re-rasterising only
+/// the triangles that changed. "Worst" is to within 9 %: the queue is a bucket per 1/8 octave of
+/// the error, newest first within a bucket (O(1) per step, local memory traffic). Everything
+/// lives in flat arrays reserved up front (no allocation per step).
+///
+/// Guarantee: with a threshold ε, it stops only when every lattice sample is within ε of the
+/// triangle that covers it (the rasterisation visits every sample of every triangle, boundary
+/// samples included), so the mesh's max vertical error against the values it was built on is
+/// ≤ ε, exactly as measured by mesh::verticalError.
+///
+/// Constraint polylines are not handled here: the application layer falls back to the quadtree
+/// (quadtree_insertion.hpp) when there are any.
+#include "splinewave/mesh/lattice_values.hpp"
+#include "splinewave/mesh/quadtree_insertion.hpp"
+#include "splinewave/mesh/quadtree_triangulation.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace splinewave::mesh {
+
+/// What the greedy insertion did.
+struct GreedyInsertionReport {
+  std::size_t insertions = 0;        ///< samples inserted (beyond the 4 corners)
+  std::size_t flips = 0;             ///< Delaunay edge flips
+  std::size_t rasterisedSamples = 0; ///< sample visits while finding worst samples (the work)
+  double maxError = 0.0;             ///< max vertical error of the result over the lattice
+};
+
+/// The triangulation: triangles over linear sample indices (x + N0 · y), counter-clockwise in
+/// (x, y), LatticeTriangle::cell = −1; they cover [0, N0 − 1] × [0, N1 − 1] without overlap.
+struct GreedyTriangulation {
+  std::vector<LatticeTriangle> triangles;
+  std::vector<std::int32_t> twins; ///< per half-edge 3t + k (v[k] → v[k + 1]): its opposite, −1 on the border
+  GreedyInsertionReport report;
+};
+
+/// Greedy insertion on \p heights (1 component, N0, N1 ≥ 2). Stops when the worst sample is
+/// within \p epsilon (data units, ≥ 0), or — with \p maxTriangles > 0 — before the triangle count
+/// would exceed it (then the error bound is whatever was reached, report.maxError). Deterministic:
+/// the same input gives the same triangles in the same order. Throws InvalidArgument for a
+/// negative ε, a budget of 1, the wrong component count, a grid below 2 × 2, more than 2^31
+/// samples or a side above 2^20.
+GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon, std::size_t maxTriangles = 0);
+
+/// One-shot terrain mesh by greedy insertion with \p settings' target (Absolute, RelativeToRange
+/// over the valid samples of \p noDataMask, or TriangleBudget); settings.constraints must be empty
+/// (InvalidArgument otherwise); settings.simplify (threshold targets) runs removeLatticeVertices
+/// (lattice_vertex_removal.hpp) on the triangles afterwards, report.removedVertices. The
+/// TerrainMesh's tree is empty; vertexSample / vertexNoData are filled as meshTerrain does.
+TerrainMesh meshTerrainGreedy(const LatticeValues& heights, const InsertionSettings& settings,
+                              const std::vector<std::uint8_t>& noDataMask = {});
+
+} // namespace splinewave::mesh

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#pragma once
+/// \file
+/// Guaranteed vertex removal on a lattice triangulation in flat arrays (the fast counterpart of
+/// guaranteed_simplification.hpp, for triangles whose corners are lattice samples, e.g. greedy
+/// insertion's): each vertex in turn is taken out and its hole re-triangulated — by Delaunay ear
+/// clipping, else by a fan from one of the hole's corners — and the removal is kept only if
+/// every sample inside the hole stays within ε of the new triangles. The border stays the grid's
+/// rectangle (a border vertex goes only when its two border neighbours are on its side; the four
+/// corners stay), every triangle stays counter-clockwise, and the max vertical error over the
+/// lattice stays ≤ ε when it was before.
+#include "splinewave/mesh/lattice_values.hpp"
+#include "splinewave/mesh/quadtree_triangulation.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace splinewave::mesh {
+
+/// Removes vertices of \p triangles (over linear sample indices of \p heights, 1 component, a
+/// crack-free counter-clockwise triangulation of the grid's rectangle, cell ignored) while every
+/// sample stays within \p epsilon (≥ 0) of the triangle covering it; \p passes sweeps over the
+/// vertices in increasing sample index (stops early when a sweep removes nothing). Rewrites
+/// \p triangles (cell = −1); returns the number of vertices removed. \p twins (optional, e.g.
+/// GreedyTriangulation::twins) gives each half-edge's opposite, 3 per triangle (half-edge 3t + k
+/// runs from v[k] to v[k + 1]), −1 on the border; without it they are found here. Deterministic.
+/// Throws InvalidArgument for ε < 0, heights of the wrong size, a grid side above 2^20 or twins
+/// of the wrong size.
+std::size_t removeLatticeVertices(std::vector<LatticeTriangle>& triangles, const LatticeValues& heights, double epsilon,
+                                  int passes = 1, const std::vector<std::int32_t>* twins = nullptr);
+
+} // namespace splinewave::mesh

@@ -1,0 +1,357 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Greedy insertion with incremental Delaunay triangulation (Garland & Heckbert 1995; not a paper
+// section — the paper's terrain method is the quadtree of §4.2, quadtree_insertion.cpp). Errors
+// are vertical, on the lattice values the mesh is built on, the same measure as the guarantee.
+#include "splinewave/mesh/greedy_insertion.hpp"
+
+#include "lattice_plane_raster.hpp"
+#include "lattice_predicates.hpp"
+#include "splinewave/error.hpp"
+#include "splinewave/mesh/lattice_vertex_removal.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace splinewave::mesh {
+namespace {
+
+/// Half-edge triangulation in flat arrays: triangle t owns half-edges 3t, 3t + 1, 3t + 2; half-edge
+/// e runs from m_origin[e] to m_origin[next(e)]; m_twin[e] is the opposite half-edge or −1 on the
+/// border. Every triangle is counter-clockwise in (x, y).
+class GreedyMesher {
+public:
+  GreedyMesher(const LatticeValues& h, double epsilon, std::size_t maxTriangles)
+      : m_h(h.values.data()), m_n0(std::int32_t(h.n0)), m_n1(std::int32_t(h.n1)), m_eps(epsilon),
+        m_budget(maxTriangles), m_smallGrid(std::max(h.n0, h.n1) <= (std::size_t(1) << 15)) {}
+
+  GreedyTriangulation run() {
+    // Room for a dense result up front: address space only until touched, and no copies or
+    // fresh-page faults while the arrays would otherwise double.
+    const std::size_t lattice = std::size_t(m_n0) * std::size_t(m_n1), tris = lattice;
+    m_xy.reserve(lattice);
+    m_origin.reserve(3 * tris);
+    m_twin.reserve(3 * tris);
+    m_stamp.reserve(tris);
+    m_cand.reserve(tris);
+    m_err.reserve(tris);
+    m_pendingMark.reserve(tris);
+    const std::int32_t x1 = m_n0 - 1, y1 = m_n1 - 1;
+    const std::int32_t a = addVertex(0, 0), b = addVertex(x1, 0), c = addVertex(x1, y1), d = addVertex(0, y1);
+    const std::int32_t t0 = newTriangle(), t1 = newTriangle();
+    setTriangle(t0, a, b, c);
+    setTriangle(t1, a, c, d);
+    link(3 * t0 + 2, 3 * t1 + 0); // c→a against a→c
+    m_twin[3 * t0 + 0] = m_twin[3 * t0 + 1] = m_twin[3 * t1 + 1] = m_twin[3 * t1 + 2] = -1;
+    // the queue's scale: ε, or (ε = 0, budgets) the value range
+    double lo = m_h[0], hi = m_h[0];
+    for (std::size_t i = 0, n = std::size_t(m_n0) * std::size_t(m_n1); i < n; ++i) {
+      lo = std::min(lo, m_h[i]);
+      hi = std::max(hi, m_h[i]);
+    }
+    m_scaleKey = keyBits(m_eps > 0 && m_budget == 0 ? m_eps : hi > lo ? hi - lo : 1.0);
+    touch(t0);
+    touch(t1);
+    flush();
+    while (true) {
+      while (m_top >= 0 && m_buckets[std::size_t(m_top)].empty()) --m_top;
+      if (m_top < 0) break;
+      const QueueItem top = m_buckets[std::size_t(m_top)].back();
+      m_buckets[std::size_t(m_top)].pop_back();
+      if (top.stamp != m_stamp[std::size_t(top.tri)]) continue; // superseded
+      if (m_budget > 0 && triangleCount() + 2 > m_budget) break;
+      insert(top.tri, m_cand[std::size_t(top.tri)]);
+      ++m_report.insertions;
+      flush();
+    }
+    GreedyTriangulation out;
+    out.triangles.reserve(triangleCount());
+    double worst = 0.0;
+    for (std::size_t t = 0; t < triangleCount(); ++t) {
+      const std::int32_t* v = &m_origin[3 * t];
+      out.triangles.push_back({{sampleOf(v[0]), sampleOf(v[1]), sampleOf(v[2])}, -1});
+      worst = std::max(worst, m_err[t]);
+    }
+    m_report.maxError = worst;
+    out.twins = std::move(m_twin);
+    out.report = m_report;
+    return out;
+  }
+
+private:
+  /// The queue: buckets of 1/8 octave of the error (exponent and 3 leading mantissa bits of the
+  /// double), last in first out within a bucket — the worst triangle first to within 9 %, O(1)
+  /// per operation, and the newest (nearby) triangles first among equals, which keeps the
+  /// memory traffic local.
+  struct QueueItem {
+    std::int32_t tri;
+    std::uint32_t stamp;
+  };
+  static constexpr std::int64_t kBuckets = 8 * 100;
+  static std::int64_t keyBits(double v) {
+    std::int64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    return bits >> 49;
+  }
+  std::int64_t bucketOf(double e) const {
+    // 2^-40 · scale … 2^60 · scale over the buckets (clamped outside)
+    return std::clamp(keyBits(e) - m_scaleKey + 8 * 40, std::int64_t(0), kBuckets - 1);
+  }
+  void enqueue(std::int32_t t) {
+    const std::int64_t b = bucketOf(m_err[std::size_t(t)]);
+    m_buckets[std::size_t(b)].push_back({t, m_stamp[std::size_t(t)]});
+    m_top = std::max(m_top, b);
+  }
+
+  std::size_t triangleCount() const { return m_stamp.size(); }
+  std::int32_t sampleOf(std::int32_t v) const { return m_xy[2 * std::size_t(v)] + m_n0 * m_xy[2 * std::size_t(v) + 1]; }
+  static std::int32_t next(std::int32_t e) { return e % 3 == 2 ? e - 2 : e + 1; }
+  static std::int32_t prev(std::int32_t e) { return e % 3 == 0 ? e + 2 : e - 1; }
+
+  std::int32_t addVertex(std::int32_t x, std::int32_t y) {
+    m_xy.push_back(x);
+    m_xy.push_back(y);
+    return std::int32_t(m_xy.size() / 2) - 1;
+  }
+  std::int32_t newTriangle() {
+    m_origin.resize(m_origin.size() + 3);
+    m_twin.resize(m_twin.size() + 3, -1);
+    m_stamp.push_back(0);
+    m_cand.push_back(-1);
+    m_err.push_back(0.0);
+    m_pendingMark.push_back(0);
+    return std::int32_t(m_stamp.size()) - 1;
+  }
+  void setTriangle(std::int32_t t, std::int32_t a, std::int32_t b, std::int32_t c) {
+    m_origin[3 * std::size_t(t)] = a;
+    m_origin[3 * std::size_t(t) + 1] = b;
+    m_origin[3 * std::size_t(t) + 2] = c;
+  }
+  void link(std::int32_t e, std::int32_t f) {
+    m_twin[std::size_t(e)] = f;
+    if (f >= 0) m_twin[std::size_t(f)] = e;
+  }
+  /// Marks t as changed: its heap entry is stale and its worst sample is found again at flush().
+  void touch(std::int32_t t) {
+    ++m_stamp[std::size_t(t)];
+    if (m_pendingMark[std::size_t(t)] != m_step + 1) {
+      m_pendingMark[std::size_t(t)] = m_step + 1;
+      m_pending.push_back(t);
+    }
+  }
+
+  std::int64_t orient(std::int32_t a, std::int32_t b, std::int32_t px, std::int32_t py) const {
+    return detail::orient2(m_xy[2 * std::size_t(a)], m_xy[2 * std::size_t(a) + 1], m_xy[2 * std::size_t(b)],
+                           m_xy[2 * std::size_t(b) + 1], px, py);
+  }
+
+  /// True when vertex d lies strictly inside the circumcircle of the CCW triangle a, b, c (exact).
+  bool inCircle(std::int32_t a, std::int32_t b, std::int32_t c, std::int32_t d) const {
+    const std::int32_t* p = m_xy.data();
+    return detail::inCircle(p[2 * a], p[2 * a + 1], p[2 * b], p[2 * b + 1], p[2 * c], p[2 * c + 1], p[2 * d],
+                            p[2 * d + 1], m_smallGrid);
+  }
+
+  /// Finds the worst sample of triangle t (closed: its edges and corners included).
+  void rasterise(std::int32_t t) {
+    const std::int32_t* v = &m_origin[3 * std::size_t(t)];
+    const std::int64_t x[3] = {m_xy[2 * std::size_t(v[0])], m_xy[2 * std::size_t(v[1])], m_xy[2 * std::size_t(v[2])]};
+    const std::int64_t y[3] = {m_xy[2 * std::size_t(v[0]) + 1], m_xy[2 * std::size_t(v[1]) + 1], m_xy[2 * std::size_t(v[2]) + 1]};
+    const detail::PlaneError e = detail::planeError(m_h, m_n0, x, y, std::numeric_limits<double>::infinity());
+    m_report.rasterisedSamples += e.visited;
+    m_cand[std::size_t(t)] = e.sample;
+    m_err[std::size_t(t)] = e.error;
+  }
+
+  /// Finds the worst samples of the changed triangles and queues those above ε (all with error
+  /// above 0 under a budget).
+  void flush() {
+    for (std::int32_t t : m_pending) {
+      rasterise(t);
+      const double e = m_err[std::size_t(t)];
+      if (m_budget > 0 ? e > 0.0 : e > m_eps) enqueue(t);
+    }
+    m_pending.clear();
+    ++m_step;
+  }
+
+  /// Restores the Delaunay condition across half-edge e (its triangle's apex is the new point),
+  /// flipping and continuing on the two edges that the flip exposes.
+  void legalize(std::int32_t e0) {
+    m_stack.clear();
+    m_stack.push_back(e0);
+    while (!m_stack.empty()) {
+      const std::int32_t e = m_stack.back();
+      m_stack.pop_back();
+      const std::int32_t f = m_twin[std::size_t(e)];
+      if (f < 0) continue;
+      const std::int32_t en = next(e), ep = prev(e), fn = next(f), fp = prev(f);
+      const std::int32_t p0 = m_origin[std::size_t(e)], p1 = m_origin[std::size_t(en)];
+      const std::int32_t apex = m_origin[std::size_t(ep)], q = m_origin[std::size_t(fp)];
+      if (!inCircle(p0, p1, apex, q)) continue;
+      const std::int32_t tA = e / 3, tB = f / 3;
+      const std::int32_t a1 = m_twin[std::size_t(en)], a2 = m_twin[std::size_t(ep)];
+      const std::int32_t b1 = m_twin[std::size_t(fn)], b2 = m_twin[std::size_t(fp)];
+      // tA = (apex, p0, q), tB = (q, p1, apex)
+      setTriangle(tA, apex, p0, q);
+      setTriangle(tB, q, p1, apex);
+      link(3 * tA + 0, a2);
+      link(3 * tA + 1, b1);
+      link(3 * tA + 2, 3 * tB + 2);
+      link(3 * tB + 0, b2);
+      link(3 * tB + 1, a1);
+      touch(tA);
+      touch(tB);
+      ++m_report.flips;
+      m_stack.push_back(3 * tA + 1);
+      m_stack.push_back(3 * tB + 0);
+    }
+  }
+
+  /// Inserts lattice sample s, which lies in the closed triangle t and is none of its corners.
+  void insert(std::int32_t t, std::int32_t s) {
+    const std::int32_t px = s % m_n0, py = s / m_n0;
+    const std::int32_t p = addVertex(px, py);
+    const std::int32_t base = 3 * t;
+    int onEdge = -1;
+    for (int k = 0; k < 3; ++k)
+      if (orient(m_origin[std::size_t(base + k)], m_origin[std::size_t(next(base + k))], px, py) == 0) onEdge = k;
+    if (onEdge < 0) {
+      const std::int32_t a = m_origin[std::size_t(base)], b = m_origin[std::size_t(base + 1)],
+                         c = m_origin[std::size_t(base + 2)];
+      const std::int32_t hab = m_twin[std::size_t(base)], hbc = m_twin[std::size_t(base + 1)],
+                         hca = m_twin[std::size_t(base + 2)];
+      const std::int32_t t1 = newTriangle(), t2 = newTriangle();
+      setTriangle(t, a, b, p);
+      setTriangle(t1, b, c, p);
+      setTriangle(t2, c, a, p);
+      link(3 * t, hab);
+      link(3 * t1, hbc);
+      link(3 * t2, hca);
+      link(3 * t + 1, 3 * t1 + 2);
+      link(3 * t1 + 1, 3 * t2 + 2);
+      link(3 * t2 + 1, 3 * t + 2);
+      touch(t);
+      touch(t1);
+      touch(t2);
+      legalize(3 * t);
+      legalize(3 * t1);
+      legalize(3 * t2);
+      return;
+    }
+    // p on the edge u→w of t (apex a); its twin w→u belongs to the neighbour (apex b), if any.
+    const std::int32_t e = base + onEdge;
+    const std::int32_t u = m_origin[std::size_t(e)], w = m_origin[std::size_t(next(e))], a = m_origin[std::size_t(prev(e))];
+    const std::int32_t hwa = m_twin[std::size_t(next(e))], hau = m_twin[std::size_t(prev(e))];
+    const std::int32_t f = m_twin[std::size_t(e)];
+    const std::int32_t t1 = newTriangle();
+    setTriangle(t, u, p, a);
+    setTriangle(t1, p, w, a);
+    link(3 * t + 1, 3 * t1 + 2);
+    link(3 * t + 2, hau);
+    link(3 * t1 + 1, hwa);
+    touch(t);
+    touch(t1);
+    if (f < 0) {
+      m_twin[std::size_t(3 * t)] = -1;
+      m_twin[std::size_t(3 * t1)] = -1;
+      legalize(3 * t + 2);
+      legalize(3 * t1 + 1);
+      return;
+    }
+    const std::int32_t s0 = f / 3;
+    const std::int32_t b = m_origin[std::size_t(prev(f))];
+    const std::int32_t hub = m_twin[std::size_t(next(f))], hbw = m_twin[std::size_t(prev(f))];
+    const std::int32_t s1 = newTriangle();
+    setTriangle(s0, w, p, b);
+    setTriangle(s1, p, u, b);
+    link(3 * s0 + 1, 3 * s1 + 2);
+    link(3 * s0 + 2, hbw);
+    link(3 * s1 + 1, hub);
+    link(3 * t, 3 * s1);   // u→p against p→u
+    link(3 * t1, 3 * s0);  // p→w against w→p
+    touch(s0);
+    touch(s1);
+    legalize(3 * t + 2);
+    legalize(3 * t1 + 1);
+    legalize(3 * s0 + 2);
+    legalize(3 * s1 + 1);
+  }
+
+  const double* m_h;
+  std::int32_t m_n0, m_n1;
+  double m_eps;
+  std::size_t m_budget;
+  bool m_smallGrid;
+  std::vector<std::int32_t> m_xy;                // per vertex: x, y
+  std::vector<std::int32_t> m_origin, m_twin;    // per half-edge
+  std::vector<std::uint32_t> m_stamp;            // per triangle
+  std::vector<std::int32_t> m_cand;
+  std::vector<double> m_err;
+  std::vector<std::uint32_t> m_pendingMark;
+  std::vector<std::int32_t> m_pending, m_stack;
+  std::vector<std::vector<QueueItem>> m_buckets = std::vector<std::vector<QueueItem>>(std::size_t(kBuckets));
+  std::int64_t m_top = -1, m_scaleKey = 0;
+  std::uint32_t m_step = 0;
+  GreedyInsertionReport m_report;
+};
+
+} // namespace
+
+GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon, std::size_t maxTriangles) {
+  if (heights.components != 1) throw InvalidArgument("greedyInsertion: heights must have one component");
+  if (heights.n0 < 2 || heights.n1 < 2) throw InvalidArgument("greedyInsertion: the grid must be at least 2 × 2");
+  if (heights.values.size() != heights.n0 * heights.n1)
+    throw InvalidArgument("greedyInsertion: heights.values has the wrong size");
+  if (heights.n0 * heights.n1 > std::size_t(std::numeric_limits<std::int32_t>::max()) ||
+      std::int64_t(std::max(heights.n0, heights.n1)) > detail::kMaxLatticeSide)
+    throw InvalidArgument("greedyInsertion: more than 2^31 samples or a side above 2^20");
+  if (!(epsilon >= 0)) throw InvalidArgument("greedyInsertion: epsilon must be ≥ 0");
+  if (maxTriangles == 1) throw InvalidArgument("greedyInsertion: maxTriangles must be 0 (none) or at least 2");
+  return GreedyMesher(heights, epsilon, maxTriangles).run();
+}
+
+TerrainMesh meshTerrainGreedy(const LatticeValues& heights, const InsertionSettings& settings,
+                              const std::vector<std::uint8_t>& noDataMask) {
+  if (!settings.constraints.empty())
+    throw InvalidArgument("meshTerrainGreedy: constraint polylines need the quadtree mesher");
+  const std::size_t lattice = heights.n0 * heights.n1;
+  if (!noDataMask.empty() && noDataMask.size() != lattice)
+    throw InvalidArgument("noDataMask must be empty or have N0 · N1 entries");
+  double eps = 0.0;
+  std::size_t budget = 0;
+  if (settings.target == ErrorTarget::TriangleBudget) {
+    if (settings.maxTriangles < 2) throw InvalidArgument("meshTerrainGreedy: maxTriangles must be at least 2");
+    budget = settings.maxTriangles;
+  } else {
+    eps = thresholdInDataUnits(heights, settings, noDataMask);
+  }
+  GreedyTriangulation g = greedyInsertion(heights, eps, budget);
+  std::size_t removed = 0;
+  if (settings.simplify && settings.target != ErrorTarget::TriangleBudget)
+    removed = removeLatticeVertices(g.triangles, heights, eps, 1, &g.twins);
+  // Rows first (a stable counting sort on each triangle's lowest sample's row): the mesh's
+  // connectivity is then built with local memory accesses (2–3× faster than insertion order).
+  {
+    std::vector<std::size_t> first(heights.n1 + 1, 0);
+    auto rowOf = [&](const LatticeTriangle& t) { return std::size_t(std::min({t.v[0], t.v[1], t.v[2]})) / heights.n0; };
+    for (const LatticeTriangle& t : g.triangles) ++first[rowOf(t) + 1];
+    for (std::size_t r = 1; r < first.size(); ++r) first[r] += first[r - 1];
+    std::vector<LatticeTriangle> sorted(g.triangles.size());
+    for (const LatticeTriangle& t : g.triangles) sorted[first[rowOf(t)]++] = t;
+    g.triangles.swap(sorted);
+  }
+  TerrainMesh out;
+  out.mesh = latticeMesh(g.triangles, heights, LatticeEmbedding::HeightField, &out.vertexSample);
+  out.vertexNoData.assign(out.vertexSample.size(), 0);
+  if (!noDataMask.empty())
+    for (std::size_t v = 0; v < out.vertexSample.size(); ++v)
+      out.vertexNoData[v] = noDataMask[std::size_t(out.vertexSample[v])];
+  out.epsilon = eps;
+  out.report.splits = g.report.insertions;
+  out.report.removedVertices = removed;
+  return out;
+}
+
+} // namespace splinewave::mesh

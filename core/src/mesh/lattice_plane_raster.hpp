@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#pragma once
+// Internal: the worst lattice sample of a triangle with lattice corners — the vertical distance
+// between the samples inside or on the triangle and the plane through its three corner samples,
+// found row by row with exact integer spans (no sample is missed or counted outside).
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+namespace splinewave::mesh::detail {
+
+/// The largest grid side planeError is exact for.
+constexpr std::int64_t kMaxLatticeSide = std::int64_t(1) << 20;
+
+/// ⌊v⌋ for |v| < 2^62 without a library call.
+inline std::int64_t floorOf(double v) {
+  const auto i = std::int64_t(v);
+  return double(i) > v ? i - 1 : i;
+}
+
+struct PlaneError {
+  double error = 0.0;         ///< max |h − plane| over the closed triangle (0 if only corners are worst)
+  std::int32_t sample = -1;   ///< linear index of the first worst sample, −1 when error is 0
+  std::size_t visited = 0;    ///< samples looked at
+  bool stopped = false;       ///< stopped early: a sample exceeded the limit
+};
+
+/// Scans the counter-clockwise triangle with corners (x[k], y[k]) (lattice coordinates of an n0-wide
+/// grid whose values are \p h, x fastest; both sides ≤ kMaxLatticeSide); stops at the first row whose error exceeds \p limit
+/// (pass +inf to scan everything).
+inline PlaneError planeError(const double* h, std::int64_t n0, const std::int64_t x[3], const std::int64_t y[3],
+                             double limit) {
+  PlaneError out;
+  const double za = h[x[0] + n0 * y[0]], zb = h[x[1] + n0 * y[1]], zc = h[x[2] + n0 * y[2]];
+  const double det = double((x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]));
+  if (!(det > 0)) return out;
+  const double gx = ((zb - za) * double(y[2] - y[0]) - (zc - za) * double(y[1] - y[0])) / det;
+  const double gy = (double(x[1] - x[0]) * (zc - za) - double(x[2] - x[0]) * (zb - za)) / det;
+  const std::int64_t ymin = std::min({y[0], y[1], y[2]}), ymax = std::max({y[0], y[1], y[2]});
+  const std::int64_t xmin = std::min({x[0], x[1], x[2]}), xmax = std::max({x[0], x[1], x[2]});
+  // Each edge u→w bounds the row's span where it crosses it: inside means dy · (c − ux) ≤ (wx − ux)(r − uy)
+  // (dy = wy − uy), an upper bound for dy > 0, a lower one for dy < 0. With sides ≤ 2^20 samples
+  // (kMaxLatticeSide) the crossing in doubles is within 2^-30 of the exact rational, and a lattice
+  // column off an edge is at least 1 / |dy| ≥ 2^-20 from it, so rounding with a 1e-7 margin gives
+  // exactly the closed span.
+  double inv[3];
+  for (int k = 0; k < 3; ++k) {
+    const int l = k == 2 ? 0 : k + 1;
+    inv[k] = y[l] != y[k] ? double(x[l] - x[k]) / double(y[l] - y[k]) : 0.0;
+  }
+  constexpr double kMargin = 1e-7;
+  double best = -1.0;
+  for (std::int64_t r = ymin; r <= ymax; ++r) {
+    std::int64_t lo = xmin, hi = xmax;
+    for (int k = 0; k < 3; ++k) {
+      const int l = k == 2 ? 0 : k + 1;
+      const std::int64_t dy = y[l] - y[k];
+      if (dy == 0) {
+        if ((x[l] - x[k]) * (r - y[k]) < 0) hi = lo - 1;
+        continue;
+      }
+      const double cross = double(x[k]) + inv[k] * double(r - y[k]);
+      if (dy > 0) hi = std::min(hi, floorOf(cross + kMargin));
+      else lo = std::max(lo, -floorOf(-cross + kMargin)); // ⌈cross − margin⌉
+    }
+    if (lo > hi) continue;
+    const double* row = h + r * n0;
+    const double base = za + gy * double(r - y[0]) - gx * double(x[0]);
+    double rowMax = 0.0;
+    for (std::int64_t c = lo; c <= hi; ++c) {
+      const double e = std::fabs(row[c] - (base + gx * double(c)));
+      rowMax = e > rowMax ? e : rowMax;
+    }
+    out.visited += std::size_t(hi - lo + 1);
+    if (rowMax > best) // rare: find where (the row's first largest)
+      for (std::int64_t c = lo; c <= hi; ++c) {
+        const double e = std::fabs(row[c] - (base + gx * double(c)));
+        if (e > best) {
+          best = e;
+          out.sample = std::int32_t(c + n0 * r);
+        }
+      }
+    if (best > limit) {
+      out.stopped = true;
+      break;
+    }
+  }
+  out.error = std::max(best, 0.0);
+  // A corner is never the worst sample (its error is round-off of the plane through it).
+  for (int k = 0; k < 3; ++k)
+    if (out.sample == std::int32_t(x[k] + n0 * y[k])) {
+      out.error = 0.0;
+      out.sample = -1;
+    }
+  return out;
+}
+
+} // namespace splinewave::mesh::detail

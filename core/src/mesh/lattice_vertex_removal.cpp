@@ -1,0 +1,273 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Guaranteed vertex removal on lattice triangulations (not a paper section: it refines greedy
+// insertion's result, greedy_insertion.cpp). The hole of a removed vertex is its star; the new
+// triangles are checked against every sample they cover with the same plane rasteriser.
+#include "splinewave/mesh/lattice_vertex_removal.hpp"
+
+#include "lattice_plane_raster.hpp"
+#include "lattice_predicates.hpp"
+#include "splinewave/error.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace splinewave::mesh {
+namespace {
+
+constexpr std::size_t kMaxRing = 64; // larger stars are left alone
+
+class VertexRemover {
+public:
+  VertexRemover(std::vector<LatticeTriangle>& tris, const LatticeValues& h, double eps,
+                const std::vector<std::int32_t>* twins)
+      : m_out(tris), m_h(h.values.data()), m_n0(std::int64_t(h.n0)), m_n1(std::int64_t(h.n1)), m_eps(eps),
+        m_smallGrid(std::max(h.n0, h.n1) <= (std::size_t(1) << 15)) {
+    build(twins);
+  }
+
+  std::size_t run(int passes) {
+    std::size_t removed = 0;
+    for (int p = 0; p < passes; ++p) {
+      std::size_t now = 0;
+      for (std::int32_t v = 0; v < std::int32_t(m_sample.size()); ++v)
+        if (m_vertexEdge[std::size_t(v)] >= 0 && tryRemove(v)) ++now;
+      removed += now;
+      if (now == 0) break;
+    }
+    m_out.clear();
+    for (std::size_t t = 0; t < m_alive.size(); ++t)
+      if (m_alive[t])
+        m_out.push_back({{m_sample[std::size_t(m_origin[3 * t])], m_sample[std::size_t(m_origin[3 * t + 1])],
+                          m_sample[std::size_t(m_origin[3 * t + 2])]},
+                         -1});
+    return removed;
+  }
+
+private:
+  static std::int32_t next(std::int32_t e) { return e % 3 == 2 ? e - 2 : e + 1; }
+  static std::int32_t prev(std::int32_t e) { return e % 3 == 0 ? e + 2 : e - 1; }
+  std::int64_t xOf(std::int32_t v) const { return m_xy[2 * std::size_t(v)]; }
+  std::int64_t yOf(std::int32_t v) const { return m_xy[2 * std::size_t(v) + 1]; }
+  double heightOf(std::int32_t v) const { return m_h[std::size_t(m_sample[std::size_t(v)])]; }
+  std::int64_t orient(std::int32_t a, std::int32_t b, std::int32_t c) const {
+    return detail::orient2(xOf(a), yOf(a), xOf(b), yOf(b), xOf(c), yOf(c));
+  }
+  bool inCircle(std::int32_t a, std::int32_t b, std::int32_t c, std::int32_t d) const {
+    return detail::inCircle(xOf(a), yOf(a), xOf(b), yOf(b), xOf(c), yOf(c), xOf(d), yOf(d), m_smallGrid);
+  }
+
+  void build(const std::vector<std::int32_t>* twins) {
+    const std::size_t lattice = std::size_t(m_n0 * m_n1);
+    std::vector<std::int32_t> vertexOf(lattice, -1);
+    for (const LatticeTriangle& t : m_out)
+      for (std::int32_t s : t.v) vertexOf[std::size_t(s)] = 0;
+    for (std::size_t s = 0; s < lattice; ++s)
+      if (vertexOf[s] == 0) {
+        vertexOf[s] = std::int32_t(m_sample.size());
+        m_sample.push_back(std::int32_t(s));
+      }
+    const std::size_t nv = m_sample.size(), nh = 3 * m_out.size();
+    m_xy.resize(2 * nv);
+    for (std::size_t v = 0; v < nv; ++v) {
+      m_xy[2 * v] = std::int32_t(m_sample[v] % m_n0);
+      m_xy[2 * v + 1] = std::int32_t(m_sample[v] / m_n0);
+    }
+    m_origin.resize(nh);
+    for (std::size_t t = 0; t < m_out.size(); ++t)
+      for (int k = 0; k < 3; ++k) m_origin[3 * t + std::size_t(k)] = vertexOf[std::size_t(m_out[t].v[k])];
+    m_vertexEdge.assign(nv, -1);
+    for (std::size_t e = 0; e < nh; ++e) m_vertexEdge[std::size_t(m_origin[e])] = std::int32_t(e);
+    if (twins) {
+      m_twin = *twins;
+    } else { // outgoing half-edges per vertex (CSR), then each half-edge's twin among its head's
+      std::vector<std::int32_t> start(nv + 1, 0), list(nh);
+      for (std::int32_t o : m_origin) ++start[std::size_t(o) + 1];
+      for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+      std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
+      for (std::size_t e = 0; e < nh; ++e) list[std::size_t(fill[std::size_t(m_origin[e])]++)] = std::int32_t(e);
+      m_twin.assign(nh, -1);
+      for (std::size_t e = 0; e < nh; ++e) {
+        const std::int32_t a = m_origin[e], b = m_origin[std::size_t(next(std::int32_t(e)))];
+        for (std::int32_t k = start[std::size_t(b)]; k < start[std::size_t(b) + 1]; ++k) {
+          const std::int32_t f = list[std::size_t(k)];
+          if (m_origin[std::size_t(next(f))] == a) {
+            m_twin[e] = f;
+            break;
+          }
+        }
+      }
+    }
+    m_alive.assign(m_out.size(), 1);
+  }
+
+  /// The samples of the closed triangle within ε of its plane.
+  bool within(std::int32_t a, std::int32_t b, std::int32_t c) const {
+    const std::int64_t x[3] = {xOf(a), xOf(b), xOf(c)}, y[3] = {yOf(a), yOf(b), yOf(c)};
+    return !(detail::planeError(m_h, m_n0, x, y, m_eps).error > m_eps);
+  }
+
+  /// Delaunay-preferring ear clipping of the simple counter-clockwise polygon m_ring (positions);
+  /// false if no valid ear is found (not expected for a simple polygon).
+  bool earClip() {
+    m_cand.clear();
+    std::array<std::int32_t, kMaxRing> poly{};
+    std::size_t n = m_ring.size();
+    for (std::size_t i = 0; i < n; ++i) poly[i] = std::int32_t(i);
+    while (n > 3) {
+      std::size_t chosen = n, fallback = n;
+      for (std::size_t i = 0; i < n && chosen == n; ++i) {
+        const std::int32_t pa = poly[(i + n - 1) % n], pb = poly[i], pc = poly[(i + 1) % n];
+        const std::int32_t a = m_ring[std::size_t(pa)], b = m_ring[std::size_t(pb)], c = m_ring[std::size_t(pc)];
+        if (orient(a, b, c) <= 0) continue;
+        bool ear = true, empty = true;
+        for (std::size_t j = 0; j < n && ear; ++j) {
+          const std::int32_t q = poly[j];
+          if (q == pa || q == pb || q == pc) continue;
+          const std::int32_t d = m_ring[std::size_t(q)];
+          if (orient(a, b, d) >= 0 && orient(b, c, d) >= 0 && orient(c, a, d) >= 0) ear = false;
+          else if (empty && inCircle(a, b, c, d)) empty = false;
+        }
+        if (!ear) continue;
+        if (empty) chosen = i;
+        else if (fallback == n) fallback = i;
+      }
+      if (chosen == n) chosen = fallback;
+      if (chosen == n) return false;
+      m_cand.push_back({poly[(chosen + n - 1) % n], poly[chosen], poly[(chosen + 1) % n]});
+      for (std::size_t j = chosen; j + 1 < n; ++j) poly[j] = poly[j + 1];
+      --n;
+    }
+    m_cand.push_back({poly[0], poly[1], poly[2]});
+    return true;
+  }
+
+  /// Fan from ring position j; false if a triangle is not counter-clockwise.
+  bool fan(std::size_t j) {
+    m_cand.clear();
+    const std::size_t n = m_ring.size();
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      const std::int32_t pb = std::int32_t((j + i) % n), pc = std::int32_t((j + i + 1) % n);
+      if (orient(m_ring[j], m_ring[std::size_t(pb)], m_ring[std::size_t(pc)]) <= 0) return false;
+      m_cand.push_back({std::int32_t(j), pb, pc});
+    }
+    return true;
+  }
+
+  /// The removed vertex's own sample against the candidate (the likeliest to fail: greedy
+  /// insertion put it there because it was the worst), then every sample of the hole.
+  bool candidateWithin(std::int32_t v) const {
+    for (const auto& t : m_cand) {
+      const std::int32_t a = m_ring[std::size_t(t[0])], b = m_ring[std::size_t(t[1])], c = m_ring[std::size_t(t[2])];
+      const std::int64_t wa = orient(b, c, v), wb = orient(c, a, v), wc = orient(a, b, v);
+      if (wa < 0 || wb < 0 || wc < 0) continue;
+      const double z = (double(wa) * heightOf(a) + double(wb) * heightOf(b) + double(wc) * heightOf(c)) /
+                       double(wa + wb + wc);
+      if (std::fabs(z - heightOf(v)) > m_eps) return false;
+      break;
+    }
+    for (const auto& t : m_cand)
+      if (!within(m_ring[std::size_t(t[0])], m_ring[std::size_t(t[1])], m_ring[std::size_t(t[2])])) return false;
+    return true;
+  }
+
+  bool tryRemove(std::int32_t v) {
+    // the star: triangles (v, r_i, r_i+1) counter-clockwise; a border vertex starts at its border edge
+    std::int32_t e = m_vertexEdge[std::size_t(v)];
+    for (std::size_t guard = 0; m_twin[std::size_t(e)] >= 0 && guard < kMaxRing; ++guard) {
+      e = next(m_twin[std::size_t(e)]);
+      if (e == m_vertexEdge[std::size_t(v)]) break;
+    }
+    const bool border = m_twin[std::size_t(e)] < 0;
+    m_ring.clear();
+    m_outer.clear();
+    m_star.clear();
+    const std::int32_t first = e;
+    while (true) {
+      if (m_ring.size() + 1 >= kMaxRing) return false;
+      m_star.push_back(e / 3);
+      m_ring.push_back(m_origin[std::size_t(next(e))]);
+      m_outer.push_back(m_twin[std::size_t(next(e))]);
+      const std::int32_t back = m_twin[std::size_t(prev(e))];
+      if (back < 0) {
+        m_ring.push_back(m_origin[std::size_t(prev(e))]);
+        m_outer.push_back(-1); // the new border edge r_m → r_0
+        break;
+      }
+      e = back;
+      if (e == first) break;
+    }
+    if (border != (m_outer.back() == -1 && m_ring.size() == m_star.size() + 1)) return false;
+    if (border && orient(m_ring.front(), v, m_ring.back()) != 0) return false; // a corner
+    if (m_ring.size() < 3) return false;
+    // any triangulation of the hole interpolates the ring's heights: v must be within ε of their range
+    double lo = heightOf(m_ring[0]), hi = lo;
+    for (std::int32_t r : m_ring) {
+      lo = std::min(lo, heightOf(r));
+      hi = std::max(hi, heightOf(r));
+    }
+    if (heightOf(v) > hi + m_eps || heightOf(v) < lo - m_eps) return false;
+    bool ok = earClip() && candidateWithin(v);
+    for (std::size_t j = 0; !ok && j < m_ring.size(); ++j) ok = fan(j) && candidateWithin(v);
+    if (!ok) return false;
+    commit(v);
+    return true;
+  }
+
+  void commit(std::int32_t v) {
+    const std::size_t n = m_ring.size();
+    // new triangle i goes to star slot i; the star has one (border) or two (interior) slots more
+    for (std::size_t i = 0; i < m_cand.size(); ++i) {
+      const std::int32_t t = m_star[i];
+      for (int k = 0; k < 3; ++k) m_origin[3 * std::size_t(t) + std::size_t(k)] = m_ring[std::size_t(m_cand[i][std::size_t(k)])];
+    }
+    for (std::size_t i = m_cand.size(); i < m_star.size(); ++i) m_alive[std::size_t(m_star[i])] = 0;
+    for (std::size_t i = 0; i < m_cand.size(); ++i)
+      for (int k = 0; k < 3; ++k) {
+        const std::int32_t he = 3 * m_star[i] + k;
+        const std::int32_t pa = m_cand[i][std::size_t(k)], pb = m_cand[i][std::size_t((k + 1) % 3)];
+        m_vertexEdge[std::size_t(m_ring[std::size_t(pa)])] = he;
+        if (std::size_t(pb) == (std::size_t(pa) + 1) % n) { // a hole edge: its outside twin
+          const std::int32_t o = m_outer[std::size_t(pa)];
+          m_twin[std::size_t(he)] = o;
+          if (o >= 0) m_twin[std::size_t(o)] = he;
+          continue;
+        }
+        for (std::size_t j = 0; j < m_cand.size(); ++j) // a diagonal: its reverse in another new triangle
+          for (int l = 0; l < 3; ++l)
+            if (m_cand[j][std::size_t(l)] == pb && m_cand[j][std::size_t((l + 1) % 3)] == pa)
+              m_twin[std::size_t(he)] = 3 * m_star[j] + l;
+      }
+    m_vertexEdge[std::size_t(v)] = -1;
+  }
+
+  std::vector<LatticeTriangle>& m_out;
+  const double* m_h;
+  std::int64_t m_n0, m_n1;
+  double m_eps;
+  bool m_smallGrid;
+  std::vector<std::int32_t> m_sample;             // per vertex: linear sample index
+  std::vector<std::int32_t> m_xy;                 // per vertex: x, y
+  std::vector<std::int32_t> m_origin, m_twin;     // per half-edge
+  std::vector<std::int32_t> m_vertexEdge;               // per vertex: an outgoing half-edge, −1 when removed
+  std::vector<std::uint8_t> m_alive;              // per triangle slot
+  std::vector<std::int32_t> m_ring, m_outer, m_star;
+  std::vector<std::array<std::int32_t, 3>> m_cand; // ring positions
+};
+
+} // namespace
+
+std::size_t removeLatticeVertices(std::vector<LatticeTriangle>& triangles, const LatticeValues& heights, double epsilon,
+                                  int passes, const std::vector<std::int32_t>* twins) {
+  if (!(epsilon >= 0)) throw InvalidArgument("removeLatticeVertices: epsilon must be ≥ 0");
+  if (heights.components != 1 || heights.values.size() != heights.n0 * heights.n1)
+    throw InvalidArgument("removeLatticeVertices: heights must be one component of N0 · N1 values");
+  if (std::int64_t(std::max(heights.n0, heights.n1)) > detail::kMaxLatticeSide)
+    throw InvalidArgument("removeLatticeVertices: a side above 2^20 samples");
+  if (triangles.empty() || passes <= 0) return 0;
+  if (twins && twins->size() != 3 * triangles.size())
+    throw InvalidArgument("removeLatticeVertices: twins must have 3 entries per triangle");
+  return VertexRemover(triangles, heights, epsilon, twins).run(passes);
+}
+
+} // namespace splinewave::mesh

@@ -1,0 +1,191 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Greedy insertion: the ε guarantee on random and real terrain, a valid Delaunay triangulation
+// of the whole rectangle, budgets, no-data flags and determinism.
+#include "splinewave/mesh/greedy_insertion.hpp"
+
+#include "mesh_test_support.hpp"
+#include "splinewave/error.hpp"
+#include "splinewave/mesh/mesh_error.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+
+namespace splinewave::mesh {
+namespace {
+
+LatticeValues randomTerrain(std::size_t n0, std::size_t n1, unsigned seed, double roughness) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, roughness);
+  LatticeValues v{n0, n1, 1, std::vector<double>(n0 * n1)};
+  for (std::size_t y = 0; y < n1; ++y)
+    for (std::size_t x = 0; x < n0; ++x)
+      v.values[x + n0 * y] = 30.0 * std::sin(0.13 * double(x)) * std::cos(0.07 * double(y)) + noise(rng);
+  return v;
+}
+
+LatticeValues demHeights() {
+  const grid::Grid& g = test::dem();
+  return {g.dims[0], g.dims[1], 1, g.values};
+}
+
+double maxErrorOf(const TerrainMesh& m, const LatticeValues& h) {
+  const VerticalError e = verticalError(m.mesh, h.values, h.n0, h.n1);
+  EXPECT_EQ(e.uncovered, 0u);
+  return e.maxError;
+}
+
+// Every interior edge of the triangulation is locally Delaunay: the opposite vertex of either
+// triangle is not strictly inside the other's circumcircle (exact integer test).
+std::size_t nonDelaunayEdges(const std::vector<LatticeTriangle>& tris, std::size_t n0) {
+  std::map<std::pair<std::int32_t, std::int32_t>, std::int32_t> apexOf; // directed edge → apex
+  for (const LatticeTriangle& t : tris)
+    for (int k = 0; k < 3; ++k) apexOf[{t.v[k], t.v[(k + 1) % 3]}] = t.v[(k + 2) % 3];
+  auto xy = [n0](std::int32_t s) { return std::array<std::int64_t, 2>{s % std::int64_t(n0), s / std::int64_t(n0)}; };
+  std::size_t bad = 0;
+  for (const auto& [edge, apex] : apexOf) {
+    const auto other = apexOf.find({edge.second, edge.first});
+    if (other == apexOf.end()) continue;
+    const auto a = xy(edge.first), b = xy(edge.second), c = xy(apex), d = xy(other->second);
+    const std::int64_t ax = a[0] - d[0], ay = a[1] - d[1], bx = b[0] - d[0], by = b[1] - d[1], cx = c[0] - d[0],
+                       cy = c[1] - d[1];
+    const __int128 det = ax * (__int128(by) * (cx * cx + cy * cy) - __int128(bx * bx + by * by) * cy) -
+                         ay * (__int128(bx) * (cx * cx + cy * cy) - __int128(bx * bx + by * by) * cx) +
+                         __int128(ax * ax + ay * ay) * (bx * cy - by * cx);
+    if (det > 0) ++bad;
+  }
+  return bad;
+}
+
+TEST(MeshGreedyInsertion, RandomTerrainStaysWithinEpsilonAndCoversTheRectangle) {
+  const std::pair<std::size_t, std::size_t> sizes[] = {{2, 2}, {3, 7}, {40, 25}, {129, 65}};
+  unsigned seed = 1;
+  for (const auto& [n0, n1] : sizes)
+    for (double eps : {0.0, 0.5, 4.0, 25.0}) {
+      SCOPED_TRACE(std::to_string(n0) + "x" + std::to_string(n1) + " eps " + std::to_string(eps));
+      const LatticeValues h = randomTerrain(n0, n1, seed++, 2.0);
+      InsertionSettings s;
+      s.epsilon = eps;
+      const TerrainMesh m = meshTerrainGreedy(h, s);
+      EXPECT_LE(maxErrorOf(m, h), eps + 1e-9);
+      test::expectCrackFreeRectangle(m.mesh, n0, n1, test::pointParams(m.mesh));
+      ASSERT_EQ(m.vertexSample.size(), m.mesh.n_vertices());
+      for (const auto v : m.mesh.vertices()) {
+        const auto p = m.mesh.point(v);
+        ASSERT_EQ(m.vertexSample[std::size_t(v.idx())], std::int32_t(p[0]) + std::int32_t(n0) * std::int32_t(p[1]));
+        ASSERT_EQ(p[2], h.values[std::size_t(m.vertexSample[std::size_t(v.idx())])]);
+      }
+    }
+}
+
+TEST(MeshGreedyInsertion, ExactAtZeroEpsilonKeepsEveryNonPlanarSample) {
+  const LatticeValues h = randomTerrain(33, 17, 7, 5.0);
+  const GreedyTriangulation g = greedyInsertion(h, 0.0);
+  EXPECT_LE(g.report.maxError, 1e-9);
+  EXPECT_EQ(nonDelaunayEdges(g.triangles, h.n0), 0u);
+}
+
+TEST(MeshGreedyInsertion, DemStaysWithinEpsilonAtEveryThreshold) {
+  const LatticeValues h = demHeights();
+  std::size_t previous = std::numeric_limits<std::size_t>::max();
+  for (double eps : {1.0, 2.0, 5.0, 10.0, 20.0}) {
+    SCOPED_TRACE("eps " + std::to_string(eps));
+    InsertionSettings s;
+    s.epsilon = eps;
+    const TerrainMesh m = meshTerrainGreedy(h, s);
+    const double err = maxErrorOf(m, h);
+    EXPECT_LE(err, eps + 1e-9);
+    EXPECT_GT(err, 0.5 * eps); // not over-refined
+    EXPECT_LT(m.mesh.n_faces(), previous);
+    previous = m.mesh.n_faces();
+    test::expectCrackFreeRectangle(m.mesh, h.n0, h.n1, test::pointParams(m.mesh));
+  }
+}
+
+TEST(MeshGreedyInsertion, TriangulationIsDelaunay) {
+  const LatticeValues h = demHeights();
+  const GreedyTriangulation g = greedyInsertion(h, 5.0);
+  EXPECT_GT(g.report.flips, 0u);
+  EXPECT_EQ(nonDelaunayEdges(g.triangles, h.n0), 0u);
+  for (const LatticeTriangle& t : g.triangles) EXPECT_EQ(t.cell, -1);
+}
+
+TEST(MeshGreedyInsertion, SameInputGivesTheSameTriangles) {
+  const LatticeValues h = demHeights();
+  const GreedyTriangulation a = greedyInsertion(h, 2.0), b = greedyInsertion(h, 2.0);
+  ASSERT_EQ(a.triangles.size(), b.triangles.size());
+  for (std::size_t t = 0; t < a.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(a.triangles[t].v[k], b.triangles[t].v[k]);
+  EXPECT_EQ(a.report.flips, b.report.flips);
+}
+
+TEST(MeshGreedyInsertion, PlaneNeedsOnlyTheTwoCornerTriangles) {
+  LatticeValues h{50, 30, 1, std::vector<double>(1500)};
+  for (std::size_t y = 0; y < 30; ++y)
+    for (std::size_t x = 0; x < 50; ++x) h.values[x + 50 * y] = 3.0 * double(x) - 2.0 * double(y) + 7.0;
+  const GreedyTriangulation g = greedyInsertion(h, 0.0);
+  EXPECT_EQ(g.triangles.size(), 2u);
+  EXPECT_EQ(g.report.insertions, 0u);
+}
+
+TEST(MeshGreedyInsertion, BudgetAndRelativeTargets) {
+  const LatticeValues h = demHeights();
+  InsertionSettings s;
+  s.target = ErrorTarget::TriangleBudget;
+  s.maxTriangles = 5000;
+  const TerrainMesh b = meshTerrainGreedy(h, s);
+  EXPECT_LE(b.mesh.n_faces(), 5000u);
+  EXPECT_GT(b.mesh.n_faces(), 4900u);
+  test::expectCrackFreeRectangle(b.mesh, h.n0, h.n1, test::pointParams(b.mesh));
+  s.target = ErrorTarget::RelativeToRange;
+  s.epsilon = 0.01;
+  const TerrainMesh r = meshTerrainGreedy(h, s);
+  EXPECT_DOUBLE_EQ(r.epsilon, 0.01 * (1076.0 - 236.0));
+  EXPECT_LE(maxErrorOf(r, h), r.epsilon + 1e-9);
+}
+
+TEST(MeshGreedyInsertion, SimplifyKeepsTheGuaranteeWithFewerTriangles) {
+  const LatticeValues h = demHeights();
+  InsertionSettings s;
+  s.epsilon = 10.0;
+  const TerrainMesh plain = meshTerrainGreedy(h, s);
+  s.simplify = true;
+  const TerrainMesh m = meshTerrainGreedy(h, s);
+  EXPECT_LE(m.mesh.n_faces(), plain.mesh.n_faces());
+  EXPECT_LE(maxErrorOf(m, h), 10.0 + 1e-9);
+  test::expectCrackFreeRectangle(m.mesh, h.n0, h.n1, test::pointParams(m.mesh));
+}
+
+TEST(MeshGreedyInsertion, NoDataVerticesAreFlagged) {
+  LatticeValues h = randomTerrain(40, 30, 3, 1.0);
+  std::vector<std::uint8_t> mask(h.values.size(), 0);
+  for (std::size_t y = 0; y < 12; ++y)
+    for (std::size_t x = 0; x < 15; ++x) mask[x + 40 * y] = 1;
+  InsertionSettings s;
+  s.epsilon = 0.5;
+  const TerrainMesh m = meshTerrainGreedy(h, s, mask);
+  ASSERT_EQ(m.vertexNoData.size(), m.mesh.n_vertices());
+  std::size_t flagged = 0;
+  for (std::size_t v = 0; v < m.vertexNoData.size(); ++v) {
+    EXPECT_EQ(m.vertexNoData[v], mask[std::size_t(m.vertexSample[v])]);
+    flagged += m.vertexNoData[v];
+  }
+  EXPECT_GT(flagged, 0u);
+  const std::vector<std::uint8_t> drop = noDataFaces(m.mesh, m.vertexNoData);
+  EXPECT_GT(std::count(drop.begin(), drop.end(), std::uint8_t(1)), 0);
+}
+
+TEST(MeshGreedyInsertion, RejectsBadInput) {
+  const LatticeValues h = randomTerrain(5, 5, 1, 1.0);
+  EXPECT_THROW(greedyInsertion(h, -1.0), InvalidArgument);
+  EXPECT_THROW(greedyInsertion(h, 1.0, 1), InvalidArgument);
+  EXPECT_THROW(greedyInsertion(LatticeValues{1, 5, 1, std::vector<double>(5)}, 1.0), InvalidArgument);
+  EXPECT_THROW(greedyInsertion(LatticeValues{5, 5, 1, std::vector<double>(3)}, 1.0), InvalidArgument);
+  InsertionSettings s;
+  s.constraints.push_back(constraint::Polyline{});
+  EXPECT_THROW(meshTerrainGreedy(h, s), InvalidArgument);
+}
+
+} // namespace
+} // namespace splinewave::mesh
