@@ -6,6 +6,7 @@
 
 #include "lattice_plane_raster.hpp"
 #include "lattice_predicates.hpp"
+#include "lattice_triangle_order.hpp"
 #include "splinewave/error.hpp"
 #include "splinewave/mesh/lattice_vertex_removal.hpp"
 
@@ -13,6 +14,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <thread>
+#include <array>
 
 namespace splinewave::mesh {
 namespace {
@@ -22,14 +25,21 @@ namespace {
 /// border. Every triangle is counter-clockwise in (x, y).
 class GreedyMesher {
 public:
-  GreedyMesher(const LatticeValues& h, double epsilon, std::size_t maxTriangles)
+  /// Meshes the window [x0, x1] × [y0, y1] of the lattice; \p scale the queue's scale (ε, or the
+  /// value range for ε = 0 and budgets); \p borderPoints (x, y) on the window's border are inserted
+  /// before anything else (the seam that a neighbouring window shares).
+  GreedyMesher(const LatticeValues& h, double epsilon, std::size_t maxTriangles, double scale, std::int32_t x0,
+               std::int32_t x1, std::int32_t y0, std::int32_t y1, std::vector<std::array<std::int32_t, 2>> borderPoints)
       : m_h(h.values.data()), m_n0(std::int32_t(h.n0)), m_n1(std::int32_t(h.n1)), m_eps(epsilon),
-        m_budget(maxTriangles), m_smallGrid(std::max(h.n0, h.n1) <= (std::size_t(1) << 15)) {}
+        m_budget(maxTriangles), m_smallGrid(std::max(h.n0, h.n1) <= (std::size_t(1) << 15)), m_x0(x0), m_x1(x1),
+        m_y0(y0), m_y1(y1), m_border(std::move(borderPoints)) {
+    m_scaleKey = keyBits(scale);
+  }
 
   GreedyTriangulation run() {
     // Room for a dense result up front: address space only until touched, and no copies or
     // fresh-page faults while the arrays would otherwise double.
-    const std::size_t lattice = std::size_t(m_n0) * std::size_t(m_n1), tris = lattice;
+    const std::size_t lattice = std::size_t(m_x1 - m_x0 + 1) * std::size_t(m_y1 - m_y0 + 1), tris = lattice;
     m_xy.reserve(lattice);
     m_origin.reserve(3 * tris);
     m_twin.reserve(3 * tris);
@@ -37,28 +47,25 @@ public:
     m_cand.reserve(tris);
     m_err.reserve(tris);
     m_pendingMark.reserve(tris);
-    const std::int32_t x1 = m_n0 - 1, y1 = m_n1 - 1;
-    const std::int32_t a = addVertex(0, 0), b = addVertex(x1, 0), c = addVertex(x1, y1), d = addVertex(0, y1);
+    const std::int32_t a = addVertex(m_x0, m_y0), b = addVertex(m_x1, m_y0), c = addVertex(m_x1, m_y1),
+                       d = addVertex(m_x0, m_y1);
     const std::int32_t t0 = newTriangle(), t1 = newTriangle();
     setTriangle(t0, a, b, c);
     setTriangle(t1, a, c, d);
     link(3 * t0 + 2, 3 * t1 + 0); // c→a against a→c
     m_twin[3 * t0 + 0] = m_twin[3 * t0 + 1] = m_twin[3 * t1 + 1] = m_twin[3 * t1 + 2] = -1;
-    // the queue's scale: ε, or (ε = 0, budgets) the value range
-    double lo = m_h[0], hi = m_h[0];
-    for (std::size_t i = 0, n = std::size_t(m_n0) * std::size_t(m_n1); i < n; ++i) {
-      lo = std::min(lo, m_h[i]);
-      hi = std::max(hi, m_h[i]);
-    }
-    m_scaleKey = keyBits(m_eps > 0 && m_budget == 0 ? m_eps : hi > lo ? hi - lo : 1.0);
     touch(t0);
     touch(t1);
+    for (const auto& [px, py] : m_border) insertOnBorder(px, py);
     flush();
     while (true) {
-      while (m_top >= 0 && m_buckets[std::size_t(m_top)].empty()) --m_top;
+      while (m_top >= 0 && m_head[std::size_t(m_top)] < 0) --m_top;
       if (m_top < 0) break;
-      const QueueItem top = m_buckets[std::size_t(m_top)].back();
-      m_buckets[std::size_t(m_top)].pop_back();
+      const std::int32_t item = m_head[std::size_t(m_top)];
+      const QueueItem top = m_items[std::size_t(item)];
+      m_head[std::size_t(m_top)] = top.next;
+      m_items[std::size_t(item)].next = m_free; // recycled: the queue's memory stays its live size
+      m_free = item;
       if (top.stamp != m_stamp[std::size_t(top.tri)]) continue; // superseded
       if (m_budget > 0 && triangleCount() + 2 > m_budget) break;
       insert(top.tri, m_cand[std::size_t(top.tri)]);
@@ -81,12 +88,13 @@ public:
 
 private:
   /// The queue: buckets of 1/8 octave of the error (exponent and 3 leading mantissa bits of the
-  /// double), last in first out within a bucket — the worst triangle first to within 9 %, O(1)
+  /// double), each a list threaded through one item array, last in first out within a bucket — the worst triangle first to within 9 %, O(1)
   /// per operation, and the newest (nearby) triangles first among equals, which keeps the
   /// memory traffic local.
   struct QueueItem {
     std::int32_t tri;
     std::uint32_t stamp;
+    std::int32_t next; ///< next item of the bucket (or of the free list), −1 at the end
   };
   static constexpr std::int64_t kBuckets = 8 * 100;
   static std::int64_t keyBits(double v) {
@@ -100,7 +108,16 @@ private:
   }
   void enqueue(std::int32_t t) {
     const std::int64_t b = bucketOf(m_err[std::size_t(t)]);
-    m_buckets[std::size_t(b)].push_back({t, m_stamp[std::size_t(t)]});
+    const QueueItem item{t, m_stamp[std::size_t(t)], m_head[std::size_t(b)]};
+    std::int32_t i = m_free;
+    if (i >= 0) {
+      m_free = m_items[std::size_t(i)].next;
+      m_items[std::size_t(i)] = item;
+    } else {
+      i = std::int32_t(m_items.size());
+      m_items.push_back(item);
+    }
+    m_head[std::size_t(b)] = i;
     m_top = std::max(m_top, b);
   }
 
@@ -209,6 +226,21 @@ private:
     }
   }
 
+  /// Inserts (px, py), a lattice point inside a border edge of the window (none of its vertices).
+  void insertOnBorder(std::int32_t px, std::int32_t py) {
+    for (std::int32_t e = 0; e < std::int32_t(m_twin.size()); ++e) {
+      if (m_twin[std::size_t(e)] >= 0) continue;
+      const std::int32_t u = m_origin[std::size_t(e)], w = m_origin[std::size_t(next(e))];
+      const std::int32_t ux = m_xy[2 * std::size_t(u)], uy = m_xy[2 * std::size_t(u) + 1];
+      const std::int32_t wx = m_xy[2 * std::size_t(w)], wy = m_xy[2 * std::size_t(w) + 1];
+      if (orient(u, w, px, py) != 0 || px < std::min(ux, wx) || px > std::max(ux, wx) || py < std::min(uy, wy) ||
+          py > std::max(uy, wy) || (px == ux && py == uy) || (px == wx && py == wy))
+        continue;
+      insert(e / 3, px + m_n0 * py);
+      return;
+    }
+  }
+
   /// Inserts lattice sample s, which lies in the closed triangle t and is none of its corners.
   void insert(std::int32_t t, std::int32_t s) {
     const std::int32_t px = s % m_n0, py = s / m_n0;
@@ -284,6 +316,8 @@ private:
   double m_eps;
   std::size_t m_budget;
   bool m_smallGrid;
+  std::int32_t m_x0, m_x1, m_y0, m_y1;
+  std::vector<std::array<std::int32_t, 2>> m_border;
   std::vector<std::int32_t> m_xy;                // per vertex: x, y
   std::vector<std::int32_t> m_origin, m_twin;    // per half-edge
   std::vector<std::uint32_t> m_stamp;            // per triangle
@@ -291,15 +325,74 @@ private:
   std::vector<double> m_err;
   std::vector<std::uint32_t> m_pendingMark;
   std::vector<std::int32_t> m_pending, m_stack;
-  std::vector<std::vector<QueueItem>> m_buckets = std::vector<std::vector<QueueItem>>(std::size_t(kBuckets));
+  std::vector<std::int32_t> m_head = std::vector<std::int32_t>(std::size_t(kBuckets), -1); // per bucket: last item
+  std::vector<QueueItem> m_items;
+  std::int32_t m_free = -1;
   std::int64_t m_top = -1, m_scaleKey = 0;
   std::uint32_t m_step = 0;
   GreedyInsertionReport m_report;
 };
 
+constexpr std::size_t kMinHalfWidth = 64; // narrower grids are meshed in one piece
+
+/// The seam column x = xs between rows y0 < y1: appends the interior rows of a piecewise-linear
+/// approximation within ε of its samples (worst sample first, recursively; exact in doubles).
+void seamVertices(const LatticeValues& h, std::int32_t xs, std::int32_t y0, std::int32_t y1, double eps,
+                  std::vector<std::array<std::int32_t, 2>>& out) {
+  const auto at = [&](std::int32_t y) { return h.values[std::size_t(xs) + h.n0 * std::size_t(y)]; };
+  double worst = 0.0;
+  std::int32_t where = -1;
+  for (std::int32_t y = y0 + 1; y < y1; ++y) {
+    const double t = double(y - y0) / double(y1 - y0);
+    const double e = std::fabs(at(y) - (at(y0) + t * (at(y1) - at(y0))));
+    if (e > worst) {
+      worst = e;
+      where = y;
+    }
+  }
+  if (where < 0 || !(worst > eps)) return;
+  out.push_back({xs, where});
+  seamVertices(h, xs, y0, where, eps, out);
+  seamVertices(h, xs, where, y1, eps, out);
+}
+
+/// The two halves as one triangulation: b's triangles after a's, the seam's half-edges twinned.
+GreedyTriangulation joinAtSeam(GreedyTriangulation a, GreedyTriangulation b, std::size_t n0, std::int32_t xs,
+                               std::size_t n1) {
+  const std::int32_t shift = 3 * std::int32_t(a.triangles.size());
+  // a's seam half-edges run upwards (x = xs is its right border): index them by their lower row
+  std::vector<std::int32_t> up(n1, -1);
+  const auto xOf = [n0](std::int32_t s) { return s % std::int32_t(n0); };
+  const auto yOf = [n0](std::int32_t s) { return s / std::int32_t(n0); };
+  for (std::size_t t = 0; t < a.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const std::int32_t u = a.triangles[t].v[k], w = a.triangles[t].v[(k + 1) % 3];
+      if (a.twins[3 * t + std::size_t(k)] < 0 && xOf(u) == xs && xOf(w) == xs) up[std::size_t(yOf(u))] = 3 * std::int32_t(t) + k;
+    }
+  for (std::int32_t& f : b.twins)
+    if (f >= 0) f += shift;
+  for (std::size_t t = 0; t < b.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const std::int32_t u = b.triangles[t].v[k], w = b.triangles[t].v[(k + 1) % 3];
+      const std::size_t e = 3 * t + std::size_t(k);
+      if (b.twins[e] >= 0 || xOf(u) != xs || xOf(w) != xs) continue;
+      const std::int32_t f = up[std::size_t(yOf(w))]; // b's runs downwards, u above w
+      b.twins[e] = f;
+      if (f >= 0) a.twins[std::size_t(f)] = std::int32_t(e) + shift;
+    }
+  a.triangles.insert(a.triangles.end(), b.triangles.begin(), b.triangles.end());
+  a.twins.insert(a.twins.end(), b.twins.begin(), b.twins.end());
+  a.report.insertions += b.report.insertions;
+  a.report.flips += b.report.flips;
+  a.report.rasterisedSamples += b.report.rasterisedSamples;
+  a.report.maxError = std::max(a.report.maxError, b.report.maxError);
+  return a;
+}
+
 } // namespace
 
-GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon, std::size_t maxTriangles) {
+GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon, std::size_t maxTriangles,
+                                    unsigned threads) {
   if (heights.components != 1) throw InvalidArgument("greedyInsertion: heights must have one component");
   if (heights.n0 < 2 || heights.n1 < 2) throw InvalidArgument("greedyInsertion: the grid must be at least 2 × 2");
   if (heights.values.size() != heights.n0 * heights.n1)
@@ -309,7 +402,36 @@ GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon
     throw InvalidArgument("greedyInsertion: more than 2^31 samples or a side above 2^20");
   if (!(epsilon >= 0)) throw InvalidArgument("greedyInsertion: epsilon must be ≥ 0");
   if (maxTriangles == 1) throw InvalidArgument("greedyInsertion: maxTriangles must be 0 (none) or at least 2");
-  return GreedyMesher(heights, epsilon, maxTriangles).run();
+  double lo = heights.values[0], hi = lo;
+  for (double v : heights.values) {
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  const double scale = epsilon > 0 && maxTriangles == 0 ? epsilon : hi > lo ? hi - lo : 1.0;
+  const std::int32_t x1 = std::int32_t(heights.n0) - 1, y1 = std::int32_t(heights.n1) - 1;
+  if (maxTriangles > 0 || heights.n0 < 2 * kMinHalfWidth)
+    return GreedyMesher(heights, epsilon, maxTriangles, scale, 0, x1, 0, y1, {}).run();
+  // Two halves side by side, meshed independently (on two threads when asked), sharing the seam
+  // column's vertices: a 1-D greedy approximation of its profile within ε, so that neither half
+  // ever needs a vertex on it and the two meet without cracks.
+  const std::int32_t xs = x1 / 2;
+  std::vector<std::array<std::int32_t, 2>> seam;
+  seamVertices(heights, xs, 0, y1, epsilon, seam);
+  std::sort(seam.begin(), seam.end(), [](const auto& a, const auto& b) { return a[1] < b[1]; });
+  GreedyMesher left(heights, epsilon, 0, scale, 0, xs, 0, y1, seam), right(heights, epsilon, 0, scale, xs, x1, 0, y1, seam);
+  GreedyTriangulation a, b;
+  if (threads != 1) {
+    std::thread worker([&] { b = right.run(); });
+    a = left.run();
+    worker.join();
+  } else {
+    a = left.run();
+    b = right.run();
+  }
+  GreedyTriangulation out = joinAtSeam(std::move(a), std::move(b), heights.n0, xs, heights.n1);
+  out.report.insertions += seam.size() + 2; // the seam's vertices, its two ends included
+  out.seamColumn = xs;
+  return out;
 }
 
 TerrainMesh meshTerrainGreedy(const LatticeValues& heights, const InsertionSettings& settings,
@@ -328,20 +450,12 @@ TerrainMesh meshTerrainGreedy(const LatticeValues& heights, const InsertionSetti
     eps = thresholdInDataUnits(heights, settings, noDataMask);
   }
   GreedyTriangulation g = greedyInsertion(heights, eps, budget);
+  // Rows first: vertex removal walks stars, and the mesh's connectivity is built, with local
+  // memory accesses (2–3× faster than in insertion order).
+  detail::sortTrianglesByRow(g.triangles, heights.n0, heights.n1, &g.twins);
   std::size_t removed = 0;
   if (settings.simplify && settings.target != ErrorTarget::TriangleBudget)
-    removed = removeLatticeVertices(g.triangles, heights, eps, 1, &g.twins);
-  // Rows first (a stable counting sort on each triangle's lowest sample's row): the mesh's
-  // connectivity is then built with local memory accesses (2–3× faster than insertion order).
-  {
-    std::vector<std::size_t> first(heights.n1 + 1, 0);
-    auto rowOf = [&](const LatticeTriangle& t) { return std::size_t(std::min({t.v[0], t.v[1], t.v[2]})) / heights.n0; };
-    for (const LatticeTriangle& t : g.triangles) ++first[rowOf(t) + 1];
-    for (std::size_t r = 1; r < first.size(); ++r) first[r] += first[r - 1];
-    std::vector<LatticeTriangle> sorted(g.triangles.size());
-    for (const LatticeTriangle& t : g.triangles) sorted[first[rowOf(t)]++] = t;
-    g.triangles.swap(sorted);
-  }
+    removed = removeLatticeVertices(g.triangles, heights, eps, 1, &g.twins, g.seamColumn);
   TerrainMesh out;
   out.mesh = latticeMesh(g.triangles, heights, LatticeEmbedding::HeightField, &out.vertexSample);
   out.vertexNoData.assign(out.vertexSample.size(), 0);

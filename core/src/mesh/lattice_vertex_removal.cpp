@@ -11,27 +11,77 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <thread>
 
 namespace splinewave::mesh {
 namespace {
 
 constexpr std::size_t kMaxRing = 64; // larger stars are left alone
 
+/// One thread's working space for a star and its candidate triangulations.
+struct Scratch {
+  std::vector<std::int32_t> ring, outer, star;      // ring vertices, the twins outside the ring edges, star slots
+  std::vector<std::array<std::int32_t, 3>> cand;    // a candidate triangulation, by ring position
+};
+
 class VertexRemover {
 public:
   VertexRemover(std::vector<LatticeTriangle>& tris, const LatticeValues& h, double eps,
-                const std::vector<std::int32_t>* twins)
+                std::vector<std::int32_t>* twins)
       : m_out(tris), m_h(h.values.data()), m_n0(std::int64_t(h.n0)), m_n1(std::int64_t(h.n1)), m_eps(eps),
         m_smallGrid(std::max(h.n0, h.n1) <= (std::size_t(1) << 15)) {
     build(twins);
   }
 
-  std::size_t run(int passes) {
+  /// Sweeps \p passes times over the vertices in sample order. With \p seam ≥ 0 (the column two
+  /// independently meshed halves share) each sweep runs the two sides on their own (two threads
+  /// unless \p threads is 1), then, in order, the vertices on or next to the seam: the same
+  /// result for any thread count. Later sweeps run in one piece.
+  std::size_t run(int passes, std::int64_t seam, unsigned threads) {
     std::size_t removed = 0;
+    const std::int32_t nv = std::int32_t(m_sample.size());
     for (int p = 0; p < passes; ++p) {
       std::size_t now = 0;
-      for (std::int32_t v = 0; v < std::int32_t(m_sample.size()); ++v)
-        if (m_vertexEdge[std::size_t(v)] >= 0 && tryRemove(v)) ++now;
+      if (p > 0) seam = -1; // removing seam vertices made triangles that cross it
+      if (seam < 0) {
+        Scratch sc;
+        bool deferred = false;
+        for (std::int32_t v = 0; v < nv; ++v)
+          if (m_vertexEdge[std::size_t(v)] >= 0 && tryRemove(sc, v, -1, deferred)) ++now;
+      } else {
+        struct Side {
+          Scratch sc;
+          std::vector<std::int32_t> deferred;
+          std::size_t removed = 0;
+        } sides[2];
+        auto sweep = [&](int side) {
+          Side& sd = sides[side];
+          for (std::int32_t v = 0; v < nv; ++v) {
+            const std::int64_t x = xOf(v);
+            if (x == seam || (x < seam) != (side == 0) || m_vertexEdge[std::size_t(v)] < 0) continue;
+            bool deferred = false;
+            if (tryRemove(sd.sc, v, seam, deferred)) ++sd.removed;
+            else if (deferred) sd.deferred.push_back(v);
+          }
+        };
+        if (threads != 1) {
+          std::thread right([&] { sweep(1); });
+          sweep(0);
+          right.join();
+        } else {
+          sweep(0);
+          sweep(1);
+        }
+        std::vector<std::int32_t> rest = sides[0].deferred;
+        rest.insert(rest.end(), sides[1].deferred.begin(), sides[1].deferred.end());
+        for (std::int32_t v = 0; v < nv; ++v)
+          if (xOf(v) == seam) rest.push_back(v);
+        std::sort(rest.begin(), rest.end());
+        bool deferred = false;
+        for (std::int32_t v : rest)
+          if (m_vertexEdge[std::size_t(v)] >= 0 && tryRemove(sides[0].sc, v, -1, deferred)) ++now;
+        now += sides[0].removed + sides[1].removed;
+      }
       removed += now;
       if (now == 0) break;
     }
@@ -57,7 +107,7 @@ private:
     return detail::inCircle(xOf(a), yOf(a), xOf(b), yOf(b), xOf(c), yOf(c), xOf(d), yOf(d), m_smallGrid);
   }
 
-  void build(const std::vector<std::int32_t>* twins) {
+  void build(std::vector<std::int32_t>* twins) {
     const std::size_t lattice = std::size_t(m_n0 * m_n1);
     std::vector<std::int32_t> vertexOf(lattice, -1);
     for (const LatticeTriangle& t : m_out)
@@ -79,7 +129,7 @@ private:
     m_vertexEdge.assign(nv, -1);
     for (std::size_t e = 0; e < nh; ++e) m_vertexEdge[std::size_t(m_origin[e])] = std::int32_t(e);
     if (twins) {
-      m_twin = *twins;
+      m_twin.swap(*twins);
     } else { // outgoing half-edges per vertex (CSR), then each half-edge's twin among its head's
       std::vector<std::int32_t> start(nv + 1, 0), list(nh);
       for (std::int32_t o : m_origin) ++start[std::size_t(o) + 1];
@@ -107,24 +157,24 @@ private:
     return !(detail::planeError(m_h, m_n0, x, y, m_eps).error > m_eps);
   }
 
-  /// Delaunay-preferring ear clipping of the simple counter-clockwise polygon m_ring (positions);
+  /// Delaunay-preferring ear clipping of the simple counter-clockwise polygon sc.ring (positions);
   /// false if no valid ear is found (not expected for a simple polygon).
-  bool earClip() {
-    m_cand.clear();
+  bool earClip(Scratch& sc) const {
+    sc.cand.clear();
     std::array<std::int32_t, kMaxRing> poly{};
-    std::size_t n = m_ring.size();
+    std::size_t n = sc.ring.size();
     for (std::size_t i = 0; i < n; ++i) poly[i] = std::int32_t(i);
     while (n > 3) {
       std::size_t chosen = n, fallback = n;
       for (std::size_t i = 0; i < n && chosen == n; ++i) {
         const std::int32_t pa = poly[(i + n - 1) % n], pb = poly[i], pc = poly[(i + 1) % n];
-        const std::int32_t a = m_ring[std::size_t(pa)], b = m_ring[std::size_t(pb)], c = m_ring[std::size_t(pc)];
+        const std::int32_t a = sc.ring[std::size_t(pa)], b = sc.ring[std::size_t(pb)], c = sc.ring[std::size_t(pc)];
         if (orient(a, b, c) <= 0) continue;
         bool ear = true, empty = true;
         for (std::size_t j = 0; j < n && ear; ++j) {
           const std::int32_t q = poly[j];
           if (q == pa || q == pb || q == pc) continue;
-          const std::int32_t d = m_ring[std::size_t(q)];
+          const std::int32_t d = sc.ring[std::size_t(q)];
           if (orient(a, b, d) >= 0 && orient(b, c, d) >= 0 && orient(c, a, d) >= 0) ear = false;
           else if (empty && inCircle(a, b, c, d)) empty = false;
         }
@@ -134,31 +184,31 @@ private:
       }
       if (chosen == n) chosen = fallback;
       if (chosen == n) return false;
-      m_cand.push_back({poly[(chosen + n - 1) % n], poly[chosen], poly[(chosen + 1) % n]});
+      sc.cand.push_back({poly[(chosen + n - 1) % n], poly[chosen], poly[(chosen + 1) % n]});
       for (std::size_t j = chosen; j + 1 < n; ++j) poly[j] = poly[j + 1];
       --n;
     }
-    m_cand.push_back({poly[0], poly[1], poly[2]});
+    sc.cand.push_back({poly[0], poly[1], poly[2]});
     return true;
   }
 
   /// Fan from ring position j; false if a triangle is not counter-clockwise.
-  bool fan(std::size_t j) {
-    m_cand.clear();
-    const std::size_t n = m_ring.size();
+  bool fan(Scratch& sc, std::size_t j) const {
+    sc.cand.clear();
+    const std::size_t n = sc.ring.size();
     for (std::size_t i = 1; i + 1 < n; ++i) {
       const std::int32_t pb = std::int32_t((j + i) % n), pc = std::int32_t((j + i + 1) % n);
-      if (orient(m_ring[j], m_ring[std::size_t(pb)], m_ring[std::size_t(pc)]) <= 0) return false;
-      m_cand.push_back({std::int32_t(j), pb, pc});
+      if (orient(sc.ring[j], sc.ring[std::size_t(pb)], sc.ring[std::size_t(pc)]) <= 0) return false;
+      sc.cand.push_back({std::int32_t(j), pb, pc});
     }
     return true;
   }
 
   /// The removed vertex's own sample against the candidate (the likeliest to fail: greedy
   /// insertion put it there because it was the worst), then every sample of the hole.
-  bool candidateWithin(std::int32_t v) const {
-    for (const auto& t : m_cand) {
-      const std::int32_t a = m_ring[std::size_t(t[0])], b = m_ring[std::size_t(t[1])], c = m_ring[std::size_t(t[2])];
+  bool candidateWithin(const Scratch& sc, std::int32_t v) const {
+    for (const auto& t : sc.cand) {
+      const std::int32_t a = sc.ring[std::size_t(t[0])], b = sc.ring[std::size_t(t[1])], c = sc.ring[std::size_t(t[2])];
       const std::int64_t wa = orient(b, c, v), wb = orient(c, a, v), wc = orient(a, b, v);
       if (wa < 0 || wb < 0 || wc < 0) continue;
       const double z = (double(wa) * heightOf(a) + double(wb) * heightOf(b) + double(wc) * heightOf(c)) /
@@ -166,12 +216,14 @@ private:
       if (std::fabs(z - heightOf(v)) > m_eps) return false;
       break;
     }
-    for (const auto& t : m_cand)
-      if (!within(m_ring[std::size_t(t[0])], m_ring[std::size_t(t[1])], m_ring[std::size_t(t[2])])) return false;
+    for (const auto& t : sc.cand)
+      if (!within(sc.ring[std::size_t(t[0])], sc.ring[std::size_t(t[1])], sc.ring[std::size_t(t[2])])) return false;
     return true;
   }
 
-  bool tryRemove(std::int32_t v) {
+  /// Removes v if it can go; with \p avoidColumn ≥ 0 leaves it (deferred = true) when its ring
+  /// touches that column, so that two threads on either side never write the same elements.
+  bool tryRemove(Scratch& sc, std::int32_t v, std::int64_t avoidColumn, bool& deferred) {
     // the star: triangles (v, r_i, r_i+1) counter-clockwise; a border vertex starts at its border edge
     std::int32_t e = m_vertexEdge[std::size_t(v)];
     for (std::size_t guard = 0; m_twin[std::size_t(e)] >= 0 && guard < kMaxRing; ++guard) {
@@ -179,64 +231,70 @@ private:
       if (e == m_vertexEdge[std::size_t(v)]) break;
     }
     const bool border = m_twin[std::size_t(e)] < 0;
-    m_ring.clear();
-    m_outer.clear();
-    m_star.clear();
+    sc.ring.clear();
+    sc.outer.clear();
+    sc.star.clear();
     const std::int32_t first = e;
     while (true) {
-      if (m_ring.size() + 1 >= kMaxRing) return false;
-      m_star.push_back(e / 3);
-      m_ring.push_back(m_origin[std::size_t(next(e))]);
-      m_outer.push_back(m_twin[std::size_t(next(e))]);
+      if (sc.ring.size() + 1 >= kMaxRing) return false;
+      sc.star.push_back(e / 3);
+      sc.ring.push_back(m_origin[std::size_t(next(e))]);
+      sc.outer.push_back(m_twin[std::size_t(next(e))]);
       const std::int32_t back = m_twin[std::size_t(prev(e))];
       if (back < 0) {
-        m_ring.push_back(m_origin[std::size_t(prev(e))]);
-        m_outer.push_back(-1); // the new border edge r_m → r_0
+        sc.ring.push_back(m_origin[std::size_t(prev(e))]);
+        sc.outer.push_back(-1); // the new border edge r_m → r_0
         break;
       }
       e = back;
       if (e == first) break;
     }
-    if (border != (m_outer.back() == -1 && m_ring.size() == m_star.size() + 1)) return false;
-    if (border && orient(m_ring.front(), v, m_ring.back()) != 0) return false; // a corner
-    if (m_ring.size() < 3) return false;
+    if (border != (sc.outer.back() == -1 && sc.ring.size() == sc.star.size() + 1)) return false;
+    if (border && orient(sc.ring.front(), v, sc.ring.back()) != 0) return false; // a corner
+    if (sc.ring.size() < 3) return false;
+    if (avoidColumn >= 0)
+      for (std::int32_t r : sc.ring)
+        if (xOf(r) == avoidColumn) {
+          deferred = true;
+          return false;
+        }
     // any triangulation of the hole interpolates the ring's heights: v must be within ε of their range
-    double lo = heightOf(m_ring[0]), hi = lo;
-    for (std::int32_t r : m_ring) {
+    double lo = heightOf(sc.ring[0]), hi = lo;
+    for (std::int32_t r : sc.ring) {
       lo = std::min(lo, heightOf(r));
       hi = std::max(hi, heightOf(r));
     }
     if (heightOf(v) > hi + m_eps || heightOf(v) < lo - m_eps) return false;
-    bool ok = earClip() && candidateWithin(v);
-    for (std::size_t j = 0; !ok && j < m_ring.size(); ++j) ok = fan(j) && candidateWithin(v);
+    bool ok = earClip(sc) && candidateWithin(sc, v);
+    for (std::size_t j = 0; !ok && j < sc.ring.size(); ++j) ok = fan(sc, j) && candidateWithin(sc, v);
     if (!ok) return false;
-    commit(v);
+    commit(sc, v);
     return true;
   }
 
-  void commit(std::int32_t v) {
-    const std::size_t n = m_ring.size();
+  void commit(const Scratch& sc, std::int32_t v) {
+    const std::size_t n = sc.ring.size();
     // new triangle i goes to star slot i; the star has one (border) or two (interior) slots more
-    for (std::size_t i = 0; i < m_cand.size(); ++i) {
-      const std::int32_t t = m_star[i];
-      for (int k = 0; k < 3; ++k) m_origin[3 * std::size_t(t) + std::size_t(k)] = m_ring[std::size_t(m_cand[i][std::size_t(k)])];
+    for (std::size_t i = 0; i < sc.cand.size(); ++i) {
+      const std::int32_t t = sc.star[i];
+      for (int k = 0; k < 3; ++k) m_origin[3 * std::size_t(t) + std::size_t(k)] = sc.ring[std::size_t(sc.cand[i][std::size_t(k)])];
     }
-    for (std::size_t i = m_cand.size(); i < m_star.size(); ++i) m_alive[std::size_t(m_star[i])] = 0;
-    for (std::size_t i = 0; i < m_cand.size(); ++i)
+    for (std::size_t i = sc.cand.size(); i < sc.star.size(); ++i) m_alive[std::size_t(sc.star[i])] = 0;
+    for (std::size_t i = 0; i < sc.cand.size(); ++i)
       for (int k = 0; k < 3; ++k) {
-        const std::int32_t he = 3 * m_star[i] + k;
-        const std::int32_t pa = m_cand[i][std::size_t(k)], pb = m_cand[i][std::size_t((k + 1) % 3)];
-        m_vertexEdge[std::size_t(m_ring[std::size_t(pa)])] = he;
+        const std::int32_t he = 3 * sc.star[i] + k;
+        const std::int32_t pa = sc.cand[i][std::size_t(k)], pb = sc.cand[i][std::size_t((k + 1) % 3)];
+        m_vertexEdge[std::size_t(sc.ring[std::size_t(pa)])] = he;
         if (std::size_t(pb) == (std::size_t(pa) + 1) % n) { // a hole edge: its outside twin
-          const std::int32_t o = m_outer[std::size_t(pa)];
+          const std::int32_t o = sc.outer[std::size_t(pa)];
           m_twin[std::size_t(he)] = o;
           if (o >= 0) m_twin[std::size_t(o)] = he;
           continue;
         }
-        for (std::size_t j = 0; j < m_cand.size(); ++j) // a diagonal: its reverse in another new triangle
+        for (std::size_t j = 0; j < sc.cand.size(); ++j) // a diagonal: its reverse in another new triangle
           for (int l = 0; l < 3; ++l)
-            if (m_cand[j][std::size_t(l)] == pb && m_cand[j][std::size_t((l + 1) % 3)] == pa)
-              m_twin[std::size_t(he)] = 3 * m_star[j] + l;
+            if (sc.cand[j][std::size_t(l)] == pb && sc.cand[j][std::size_t((l + 1) % 3)] == pa)
+              m_twin[std::size_t(he)] = 3 * sc.star[j] + l;
       }
     m_vertexEdge[std::size_t(v)] = -1;
   }
@@ -251,14 +309,13 @@ private:
   std::vector<std::int32_t> m_origin, m_twin;     // per half-edge
   std::vector<std::int32_t> m_vertexEdge;               // per vertex: an outgoing half-edge, −1 when removed
   std::vector<std::uint8_t> m_alive;              // per triangle slot
-  std::vector<std::int32_t> m_ring, m_outer, m_star;
-  std::vector<std::array<std::int32_t, 3>> m_cand; // ring positions
 };
 
 } // namespace
 
 std::size_t removeLatticeVertices(std::vector<LatticeTriangle>& triangles, const LatticeValues& heights, double epsilon,
-                                  int passes, const std::vector<std::int32_t>* twins) {
+                                  int passes, std::vector<std::int32_t>* twins, std::int32_t seamColumn,
+                                  unsigned threads) {
   if (!(epsilon >= 0)) throw InvalidArgument("removeLatticeVertices: epsilon must be ≥ 0");
   if (heights.components != 1 || heights.values.size() != heights.n0 * heights.n1)
     throw InvalidArgument("removeLatticeVertices: heights must be one component of N0 · N1 values");
@@ -267,7 +324,7 @@ std::size_t removeLatticeVertices(std::vector<LatticeTriangle>& triangles, const
   if (triangles.empty() || passes <= 0) return 0;
   if (twins && twins->size() != 3 * triangles.size())
     throw InvalidArgument("removeLatticeVertices: twins must have 3 entries per triangle");
-  return VertexRemover(triangles, heights, epsilon, twins).run(passes);
+  return VertexRemover(triangles, heights, epsilon, twins).run(passes, seamColumn, threads);
 }
 
 } // namespace splinewave::mesh

@@ -37,8 +37,9 @@ double maxErrorOf(const TerrainMesh& m, const LatticeValues& h) {
 }
 
 // Every interior edge of the triangulation is locally Delaunay: the opposite vertex of either
-// triangle is not strictly inside the other's circumcircle (exact integer test).
-std::size_t nonDelaunayEdges(const std::vector<LatticeTriangle>& tris, std::size_t n0) {
+// triangle is not strictly inside the other's circumcircle (exact integer test). Edges on column
+// \p seamColumn (the halves' shared border, −1: none) are skipped.
+std::size_t nonDelaunayEdges(const std::vector<LatticeTriangle>& tris, std::size_t n0, std::int64_t seamColumn = -1) {
   std::map<std::pair<std::int32_t, std::int32_t>, std::int32_t> apexOf; // directed edge → apex
   for (const LatticeTriangle& t : tris)
     for (int k = 0; k < 3; ++k) apexOf[{t.v[k], t.v[(k + 1) % 3]}] = t.v[(k + 2) % 3];
@@ -48,6 +49,7 @@ std::size_t nonDelaunayEdges(const std::vector<LatticeTriangle>& tris, std::size
     const auto other = apexOf.find({edge.second, edge.first});
     if (other == apexOf.end()) continue;
     const auto a = xy(edge.first), b = xy(edge.second), c = xy(apex), d = xy(other->second);
+    if (a[0] == seamColumn && b[0] == seamColumn) continue;
     const std::int64_t ax = a[0] - d[0], ay = a[1] - d[1], bx = b[0] - d[0], by = b[1] - d[1], cx = c[0] - d[0],
                        cy = c[1] - d[1];
     const __int128 det = ax * (__int128(by) * (cx * cx + cy * cy) - __int128(bx * bx + by * by) * cy) -
@@ -103,21 +105,37 @@ TEST(MeshGreedyInsertion, DemStaysWithinEpsilonAtEveryThreshold) {
   }
 }
 
-TEST(MeshGreedyInsertion, TriangulationIsDelaunay) {
+TEST(MeshGreedyInsertion, TriangulationIsDelaunayInEachHalf) {
   const LatticeValues h = demHeights();
   const GreedyTriangulation g = greedyInsertion(h, 5.0);
   EXPECT_GT(g.report.flips, 0u);
-  EXPECT_EQ(nonDelaunayEdges(g.triangles, h.n0), 0u);
+  EXPECT_EQ(nonDelaunayEdges(g.triangles, h.n0, std::int64_t(h.n0 - 1) / 2), 0u);
   for (const LatticeTriangle& t : g.triangles) EXPECT_EQ(t.cell, -1);
+  // the halves' twins meet: every seam half-edge has its opposite
+  std::size_t seamTwins = 0;
+  for (std::size_t e = 0; e < g.twins.size(); ++e) {
+    const std::int32_t f = g.twins[e];
+    if (f < 0) continue;
+    EXPECT_EQ(g.twins[std::size_t(f)], std::int32_t(e));
+    const LatticeTriangle& t = g.triangles[e / 3];
+    const std::int32_t u = t.v[e % 3], w = t.v[(e + 1) % 3];
+    const LatticeTriangle& o = g.triangles[std::size_t(f) / 3];
+    EXPECT_EQ(o.v[std::size_t(f) % 3], w);
+    EXPECT_EQ(o.v[(std::size_t(f) + 1) % 3], u);
+    seamTwins += std::size_t(u % std::int32_t(h.n0) == 201 && w % std::int32_t(h.n0) == 201);
+  }
+  EXPECT_GT(seamTwins, 0u);
 }
 
-TEST(MeshGreedyInsertion, SameInputGivesTheSameTriangles) {
+TEST(MeshGreedyInsertion, SameTrianglesForAnyThreadCountAndRun) {
   const LatticeValues h = demHeights();
-  const GreedyTriangulation a = greedyInsertion(h, 2.0), b = greedyInsertion(h, 2.0);
-  ASSERT_EQ(a.triangles.size(), b.triangles.size());
-  for (std::size_t t = 0; t < a.triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) ASSERT_EQ(a.triangles[t].v[k], b.triangles[t].v[k]);
-  EXPECT_EQ(a.report.flips, b.report.flips);
+  const GreedyTriangulation a = greedyInsertion(h, 2.0), b = greedyInsertion(h, 2.0), c = greedyInsertion(h, 2.0, 0, 1);
+  for (const GreedyTriangulation* o : {&b, &c}) {
+    ASSERT_EQ(a.triangles.size(), o->triangles.size());
+    for (std::size_t t = 0; t < a.triangles.size(); ++t)
+      for (int k = 0; k < 3; ++k) ASSERT_EQ(a.triangles[t].v[k], o->triangles[t].v[k]);
+    EXPECT_EQ(a.report.flips, o->report.flips);
+  }
 }
 
 TEST(MeshGreedyInsertion, PlaneNeedsOnlyTheTwoCornerTriangles) {

@@ -69,17 +69,27 @@ TEST(MeshLatticeVertexRemoval, RandomTerrainKeepsTheGuarantee) {
 TEST(MeshLatticeVertexRemoval, DemGreedyMeshLosesTrianglesDeterministically) {
   const grid::Grid& g = test::dem();
   const LatticeValues h{g.dims[0], g.dims[1], 1, g.values};
-  std::vector<LatticeTriangle> a = greedyInsertion(h, 5.0).triangles;
-  const std::size_t before = a.size();
-  std::vector<LatticeTriangle> b = a;
+  const GreedyTriangulation greedy = greedyInsertion(h, 5.0);
+  ASSERT_GE(greedy.seamColumn, 0);
+  std::vector<LatticeTriangle> a = greedy.triangles, b = a, c = a, d = a;
+  std::vector<std::int32_t> tc = greedy.twins, td = greedy.twins;
   const std::size_t ra = removeLatticeVertices(a, h, 5.0), rb = removeLatticeVertices(b, h, 5.0);
+  // the two halves swept on their own (two threads, then one), twins given
+  const std::size_t rc = removeLatticeVertices(c, h, 5.0, 1, &tc, greedy.seamColumn, 2);
+  const std::size_t rd = removeLatticeVertices(d, h, 5.0, 1, &td, greedy.seamColumn, 1);
   EXPECT_GT(ra, 0u);
   EXPECT_EQ(ra, rb);
-  EXPECT_LT(a.size(), before);
+  EXPECT_EQ(rc, rd);
+  EXPECT_GT(rc, ra * 9 / 10);
+  EXPECT_LT(a.size(), greedy.triangles.size());
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t t = 0; t < a.size(); ++t)
     for (int k = 0; k < 3; ++k) ASSERT_EQ(a[t].v[k], b[t].v[k]);
+  ASSERT_EQ(c.size(), d.size());
+  for (std::size_t t = 0; t < c.size(); ++t)
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(c[t].v[k], d[t].v[k]);
   expectValidWithin(a, h, 5.0);
+  expectValidWithin(c, h, 5.0);
 }
 
 TEST(MeshLatticeVertexRemoval, RejectsBadInput) {

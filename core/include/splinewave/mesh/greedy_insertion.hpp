@@ -40,6 +40,7 @@ struct GreedyInsertionReport {
 struct GreedyTriangulation {
   std::vector<LatticeTriangle> triangles;
   std::vector<std::int32_t> twins; ///< per half-edge 3t + k (v[k] → v[k + 1]): its opposite, −1 on the border
+  std::int32_t seamColumn = -1;    ///< the column the two halves share (no triangle crosses it), −1: one piece
   GreedyInsertionReport report;
 };
 
@@ -49,7 +50,13 @@ struct GreedyTriangulation {
 /// the same input gives the same triangles in the same order. Throws InvalidArgument for a
 /// negative ε, a budget of 1, the wrong component count, a grid below 2 × 2, more than 2^31
 /// samples or a side above 2^20.
-GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon, std::size_t maxTriangles = 0);
+///
+/// With a threshold and N0 ≥ 128 the grid is cut at column (N0 − 1) / 2 into two halves meshed
+/// independently — on two threads unless \p threads is 1 — that share the seam's vertices (a 1-D
+/// greedy approximation of the seam column within ε), so the result is crack-free, the same for
+/// any thread count, and Delaunay within each half.
+GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon, std::size_t maxTriangles = 0,
+                                    unsigned threads = 0);
 
 /// One-shot terrain mesh by greedy insertion with \p settings' target (Absolute, RelativeToRange
 /// over the valid samples of \p noDataMask, or TriangleBudget); settings.constraints must be empty

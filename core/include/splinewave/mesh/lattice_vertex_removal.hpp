@@ -23,10 +23,15 @@ namespace splinewave::mesh {
 /// vertices in increasing sample index (stops early when a sweep removes nothing). Rewrites
 /// \p triangles (cell = −1); returns the number of vertices removed. \p twins (optional, e.g.
 /// GreedyTriangulation::twins) gives each half-edge's opposite, 3 per triangle (half-edge 3t + k
-/// runs from v[k] to v[k + 1]), −1 on the border; without it they are found here. Deterministic.
+/// runs from v[k] to v[k + 1]), −1 on the border; it is consumed (left empty); without it they
+/// are found here. \p seamColumn ≥ 0: no triangle crosses that column (two halves meshed apart,
+/// greedyInsertion's split); the two sides are then swept on their own — on two threads unless
+/// \p threads is 1 — and the vertices on or next to the seam after them (the first sweep; later
+/// ones run in one piece). Deterministic: the same result for any thread count.
 /// Throws InvalidArgument for ε < 0, heights of the wrong size, a grid side above 2^20 or twins
 /// of the wrong size.
 std::size_t removeLatticeVertices(std::vector<LatticeTriangle>& triangles, const LatticeValues& heights, double epsilon,
-                                  int passes = 1, const std::vector<std::int32_t>* twins = nullptr);
+                                  int passes = 1, std::vector<std::int32_t>* twins = nullptr,
+                                  std::int32_t seamColumn = -1, unsigned threads = 0);
 
 } // namespace splinewave::mesh
