@@ -15,6 +15,7 @@
 #include <cstring>
 #include <limits>
 #include <thread>
+#include <atomic>
 #include <array>
 
 namespace splinewave::mesh {
@@ -333,60 +334,72 @@ private:
   GreedyInsertionReport m_report;
 };
 
-constexpr std::size_t kMinHalfWidth = 64; // narrower grids are meshed in one piece
+constexpr std::int32_t kTileSide = 256; // samples: a tile's heights and triangles stay in cache
 
-/// The seam column x = xs between rows y0 < y1: appends the interior rows of a piecewise-linear
-/// approximation within ε of its samples (worst sample first, recursively; exact in doubles).
-void seamVertices(const LatticeValues& h, std::int32_t xs, std::int32_t y0, std::int32_t y1, double eps,
-                  std::vector<std::array<std::int32_t, 2>>& out) {
-  const auto at = [&](std::int32_t y) { return h.values[std::size_t(xs) + h.n0 * std::size_t(y)]; };
+/// A straight run of lattice samples from (x0, y0) in steps (dx, dy), positions t0 < t1: appends
+/// the interior points of a piecewise-linear approximation within ε of its samples (worst sample
+/// first, recursively).
+void seamVertices(const LatticeValues& h, std::int32_t x0, std::int32_t y0, std::int32_t dx, std::int32_t dy,
+                  std::int32_t t0, std::int32_t t1, double eps, std::vector<std::array<std::int32_t, 2>>& out) {
+  const auto at = [&](std::int32_t t) {
+    return h.values[std::size_t(x0 + t * dx) + h.n0 * std::size_t(y0 + t * dy)];
+  };
   double worst = 0.0;
   std::int32_t where = -1;
-  for (std::int32_t y = y0 + 1; y < y1; ++y) {
-    const double t = double(y - y0) / double(y1 - y0);
-    const double e = std::fabs(at(y) - (at(y0) + t * (at(y1) - at(y0))));
+  for (std::int32_t t = t0 + 1; t < t1; ++t) {
+    const double u = double(t - t0) / double(t1 - t0);
+    const double e = std::fabs(at(t) - (at(t0) + u * (at(t1) - at(t0))));
     if (e > worst) {
       worst = e;
-      where = y;
+      where = t;
     }
   }
   if (where < 0 || !(worst > eps)) return;
-  out.push_back({xs, where});
-  seamVertices(h, xs, y0, where, eps, out);
-  seamVertices(h, xs, where, y1, eps, out);
+  out.push_back({x0 + where * dx, y0 + where * dy});
+  seamVertices(h, x0, y0, dx, dy, t0, where, eps, out);
+  seamVertices(h, x0, y0, dx, dy, where, t1, eps, out);
 }
 
-/// The two halves as one triangulation: b's triangles after a's, the seam's half-edges twinned.
-GreedyTriangulation joinAtSeam(GreedyTriangulation a, GreedyTriangulation b, std::size_t n0, std::int32_t xs,
-                               std::size_t n1) {
-  const std::int32_t shift = 3 * std::int32_t(a.triangles.size());
-  // a's seam half-edges run upwards (x = xs is its right border): index them by their lower row
-  std::vector<std::int32_t> up(n1, -1);
-  const auto xOf = [n0](std::int32_t s) { return s % std::int32_t(n0); };
-  const auto yOf = [n0](std::int32_t s) { return s / std::int32_t(n0); };
-  for (std::size_t t = 0; t < a.triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) {
-      const std::int32_t u = a.triangles[t].v[k], w = a.triangles[t].v[(k + 1) % 3];
-      if (a.twins[3 * t + std::size_t(k)] < 0 && xOf(u) == xs && xOf(w) == xs) up[std::size_t(yOf(u))] = 3 * std::int32_t(t) + k;
+/// The tiles' triangulations as one: in tile order, the half-edges along shared tile sides twinned.
+GreedyTriangulation joinTiles(std::vector<GreedyTriangulation>& tiles) {
+  GreedyTriangulation out;
+  std::size_t total = 0;
+  for (const GreedyTriangulation& t : tiles) total += t.triangles.size();
+  out.triangles.reserve(total);
+  out.twins.reserve(3 * total);
+  struct Open {
+    std::int64_t key;  // the edge's two samples, lower first
+    std::int32_t edge; // global half-edge
+  };
+  std::vector<Open> open;
+  for (GreedyTriangulation& t : tiles) {
+    const std::int32_t shift = std::int32_t(3 * out.triangles.size());
+    for (std::size_t e = 0; e < t.twins.size(); ++e) {
+      const std::int32_t f = t.twins[e];
+      if (f >= 0) {
+        out.twins.push_back(f + shift);
+        continue;
+      }
+      out.twins.push_back(-1);
+      const LatticeTriangle& tri = t.triangles[e / 3];
+      const std::int64_t u = tri.v[e % 3], w = tri.v[(e + 1) % 3];
+      open.push_back({std::min(u, w) * (std::int64_t(1) << 32) + std::max(u, w), std::int32_t(e) + shift});
     }
-  for (std::int32_t& f : b.twins)
-    if (f >= 0) f += shift;
-  for (std::size_t t = 0; t < b.triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) {
-      const std::int32_t u = b.triangles[t].v[k], w = b.triangles[t].v[(k + 1) % 3];
-      const std::size_t e = 3 * t + std::size_t(k);
-      if (b.twins[e] >= 0 || xOf(u) != xs || xOf(w) != xs) continue;
-      const std::int32_t f = up[std::size_t(yOf(w))]; // b's runs downwards, u above w
-      b.twins[e] = f;
-      if (f >= 0) a.twins[std::size_t(f)] = std::int32_t(e) + shift;
+    out.triangles.insert(out.triangles.end(), t.triangles.begin(), t.triangles.end());
+    out.report.insertions += t.report.insertions;
+    out.report.flips += t.report.flips;
+    out.report.rasterisedSamples += t.report.rasterisedSamples;
+    out.report.maxError = std::max(out.report.maxError, t.report.maxError);
+    t = {};
+  }
+  std::sort(open.begin(), open.end(), [](const Open& a, const Open& b) { return a.key < b.key || (a.key == b.key && a.edge < b.edge); });
+  for (std::size_t i = 0; i + 1 < open.size(); ++i)
+    if (open[i].key == open[i + 1].key) {
+      out.twins[std::size_t(open[i].edge)] = open[i + 1].edge;
+      out.twins[std::size_t(open[i + 1].edge)] = open[i].edge;
+      ++i;
     }
-  a.triangles.insert(a.triangles.end(), b.triangles.begin(), b.triangles.end());
-  a.twins.insert(a.twins.end(), b.twins.begin(), b.twins.end());
-  a.report.insertions += b.report.insertions;
-  a.report.flips += b.report.flips;
-  a.report.rasterisedSamples += b.report.rasterisedSamples;
-  a.report.maxError = std::max(a.report.maxError, b.report.maxError);
-  return a;
+  return out;
 }
 
 } // namespace
@@ -409,28 +422,70 @@ GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon
   }
   const double scale = epsilon > 0 && maxTriangles == 0 ? epsilon : hi > lo ? hi - lo : 1.0;
   const std::int32_t x1 = std::int32_t(heights.n0) - 1, y1 = std::int32_t(heights.n1) - 1;
-  if (maxTriangles > 0 || heights.n0 < 2 * kMinHalfWidth)
-    return GreedyMesher(heights, epsilon, maxTriangles, scale, 0, x1, 0, y1, {}).run();
-  // Two halves side by side, meshed independently (on two threads when asked), sharing the seam
-  // column's vertices: a 1-D greedy approximation of its profile within ε, so that neither half
-  // ever needs a vertex on it and the two meet without cracks.
-  const std::int32_t xs = x1 / 2;
-  std::vector<std::array<std::int32_t, 2>> seam;
-  seamVertices(heights, xs, 0, y1, epsilon, seam);
-  std::sort(seam.begin(), seam.end(), [](const auto& a, const auto& b) { return a[1] < b[1]; });
-  GreedyMesher left(heights, epsilon, 0, scale, 0, xs, 0, y1, seam), right(heights, epsilon, 0, scale, xs, x1, 0, y1, seam);
-  GreedyTriangulation a, b;
-  if (threads != 1) {
-    std::thread worker([&] { b = right.run(); });
-    a = left.run();
-    worker.join();
+  const std::int32_t tx = maxTriangles > 0 ? 1 : std::max(1, (x1 + kTileSide / 2) / kTileSide);
+  const std::int32_t ty = maxTriangles > 0 ? 1 : std::max(1, (y1 + kTileSide / 2) / kTileSide);
+  if (tx * ty == 1) return GreedyMesher(heights, epsilon, maxTriangles, scale, 0, x1, 0, y1, {}).run();
+  // Tiles of about kTileSide² samples, meshed independently (on several threads), sharing their
+  // sides' vertices: a 1-D greedy approximation of each shared side's profile within ε, so that
+  // no tile ever needs a vertex on its border and they meet without cracks. Each tile's working
+  // set stays in cache, so the time grows linearly with the samples.
+  std::vector<std::int32_t> xs(std::size_t(tx) + 1), ys(std::size_t(ty) + 1);
+  for (std::int32_t k = 0; k <= tx; ++k) xs[std::size_t(k)] = std::int32_t(std::int64_t(k) * x1 / tx);
+  for (std::int32_t l = 0; l <= ty; ++l) ys[std::size_t(l)] = std::int32_t(std::int64_t(l) * y1 / ty);
+  // vertical sides x = xs[k] (k = 1 … tx − 1) per tile row, horizontal y = ys[l] per tile column
+  using Points = std::vector<std::array<std::int32_t, 2>>;
+  std::vector<Points> vertical(std::size_t(tx + 1) * std::size_t(ty)), horizontal(std::size_t(tx) * std::size_t(ty + 1));
+  std::size_t seamCount = 0;
+  for (std::int32_t l = 0; l < ty; ++l)
+    for (std::int32_t k = 1; k < tx; ++k) {
+      Points& p = vertical[std::size_t(k) * std::size_t(ty) + std::size_t(l)];
+      seamVertices(heights, xs[std::size_t(k)], 0, 0, 1, ys[std::size_t(l)], ys[std::size_t(l) + 1], epsilon, p);
+      seamCount += p.size();
+    }
+  for (std::int32_t l = 1; l < ty; ++l)
+    for (std::int32_t k = 0; k < tx; ++k) {
+      Points& p = horizontal[std::size_t(l) * std::size_t(tx) + std::size_t(k)];
+      seamVertices(heights, 0, ys[std::size_t(l)], 1, 0, xs[std::size_t(k)], xs[std::size_t(k) + 1], epsilon, p);
+      seamCount += p.size();
+    }
+  const std::size_t tiles = std::size_t(tx) * std::size_t(ty);
+  std::vector<GreedyTriangulation> results(tiles);
+  auto meshTile = [&](std::size_t i) {
+    const std::int32_t k = std::int32_t(i % std::size_t(tx)), l = std::int32_t(i / std::size_t(tx));
+    Points border;
+    if (k > 0) border = vertical[std::size_t(k) * std::size_t(ty) + std::size_t(l)];
+    if (k + 1 < tx) {
+      const Points& p = vertical[std::size_t(k + 1) * std::size_t(ty) + std::size_t(l)];
+      border.insert(border.end(), p.begin(), p.end());
+    }
+    if (l > 0) {
+      const Points& p = horizontal[std::size_t(l) * std::size_t(tx) + std::size_t(k)];
+      border.insert(border.end(), p.begin(), p.end());
+    }
+    if (l + 1 < ty) {
+      const Points& p = horizontal[std::size_t(l + 1) * std::size_t(tx) + std::size_t(k)];
+      border.insert(border.end(), p.begin(), p.end());
+    }
+    results[i] = GreedyMesher(heights, epsilon, 0, scale, xs[std::size_t(k)], xs[std::size_t(k) + 1],
+                              ys[std::size_t(l)], ys[std::size_t(l) + 1], std::move(border))
+                     .run();
+  };
+  unsigned workers = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
+  workers = unsigned(std::min<std::size_t>(workers, tiles));
+  if (workers <= 1) {
+    for (std::size_t i = 0; i < tiles; ++i) meshTile(i);
   } else {
-    a = left.run();
-    b = right.run();
+    std::atomic<std::size_t> nextTile{0};
+    std::vector<std::thread> pool;
+    for (unsigned w = 0; w < workers; ++w)
+      pool.emplace_back([&] {
+        for (std::size_t i; (i = nextTile.fetch_add(1)) < tiles;) meshTile(i);
+      });
+    for (std::thread& t : pool) t.join();
   }
-  GreedyTriangulation out = joinAtSeam(std::move(a), std::move(b), heights.n0, xs, heights.n1);
-  out.report.insertions += seam.size() + 2; // the seam's vertices, its two ends included
-  out.seamColumn = xs;
+  GreedyTriangulation out = joinTiles(results);
+  out.report.insertions += seamCount + std::size_t((tx + 1) * (ty + 1) - 4); // shared sides' vertices, tile corners
+  out.seamColumn = tx > 1 ? xs[std::size_t(tx / 2)] : -1;
   return out;
 }
 

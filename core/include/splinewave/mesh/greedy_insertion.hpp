@@ -40,7 +40,7 @@ struct GreedyInsertionReport {
 struct GreedyTriangulation {
   std::vector<LatticeTriangle> triangles;
   std::vector<std::int32_t> twins; ///< per half-edge 3t + k (v[k] → v[k + 1]): its opposite, −1 on the border
-  std::int32_t seamColumn = -1;    ///< the column the two halves share (no triangle crosses it), −1: one piece
+  std::int32_t seamColumn = -1;    ///< a tile column border no triangle crosses, −1: one tile column
   GreedyInsertionReport report;
 };
 
@@ -51,10 +51,12 @@ struct GreedyTriangulation {
 /// negative ε, a budget of 1, the wrong component count, a grid below 2 × 2, more than 2^31
 /// samples or a side above 2^20.
 ///
-/// With a threshold and N0 ≥ 128 the grid is cut at column (N0 − 1) / 2 into two halves meshed
-/// independently — on two threads unless \p threads is 1 — that share the seam's vertices (a 1-D
-/// greedy approximation of the seam column within ε), so the result is crack-free, the same for
-/// any thread count, and Delaunay within each half.
+/// With a threshold the grid is cut into tiles of about 256 × 256 samples (one tile below ~384
+/// samples a side) meshed independently — on \p threads threads, 0: one per core — that share
+/// their sides' vertices (a 1-D greedy approximation of each shared side within ε), so the
+/// result is crack-free, the same for any thread count, Delaunay within each tile, and its time
+/// grows linearly with the samples (each tile's working set stays in cache). GreedyTriangulation::
+/// seamColumn names a tile column border that no triangle crosses (for removeLatticeVertices).
 GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon, std::size_t maxTriangles = 0,
                                     unsigned threads = 0);
 
