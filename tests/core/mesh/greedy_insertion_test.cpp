@@ -37,9 +37,9 @@ double maxErrorOf(const TerrainMesh& m, const LatticeValues& h) {
 }
 
 // Every interior edge of the triangulation is locally Delaunay: the opposite vertex of either
-// triangle is not strictly inside the other's circumcircle (exact integer test). Edges on column
-// \p seamColumn (the halves' shared border, −1: none) are skipped.
-std::size_t nonDelaunayEdges(const std::vector<LatticeTriangle>& tris, std::size_t n0, std::int64_t seamColumn = -1) {
+// triangle is not strictly inside the other's circumcircle (exact integer test). With
+// \p skipAxisAligned, horizontal and vertical edges are skipped (tile sides lie among them).
+std::size_t nonDelaunayEdges(const std::vector<LatticeTriangle>& tris, std::size_t n0, bool skipAxisAligned = false) {
   std::map<std::pair<std::int32_t, std::int32_t>, std::int32_t> apexOf; // directed edge → apex
   for (const LatticeTriangle& t : tris)
     for (int k = 0; k < 3; ++k) apexOf[{t.v[k], t.v[(k + 1) % 3]}] = t.v[(k + 2) % 3];
@@ -49,7 +49,7 @@ std::size_t nonDelaunayEdges(const std::vector<LatticeTriangle>& tris, std::size
     const auto other = apexOf.find({edge.second, edge.first});
     if (other == apexOf.end()) continue;
     const auto a = xy(edge.first), b = xy(edge.second), c = xy(apex), d = xy(other->second);
-    if (a[0] == seamColumn && b[0] == seamColumn) continue;
+    if (skipAxisAligned && (a[0] == b[0] || a[1] == b[1])) continue;
     const std::int64_t ax = a[0] - d[0], ay = a[1] - d[1], bx = b[0] - d[0], by = b[1] - d[1], cx = c[0] - d[0],
                        cy = c[1] - d[1];
     const __int128 det = ax * (__int128(by) * (cx * cx + cy * cy) - __int128(bx * bx + by * by) * cy) -
@@ -61,7 +61,7 @@ std::size_t nonDelaunayEdges(const std::vector<LatticeTriangle>& tris, std::size
 }
 
 TEST(MeshGreedyInsertion, RandomTerrainStaysWithinEpsilonAndCoversTheRectangle) {
-  const std::pair<std::size_t, std::size_t> sizes[] = {{2, 2}, {3, 7}, {40, 25}, {129, 65}};
+  const std::pair<std::size_t, std::size_t> sizes[] = {{2, 2}, {3, 7}, {40, 25}, {129, 65}, {300, 200}}; // the last: 2 × 2 tiles
   unsigned seed = 1;
   for (const auto& [n0, n1] : sizes)
     for (double eps : {0.0, 0.5, 4.0, 25.0}) {
@@ -105,26 +105,30 @@ TEST(MeshGreedyInsertion, DemStaysWithinEpsilonAtEveryThreshold) {
   }
 }
 
-TEST(MeshGreedyInsertion, TriangulationIsDelaunayInEachHalf) {
+TEST(MeshGreedyInsertion, TriangulationIsDelaunayInEachTileAndTheTilesMeet) {
   const LatticeValues h = demHeights();
   const GreedyTriangulation g = greedyInsertion(h, 5.0);
   EXPECT_GT(g.report.flips, 0u);
-  EXPECT_EQ(nonDelaunayEdges(g.triangles, h.n0, std::int64_t(h.n0 - 1) / 2), 0u);
+  EXPECT_EQ(nonDelaunayEdges(g.triangles, h.n0, true), 0u);
   for (const LatticeTriangle& t : g.triangles) EXPECT_EQ(t.cell, -1);
-  // the halves' twins meet: every seam half-edge has its opposite
-  std::size_t seamTwins = 0;
+  // twins are mutual and reversed, and only the grid's border has none: the tiles meet
+  const std::int32_t n0 = std::int32_t(h.n0), x1 = n0 - 1, y1 = std::int32_t(h.n1) - 1;
+  ASSERT_EQ(g.twins.size(), 3 * g.triangles.size());
   for (std::size_t e = 0; e < g.twins.size(); ++e) {
-    const std::int32_t f = g.twins[e];
-    if (f < 0) continue;
-    EXPECT_EQ(g.twins[std::size_t(f)], std::int32_t(e));
     const LatticeTriangle& t = g.triangles[e / 3];
-    const std::int32_t u = t.v[e % 3], w = t.v[(e + 1) % 3];
+    const std::int32_t u = t.v[e % 3], w = t.v[(e + 1) % 3], f = g.twins[e];
+    if (f < 0) {
+      const bool border = (u % n0 == w % n0 && (u % n0 == 0 || u % n0 == x1)) ||
+                          (u / n0 == w / n0 && (u / n0 == 0 || u / n0 == y1));
+      EXPECT_TRUE(border) << "open edge " << u << " → " << w;
+      continue;
+    }
+    EXPECT_EQ(g.twins[std::size_t(f)], std::int32_t(e));
     const LatticeTriangle& o = g.triangles[std::size_t(f) / 3];
     EXPECT_EQ(o.v[std::size_t(f) % 3], w);
     EXPECT_EQ(o.v[(std::size_t(f) + 1) % 3], u);
-    seamTwins += std::size_t(u % std::int32_t(h.n0) == 201 && w % std::int32_t(h.n0) == 201);
   }
-  EXPECT_GT(seamTwins, 0u);
+  EXPECT_GT(g.seamColumn, 0);
 }
 
 TEST(MeshGreedyInsertion, SameTrianglesForAnyThreadCountAndRun) {
