@@ -7,8 +7,10 @@ m.obj --epsilon eps --json` (our default mesher, plus any --extra flags) and `hm
 -e eps' -z 65535` alternately, --runs times each; prints medians. Our time is the report's
 `insert` timing (lattice evaluation + meshing + the triangle mesh; reading the GeoTIFF, the
 B-spline fit, the error check and writing are outside it), hmm's is its own "triangulating"
-line (meshing + point/triangle lists; loading the PNG and writing the STL are outside it). The
-wall times of both whole processes are printed too. hmm reads a 16-bit PNG (made here from the
+line (meshing + point/triangle lists; loading the PNG and writing the STL are outside it); both
+wall clock. Beside them: CPU times — ours over the insertion (`insert_cpu`, all threads; ours
+runs on every core), hmm's whole process (an upper bound of its meshing's, which runs on one) —
+and the wall times of both whole commands. hmm reads a 16-bit PNG (made here from the
 GeoTIFF, heights minus the minimum, exact for integer DEMs up to 65,535 m of relief), so its
 error threshold is eps / 65535; its true max error is measured here on its STL against every
 DEM sample (ours is the report's max_error, against every sample).
@@ -108,14 +110,18 @@ def stl_max_error(path, values, lo, scale):
 
 
 def run_measured(cmd):
-    """Runs cmd; returns (stdout, wall seconds, peak RSS in MB)."""
-    start = time.perf_counter()
-    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    out, err = p.communicate()
-    wall = time.perf_counter() - start
-    if p.returncode != 0:
-        sys.exit(f"failed ({p.returncode}): {shlex.join(cmd)}\n{err.decode()}")
-    return out.decode(), wall
+    """Runs cmd; returns (stdout, wall seconds, CPU seconds of the process: user + system)."""
+    with tempfile.TemporaryFile() as err:
+        start = time.perf_counter()
+        p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=err)
+        out = p.stdout.read()
+        _, status, usage = os.wait4(p.pid, 0)
+        p.returncode = os.waitstatus_to_exitcode(status)
+        wall = time.perf_counter() - start
+        if p.returncode != 0:
+            err.seek(0)
+            sys.exit(f"failed ({p.returncode}): {shlex.join(cmd)}\n{err.read().decode()}")
+    return out.decode(), wall, usage.ru_utime + usage.ru_stime
 
 
 def peak_rss_mb(cmd):
@@ -128,19 +134,19 @@ def peak_rss_mb(cmd):
 
 def ours(bin_, dem, eps, work, extra):
     cmd = [bin_, "mesh", dem, "-o", os.path.join(work, "m.obj"), "--epsilon", str(eps), "--json"] + extra
-    out, wall = run_measured(cmd)
+    out, wall, cpu = run_measured(cmd)
     j = json.loads(out)
-    return {"tri": j["triangles"], "ms": j["timings_ms"]["insert"], "wall": wall, "err": j["max_error"],
-            "mesher": j.get("mesher", "?"), "cmd": cmd}
+    return {"tri": j["triangles"], "ms": j["timings_ms"]["insert"], "cpu": j["timings_ms"].get("insert_cpu", float("nan")),
+            "wall": wall, "err": j["max_error"], "mesher": j.get("mesher", "?"), "cmd": cmd}
 
 
 def hmm(hmm_bin, png, eps, scale, work):
     stl = os.path.join(work, "h.stl")
     cmd = [hmm_bin, png, stl, "-z", "65535", "-e", repr(eps * scale / 65535.0)]
-    out, wall = run_measured(cmd)
+    out, wall, cpu = run_measured(cmd)
     ms = 1000.0 * float(re.search(r"triangulating\.\.\. ([0-9.e+-]+)s", out).group(1))
     tri = int(re.search(r"triangles = (\d+)", out).group(1))
-    return {"tri": tri, "ms": ms, "wall": wall, "stl": stl, "cmd": cmd}
+    return {"tri": tri, "ms": ms, "cpu": 1000.0 * cpu, "wall": wall, "stl": stl, "cmd": cmd}
 
 
 def median(rows, key):
@@ -178,8 +184,8 @@ def main():
           + (f"; hmm: {a.hmm} dem.png h.stl -z 65535 -e E/65535" if have_hmm else ""))
     print()
     print("| ε (m) | ours: triangles | ours: max error (m) | ours: time (ms) | hmm: triangles | hmm: max error (m) | "
-          "hmm: time (ms) | triangles ÷ hmm | time ÷ hmm | wall ours / hmm (s) |")
-    print("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+          "hmm: time (ms) | triangles ÷ hmm | time ÷ hmm | CPU ours / hmm whole process (ms) | wall of the commands ours / hmm (s) |")
+    print("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for eps in a.eps:
         mine, theirs = [], []
         for _ in range(a.runs):
@@ -192,9 +198,10 @@ def main():
             herr, unc = stl_max_error(theirs[-1]["stl"], values, lo, scale)
             ht, hms = theirs[0]["tri"], median(theirs, "ms")
             row += (f" {ht:,} | {herr:.4f}{' (' + str(unc) + ' uncovered)' if unc else ''} | {hms:.1f} | "
-                    f"{t / ht:.3f} | {ms / hms:.3f} | {median(mine, 'wall'):.2f} / {median(theirs, 'wall'):.2f} |")
+                    f"{t / ht:.3f} | {ms / hms:.3f} | {median(mine, 'cpu'):.0f} / {median(theirs, 'cpu'):.0f} | "
+                    f"{median(mine, 'wall'):.2f} / {median(theirs, 'wall'):.2f} |")
         else:
-            row += " – | – | – | – | – | – |"
+            row += " – | – | – | – | – | – | – |"
         print(row, flush=True)
     print(f"\nours: mesher {mine[0]['mesher']}")
     if a.large:

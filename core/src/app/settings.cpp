@@ -68,11 +68,11 @@ std::vector<SettingSpec> buildSchema() {
       make(R, "progressive", "progressive refinement", T::Bool, false, -kInf, kInf, {}, "yes",
            "Refine channel by channel with ε(s) = ε0·e^(M−s) (eq. 9) instead of one shot on the final function"),
       make(R, "simplify", "guaranteed simplification", T::Bool, true, -kInf, kInf, {}, "no",
-           "One-shot terrain: afterwards remove vertices greedily while every sample stays within ε (0.30× the "
-           "triangles at ε = 5 m on the DEM); progressive meshes never simplify (the tree keeps growing)"),
+           "One-shot terrain: afterwards remove vertices greedily while every sample stays within ε (DEM, ε = 5 m: "
+           "greedy 0.63× the triangles, quadtree 0.30×); progressive meshes never simplify (the tree keeps growing)"),
       make(R, "mesher", "terrain mesher", T::Choice, "greedy", -kInf, kInf, {"greedy", "quadtree"}, "quadtree",
-           "One-shot terrain: greedy (worst sample first into a Delaunay triangulation; fewer triangles than hmm "
-           "in less time) or quadtree (the paper's §4.2 insertion); constraints and progression use the quadtree"),
+           "One-shot terrain: greedy (worst sample first into a Delaunay triangulation, in tiles, both cores) or "
+           "quadtree (the paper's §4.2 insertion); constraint polylines and progression use the quadtree"),
       make(R, "split_test", "split test", T::Choice, "all", -kInf, kInf, {"all", "paper"}, "paper",
            "all: every sample of a cell against its triangles (guarantees ε); paper: next-level vertices against "
            "the bilinear interpolant"),

@@ -16,6 +16,13 @@ namespace splinewave::app {
 
 namespace {
 
+/// CPU time of the whole process (all threads), ms.
+double processCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
+
 constexpr const char* kProgressiveFallback =
     "progressive refinement grows the quadtree channel by channel (greedy insertion is one-shot)";
 
@@ -147,6 +154,7 @@ mesh::TriMesh buildTerrainMesh(const Source& source, const MeshSettings& setting
 
   TerrainMesher mesher(settings, n0, n1, source.plan, valueRange(source), constraints, g.noData);
   const mesh::TerrainMesh* terrain = nullptr;
+  const double cpu0 = processCpuMs();
   if (settings.progressive) {
     nlohmann::json steps = nlohmann::json::array();
     for (std::size_t s = 0; s < source.stepsUsed; ++s) {
@@ -172,6 +180,7 @@ mesh::TriMesh buildTerrainMesh(const Source& source, const MeshSettings& setting
   report.values["mesher"] = mesher.mesherUsed();
   if (!mesher.mesherFallback().empty()) report.values["mesher_fallback"] = mesher.mesherFallback();
   report.timings["insert"] = clock.lap();
+  report.timings["insert_cpu"] = processCpuMs() - cpu0; // every thread's CPU time
 
   // True errors against every valid sample, before no-data triangles are dropped.
   const mesh::VerticalError err = mesh::verticalError(terrain->mesh, g.values, n0, n1, g.noData);

@@ -70,7 +70,8 @@ mesh::TriMesh dropNoData(const mesh::TerrainMesh& terrain, const MeshSettings& s
 /// The adaptive terrain mesh of a 2-D source after all its steps used, constraints from the
 /// stream plus \p geojsonPath; fills report keys (epsilon, steps, max_error, rms_error,
 /// samples_checked — true errors against every valid sample —, removed_vertices, mesher,
-/// mesher_fallback (when the settings' mesher could not be used),
+/// mesher_fallback (when the settings' mesher could not be used), timings insert and insert_cpu
+/// (the process's CPU time over it, all threads),
 /// constraint_polylines, full_grid_triangles) and timings. No-data triangles are dropped unless
 /// kept.
 mesh::TriMesh buildTerrainMesh(const Source& source, const MeshSettings& settings, const std::string& geojsonPath,
