@@ -7,6 +7,7 @@
 #include "lattice_plane_raster.hpp"
 #include "lattice_predicates.hpp"
 #include "lattice_triangle_order.hpp"
+#include "worker_count.hpp"
 #include "splinewave/error.hpp"
 #include "splinewave/mesh/lattice_vertex_removal.hpp"
 
@@ -470,8 +471,7 @@ GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon
                               ys[std::size_t(l)], ys[std::size_t(l) + 1], std::move(border))
                      .run();
   };
-  unsigned workers = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
-  workers = unsigned(std::min<std::size_t>(workers, tiles));
+  const unsigned workers = detail::workerCount(threads, tiles);
   if (workers <= 1) {
     for (std::size_t i = 0; i < tiles; ++i) meshTile(i);
   } else {

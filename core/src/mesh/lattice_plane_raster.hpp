@@ -50,7 +50,8 @@ inline PlaneError planeError(const double* h, std::int64_t n0, const std::int64_
     inv[k] = y[l] != y[k] ? double(x[l] - x[k]) / double(y[l] - y[k]) : 0.0;
   }
   constexpr double kMargin = 1e-7;
-  double best = -1.0;
+  double best = -1.0, bestBase = 0.0;
+  std::int64_t bestRow = -1, bestLo = 0, bestHi = -1;
   for (std::int64_t r = ymin; r <= ymax; ++r) {
     std::int64_t lo = xmin, hi = xmax;
     for (int k = 0; k < 3; ++k) {
@@ -85,17 +86,27 @@ inline PlaneError planeError(const double* h, std::int64_t n0, const std::int64_
     }
     const double rowMax = std::max(std::max(m0, m1), std::max(m2, m3));
     out.visited += std::size_t(hi - lo + 1);
-    if (rowMax > best) // rare: find where (the row's first largest)
-      for (std::int64_t k = lo; k <= hi; ++k) {
-        const double e = std::fabs(row[k] - (base + gx * double(k)));
-        if (e > best) {
-          best = e;
-          out.sample = std::int32_t(k + n0 * r);
-        }
-      }
+    if (rowMax > best) { // where it is is looked up once, at the end
+      best = rowMax;
+      bestRow = r;
+      bestLo = lo;
+      bestHi = hi;
+      bestBase = base;
+    }
     if (best > limit) {
       out.stopped = true;
       break;
+    }
+  }
+  if (bestRow >= 0) { // the worst row's first largest sample (its maximum, recomputed alike)
+    const double* row = h + bestRow * n0;
+    best = -1.0;
+    for (std::int64_t k = bestLo; k <= bestHi; ++k) {
+      const double e = std::fabs(row[k] - (bestBase + gx * double(k)));
+      if (e > best) {
+        best = e;
+        out.sample = std::int32_t(k + n0 * bestRow);
+      }
     }
   }
   out.error = std::max(best, 0.0);

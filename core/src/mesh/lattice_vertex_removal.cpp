@@ -6,6 +6,7 @@
 
 #include "lattice_plane_raster.hpp"
 #include "lattice_predicates.hpp"
+#include "worker_count.hpp"
 #include "splinewave/error.hpp"
 
 #include <algorithm>
@@ -64,7 +65,7 @@ public:
             else if (deferred) sd.deferred.push_back(v);
           }
         };
-        if (threads != 1) {
+        if (detail::workerCount(threads, 2) > 1) {
           std::thread right([&] { sweep(1); });
           sweep(0);
           right.join();

@@ -52,7 +52,7 @@ struct GreedyTriangulation {
 /// samples or a side above 2^20.
 ///
 /// With a threshold the grid is cut into tiles of about 128 × 128 samples (one tile below ~192
-/// samples a side) meshed independently — on \p threads threads, 0: one per core — that share
+/// samples a side) meshed independently — on \p threads threads, 0: one per idle core — that share
 /// their sides' vertices (a 1-D greedy approximation of each shared side within ε), so the
 /// result is crack-free, the same for any thread count, Delaunay within each tile, and its time
 /// grows linearly with the samples (each tile's working set stays in cache). GreedyTriangulation::

@@ -24,9 +24,9 @@ namespace splinewave::mesh {
 /// \p triangles (cell = −1); returns the number of vertices removed. \p twins (optional, e.g.
 /// GreedyTriangulation::twins) gives each half-edge's opposite, 3 per triangle (half-edge 3t + k
 /// runs from v[k] to v[k + 1]), −1 on the border; it is consumed (left empty); without it they
-/// are found here. \p seamColumn ≥ 0: no triangle crosses that column (two halves meshed apart,
+/// are found here. \p seamColumn ≥ 0: no triangle crosses that column (tiles meshed apart,
 /// greedyInsertion's split); the two sides are then swept on their own — on two threads unless
-/// \p threads is 1 — and the vertices on or next to the seam after them (the first sweep; later
+/// \p threads is 1 (0: when a core is idle) — and the vertices on or next to the seam after them (the first sweep; later
 /// ones run in one piece). Deterministic: the same result for any thread count.
 /// Throws InvalidArgument for ε < 0, heights of the wrong size, a grid side above 2^20 or twins
 /// of the wrong size.
