@@ -20,6 +20,10 @@ for bits in 12 20; do
   "$bin" compress "$dem" -o "$tmp/b.swv" --bits "$bits" --json > "$tmp/b.json"
   echo "| bits | $bits | compress DEM --bits $bits | $(field "$tmp/b.json" 'j["compressed_bytes"]') bytes, $(field "$tmp/b.json" 'round(j["psnr_db"], 2)') dB |"
 done
+for m in greedy quadtree; do
+  "$bin" mesh "$dem" -o "$tmp/m.obj" --epsilon 5 --mesher "$m" --json > "$tmp/m.json"
+  echo "| mesher | $m | mesh DEM --epsilon 5 --mesher $m | $(field "$tmp/m.json" 'j["triangles"]') triangles, max error $(field "$tmp/m.json" 'round(j["max_error"], 6)') m, insertion $(field "$tmp/m.json" 'round(j["timings_ms"]["insert"])') ms |"
+done
 for s in --simplify --no-simplify; do
   "$bin" mesh "$dem" -o "$tmp/m.obj" --epsilon 5 "$s" --json > "$tmp/m.json"
   echo "| simplify | $s | mesh DEM --epsilon 5 $s | $(field "$tmp/m.json" 'j["triangles"]') triangles, max error $(field "$tmp/m.json" 'round(j["max_error"], 6)') m, insertion $(field "$tmp/m.json" 'round(j["timings_ms"]["insert"])') ms |"
