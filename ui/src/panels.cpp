@@ -226,6 +226,8 @@ ReconstructionPanel::ReconstructionPanel(QWidget* parent) : SettingsPanel(parent
   m_maxTriangles->setRange(0, 100000000);
   m_maxTriangles->setSpecialValueText(tr("none (use ε0)"));
   m_simplify = schemaWidget(new QCheckBox(tr("remove vertices within ε (one shot)"), this), R, "simplify");
+  m_mesher = schemaWidget(combo(this, {{tr("greedy (worst sample first)"), "greedy"}, {tr("quadtree (paper §4.2)"), "quadtree"}}),
+                          R, "mesher");
   m_splitTest = schemaWidget(combo(this, {{tr("every sample"), "all"}, {tr("paper (next-level vertices)"), "paper"}}), R,
                              "split_test");
   m_tets = schemaWidget(combo(this, {{tr("octree cell split"), "octree"}, {tr("TetGen (Delaunay)"), "tetgen"}}), R, "tets");
@@ -236,6 +238,7 @@ ReconstructionPanel::ReconstructionPanel(QWidget* parent) : SettingsPanel(parent
   form->addRow(tr("Triangle budget"), m_maxTriangles);
   form->addRow(tr("Progressive"), m_progressive);
   form->addRow(tr("Triangulation"), m_triangulation);
+  form->addRow(tr("Mesher (one shot)"), m_mesher);
   form->addRow(tr("Simplify"), m_simplify);
   form->addRow(tr("Split test"), m_splitTest);
   form->addRow(tr("Tetrahedra"), m_tets);
@@ -244,7 +247,7 @@ ReconstructionPanel::ReconstructionPanel(QWidget* parent) : SettingsPanel(parent
   connect(m_maxTriangles, &QSpinBox::valueChanged, this, &ReconstructionPanel::changed);
   connect(m_epsilonAbs, &QDoubleSpinBox::valueChanged, this, &ReconstructionPanel::changed);
   for (QCheckBox* box : {m_simplify, m_keepNoData}) connect(box, &QCheckBox::toggled, this, &ReconstructionPanel::changed);
-  for (QComboBox* box : {m_splitTest, m_tets})
+  for (QComboBox* box : {m_mesher, m_splitTest, m_tets})
     connect(box, &QComboBox::currentIndexChanged, this, &ReconstructionPanel::changed);
   connect(m_epsilon, &QDoubleSpinBox::valueChanged, this, &ReconstructionPanel::changed);
   connect(m_progressive, &QCheckBox::toggled, this, &ReconstructionPanel::changed);
@@ -258,6 +261,7 @@ void ReconstructionPanel::doLoad(const Project& p) {
   m_maxTriangles->setValue(p.reconstruction.maxTriangles);
   m_epsilonAbs->setValue(p.reconstruction.epsilon);
   m_simplify->setChecked(p.reconstruction.simplify);
+  selectData(m_mesher, p.reconstruction.mesher);
   selectData(m_splitTest, p.reconstruction.splitTest);
   selectData(m_tets, p.reconstruction.tets);
   m_keepNoData->setChecked(p.reconstruction.keepNoData);
@@ -270,6 +274,7 @@ void ReconstructionPanel::store(Project& p) const {
   p.reconstruction.maxTriangles = m_maxTriangles->value();
   p.reconstruction.epsilon = m_epsilonAbs->value();
   p.reconstruction.simplify = m_simplify->isChecked();
+  p.reconstruction.mesher = m_mesher->currentData().toString();
   p.reconstruction.splitTest = m_splitTest->currentData().toString();
   p.reconstruction.tets = m_tets->currentData().toString();
   p.reconstruction.keepNoData = m_keepNoData->isChecked();

@@ -195,6 +195,7 @@ void fillFromSchema(std::string_view group, const nlohmann::json& v, Project& p)
     const std::string t = v["triangulation"];
     r.triangulation = t == "full" ? "full" : "adaptive";
     r.simplify = v["simplify"];
+    r.mesher = qs(v["mesher"]);
     r.splitTest = qs(v["split_test"]);
     r.tets = qs(v["tets"]);
     r.keepNoData = v["keep_no_data"];
@@ -422,6 +423,7 @@ nlohmann::json schemaSettings(const Project& p, std::string_view group) {
     const ReconstructionOptions& r = p.reconstruction;
     j = {{"epsilon_rel", r.epsilon0},          {"progressive", r.progressive},
          {"triangulation", r.triangulation.toStdString()}, {"simplify", r.simplify},
+         {"mesher", r.mesher.toStdString()},
          {"split_test", r.splitTest.toStdString()}, {"tets", r.tets.toStdString()},
          {"keep_no_data", r.keepNoData},       {"max_triangles", r.maxTriangles}};
     if (r.maxTriangles > 0 || r.epsilon > 0) j.erase("epsilon_rel"); // a budget or an absolute ε instead

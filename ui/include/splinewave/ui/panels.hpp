@@ -131,6 +131,7 @@ private:
   QDoubleSpinBox* m_epsilonAbs;
   QCheckBox* m_simplify;
   QComboBox* m_splitTest;
+  QComboBox* m_mesher;
   QComboBox* m_tets;
   QCheckBox* m_keepNoData;
   QLabel* m_note;

@@ -51,6 +51,7 @@ struct ReconstructionOptions {
   double epsilon0 = 0.01;               ///< ε0 of eq. (9), a fraction of the value range
   bool progressive = true;              ///< refine per arriving channel (else one-shot)
   QString triangulation = "adaptive";   ///< "adaptive" (quadtree) or "full" (every sample)
+  QString mesher = "greedy";            ///< one-shot terrain: "greedy" (worst sample first) or "quadtree" (§4.2)
   bool simplify = true;                 ///< one-shot terrain: guaranteed vertex removal
   QString splitTest = "all";            ///< "all" or "paper"
   QString tets = "octree";              ///< "octree" or "tetgen" (interior volumes)
