@@ -17,6 +17,14 @@ namespace splinewave::ui {
 
 namespace {
 
+/// PSNR of \p decoded against \p original in the values `decompress` writes (the source type's
+/// rounding), as the compression report measures it.
+double outputPsnr(const grid::Grid& original, const grid::Grid& decoded) {
+  grid::Grid written = decoded;
+  for (double& v : written.values) v = original.outputValue(v);
+  return compress::compareGrids(original, written).psnrDb;
+}
+
 /// The stream's three coordinate grids compressed and the surface reconstructed from all channels.
 CompressionResult compressParametric(const grid::Grid& dataset, const Project& project) {
   const compress::CompressSettings settings = compressSettings(project);
@@ -102,7 +110,7 @@ std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& 
     const stream::Section& s = decoder.header().channels[std::size_t(c - 1)];
     r.bytes = s.offset + s.length;
     auto g = std::make_shared<grid::Grid>(decoder.grid(std::size_t(c)));
-    r.psnr = compress::compareGrids(original, *g).psnrDb;
+    r.psnr = outputPsnr(original, *g);
     r.grid = std::move(g);
     if (isCurve(*r.grid)) r.curve = std::make_shared<const mesh::CurveInsertion>(adaptiveCurve(*r.grid, curveEpsilon0));
     if (terrain) r.mesh = terrain->meshAt(decoder, c);

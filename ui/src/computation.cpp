@@ -188,22 +188,33 @@ void Computation::apply(const ChannelResult& c) {
   m_document->setResults(std::move(r)); // the viewport follows
 }
 
-void Computation::channelArrived(int channels, quint64 bytes) {
+void Computation::channelArrived(int channels, quint64 bytes) { submitProgression(channels, bytes, false); }
+
+void Computation::replayArrived(int channels, quint64 bytes) {
+  m_terrain.reset();
+  submitProgression(channels, bytes, true);
+}
+
+void Computation::submitProgression(int channels, quint64 bytes, bool restart) {
   const auto stream = m_document->results().stream;
   const auto original = m_document->dataset();
   if (!stream || !original) return;
-  const int from = m_plottedChannels;
+  const int from = restart ? 0 : m_plottedChannels;
   const Project& project = m_document->project();
   if (!m_terrain) m_terrain = std::make_shared<TerrainReconstructor>(terrainMeshing(project, *original));
   const auto terrain = m_terrain;
   m_reconstructJob->submit(
-      [this, stream, original, bytes, from, channels, terrain, implicit = project.implicit, target = target(),
+      [this, stream, original, bytes, from, channels, terrain, restart, implicit = project.implicit, target = target(),
        epsilon0 = project.reconstruction.epsilon0,
        parametric = m_document->results().parametricStreams]() -> LatestJob::Apply {
         auto results = std::make_shared<const std::vector<ChannelResult>>(reconstructChannels(
             *stream, bytes, from, channels, *original, terrain.get(), implicit, target, epsilon0, parametric.get()));
-        return [this, results, stream] {
+        return [this, results, stream, restart] {
           if (stream != m_document->results().stream || results->empty()) return; // recompressed meanwhile
+          if (restart) {
+            m_plottedChannels = 0;
+            emit progressionRestarted();
+          }
           for (const ChannelResult& r : *results) {
             if (r.channels <= m_plottedChannels) continue;
             apply(r);

@@ -104,9 +104,8 @@ void MainWindow::openUrl(const QString& url) {
         reportError(tr("Stream"), QString::fromStdString(e.what()));
         return;
       }
-      m_computation->restartProgression();
-      m_statisticsPanel->clearPlot();
-      m_computation->channelArrived(m_network->channelCount(), buffer->size());
+      // Plotted again against the full decode (the running step, if any, is shown first).
+      m_computation->replayArrived(m_network->channelCount(), buffer->size());
       statusBar()->showMessage(tr("%1: %2 bytes received, %3 kB/s")
                                    .arg(m_network->url())
                                    .arg(m_network->totalBytes())

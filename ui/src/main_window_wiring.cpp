@@ -66,6 +66,7 @@ void MainWindow::connectComputation() {
     emit errorReported(tr("Reconstruction failed: %1").arg(message));
   });
   connect(c, &Computation::reconstructionShown, this, &MainWindow::reconstructionShown);
+  connect(c, &Computation::progressionRestarted, m_statisticsPanel, &StatisticsPanel::clearPlot);
 }
 
 void MainWindow::connectViewport() {

@@ -62,6 +62,10 @@ public:
   /// The player (simulated or network) has decoded \p channels channels in \p bytes bytes: the
   /// channels after the last one plotted are reconstructed and shown in turn.
   void channelArrived(int channels, quint64 bytes);
+  /// channelArrived() as a new progression from channel 1 (a fresh progressive mesh) whose
+  /// results, when they come, restart the plot (progressionRestarted()); a step of the previous
+  /// progression still running is shown first. For a network stream whose last byte arrived.
+  void replayArrived(int channels, quint64 bytes);
   /// The next arriving channel starts a new progression (fresh progressive mesh, plot from 1).
   void restartProgression();
   /// Cancels every job (shutdown, a new dataset).
@@ -93,11 +97,14 @@ signals:
   void resultShown(bool newPoint, quint64 bytes);
   /// A job's results are all shown (the status bar, the reconstructionShown signal).
   void reconstructionShown(int channels);
+  /// The plot starts again: the results that follow are a new progression's.
+  void progressionRestarted();
   /// A reconstruction failed.
   void reconstructionFailed(const QString& message);
 
 private:
   void react();
+  void submitProgression(int channels, quint64 bytes, bool restart);
   /// True if \p now differs from \p before only in the clip plane of a shown interior volume.
   bool clipOnly(const Project& before, const Project& now) const;
   void apply(const ChannelResult& result);
