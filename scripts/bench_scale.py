@@ -52,26 +52,20 @@ def datasets(large, only):
 
 
 def commands(kind, bin_, src, tmp):
+    """(name, command, output whose size the bound allows, or None) per command."""
     swv = os.path.join(tmp, "s.swv")
+    out = lambda name: os.path.join(tmp, name)
     if kind == "dem":
-        return [("compress", [bin_, "compress", src, "-o", swv], 0),
-                ("decompress", [bin_, "decompress", swv, "-o", os.path.join(tmp, "back.tif")], 0),
-                ("iso --tau 500", [bin_, "iso", swv, "-o", os.path.join(tmp, "iso.obj"), "--tau", "500"], 0),
-                ("mesh --epsilon 5", [bin_, "mesh", swv, "-o", os.path.join(tmp, "m.obj"), "--epsilon", "5"], 1),
-                ("region --tau 500", [bin_, "region", swv, "-o", os.path.join(tmp, "r.obj"), "--tau", "500"], 1)]
-    return [("compress", [bin_, "compress", src, "-o", swv], 0),
-            ("decompress", [bin_, "decompress", swv, "-o", os.path.join(tmp, "back.nii.gz")], 0),
-            ("iso --tau 40", [bin_, "iso", swv, "-o", os.path.join(tmp, "iso.obj"), "--tau", "40"], 0),
-            ("mesh (tetrahedra)", [bin_, "mesh", swv, "-o", os.path.join(tmp, "m.vtu")], 1),
-            ("region --tau 40", [bin_, "region", swv, "-o", os.path.join(tmp, "r.vtu"), "--tau", "40"], 1)]
-
-
-def output_bytes(tmp, name):
-    for f in ("m.obj", "m.vtu", "r.obj", "r.vtu"):
-        p = os.path.join(tmp, f)
-        if name.startswith(("mesh", "region")) and f[0] == name[0] and os.path.exists(p):
-            return os.path.getsize(p)
-    return 0
+        return [("compress", [bin_, "compress", src, "-o", swv], None),
+                ("decompress", [bin_, "decompress", swv, "-o", out("back.tif")], None),
+                ("iso --tau 500", [bin_, "iso", swv, "-o", out("iso.obj"), "--tau", "500"], None),
+                ("mesh --epsilon 5", [bin_, "mesh", swv, "-o", out("m.obj"), "--epsilon", "5"], out("m.obj")),
+                ("region --tau 500", [bin_, "region", swv, "-o", out("r.obj"), "--tau", "500"], out("r.obj"))]
+    return [("compress", [bin_, "compress", src, "-o", swv], None),
+            ("decompress", [bin_, "decompress", swv, "-o", out("back.nii.gz")], None),
+            ("iso --tau 40", [bin_, "iso", swv, "-o", out("iso.obj"), "--tau", "40"], None),
+            ("mesh (tetrahedra)", [bin_, "mesh", swv, "-o", out("m.vtu")], out("m.vtu")),
+            ("region --tau 40", [bin_, "region", swv, "-o", out("r.vtu"), "--tau", "40"], out("r.vtu"))]
 
 
 def main():
@@ -110,8 +104,8 @@ def main():
                 swv = os.path.join(tmp, "s.swv")
                 png = os.path.join(tmp, "shot.png")
                 x = [xvfb, "-a", "-s", "-screen 0 1600x1000x24"]
-                cmds += [("studio --screenshot --channels 1", x + [studio, "--screenshot", png, "--channels", "1", swv], -1),
-                         ("studio --screenshot (all channels)", x + [studio, "--screenshot", png, swv], -1)]
+                cmds += [("studio --screenshot --channels 1", x + [studio, "--screenshot", png, "--channels", "1", swv], False),
+                         ("studio --screenshot (all channels)", x + [studio, "--screenshot", png, swv], False)]
             for name, cmd, output in cmds:
                 if any(name.startswith(s) for s in a.skip):
                     continue
@@ -120,10 +114,11 @@ def main():
                     print("| %s | %d | %s | %s | | | | | failed: %s |" % (label, n, name, "%.1f" % wall, err.replace("|", "/")[:120]))
                     sys.stdout.flush()
                     continue
-                extra = output_bytes(tmp, name) if output == 1 else 0
+                # output: a path (the bound allows its size), None (4× alone), False (no bound: the studio)
+                extra = os.path.getsize(output) if output and os.path.exists(output) else 0
                 ratio = (rss - base) / f32
-                bound = "" if output < 0 else ("4× + output" if output else "4×")
-                within = "" if output < 0 else ("yes" if rss - base <= 4 * f32 + extra else "no")
+                bound = "" if output is False else ("4× + output" if output else "4×")
+                within = "" if output is False else ("yes" if rss - base <= 4 * f32 + extra else "no")
                 print("| %s | %d | %s | %.2f | %.3f | %.0f | %.1f | %s | %s |" %
                       (label, n, name, wall, 1e6 * wall / n, rss / 1e6, ratio, bound, within))
                 sys.stdout.flush()

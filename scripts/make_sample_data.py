@@ -118,6 +118,7 @@ def read_raw(base):
 
 
 def write_raw(base, array, meta):
+    import numpy as np
     meta = dict(meta, dims=list(reversed(array.shape)))
     array.astype(np.dtype(meta["type"]).newbyteorder("<")).tofile(base + ".raw")
     with open(base + ".json", "w") as f:
@@ -151,7 +152,6 @@ def upsampled(a, factor):
 
 
 def make_large(out, splinewave):
-    global np
     try:
         import numpy as np
     except ImportError:

@@ -157,9 +157,10 @@ std::vector<std::uint8_t> compressParametric(const grid::Grid& g, const compress
   if (!s.constraints.empty())
     throw InvalidArgument("--constraints: polylines are drawn on terrain; a parametric surface takes none "
                           "(or compress it --as-volume)");
-  const app::ParametricStreams streams = app::compressSurface(g, s);
+  const app::CompressedSurface c = app::compressSurfaceReported(g, s);
+  const app::ParametricStreams& streams = c.streams;
   std::vector<std::uint8_t> bytes = app::bundleSurface(streams);
-  report = app::combinedReport(streams, g, app::decodeSurface(streams, streams.channels).surface);
+  report = c.report;
   report.compressedBytes = bytes.size();
   report.ratio = double(report.originalBytes) / double(bytes.size());
   report.bitsPerValue = 8.0 * double(bytes.size()) / double(std::max<std::size_t>(1, g.values.size()));

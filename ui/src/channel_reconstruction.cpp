@@ -17,29 +17,21 @@ namespace splinewave::ui {
 
 namespace {
 
-/// PSNR of \p decoded against \p original in the values `decompress` writes (the source type's
-/// rounding), as the compression report measures it.
-double outputPsnr(const grid::Grid& original, const grid::Grid& decoded) {
-  grid::Grid written = decoded;
-  for (double& v : written.values) v = original.outputValue(v);
-  return compress::compareGrids(original, written).psnrDb;
-}
-
 /// The stream's three coordinate grids compressed and the surface reconstructed from all channels.
 CompressionResult compressParametric(const grid::Grid& dataset, const Project& project) {
   const compress::CompressSettings settings = compressSettings(project);
   QElapsedTimer clock;
   clock.start();
-  auto streams = std::make_shared<const ParametricStreams>(compressSurface(dataset, settings));
+  app::CompressedSurface c = app::compressSurfaceReported(dataset, settings);
+  auto streams = std::make_shared<const ParametricStreams>(std::move(c.streams));
   CompressionResult out;
   out.ms = double(clock.nsecsElapsed()) / 1e6;
-  DecodedSurface d = decodeSurface(*streams, streams->channels);
-  out.shown.channels = d.channels;
-  out.shown.bytes = d.bytes;
-  out.shown.grid = std::make_shared<const grid::Grid>(std::move(d.surface));
+  out.shown.channels = c.decoded.channels;
+  out.shown.bytes = c.decoded.bytes;
+  out.shown.grid = std::make_shared<const grid::Grid>(std::move(c.decoded.surface));
   out.shown.mesh = surfaceMesh(*out.shown.grid, project.reconstruction.epsilon0);
   out.shown.implicitShown = true;
-  out.report = combinedReport(*streams, dataset, *out.shown.grid);
+  out.report = c.report;
   out.shown.psnr = out.report.psnrDb;
   out.stream = streams->coordinates[0];
   out.parametric = std::move(streams);
@@ -110,7 +102,7 @@ std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& 
     const stream::Section& s = decoder.header().channels[std::size_t(c - 1)];
     r.bytes = s.offset + s.length;
     auto g = std::make_shared<grid::Grid>(decoder.grid(std::size_t(c)));
-    r.psnr = outputPsnr(original, *g);
+    r.psnr = compress::compareWritten(original, *g).psnrDb; // as the compression report measures it
     r.grid = std::move(g);
     if (isCurve(*r.grid)) r.curve = std::make_shared<const mesh::CurveInsertion>(adaptiveCurve(*r.grid, curveEpsilon0));
     if (terrain) r.mesh = terrain->meshAt(decoder, c);

@@ -101,6 +101,14 @@ compress::CompressReport combinedReport(const ParametricStreams& streams, const 
   return report;
 }
 
+CompressedSurface compressSurfaceReported(const grid::Grid& surface, const compress::CompressSettings& settings) {
+  CompressedSurface out;
+  out.streams = compressSurface(surface, settings);
+  out.decoded = decodeSurface(out.streams, out.streams.channels);
+  out.report = combinedReport(out.streams, surface, out.decoded.surface);
+  return out;
+}
+
 std::vector<std::uint8_t> bundleSurface(const ParametricStreams& streams) {
   std::vector<std::span<const std::uint8_t>> parts;
   for (const auto& c : streams.coordinates) {

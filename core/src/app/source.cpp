@@ -8,8 +8,11 @@
 #include "splinewave/app/parametric_streams.hpp"
 #include "splinewave/net/remote_stream.hpp"
 #include "splinewave/stream/component_bundle.hpp"
+#include "splinewave/stream/swv_format.hpp"
 #include "splinewave/util/file_bytes.hpp"
 #include "splinewave/wavelet/grid_function.hpp"
+
+#include <algorithm>
 
 namespace splinewave::app {
 
@@ -68,9 +71,11 @@ Source surfaceSource(std::span<const std::uint8_t> bytes, std::size_t channels, 
   s.stepsUsed = stepsFor(s.name, channels, s.stepsAvailable);
   s.samples = decodeSurface(streams, int(s.stepsUsed)).surface;
   s.kind = classify(s.samples);
-  stream::StreamDecoder x;
-  x.feed(*streams.coordinates[0]);
-  s.plan = x.plan();
+  // The transform plan is in the x stream's header: parse only that (the streams are decoded).
+  const std::span<const std::uint8_t> x(*streams.coordinates[0]);
+  stream::StreamDecoder header;
+  header.feed(x.first(std::min<std::size_t>(x.size(), stream::peekHeaderSize(x))));
+  s.plan = header.plan();
   s.fieldAt = [name = s.name](std::size_t) -> wavelet::BSplineField {
     throw InvalidArgument(name + ": a parametric surface is three coordinate functions x(u, v), y(u, v), z(u, v), "
                                  "not one field");

@@ -76,9 +76,9 @@ bool embeddedTarget(const CompressSettings& s) {
 /// Quantisation bits of an embedded coding: fine enough that truncation, not the step, decides.
 constexpr int kEmbeddedBits = 24;
 
-} // namespace
-
-ErrorStats compareGrids(const grid::Grid& original, const grid::Grid& decoded) {
+/// compareGrids' loop with each decoded value passed through \p written.
+template <class Written>
+ErrorStats compare(const grid::Grid& original, const grid::Grid& decoded, Written written) {
   ErrorStats s;
   const auto [lo, hi] = original.valueRange();
   s.range = hi - lo;
@@ -86,7 +86,7 @@ ErrorStats compareGrids(const grid::Grid& original, const grid::Grid& decoded) {
   std::size_t n = 0;
   for (std::size_t i = 0; i < original.values.size(); ++i) {
     if (!original.noData.empty() && original.noData[i]) continue;
-    const double e = decoded.values[i] - original.values[i];
+    const double e = written(decoded.values[i]) - original.values[i];
     sum += e * e;
     s.maxAbsError = std::max(s.maxAbsError, std::abs(e));
     ++n;
@@ -94,6 +94,16 @@ ErrorStats compareGrids(const grid::Grid& original, const grid::Grid& decoded) {
   s.rmse = n ? std::sqrt(sum / double(n)) : 0.0;
   s.psnrDb = s.rmse > 0 ? 20.0 * std::log10((s.range > 0 ? s.range : 1.0) / s.rmse) : std::numeric_limits<double>::infinity();
   return s;
+}
+
+} // namespace
+
+ErrorStats compareGrids(const grid::Grid& original, const grid::Grid& decoded) {
+  return compare(original, decoded, [](double v) { return v; });
+}
+
+ErrorStats compareWritten(const grid::Grid& original, const grid::Grid& decoded) {
+  return compare(original, decoded, [&original](double v) { return original.outputValue(v); });
 }
 
 namespace {
@@ -538,9 +548,8 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
   auto t = Clock::now();
   // A working copy only when no-data cells must be filled; otherwise the input itself.
   const bool nonFinite = std::any_of(input.values.begin(), input.values.end(), [](double v) { return !std::isfinite(v); });
-  std::optional<grid::Grid> filled;
-  if (nonFinite || input.hasNoData()) filled = input;
-  grid::Grid* copy = filled ? &*filled : nullptr;
+  std::optional<grid::Grid> copy;
+  if (nonFinite || input.hasNoData()) copy = input;
   if (copy)
     for (std::size_t i = 0; i < copy->values.size(); ++i)
       if (!std::isfinite(copy->values[i])) {
@@ -721,9 +730,7 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
 
   if (report) {
     t = Clock::now();
-    grid::Grid decoded = decodeToGrid(out);
-    for (double& v : decoded.values) v = input.outputValue(v); // what `decompress` writes
-    const ErrorStats e = compareGrids(input, decoded);
+    const ErrorStats e = compareWritten(input, decodeToGrid(out)); // what `decompress` writes
     timings["verify"] = msSince(t);
     CompressReport& r = *report;
     r = CompressReport{};

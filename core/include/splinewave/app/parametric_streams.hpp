@@ -51,6 +51,15 @@ DecodedSurface decodeSurface(const ParametricStreams& streams, int channels);
 compress::CompressReport combinedReport(const ParametricStreams& streams, const grid::Grid& original,
                                         const grid::Grid& decoded);
 
+/// compressSurface() with the surface decoded from all channels and their combinedReport() —
+/// what the command line and the studio report after compressing a parametric surface.
+struct CompressedSurface {
+  ParametricStreams streams;
+  DecodedSurface decoded;
+  compress::CompressReport report;
+};
+CompressedSurface compressSurfaceReported(const grid::Grid& surface, const compress::CompressSettings& settings);
+
 /// The three streams as one file: a component bundle (stream/component_bundle.hpp) with the
 /// components x, y, z — what `compress` writes for a parametric surface.
 std::vector<std::uint8_t> bundleSurface(const ParametricStreams& streams);

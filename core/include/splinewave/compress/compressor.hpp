@@ -67,5 +67,8 @@ struct ErrorStats {
   double psnrDb = 0, rmse = 0, maxAbsError = 0, range = 0;
 };
 ErrorStats compareGrids(const grid::Grid& original, const grid::Grid& decoded);
+/// compareGrids() of \p decoded as `decompress` writes it: each value rounded (and clamped) to
+/// \p original's source type (grid::Grid::outputValue), without a copy of the grid.
+ErrorStats compareWritten(const grid::Grid& original, const grid::Grid& decoded);
 
 } // namespace splinewave::compress
