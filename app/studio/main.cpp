@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// splinewave-studio [FILE] [--screenshot OUT.png [--size WIDTHxHEIGHT] [--channels K]]
+// splinewave-studio [FILE] [--full-resolution] [--screenshot OUT.png [--size WIDTHxHEIGHT] [--channels K]]
 // Interactive: opens the main window (and FILE: a grid, .swv stream or .swproj project). With
 // --screenshot: opens FILE, computes (compression and reconstruction, from the first K channels
 // if asked), renders one frame, writes the image and exits 0, or prints the problem and exits
@@ -14,6 +14,8 @@
 
 #include <QApplication>
 #include <QTimer>
+
+#include <limits>
 
 #include <cstdio>
 
@@ -51,6 +53,7 @@ int main(int argc, char* argv[]) {
   }
 
   splinewave::ui::MainWindow window;
+  window.setFullResolution(options.fullResolution);
   if (!options.screenshotPath.isEmpty()) {
     splinewave::ui::LatestJob::setLowerPriority(false); // headless: nothing to keep responsive
     window.setErrorDialogsEnabled(false);
@@ -59,6 +62,8 @@ int main(int argc, char* argv[]) {
                      [&backgroundError](const QString& m) { if (backgroundError.isEmpty()) backgroundError = m; });
     try {
       splinewave::ui::sizeForScreenshot(window, options.size); // display meshes for the image's size
+      // A viewed stream: the channel count asked for in one step, not every channel in turn.
+      window.setOpenChannels(options.channels > 0 ? options.channels : std::numeric_limits<int>::max());
       if (options.file.endsWith(".swproj", Qt::CaseInsensitive))
         window.loadProject(options.file);
       else

@@ -49,3 +49,5 @@ set_tests_properties(ui.first_look_test PROPERTIES TIMEOUT 120)
 # Plays and exports the sample DEM: near 60 s on a machine shared by several builds.
 set_tests_properties(ui.studio_stream_test PROPERTIES TIMEOUT 120)
 set_tests_properties(ui.display_lod_test PROPERTIES TIMEOUT 120) # three DEM compressions at PSNR 45 dB
+# Compresses a 1.4 M-sample DEM and meshes every sample of it twice (export, reference).
+set_tests_properties(ui.large_stream_view_test PROPERTIES TIMEOUT 240)

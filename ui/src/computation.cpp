@@ -4,8 +4,10 @@
 #include "splinewave/ui/channel_reconstruction.hpp"
 #include "splinewave/ui/document.hpp"
 #include "splinewave/ui/draw_target.hpp"
+#include "splinewave/ui/full_resolution_export.hpp"
 #include "splinewave/ui/interior_volume_view.hpp"
 #include "splinewave/ui/latest_job.hpp"
+#include "splinewave/ui/stream_view.hpp"
 #include "splinewave/ui/terrain_reconstruction.hpp"
 
 #include <QCoreApplication>
@@ -22,6 +24,7 @@ Computation::Computation(Document* document, TargetProvider target, QObject* par
     : QObject(parent), m_document(document), m_target(std::move(target)), m_seen(document->project()) {
   m_compressJob = new LatestJob(this);
   m_reconstructJob = new LatestJob(this);
+  m_exportJob = new LatestJob(this);
   m_compressDelay = new QTimer(this);
   m_compressDelay->setSingleShot(true);
   m_compressDelay->setInterval(150);
@@ -52,10 +55,22 @@ Computation::Computation(Document* document, TargetProvider target, QObject* par
     m_seen = m_document->project();
     m_reactionPending = m_compressWanted = false;
     if (m_document->dataset() && !m_document->datasetIsStream()) scheduleCompression();
+    if (const auto& view = m_document->streamView()) { // its first channel is shown: refine
+      m_plottedChannels = 1;
+      if (m_openChannels > 0) { // straight to that channel count (a screenshot)
+        showChannels(std::min(m_openChannels, view->channels));
+      } else {
+        m_viewGoal = view->channels;
+        advanceView();
+      }
+    }
   });
 }
 
-Computation::~Computation() { cancelAll(); }
+Computation::~Computation() {
+  cancelAll();
+  cancelExport(); // an export outlives a new dataset, not the window
+}
 
 DrawTarget Computation::target() const { return m_target(); }
 
@@ -107,6 +122,12 @@ void Computation::requestCompression() {
   const std::shared_ptr<const grid::Grid> dataset = m_document->dataset();
   if (!dataset) return;
   if (m_handler && m_handler()) return;
+  if (m_document->streamView()) { // its samples are never decoded whole
+    emit compressionFailed(tr("%1 is viewed at screen resolution: compression settings apply to grids "
+                              "(open the stream with --full-resolution to recompress its full decode)")
+                               .arg(m_document->datasetName()));
+    return;
+  }
   const Project project = m_document->project();
   const bool parametric = m_document->isParametric();
   emit compressionStarted(parametric ? tr("Compressing the coordinate grids…") : tr("Compressing…"));
@@ -141,6 +162,41 @@ void Computation::requestCompression() {
       [this](const QString& message) { emit compressionFailed(message); });
 }
 
+void Computation::exportFullResolution(FullExport what, const QString& path) {
+  const auto stream = m_document->results().stream;
+  if (!stream) {
+    emit exportFailed(tr("%1: nothing to export").arg(path));
+    return;
+  }
+  cancelExport();
+  auto cancelled = m_exportCancelled = std::make_shared<std::atomic<bool>>(false);
+  m_exportJob->submit(
+      [this, what, path, stream, cancelled, name = m_document->datasetName().toStdString(),
+       project = m_document->project()]() -> LatestJob::Apply {
+        QString message;
+        if (what == FullExport::Grid) {
+          if (writeFullResolutionGrid(*stream, name, path.toStdString(), *cancelled))
+            message = tr("Exported every sample to %1").arg(path);
+        } else {
+          const app::GeometryCounts c = writeFullResolutionMesh(*stream, name, project, path.toStdString(), *cancelled);
+          if (!c.format.empty())
+            message = tr("Exported the full-resolution mesh to %1: %2 vertices, %3 triangles, %4 polylines")
+                          .arg(path).arg(c.vertices).arg(c.triangles).arg(c.polylines);
+        }
+        return [this, message] {
+          if (!message.isEmpty()) emit exportFinished(message);
+        };
+      },
+      [this](const QString& message) { emit exportFailed(message); });
+}
+
+void Computation::cancelExport() {
+  if (m_exportCancelled) m_exportCancelled->store(true);
+  m_exportJob->cancel();
+}
+
+bool Computation::exporting() const { return m_exportJob->busy(); }
+
 void Computation::cancelCompression() {
   m_compressDelay->stop();
   m_compressJob->cancel();
@@ -150,11 +206,14 @@ void Computation::cancelAll() {
   m_compressDelay->stop();
   m_compressJob->cancel();
   m_reconstructJob->cancel();
+  m_viewStepRunning = false;
 }
 
 bool Computation::compressing() const { return m_compressDelay->isActive() || m_compressJob->busy(); }
 
-bool Computation::isBusy() const { return m_reactionPending || compressing() || m_reconstructJob->busy(); }
+bool Computation::isBusy() const {
+  return m_reactionPending || compressing() || m_reconstructJob->busy() || m_exportJob->busy();
+}
 
 void Computation::waitForIdle() {
   while (isBusy()) {
@@ -162,12 +221,14 @@ void Computation::waitForIdle() {
     if (m_compressDelay->isActive()) requestCompression();
     m_compressJob->waitForIdle();
     m_reconstructJob->waitForIdle();
+    m_exportJob->waitForIdle();
     QCoreApplication::processEvents();
   }
 }
 
 void Computation::restartProgression() {
   m_reconstructJob->cancel(); // a step of the previous progression is not shown in the new one
+  m_viewStepRunning = false;
   m_terrain.reset();
   m_plottedChannels = 0;
 }
@@ -188,7 +249,45 @@ void Computation::apply(const ChannelResult& c) {
   m_document->setResults(std::move(r)); // the viewport follows
 }
 
-void Computation::channelArrived(int channels, quint64 bytes) { submitProgression(channels, bytes, false); }
+void Computation::channelArrived(int channels, quint64 bytes) {
+  if (m_document->streamView()) {
+    m_viewGoal = channels;
+    advanceView();
+    return;
+  }
+  submitProgression(channels, bytes, false);
+}
+
+void Computation::advanceView() {
+  if (m_viewStepRunning || m_plottedChannels >= m_viewGoal) return;
+  submitView(m_plottedChannels + 1, true);
+}
+
+void Computation::submitView(int channels, bool step) {
+  const auto& view = m_document->streamView();
+  if (!view) return;
+  m_viewStepRunning = step;
+  const auto stream = m_document->results().stream;
+  m_reconstructJob->submit(
+      [this, view = *view, channels, step, stream, implicit = m_document->project().implicit,
+       target = target()]() -> LatestJob::Apply {
+        auto result = std::make_shared<const ChannelResult>(viewChannel(view, channels, implicit, target));
+        return [this, result, step, stream] {
+          if (step) m_viewStepRunning = false;
+          if (stream != m_document->results().stream) return; // another dataset meanwhile
+          apply(*result);
+          emit resultShown(step, result->bytes);
+          m_plottedChannels = result->channels;
+          emit reconstructionShown(m_document->results().channels);
+          if (step) advanceView();
+        };
+      },
+      [this, step](const QString& message) {
+        if (step) m_viewStepRunning = false;
+        emit reconstructionFailed(message);
+      },
+      step); // a step superseded by a later request is still shown
+}
 
 void Computation::replayArrived(int channels, quint64 bytes) {
   m_terrain.reset();
@@ -230,11 +329,22 @@ void Computation::submitProgression(int channels, quint64 bytes, bool restart) {
 
 void Computation::reconstructAgain() {
   m_terrain.reset();
+  if (m_document->streamView()) { // the channels shown, with the new settings
+    submitView(std::max(1, m_document->results().channels), false);
+    return;
+  }
   const int shown = m_document->results().channels;
   if (m_document->results().stream && !(m_playing && m_playing())) showChannels(shown > 0 ? shown : -1);
 }
 
 void Computation::showChannels(int channels) {
+  if (const auto& view = m_document->streamView()) {
+    const int c = channels < 0 ? view->channels : std::clamp(channels, 1, view->channels);
+    m_viewGoal = c; // a progression still running stops here
+    if (c == m_document->results().channels && !m_reconstructJob->busy()) return; // shown
+    submitView(c, false);
+    return;
+  }
   const auto stream = m_document->results().stream;
   const auto original = m_document->dataset();
   if (!stream || !original) return;

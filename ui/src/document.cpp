@@ -39,8 +39,9 @@ Document::Document(QObject* parent) : QObject(parent), m_undo(new QUndoStack(thi
 Document::~Document() = default;
 
 void Document::setDataset(std::shared_ptr<const grid::Grid> grid, const QString& name,
-                          std::shared_ptr<const std::vector<std::uint8_t>> stream) {
+                          std::shared_ptr<const std::vector<std::uint8_t>> stream, std::optional<StreamView> view) {
   m_dataset = std::move(grid);
+  m_streamView = std::move(view);
   m_datasetName = name;
   const QFileInfo info(name);
   m_project.datasetPath = !name.isEmpty() && info.exists() ? info.absoluteFilePath() : QString();
@@ -49,7 +50,8 @@ void Document::setDataset(std::shared_ptr<const grid::Grid> grid, const QString&
   DerivedResults fresh;
   fresh.compressions = m_results.compressions;
   fresh.stream = std::move(stream);
-  if (fresh.stream) fresh.reconstruction = m_dataset; // an opened stream: its full decode
+  if (fresh.stream) fresh.reconstruction = m_dataset; // an opened stream: its full decode (or first channel viewed)
+  if (m_streamView) fresh.channels = 1;
   m_results = std::move(fresh);
   emit datasetChanged();
   emit resultsChanged();

@@ -83,9 +83,11 @@ double displaySpacing(const grid::Grid& g, std::size_t axis) {
   return s;
 }
 
-double defaultExaggeration(const grid::Grid& g) {
+double defaultExaggeration(const grid::Grid& g) { return defaultExaggeration(g, g.valueRange()); }
+
+double defaultExaggeration(const grid::Grid& g, std::pair<double, double> values) {
   assert(displayRank(g) == 2);
-  const auto [low, high] = g.valueRange();
+  const auto [low, high] = values;
   const double range = high - low;
   const double extent =
       std::max(double(g.dims[0] - 1) * std::abs(displaySpacing(g, 0)),

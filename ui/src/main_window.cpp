@@ -36,6 +36,7 @@
 #include <QDropEvent>
 #include <QFile>
 #include <QFileDialog>
+#include <QProgressDialog>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QGuiApplication>
@@ -79,40 +80,6 @@ constexpr const char* kGeometryKey = "window/geometry";
 
 bool isProjectFile(const QString& path) { return path.endsWith(".swproj", Qt::CaseInsensitive); }
 bool isStreamFile(const QString& path) { return path.endsWith(".swv", Qt::CaseInsensitive); }
-
-/// Reads a grid, or a .swv stream (then \p stream holds its bytes and the grid is its full
-/// decode). Throws FileError naming \p path.
-std::shared_ptr<const grid::Grid> readDataset(const QString& path,
-                                              std::shared_ptr<const std::vector<std::uint8_t>>& stream) {
-  WaitCursor wait;
-  const std::string file = path.toStdString();
-  if (net::isUrl(file)) { // all at once (the screenshot mode, projects); openUrl() plays it as it arrives
-    stream = std::make_shared<const std::vector<std::uint8_t>>(net::readStream(file, 0));
-    return std::make_shared<const grid::Grid>(stream::decodeGrid(*stream, file, 0));
-  }
-  if (!isStreamFile(path)) {
-    try {
-      return std::make_shared<const grid::Grid>(io::readGrid(file));
-    } catch (const io::SeveralDicomSeries& e) { // a DICOM folder of several series: ask which
-      QStringList uids;
-      for (const std::string& uid : e.uids()) uids << QString::fromStdString(uid);
-      bool ok = false;
-      const QString uid = QInputDialog::getItem(
-          QApplication::activeWindow(), QCoreApplication::translate("MainWindow", "Choose a DICOM Series"),
-          QString::fromStdString(e.what()), uids, 0, false, &ok);
-      if (!ok) throw;
-      return std::make_shared<const grid::Grid>(io::readGrid(file, {uid.toStdString()}));
-    }
-  }
-  QFile in(path);
-  if (!in.open(QIODevice::ReadOnly)) throw FileError(file, in.errorString().toStdString());
-  const QByteArray bytes = in.readAll();
-  auto data = std::make_shared<std::vector<std::uint8_t>>(bytes.begin(), bytes.end());
-  if (stream::isComponentBundle(*data)) // a parametric surface's x, y, z streams: its surface, compressed anew
-    return std::make_shared<const grid::Grid>(app::surfaceSource(*data, 0, file).samples);
-  stream = data;
-  return std::make_shared<const grid::Grid>(stream::decodeGrid(*data, file, 0));
-}
 
 } // namespace
 
@@ -277,6 +244,10 @@ void MainWindow::createMenus() {
         this, tr("Export Decompressed Grid"), {},
         tr("Grids (*.tif *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.raw *.asc)"));
     if (path.isEmpty()) return;
+    if (m_document->streamView()) { // viewed at screen resolution: decode every sample for the file
+      exportFullResolution(Computation::FullExport::Grid, path);
+      return;
+    }
     try {
       exportReconstruction(path);
     } catch (const std::exception& e) {
@@ -293,7 +264,10 @@ void MainWindow::createMenus() {
     }
   };
   exportMenu->addAction(tr("&Mesh (OBJ, VTU, VTP, PLY, STL)…"), this, [this, exportTo] {
-    exportTo(tr("Export Mesh"), tr("Meshes (*.obj *.vtu *.vtp *.ply *.stl)"), [this](const QString& p) { exportMesh(p); });
+    exportTo(tr("Export Mesh"), tr("Meshes (*.obj *.vtu *.vtp *.ply *.stl)"), [this](const QString& p) {
+      if (m_document->streamView()) exportFullResolution(Computation::FullExport::Mesh, p); // every sample
+      else exportMesh(p);
+    });
   });
   exportMenu->addAction(tr("Interior &Volume Tetrahedra (VTU)…"), this, [this, exportTo] {
     exportTo(tr("Export Interior Volume"), tr("VTK unstructured grid (*.vtu)"),
@@ -406,12 +380,59 @@ void MainWindow::showOpenDialog() {
   if (!path.isEmpty()) openFile(path);
 }
 
+std::shared_ptr<const grid::Grid> MainWindow::readDataset(const QString& path,
+                                                          std::shared_ptr<const std::vector<std::uint8_t>>& stream,
+                                                          std::optional<StreamView>& view) const {
+  WaitCursor wait;
+  const std::string file = path.toStdString();
+  // A stream larger than the screen: its first channel on the display lattice, the rest refined
+  // in the background (stream_view.hpp); else its full decode.
+  const qreal ratio = m_viewport->devicePixelRatioF();
+  const int screen = int(std::max(m_viewport->width(), m_viewport->height()) * ratio);
+  auto decodeStream = [&](std::shared_ptr<const std::vector<std::uint8_t>> bytes) -> std::shared_ptr<const grid::Grid> {
+    stream = bytes;
+    std::shared_ptr<const grid::Grid> first;
+    try {
+      if (!m_fullResolution && (view = openStreamView(bytes, screen, first))) return first;
+    } catch (const Error& e) {
+      throw FileError(file, e.what());
+    }
+    return std::make_shared<const grid::Grid>(stream::decodeGrid(*bytes, file, 0));
+  };
+  if (net::isUrl(file)) // all at once (the screenshot mode, projects); openUrl() plays it as it arrives
+    return decodeStream(std::make_shared<const std::vector<std::uint8_t>>(net::readStream(file, 0)));
+  if (!isStreamFile(path)) {
+    try {
+      return std::make_shared<const grid::Grid>(io::readGrid(file));
+    } catch (const io::SeveralDicomSeries& e) { // a DICOM folder of several series: ask which
+      QStringList uids;
+      for (const std::string& uid : e.uids()) uids << QString::fromStdString(uid);
+      bool ok = false;
+      const QString uid = QInputDialog::getItem(
+          QApplication::activeWindow(), QCoreApplication::translate("MainWindow", "Choose a DICOM Series"),
+          QString::fromStdString(e.what()), uids, 0, false, &ok);
+      if (!ok) throw;
+      return std::make_shared<const grid::Grid>(io::readGrid(file, {uid.toStdString()}));
+    }
+  }
+  QFile in(path);
+  if (!in.open(QIODevice::ReadOnly)) throw FileError(file, in.errorString().toStdString());
+  const QByteArray bytes = in.readAll();
+  auto data = std::make_shared<std::vector<std::uint8_t>>(bytes.begin(), bytes.end());
+  if (stream::isComponentBundle(*data)) // a parametric surface's x, y, z streams: its surface, compressed anew
+    return std::make_shared<const grid::Grid>(app::surfaceSource(*data, 0, file).samples);
+  return decodeStream(std::move(data));
+}
+
+
+
 void MainWindow::loadFile(const QString& path) {
   const std::string file = path.toStdString();
   std::shared_ptr<const std::vector<std::uint8_t>> stream;
-  auto grid = readDataset(path, stream);
+  std::optional<StreamView> view;
+  auto grid = readDataset(path, stream, view);
   try {
-    setDataset(std::move(grid), path, std::move(stream));
+    setDataset(std::move(grid), path, std::move(stream), std::move(view));
   } catch (const FileError&) {
     throw;
   } catch (const Error& e) {
@@ -447,7 +468,7 @@ void MainWindow::setGrid(std::shared_ptr<const grid::Grid> grid, const QString& 
 }
 
 void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QString& path,
-                            std::shared_ptr<const std::vector<std::uint8_t>> stream) {
+                            std::shared_ptr<const std::vector<std::uint8_t>> stream, std::optional<StreamView> view) {
   // A parametric surface (dims {nu, nv, 3}, components x, y, z; paper §4.3, Fig. 17) is shown as
   // the core's adaptive surface mesh with its wireframe, then compressed as three coordinate
   // streams (parametric_stream.hpp) and played channel by channel.
@@ -458,11 +479,13 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
   m_viewport->setGrid(grid, true, surface); // throws before changing anything
   if (surface) m_viewport->setWireframe(true);
   m_player->pause();
-  m_viewport->setValueRange(grid->valueRange());
-  if (displayRank(*grid) == 2) m_viewport->setVerticalExaggeration(m_viewport->verticalExaggeration());
+  m_viewport->setValueRange(view ? view->range : grid->valueRange()); // a viewed stream: the data's, not channel 1's
+  if (displayRank(*grid) == 2)
+    m_viewport->setVerticalExaggeration(view ? defaultExaggeration(*grid, view->range) : m_viewport->verticalExaggeration());
   m_statisticsPanel->setMethodTriangles(std::nullopt);
   m_statisticsPanel->clearPlot();
-  m_document->setDataset(grid, path, stream); // the viewport and the computation follow
+  const bool viewed = view.has_value();
+  m_document->setDataset(grid, path, stream, std::move(view)); // the viewport and the computation follow
   if (surface) {
     DerivedResults r = m_document->results();
     r.mesh = surface; // drawn until the first compression
@@ -472,7 +495,7 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
   m_slicePanel->setDims(displayRank(*grid) == 3 ? grid->dims : std::vector<std::size_t>{});
   m_slicePanel->load(m_document->project());
   m_player->setStream(stream);
-  if (stream) {
+  if (stream && !viewed) {
     DerivedResults r = m_document->results();
     r.channels = int(m_player->channelCount());
     m_document->setResults(std::move(r));
@@ -509,7 +532,8 @@ void MainWindow::loadProject(const QString& path) {
   const Project loaded = ui::loadProject(path); // throws; nothing changed yet
   std::shared_ptr<const grid::Grid> grid;
   std::shared_ptr<const std::vector<std::uint8_t>> stream;
-  if (!loaded.datasetPath.isEmpty()) grid = readDataset(loaded.datasetPath, stream);
+  std::optional<StreamView> view;
+  if (!loaded.datasetPath.isEmpty()) grid = readDataset(loaded.datasetPath, stream, view);
   undoStack()->clear();
   if (grid) {
     Project first = m_document->project(); // so the first compression already uses them
@@ -517,7 +541,7 @@ void MainWindow::loadProject(const QString& path) {
     first.regions = loaded.regions;
     first.compression = loaded.compression;
     m_document->setProject(first);
-    setDataset(grid, loaded.datasetPath, stream);
+    setDataset(grid, loaded.datasetPath, stream, std::move(view));
   }
   setProject(loaded);
   m_document->setDatasetPath(loaded.datasetPath);
@@ -670,6 +694,37 @@ void MainWindow::exportMesh(const QString& path) const {
   if (format == mesh::MeshFormat::Ply || format == mesh::MeshFormat::Stl) lines = {};
   mesh::writeMesh(path.toStdString(), {reconstructionMesh().get(), nullptr, lines, {}},
                   mesh::WorldTransform::forGrid(*dataset()));
+}
+
+void MainWindow::exportFullResolution(Computation::FullExport what, const QString& path) {
+  // In the background with a progress dialog; Cancel discards it and writes nothing.
+  auto* progress = new QProgressDialog(what == Computation::FullExport::Mesh
+                                           ? tr("Meshing every sample of %1…").arg(currentFile())
+                                           : tr("Decoding every sample of %1…").arg(currentFile()),
+                                       tr("Cancel"), 0, 0, this);
+  progress->setWindowTitle(tr("Full-Resolution Export"));
+  progress->setAttribute(Qt::WA_DeleteOnClose);
+  progress->setMinimumDuration(300);
+  auto done = std::make_shared<QMetaObject::Connection[2]>();
+  auto finish = [progress, done] {
+    QObject::disconnect(done[0]);
+    QObject::disconnect(done[1]);
+    progress->close();
+  };
+  done[0] = connect(m_computation, &Computation::exportFinished, this, [this, finish](const QString& message) {
+    finish();
+    statusBar()->showMessage(message, 8000);
+  });
+  done[1] = connect(m_computation, &Computation::exportFailed, this, [this, finish](const QString& message) {
+    finish();
+    reportError(tr("Export Failed"), message);
+  });
+  connect(progress, &QProgressDialog::canceled, this, [this, finish] {
+    m_computation->cancelExport();
+    finish();
+    statusBar()->showMessage(tr("Export cancelled: nothing written"), 4000);
+  });
+  m_computation->exportFullResolution(what, path);
 }
 
 void MainWindow::exportInteriorVolume(const QString& path) const {

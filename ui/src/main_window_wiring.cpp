@@ -134,6 +134,7 @@ void MainWindow::showChannels(int channels) { m_computation->showChannels(channe
 double MainWindow::lastClipMs() const { return m_computation->lastClipMs(); }
 
 void MainWindow::setAutoCompress(bool on) { m_computation->setAutoCompress(on); }
+void MainWindow::setOpenChannels(int channels) { m_computation->setOpenChannels(channels); }
 
 void MainWindow::connectPlayer() {
   // Play, step and reset from the start: a new progression (fresh progressive mesh, plot).

@@ -34,7 +34,11 @@ StudioOptions parseStudioArguments(const QStringList& arguments) {
                                 "WIDTHxHEIGHT");
   const QCommandLineOption channels(
       "channels", "Screenshot of the reconstruction from the first K channels (default: all).", "K");
+  const QCommandLineOption fullResolution(
+      "full-resolution", "Open a stream larger than the screen at every sample (full-resolution grid, meshes and "
+                         "isosurfaces) instead of evaluating it at screen resolution.");
   parser.addOption(help);
+  parser.addOption(fullResolution);
   parser.addOption(channels);
   parser.addOption(version);
   parser.addOption(screenshot);
@@ -49,6 +53,7 @@ StudioOptions parseStudioArguments(const QStringList& arguments) {
   if (!parser.parse(arguments)) throw InvalidArgument(parser.errorText().toStdString());
   options.showHelp = parser.isSet(help);
   options.showVersion = parser.isSet(version);
+  options.fullResolution = parser.isSet(fullResolution);
   if (options.showHelp || options.showVersion) return options;
 
   const QStringList files = parser.positionalArguments();

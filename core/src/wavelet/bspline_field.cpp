@@ -21,6 +21,14 @@ BSplineField::BSplineField(int order, std::vector<std::size_t> intervals, grid::
   }
 }
 
+void BSplineField::scaleSampleAxes(std::span<const double> samplesPerStep) {
+  assert(samplesPerStep.size() == rank());
+  for (std::size_t a = 0; a < rank(); ++a) {
+    assert(samplesPerStep[a] > 0);
+    m_toUnit[a] *= samplesPerStep[a];
+  }
+}
+
 double BSplineField::value(std::span<const double> x) const {
   return valueAndGradient(x, {});
 }

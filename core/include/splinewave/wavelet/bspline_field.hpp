@@ -29,6 +29,10 @@ public:
   std::size_t intervals(std::size_t axis) const { return m_bases[axis].intervals(); }
   /// du/dx along \p axis: 1 / n_M, the unit-domain length of one sample step.
   double unitPerSample(std::size_t axis) const { return m_toUnit[axis]; }
+  /// Makes one unit of sample-index coordinate along axis a worth \p samplesPerStep[a] samples
+  /// of the original grid: the same function, addressed by the index of a coarser lattice that
+  /// spans the same domain (a display lattice, app/view_lattice.hpp). Size rank(), entries > 0.
+  void scaleSampleAxes(std::span<const double> samplesPerStep);
 
   /// f(x), x of size rank() in sample-index coordinates (clamped to the domain).
   double value(std::span<const double> x) const;

@@ -16,6 +16,7 @@
 #include <QObject>
 #include <QString>
 
+#include <atomic>
 #include <functional>
 #include <memory>
 
@@ -68,6 +69,18 @@ public:
   void replayArrived(int channels, quint64 bytes);
   /// The next arriving channel starts a new progression (fresh progressive mesh, plot from 1).
   void restartProgression();
+  /// A stream opened for viewing (Document::streamView) shows \p channels channels after it
+  /// opens, in one step (a screenshot); 0 (default): it is refined channel by channel to the last.
+  void setOpenChannels(int channels) { m_openChannels = std::max(0, channels); }
+  /// What exportFullResolution() writes.
+  enum class FullExport { Mesh, Grid };
+  /// A viewed stream's export at every sample (full_resolution_export.hpp), in the background:
+  /// exportFinished() or exportFailed() follows unless cancelExport() comes first.
+  void exportFullResolution(FullExport what, const QString& path);
+  /// Discards the running export (nothing is written).
+  void cancelExport();
+  /// True while an export runs.
+  bool exporting() const;
   /// Cancels every job (shutdown, a new dataset).
   void cancelAll();
 
@@ -101,6 +114,10 @@ signals:
   void progressionRestarted();
   /// A reconstruction failed.
   void reconstructionFailed(const QString& message);
+  /// exportFullResolution() wrote its file (\p what: status text).
+  void exportFinished(const QString& what);
+  /// exportFullResolution() failed.
+  void exportFailed(const QString& message);
 
 private:
   void react();
@@ -108,6 +125,11 @@ private:
   /// True if \p now differs from \p before only in the clip plane of a shown interior volume.
   bool clipOnly(const Project& before, const Project& now) const;
   void apply(const ChannelResult& result);
+  /// A viewed stream: the next channel up to m_viewGoal, one job at a time (each one shown).
+  void advanceView();
+  /// A viewed stream: channel count \p channels on the lattice; \p step: a progression step
+  /// (plotted, followed by the next).
+  void submitView(int channels, bool step);
   DrawTarget target() const;
 
   Document* m_document;
@@ -116,9 +138,14 @@ private:
   std::function<bool()> m_playing;
   LatestJob* m_compressJob = nullptr;
   LatestJob* m_reconstructJob = nullptr;
+  LatestJob* m_exportJob = nullptr;
+  std::shared_ptr<std::atomic<bool>> m_exportCancelled; ///< of the export running
   QTimer* m_compressDelay = nullptr;
   std::shared_ptr<TerrainReconstructor> m_terrain; ///< follows the played stream channel by channel
   int m_plottedChannels = 0;
+  int m_openChannels = 0;      ///< setOpenChannels()
+  int m_viewGoal = 0;          ///< a viewed stream: the progression goes up to this channel count
+  bool m_viewStepRunning = false;
   double m_lastClipMs = -1;
   bool m_autoCompress = true;
   bool m_reactionPending = false;

@@ -12,6 +12,7 @@
 #include "splinewave/mesh/tet_mesh.hpp"
 #include "splinewave/mesh/tri_mesh.hpp"
 #include "splinewave/ui/project.hpp"
+#include "splinewave/ui/stream_view.hpp"
 
 #include <QObject>
 #include <QString>
@@ -72,14 +73,19 @@ public:
   const QString& datasetName() const { return m_datasetName; }
   /// True if the dataset was opened from a .swv stream (results().stream holds its bytes).
   bool datasetIsStream() const { return m_datasetIsStream; }
+  /// A stream larger than the screen opened for viewing (stream_view.hpp): then dataset() is its
+  /// first channel on the display lattice and every result is on that lattice. Unset otherwise.
+  const std::optional<StreamView>& streamView() const { return m_streamView; }
   /// True if the dataset is a parametric surface (dims {nu, nv, 3}).
   bool isParametric() const { return m_parametric; }
   /// Makes \p grid the dataset, shown as \p name; \p stream, if not null, is the .swv it was
   /// decoded from (then it is also the results' stream and reconstruction). Clears the derived
   /// results; sets the project's dataset path (absolute if \p name is an existing file).
   /// Emits datasetChanged() then resultsChanged().
+  /// \p view: the stream opened for viewing (\p grid is then its first channel on the lattice).
   void setDataset(std::shared_ptr<const grid::Grid> grid, const QString& name,
-                  std::shared_ptr<const std::vector<std::uint8_t>> stream = nullptr);
+                  std::shared_ptr<const std::vector<std::uint8_t>> stream = nullptr,
+                  std::optional<StreamView> view = std::nullopt);
 
   /// Replaces the dataset by a more complete decode of the same stream (a network stream whose
   /// last byte arrived) without clearing the results; emits nothing (the views show results).
@@ -157,6 +163,7 @@ private:
   std::shared_ptr<const grid::Grid> m_dataset;
   QString m_datasetName;
   bool m_datasetIsStream = false;
+  std::optional<StreamView> m_streamView;
   bool m_parametric = false;
   Project m_project;
   DerivedResults m_results;

@@ -75,6 +75,8 @@ double displaySpacing(const grid::Grid& g, std::size_t axis);
 /// the 1-2-5 step nearest to making it 12 % (extents from displaySpacing()). 1 for flat or empty data. \p g must be 2-D
 /// (displayRank 2).
 double defaultExaggeration(const grid::Grid& g);
+/// The same for values spanning \p range (a viewed stream's: its header's, not its first channel's).
+double defaultExaggeration(const grid::Grid& g, std::pair<double, double> range);
 
 /// Triangulates a 2-D grid (displayRank 2) as a height field: two triangles per cell whose four
 /// corners are valid, one when exactly three are (no-data and non-finite samples are never

@@ -13,6 +13,7 @@
 #include "splinewave/mesh/curve_insertion.hpp"
 #include "splinewave/mesh/tet_mesh.hpp"
 #include "splinewave/mesh/tri_mesh.hpp"
+#include "splinewave/ui/computation.hpp"
 #include "splinewave/ui/document.hpp"
 #include "splinewave/ui/project.hpp"
 
@@ -160,6 +161,8 @@ public:
   StreamPanel* streamPanel() const { return m_streamPanel; }
   StatisticsPanel* statisticsPanel() const { return m_statisticsPanel; }
   DatasetPanel* datasetPanel() const { return m_datasetPanel; }
+  /// The background computation (its signals: tests, the screenshot mode).
+  Computation* computation() const { return m_computation; }
   /// Path (or display name) of the dataset shown; empty if none.
   const QString& currentFile() const { return m_document->datasetName(); }
   /// The text of the status bar's permanent summary (dims, value range, …).
@@ -173,8 +176,17 @@ public:
   /// Recompress automatically after every change of a compression setting, polyline or ellipse
   /// (default true).
   void setAutoCompress(bool on);
+  /// Open every stream at its full resolution (the studio's --full-resolution) instead of
+  /// viewing one larger than the screen on a display lattice (stream_view.hpp). Default false.
+  void setFullResolution(bool on) { m_fullResolution = on; }
+  /// A stream opened for viewing shows \p channels channels at once (the screenshot's
+  /// --channels K); 0 (default): it is refined channel by channel.
+  void setOpenChannels(int channels);
 
   // ---- export ----------------------------------------------------------------------------
+  /// A stream viewed at screen resolution: its mesh (Computation::FullExport::Mesh) or grid of
+  /// every sample written to \p path in the background, with a progress dialog and Cancel.
+  void exportFullResolution(Computation::FullExport what, const QString& path);
   /// Writes the compressed stream (.swv) to \p path. Throws FileError.
   void exportStream(const QString& path) const;
   /// Writes the reconstruction shown to \p path (GeoTIFF, NIfTI, … by extension; io::writeGrid).
@@ -235,7 +247,11 @@ private:
   bool maybeSave();
   void markModified();
   void setDataset(std::shared_ptr<const grid::Grid> grid, const QString& path,
-                  std::shared_ptr<const std::vector<std::uint8_t>> stream);
+                  std::shared_ptr<const std::vector<std::uint8_t>> stream, std::optional<StreamView> view = std::nullopt);
+  /// Reads a grid, or a .swv stream (then \p stream holds its bytes and the grid is its full
+  /// decode, or with \p view its first channel on the display lattice). Throws FileError.
+  std::shared_ptr<const grid::Grid> readDataset(const QString& path, std::shared_ptr<const std::vector<std::uint8_t>>& stream,
+                                                std::optional<StreamView>& view) const;
   /// A panel was edited: its settings go to the document (the computation follows).
   void panelEdited();
   /// Frame and value range the viewport draws the dataset's reconstructions in.
@@ -269,6 +285,7 @@ private:
   // The file and the window's behaviour.
   QString m_projectPath;
   bool m_errorDialogs = true;
+  bool m_fullResolution = false;
   bool m_fitDocks = false; ///< narrow the docks on the first show (no saved geometry)
 };
 

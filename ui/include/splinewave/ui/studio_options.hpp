@@ -18,6 +18,9 @@ struct StudioOptions {
   QString screenshotPath;   ///< non-empty: render FILE once, write this PNG, exit
   QSize size{1280, 800};    ///< viewport size of the screenshot, device pixels
   int channels = -1;        ///< --channels K: reconstruct from the first K channels (−1: all)
+  /// --full-resolution: open a stream larger than the screen at its samples (every triangle)
+  /// instead of on the display lattice (stream_view.hpp)
+  bool fullResolution = false;
   bool showHelp = false;    ///< --help / -h: print helpText and exit 0
   bool showVersion = false; ///< --version: print the version and exit 0
   QString helpText;         ///< usage, filled in by parseStudioArguments

@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#pragma once
+/// \file
+/// A view of a stream whose cost follows the screen, not the data (issue 12): the continuous
+/// B-spline of the first channels evaluated on a lattice no finer than what is shown, spanning
+/// the grid's whole domain. The field can be evaluated anywhere (paper eqs. 10–12) — that is the
+/// representation's point — so a 13.9 M-sample DEM is drawn from a lattice of the viewport's
+/// size, and its first channel costs the same as a small grid's.
+///
+/// The lattice has L_a points on axis a, the first and last on the grid's first and last
+/// samples; a step is s_a = (N_a − 1) / (L_a − 1) samples of the grid. Its grid carries the
+/// source's metadata with the spacing (and the georeference / NIfTI axes) scaled by s_a, so it
+/// sits exactly where the full grid does in the world.
+#include "splinewave/grid/grid.hpp"
+#include "splinewave/stream/stream_decoder.hpp"
+#include "splinewave/wavelet/bspline_field.hpp"
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace splinewave::app {
+
+/// The lattice a view evaluates: points per axis of the original grid (its rank; axes of one
+/// sample stay one) and the grid samples per lattice step (1 on an axis evaluated at every sample).
+struct ViewLattice {
+  std::vector<std::size_t> dims;
+  std::vector<double> step;
+  /// True if the lattice is the grid's own samples.
+  bool full() const;
+  std::size_t size() const;
+  bool operator==(const ViewLattice&) const = default;
+};
+
+/// The lattice of a grid of \p dims no finer than \p maxPerAxis points on any axis and
+/// \p maxPoints points in all (0: no limit), scaled by the same factor on every axis with more
+/// than one sample (the aspect ratio kept); a grid within both limits is its own lattice.
+ViewLattice viewLattice(std::span<const std::size_t> dims, std::size_t maxPerAxis, std::size_t maxPoints = 0);
+
+/// The continuous function of the first \p channels channels of \p decoder (which must have
+/// decoded them), in data units, addressed in \p lattice's index coordinates.
+wavelet::BSplineField viewField(const stream::StreamDecoder& decoder, std::size_t channels, const ViewLattice& lattice);
+
+/// \p field (from viewField) on \p lattice: a grid with the stream's metadata (spacing,
+/// origin, georeference, NIfTI geometry scaled to the lattice; source type; no-data where the
+/// nearest grid sample has none). For a full lattice the values are those of decoder.grid().
+grid::Grid evaluateView(const stream::StreamDecoder& decoder, const wavelet::BSplineField& field,
+                        const ViewLattice& lattice);
+
+} // namespace splinewave::app

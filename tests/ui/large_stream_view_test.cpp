@@ -1,0 +1,203 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Issue 12: a stream larger than the screen costs what the screen shows. The sample DEM mirrored
+// 5 × 2 (2015 × 688, 1.4 M samples) is compressed, and opening its stream shows channel 1 from
+// the stream's first bytes (the decoder is fed no further than that channel's end) on a lattice
+// bounded by the viewport, not by the grid; every later channel refines the same lattice, no
+// full-resolution grid or mesh is ever built, isolines come from the B-spline on the lattice,
+// and --full-resolution (MainWindow::setFullResolution) still opens every sample.
+#include "splinewave/app/report.hpp"
+#include "splinewave/app/source.hpp"
+#include "splinewave/app/terrain_meshing.hpp"
+#include "splinewave/compress/compressor.hpp"
+#include "splinewave/io/grid_io.hpp"
+#include "splinewave/stream/stream_decoder.hpp"
+#include "splinewave/ui/computation.hpp"
+#include "splinewave/ui/document.hpp"
+#include "splinewave/ui/main_window.hpp"
+#include "splinewave/ui/stream_view.hpp"
+#include "splinewave/ui/surface_format.hpp"
+#include "splinewave/ui/terrain_reconstruction.hpp"
+#include "splinewave/ui/viewport.hpp"
+#include "test_support.hpp"
+
+#include <QProgressDialog>
+#include <QtTest>
+
+#include <fstream>
+
+using namespace splinewave;
+
+namespace {
+
+/// The sample DEM mirrored \p nx × \p ny times (every other tile flipped: the terrain stays continuous).
+grid::Grid mirrored(const grid::Grid& dem, std::size_t nx, std::size_t ny) {
+  const std::size_t w = dem.dims[0], h = dem.dims[1];
+  grid::Grid g = dem;
+  g.dims = {w * nx, h * ny};
+  g.values.assign(g.dims[0] * g.dims[1], 0.0);
+  g.noData.clear();
+  g.geo.reset();
+  for (std::size_t j = 0; j < g.dims[1]; ++j)
+    for (std::size_t i = 0; i < g.dims[0]; ++i) {
+      const std::size_t ti = i / w, tj = j / h;
+      const std::size_t si = ti % 2 ? w - 1 - i % w : i % w, sj = tj % 2 ? h - 1 - j % h : j % h;
+      g.values[i + g.dims[0] * j] = dem.values[si + w * sj];
+    }
+  return g;
+}
+
+} // namespace
+
+class LargeStreamViewTest : public QObject {
+  Q_OBJECT
+
+public:
+  static void initMain() { ui::setDefaultSurfaceFormat(); }
+
+private slots:
+  void initTestCase() {
+    QCoreApplication::setOrganizationName("SplinewaveTests");
+    QCoreApplication::setApplicationName("large_stream_view_test");
+    const QString dem = ui::test::sampleDem();
+    if (dem.isEmpty()) QSKIP("sample DEM not found");
+    const grid::Grid big = mirrored(io::readGrid(dem.toStdString()), 5, 2);
+    m_dims = big.dims;
+    m_stream = compress::compressGrid(big, compress::CompressSettings{});
+    m_path = QDir(SPLINEWAVE_TEST_OUTPUT_DIR).filePath("dem_10x.swv");
+    std::ofstream(m_path.toStdString(), std::ios::binary)
+        .write(reinterpret_cast<const char*>(m_stream.data()), std::streamsize(m_stream.size()));
+  }
+
+  void channelOneIsDrawnFirstOnALatticeOfTheViewportsSize() {
+    ui::MainWindow window;
+    window.setErrorDialogsEnabled(false);
+    window.resize(1100, 700);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QSignalSpy errors(&window, &ui::MainWindow::errorReported);
+    const ui::Viewport* viewport = window.viewport();
+    const std::size_t screen =
+        std::size_t(std::max(viewport->width(), viewport->height()) * viewport->devicePixelRatioF());
+    const std::size_t bound = std::max(ui::kMinViewLatticeSide, screen);
+    QVERIFY(bound < m_dims[0]); // the grid is larger than the screen
+
+    QElapsedTimer clock;
+    clock.start();
+    QVERIFY(window.openFile(m_path));
+    ui::test::recordMeasurement(QString("opening the 1.4 M-sample DEM stream: first picture (channel 1 on the lattice) in %1 ms")
+                                    .arg(double(clock.nsecsElapsed()) / 1e6, 0, 'f', 1));
+    // Before any event is processed: channel 1 is drawn, from the stream's first bytes only.
+    const ui::Document& doc = *window.document();
+    QVERIFY(doc.streamView().has_value());
+    const ui::StreamView& view = *doc.streamView();
+    stream::StreamDecoder probe;
+    probe.feed(m_stream);
+    QVERIFY(probe.complete());
+    const stream::Section& first = probe.header().channels[0];
+    QVERIFY(probe.header().channels.size() >= 3);
+    QCOMPARE(view.firstBytes, std::size_t(first.offset + first.length));
+    QCOMPARE(doc.results().channels, 1);
+    QVERIFY(viewport->grid());
+    const std::vector<std::size_t> lattice = viewport->grid()->dims;
+    QCOMPARE(lattice, view.lattice.dims);
+    QVERIFY(std::max(lattice[0], lattice[1]) <= bound);
+    QVERIFY(lattice[0] < m_dims[0] && lattice[1] < m_dims[1]);
+    // The lattice spans the grid's world box: same aspect ratio, last point on the last sample.
+    QVERIFY(std::abs(double(lattice[0]) / double(lattice[1]) - double(m_dims[0]) / double(m_dims[1])) < 0.02);
+
+    // Every later channel refines the same lattice, one shown after another.
+    QSignalSpy shown(window.document(), &ui::Document::resultsChanged);
+    clock.restart();
+    window.waitForIdle();
+    ui::test::recordMeasurement(QString("every later channel on the lattice: %1 ms").arg(double(clock.nsecsElapsed()) / 1e6, 0, 'f', 1));
+    QCOMPARE(errors.count(), 0);
+    QCOMPARE(doc.results().channels, int(probe.header().channels.size()));
+    QVERIFY(shown.count() >= int(probe.header().channels.size()) - 1);
+    QCOMPARE(view.decoder->bytesFed(), m_stream.size());
+    QVERIFY(doc.results().reconstruction);
+    QCOMPARE(doc.results().reconstruction->dims, lattice);
+    QCOMPARE(doc.dataset()->dims, lattice); // no full-resolution grid
+    QVERIFY(!doc.results().mesh);           // and no mesh built to draw
+    QCOMPARE(viewport->grid()->dims, lattice);
+    // The last channel on the lattice is the decoded B-spline at the lattice points.
+    const wavelet::BSplineField field = probe.field(probe.channelsDecoded());
+    const grid::Grid& shownGrid = *doc.results().reconstruction;
+    double worst = 0;
+    for (std::size_t j = 0; j < lattice[1]; j += 37)
+      for (std::size_t i = 0; i < lattice[0]; i += 41) {
+        const double x[2] = {double(i) * view.lattice.step[0], double(j) * view.lattice.step[1]};
+        worst = std::max(worst, std::abs(shownGrid.values[i + lattice[0] * j] - field.value(x)));
+      }
+    QVERIFY2(worst < 1e-6, qPrintable(QString("lattice vs the B-spline: %1").arg(worst)));
+
+    // Isolines are extracted from the B-spline on the lattice.
+    ui::Project p = window.project();
+    p.implicit.isovalues = {500.0};
+    window.setProject(p);
+    window.waitForIdle();
+    QVERIFY(!doc.results().isolines.empty());
+    QCOMPARE(doc.results().reconstruction->dims, lattice);
+    QCOMPARE(errors.count(), 0);
+
+    // Export ▸ Mesh meshes every sample on request, in the background; Cancel writes nothing.
+    const QString cancelledPath = QDir(SPLINEWAVE_TEST_OUTPUT_DIR).filePath("dem_10x_cancelled.obj");
+    QFile::remove(cancelledPath);
+    p.reconstruction.progressive = false; // one shot: greedy insertion, a second or so for 1.4 M samples
+    window.setProject(p);
+    window.waitForIdle();
+    window.exportFullResolution(ui::Computation::FullExport::Mesh, cancelledPath);
+    auto* dialog = window.findChild<QProgressDialog*>();
+    QVERIFY(dialog);
+    emit dialog->canceled(); // the Cancel button
+    window.waitForIdle();
+    QVERIFY(!QFile::exists(cancelledPath));
+    const QString meshPath = QDir(SPLINEWAVE_TEST_OUTPUT_DIR).filePath("dem_10x_full.obj");
+    QFile::remove(meshPath);
+    QSignalSpy exported(window.computation(), &ui::Computation::exportFinished);
+    window.exportFullResolution(ui::Computation::FullExport::Mesh, meshPath);
+    QVERIFY(exported.wait(120000));
+    QCOMPARE(errors.count(), 0);
+    QFile obj(meshPath);
+    QVERIFY(obj.open(QIODevice::ReadOnly));
+    std::size_t faces = 0, lines = 0;
+    while (!obj.atEnd()) {
+      const QByteArray line = obj.readLine();
+      faces += line.startsWith("f ");
+      lines += line.startsWith("l ");
+    }
+    // The mesh of every sample: what the application layer makes of the whole stream.
+    const app::Source source = app::openSource(m_path.toStdString());
+    app::Report report;
+    const mesh::TriMesh reference = app::buildTerrainMesh(
+        source, ui::meshSettingsOf(ui::terrainMeshing(window.project(), source.samples)), "", report);
+    QCOMPARE(faces, std::size_t(reference.n_faces()));
+    QVERIFY(faces > 1000);
+    QVERIFY(lines > 0); // the isolines of τ = 500 on it
+
+    // Showing fewer channels evaluates that count on the same lattice.
+    window.showChannels(2);
+    window.waitForIdle();
+    QCOMPARE(doc.results().channels, 2);
+    QCOMPARE(doc.results().reconstruction->dims, lattice);
+  }
+
+  void fullResolutionOpensEverySample() {
+    ui::MainWindow window;
+    window.setErrorDialogsEnabled(false);
+    window.setFullResolution(true);
+    window.resize(1100, 700);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openFile(m_path));
+    QVERIFY(!window.document()->streamView());
+    QCOMPARE(window.document()->dataset()->dims, m_dims);
+  }
+
+private:
+  std::vector<std::size_t> m_dims;
+  std::vector<std::uint8_t> m_stream;
+  QString m_path;
+};
+
+QTEST_MAIN(LargeStreamViewTest)
+#include "large_stream_view_test.moc"

@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#pragma once
+/// \file
+/// Opening a stream whose grid is larger than the screen (issue 12): its cost follows the
+/// screen, not the data. The first channel is decoded from the stream's first bytes and its
+/// continuous B-spline evaluated on a display lattice no finer than the viewport
+/// (app/view_lattice.hpp) — that is the first picture, on the GUI thread in the time a small grid
+/// takes — and every later channel is decoded by the same decoder, fed only as far as that channel
+/// ends, and evaluated on the same lattice in the background (Computation), refining what is shown.
+/// Isolines and isosurfaces are extracted from the B-spline on the lattice. Full-resolution grids
+/// and meshes are never built to draw; `--full-resolution` (MainWindow::setFullResolution) opens
+/// every stream at its samples as before.
+#include "splinewave/app/view_lattice.hpp"
+#include "splinewave/stream/stream_decoder.hpp"
+#include "splinewave/ui/project.hpp"
+
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <span>
+#include <utility>
+#include <vector>
+
+namespace splinewave::ui {
+
+struct ChannelResult;
+struct DrawTarget;
+
+/// A terrain view evaluates at most max(kMinViewLatticeSide, the viewport's longer side in device
+/// pixels) points along its longer axis; a grid within that opens at its samples as before.
+inline constexpr std::size_t kMinViewLatticeSide = 1024;
+/// A volume view evaluates at most this many voxels (about the sample MRI's 7.1 M), and at most
+/// max(kMinViewVolumeSide, the viewport's longer side) per axis.
+inline constexpr std::size_t kMaxViewVoxels = std::size_t(8) << 20;
+inline constexpr std::size_t kMinViewVolumeSide = 256;
+
+/// The display lattice of a grid of \p dims (a stream header's originalDims) in a viewport whose
+/// longer side has \p viewportPixels device pixels: full (the samples) when the grid fits.
+app::ViewLattice displayLattice(std::span<const std::size_t> dims, int viewportPixels);
+
+/// The decoder of a viewed stream, shared by the jobs that evaluate its channels (one at a time).
+class ViewDecoder {
+public:
+  explicit ViewDecoder(std::shared_ptr<const std::vector<std::uint8_t>> stream);
+  /// Feeds the stream until \p channels channels are decoded (or it ends) and returns the decoder,
+  /// locked by \p lock. Throws splinewave::Error naming the byte offset of a corrupt stream.
+  const stream::StreamDecoder& decodeTo(std::size_t channels, std::unique_lock<std::mutex>& lock);
+  /// Bytes fed to the decoder so far (a test reads it: channel 1 needs only the stream's start).
+  std::size_t bytesFed() const;
+  const std::shared_ptr<const std::vector<std::uint8_t>>& stream() const { return m_stream; }
+
+private:
+  mutable std::mutex m_mutex;
+  std::shared_ptr<const std::vector<std::uint8_t>> m_stream;
+  stream::StreamDecoder m_decoder;
+  std::size_t m_fed = 0;
+};
+
+/// An opened view: the lattice, its decoder and the stream's channel count.
+struct StreamView {
+  app::ViewLattice lattice;
+  std::vector<std::size_t> gridDims; ///< the stream's grid, which is never evaluated whole
+  int channels = 0;
+  std::pair<double, double> range; ///< the data's value range (the header's)
+  std::size_t firstBytes = 0;      ///< stream bytes decoded for the first picture (to channel 1's end)
+  std::shared_ptr<ViewDecoder> decoder;
+};
+
+/// Opens \p stream for viewing in a viewport of \p viewportPixels: null when its grid fits the
+/// screen (then it is decoded whole as before), else the view with its first channel on the
+/// lattice in \p first. Throws splinewave::Error for a corrupt stream.
+std::optional<StreamView> openStreamView(std::shared_ptr<const std::vector<std::uint8_t>> stream, int viewportPixels,
+                                         std::shared_ptr<const grid::Grid>& first);
+
+/// Channel count \p channels of \p view on its lattice: the grid, for a volume the isosurface /
+/// interior volume of \p implicit, for terrain its isolines, and the viewport geometry for
+/// \p target. Runs on a worker thread.
+ChannelResult viewChannel(const StreamView& view, int channels, const ImplicitOptions& implicit, const DrawTarget& target);
+
+} // namespace splinewave::ui
