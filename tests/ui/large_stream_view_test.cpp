@@ -14,6 +14,8 @@
 #include "splinewave/ui/computation.hpp"
 #include "splinewave/ui/document.hpp"
 #include "splinewave/ui/main_window.hpp"
+#include "splinewave/ui/panels.hpp"
+#include "splinewave/ui/stream_player.hpp"
 #include "splinewave/ui/stream_view.hpp"
 #include "splinewave/ui/surface_format.hpp"
 #include "splinewave/ui/terrain_reconstruction.hpp"
@@ -174,10 +176,21 @@ private slots:
     QVERIFY(faces > 1000);
     QVERIFY(lines > 0); // the isolines of τ = 500 on it
 
-    // Showing fewer channels evaluates that count on the same lattice.
-    window.showChannels(2);
+    // Stepping the player: channels arrive by the index; none is decoded on the GUI thread.
+    QMetaObject::invokeMethod(window.streamPanel(), "resetRequested");
+    QMetaObject::invokeMethod(window.streamPanel(), "stepRequested");
+    QMetaObject::invokeMethod(window.streamPanel(), "stepRequested");
     window.waitForIdle();
+    QCOMPARE(window.streamPlayer()->channelsDecoded(), std::size_t(2));
+    QCOMPARE(window.streamPlayer()->decoder()->channelsDecoded(), std::size_t(0));
     QCOMPARE(doc.results().channels, 2);
+    QCOMPARE(doc.results().reconstruction->dims, lattice);
+    QCOMPARE(errors.count(), 0);
+
+    // Showing fewer channels evaluates that count on the same lattice.
+    window.showChannels(3);
+    window.waitForIdle();
+    QCOMPARE(doc.results().channels, 3);
     QCOMPARE(doc.results().reconstruction->dims, lattice);
   }
 

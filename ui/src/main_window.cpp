@@ -494,6 +494,7 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
   m_datasetPanel->setDataset(grid.get(), path);
   m_slicePanel->setDims(displayRank(*grid) == 3 ? grid->dims : std::vector<std::size_t>{});
   m_slicePanel->load(m_document->project());
+  m_player->setIndexOnly(viewed); // a viewed stream is decoded by the background jobs, not here
   m_player->setStream(stream);
   if (stream && !viewed) {
     DerivedResults r = m_document->results();

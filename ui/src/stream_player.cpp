@@ -29,6 +29,17 @@ std::size_t StreamPlayer::channelCount() const {
   return m_decoder && m_decoder->headerReady() ? m_decoder->header().channels.size() : 0;
 }
 
+std::size_t StreamPlayer::channelsDecoded() const {
+  if (!m_decoder) return 0;
+  if (!m_indexOnly || !m_decoder->headerReady()) return m_decoder->channelsDecoded();
+  std::size_t arrived = 0; // the channels whose last byte arrived
+  for (const stream::Section& s : m_decoder->header().channels) {
+    if (s.offset + s.length > m_received) break;
+    ++arrived;
+  }
+  return arrived;
+}
+
 void StreamPlayer::play() {
   if (!m_bytes || atEnd() || playing()) return;
   m_timer.start();
@@ -89,8 +100,15 @@ void StreamPlayer::feedTo(std::uint64_t end) {
   end = std::min<std::uint64_t>(end, totalBytes());
   if (end <= m_received || !m_decoder) return;
   const std::size_t before = channelsDecoded();
-  const bool ok = m_decoder->feed(std::span(*m_bytes).subspan(std::size_t(m_received),
-                                                              std::size_t(end - m_received)));
+  // Index only: the decoder gets the header's bytes, no channel's.
+  std::uint64_t feedEnd = end;
+  if (m_indexOnly) {
+    const std::uint32_t header = stream::peekHeaderSize(std::span(*m_bytes).first(std::size_t(end)));
+    feedEnd = m_decoder->headerReady() ? m_received : header > 0 ? std::min<std::uint64_t>(end, header) : end;
+  }
+  bool ok = true;
+  if (feedEnd > m_received)
+    ok = m_decoder->feed(std::span(*m_bytes).subspan(std::size_t(m_received), std::size_t(feedEnd - m_received)));
   m_received = end;
   emit progressed(m_received, totalBytes(), int(channelsDecoded()));
   if (!ok) {

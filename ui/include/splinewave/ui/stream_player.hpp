@@ -32,6 +32,11 @@ public:
   double bandwidth() const { return m_kBps; }
   /// Timer period in ms (default 40).
   void setTickInterval(int ms);
+  /// Index only (a stream viewed at screen resolution, stream_view.hpp): the decoder here parses
+  /// the header only and a channel counts as arrived when its last byte did (its section's end
+  /// in the index); decoding it is the background job's (ViewDecoder), so the GUI thread never
+  /// entropy-decodes a large channel. Takes effect at the next setStream() / reset().
+  void setIndexOnly(bool on) { m_indexOnly = on; }
 
   /// Starts feeding (from where it stopped); at the end it pauses by itself.
   void play();
@@ -47,7 +52,7 @@ public:
   bool playing() const { return m_timer.isActive(); }
   std::uint64_t bytesReceived() const { return m_received; }
   std::uint64_t totalBytes() const { return m_bytes ? m_bytes->size() : 0; }
-  std::size_t channelsDecoded() const { return m_decoder ? m_decoder->channelsDecoded() : 0; }
+  std::size_t channelsDecoded() const;
   /// Channels in the stream (0 until the header arrived).
   std::size_t channelCount() const;
   /// True once every byte was fed.
@@ -72,6 +77,7 @@ private:
   std::shared_ptr<const std::vector<std::uint8_t>> m_bytes;
   std::unique_ptr<stream::StreamDecoder> m_decoder;
   std::uint64_t m_received = 0;
+  bool m_indexOnly = false;
   double m_kBps = 8.0;
   double m_carry = 0.0; ///< fractional bytes owed by earlier ticks
   QTimer m_timer;
