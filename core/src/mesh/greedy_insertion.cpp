@@ -390,6 +390,7 @@ GreedyTriangulation joinTiles(std::vector<GreedyTriangulation>& tiles) {
     out.report.insertions += t.report.insertions;
     out.report.flips += t.report.flips;
     out.report.rasterisedSamples += t.report.rasterisedSamples;
+    out.report.removedVertices += t.report.removedVertices;
     out.report.maxError = std::max(out.report.maxError, t.report.maxError);
     t = {};
   }
@@ -405,8 +406,19 @@ GreedyTriangulation joinTiles(std::vector<GreedyTriangulation>& tiles) {
 
 } // namespace
 
+namespace {
+
+/// Vertex removal on one window's fresh triangulation (in row order first: the removal walks
+/// stars, with local memory accesses).
+void removeInWindow(GreedyTriangulation& g, const LatticeValues& heights, double epsilon, const LatticeWindow& window) {
+  detail::sortTrianglesByRow(g.triangles, heights.n0, heights.n1, &g.twins);
+  g.report.removedVertices += removeLatticeVerticesInWindow(g.triangles, g.twins, heights, epsilon, window);
+}
+
+} // namespace
+
 GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon, std::size_t maxTriangles,
-                                    unsigned threads) {
+                                    unsigned threads, bool removeVertices) {
   if (heights.components != 1) throw InvalidArgument("greedyInsertion: heights must have one component");
   if (heights.n0 < 2 || heights.n1 < 2) throw InvalidArgument("greedyInsertion: the grid must be at least 2 × 2");
   if (heights.values.size() != heights.n0 * heights.n1)
@@ -421,11 +433,16 @@ GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon
     lo = std::min(lo, v);
     hi = std::max(hi, v);
   }
+  removeVertices = removeVertices && maxTriangles == 0; // a budget's result keeps its vertices
   const double scale = epsilon > 0 && maxTriangles == 0 ? epsilon : hi > lo ? hi - lo : 1.0;
   const std::int32_t x1 = std::int32_t(heights.n0) - 1, y1 = std::int32_t(heights.n1) - 1;
   const std::int32_t tx = maxTriangles > 0 ? 1 : std::max(1, (x1 + kTileSide / 2) / kTileSide);
   const std::int32_t ty = maxTriangles > 0 ? 1 : std::max(1, (y1 + kTileSide / 2) / kTileSide);
-  if (tx * ty == 1) return GreedyMesher(heights, epsilon, maxTriangles, scale, 0, x1, 0, y1, {}).run();
+  if (tx * ty == 1) {
+    GreedyTriangulation g = GreedyMesher(heights, epsilon, maxTriangles, scale, 0, x1, 0, y1, {}).run();
+    if (removeVertices) removeInWindow(g, heights, epsilon, {0, x1, 0, y1});
+    return g;
+  }
   // Tiles of about kTileSide² samples, meshed independently (on several threads), sharing their
   // sides' vertices: a 1-D greedy approximation of each shared side's profile within ε, so that
   // no tile ever needs a vertex on its border and they meet without cracks. Each tile's working
@@ -470,6 +487,11 @@ GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon
     results[i] = GreedyMesher(heights, epsilon, 0, scale, xs[std::size_t(k)], xs[std::size_t(k) + 1],
                               ys[std::size_t(l)], ys[std::size_t(l) + 1], std::move(border))
                      .run();
+    // each tile's own vertices while its values are in cache, on the same worker (the shared
+    // sides' vertices stay: the neighbour has them)
+    if (removeVertices)
+      removeInWindow(results[i], heights, epsilon,
+                     {xs[std::size_t(k)], xs[std::size_t(k) + 1], ys[std::size_t(l)], ys[std::size_t(l) + 1]});
   };
   const unsigned workers = detail::workerCount(threads, tiles);
   if (workers <= 1) {
@@ -486,6 +508,12 @@ GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon
   GreedyTriangulation out = joinTiles(results);
   out.report.insertions += seamCount + std::size_t((tx + 1) * (ty + 1) - 4); // shared sides' vertices, tile corners
   out.seamColumn = tx > 1 ? xs[std::size_t(tx / 2)] : -1;
+  if (removeVertices) { // then the shared sides' vertices, in sample order
+    out.report.removedVertices += removeLatticeVerticesOnLines(
+        out.triangles, out.twins, heights, epsilon, std::vector<std::int32_t>(xs.begin() + 1, xs.end() - 1),
+        std::vector<std::int32_t>(ys.begin() + 1, ys.end() - 1));
+    out.seamColumn = -1;
+  }
   return out;
 }
 
@@ -504,15 +532,11 @@ TerrainMesh meshTerrainGreedy(const LatticeValues& heights, const InsertionSetti
   } else {
     eps = thresholdInDataUnits(heights, settings, noDataMask);
   }
-  GreedyTriangulation g = greedyInsertion(heights, eps, budget);
-  // Rows first: vertex removal walks stars, and the mesh's connectivity is built, with local
-  // memory accesses (2–3× faster than in insertion order).
-  detail::sortTrianglesByRow(g.triangles, heights.n0, heights.n1, &g.twins);
-  std::size_t removed = 0;
-  if (settings.simplify && settings.target != ErrorTarget::TriangleBudget)
-    removed = removeLatticeVertices(g.triangles, heights, eps, 1, &g.twins, g.seamColumn);
+  const bool remove = settings.simplify && settings.target != ErrorTarget::TriangleBudget;
+  GreedyTriangulation g = greedyInsertion(heights, eps, budget, 0, remove);
+  const std::size_t removed = g.report.removedVertices;
   TerrainMesh out;
-  out.mesh = latticeMesh(g.triangles, heights, LatticeEmbedding::HeightField, &out.vertexSample);
+  out.mesh = latticeMesh(g.triangles, heights, LatticeEmbedding::HeightField, &out.vertexSample, {}, &g.twins);
   out.vertexNoData.assign(out.vertexSample.size(), 0);
   if (!noDataMask.empty())
     for (std::size_t v = 0; v < out.vertexSample.size(); ++v)

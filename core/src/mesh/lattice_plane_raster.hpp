@@ -38,33 +38,42 @@ inline PlaneError planeError(const double* h, std::int64_t n0, const std::int64_
   const double gx = ((zb - za) * double(y[2] - y[0]) - (zc - za) * double(y[1] - y[0])) / det;
   const double gy = (double(x[1] - x[0]) * (zc - za) - double(x[2] - x[0]) * (zb - za)) / det;
   const std::int64_t ymin = std::min({y[0], y[1], y[2]}), ymax = std::max({y[0], y[1], y[2]});
-  const std::int64_t xmin = std::min({x[0], x[1], x[2]}), xmax = std::max({x[0], x[1], x[2]});
   // Each edge u→w bounds the row's span where it crosses it: inside means dy · (c − ux) ≤ (wx − ux)(r − uy)
   // (dy = wy − uy), an upper bound for dy > 0, a lower one for dy < 0. With sides ≤ 2^20 samples
   // (kMaxLatticeSide) the crossing in doubles is within 2^-30 of the exact rational, and a lattice
   // column off an edge is at least 1 / |dy| ≥ 2^-20 from it, so rounding with a 1e-7 margin gives
-  // exactly the closed span.
-  double inv[3];
+  // exactly the closed span. A counter-clockwise triangle has one such edge on one side spanning
+  // all its rows and one or two on the other, meeting at the middle vertex (where both give its
+  // column); an edge bounds nothing on the rows it does not span (the triangle is convex) and a
+  // horizontal one nothing at all. So a row needs two crossings: the bounds of the edges that
+  // span it, the lower ones below the middle vertex's row (`split`), the upper ones from it on.
+  struct Bound {
+    double x = 0.0, inv = 0.0; // crossing at row r: x + inv · (r − y)
+    std::int64_t y = 0, top = 0; // top: the edge's lowest row
+  };
+  Bound hiLow, hiHigh, loLow, loHigh;
+  int his = 0, los = 0;
   for (int k = 0; k < 3; ++k) {
     const int l = k == 2 ? 0 : k + 1;
-    inv[k] = y[l] != y[k] ? double(x[l] - x[k]) / double(y[l] - y[k]) : 0.0;
+    const std::int64_t dy = y[l] - y[k];
+    if (dy == 0) continue;
+    const Bound b{double(x[k]), double(x[l] - x[k]) / double(dy), y[k], std::min(y[k], y[l])};
+    Bound &low = dy > 0 ? hiLow : loLow, &high = dy > 0 ? hiHigh : loHigh;
+    int& count = dy > 0 ? his : los;
+    if (count++ == 0) low = high = b;
+    else if (b.top < low.top) low = b;
+    else high = b;
   }
+  if (his == 0 || los == 0) return out; // not a proper triangle
+  const std::int64_t split = std::max(hiHigh.top, loHigh.top);
   constexpr double kMargin = 1e-7;
   double best = -1.0, bestBase = 0.0;
   std::int64_t bestRow = -1, bestLo = 0, bestHi = -1;
   for (std::int64_t r = ymin; r <= ymax; ++r) {
-    std::int64_t lo = xmin, hi = xmax;
-    for (int k = 0; k < 3; ++k) {
-      const int l = k == 2 ? 0 : k + 1;
-      const std::int64_t dy = y[l] - y[k];
-      if (dy == 0) {
-        if ((x[l] - x[k]) * (r - y[k]) < 0) hi = lo - 1;
-        continue;
-      }
-      const double cross = double(x[k]) + inv[k] * double(r - y[k]);
-      if (dy > 0) hi = std::min(hi, floorOf(cross + kMargin));
-      else lo = std::max(lo, -floorOf(-cross + kMargin)); // ⌈cross − margin⌉
-    }
+    const Bound& hb = r < split ? hiLow : hiHigh;
+    const Bound& lb = r < split ? loLow : loHigh;
+    const std::int64_t hi = floorOf(hb.x + hb.inv * double(r - hb.y) + kMargin);
+    const std::int64_t lo = -floorOf(-(lb.x + lb.inv * double(r - lb.y)) + kMargin); // ⌈cross − margin⌉
     if (lo > hi) continue;
     const double* row = h + r * n0;
     const double base = za + gy * double(r - y[0]) - gx * double(x[0]);

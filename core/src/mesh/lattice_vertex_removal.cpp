@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
 #include <thread>
 
 namespace splinewave::mesh {
@@ -27,11 +28,43 @@ struct Scratch {
 
 class VertexRemover {
 public:
+  /// \p window: the part of the lattice the triangles' corners lie in.
   VertexRemover(std::vector<LatticeTriangle>& tris, const LatticeValues& h, double eps,
-                std::vector<std::int32_t>* twins)
+                std::vector<std::int32_t>* twins, const LatticeWindow& window)
       : m_out(tris), m_h(h.values.data()), m_n0(std::int64_t(h.n0)), m_n1(std::int64_t(h.n1)), m_eps(eps),
         m_smallGrid(std::max(h.n0, h.n1) <= (std::size_t(1) << 15)) {
-    build(twins);
+    build(twins, window);
+  }
+
+  /// One sweep over the vertices in sample order, trying those for which \p tried(x, y) holds.
+  template <class Tried> std::size_t sweep(Tried tried) {
+    Scratch sc;
+    std::size_t removed = 0;
+    bool deferred = false;
+    for (std::int32_t v = 0; v < std::int32_t(m_sample.size()); ++v)
+      if (m_vertexEdge[std::size_t(v)] >= 0 && tried(xOf(v), yOf(v)) && tryRemove(sc, v, -1, deferred)) ++removed;
+    return removed;
+  }
+
+  /// Writes the surviving triangles back (in slot order) and, with \p twins, their twins.
+  void finish(std::vector<std::int32_t>* twins) {
+    std::vector<std::int32_t> slot(twins ? m_alive.size() : 0, -1);
+    m_out.clear();
+    for (std::size_t t = 0; t < m_alive.size(); ++t)
+      if (m_alive[t]) {
+        if (twins) slot[t] = std::int32_t(m_out.size());
+        m_out.push_back({{m_sample[std::size_t(m_origin[3 * t])], m_sample[std::size_t(m_origin[3 * t + 1])],
+                          m_sample[std::size_t(m_origin[3 * t + 2])]},
+                         -1});
+      }
+    if (!twins) return;
+    twins->assign(3 * m_out.size(), -1);
+    for (std::size_t t = 0; t < m_alive.size(); ++t)
+      if (m_alive[t])
+        for (std::size_t k = 0; k < 3; ++k) {
+          const std::int32_t f = m_twin[3 * t + k];
+          (*twins)[3 * std::size_t(slot[t]) + k] = f < 0 ? -1 : 3 * slot[std::size_t(f / 3)] + f % 3;
+        }
   }
 
   /// Sweeps \p passes times over the vertices in sample order. With \p seam ≥ 0 (the column two
@@ -86,12 +119,7 @@ public:
       removed += now;
       if (now == 0) break;
     }
-    m_out.clear();
-    for (std::size_t t = 0; t < m_alive.size(); ++t)
-      if (m_alive[t])
-        m_out.push_back({{m_sample[std::size_t(m_origin[3 * t])], m_sample[std::size_t(m_origin[3 * t + 1])],
-                          m_sample[std::size_t(m_origin[3 * t + 2])]},
-                         -1});
+    finish(nullptr);
     return removed;
   }
 
@@ -108,16 +136,25 @@ private:
     return detail::inCircle(xOf(a), yOf(a), xOf(b), yOf(b), xOf(c), yOf(c), xOf(d), yOf(d), m_smallGrid);
   }
 
-  void build(std::vector<std::int32_t>* twins) {
-    const std::size_t lattice = std::size_t(m_n0 * m_n1);
-    std::vector<std::int32_t> vertexOf(lattice, -1);
+  void build(std::vector<std::int32_t>* twins, const LatticeWindow& w) {
+    // vertices numbered in sample order, through a map over the window's samples
+    const std::int64_t ww = std::int64_t(w.x1) - w.x0 + 1, wh = std::int64_t(w.y1) - w.y0 + 1;
+    const auto local = [&](std::int32_t s) {
+      const std::int64_t x = s % m_n0 - w.x0, y = s / m_n0 - w.y0;
+      if (x < 0 || x >= ww || y < 0 || y >= wh)
+        throw InvalidArgument("removeLatticeVertices: a triangle corner (sample " + std::to_string(s) +
+                              ") lies outside the window");
+      return std::size_t(x + ww * y);
+    };
+    std::vector<std::int32_t> vertexOf(std::size_t(ww * wh), -1);
     for (const LatticeTriangle& t : m_out)
-      for (std::int32_t s : t.v) vertexOf[std::size_t(s)] = 0;
-    for (std::size_t s = 0; s < lattice; ++s)
-      if (vertexOf[s] == 0) {
-        vertexOf[s] = std::int32_t(m_sample.size());
-        m_sample.push_back(std::int32_t(s));
-      }
+      for (std::int32_t s : t.v) vertexOf[local(s)] = 0;
+    for (std::int64_t y = 0; y < wh; ++y)
+      for (std::int64_t x = 0; x < ww; ++x)
+        if (vertexOf[std::size_t(x + ww * y)] == 0) {
+          vertexOf[std::size_t(x + ww * y)] = std::int32_t(m_sample.size());
+          m_sample.push_back(std::int32_t(x + w.x0 + m_n0 * (y + w.y0)));
+        }
     const std::size_t nv = m_sample.size(), nh = 3 * m_out.size();
     m_xy.resize(2 * nv);
     for (std::size_t v = 0; v < nv; ++v) {
@@ -126,7 +163,7 @@ private:
     }
     m_origin.resize(nh);
     for (std::size_t t = 0; t < m_out.size(); ++t)
-      for (int k = 0; k < 3; ++k) m_origin[3 * t + std::size_t(k)] = vertexOf[std::size_t(m_out[t].v[k])];
+      for (int k = 0; k < 3; ++k) m_origin[3 * t + std::size_t(k)] = vertexOf[local(m_out[t].v[k])];
     m_vertexEdge.assign(nv, -1);
     for (std::size_t e = 0; e < nh; ++e) m_vertexEdge[std::size_t(m_origin[e])] = std::int32_t(e);
     if (twins) {
@@ -325,7 +362,65 @@ std::size_t removeLatticeVertices(std::vector<LatticeTriangle>& triangles, const
   if (triangles.empty() || passes <= 0) return 0;
   if (twins && twins->size() != 3 * triangles.size())
     throw InvalidArgument("removeLatticeVertices: twins must have 3 entries per triangle");
-  return VertexRemover(triangles, heights, epsilon, twins).run(passes, seamColumn, threads);
+  const LatticeWindow all{0, std::int32_t(heights.n0) - 1, 0, std::int32_t(heights.n1) - 1};
+  return VertexRemover(triangles, heights, epsilon, twins, all).run(passes, seamColumn, threads);
+}
+
+namespace {
+
+void checkSweepInput(const std::vector<LatticeTriangle>& triangles, const std::vector<std::int32_t>& twins,
+                     const LatticeValues& heights, double epsilon, const char* what) {
+  const std::string name(what);
+  if (!(epsilon >= 0)) throw InvalidArgument(name + ": epsilon must be ≥ 0");
+  if (heights.components != 1 || heights.values.size() != heights.n0 * heights.n1)
+    throw InvalidArgument(name + ": heights must be one component of N0 · N1 values");
+  if (std::int64_t(std::max(heights.n0, heights.n1)) > detail::kMaxLatticeSide)
+    throw InvalidArgument(name + ": a side above 2^20 samples");
+  if (twins.size() != 3 * triangles.size()) throw InvalidArgument(name + ": twins must have 3 entries per triangle");
+}
+
+} // namespace
+
+std::size_t removeLatticeVerticesInWindow(std::vector<LatticeTriangle>& triangles, std::vector<std::int32_t>& twins,
+                                          const LatticeValues& heights, double epsilon, const LatticeWindow& window) {
+  checkSweepInput(triangles, twins, heights, epsilon, "removeLatticeVerticesInWindow");
+  if (window.x0 < 0 || window.y0 < 0 || window.x1 <= window.x0 || window.y1 <= window.y0 ||
+      std::size_t(window.x1) >= heights.n0 || std::size_t(window.y1) >= heights.n1)
+    throw InvalidArgument("removeLatticeVerticesInWindow: the window is empty or outside the grid");
+  if (triangles.empty()) return 0;
+  VertexRemover remover(triangles, heights, epsilon, &twins, window);
+  // a side inside the grid is shared with a neighbouring window: its vertices stay
+  const bool left = window.x0 > 0, right = std::size_t(window.x1) + 1 < heights.n0, bottom = window.y0 > 0,
+             top = std::size_t(window.y1) + 1 < heights.n1;
+  const std::size_t removed = remover.sweep([&](std::int64_t x, std::int64_t y) {
+    return !((left && x == window.x0) || (right && x == window.x1) || (bottom && y == window.y0) ||
+             (top && y == window.y1));
+  });
+  remover.finish(&twins);
+  return removed;
+}
+
+std::size_t removeLatticeVerticesOnLines(std::vector<LatticeTriangle>& triangles, std::vector<std::int32_t>& twins,
+                                         const LatticeValues& heights, double epsilon,
+                                         const std::vector<std::int32_t>& columns,
+                                         const std::vector<std::int32_t>& rows) {
+  checkSweepInput(triangles, twins, heights, epsilon, "removeLatticeVerticesOnLines");
+  std::vector<std::uint8_t> onColumn(heights.n0, 0), onRow(heights.n1, 0);
+  for (std::int32_t c : columns) {
+    if (c < 0 || std::size_t(c) >= heights.n0) throw InvalidArgument("removeLatticeVerticesOnLines: a column outside the grid");
+    onColumn[std::size_t(c)] = 1;
+  }
+  for (std::int32_t r : rows) {
+    if (r < 0 || std::size_t(r) >= heights.n1) throw InvalidArgument("removeLatticeVerticesOnLines: a row outside the grid");
+    onRow[std::size_t(r)] = 1;
+  }
+  if (triangles.empty()) return 0;
+  const LatticeWindow all{0, std::int32_t(heights.n0) - 1, 0, std::int32_t(heights.n1) - 1};
+  VertexRemover remover(triangles, heights, epsilon, &twins, all);
+  const std::size_t removed = remover.sweep(
+      [&](std::int64_t x, std::int64_t y) { return onColumn[std::size_t(x)] != 0 || onRow[std::size_t(y)] != 0; });
+  remover.finish(&twins);
+  return removed;
 }
 
 } // namespace splinewave::mesh

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace splinewave::mesh {
 namespace {
@@ -114,9 +115,57 @@ std::vector<LatticeTriangle> triangulateLeaves(const Quadtree& tree, const Latti
   return out;
 }
 
+namespace {
+
+/// The faces of \p triangles over mesh vertices \p vertexOf (per sample), their connectivity
+/// written from the half-edge twins: one OpenMesh edge per twin pair or border half-edge, each
+/// face's loop, and the border loop (the border half-edge into a vertex continues with the one
+/// out of it; a vertex's outgoing half-edge is its border one, as OpenMesh keeps it).
+void addFacesByTwins(TriMesh& mesh, const std::vector<LatticeTriangle>& triangles, const std::vector<std::int32_t>& twins,
+                     const std::vector<std::int32_t>& vertexOf) {
+  if (twins.size() != 3 * triangles.size()) throw InvalidArgument("latticeMesh: twins must have 3 entries per triangle");
+  using HH = OpenMesh::HalfedgeHandle;
+  using VH = OpenMesh::VertexHandle;
+  const std::size_t nh = twins.size();
+  const auto vertex = [&](std::size_t e) { return vertexOf[std::size_t(triangles[e / 3].v[e % 3])]; };
+  const auto nextOf = [](std::size_t e) { return e % 3 == 2 ? e - 2 : e + 1; };
+  std::vector<std::int32_t> heOf(nh, -1);
+  for (std::size_t e = 0; e < nh; ++e) {
+    const std::int32_t f = twins[e];
+    if (f >= 0 && std::size_t(f) < e) continue; // made with its twin
+    if (f >= 0 && (std::size_t(f) >= nh || std::size_t(twins[std::size_t(f)]) != e))
+      throw InvalidArgument("latticeMesh: twins are not symmetric at half-edge " + std::to_string(e));
+    const HH h = mesh.new_edge(VH(vertex(e)), VH(vertex(nextOf(e))));
+    heOf[e] = h.idx();
+    if (f >= 0) heOf[std::size_t(f)] = h.idx() ^ 1; // OpenMesh's opposite half-edge
+  }
+  std::vector<std::int32_t> borderOut(mesh.n_vertices(), -1);
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const OpenMesh::FaceHandle fh = mesh.new_face();
+    mesh.set_halfedge_handle(fh, HH(heOf[3 * t]));
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::size_t e = 3 * t + k;
+      const HH h(heOf[e]);
+      mesh.set_face_handle(h, fh);
+      mesh.set_next_halfedge_handle(h, HH(heOf[nextOf(e)]));
+      mesh.set_halfedge_handle(VH(vertex(e)), h);
+      if (twins[e] < 0) borderOut[std::size_t(vertex(nextOf(e)))] = heOf[e] ^ 1; // runs v[k + 1] → v[k]
+    }
+  }
+  for (std::size_t e = 0; e < nh; ++e) {
+    if (twins[e] >= 0) continue;
+    const std::int32_t b = heOf[e] ^ 1, onward = borderOut[std::size_t(vertex(e))];
+    if (onward < 0) throw InvalidArgument("latticeMesh: the border is not one loop");
+    mesh.set_next_halfedge_handle(HH(b), HH(onward));
+    mesh.set_halfedge_handle(VH(vertex(nextOf(e))), HH(b));
+  }
+}
+
+} // namespace
+
 TriMesh latticeMesh(const std::vector<LatticeTriangle>& triangles, const LatticeValues& values,
                     LatticeEmbedding embedding, std::vector<std::int32_t>* sampleOfVertex,
-                    const std::vector<std::array<double, 3>>& extraPoints) {
+                    const std::vector<std::array<double, 3>>& extraPoints, const std::vector<std::int32_t>* twins) {
   if (embedding == LatticeEmbedding::Components3 && values.components < 3)
     throw InvalidArgument("latticeMesh: Components3 needs 3 components, values has " +
                           std::to_string(values.components));
@@ -154,6 +203,10 @@ TriMesh latticeMesh(const std::vector<LatticeTriangle>& triangles, const Lattice
     mesh.property(value, h) = f;
     vertexOf[i] = h.idx();
     if (sampleOfVertex) sampleOfVertex->push_back(std::int32_t(i));
+  }
+  if (twins) {
+    addFacesByTwins(mesh, triangles, *twins, vertexOf);
+    return mesh;
   }
   for (const LatticeTriangle& t : triangles)
     addTriangle(mesh, OpenMesh::VertexHandle(vertexOf[std::size_t(t.v[0])]),

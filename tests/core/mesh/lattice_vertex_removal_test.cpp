@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
 
 namespace splinewave::mesh {
@@ -90,6 +91,64 @@ TEST(MeshLatticeVertexRemoval, DemGreedyMeshLosesTrianglesDeterministically) {
     for (int k = 0; k < 3; ++k) ASSERT_EQ(c[t].v[k], d[t].v[k]);
   expectValidWithin(a, h, 5.0);
   expectValidWithin(c, h, 5.0);
+}
+
+// Greedy insertion with the removal in its tiles (removeVertices): every sample within ε, fewer
+// triangles than insertion alone, the same result on one or two threads, and the twins it
+// returns build the same mesh as the face-by-face search.
+TEST(MeshLatticeVertexRemoval, GreedyTilesRemoveOnTheirWorkersDeterministically) {
+  const grid::Grid& g = test::dem();
+  const LatticeValues h{g.dims[0], g.dims[1], 1, g.values};
+  for (double eps : {1.0, 5.0, 20.0}) {
+    SCOPED_TRACE("eps " + std::to_string(eps));
+    const GreedyTriangulation plain = greedyInsertion(h, eps);
+    const GreedyTriangulation one = greedyInsertion(h, eps, 0, 1, true), two = greedyInsertion(h, eps, 0, 2, true);
+    EXPECT_GT(one.report.removedVertices, 0u);
+    EXPECT_EQ(one.seamColumn, -1);
+    EXPECT_LT(one.triangles.size(), plain.triangles.size() * 9 / 10);
+    ASSERT_EQ(one.triangles.size(), two.triangles.size());
+    EXPECT_EQ(one.report.removedVertices, two.report.removedVertices);
+    for (std::size_t t = 0; t < one.triangles.size(); ++t)
+      for (int k = 0; k < 3; ++k) ASSERT_EQ(one.triangles[t].v[k], two.triangles[t].v[k]);
+    EXPECT_EQ(one.twins, two.twins);
+    expectValidWithin(one.triangles, h, eps);
+    const TriMesh searched = latticeMesh(one.triangles, h, LatticeEmbedding::HeightField);
+    const TriMesh direct = latticeMesh(one.triangles, h, LatticeEmbedding::HeightField, nullptr, {}, &one.twins);
+    test::expectSameMeshes(searched, direct);
+  }
+}
+
+TEST(MeshLatticeVertexRemoval, WindowSweepKeepsTheSharedSides) {
+  // a plane: every vertex could go, but those on the window's sides inside the grid stay
+  LatticeValues h{21, 13, 1, std::vector<double>(21 * 13)};
+  for (std::size_t y = 0; y < 13; ++y)
+    for (std::size_t x = 0; x < 21; ++x) h.values[x + 21 * y] = 0.5 * double(x) - double(y);
+  std::vector<LatticeTriangle> left;
+  for (const LatticeTriangle& t : fullGrid(21, 13))
+    if (std::max({t.v[0] % 21, t.v[1] % 21, t.v[2] % 21}) <= 10) left.push_back(t);
+  std::map<std::pair<std::int32_t, std::int32_t>, std::int32_t> edges; // the left half's twins
+  for (std::size_t t = 0; t < left.size(); ++t)
+    for (int k = 0; k < 3; ++k) edges[{left[t].v[k], left[t].v[(k + 1) % 3]}] = std::int32_t(3 * t + std::size_t(k));
+  std::vector<std::int32_t> twins(3 * left.size(), -1);
+  for (const auto& [e, he] : edges) {
+    const auto it = edges.find({e.second, e.first});
+    if (it != edges.end()) twins[std::size_t(he)] = it->second;
+  }
+  const std::size_t removed = removeLatticeVerticesInWindow(left, twins, h, 1e-9, {0, 10, 0, 12});
+  EXPECT_GT(removed, 0u);
+  EXPECT_EQ(twins.size(), 3 * left.size());
+  std::size_t onSide = 0;
+  std::vector<std::uint8_t> used(21 * 13, 0);
+  for (const LatticeTriangle& t : left)
+    for (std::int32_t v : t.v) used[std::size_t(v)] = 1;
+  for (std::int32_t y = 0; y < 13; ++y) onSide += used[std::size_t(10 + 21 * y)];
+  EXPECT_EQ(onSide, 13u); // column 10 is shared with the right half: all of it stays
+  // then the shared column's own sweep over the whole grid (the right half joined) is allowed to take them
+  EXPECT_THROW(removeLatticeVerticesOnLines(left, twins, h, 1e-9, {21}, {}), InvalidArgument);
+  EXPECT_THROW(removeLatticeVerticesInWindow(left, twins, h, 1e-9, {0, 21, 0, 12}), InvalidArgument);
+  EXPECT_THROW(removeLatticeVerticesInWindow(left, twins, h, 1e-9, {11, 20, 0, 12}), InvalidArgument); // corners outside
+  std::vector<std::int32_t> shortTwins(3);
+  EXPECT_THROW(removeLatticeVerticesInWindow(left, shortTwins, h, 1e-9, {0, 10, 0, 12}), InvalidArgument);
 }
 
 TEST(MeshLatticeVertexRemoval, RejectsBadInput) {

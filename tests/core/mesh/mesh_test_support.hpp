@@ -7,8 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <vector>
 
 namespace splinewave::mesh::test {
 
@@ -63,6 +65,41 @@ inline void expectCrackFreeRectangle(const TriMesh& mesh, std::size_t n0, std::s
   EXPECT_EQ(badVertices, 0u) << "boundary vertices off the grid border";
   EXPECT_EQ(badFaces, 0u) << "triangles not counter-clockwise seen from +z";
   EXPECT_NEAR(area, X * Y, 1e-6 * X * Y);
+}
+
+/// Checks that \p b is \p a: the same points, each face the same vertex loop, and the same
+/// connectivity as OpenMesh sees it (boundary flags, valences, each vertex's outgoing half-edge a
+/// boundary one on the border, every half-edge's next and prev consistent).
+inline void expectSameMeshes(const TriMesh& a, const TriMesh& b) {
+  ASSERT_EQ(a.n_vertices(), b.n_vertices());
+  ASSERT_EQ(a.n_edges(), b.n_edges());
+  ASSERT_EQ(a.n_faces(), b.n_faces());
+  std::size_t badVertices = 0, badFaces = 0, badLinks = 0;
+  for (const auto v : a.vertices()) {
+    const auto w = b.vertex_handle(std::size_t(v.idx()));
+    if (a.point(v) != b.point(w) || a.is_boundary(v) != b.is_boundary(w) || a.valence(v) != b.valence(w) ||
+        (b.is_boundary(w) && !b.is_boundary(b.halfedge_handle(w))))
+      ++badVertices;
+  }
+  for (const auto f : a.faces()) {
+    std::vector<int> x, y;
+    for (const auto v : a.fv_range(f)) x.push_back(v.idx());
+    for (const auto v : b.fv_range(b.face_handle(std::size_t(f.idx())))) y.push_back(v.idx());
+    const auto first = std::find(y.begin(), y.end(), x.front());
+    if (first == y.end()) {
+      ++badFaces;
+      continue;
+    }
+    std::rotate(y.begin(), first, y.end());
+    if (x != y) ++badFaces;
+  }
+  for (const auto h : b.halfedges())
+    if (b.to_vertex_handle(h) != b.from_vertex_handle(b.next_halfedge_handle(h)) ||
+        b.prev_halfedge_handle(b.next_halfedge_handle(h)) != h)
+      ++badLinks;
+  EXPECT_EQ(badVertices, 0u);
+  EXPECT_EQ(badFaces, 0u);
+  EXPECT_EQ(badLinks, 0u);
 }
 
 } // namespace splinewave::mesh::test

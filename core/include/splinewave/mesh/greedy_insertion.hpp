@@ -32,7 +32,8 @@ struct GreedyInsertionReport {
   std::size_t insertions = 0;        ///< samples inserted (beyond the 4 corners)
   std::size_t flips = 0;             ///< Delaunay edge flips
   std::size_t rasterisedSamples = 0; ///< sample visits while finding worst samples (the work)
-  double maxError = 0.0;             ///< max vertical error of the result over the lattice
+  double maxError = 0.0;             ///< max vertical error of the insertion's result over the lattice (before any removal)
+  std::size_t removedVertices = 0;   ///< vertices taken out by the removal (removeVertices)
 };
 
 /// The triangulation: triangles over linear sample indices (x + N0 · y), counter-clockwise in
@@ -57,8 +58,14 @@ struct GreedyTriangulation {
 /// result is crack-free, the same for any thread count, Delaunay within each tile, and its time
 /// grows linearly with the samples (each tile's working set stays in cache). GreedyTriangulation::
 /// seamColumn names a tile column border that no triangle crosses (for removeLatticeVertices).
+///
+/// With \p removeVertices (a threshold only, no budget), guaranteed vertex removal follows
+/// (lattice_vertex_removal.hpp): each tile's own vertices right after the tile is meshed, on the
+/// same worker while its values are in cache (removeLatticeVerticesInWindow), then the shared
+/// sides' vertices (removeLatticeVerticesOnLines); every sample stays within ε, the result is
+/// the same for any thread count, report.removedVertices counts them and seamColumn is −1.
 GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon, std::size_t maxTriangles = 0,
-                                    unsigned threads = 0);
+                                    unsigned threads = 0, bool removeVertices = false);
 
 /// One-shot terrain mesh by greedy insertion with \p settings' target (Absolute, RelativeToRange
 /// over the valid samples of \p noDataMask, or TriangleBudget); settings.constraints must be empty

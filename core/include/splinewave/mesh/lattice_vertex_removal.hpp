@@ -34,4 +34,27 @@ std::size_t removeLatticeVertices(std::vector<LatticeTriangle>& triangles, const
                                   int passes = 1, std::vector<std::int32_t>* twins = nullptr,
                                   std::int32_t seamColumn = -1, unsigned threads = 0);
 
+/// A closed window of the lattice: columns x0 … x1, rows y0 … y1.
+struct LatticeWindow {
+  std::int32_t x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+};
+
+/// One removal sweep over a triangulation of \p window (its corners lie in it; e.g. one tile of
+/// greedyInsertion) with its \p twins (3 per triangle, −1 on the border; required): every vertex
+/// in increasing sample order except those on a side of the window that lies inside the grid (a
+/// side shared with a neighbouring window, whose vertices must stay for the windows to meet).
+/// Rewrites \p triangles (compacted, cell = −1) and \p twins to match; returns the number of
+/// vertices removed. The time and memory grow with the window, not the grid. Throws
+/// InvalidArgument as removeLatticeVertices does, for an empty window or one outside the grid,
+/// or a corner outside the window.
+std::size_t removeLatticeVerticesInWindow(std::vector<LatticeTriangle>& triangles, std::vector<std::int32_t>& twins,
+                                          const LatticeValues& heights, double epsilon, const LatticeWindow& window);
+
+/// One removal sweep like removeLatticeVerticesInWindow over the whole grid, trying only the
+/// vertices on the given \p columns or \p rows (e.g. the shared window sides, after each window
+/// was swept on its own). Throws InvalidArgument also for a column or row outside the grid.
+std::size_t removeLatticeVerticesOnLines(std::vector<LatticeTriangle>& triangles, std::vector<std::int32_t>& twins,
+                                         const LatticeValues& heights, double epsilon,
+                                         const std::vector<std::int32_t>& columns, const std::vector<std::int32_t>& rows);
+
 } // namespace splinewave::mesh

@@ -52,9 +52,14 @@ enum class LatticeEmbedding {
 /// index, then the \p extraPoints (x, y, f) (ids N0 · N1 + k, HeightField only: off-lattice
 /// constraint vertices), faces in order (face i = triangle i). \p sampleOfVertex (optional)
 /// receives each vertex's id. Components3 needs values.components ≥ 3 (InvalidArgument
-/// otherwise).
+/// otherwise). With \p twins (optional: per half-edge 3t + k, v[k] → v[k + 1], its opposite, −1
+/// on the border, as GreedyTriangulation::twins) the connectivity is written directly instead of
+/// searched face by face (several times faster); the triangles must then form one manifold
+/// triangulation whose border is a single loop (e.g. the grid's rectangle), and the mesh is the
+/// same as without them.
 TriMesh latticeMesh(const std::vector<LatticeTriangle>& triangles, const LatticeValues& values,
                     LatticeEmbedding embedding, std::vector<std::int32_t>* sampleOfVertex = nullptr,
-                    const std::vector<std::array<double, 3>>& extraPoints = {});
+                    const std::vector<std::array<double, 3>>& extraPoints = {},
+                    const std::vector<std::int32_t>* twins = nullptr);
 
 } // namespace splinewave::mesh
