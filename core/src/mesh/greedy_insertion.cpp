@@ -335,7 +335,7 @@ private:
   GreedyInsertionReport m_report;
 };
 
-constexpr std::int32_t kTileSide = 128; // samples: a tile's heights and triangles stay in cache
+constexpr std::int32_t kTileSide = 96; // samples: a tile's heights and triangles stay in cache
 
 /// A straight run of lattice samples from (x0, y0) in steps (dx, dy), positions t0 < t1: appends
 /// the interior points of a piecewise-linear approximation within ε of its samples (worst sample

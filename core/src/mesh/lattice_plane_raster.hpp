@@ -77,30 +77,43 @@ inline PlaneError planeError(const double* h, std::int64_t n0, const std::int64_
     if (lo > hi) continue;
     const double* row = h + r * n0;
     const double base = za + gy * double(r - y[0]) - gx * double(x[0]);
-    // four independent maxima and the column as a running double (exact: integers below 2^53)
-    // keep the loop free of conversions and long dependency chains
-    double m0 = 0.0, m1 = 0.0, m2 = 0.0, m3 = 0.0, dc = double(lo);
-    std::int64_t c = lo;
-    for (; c + 3 <= hi; c += 4, dc += 4.0) {
-      const double e0 = std::fabs(row[c] - (base + gx * dc)), e1 = std::fabs(row[c + 1] - (base + gx * (dc + 1.0)));
-      const double e2 = std::fabs(row[c + 2] - (base + gx * (dc + 2.0))), e3 = std::fabs(row[c + 3] - (base + gx * (dc + 3.0)));
-      m0 = e0 > m0 ? e0 : m0;
-      m1 = e1 > m1 ? e1 : m1;
-      m2 = e2 > m2 ? e2 : m2;
-      m3 = e3 > m3 ? e3 : m3;
-    }
-    for (; c <= hi; ++c, dc += 1.0) {
-      const double e = std::fabs(row[c] - (base + gx * dc));
-      m0 = e > m0 ? e : m0;
-    }
-    const double rowMax = std::max(std::max(m0, m1), std::max(m2, m3));
     out.visited += std::size_t(hi - lo + 1);
-    if (rowMax > best) { // where it is is looked up once, at the end
-      best = rowMax;
-      bestRow = r;
-      bestLo = lo;
-      bestHi = hi;
-      bestBase = base;
+    if (hi - lo < 4) { // a short row (most rows of small triangles): where its worst is, as it goes
+      double dc = double(lo);
+      for (std::int64_t c = lo; c <= hi; ++c, dc += 1.0) {
+        const double e = std::fabs(row[c] - (base + gx * dc));
+        if (e > best) {
+          best = e;
+          bestRow = r;
+          bestLo = bestHi = c;
+          bestBase = base;
+        }
+      }
+    } else {
+      // four independent maxima and the column as a running double (exact: integers below 2^53)
+      // keep the loop free of conversions and long dependency chains
+      double m0 = 0.0, m1 = 0.0, m2 = 0.0, m3 = 0.0, dc = double(lo);
+      std::int64_t c = lo;
+      for (; c + 3 <= hi; c += 4, dc += 4.0) {
+        const double e0 = std::fabs(row[c] - (base + gx * dc)), e1 = std::fabs(row[c + 1] - (base + gx * (dc + 1.0)));
+        const double e2 = std::fabs(row[c + 2] - (base + gx * (dc + 2.0))), e3 = std::fabs(row[c + 3] - (base + gx * (dc + 3.0)));
+        m0 = e0 > m0 ? e0 : m0;
+        m1 = e1 > m1 ? e1 : m1;
+        m2 = e2 > m2 ? e2 : m2;
+        m3 = e3 > m3 ? e3 : m3;
+      }
+      for (; c <= hi; ++c, dc += 1.0) {
+        const double e = std::fabs(row[c] - (base + gx * dc));
+        m0 = e > m0 ? e : m0;
+      }
+      const double rowMax = std::max(std::max(m0, m1), std::max(m2, m3));
+      if (rowMax > best) { // where it is is looked up once, at the end
+        best = rowMax;
+        bestRow = r;
+        bestLo = lo;
+        bestHi = hi;
+        bestBase = base;
+      }
     }
     if (best > limit) {
       out.stopped = true;

@@ -140,15 +140,15 @@ private:
     // vertices numbered in sample order, through a map over the window's samples
     const std::int64_t ww = std::int64_t(w.x1) - w.x0 + 1, wh = std::int64_t(w.y1) - w.y0 + 1;
     const auto local = [&](std::int32_t s) {
-      const std::int64_t x = s % m_n0 - w.x0, y = s / m_n0 - w.y0;
+      const std::int64_t row = std::int64_t(s) / m_n0, x = s - m_n0 * row - w.x0, y = row - w.y0;
       if (x < 0 || x >= ww || y < 0 || y >= wh)
         throw InvalidArgument("removeLatticeVertices: a triangle corner (sample " + std::to_string(s) +
                               ") lies outside the window");
       return std::size_t(x + ww * y);
     };
-    std::vector<std::int32_t> vertexOf(std::size_t(ww * wh), -1);
-    for (const LatticeTriangle& t : m_out)
-      for (std::int32_t s : t.v) vertexOf[local(s)] = 0;
+    std::vector<std::int32_t> vertexOf(std::size_t(ww * wh), -1), corner(3 * m_out.size());
+    for (std::size_t t = 0; t < m_out.size(); ++t)
+      for (std::size_t k = 0; k < 3; ++k) vertexOf[std::size_t(corner[3 * t + k] = std::int32_t(local(m_out[t].v[k])))] = 0;
     for (std::int64_t y = 0; y < wh; ++y)
       for (std::int64_t x = 0; x < ww; ++x)
         if (vertexOf[std::size_t(x + ww * y)] == 0) {
@@ -158,12 +158,12 @@ private:
     const std::size_t nv = m_sample.size(), nh = 3 * m_out.size();
     m_xy.resize(2 * nv);
     for (std::size_t v = 0; v < nv; ++v) {
-      m_xy[2 * v] = std::int32_t(m_sample[v] % m_n0);
-      m_xy[2 * v + 1] = std::int32_t(m_sample[v] / m_n0);
+      const std::int32_t c = std::int32_t(std::int64_t(m_sample[v]) / m_n0); // one division: rows
+      m_xy[2 * v] = m_sample[v] - std::int32_t(m_n0) * c;
+      m_xy[2 * v + 1] = c;
     }
     m_origin.resize(nh);
-    for (std::size_t t = 0; t < m_out.size(); ++t)
-      for (int k = 0; k < 3; ++k) m_origin[3 * t + std::size_t(k)] = vertexOf[local(m_out[t].v[k])];
+    for (std::size_t e = 0; e < nh; ++e) m_origin[e] = vertexOf[std::size_t(corner[e])];
     m_vertexEdge.assign(nv, -1);
     for (std::size_t e = 0; e < nh; ++e) m_vertexEdge[std::size_t(m_origin[e])] = std::int32_t(e);
     if (twins) {

@@ -52,7 +52,7 @@ struct GreedyTriangulation {
 /// negative ε, a budget of 1, the wrong component count, a grid below 2 × 2, more than 2^31
 /// samples or a side above 2^20.
 ///
-/// With a threshold the grid is cut into tiles of about 128 × 128 samples (one tile below ~192
+/// With a threshold the grid is cut into tiles of about 96 × 96 samples (one tile below ~144
 /// samples a side) meshed independently — on \p threads threads, 0: one per idle core — that share
 /// their sides' vertices (a 1-D greedy approximation of each shared side within ε), so the
 /// result is crack-free, the same for any thread count, Delaunay within each tile, and its time
