@@ -22,6 +22,8 @@
 namespace splinewave::mesh {
 namespace {
 
+constexpr std::int32_t kSeedSpacing = 16; // samples between the seed vertices of a window (GreedyMesher::seedGrid)
+
 /// Half-edge triangulation in flat arrays: triangle t owns half-edges 3t, 3t + 1, 3t + 2; half-edge
 /// e runs from m_origin[e] to m_origin[next(e)]; m_twin[e] is the opposite half-edge or −1 on the
 /// border. Every triangle is counter-clockwise in (x, y).
@@ -29,12 +31,14 @@ class GreedyMesher {
 public:
   /// Meshes the window [x0, x1] × [y0, y1] of the lattice; \p scale the queue's scale (ε, or the
   /// value range for ε = 0 and budgets); \p borderPoints (x, y) on the window's border are inserted
-  /// before anything else (the seam that a neighbouring window shares).
+  /// before anything else (the seam that a neighbouring window shares); \p seeds: then a seed
+  /// grid (seedGrid(), thresholds only).
   GreedyMesher(const LatticeValues& h, double epsilon, std::size_t maxTriangles, double scale, std::int32_t x0,
-               std::int32_t x1, std::int32_t y0, std::int32_t y1, std::vector<std::array<std::int32_t, 2>> borderPoints)
+               std::int32_t x1, std::int32_t y0, std::int32_t y1, std::vector<std::array<std::int32_t, 2>> borderPoints,
+               bool seeds)
       : m_h(h.values.data()), m_n0(std::int32_t(h.n0)), m_n1(std::int32_t(h.n1)), m_eps(epsilon),
         m_budget(maxTriangles), m_smallGrid(std::max(h.n0, h.n1) <= (std::size_t(1) << 15)), m_x0(x0), m_x1(x1),
-        m_y0(y0), m_y1(y1), m_border(std::move(borderPoints)) {
+        m_y0(y0), m_y1(y1), m_border(std::move(borderPoints)), m_seeds(seeds && maxTriangles == 0) {
     m_scaleKey = keyBits(scale);
   }
 
@@ -59,6 +63,7 @@ public:
     touch(t0);
     touch(t1);
     for (const auto& [px, py] : m_border) insertOnBorder(px, py);
+    seedGrid();
     flush();
     while (true) {
       while (m_top >= 0 && m_head[std::size_t(m_top)] < 0) --m_top;
@@ -228,6 +233,27 @@ private:
     }
   }
 
+  /// With vertex removal to follow (a threshold), seeds the window with a regular grid of vertices every kSeedSpacing
+  /// samples before the greedy order takes over: the first levels' large triangles are then never
+  /// rasterised (about 6 % of the work on the DEM at 10–20 m). The seeds that the result does not
+  /// need are what vertex removal takes out; on the DEM the counts after removal stay within
+  /// ±0.5 %. (A point is located by testing the few triangles there are.)
+  void seedGrid() {
+    constexpr std::int32_t S = kSeedSpacing;
+    if (!m_seeds) return;
+    for (std::int32_t py = m_y0 + S; py < m_y1 - S / 2; py += S)
+      for (std::int32_t px = m_x0 + S; px < m_x1 - S / 2; px += S) {
+        for (std::int32_t t = std::int32_t(triangleCount()) - 1; t >= 0; --t) {
+          const std::int32_t* v = &m_origin[3 * std::size_t(t)];
+          if (orient(v[0], v[1], px, py) >= 0 && orient(v[1], v[2], px, py) >= 0 && orient(v[2], v[0], px, py) >= 0) {
+            insert(t, px + m_n0 * py);
+            ++m_report.insertions;
+            break;
+          }
+        }
+      }
+  }
+
   /// Inserts (px, py), a lattice point inside a border edge of the window (none of its vertices).
   void insertOnBorder(std::int32_t px, std::int32_t py) {
     for (std::int32_t e = 0; e < std::int32_t(m_twin.size()); ++e) {
@@ -320,6 +346,7 @@ private:
   bool m_smallGrid;
   std::int32_t m_x0, m_x1, m_y0, m_y1;
   std::vector<std::array<std::int32_t, 2>> m_border;
+  bool m_seeds; // seedGrid() first (only when vertex removal follows)
   std::vector<std::int32_t> m_xy;                // per vertex: x, y
   std::vector<std::int32_t> m_origin, m_twin;    // per half-edge
   std::vector<std::uint32_t> m_stamp;            // per triangle
@@ -439,7 +466,7 @@ GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon
   const std::int32_t tx = maxTriangles > 0 ? 1 : std::max(1, (x1 + kTileSide / 2) / kTileSide);
   const std::int32_t ty = maxTriangles > 0 ? 1 : std::max(1, (y1 + kTileSide / 2) / kTileSide);
   if (tx * ty == 1) {
-    GreedyTriangulation g = GreedyMesher(heights, epsilon, maxTriangles, scale, 0, x1, 0, y1, {}).run();
+    GreedyTriangulation g = GreedyMesher(heights, epsilon, maxTriangles, scale, 0, x1, 0, y1, {}, removeVertices).run();
     if (removeVertices) removeInWindow(g, heights, epsilon, {0, x1, 0, y1});
     return g;
   }
@@ -485,7 +512,7 @@ GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon
       border.insert(border.end(), p.begin(), p.end());
     }
     results[i] = GreedyMesher(heights, epsilon, 0, scale, xs[std::size_t(k)], xs[std::size_t(k) + 1],
-                              ys[std::size_t(l)], ys[std::size_t(l) + 1], std::move(border))
+                              ys[std::size_t(l)], ys[std::size_t(l) + 1], std::move(border), removeVertices)
                      .run();
     // each tile's own vertices while its values are in cache, on the same worker (the shared
     // sides' vertices stay: the neighbour has them)

@@ -52,15 +52,18 @@ struct GreedyTriangulation {
 /// negative ε, a budget of 1, the wrong component count, a grid below 2 × 2, more than 2^31
 /// samples or a side above 2^20.
 ///
-/// With a threshold the grid is cut into tiles of about 96 × 96 samples (one tile below ~144
-/// samples a side) meshed independently — on \p threads threads, 0: one per idle core — that share
+/// With a threshold the grid is cut into tiles of about 96 × 96
+/// samples (one tile below ~144 samples a side) meshed independently — on \p threads threads, 0: one per idle core — that share
 /// their sides' vertices (a 1-D greedy approximation of each shared side within ε), so the
 /// result is crack-free, the same for any thread count, Delaunay within each tile, and its time
 /// grows linearly with the samples (each tile's working set stays in cache). GreedyTriangulation::
 /// seamColumn names a tile column border that no triangle crosses (for removeLatticeVertices).
 ///
-/// With \p removeVertices (a threshold only, no budget), guaranteed vertex removal follows
-/// (lattice_vertex_removal.hpp): each tile's own vertices right after the tile is meshed, on the
+/// With \p removeVertices (a threshold only, no budget), each tile starts from a grid of seed
+/// vertices every 16 samples, inserted without rasterising the triangles in between (the first
+/// levels' large triangles: ~6 % of the work on the DEM at 10–20 m), and guaranteed vertex
+/// removal follows (lattice_vertex_removal.hpp), which also takes out the seeds the result does
+/// not need (on the DEM the counts stay within ±0.5 % of unseeded ones): each tile's own vertices right after the tile is meshed, on the
 /// same worker while its values are in cache (removeLatticeVerticesInWindow), then the shared
 /// sides' vertices (removeLatticeVerticesOnLines); every sample stays within ε, the result is
 /// the same for any thread count, report.removedVertices counts them and seamColumn is −1.
