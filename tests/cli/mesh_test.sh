@@ -111,7 +111,7 @@ import json, sys
 g, q, c = (json.load(open(p)) for p in sys.argv[1:])
 assert g["mesher"] == "greedy" and "mesher_fallback" not in g, g
 assert q["mesher"] == "quadtree" and "mesher_fallback" not in q, q
-assert c["mesher"] == "quadtree" and "constraint" in c["mesher_fallback"] and c["constraint_polylines"] == 1, c
+assert c["mesher"] == "greedy" and "mesher_fallback" not in c and c["constraint_polylines"] == 1, c  # constraints no longer fall back
 PY
 
 # A volume: a 20³ ball as raw + sidecar meshed into tetrahedra (octree split and TetGen), read

@@ -73,7 +73,7 @@ std::vector<SettingSpec> buildSchema() {
            "greedy 0.63× the triangles, quadtree 0.30×); progressive meshes never simplify (the tree keeps growing)"),
       make(R, "mesher", "terrain mesher", T::Choice, "greedy", -kInf, kInf, {"greedy", "quadtree"}, "quadtree",
            "One-shot terrain: greedy (worst sample first into a Delaunay triangulation, in tiles, both cores) or "
-           "quadtree (the paper's §4.2 insertion); constraint polylines and progression use the quadtree"),
+           "quadtree (the paper's §4.2 insertion); progressive meshes use the quadtree"),
       make(R, "split_test", "split test", T::Choice, "all", -kInf, kInf, {"all", "paper"}, "paper",
            "all: every sample of a cell against its triangles (guarantees ε); paper: next-level vertices against "
            "the bilinear interpolant"),

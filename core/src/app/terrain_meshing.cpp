@@ -62,12 +62,13 @@ const mesh::TerrainMesh& TerrainMesher::meshAt(const wavelet::BSplineField& fiel
     m_mesherUsed = "quadtree_progressive";
     if (m_settings.mesher == TerrainMethod::Greedy)
       m_fallback = kProgressiveFallback;
-  } else if (m_settings.mesher == TerrainMethod::Greedy && m_constraints.empty()) {
+  } else if (m_settings.mesher == TerrainMethod::Greedy) {
     mesh::InsertionSettings is;
     is.target = target;
     is.epsilon = epsilon;
     is.maxTriangles = m_settings.maxTriangles;
     is.simplify = m_settings.simplify;
+    is.constraints = m_constraints;
     mesh::LatticeValues heights;
     mesh::evaluateOnLattice(field, m_n0, m_n1, 1, heights);
     m_oneShot = mesh::meshTerrainGreedy(heights, is, m_noData);
@@ -76,8 +77,6 @@ const mesh::TerrainMesh& TerrainMesher::meshAt(const wavelet::BSplineField& fiel
     result = &m_oneShot;
   } else {
     m_mesherUsed = "quadtree";
-    if (m_settings.mesher == TerrainMethod::Greedy)
-      m_fallback = "constraint polylines are forced into the quadtree (greedy insertion takes none)";
     mesh::InsertionSettings is;
     is.target = target;
     is.epsilon = epsilon;

@@ -92,6 +92,44 @@ std::size_t refineAlongPolylines(Quadtree& tree, const std::vector<constraint::P
   return splits;
 }
 
+std::vector<std::uint8_t> latticeNearPolylines(std::size_t n0, std::size_t n1,
+                                               const std::vector<constraint::Polyline>& polylines) {
+  for (std::size_t i = 0; i < polylines.size(); ++i) requireRank2(polylines[i], i);
+  if (n0 < 2 || n1 < 2) throw InvalidArgument("latticeNearPolylines: the grid must be at least 2 × 2");
+  std::vector<std::uint8_t> out(n0 * n1, 0);
+  const std::int64_t c0 = std::int64_t(n0) - 2, c1 = std::int64_t(n1) - 2; // the last cell's corner
+  for (const constraint::Polyline& p : polylines) {
+    const std::size_t n = p.vertexCount();
+    const std::size_t pieces = n == 1 ? 1 : (p.closed && n > 2 ? n : n - 1);
+    for (std::size_t s = 0; s < pieces; ++s) {
+      // one segment (or the lone vertex) at a time: only the cells around it are tested
+      constraint::Polyline piece;
+      piece.width = p.width;
+      const std::size_t b = n == 1 ? 0 : (s + 1) % n;
+      piece.coords = {p.coords[2 * s], p.coords[2 * s + 1]};
+      piece.values = {p.values[s]};
+      if (n > 1) {
+        piece.coords.insert(piece.coords.end(), {p.coords[2 * b], p.coords[2 * b + 1]});
+        piece.values.push_back(p.values[b]);
+      }
+      const double lx = std::min(piece.coords.front(), piece.coords[piece.coords.size() - 2]) - p.width;
+      const double hx = std::max(piece.coords.front(), piece.coords[piece.coords.size() - 2]) + p.width;
+      const double ly = std::min(piece.coords[1], piece.coords.back()) - p.width;
+      const double hy = std::max(piece.coords[1], piece.coords.back()) + p.width;
+      const std::int64_t x0 = std::clamp<std::int64_t>(std::int64_t(std::floor(lx)) - 1, 0, c0);
+      const std::int64_t x1 = std::clamp<std::int64_t>(std::int64_t(std::ceil(hx)), 0, c0);
+      const std::int64_t y0 = std::clamp<std::int64_t>(std::int64_t(std::floor(ly)) - 1, 0, c1);
+      const std::int64_t y1 = std::clamp<std::int64_t>(std::int64_t(std::ceil(hy)), 0, c1);
+      for (std::int64_t y = y0; y <= y1; ++y)
+        for (std::int64_t x = x0; x <= x1; ++x)
+          if (boxNearPolyline(double(x), double(y), double(x + 1), double(y + 1), piece))
+            for (std::int64_t dy = 0; dy <= 1; ++dy)
+              for (std::int64_t dx = 0; dx <= 1; ++dx) out[std::size_t(x + dx) + n0 * std::size_t(y + dy)] = 1;
+    }
+  }
+  return out;
+}
+
 void insertPolylineVertices(const Quadtree& tree, const std::vector<constraint::Polyline>& polylines,
                             std::vector<LatticeTriangle>& triangles, std::vector<std::array<double, 3>>& extraPoints,
                             std::vector<std::pair<std::int32_t, double>>& overrides) {

@@ -9,6 +9,7 @@
 #include "lattice_triangle_order.hpp"
 #include "worker_count.hpp"
 #include "splinewave/error.hpp"
+#include "splinewave/mesh/constraint_insertion.hpp"
 #include "splinewave/mesh/lattice_vertex_removal.hpp"
 
 #include <algorithm>
@@ -35,10 +36,11 @@ public:
   /// grid (seedGrid(), thresholds only).
   GreedyMesher(const LatticeValues& h, double epsilon, std::size_t maxTriangles, double scale, std::int32_t x0,
                std::int32_t x1, std::int32_t y0, std::int32_t y1, std::vector<std::array<std::int32_t, 2>> borderPoints,
-               bool seeds)
+               bool seeds, const std::uint8_t* forced = nullptr, std::vector<std::array<std::int32_t, 2>> innerPoints = {})
       : m_h(h.values.data()), m_n0(std::int32_t(h.n0)), m_n1(std::int32_t(h.n1)), m_eps(epsilon),
         m_budget(maxTriangles), m_smallGrid(std::max(h.n0, h.n1) <= (std::size_t(1) << 15)), m_x0(x0), m_x1(x1),
-        m_y0(y0), m_y1(y1), m_border(std::move(borderPoints)), m_seeds(seeds && maxTriangles == 0) {
+        m_y0(y0), m_y1(y1), m_border(std::move(borderPoints)), m_seeds(seeds && maxTriangles == 0),
+        m_forced(forced), m_inner(std::move(innerPoints)) {
     m_scaleKey = keyBits(scale);
   }
 
@@ -63,6 +65,12 @@ public:
     touch(t0);
     touch(t1);
     for (const auto& [px, py] : m_border) insertOnBorder(px, py);
+    std::int32_t near = 0;
+    for (const auto& [px, py] : m_inner) { // forced vertices (constraints), in sample order: short walks
+      near = locate(px, py, near);
+      insert(near, px + m_n0 * py);
+      ++m_report.insertions;
+    }
     seedGrid();
     flush();
     while (true) {
@@ -241,17 +249,38 @@ private:
   void seedGrid() {
     constexpr std::int32_t S = kSeedSpacing;
     if (!m_seeds) return;
+    std::int32_t near = 0;
     for (std::int32_t py = m_y0 + S; py < m_y1 - S / 2; py += S)
       for (std::int32_t px = m_x0 + S; px < m_x1 - S / 2; px += S) {
-        for (std::int32_t t = std::int32_t(triangleCount()) - 1; t >= 0; --t) {
-          const std::int32_t* v = &m_origin[3 * std::size_t(t)];
-          if (orient(v[0], v[1], px, py) >= 0 && orient(v[1], v[2], px, py) >= 0 && orient(v[2], v[0], px, py) >= 0) {
-            insert(t, px + m_n0 * py);
-            ++m_report.insertions;
-            break;
-          }
-        }
+        if (m_forced && m_forced[std::size_t(px) + std::size_t(m_n0) * std::size_t(py)]) continue; // already in
+        near = locate(px, py, near);
+        insert(near, px + m_n0 * py);
+        ++m_report.insertions;
       }
+  }
+
+  /// The triangle containing lattice point (px, py) of the window, walking from triangle \p t
+  /// across the edges the point lies beyond (terminates in a Delaunay triangulation; a scan of
+  /// every triangle backs it up).
+  std::int32_t locate(std::int32_t px, std::int32_t py, std::int32_t t) const {
+    const auto inside = [&](std::int32_t u) {
+      const std::int32_t* v = &m_origin[3 * std::size_t(u)];
+      return orient(v[0], v[1], px, py) >= 0 && orient(v[1], v[2], px, py) >= 0 && orient(v[2], v[0], px, py) >= 0;
+    };
+    for (std::size_t step = 0; step < 2 * triangleCount() + 8; ++step) {
+      std::int32_t across = -2; // −2: on the inner side of every edge so far
+      for (std::int32_t e = 3 * t; e < 3 * t + 3; ++e)
+        if (orient(m_origin[std::size_t(e)], m_origin[std::size_t(next(e))], px, py) < 0) {
+          across = m_twin[std::size_t(e)];
+          break;
+        }
+      if (across == -2) return t;
+      if (across < 0) break; // beyond the window's border: not expected, scan
+      t = across / 3;
+    }
+    for (std::int32_t u = 0; u < std::int32_t(triangleCount()); ++u)
+      if (inside(u)) return u;
+    throw InvalidArgument("greedyInsertion: a forced vertex lies outside its window");
   }
 
   /// Inserts (px, py), a lattice point inside a border edge of the window (none of its vertices).
@@ -347,6 +376,8 @@ private:
   std::int32_t m_x0, m_x1, m_y0, m_y1;
   std::vector<std::array<std::int32_t, 2>> m_border;
   bool m_seeds; // seedGrid() first (only when vertex removal follows)
+  const std::uint8_t* m_forced; // per sample: 1 = a vertex from the start (constraints), or null
+  std::vector<std::array<std::int32_t, 2>> m_inner; // the forced samples strictly inside the window
   std::vector<std::int32_t> m_xy;                // per vertex: x, y
   std::vector<std::int32_t> m_origin, m_twin;    // per half-edge
   std::vector<std::uint32_t> m_stamp;            // per triangle
@@ -386,6 +417,40 @@ void seamVertices(const LatticeValues& h, std::int32_t x0, std::int32_t y0, std:
   out.push_back({x0 + where * dx, y0 + where * dy});
   seamVertices(h, x0, y0, dx, dy, t0, where, eps, out);
   seamVertices(h, x0, y0, dx, dy, where, t1, eps, out);
+}
+
+/// seamVertices over a whole side, through its forced samples (each one a vertex, the pieces
+/// between them approximated on their own).
+void sideVertices(const LatticeValues& h, std::int32_t x0, std::int32_t y0, std::int32_t dx, std::int32_t dy,
+                  std::int32_t t0, std::int32_t t1, double eps, const std::uint8_t* forced,
+                  std::vector<std::array<std::int32_t, 2>>& out) {
+  std::int32_t from = t0;
+  if (forced)
+    for (std::int32_t t = t0 + 1; t < t1; ++t)
+      if (forced[std::size_t(x0 + t * dx) + h.n0 * std::size_t(y0 + t * dy)]) {
+        seamVertices(h, x0, y0, dx, dy, from, t, eps, out);
+        out.push_back({x0 + t * dx, y0 + t * dy});
+        from = t;
+      }
+  seamVertices(h, x0, y0, dx, dy, from, t1, eps, out);
+}
+
+/// The forced samples of window [x0, x1] × [y0, y1] (sample order): those on its sides that lie on
+/// the grid's border (corners excluded) to \p border, those strictly inside to \p inner; the ones on
+/// sides shared with a neighbour come with the seams.
+void forcedInWindow(const std::uint8_t* forced, std::size_t n0, std::size_t n1, std::int32_t x0, std::int32_t x1,
+                    std::int32_t y0, std::int32_t y1, std::vector<std::array<std::int32_t, 2>>& border,
+                    std::vector<std::array<std::int32_t, 2>>& inner) {
+  if (!forced) return;
+  const std::int32_t lastX = std::int32_t(n0) - 1, lastY = std::int32_t(n1) - 1;
+  for (std::int32_t y = y0; y <= y1; ++y)
+    for (std::int32_t x = x0; x <= x1; ++x) {
+      if (!forced[std::size_t(x) + n0 * std::size_t(y)]) continue;
+      const bool sideX = x == x0 || x == x1, sideY = y == y0 || y == y1;
+      if (!sideX && !sideY) inner.push_back({x, y});
+      else if (sideX && sideY) continue; // a window corner: a vertex anyway
+      else if ((sideX && (x == 0 || x == lastX)) || (sideY && (y == 0 || y == lastY))) border.push_back({x, y});
+    }
 }
 
 /// The tiles' triangulations as one: in tile order, the half-edges along shared tile sides twinned.
@@ -437,15 +502,16 @@ namespace {
 
 /// Vertex removal on one window's fresh triangulation (in row order first: the removal walks
 /// stars, with local memory accesses).
-void removeInWindow(GreedyTriangulation& g, const LatticeValues& heights, double epsilon, const LatticeWindow& window) {
+void removeInWindow(GreedyTriangulation& g, const LatticeValues& heights, double epsilon, const LatticeWindow& window,
+                    const std::vector<std::uint8_t>* keep) {
   detail::sortTrianglesByRow(g.triangles, heights.n0, heights.n1, &g.twins);
-  g.report.removedVertices += removeLatticeVerticesInWindow(g.triangles, g.twins, heights, epsilon, window);
+  g.report.removedVertices += removeLatticeVerticesInWindow(g.triangles, g.twins, heights, epsilon, window, keep);
 }
 
 } // namespace
 
 GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon, std::size_t maxTriangles,
-                                    unsigned threads, bool removeVertices) {
+                                    unsigned threads, bool removeVertices, const std::vector<std::uint8_t>* forced) {
   if (heights.components != 1) throw InvalidArgument("greedyInsertion: heights must have one component");
   if (heights.n0 < 2 || heights.n1 < 2) throw InvalidArgument("greedyInsertion: the grid must be at least 2 × 2");
   if (heights.values.size() != heights.n0 * heights.n1)
@@ -455,6 +521,10 @@ GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon
     throw InvalidArgument("greedyInsertion: more than 2^31 samples or a side above 2^20");
   if (!(epsilon >= 0)) throw InvalidArgument("greedyInsertion: epsilon must be ≥ 0");
   if (maxTriangles == 1) throw InvalidArgument("greedyInsertion: maxTriangles must be 0 (none) or at least 2");
+  if (forced && forced->size() != heights.values.size())
+    throw InvalidArgument("greedyInsertion: forced must have N0 · N1 entries");
+  if (forced && std::find(forced->begin(), forced->end(), std::uint8_t(1)) == forced->end()) forced = nullptr;
+  const std::uint8_t* force = forced ? forced->data() : nullptr;
   double lo = heights.values[0], hi = lo;
   for (double v : heights.values) {
     lo = std::min(lo, v);
@@ -466,8 +536,12 @@ GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon
   const std::int32_t tx = maxTriangles > 0 ? 1 : std::max(1, (x1 + kTileSide / 2) / kTileSide);
   const std::int32_t ty = maxTriangles > 0 ? 1 : std::max(1, (y1 + kTileSide / 2) / kTileSide);
   if (tx * ty == 1) {
-    GreedyTriangulation g = GreedyMesher(heights, epsilon, maxTriangles, scale, 0, x1, 0, y1, {}, removeVertices).run();
-    if (removeVertices) removeInWindow(g, heights, epsilon, {0, x1, 0, y1});
+    std::vector<std::array<std::int32_t, 2>> border, inner;
+    forcedInWindow(force, heights.n0, heights.n1, 0, x1, 0, y1, border, inner);
+    GreedyTriangulation g = GreedyMesher(heights, epsilon, maxTriangles, scale, 0, x1, 0, y1, std::move(border),
+                                         removeVertices, force, std::move(inner))
+                                .run();
+    if (removeVertices) removeInWindow(g, heights, epsilon, {0, x1, 0, y1}, forced);
     return g;
   }
   // Tiles of about kTileSide² samples, meshed independently (on several threads), sharing their
@@ -484,13 +558,13 @@ GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon
   for (std::int32_t l = 0; l < ty; ++l)
     for (std::int32_t k = 1; k < tx; ++k) {
       Points& p = vertical[std::size_t(k) * std::size_t(ty) + std::size_t(l)];
-      seamVertices(heights, xs[std::size_t(k)], 0, 0, 1, ys[std::size_t(l)], ys[std::size_t(l) + 1], epsilon, p);
+      sideVertices(heights, xs[std::size_t(k)], 0, 0, 1, ys[std::size_t(l)], ys[std::size_t(l) + 1], epsilon, force, p);
       seamCount += p.size();
     }
   for (std::int32_t l = 1; l < ty; ++l)
     for (std::int32_t k = 0; k < tx; ++k) {
       Points& p = horizontal[std::size_t(l) * std::size_t(tx) + std::size_t(k)];
-      seamVertices(heights, 0, ys[std::size_t(l)], 1, 0, xs[std::size_t(k)], xs[std::size_t(k) + 1], epsilon, p);
+      sideVertices(heights, 0, ys[std::size_t(l)], 1, 0, xs[std::size_t(k)], xs[std::size_t(k) + 1], epsilon, force, p);
       seamCount += p.size();
     }
   const std::size_t tiles = std::size_t(tx) * std::size_t(ty);
@@ -511,14 +585,18 @@ GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon
       const Points& p = horizontal[std::size_t(l + 1) * std::size_t(tx) + std::size_t(k)];
       border.insert(border.end(), p.begin(), p.end());
     }
+    Points inner;
+    forcedInWindow(force, heights.n0, heights.n1, xs[std::size_t(k)], xs[std::size_t(k) + 1], ys[std::size_t(l)],
+                   ys[std::size_t(l) + 1], border, inner);
     results[i] = GreedyMesher(heights, epsilon, 0, scale, xs[std::size_t(k)], xs[std::size_t(k) + 1],
-                              ys[std::size_t(l)], ys[std::size_t(l) + 1], std::move(border), removeVertices)
+                              ys[std::size_t(l)], ys[std::size_t(l) + 1], std::move(border), removeVertices, force,
+                              std::move(inner))
                      .run();
     // each tile's own vertices while its values are in cache, on the same worker (the shared
     // sides' vertices stay: the neighbour has them)
     if (removeVertices)
       removeInWindow(results[i], heights, epsilon,
-                     {xs[std::size_t(k)], xs[std::size_t(k) + 1], ys[std::size_t(l)], ys[std::size_t(l) + 1]});
+                     {xs[std::size_t(k)], xs[std::size_t(k) + 1], ys[std::size_t(l)], ys[std::size_t(l) + 1]}, forced);
   };
   const unsigned workers = detail::workerCount(threads, tiles);
   if (workers <= 1) {
@@ -538,7 +616,7 @@ GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon
   if (removeVertices) { // then the shared sides' vertices, in sample order
     out.report.removedVertices += removeLatticeVerticesOnLines(
         out.triangles, out.twins, heights, epsilon, std::vector<std::int32_t>(xs.begin() + 1, xs.end() - 1),
-        std::vector<std::int32_t>(ys.begin() + 1, ys.end() - 1));
+        std::vector<std::int32_t>(ys.begin() + 1, ys.end() - 1), forced);
     out.seamColumn = -1;
   }
   return out;
@@ -546,8 +624,6 @@ GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon
 
 TerrainMesh meshTerrainGreedy(const LatticeValues& heights, const InsertionSettings& settings,
                               const std::vector<std::uint8_t>& noDataMask) {
-  if (!settings.constraints.empty())
-    throw InvalidArgument("meshTerrainGreedy: constraint polylines need the quadtree mesher");
   const std::size_t lattice = heights.n0 * heights.n1;
   if (!noDataMask.empty() && noDataMask.size() != lattice)
     throw InvalidArgument("noDataMask must be empty or have N0 · N1 entries");
@@ -560,8 +636,22 @@ TerrainMesh meshTerrainGreedy(const LatticeValues& heights, const InsertionSetti
     eps = thresholdInDataUnits(heights, settings, noDataMask);
   }
   const bool remove = settings.simplify && settings.target != ErrorTarget::TriangleBudget;
-  GreedyTriangulation g = greedyInsertion(heights, eps, budget, 0, remove);
+  // Constraint polylines: the lattice around them is kept as the quadtree keeps it (the corners of
+  // every cell within their width, vertices from the start, never removed), then their own
+  // vertices go into the cells holding them (buildTerrainMesh: lossless values, extra vertices).
+  const std::vector<std::uint8_t> forced =
+      settings.constraints.empty() ? std::vector<std::uint8_t>{} : latticeNearPolylines(heights.n0, heights.n1, settings.constraints);
+  GreedyTriangulation g = greedyInsertion(heights, eps, budget, 0, remove, forced.empty() ? nullptr : &forced);
   const std::size_t removed = g.report.removedVertices;
+  if (!settings.constraints.empty()) {
+    for (LatticeTriangle& t : g.triangles) t.cell = 0; // the one root cell of a tree with no splits
+    TerrainMesh out = buildTerrainMesh(Quadtree(heights.n0, heights.n1, oneRootLevels(heights.n0, heights.n1)), heights,
+                                       1, settings.constraints, noDataMask, LatticeEmbedding::HeightField, &g.triangles);
+    out.epsilon = eps;
+    out.report.splits = g.report.insertions;
+    out.report.removedVertices = removed;
+    return out;
+  }
   TerrainMesh out;
   out.mesh = latticeMesh(g.triangles, heights, LatticeEmbedding::HeightField, &out.vertexSample, {}, &g.twins);
   out.vertexNoData.assign(out.vertexSample.size(), 0);

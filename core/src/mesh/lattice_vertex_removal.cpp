@@ -369,7 +369,8 @@ std::size_t removeLatticeVertices(std::vector<LatticeTriangle>& triangles, const
 namespace {
 
 void checkSweepInput(const std::vector<LatticeTriangle>& triangles, const std::vector<std::int32_t>& twins,
-                     const LatticeValues& heights, double epsilon, const char* what) {
+                     const LatticeValues& heights, double epsilon, const std::vector<std::uint8_t>* keep,
+                     const char* what) {
   const std::string name(what);
   if (!(epsilon >= 0)) throw InvalidArgument(name + ": epsilon must be ≥ 0");
   if (heights.components != 1 || heights.values.size() != heights.n0 * heights.n1)
@@ -377,13 +378,15 @@ void checkSweepInput(const std::vector<LatticeTriangle>& triangles, const std::v
   if (std::int64_t(std::max(heights.n0, heights.n1)) > detail::kMaxLatticeSide)
     throw InvalidArgument(name + ": a side above 2^20 samples");
   if (twins.size() != 3 * triangles.size()) throw InvalidArgument(name + ": twins must have 3 entries per triangle");
+  if (keep && keep->size() != heights.values.size()) throw InvalidArgument(name + ": keep must have N0 · N1 entries");
 }
 
 } // namespace
 
 std::size_t removeLatticeVerticesInWindow(std::vector<LatticeTriangle>& triangles, std::vector<std::int32_t>& twins,
-                                          const LatticeValues& heights, double epsilon, const LatticeWindow& window) {
-  checkSweepInput(triangles, twins, heights, epsilon, "removeLatticeVerticesInWindow");
+                                          const LatticeValues& heights, double epsilon, const LatticeWindow& window,
+                                          const std::vector<std::uint8_t>* keep) {
+  checkSweepInput(triangles, twins, heights, epsilon, keep, "removeLatticeVerticesInWindow");
   if (window.x0 < 0 || window.y0 < 0 || window.x1 <= window.x0 || window.y1 <= window.y0 ||
       std::size_t(window.x1) >= heights.n0 || std::size_t(window.y1) >= heights.n1)
     throw InvalidArgument("removeLatticeVerticesInWindow: the window is empty or outside the grid");
@@ -394,7 +397,7 @@ std::size_t removeLatticeVerticesInWindow(std::vector<LatticeTriangle>& triangle
              top = std::size_t(window.y1) + 1 < heights.n1;
   const std::size_t removed = remover.sweep([&](std::int64_t x, std::int64_t y) {
     return !((left && x == window.x0) || (right && x == window.x1) || (bottom && y == window.y0) ||
-             (top && y == window.y1));
+             (top && y == window.y1) || (keep && (*keep)[std::size_t(x) + heights.n0 * std::size_t(y)]));
   });
   remover.finish(&twins);
   return removed;
@@ -403,8 +406,8 @@ std::size_t removeLatticeVerticesInWindow(std::vector<LatticeTriangle>& triangle
 std::size_t removeLatticeVerticesOnLines(std::vector<LatticeTriangle>& triangles, std::vector<std::int32_t>& twins,
                                          const LatticeValues& heights, double epsilon,
                                          const std::vector<std::int32_t>& columns,
-                                         const std::vector<std::int32_t>& rows) {
-  checkSweepInput(triangles, twins, heights, epsilon, "removeLatticeVerticesOnLines");
+                                         const std::vector<std::int32_t>& rows, const std::vector<std::uint8_t>* keep) {
+  checkSweepInput(triangles, twins, heights, epsilon, keep, "removeLatticeVerticesOnLines");
   std::vector<std::uint8_t> onColumn(heights.n0, 0), onRow(heights.n1, 0);
   for (std::int32_t c : columns) {
     if (c < 0 || std::size_t(c) >= heights.n0) throw InvalidArgument("removeLatticeVerticesOnLines: a column outside the grid");
@@ -417,8 +420,10 @@ std::size_t removeLatticeVerticesOnLines(std::vector<LatticeTriangle>& triangles
   if (triangles.empty()) return 0;
   const LatticeWindow all{0, std::int32_t(heights.n0) - 1, 0, std::int32_t(heights.n1) - 1};
   VertexRemover remover(triangles, heights, epsilon, &twins, all);
-  const std::size_t removed = remover.sweep(
-      [&](std::int64_t x, std::int64_t y) { return onColumn[std::size_t(x)] != 0 || onRow[std::size_t(y)] != 0; });
+  const std::size_t removed = remover.sweep([&](std::int64_t x, std::int64_t y) {
+    return (onColumn[std::size_t(x)] != 0 || onRow[std::size_t(y)] != 0) &&
+           !(keep && (*keep)[std::size_t(x) + heights.n0 * std::size_t(y)]);
+  });
   remover.finish(&twins);
   return removed;
 }

@@ -5,10 +5,12 @@
 
 #include "mesh_test_support.hpp"
 #include "splinewave/error.hpp"
+#include "splinewave/mesh/constraint_insertion.hpp"
 #include "splinewave/mesh/mesh_error.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <random>
 
@@ -207,6 +209,75 @@ TEST(MeshGreedyInsertion, RejectsBadInput) {
   InsertionSettings s;
   s.constraints.push_back(constraint::Polyline{});
   EXPECT_THROW(meshTerrainGreedy(h, s), InvalidArgument);
+}
+
+TEST(MeshGreedyInsertion, LatticeNearPolylinesMarksTheCornersOfTheCellsItCrosses) {
+  constraint::Polyline p;
+  p.coords = {2.5, 3.5, 6.5, 3.5};
+  p.values = {0.0, 0.0};
+  p.width = 0.0;
+  const std::vector<std::uint8_t> m = latticeNearPolylines(10, 8, {p});
+  for (std::size_t y = 0; y < 8; ++y)
+    for (std::size_t x = 0; x < 10; ++x)
+      EXPECT_EQ(m[x + 10 * y], (x >= 2 && x <= 7 && (y == 3 || y == 4)) ? 1 : 0) << x << ", " << y;
+  p.rank = 3;
+  EXPECT_THROW(latticeNearPolylines(10, 8, {p}), InvalidArgument);
+}
+
+// Constraint polylines with the greedy mesher (no quadtree fallback): the lattice around them
+// stays, their own (off-lattice) vertices are in the mesh with their values, every sample within
+// ε, a crack-free rectangle, and the same triangles for any thread count.
+TEST(MeshGreedyInsertion, ConstraintPolylinesKeepTheirLatticeAndVertices) {
+  const LatticeValues h = demHeights();
+  constraint::Polyline p;
+  p.coords = {10.3, 20.7, 150.5, 120.25, 200.0, 100.0, 300.1, 40.9, 390.6, 300.4};
+  for (std::size_t i = 0; i < 5; ++i) // lossless values: the nearest sample's height
+    p.values.push_back(h.values[std::size_t(std::lround(p.coords[2 * i])) + h.n0 * std::size_t(std::lround(p.coords[2 * i + 1]))]);
+  p.width = 1.0;
+  InsertionSettings s;
+  s.target = ErrorTarget::Absolute;
+  s.epsilon = 5.0;
+  s.simplify = true;
+  s.constraints = {p};
+  const TerrainMesh m = meshTerrainGreedy(h, s);
+  EXPECT_LE(maxErrorOf(m, h), 5.0 + 1e-9);
+  test::expectCrackFreeRectangle(m.mesh, h.n0, h.n1, test::pointParams(m.mesh));
+  const std::vector<std::uint8_t> forced = latticeNearPolylines(h.n0, h.n1, s.constraints);
+  std::vector<std::uint8_t> isVertex(h.n0 * h.n1, 0);
+  std::size_t extras = 0;
+  for (std::int32_t sample : m.vertexSample) {
+    if (sample >= 0) isVertex[std::size_t(sample)] = 1;
+    else ++extras;
+  }
+  std::size_t missing = 0, forcedCount = 0;
+  for (std::size_t i = 0; i < forced.size(); ++i) {
+    forcedCount += forced[i];
+    if (forced[i] && !isVertex[i]) ++missing;
+  }
+  EXPECT_GT(forcedCount, 400u);
+  EXPECT_EQ(missing, 0u) << "lattice vertices within the width removed or never inserted";
+  EXPECT_EQ(extras, 4u); // the off-lattice vertices (200, 100) is a sample: its value overrides
+  const auto value = findValueProperty(m.mesh);
+  for (std::size_t i = 0; i < 5; ++i) {
+    bool found = false;
+    for (const auto v : m.mesh.vertices()) {
+      const auto& q = m.mesh.point(v);
+      if (std::abs(q[0] - p.coords[2 * i]) < 1e-12 && std::abs(q[1] - p.coords[2 * i + 1]) < 1e-12) {
+        found = true;
+        EXPECT_EQ(q[2], p.values[i]);
+        EXPECT_EQ(m.mesh.property(value, v), p.values[i]);
+      }
+    }
+    EXPECT_TRUE(found) << "polyline vertex " << i;
+  }
+  // fewer triangles than the quadtree with the same constraints
+  EXPECT_LT(m.mesh.n_faces(), meshTerrain(h, s).mesh.n_faces());
+  const GreedyTriangulation one = greedyInsertion(h, 5.0, 0, 1, true, &forced), two = greedyInsertion(h, 5.0, 0, 2, true, &forced);
+  ASSERT_EQ(one.triangles.size(), two.triangles.size());
+  for (std::size_t t = 0; t < one.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(one.triangles[t].v[k], two.triangles[t].v[k]);
+  std::vector<std::uint8_t> wrongSize(7, 1);
+  EXPECT_THROW(greedyInsertion(h, 5.0, 0, 0, true, &wrongSize), InvalidArgument);
 }
 
 } // namespace

@@ -44,8 +44,8 @@ public:
   double epsilon() const { return m_epsilon; }
   /// The method of the last mesh: "greedy", "quadtree" or "quadtree_progressive".
   const std::string& mesherUsed() const { return m_mesherUsed; }
-  /// Why the settings' mesher was not used (empty when it was): greedy insertion takes no
-  /// constraint polylines and does not refine progressively, the quadtree does both.
+  /// Why the settings' mesher was not used (empty when it was): greedy insertion does not refine
+  /// progressively, the quadtree does (constraint polylines both take).
   const std::string& mesherFallback() const { return m_fallback; }
   const MeshSettings& settings() const { return m_settings; }
 

@@ -24,6 +24,15 @@ bool boxNearPolyline(double x0, double y0, double x1, double y1, const constrain
 /// Returns the number of splits.
 std::size_t refineAlongPolylines(Quadtree& tree, const std::vector<constraint::Polyline>& polylines, int maxLevel);
 
+/// Per sample of an N0 × N1 grid: 1 for the corners of every unit cell [x, x + 1] × [y, y + 1]
+/// within a polyline's width (boxNearPolyline) — the lattice vertices that refineAlongPolylines
+/// keeps at the finest level, for a mesher without a quadtree (greedy insertion). The cell
+/// holding a polyline vertex then has all four corners, so inserting the vertex there
+/// (insertPolylineVertices) changes no sample's error. Throws InvalidArgument for a polyline that
+/// is not rank 2 or not valid, or a grid below 2 × 2.
+std::vector<std::uint8_t> latticeNearPolylines(std::size_t n0, std::size_t n1,
+                                               const std::vector<constraint::Polyline>& polylines);
+
 /// Inserts the vertices of \p polylines into the lattice triangulation \p triangles of \p tree
 /// (from triangulateLeaves): a vertex inside a triangle splits it into 3, one on an edge splits
 /// the edge's two triangles into 2 each (orientation and crack-freeness are kept), one on a

@@ -16,8 +16,7 @@
 /// samples included), so the mesh's max vertical error against the values it was built on is
 /// ≤ ε, exactly as measured by mesh::verticalError.
 ///
-/// Constraint polylines are not handled here: the application layer falls back to the quadtree
-/// (quadtree_insertion.hpp) when there are any.
+/// Constraint polylines are honoured through forced vertices (meshTerrainGreedy below).
 #include "splinewave/mesh/lattice_values.hpp"
 #include "splinewave/mesh/quadtree_insertion.hpp"
 #include "splinewave/mesh/quadtree_triangulation.hpp"
@@ -67,14 +66,27 @@ struct GreedyTriangulation {
 /// same worker while its values are in cache (removeLatticeVerticesInWindow), then the shared
 /// sides' vertices (removeLatticeVerticesOnLines); every sample stays within ε, the result is
 /// the same for any thread count, report.removedVertices counts them and seamColumn is −1.
+///
+/// \p forced (optional, N0 · N1 entries): samples that are vertices from the start — inserted
+/// before the greedy order (on shared tile sides as part of the seams) and never removed; e.g. the
+/// lattice around constraint polylines (latticeNearPolylines). Throws InvalidArgument for a
+/// \p forced of the wrong size.
 GreedyTriangulation greedyInsertion(const LatticeValues& heights, double epsilon, std::size_t maxTriangles = 0,
-                                    unsigned threads = 0, bool removeVertices = false);
+                                    unsigned threads = 0, bool removeVertices = false,
+                                    const std::vector<std::uint8_t>* forced = nullptr);
 
 /// One-shot terrain mesh by greedy insertion with \p settings' target (Absolute, RelativeToRange
-/// over the valid samples of \p noDataMask, or TriangleBudget); settings.constraints must be empty
-/// (InvalidArgument otherwise); settings.simplify (threshold targets) runs removeLatticeVertices
-/// (lattice_vertex_removal.hpp) on the triangles afterwards, report.removedVertices. The
-/// TerrainMesh's tree is empty; vertexSample / vertexNoData are filled as meshTerrain does.
+/// over the valid samples of \p noDataMask, or TriangleBudget); settings.simplify (threshold
+/// targets) removes vertices in the tiles (greedyInsertion's removeVertices),
+/// report.removedVertices. settings.constraints (rank-2 polylines) are honoured as meshTerrain
+/// honours them: every lattice vertex at the corners of a cell within a polyline's width is a
+/// vertex from the start and stays (latticeNearPolylines), and the polylines' own vertices are
+/// inserted with their lossless values into the cells holding them (insertPolylineVertices, extra
+/// vertices with vertexSample −1) — which changes no sample's error, so every sample stays within
+/// ε. (Like the quadtree's, the polyline's segments are not forced to be mesh edges.) Without
+/// constraints the TerrainMesh's tree is empty, with them a single root cell; vertexSample /
+/// vertexNoData are filled as meshTerrain does. Throws InvalidArgument for a polyline that is
+/// not rank 2 or has a vertex outside the grid.
 TerrainMesh meshTerrainGreedy(const LatticeValues& heights, const InsertionSettings& settings,
                               const std::vector<std::uint8_t>& noDataMask = {});
 

@@ -46,15 +46,18 @@ struct LatticeWindow {
 /// Rewrites \p triangles (compacted, cell = −1) and \p twins to match; returns the number of
 /// vertices removed. The time and memory grow with the window, not the grid. Throws
 /// InvalidArgument as removeLatticeVertices does, for an empty window or one outside the grid,
-/// or a corner outside the window.
+/// a corner outside the window, or a \p keep of the wrong size. \p keep (optional, per sample of
+/// the grid): 1 = the vertex stays (e.g. a constraint's, latticeNearPolylines).
 std::size_t removeLatticeVerticesInWindow(std::vector<LatticeTriangle>& triangles, std::vector<std::int32_t>& twins,
-                                          const LatticeValues& heights, double epsilon, const LatticeWindow& window);
+                                          const LatticeValues& heights, double epsilon, const LatticeWindow& window,
+                                          const std::vector<std::uint8_t>* keep = nullptr);
 
 /// One removal sweep like removeLatticeVerticesInWindow over the whole grid, trying only the
 /// vertices on the given \p columns or \p rows (e.g. the shared window sides, after each window
 /// was swept on its own). Throws InvalidArgument also for a column or row outside the grid.
 std::size_t removeLatticeVerticesOnLines(std::vector<LatticeTriangle>& triangles, std::vector<std::int32_t>& twins,
                                          const LatticeValues& heights, double epsilon,
-                                         const std::vector<std::int32_t>& columns, const std::vector<std::int32_t>& rows);
+                                         const std::vector<std::int32_t>& columns, const std::vector<std::int32_t>& rows,
+                                         const std::vector<std::uint8_t>* keep = nullptr);
 
 } // namespace splinewave::mesh
