@@ -241,11 +241,11 @@ private:
     }
   }
 
-  /// With vertex removal to follow (a threshold), seeds the window with a regular grid of vertices every kSeedSpacing
-  /// samples before the greedy order takes over: the first levels' large triangles are then never
-  /// rasterised (about 6 % of the work on the DEM at 10–20 m). The seeds that the result does not
-  /// need are what vertex removal takes out; on the DEM the counts after removal stay within
-  /// ±0.5 %. (A point is located by testing the few triangles there are.)
+  /// With vertex removal to follow (a threshold), seeds the window with a regular grid of
+  /// vertices every kSeedSpacing samples before the greedy order takes over: the first levels'
+  /// large triangles are then never rasterised (about 6 % of the work on the DEM at 10–20 m). The
+  /// seeds that the result does not need are what vertex removal takes out; on the DEM the counts
+  /// after removal stay within ±0.5 %. Forced samples are skipped (already vertices).
   void seedGrid() {
     constexpr std::int32_t S = kSeedSpacing;
     if (!m_seeds) return;
