@@ -65,6 +65,8 @@ private slots:
     const grid::Grid big = mirrored(io::readGrid(dem.toStdString()), 5, 2);
     m_dims = big.dims;
     m_stream = compress::compressGrid(big, compress::CompressSettings{});
+    m_tif = QDir(SPLINEWAVE_TEST_OUTPUT_DIR).filePath("dem_10x.tif");
+    io::writeGrid(big, m_tif.toStdString());
     m_path = QDir(SPLINEWAVE_TEST_OUTPUT_DIR).filePath("dem_10x.swv");
     std::ofstream(m_path.toStdString(), std::ios::binary)
         .write(reinterpret_cast<const char*>(m_stream.data()), std::streamsize(m_stream.size()));
@@ -194,6 +196,29 @@ private slots:
     QCOMPARE(doc.results().reconstruction->dims, lattice);
   }
 
+  void aDamagedLaterChannelIsNamedAndTheGoodOnesStayShown() {
+    stream::StreamDecoder probe;
+    probe.feed(m_stream);
+    const stream::Section& fourth = probe.header().channels[3];
+    std::vector<std::uint8_t> bad = m_stream;
+    bad[std::size_t(fourth.offset + fourth.length / 2)] ^= 0x5a;
+    const QString path = QDir(SPLINEWAVE_TEST_OUTPUT_DIR).filePath("dem_10x_damaged.swv");
+    std::ofstream(path.toStdString(), std::ios::binary)
+        .write(reinterpret_cast<const char*>(bad.data()), std::streamsize(bad.size()));
+    ui::MainWindow window;
+    window.setErrorDialogsEnabled(false);
+    window.resize(1100, 700);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QSignalSpy errors(&window, &ui::MainWindow::errorReported);
+    QVERIFY(window.openFile(path)); // channel 1 is intact
+    window.waitForIdle();
+    QCOMPARE(errors.count(), 1);
+    const QString message = errors.front().front().toString();
+    QVERIFY2(message.contains(path) && message.contains("byte offset"), qPrintable(message));
+    QCOMPARE(window.document()->results().channels, 3); // the channels before the damage
+  }
+
   void fullResolutionOpensEverySample() {
     ui::MainWindow window;
     window.setErrorDialogsEnabled(false);
@@ -206,7 +231,25 @@ private slots:
     QCOMPARE(window.document()->dataset()->dims, m_dims);
   }
 
+  void aGridFileIsDrawnAtOnceAndCompressedInTheBackground() {
+    ui::MainWindow window;
+    window.setErrorDialogsEnabled(false);
+    window.resize(1100, 700);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QElapsedTimer clock;
+    clock.start();
+    QVERIFY(window.openFile(m_tif));
+    ui::test::recordMeasurement(QString("opening the 1.4 M-sample DEM GeoTIFF: its samples drawn in %1 ms")
+                                    .arg(double(clock.nsecsElapsed()) / 1e6, 0, 'f', 1));
+    QCOMPARE(window.viewport()->grid()->dims, m_dims); // the samples themselves, at once
+    QVERIFY(window.computation()->compressing());     // and the compression in the background
+    QSignalSpy compressed(&window, &ui::MainWindow::compressionFinished);
+    QVERIFY(compressed.wait(120000));
+  }
+
 private:
+  QString m_tif;
   std::vector<std::size_t> m_dims;
   std::vector<std::uint8_t> m_stream;
   QString m_path;

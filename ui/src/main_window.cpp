@@ -392,11 +392,7 @@ std::shared_ptr<const grid::Grid> MainWindow::readDataset(const QString& path,
   auto decodeStream = [&](std::shared_ptr<const std::vector<std::uint8_t>> bytes) -> std::shared_ptr<const grid::Grid> {
     stream = bytes;
     std::shared_ptr<const grid::Grid> first;
-    try {
-      if (!m_fullResolution && (view = openStreamView(bytes, screen, first))) return first;
-    } catch (const Error& e) {
-      throw FileError(file, e.what());
-    }
+    if (!m_fullResolution && (view = openStreamView(bytes, file, screen, first))) return first;
     return std::make_shared<const grid::Grid>(stream::decodeGrid(*bytes, file, 0));
   };
   if (net::isUrl(file)) // all at once (the screenshot mode, projects); openUrl() plays it as it arrives

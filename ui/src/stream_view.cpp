@@ -20,7 +20,8 @@ app::ViewLattice displayLattice(std::span<const std::size_t> dims, int viewportP
   return app::viewLattice(dims, std::max<std::size_t>(*std::max_element(dims.begin(), dims.end()), 2)); // curves: all
 }
 
-ViewDecoder::ViewDecoder(std::shared_ptr<const std::vector<std::uint8_t>> stream) : m_stream(std::move(stream)) {}
+ViewDecoder::ViewDecoder(std::shared_ptr<const std::vector<std::uint8_t>> stream, std::string name)
+    : m_stream(std::move(stream)), m_name(std::move(name)) {}
 
 const stream::StreamDecoder& ViewDecoder::decodeTo(std::size_t channels, std::unique_lock<std::mutex>& lock) {
   lock = std::unique_lock(m_mutex);
@@ -44,9 +45,11 @@ const stream::StreamDecoder& ViewDecoder::decodeTo(std::size_t channels, std::un
     m_fed = end;
   }
   if (!m_decoder.status().ok)
-    throw Error("stream: " + m_decoder.status().message + " at byte " + std::to_string(m_decoder.status().byteOffset));
-  if (!m_decoder.headerReady() || m_decoder.channelsDecoded() < std::min<std::size_t>(channels, 1))
-    throw Error("stream: " + m_decoder.finish().message);
+    throw FileError(m_name, m_decoder.status().message + " (byte offset " + std::to_string(m_decoder.status().byteOffset) + ")");
+  if (!m_decoder.headerReady() || m_decoder.channelsDecoded() < std::min<std::size_t>(channels, 1)) {
+    const codec::Status st = m_decoder.finish();
+    throw FileError(m_name, st.message + " (byte offset " + std::to_string(st.byteOffset) + ")");
+  }
   return m_decoder;
 }
 
@@ -55,9 +58,9 @@ std::size_t ViewDecoder::bytesFed() const {
   return m_fed;
 }
 
-std::optional<StreamView> openStreamView(std::shared_ptr<const std::vector<std::uint8_t>> stream, int viewportPixels,
-                                         std::shared_ptr<const grid::Grid>& first) {
-  auto decoder = std::make_shared<ViewDecoder>(std::move(stream));
+std::optional<StreamView> openStreamView(std::shared_ptr<const std::vector<std::uint8_t>> stream, const std::string& name,
+                                         int viewportPixels, std::shared_ptr<const grid::Grid>& first) {
+  auto decoder = std::make_shared<ViewDecoder>(std::move(stream), name);
   std::unique_lock<std::mutex> lock;
   const stream::StreamDecoder& d = decoder->decodeTo(0, lock); // the header
   StreamView view;

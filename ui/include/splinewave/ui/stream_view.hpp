@@ -18,6 +18,7 @@
 #include <mutex>
 #include <optional>
 #include <span>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -41,9 +42,10 @@ app::ViewLattice displayLattice(std::span<const std::size_t> dims, int viewportP
 /// The decoder of a viewed stream, shared by the jobs that evaluate its channels (one at a time).
 class ViewDecoder {
 public:
-  explicit ViewDecoder(std::shared_ptr<const std::vector<std::uint8_t>> stream);
+  /// \p name: the file or URL, for messages.
+  ViewDecoder(std::shared_ptr<const std::vector<std::uint8_t>> stream, std::string name);
   /// Feeds the stream until \p channels channels are decoded (or it ends) and returns the decoder,
-  /// locked by \p lock. Throws splinewave::Error naming the byte offset of a corrupt stream.
+  /// locked by \p lock. Throws FileError naming the file and the byte offset of a corrupt stream.
   const stream::StreamDecoder& decodeTo(std::size_t channels, std::unique_lock<std::mutex>& lock);
   /// Bytes fed to the decoder so far (a test reads it: channel 1 needs only the stream's start).
   std::size_t bytesFed() const;
@@ -52,6 +54,7 @@ public:
 private:
   mutable std::mutex m_mutex;
   std::shared_ptr<const std::vector<std::uint8_t>> m_stream;
+  std::string m_name;
   stream::StreamDecoder m_decoder;
   std::size_t m_fed = 0;
 };
@@ -66,11 +69,11 @@ struct StreamView {
   std::shared_ptr<ViewDecoder> decoder;
 };
 
-/// Opens \p stream for viewing in a viewport of \p viewportPixels: null when its grid fits the
-/// screen (then it is decoded whole as before), else the view with its first channel on the
-/// lattice in \p first. Throws splinewave::Error for a corrupt stream.
-std::optional<StreamView> openStreamView(std::shared_ptr<const std::vector<std::uint8_t>> stream, int viewportPixels,
-                                         std::shared_ptr<const grid::Grid>& first);
+/// Opens \p stream (the file or URL \p name) for viewing in a viewport of \p viewportPixels: null
+/// when its grid fits the screen (then it is decoded whole as before), else the view with its first
+/// channel on the lattice in \p first. Throws FileError for a corrupt stream.
+std::optional<StreamView> openStreamView(std::shared_ptr<const std::vector<std::uint8_t>> stream, const std::string& name,
+                                         int viewportPixels, std::shared_ptr<const grid::Grid>& first);
 
 /// Channel count \p channels of \p view on its lattice: the grid, for a volume the isosurface /
 /// interior volume of \p implicit, for terrain its isolines, and the viewport geometry for
