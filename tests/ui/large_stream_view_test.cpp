@@ -48,6 +48,17 @@ grid::Grid mirrored(const grid::Grid& dem, std::size_t nx, std::size_t ny) {
   return g;
 }
 
+/// A shown main window with a 1,100 × 700 frame (the viewport smaller than the 10× DEM).
+std::unique_ptr<ui::MainWindow> shownWindow(bool fullResolution = false) {
+  auto window = std::make_unique<ui::MainWindow>();
+  window->setErrorDialogsEnabled(false);
+  window->setFullResolution(fullResolution);
+  window->resize(1100, 700);
+  window->show();
+  if (!QTest::qWaitForWindowExposed(window.get())) qFatal("the window was never exposed");
+  return window;
+}
+
 } // namespace
 
 class LargeStreamViewTest : public QObject {
@@ -73,11 +84,8 @@ private slots:
   }
 
   void channelOneIsDrawnFirstOnALatticeOfTheViewportsSize() {
-    ui::MainWindow window;
-    window.setErrorDialogsEnabled(false);
-    window.resize(1100, 700);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const auto owned = shownWindow();
+    ui::MainWindow& window = *owned;
     QSignalSpy errors(&window, &ui::MainWindow::errorReported);
     const ui::Viewport* viewport = window.viewport();
     const std::size_t screen =
@@ -205,11 +213,8 @@ private slots:
     const QString path = QDir(SPLINEWAVE_TEST_OUTPUT_DIR).filePath("dem_10x_damaged.swv");
     std::ofstream(path.toStdString(), std::ios::binary)
         .write(reinterpret_cast<const char*>(bad.data()), std::streamsize(bad.size()));
-    ui::MainWindow window;
-    window.setErrorDialogsEnabled(false);
-    window.resize(1100, 700);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const auto owned = shownWindow();
+    ui::MainWindow& window = *owned;
     QSignalSpy errors(&window, &ui::MainWindow::errorReported);
     QVERIFY(window.openFile(path)); // channel 1 is intact
     window.waitForIdle();
@@ -220,23 +225,16 @@ private slots:
   }
 
   void fullResolutionOpensEverySample() {
-    ui::MainWindow window;
-    window.setErrorDialogsEnabled(false);
-    window.setFullResolution(true);
-    window.resize(1100, 700);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const auto owned = shownWindow(true);
+    ui::MainWindow& window = *owned;
     QVERIFY(window.openFile(m_path));
     QVERIFY(!window.document()->streamView());
     QCOMPARE(window.document()->dataset()->dims, m_dims);
   }
 
   void aGridFileIsDrawnAtOnceAndCompressedInTheBackground() {
-    ui::MainWindow window;
-    window.setErrorDialogsEnabled(false);
-    window.resize(1100, 700);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const auto owned = shownWindow();
+    ui::MainWindow& window = *owned;
     QElapsedTimer clock;
     clock.start();
     QVERIFY(window.openFile(m_tif));
