@@ -75,11 +75,14 @@ QuantizedChannels quantize(const std::vector<double>& flat, const wavelet::Chann
   return q;
 }
 
+double dequantizationStep(int bits, double coeffMin, double coeffMax) {
+  return std::max(std::abs(coeffMin), std::abs(coeffMax)) / std::ldexp(1.0, bits - 1);
+}
+
 void dequantizeChannel(const std::vector<std::int32_t>& q, std::size_t channel, const wavelet::ChannelLayout& layout,
                        const std::vector<double>& weights, const std::vector<std::uint32_t>& bandOf, int bits,
                        double coeffMin, double coeffMax, std::vector<double>& flat) {
-  const double s = std::max(std::abs(coeffMin), std::abs(coeffMax));
-  const double step = s / std::ldexp(1.0, bits - 1);
+  const double step = dequantizationStep(bits, coeffMin, coeffMax);
   for (std::size_t i = layout.channelBegin(channel), o = 0; i < layout.channelEnd(channel); ++i, ++o)
     flat[i] = double(q[o]) * step / weights[bandOf[i]];
 }

@@ -4,6 +4,7 @@
 
 #include "splinewave/codec/coefficient_coder.hpp"
 #include "splinewave/codec/channel_coding.hpp"
+#include "splinewave/codec/compact_channel.hpp"
 #include "splinewave/codec/crc32.hpp"
 #include "splinewave/codec/huffman_table.hpp"
 #include "splinewave/codec/quantizer.hpp"
@@ -25,8 +26,8 @@ struct StreamDecoder::State {
   std::unique_ptr<wavelet::ChannelLayout> layout;
   codec::HuffmanTable table;
   std::vector<double> weights;
-  std::vector<std::uint32_t> bandOf;
-  std::vector<double> flat;           ///< dequantised coefficients of decoded channels
+  double step = 0.0;                          ///< dequantisation step (weighted units)
+  std::vector<codec::CompactChannel> stored;  ///< quantised values of the decoded channels
   std::size_t channelsDecoded = 0;
   std::vector<std::int32_t> previousChannel; ///< quantised values of the last decoded channel
   bool maskDone = false, constraintsDone = false;
@@ -49,7 +50,77 @@ struct StreamDecoder::State {
     return true;
   }
   void process();
+
+  /// Dequantises band \p band (0: the coarse array) of level \p level into \p dst at offset \p lo.
+  void dequantizeBand(int level, std::size_t band, grid::NdArray& dst, const std::vector<std::size_t>& lo) const;
+  /// The pyramid of the first \p channels channels (finer ones zero); detail arrays of levels
+  /// ≥ \p allocated are left empty (reconstruct() below that level never reads them).
+  wavelet::Pyramid pyramidOf(std::size_t channels, int allocated) const;
+  /// Scaling coefficients (normalised units) of level channels − 1.
+  grid::NdArray levelCoefficients(std::size_t channels) const;
+  /// The field of the first \p channels channels in normalised units.
+  wavelet::BSplineField unitField(std::size_t channels) const;
 };
+
+void StreamDecoder::State::dequantizeBand(int level, std::size_t band, grid::NdArray& dst,
+                                          const std::vector<std::size_t>& lo) const {
+  const wavelet::PyramidLayout& pl = plan.layout;
+  const std::size_t channel = band == 0 ? 0 : std::size_t(level) + 1;
+  const std::vector<std::size_t> dims = band == 0 ? pl.scalingDims(0) : pl.bandDims(level, band);
+  const std::size_t begin = (band == 0 ? 0 : layout->bandBegin(level, band)) - layout->channelBegin(channel);
+  const double weight = weights[band == 0 ? 0 : 1 + std::size_t(level) * pl.bandCount() + band - 1];
+  // Runs along axis 0: the band is stored axis 0 fastest, like dst.
+  const std::size_t runs = grid::NdArray::count(dims) / dims[0], rank = dims.size();
+  std::vector<std::size_t> idx(rank, 0);
+  for (std::size_t r = 0; r < runs; ++r) {
+    std::size_t off = 0;
+    for (std::size_t a = rank; a-- > 0;) off = off * dst.dims[a] + lo[a] + idx[a];
+    stored[channel].dequantize(begin + r * dims[0], dims[0], step, weight, dst.data.data() + off);
+    for (std::size_t a = 1; a < rank && ++idx[a] == dims[a]; ++a) idx[a] = 0;
+  }
+}
+
+wavelet::Pyramid StreamDecoder::State::pyramidOf(std::size_t channels, int allocated) const {
+  const wavelet::PyramidLayout& pl = plan.layout;
+  const std::vector<std::size_t> origin(pl.rank(), 0);
+  wavelet::Pyramid pyr;
+  pyr.layout = pl;
+  pyr.coarse = grid::NdArray(pl.scalingDims(0));
+  if (channels > 0) dequantizeBand(0, 0, pyr.coarse, origin);
+  pyr.details.resize(std::size_t(pl.levels));
+  for (int j = 0; j < allocated; ++j)
+    for (std::size_t b = 1; b <= pl.bandCount(); ++b) {
+      grid::NdArray band(pl.bandDims(j, b));
+      if (std::size_t(j) + 1 < channels) dequantizeBand(j, b, band, origin);
+      pyr.details[std::size_t(j)].push_back(std::move(band));
+    }
+  return pyr;
+}
+
+grid::NdArray StreamDecoder::State::levelCoefficients(std::size_t channels) const {
+  const wavelet::PyramidLayout& pl = plan.layout;
+  const int s = int(channels) - 1;
+  if (s == 0) return pyramidOf(1, 0).coarse;
+  // c_{s−1} from the coarser channels, then the last step in place on the Mallat array, which
+  // receives the level's details straight from the compact channel: one array of the level's
+  // size (reconstruct() would also hold the pyramid and a second array).
+  grid::NdArray mallat(pl.scalingDims(s));
+  wavelet::insertBlock(mallat, wavelet::reconstruct(pyramidOf(channels - 1, s - 1), s - 1), std::vector<std::size_t>(pl.rank(), 0));
+  std::vector<std::size_t> lo(pl.rank());
+  const std::vector<std::size_t> coarseDims = pl.scalingDims(s - 1);
+  for (std::size_t b = 1; b <= pl.bandCount(); ++b) {
+    for (std::size_t a = 0; a < pl.rank(); ++a) lo[a] = (b >> a) & 1 ? coarseDims[a] : 0;
+    dequantizeBand(s - 1, b, mallat, lo);
+  }
+  wavelet::synthesizeInPlace(mallat, pl, s - 1);
+  return mallat;
+}
+
+wavelet::BSplineField StreamDecoder::State::unitField(std::size_t channels) const {
+  std::vector<std::size_t> n(plan.layout.rank());
+  for (std::size_t a = 0; a < n.size(); ++a) n[a] = plan.layout.intervals(a, int(channels) - 1);
+  return wavelet::BSplineField(plan.layout.order, n, levelCoefficients(channels), plan.finestIntervals());
+}
 
 void StreamDecoder::State::process() {
   if (!status.ok) return;
@@ -68,8 +139,7 @@ void StreamDecoder::State::process() {
     layout = std::make_unique<wavelet::ChannelLayout>(plan.layout);
     codec::parseTable(header.huffmanTable, table);
     weights = header.bandWeights;
-    bandOf = codec::bandOfCoefficient(*layout);
-    flat.assign(layout->size(), 0.0);
+    step = codec::dequantizationStep(header.quantBits, header.coeffMin, header.coeffMax);
     headerReady = true;
   }
   if (!maskDone && has(header.mask)) {
@@ -100,7 +170,7 @@ void StreamDecoder::State::process() {
       fail("channel " + std::to_string(c) + ": " + st.message, s.offset + st.byteOffset);
       return;
     }
-    codec::dequantizeChannel(q, c, *layout, weights, bandOf, header.quantBits, header.coeffMin, header.coeffMax, flat);
+    stored.emplace_back(q);
     previousChannel = std::move(q);
     ++channelsDecoded;
   }
@@ -157,40 +227,66 @@ codec::Status StreamDecoder::finish() const {
 wavelet::Pyramid StreamDecoder::pyramid(std::size_t channels) const {
   const State& s = *m_state;
   assert(s.headerReady && channels <= s.channelsDecoded);
-  const std::size_t used = channels < s.layout->channelCount() ? s.layout->channelBegin(channels) : s.flat.size();
-  return s.layout->unflatten(s.flat, used); // no copy of the coefficient vector
+  return s.pyramidOf(channels, s.plan.layout.levels);
 }
+
+namespace {
+double valueRange(const StreamHeader& h) { return h.valueMax > h.valueMin ? h.valueMax - h.valueMin : 1.0; }
+} // namespace
 
 wavelet::BSplineField StreamDecoder::field(std::size_t channels) const {
   const State& s = *m_state;
   assert(channels >= 1);
-  const wavelet::BSplineField unit = wavelet::fieldAtLevel(pyramid(channels), s.plan, int(channels) - 1);
   // Denormalise the coefficients (B-splines form a partition of unity, so affine maps of the
   // function are affine maps of its coefficients).
-  grid::NdArray c = unit.coefficients();
-  const double range = s.header.valueMax > s.header.valueMin ? s.header.valueMax - s.header.valueMin : 1.0;
+  grid::NdArray c = s.levelCoefficients(channels);
+  const double range = valueRange(s.header);
   for (double& x : c.data) x = s.header.valueMin + range * x;
-  std::vector<std::size_t> n(unit.rank());
-  for (std::size_t a = 0; a < n.size(); ++a) n[a] = unit.intervals(a);
-  return wavelet::BSplineField(unit.order(), n, std::move(c), s.plan.finestIntervals());
+  std::vector<std::size_t> n(s.plan.layout.rank());
+  for (std::size_t a = 0; a < n.size(); ++a) n[a] = s.plan.layout.intervals(a, int(channels) - 1);
+  return wavelet::BSplineField(s.plan.layout.order, n, std::move(c), s.plan.finestIntervals());
 }
 
-grid::Grid StreamDecoder::grid(std::size_t channels) const {
+grid::Grid StreamDecoder::gridShape() const {
   const State& s = *m_state;
-  assert(channels >= 1 && channels <= s.channelsDecoded);
-  // The pyramid is freed once the field is synthesised, before the samples are evaluated.
-  const wavelet::BSplineField field = [&] { return wavelet::fieldAtLevel(pyramid(channels), s.plan, int(channels) - 1); }();
-  grid::NdArray rec = wavelet::evaluateAtSamples(field, s.plan);
   grid::Grid g;
   g.dims.assign(s.header.originalDims.begin(), s.header.originalDims.end());
-  const double range = s.header.valueMax > s.header.valueMin ? s.header.valueMax - s.header.valueMin : 1.0;
-  for (double& x : rec.data) x = s.header.valueMin + range * x; // in place: one copy of the samples
-  g.values = std::move(rec.data);
   g.spacing = s.header.spacing;
   g.origin = s.header.origin;
   g.sourceType = s.header.sourceType;
   applyMetadataJson(s.header.metadataJson, g);
   g.noData = s.mask;
+  return g;
+}
+
+void StreamDecoder::evaluateSlabs(std::size_t channels, const SlabSink& sink) const {
+  const State& s = *m_state;
+  assert(channels >= 1 && channels <= s.channelsDecoded);
+  const wavelet::BSplineField unit = s.unitField(channels);
+  const std::vector<std::size_t>& dims = s.plan.sampleDims;
+  std::vector<std::vector<double>> coords(dims.size());
+  for (std::size_t a = 0; a < dims.size(); ++a) {
+    coords[a].resize(dims[a]);
+    for (std::size_t i = 0; i < dims[a]; ++i) coords[a][i] = double(i);
+  }
+  // Slabs of about 1/16 of the samples (at least 8 planes: each slab re-reads the k − 1 planes
+  // of coefficients it shares with the next).
+  const std::size_t rows = dims.back(), plane = grid::NdArray::count(dims) / rows;
+  const std::size_t perSlab = std::min(rows, std::max<std::size_t>(8, grid::NdArray::count(dims) / 16 / plane));
+  const double range = valueRange(s.header);
+  std::vector<double> values;
+  for (std::size_t z0 = 0; z0 < rows; z0 += perSlab) {
+    const std::size_t z1 = std::min(rows, z0 + perSlab);
+    unit.evaluateLatticeSlab(coords, z0, z1, values);
+    for (double& x : values) x = s.header.valueMin + range * x;
+    sink(z0 * plane, values);
+  }
+}
+
+grid::Grid StreamDecoder::grid(std::size_t channels) const {
+  grid::Grid g = gridShape();
+  g.values.resize(g.size());
+  evaluateSlabs(channels, [&](std::size_t first, std::span<const double> v) { std::copy(v.begin(), v.end(), g.values.begin() + std::ptrdiff_t(first)); });
   return g;
 }
 

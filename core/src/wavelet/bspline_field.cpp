@@ -100,32 +100,73 @@ double BSplineField::valueAndGradient(std::span<const double> x, std::span<doubl
   return f;
 }
 
+namespace {
+
+/// The evaluation matrix of \p basis at the points coords[first … last) (coordinates in sample
+/// units, \p toUnit = 1 / n_M), one row of k B-spline values per point.
+BandedRows evaluationRows(const BSplineBasis& basis, double toUnit, std::size_t order, const std::vector<double>& coords,
+                          std::size_t first, std::size_t last) {
+  BandedRows eval(last - first, basis.size());
+  std::vector<double> w(order);
+  for (std::size_t i = first; i < last; ++i) {
+    const double u = std::clamp(coords[i] * toUnit, 0.0, 1.0);
+    const std::size_t f = basis.evaluate(u, w.data());
+    eval.setRow(i - first, f, w.data(), order);
+  }
+  return eval;
+}
+
+/// Contracts axes 0 … dims.size() − 1 of the array at \p src (dims \p dims) with \p evals in
+/// turn; the first pass reads \p src in place. Returns the last result (dims updated).
+std::vector<double> contractAxes(const double* src, std::vector<std::size_t>& dims, const std::vector<BandedRows>& evals) {
+  std::vector<double> cur;
+  for (std::size_t a = 0; a < evals.size(); ++a) {
+    std::size_t inner = 1, outer = 1;
+    for (std::size_t b = 0; b < a; ++b) inner *= dims[b];
+    for (std::size_t b = a + 1; b < dims.size(); ++b) outer *= dims[b];
+    std::vector<double> next(inner * outer * evals[a].rows()); // every output row is written
+    const AxisLines in{outer, inner, dims[a]}, out{outer, inner, evals[a].rows()};
+    evals[a].applyAlongAxis(a == 0 ? src : cur.data(), in, 0, next.data(), out, 0, false);
+    dims[a] = evals[a].rows();
+    cur = std::move(next);
+  }
+  return cur;
+}
+
+} // namespace
+
 grid::NdArray BSplineField::evaluateLattice(const std::vector<std::vector<double>>& coords) const {
   assert(coords.size() == rank());
-  const std::size_t k = std::size_t(m_order);
-  // The first pass reads the coefficients in place (no copy of the largest array).
-  const grid::NdArray* src = &m_coefficients;
-  grid::NdArray cur;
-  std::vector<double> w(k);
-  for (std::size_t a = 0; a < rank(); ++a) {
-    BandedRows eval(coords[a].size(), m_bases[a].size());
-    for (std::size_t i = 0; i < coords[a].size(); ++i) {
-      const double u = std::clamp(coords[a][i] * m_toUnit[a], 0.0, 1.0);
-      const std::size_t f = m_bases[a].evaluate(u, w.data());
-      eval.setRow(i, f, w.data(), k);
-    }
-    grid::NdArray next;
-    next.dims = src->dims;
-    next.dims[a] = coords[a].size();
-    next.data.resize(grid::NdArray::count(next.dims)); // every output row is written
-    AxisLines in{1, src->stride(a), src->dims[a]}, out{1, src->stride(a), next.dims[a]};
-    in.outer = out.outer = src->size() / (src->stride(a) * src->dims[a]);
-    eval.applyAlongAxis(src->data.data(), in, 0, next.data.data(), out, 0, false);
-    cur = std::move(next);
-    src = &cur;
+  if (rank() == 0) return m_coefficients;
+  std::vector<BandedRows> evals;
+  for (std::size_t a = 0; a < rank(); ++a)
+    evals.push_back(evaluationRows(m_bases[a], m_toUnit[a], std::size_t(m_order), coords[a], 0, coords[a].size()));
+  grid::NdArray out;
+  out.dims = m_coefficients.dims;
+  out.data = contractAxes(m_coefficients.data.data(), out.dims, evals);
+  return out;
+}
+
+void BSplineField::evaluateLatticeSlab(const std::vector<std::vector<double>>& coords, std::size_t first,
+                                       std::size_t last, std::vector<double>& out) const {
+  assert(coords.size() == rank() && rank() > 0 && first < last && last <= coords.back().size());
+  const std::size_t la = rank() - 1, k = std::size_t(m_order);
+  std::vector<BandedRows> evals;
+  for (std::size_t a = 0; a < la; ++a)
+    evals.push_back(evaluationRows(m_bases[a], m_toUnit[a], k, coords[a], 0, coords[a].size()));
+  // The last axis: only the coefficient planes [lo, hi) the slab's rows touch, columns shifted.
+  const BandedRows full = evaluationRows(m_bases[la], m_toUnit[la], k, coords[la], first, last);
+  std::size_t lo = full.cols(), hi = 0;
+  for (std::size_t r = 0; r < full.rows(); ++r) {
+    lo = std::min(lo, full.firstCol(r));
+    hi = std::max(hi, full.firstCol(r) + full.rowLength(r));
   }
-  if (rank() == 0) cur = m_coefficients;
-  return cur;
+  BandedRows slab(full.rows(), hi - lo);
+  for (std::size_t r = 0; r < full.rows(); ++r) slab.setRow(r, full.firstCol(r) - lo, full.rowValues(r), full.rowLength(r));
+  evals.push_back(std::move(slab));
+  std::vector<std::size_t> dims = m_coefficients.dims;
+  dims[la] = hi - lo;
+  out = contractAxes(m_coefficients.data.data() + lo * m_coefficients.stride(la), dims, evals);
 }
 
 } // namespace splinewave::wavelet

@@ -141,27 +141,17 @@ grid::NdArray reconstruct(const Pyramid& pyr, int level) {
   const PyramidLayout& layout = pyr.layout;
   assert(level >= 0 && level <= layout.levels);
   const std::size_t rank = layout.rank();
-  grid::NdArray cur = pyr.coarse, spare;
+  grid::NdArray cur = pyr.coarse;
   for (int j = 0; j < level; ++j) {
-    // Only P and Q are needed: a decoder does not build the analysis operators.
-    std::vector<std::shared_ptr<const SynthesisOperators>> ops(rank);
-    for (std::size_t a = 0; a < rank; ++a) ops[a] = synthesisOperators(layout.order, layout.intervals(a, j));
     grid::NdArray mallat(layout.scalingDims(j + 1));
     insertBlock(mallat, cur, std::vector<std::size_t>(rank, 0));
+    cur = grid::NdArray();
     std::vector<std::size_t> lo(rank);
     for (std::size_t b = 1; b <= layout.bandCount(); ++b) {
-      for (std::size_t a = 0; a < rank; ++a) lo[a] = (b >> a) & 1 ? ops[a]->coarseSize() : 0;
+      for (std::size_t a = 0; a < rank; ++a) lo[a] = (b >> a) & 1 ? layout.scalingDims(j)[a] : 0;
       insertBlock(mallat, pyr.details[std::size_t(j)][b - 1], lo);
     }
-    for (std::size_t a = 0; a < rank; ++a) {
-      const SynthesisOperators& op = *ops[a];
-      spare.dims = mallat.dims;
-      spare.data.resize(mallat.size()); // fully written by the P + Q pass
-      const AxisLines lines = linesOf(mallat.dims, a);
-      // c_{j+1} = P c_j + Q d_j: P reads line rows [0, nc), Q rows [nc, nf); one pass.
-      applySumAlongAxis(op.p, 0, op.q, op.coarseSize(), mallat.data.data(), lines, spare.data.data(), lines);
-      std::swap(mallat, spare);
-    }
+    synthesizeInPlace(mallat, layout, j);
     cur = std::move(mallat);
   }
   return cur;

@@ -31,6 +31,10 @@ struct QuantizedChannels {
 QuantizedChannels quantize(const std::vector<double>& flat, const wavelet::ChannelLayout& layout,
                            const std::vector<double>& weights, int bits, double rangeScale = 1.0);
 
+/// The value of one integer step in weighted units: max(|coeffMin|, |coeffMax|) / 2^(bits − 1);
+/// a coefficient of band b is q · step / w_b.
+double dequantizationStep(int bits, double coeffMin, double coeffMax);
+
 /// Dequantises channel \p channel of \p q into \p flat (the channel's range of the Fig. 7 vector).
 void dequantizeChannel(const std::vector<std::int32_t>& q, std::size_t channel, const wavelet::ChannelLayout& layout,
                        const std::vector<double>& weights, const std::vector<std::uint32_t>& bandOf, int bits,

@@ -13,6 +13,7 @@
 #include "splinewave/wavelet/channel_layout.hpp"
 #include "splinewave/wavelet/sample_transform.hpp"
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -54,6 +55,16 @@ public:
   /// Samples on the original grid (dims, metadata, no-data restored) from the first
   /// \p channels channels.
   grid::Grid grid(std::size_t channels) const;
+  /// grid()'s dims, spacing, origin, metadata, source type and no-data mask, without values
+  /// (requires headerReady() and the mask section).
+  grid::Grid gridShape() const;
+  /// Receives consecutive samples of grid(): \p first is the linear index of values[0].
+  using SlabSink = std::function<void(std::size_t first, std::span<const double> values)>;
+  /// grid(channels)'s values, bit for bit, slab by slab along the last axis (each slab a
+  /// contiguous run of the linear order, passed to \p sink in order). Holds the level's
+  /// coefficients (one float64 array, built in place from the compact channels) and a few
+  /// slabs, never the whole grid: decoding straight to a file costs about 12 bytes a sample.
+  void evaluateSlabs(std::size_t channels, const SlabSink& sink) const;
   /// Decoded constraint polylines (empty until complete()).
   const std::vector<constraint::Polyline>& constraints() const;
   /// No-data mask of the original grid (empty if none; valid once headerReady() and the mask

@@ -46,6 +46,12 @@ Pyramid decompose(const grid::NdArray& finest, const PyramidLayout& layout);
 /// progressive client's view after receiving channels 0 … level.
 grid::NdArray reconstruct(const Pyramid& pyramid, int level);
 
+/// One reconstruction step in place: \p mallat (dims scalingDims(level + 1)) holds c_level in its
+/// low corner and the detail sub-bands of \p level in the Mallat layout (band b at offset
+/// coarseSize on its detail axes); on return it holds c_{level+1} = P c_level + Q d_level, bit
+/// for bit what reconstruct() computes, with a scratch of a few MB instead of a second array.
+void synthesizeInPlace(grid::NdArray& mallat, const PyramidLayout& layout, int level);
+
 /// Energy of each channel by eq. (5): entry 0 is cᵀ Φ_0 c (Kronecker Gram), entry j + 1 is
 /// Σ_b d_bᵀ (⊗ Φ_j / Ψ_j) d_b. Their sum is ‖f‖²_{L2([0,1]^D)}.
 std::vector<double> channelEnergies(const Pyramid& pyramid);
