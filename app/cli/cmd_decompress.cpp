@@ -2,12 +2,13 @@
 // `splinewave decompress IN.swv -o OUT [--channels K] [--json]`: decodes a .swv stream (all
 // channels, or the coarsest K — the progressive prefix of paper §3.2) back to samples on the
 // original grid, with its georeference / NIfTI geometry and no-data cells, in the format of
-// OUT's extension (.tif, .asc, .nii, .nii.gz, .raw).
+// OUT's extension (.tif, .asc, .nii, .nii.gz, .raw), evaluated and written slab by slab.
 #include "cli_commands.hpp"
 #include "json_report.hpp"
 
 #include "splinewave/error.hpp"
 #include "splinewave/io/grid_io.hpp"
+#include "splinewave/app/decoded_output.hpp"
 #include "splinewave/app/source.hpp"
 #include "splinewave/net/remote_stream.hpp"
 #include "splinewave/stream/component_bundle.hpp"
@@ -27,13 +28,13 @@ struct DecompressOptions {
   bool json = false;
 };
 
-void report(const DecompressOptions& o, const grid::Grid& g, std::size_t used, std::size_t total, std::size_t bytes,
+void report(const DecompressOptions& o, const std::vector<std::size_t>& dims, std::size_t used, std::size_t total, std::size_t bytes,
             const nlohmann::json& timings) {
   if (o.json) {
     nlohmann::json j;
     j["input"] = o.input;
     j["output"] = o.output;
-    j["dims"] = g.dims;
+    j["dims"] = dims;
     j["channels_used"] = used;
     j["channels_total"] = total;
     j["bytes_read"] = bytes;
@@ -41,7 +42,7 @@ void report(const DecompressOptions& o, const grid::Grid& g, std::size_t used, s
     printJson(j);
     return;
   }
-  std::cout << o.input << " -> " << o.output << ": " << dimsString(g.dims) << ", " << used << " of " << total
+  std::cout << o.input << " -> " << o.output << ": " << dimsString(dims) << ", " << used << " of " << total
             << " channels, " << bytes << " bytes read\n";
 }
 
@@ -49,19 +50,21 @@ void runDecompress(const DecompressOptions& o) {
   Stopwatch clock;
   nlohmann::json timings = nlohmann::json::object();
   const bool remote = net::isUrl(o.input); // http(s)://: only the channels used are fetched
-  const std::vector<std::uint8_t> bytes = app::readStreamBytes(o.input, o.channels);
+  std::vector<std::uint8_t> bytes = app::readStreamBytes(o.input, o.channels);
+  const std::size_t bytesRead = bytes.size();
   timings["read"] = clock.lap();
   if (stream::isComponentBundle(bytes)) { // a parametric surface's x, y, z streams
     const app::Source surface = app::surfaceSource(bytes, o.channels, o.input);
     timings["decode"] = clock.lap();
     io::writeGrid(surface.samples, o.output);
     timings["write"] = clock.lap();
-    report(o, surface.samples, surface.stepsUsed, surface.stepsAvailable, bytes.size(), timings);
+    report(o, surface.samples.dims, surface.stepsUsed, surface.stepsAvailable, bytes.size(), timings);
     return;
   }
 
   stream::StreamDecoder decoder;
   decoder.feed(bytes);
+  std::vector<std::uint8_t>().swap(bytes); // the decoder holds its own copy
   if (auto st = decoder.finish(); !st.ok && !(remote && o.channels > 0 && decoder.channelsDecoded() >= o.channels))
     throw FileError(o.input, st.message + " (byte offset " + std::to_string(st.byteOffset) + ")");
   timings["decode"] = clock.lap();
@@ -70,11 +73,13 @@ void runDecompress(const DecompressOptions& o) {
     throw InvalidArgument("--channels: " + std::to_string(o.channels) + " requested, " + o.input + " has " +
                           std::to_string(total) + " channels");
   const std::size_t used = o.channels == 0 ? total : o.channels;
-  const grid::Grid g = decoder.grid(used);
-  timings["reconstruct"] = clock.lap();
-  io::writeGrid(g, o.output);
-  timings["write"] = clock.lap();
-  report(o, g, used, total, bytes.size(), timings);
+  // Slab by slab straight into the file: the grid's values are never held whole.
+  const app::DecodedOutputTimes times = app::writeDecodedGrid(decoder, used, o.output);
+  clock.lap();
+  timings["reconstruct"] = times.evaluateMs;
+  timings["write"] = times.writeMs;
+  const std::vector<std::size_t> dims(decoder.header().originalDims.begin(), decoder.header().originalDims.end());
+  report(o, dims, used, total, bytesRead, timings);
 }
 
 Registrar registerDecompress([](CLI::App& app) {

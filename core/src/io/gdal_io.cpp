@@ -12,7 +12,10 @@
 #include <cpl_string.h>
 #include <gdal.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <tuple>
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
@@ -151,19 +154,150 @@ grid::Grid readGdal(const std::string& path) {
   return g;
 }
 
-void writeGdal(const grid::Grid& g, const std::string& path, const std::string& driverName) {
-  registerGdalOnce();
-  checkGridForWriting(g, path);
+namespace {
+
+/// nx × ny of a 2-D grid (further axes of dim 1); throws FileError otherwise.
+std::pair<int, int> rasterSize(const grid::Grid& g, const std::string& path, const std::string& driverName) {
   for (std::size_t a = 2; a < g.rank(); ++a)
     if (g.dims[a] != 1)
       throw FileError(path, "a " + driverName + " raster holds 2-D grids; this grid has " +
                                 std::to_string(g.rank()) + " axes with dim " + std::to_string(g.dims[a]) +
                                 " on axis " + std::to_string(a));
-  const int nx = int(g.dims[0]);
-  const int ny = g.rank() > 1 ? int(g.dims[1]) : 1;
   if (g.dims[0] > 0x7fffffff || (g.rank() > 1 && g.dims[1] > 0x7fffffff))
     throw FileError(path, "raster too large for GDAL");
+  return {int(g.dims[0]), g.rank() > 1 ? int(g.dims[1]) : 1};
+}
 
+/// Georeference, projection, signed-byte flag and no-data value of \p g on dataset \p h.
+void describeRaster(GDALDatasetH h, const grid::Grid& g, bool writeNoData, double sentinel) {
+  std::array<double, 6> gt;
+  std::string wkt;
+  if (g.geo) {
+    gt = g.geo->geoTransform;
+    wkt = g.geo->projectionWkt;
+  } else {
+    const double sx = g.spacing.size() > 0 ? g.spacing[0] : 1.0, sy = g.spacing.size() > 1 ? g.spacing[1] : 1.0;
+    const double ox = g.origin.size() > 0 ? g.origin[0] : 0.0, oy = g.origin.size() > 1 ? g.origin[1] : 0.0;
+    gt = {ox - 0.5 * sx, sx, 0, oy + 0.5 * sy, 0, -sy}; // north-up: row j at oy - j*sy
+  }
+  GDALSetGeoTransform(h, gt.data());
+  if (!wkt.empty()) GDALSetProjection(h, wkt.c_str());
+  GDALRasterBandH band = GDALGetRasterBand(h, 1);
+  if (g.sourceType == ValueType::Int8) GDALSetMetadataItem(band, "PIXELTYPE", "SIGNEDBYTE", "IMAGE_STRUCTURE");
+  if (writeNoData) GDALSetRasterNoDataValue(band, sentinel);
+}
+
+/// Moves the side-car files a driver wrote next to the temporary to the target's name.
+void moveSideCars(const util::AtomicFile& tmp, const std::string& path) {
+  // (AAIGrid writes the projection to the temporary's name with extension .prj.)
+  std::error_code ec;
+  const std::string aux = tmp.tempPath() + ".aux.xml";
+  if (std::filesystem::exists(aux, ec)) std::rename(aux.c_str(), (path + ".aux.xml").c_str());
+  const std::string prj = std::filesystem::path(tmp.tempPath()).replace_extension(".prj").string();
+  if (std::filesystem::exists(prj, ec))
+    std::rename(prj.c_str(), std::filesystem::path(path).replace_extension(".prj").string().c_str());
+}
+
+/// GeoTIFF (deflate) written strip by strip with GDALWriteBlock, which bypasses the block cache:
+/// the writer holds one strip of encoded samples and the rows of a strip not yet complete.
+class TiffWriter final : public GridWriter {
+public:
+  TiffWriter(const grid::Grid& g, std::vector<std::uint8_t> noData, const std::string& path)
+      : m_path(path), m_noData(std::move(noData)), m_type(g.sourceType), m_count{path, g.size()}, m_tmp(path) {
+    registerGdalOnce();
+    checkShapeForWriting(g, path);
+    std::tie(m_nx, m_ny) = rasterSize(g, path, "GTiff");
+    GdalErrorCapture errors;
+    GDALDriverH driver = GDALGetDriverByName("GTiff");
+    if (!driver) throw FileError(path, "GDAL driver GTiff is not available");
+    const bool writeNoData = std::any_of(m_noData.begin(), m_noData.end(), [](std::uint8_t f) { return f != 0; }) ||
+                             g.noDataValue.has_value();
+    m_sentinel = noDataSentinel(g, m_type, true);
+    char** options = CSLSetNameValue(nullptr, "COMPRESS", "DEFLATE");
+    if (std::uint64_t(m_nx) * std::uint64_t(m_ny) * grid::valueTypeSize(m_type) > (std::uint64_t(3) << 30))
+      options = CSLSetNameValue(options, "BIGTIFF", "YES");
+    if (m_type == ValueType::Int8) options = CSLSetNameValue(options, "PIXELTYPE", "SIGNEDBYTE");
+    // Strips of about 256 KB (GDAL's default of 8 KB makes deflate slower and the file larger).
+    const std::size_t rowBytes = std::size_t(m_nx) * grid::valueTypeSize(m_type);
+    const std::size_t rows = std::clamp<std::size_t>((std::size_t(1) << 18) / rowBytes, 1, std::size_t(m_ny));
+    options = CSLSetNameValue(options, "BLOCKYSIZE", std::to_string(rows).c_str());
+    m_ds.reset(GDALCreate(driver, m_tmp.tempPath().c_str(), m_nx, m_ny, 1, toGdalType(m_type), options));
+    CSLDestroy(options);
+    if (!m_ds) throw FileError(path, "GDAL cannot create the raster: " + errors.message("unknown error"));
+    describeRaster(GDALDatasetH(m_ds.get()), g, writeNoData, m_sentinel);
+    GDALGetBlockSize(GDALGetRasterBand(GDALDatasetH(m_ds.get()), 1), &m_blockX, &m_blockY);
+    if (m_blockX != m_nx || m_blockY < 1) throw FileError(path, "GDAL's GTiff driver did not create strips");
+    if (errors.failed()) throw FileError(path, "GDAL cannot create the raster: " + errors.message("unknown error"));
+  }
+
+  void append(std::span<const double> values) override {
+    const std::size_t first = m_count.done;
+    m_count.add(values.size());
+    const std::size_t strip = std::size_t(m_nx) * std::size_t(m_blockY);
+    for (std::size_t i = 0; i < values.size();) {
+      const std::size_t n = std::min(strip - m_pending.size(), values.size() - i);
+      const std::size_t at = m_pending.size();
+      m_pending.insert(m_pending.end(), values.begin() + std::ptrdiff_t(i), values.begin() + std::ptrdiff_t(i + n));
+      if (!m_noData.empty())
+        for (std::size_t t = 0; t < n; ++t)
+          if (m_noData[first + i + t]) m_pending[at + t] = m_sentinel;
+      i += n;
+      if (m_pending.size() == strip) writeStrip();
+    }
+  }
+
+  void finish() override {
+    m_count.checkComplete();
+    if (!m_pending.empty()) writeStrip();
+    GdalErrorCapture errors;
+    m_ds.reset(); // flush and close before the rename
+    if (errors.failed()) throw FileError(m_path, "GDAL cannot write the raster: " + errors.message("unknown error"));
+    moveSideCars(m_tmp, m_path);
+    m_tmp.commit();
+  }
+
+private:
+  void writeStrip() {
+    const std::size_t strip = std::size_t(m_nx) * std::size_t(m_blockY);
+    m_pending.resize(strip, 0.0); // the last strip's rows past the raster are not stored
+    m_bytes.resize(strip * grid::valueTypeSize(m_type));
+    encodeSamples(m_pending.data(), strip, m_type, false, m_bytes.data());
+    GdalErrorCapture errors;
+    if (GDALWriteBlock(GDALGetRasterBand(GDALDatasetH(m_ds.get()), 1), 0, m_strip, m_bytes.data()) != CE_None ||
+        errors.failed())
+      throw FileError(m_path, "GDAL cannot write strip " + std::to_string(m_strip) + ": " + errors.message("unknown error"));
+    ++m_strip;
+    m_pending.clear();
+  }
+
+  std::string m_path;
+  std::vector<std::uint8_t> m_noData;
+  ValueType m_type;
+  SampleCounter m_count;
+  util::AtomicFile m_tmp;
+  DatasetPtr m_ds;
+  int m_nx = 0, m_ny = 0, m_blockX = 0, m_blockY = 0, m_strip = 0;
+  double m_sentinel = 0;
+  std::vector<double> m_pending;
+  std::vector<unsigned char> m_bytes;
+};
+
+} // namespace
+
+std::unique_ptr<GridWriter> openTiffWriter(grid::Grid shape, const std::string& path) {
+  return makeStreamingWriter<TiffWriter>(std::move(shape), path, path);
+}
+
+void writeGdal(const grid::Grid& g, const std::string& path, const std::string& driverName) {
+  registerGdalOnce();
+  checkGridForWriting(g, path);
+  if (driverName == "GTiff") {
+    TiffWriter w(g, g.noData, path);
+    w.append(g.values);
+    w.finish();
+    return;
+  }
+  const auto [nx, ny] = rasterSize(g, path, driverName);
   GdalErrorCapture errors;
   GDALDriverH driver = GDALGetDriverByName(driverName.c_str());
   GDALDriverH memDriver = GDALGetDriverByName("MEM");
@@ -184,45 +318,17 @@ void writeGdal(const grid::Grid& g, const std::string& path, const std::string& 
   CSLDestroy(memOptions);
   if (!mem) throw FileError(path, "GDAL cannot create the raster: " + errors.message("unknown error"));
   GDALDatasetH hm = GDALDatasetH(mem.get());
-
-  std::array<double, 6> gt;
-  std::string wkt;
-  if (g.geo) {
-    gt = g.geo->geoTransform;
-    wkt = g.geo->projectionWkt;
-  } else {
-    const double sx = g.spacing.size() > 0 ? g.spacing[0] : 1.0, sy = g.spacing.size() > 1 ? g.spacing[1] : 1.0;
-    const double ox = g.origin.size() > 0 ? g.origin[0] : 0.0, oy = g.origin.size() > 1 ? g.origin[1] : 0.0;
-    gt = {ox - 0.5 * sx, sx, 0, oy + 0.5 * sy, 0, -sy}; // north-up: row j at oy - j*sy
-  }
-  GDALSetGeoTransform(hm, gt.data());
-  if (!wkt.empty()) GDALSetProjection(hm, wkt.c_str());
-  GDALRasterBandH band = GDALGetRasterBand(hm, 1);
-  if (type == ValueType::Int8) GDALSetMetadataItem(band, "PIXELTYPE", "SIGNEDBYTE", "IMAGE_STRUCTURE");
-  if (writeNoData) GDALSetRasterNoDataValue(band, sentinel);
-  if (GDALRasterIO(band, GF_Write, 0, 0, nx, ny, values.data(), nx, ny, GDT_Float64, 0, 0) != CE_None)
+  describeRaster(hm, g, writeNoData, sentinel);
+  if (GDALRasterIO(GDALGetRasterBand(hm, 1), GF_Write, 0, 0, nx, ny, values.data(), nx, ny, GDT_Float64, 0, 0) != CE_None)
     throw FileError(path, "GDAL cannot fill the raster: " + errors.message("unknown error"));
 
   util::AtomicFile tmp(path);
-  char** options = nullptr;
-  if (driverName == "GTiff") {
-    options = CSLSetNameValue(options, "COMPRESS", "DEFLATE");
-    if (std::uint64_t(nx) * std::uint64_t(ny) * grid::valueTypeSize(type) > (std::uint64_t(3) << 30))
-      options = CSLSetNameValue(options, "BIGTIFF", "YES");
-  }
-  DatasetPtr out(GDALCreateCopy(driver, tmp.tempPath().c_str(), hm, FALSE, options, nullptr, nullptr));
-  CSLDestroy(options);
+  DatasetPtr out(GDALCreateCopy(driver, tmp.tempPath().c_str(), hm, FALSE, nullptr, nullptr, nullptr));
   if (!out || errors.failed())
     throw FileError(path, "GDAL cannot write the raster: " + errors.message("unknown error"));
   out.reset(); // flush and close before the rename
   // Drivers that cannot store everything in the file write side-car files; move them too.
-  // (AAIGrid writes the projection to the temporary's name with extension .prj.)
-  std::error_code ec;
-  const std::string aux = tmp.tempPath() + ".aux.xml";
-  if (std::filesystem::exists(aux, ec)) std::rename(aux.c_str(), (path + ".aux.xml").c_str());
-  const std::string prj = std::filesystem::path(tmp.tempPath()).replace_extension(".prj").string();
-  if (std::filesystem::exists(prj, ec))
-    std::rename(prj.c_str(), std::filesystem::path(path).replace_extension(".prj").string().c_str());
+  moveSideCars(tmp, path);
   if (errors.failed()) throw FileError(path, "GDAL cannot write the raster: " + errors.message("unknown error"));
   tmp.commit();
 }

@@ -7,6 +7,8 @@
 #include "splinewave/error.hpp"
 #include "splinewave/io/dicom_series.hpp"
 #include "splinewave/io/gdal_io.hpp"
+#include "splinewave/io/grid_writer.hpp"
+#include "splinewave/io/output_values.hpp"
 #include "splinewave/io/metaimage_io.hpp"
 #include "splinewave/io/nifti_io.hpp"
 #include "splinewave/io/nrrd_io.hpp"
@@ -28,6 +30,9 @@ std::string lowerCase(std::string s) {
 
 using detail::endsWith;
 
+constexpr const char* kUnknownOutput =
+    "unknown output format: use .tif/.tiff, .asc, .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd or .raw";
+
 bool isNiftiName(const std::string& lower) { return endsWith(lower, ".nii") || endsWith(lower, ".nii.gz"); }
 bool isRawName(const std::string& lower) { return endsWith(lower, ".raw") || endsWith(lower, ".json"); }
 bool isNrrdName(const std::string& lower) { return endsWith(lower, ".nrrd") || endsWith(lower, ".nhdr"); }
@@ -42,6 +47,28 @@ bool looksLikeNifti(const std::string& path) {
   const std::uint32_t be = b[3] | (b[2] << 8) | (b[1] << 16) | (std::uint32_t(b[0]) << 24);
   return le == 348 || be == 348 || le == 540 || be == 540;
 }
+
+/// Formats without a streaming writer: the values are collected, then writeGrid().
+class CollectingWriter final : public GridWriter {
+public:
+  CollectingWriter(grid::Grid shape, const std::string& path) : m_grid(std::move(shape)), m_path(path), m_count{path, m_grid.size()} {
+    m_grid.values.clear();
+    m_grid.values.reserve(m_grid.size());
+  }
+  void append(std::span<const double> values) override {
+    m_count.add(values.size());
+    m_grid.values.insert(m_grid.values.end(), values.begin(), values.end());
+  }
+  void finish() override {
+    m_count.checkComplete();
+    writeGrid(m_grid, m_path);
+  }
+
+private:
+  grid::Grid m_grid;
+  std::string m_path;
+  SampleCounter m_count;
+};
 
 } // namespace
 
@@ -66,7 +93,19 @@ void writeGrid(const grid::Grid& g, const std::string& path) {
   if (endsWith(lower, ".asc")) return writeGdal(g, path, "AAIGrid");
   if (isNrrdName(lower)) return writeNrrd(g, path);
   if (isMetaImageName(lower)) return writeMetaImage(g, path);
-  throw FileError(path, "unknown output format: use .tif/.tiff, .asc, .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd or .raw");
+  throw FileError(path, kUnknownOutput);
+}
+
+std::unique_ptr<GridWriter> openGridWriter(grid::Grid shape, const std::string& path) {
+  const std::string lower = lowerCase(path);
+  if (isNiftiName(lower)) return openNiftiWriter(std::move(shape), path);
+  if (isRawName(lower)) return openRawWriter(std::move(shape), path);
+  if (endsWith(lower, ".tif") || endsWith(lower, ".tiff")) return openTiffWriter(std::move(shape), path);
+  if (endsWith(lower, ".asc") || isNrrdName(lower) || isMetaImageName(lower)) {
+    checkShapeForWriting(shape, path);
+    return std::make_unique<CollectingWriter>(std::move(shape), path);
+  }
+  throw FileError(path, kUnknownOutput);
 }
 
 } // namespace splinewave::io

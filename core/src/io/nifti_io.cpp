@@ -321,71 +321,108 @@ grid::Grid readNifti(const std::string& path) {
   return readNifti1(path);
 }
 
-void writeNifti(const grid::Grid& g, const std::string& path) {
-  checkGridForWriting(g, path);
-  if (g.rank() > 7) throw FileError(path, "NIfTI holds at most 7 axes; this grid has " + std::to_string(g.rank()));
-  grid::MedicalGeometry m;
-  if (g.medical) {
-    m = *g.medical;
-  } else {
-    m.qformCode = NIFTI_XFORM_SCANNER_ANAT;
-    if (g.origin.size() > 0) m.qoffsetX = g.origin[0];
-    if (g.origin.size() > 1) m.qoffsetY = g.origin[1];
-    if (g.origin.size() > 2) m.qoffsetZ = g.origin[2];
-  }
-  const bool big = std::any_of(g.dims.begin(), g.dims.end(), [](std::size_t d) { return d > 32767; });
-  const int version = (m.niftiVersion == 2 || big) ? 2 : 1;
-  m.niftiVersion = version;
-  const ValueType type = g.sourceType;
-  const bool scaled = m.sclSlope != 0 && std::isfinite(m.sclSlope) && std::isfinite(m.sclInter) &&
-                      !(m.sclSlope == 1 && m.sclInter == 0);
-  if (!scaled) m.sclSlope = 0, m.sclInter = 0;
+namespace {
 
-  std::vector<unsigned char> header;
-  if (version == 1) {
-    nifti_1_header h;
-    std::memset(&h, 0, sizeof h);
-    fillHeader(h, g, m, toNiftiType(type), 352);
-    h.regular = 'r';
-    std::memcpy(h.magic, "n+1", 4);
-    header.assign(reinterpret_cast<unsigned char*>(&h), reinterpret_cast<unsigned char*>(&h) + sizeof h);
-  } else {
-    nifti_2_header h;
-    std::memset(&h, 0, sizeof h);
-    fillHeader(h, g, m, toNiftiType(type), 544);
-    std::memcpy(h.magic, "n+2\0\r\n\032\n", 8);
-    header.assign(reinterpret_cast<unsigned char*>(&h), reinterpret_cast<unsigned char*>(&h) + sizeof h);
-  }
-  header.resize(header.size() + 4, 0); // no extensions
+/// Header first, then the samples chunk by chunk through znzlib (gzip for .gz).
+class NiftiWriter final : public GridWriter {
+public:
+  /// \p noData: g's mask (moved in by openNiftiWriter, copied by writeNifti).
+  NiftiWriter(const grid::Grid& g, std::vector<std::uint8_t> noData, const std::string& path)
+      : m_path(path), m_noData(std::move(noData)), m_type(g.sourceType), m_tmp(path), m_count{path, g.size()} {
+    checkShapeForWriting(g, path);
+    if (g.rank() > 7) throw FileError(path, "NIfTI holds at most 7 axes; this grid has " + std::to_string(g.rank()));
+    grid::MedicalGeometry m;
+    if (g.medical) {
+      m = *g.medical;
+    } else {
+      m.qformCode = NIFTI_XFORM_SCANNER_ANAT;
+      if (g.origin.size() > 0) m.qoffsetX = g.origin[0];
+      if (g.origin.size() > 1) m.qoffsetY = g.origin[1];
+      if (g.origin.size() > 2) m.qoffsetZ = g.origin[2];
+    }
+    const bool big = std::any_of(g.dims.begin(), g.dims.end(), [](std::size_t d) { return d > 32767; });
+    const int version = (m.niftiVersion == 2 || big) ? 2 : 1;
+    m.niftiVersion = version;
+    m_scaled = m.sclSlope != 0 && std::isfinite(m.sclSlope) && std::isfinite(m.sclInter) &&
+               !(m.sclSlope == 1 && m.sclInter == 0);
+    if (!m_scaled) m.sclSlope = 0, m.sclInter = 0;
+    m_slope = m.sclSlope, m_inter = m.sclInter;
 
-  const double sentinel = isFloatType(type) ? std::numeric_limits<double>::quiet_NaN() : lowestValue(type);
-  util::AtomicFile tmp(path);
-  {
-    ZnzPtr f(znzopen(tmp.tempPath().c_str(), "wb", endsWith(path, ".gz") ? 1 : 0));
-    if (!f) throw FileError(path, "cannot open the temporary file " + tmp.tempPath() + " for writing");
-    bool ok = znzwrite(header.data(), 1, header.size(), f.get()) == header.size();
-    const std::size_t sampleSize = grid::valueTypeSize(type);
+    std::vector<unsigned char> header;
+    if (version == 1) {
+      nifti_1_header h;
+      std::memset(&h, 0, sizeof h);
+      fillHeader(h, g, m, toNiftiType(m_type), 352);
+      h.regular = 'r';
+      std::memcpy(h.magic, "n+1", 4);
+      header.assign(reinterpret_cast<unsigned char*>(&h), reinterpret_cast<unsigned char*>(&h) + sizeof h);
+    } else {
+      nifti_2_header h;
+      std::memset(&h, 0, sizeof h);
+      fillHeader(h, g, m, toNiftiType(m_type), 544);
+      std::memcpy(h.magic, "n+2\0\r\n\032\n", 8);
+      header.assign(reinterpret_cast<unsigned char*>(&h), reinterpret_cast<unsigned char*>(&h) + sizeof h);
+    }
+    header.resize(header.size() + 4, 0); // no extensions
+
+    m_sentinel = isFloatType(m_type) ? std::numeric_limits<double>::quiet_NaN() : lowestValue(m_type);
+    m_file.reset(znzopen(m_tmp.tempPath().c_str(), "wb", endsWith(path, ".gz") ? 1 : 0));
+    if (!m_file) throw FileError(path, "cannot open the temporary file " + m_tmp.tempPath() + " for writing");
+    m_ok = znzwrite(header.data(), 1, header.size(), m_file.get()) == header.size();
+  }
+
+  void append(std::span<const double> values) override {
+    const std::size_t first = m_count.done;
+    m_count.add(values.size());
+    const std::size_t sampleSize = grid::valueTypeSize(m_type);
     constexpr std::size_t kChunk = std::size_t(1) << 18;
-    std::vector<double> chunk;
-    std::vector<unsigned char> buf;
-    for (std::size_t done = 0; ok && done < g.values.size();) {
-      const std::size_t n = std::min(kChunk, g.values.size() - done);
-      chunk.resize(n);
+    for (std::size_t done = 0; m_ok && done < values.size();) {
+      const std::size_t n = std::min(kChunk, values.size() - done);
+      m_chunk.resize(n);
       for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t k = done + i;
-        if (!g.noData.empty() && g.noData[k]) chunk[i] = sentinel;
-        else chunk[i] = scaled ? (g.values[k] - m.sclInter) / m.sclSlope : g.values[k];
+        const std::size_t k = first + done + i;
+        if (!m_noData.empty() && m_noData[k]) m_chunk[i] = m_sentinel;
+        else m_chunk[i] = m_scaled ? (values[done + i] - m_inter) / m_slope : values[done + i];
       }
-      buf.resize(n * sampleSize);
-      encodeSamples(chunk.data(), n, type, false, buf.data());
-      ok = znzwrite(buf.data(), 1, buf.size(), f.get()) == buf.size();
+      m_buf.resize(n * sampleSize);
+      encodeSamples(m_chunk.data(), n, m_type, false, m_buf.data());
+      m_ok = znzwrite(m_buf.data(), 1, m_buf.size(), m_file.get()) == m_buf.size();
       done += n;
     }
-    znzFile raw = f.release();
-    const int closed = znzclose(raw);
-    if (!ok || closed != 0) throw FileError(path, "write failed (disk full?)");
   }
-  tmp.commit();
+
+  void finish() override {
+    m_count.checkComplete();
+    znzFile raw = m_file.release();
+    const int closed = znzclose(raw);
+    if (!m_ok || closed != 0) throw FileError(m_path, "write failed (disk full?)");
+    m_tmp.commit();
+  }
+
+private:
+  std::string m_path;
+  std::vector<std::uint8_t> m_noData;
+  ValueType m_type;
+  util::AtomicFile m_tmp;
+  SampleCounter m_count;
+  ZnzPtr m_file;
+  bool m_ok = false, m_scaled = false;
+  double m_slope = 0, m_inter = 0, m_sentinel = 0;
+  std::vector<double> m_chunk;
+  std::vector<unsigned char> m_buf;
+};
+
+} // namespace
+
+std::unique_ptr<GridWriter> openNiftiWriter(grid::Grid shape, const std::string& path) {
+  return makeStreamingWriter<NiftiWriter>(std::move(shape), path, path);
+}
+
+void writeNifti(const grid::Grid& g, const std::string& path) {
+  checkGridForWriting(g, path);
+  NiftiWriter w(g, g.noData, path);
+  w.append(g.values);
+  w.finish();
 }
 
 } // namespace splinewave::io

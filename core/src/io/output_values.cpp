@@ -11,12 +11,16 @@
 namespace splinewave::io {
 
 void checkGridForWriting(const grid::Grid& g, const std::string& path) {
-  std::vector<std::uint64_t> dims(g.dims.begin(), g.dims.end());
-  if (!grid::checkedSampleCount(dims))
-    throw FileError(path, "cannot write a grid with no axes, a zero dimension or more than 2^34 samples");
+  checkShapeForWriting(g, path);
   if (g.values.size() != g.size())
     throw FileError(path, "cannot write an inconsistent grid: " + std::to_string(g.values.size()) +
                               " values for " + std::to_string(g.size()) + " samples");
+}
+
+void checkShapeForWriting(const grid::Grid& g, const std::string& path) {
+  std::vector<std::uint64_t> dims(g.dims.begin(), g.dims.end());
+  if (!grid::checkedSampleCount(dims))
+    throw FileError(path, "cannot write a grid with no axes, a zero dimension or more than 2^34 samples");
   if (!g.noData.empty() && g.noData.size() != g.size())
     throw FileError(path, "cannot write an inconsistent grid: no-data mask of " +
                               std::to_string(g.noData.size()) + " flags for " +
@@ -42,6 +46,18 @@ double noDataSentinel(const grid::Grid& g, grid::ValueType type, bool allowNan) 
   }
   if (allowNan && isFloatType(type)) return std::numeric_limits<double>::quiet_NaN();
   return lowestValue(type);
+}
+
+void SampleCounter::add(std::size_t count) {
+  if (count > total - done)
+    throw FileError(path, "more samples than the grid's " + std::to_string(total) + " were written");
+  done += count;
+}
+
+void SampleCounter::checkComplete() const {
+  if (done != total)
+    throw FileError(path, "only " + std::to_string(done) + " of the grid's " + std::to_string(total) +
+                              " samples were written");
 }
 
 std::vector<double> valuesWithSentinel(const grid::Grid& g, double sentinel) {

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -180,57 +181,92 @@ grid::Grid readRaw(const std::string& path) {
   return g;
 }
 
-void writeRaw(const grid::Grid& g, const std::string& path) {
-  const RawPaths paths = rawPaths(path);
-  checkGridForWriting(g, paths.raw);
-  // The sidecar has no slope/intercept: scaled values (a NIfTI or DICOM slope) go out in a type
-  // that holds them instead of being clamped to the stored integer type.
-  const grid::ValueType type = detail::unscaledStorageType(g);
-  const bool hasNoData = g.hasNoData();
-  const double sentinel = noDataSentinel(g, type, true);
-  const std::vector<double> values = valuesWithSentinel(g, sentinel);
+namespace {
 
-  {
-    util::AtomicFile tmp(paths.raw);
-    std::ofstream out(tmp.tempPath(), std::ios::binary | std::ios::trunc);
-    if (!out) throw FileError(paths.raw, "cannot open the temporary file " + tmp.tempPath() + " for writing");
-    const std::size_t sampleSize = grid::valueTypeSize(type);
+/// The samples to NAME.raw chunk by chunk; the JSON sidecar once they are all written.
+class RawWriter final : public GridWriter {
+public:
+  RawWriter(const grid::Grid& g, std::vector<std::uint8_t> noData, const std::string& path)
+      : m_paths(rawPaths(path)), m_noData(std::move(noData)), m_count{m_paths.raw, g.size()}, m_tmp(m_paths.raw) {
+    checkShapeForWriting(g, m_paths.raw);
+    // The sidecar has no slope/intercept: scaled values (a NIfTI or DICOM slope) go out in a
+    // type that holds them instead of being clamped to the stored integer type.
+    m_type = detail::unscaledStorageType(g);
+    m_sentinel = noDataSentinel(g, m_type, true);
+    json& j = m_sidecar;
+    j["dims"] = g.dims;
+    j["type"] = grid::valueTypeName(m_type);
+    j["spacing"] = g.spacing.empty() ? std::vector<double>(g.rank(), 1.0) : g.spacing;
+    j["origin"] = g.origin.empty() ? std::vector<double>(g.rank(), 0.0) : g.origin;
+    j["byte_order"] = "little";
+    const bool hasNoData = std::any_of(m_noData.begin(), m_noData.end(), [](std::uint8_t f) { return f != 0; });
+    if (hasNoData || g.noDataValue) {
+      if (std::isnan(m_sentinel)) j["no_data"] = nullptr;
+      else j["no_data"] = m_sentinel;
+    }
+    if (!g.components.empty()) j["components"] = g.components;
+    m_out.open(m_tmp.tempPath(), std::ios::binary | std::ios::trunc);
+    if (!m_out) throw FileError(m_paths.raw, "cannot open the temporary file " + m_tmp.tempPath() + " for writing");
+  }
+
+  void append(std::span<const double> values) override {
+    const std::size_t first = m_count.done;
+    m_count.add(values.size());
+    const std::size_t sampleSize = grid::valueTypeSize(m_type);
     constexpr std::size_t kChunk = std::size_t(1) << 20;
-    std::vector<unsigned char> buf;
     for (std::size_t done = 0; done < values.size();) {
       const std::size_t n = std::min(kChunk, values.size() - done);
-      buf.resize(n * sampleSize);
-      encodeSamples(values.data() + done, n, type, !hostIsLittleEndian(), buf.data());
-      out.write(reinterpret_cast<const char*>(buf.data()), std::streamsize(buf.size()));
+      m_chunk.assign(values.begin() + std::ptrdiff_t(done), values.begin() + std::ptrdiff_t(done + n));
+      if (!m_noData.empty())
+        for (std::size_t i = 0; i < n; ++i)
+          if (m_noData[first + done + i]) m_chunk[i] = m_sentinel;
+      m_buf.resize(n * sampleSize);
+      encodeSamples(m_chunk.data(), n, m_type, !hostIsLittleEndian(), m_buf.data());
+      m_out.write(reinterpret_cast<const char*>(m_buf.data()), std::streamsize(m_buf.size()));
       done += n;
     }
-    out.close();
-    if (!out) throw FileError(paths.raw, "write failed (disk full?)");
+  }
+
+  void finish() override {
+    m_count.checkComplete();
+    m_out.close();
+    if (!m_out) throw FileError(m_paths.raw, "write failed (disk full?)");
+    m_tmp.commit();
+    util::AtomicFile tmp(m_paths.json);
+    {
+      std::ofstream out(tmp.tempPath(), std::ios::binary | std::ios::trunc);
+      if (!out) throw FileError(m_paths.json, "cannot open the temporary file " + tmp.tempPath() + " for writing");
+      out << m_sidecar.dump(2) << "\n";
+      out.close();
+      if (!out) throw FileError(m_paths.json, "write failed (disk full?)");
+    }
     tmp.commit();
   }
 
-  json j;
-  j["dims"] = g.dims;
-  j["type"] = grid::valueTypeName(type);
-  j["spacing"] = g.spacing.empty() ? std::vector<double>(g.rank(), 1.0) : g.spacing;
-  j["origin"] = g.origin.empty() ? std::vector<double>(g.rank(), 0.0) : g.origin;
-  j["byte_order"] = "little";
-  if (hasNoData || g.noDataValue) {
-    const double nd = hasNoData ? sentinel : noDataSentinel(g, type, true);
-    if (std::isnan(nd)) j["no_data"] = nullptr;
-    else j["no_data"] = nd;
-  }
-  if (!g.components.empty()) j["components"] = g.components;
+private:
+  RawPaths m_paths;
+  std::vector<std::uint8_t> m_noData;
+  SampleCounter m_count;
+  util::AtomicFile m_tmp;
+  grid::ValueType m_type = grid::ValueType::Float64;
+  double m_sentinel = 0;
+  json m_sidecar;
+  std::ofstream m_out;
+  std::vector<double> m_chunk;
+  std::vector<unsigned char> m_buf;
+};
 
-  util::AtomicFile tmp(paths.json);
-  {
-    std::ofstream out(tmp.tempPath(), std::ios::binary | std::ios::trunc);
-    if (!out) throw FileError(paths.json, "cannot open the temporary file " + tmp.tempPath() + " for writing");
-    out << j.dump(2) << "\n";
-    out.close();
-    if (!out) throw FileError(paths.json, "write failed (disk full?)");
-  }
-  tmp.commit();
+} // namespace
+
+std::unique_ptr<GridWriter> openRawWriter(grid::Grid shape, const std::string& path) {
+  return makeStreamingWriter<RawWriter>(std::move(shape), path, rawPaths(path).raw);
+}
+
+void writeRaw(const grid::Grid& g, const std::string& path) {
+  checkGridForWriting(g, rawPaths(path).raw);
+  RawWriter w(g, g.noData, path);
+  w.append(g.values);
+  w.finish();
 }
 
 } // namespace splinewave::io

@@ -104,8 +104,10 @@ grid::NdArray StreamDecoder::State::levelCoefficients(std::size_t channels) cons
   // c_{s−1} from the coarser channels, then the last step in place on the Mallat array, which
   // receives the level's details straight from the compact channel: one array of the level's
   // size (reconstruct() would also hold the pyramid and a second array).
+  grid::NdArray coarse = wavelet::reconstruct(pyramidOf(channels - 1, s - 1), s - 1); // before the big array
   grid::NdArray mallat(pl.scalingDims(s));
-  wavelet::insertBlock(mallat, wavelet::reconstruct(pyramidOf(channels - 1, s - 1), s - 1), std::vector<std::size_t>(pl.rank(), 0));
+  wavelet::insertBlock(mallat, coarse, std::vector<std::size_t>(pl.rank(), 0));
+  coarse = grid::NdArray();
   std::vector<std::size_t> lo(pl.rank());
   const std::vector<std::size_t> coarseDims = pl.scalingDims(s - 1);
   for (std::size_t b = 1; b <= pl.bandCount(); ++b) {
@@ -274,10 +276,10 @@ void StreamDecoder::evaluateSlabs(std::size_t channels, const SlabSink& sink) co
   const std::size_t rows = dims.back(), plane = grid::NdArray::count(dims) / rows;
   const std::size_t perSlab = std::min(rows, std::max<std::size_t>(8, grid::NdArray::count(dims) / 16 / plane));
   const double range = valueRange(s.header);
-  std::vector<double> values;
+  std::vector<double> values, spare;
   for (std::size_t z0 = 0; z0 < rows; z0 += perSlab) {
     const std::size_t z1 = std::min(rows, z0 + perSlab);
-    unit.evaluateLatticeSlab(coords, z0, z1, values);
+    unit.evaluateLatticeSlab(coords, z0, z1, values, spare);
     for (double& x : values) x = s.header.valueMin + range * x;
     sink(z0 * plane, values);
   }

@@ -116,21 +116,22 @@ BandedRows evaluationRows(const BSplineBasis& basis, double toUnit, std::size_t 
   return eval;
 }
 
-/// Contracts axes 0 … dims.size() − 1 of the array at \p src (dims \p dims) with \p evals in
-/// turn; the first pass reads \p src in place. Returns the last result (dims updated).
-std::vector<double> contractAxes(const double* src, std::vector<std::size_t>& dims, const std::vector<BandedRows>& evals) {
-  std::vector<double> cur;
+/// Contracts axes 0 … evals.size() − 1 of the array at \p src (dims \p dims) with \p evals in
+/// turn; the first pass reads \p src in place, the passes alternate between \p out and \p spare
+/// (reused: no fresh pages per slab) so that the last one lands in \p out. Updates \p dims.
+void contractAxes(const double* src, std::vector<std::size_t>& dims, const std::vector<BandedRows>& evals,
+                  std::vector<double>& out, std::vector<double>& spare) {
   for (std::size_t a = 0; a < evals.size(); ++a) {
     std::size_t inner = 1, outer = 1;
     for (std::size_t b = 0; b < a; ++b) inner *= dims[b];
     for (std::size_t b = a + 1; b < dims.size(); ++b) outer *= dims[b];
-    std::vector<double> next(inner * outer * evals[a].rows()); // every output row is written
-    const AxisLines in{outer, inner, dims[a]}, out{outer, inner, evals[a].rows()};
-    evals[a].applyAlongAxis(a == 0 ? src : cur.data(), in, 0, next.data(), out, 0, false);
+    std::vector<double>& next = (evals.size() - 1 - a) % 2 == 0 ? out : spare;
+    const double* in = a == 0 ? src : ((evals.size() - a) % 2 == 0 ? out : spare).data();
+    next.resize(inner * outer * evals[a].rows()); // every output row is written
+    const AxisLines inLines{outer, inner, dims[a]}, outLines{outer, inner, evals[a].rows()};
+    evals[a].applyAlongAxis(in, inLines, 0, next.data(), outLines, 0, false);
     dims[a] = evals[a].rows();
-    cur = std::move(next);
   }
-  return cur;
 }
 
 } // namespace
@@ -143,12 +144,13 @@ grid::NdArray BSplineField::evaluateLattice(const std::vector<std::vector<double
     evals.push_back(evaluationRows(m_bases[a], m_toUnit[a], std::size_t(m_order), coords[a], 0, coords[a].size()));
   grid::NdArray out;
   out.dims = m_coefficients.dims;
-  out.data = contractAxes(m_coefficients.data.data(), out.dims, evals);
+  std::vector<double> spare;
+  contractAxes(m_coefficients.data.data(), out.dims, evals, out.data, spare);
   return out;
 }
 
 void BSplineField::evaluateLatticeSlab(const std::vector<std::vector<double>>& coords, std::size_t first,
-                                       std::size_t last, std::vector<double>& out) const {
+                                       std::size_t last, std::vector<double>& out, std::vector<double>& spare) const {
   assert(coords.size() == rank() && rank() > 0 && first < last && last <= coords.back().size());
   const std::size_t la = rank() - 1, k = std::size_t(m_order);
   std::vector<BandedRows> evals;
@@ -166,7 +168,7 @@ void BSplineField::evaluateLatticeSlab(const std::vector<std::vector<double>>& c
   evals.push_back(std::move(slab));
   std::vector<std::size_t> dims = m_coefficients.dims;
   dims[la] = hi - lo;
-  out = contractAxes(m_coefficients.data.data() + lo * m_coefficients.stride(la), dims, evals);
+  contractAxes(m_coefficients.data.data() + lo * m_coefficients.stride(la), dims, evals, out, spare);
 }
 
 } // namespace splinewave::wavelet

@@ -11,6 +11,7 @@
 /// world position of sample (0, 0) (a pixel centre). For a north-up raster gt[5] < 0, so world y
 /// decreases with j — the geotransform, not spacing, is authoritative for orientation.
 #include "splinewave/grid/grid.hpp"
+#include "splinewave/io/grid_writer.hpp"
 
 #include <string>
 
@@ -30,5 +31,7 @@ grid::Grid readGdal(const std::string& path);
 /// order), and the band's no-data value set when the grid has no-data cells or a noDataValue.
 /// Atomic. Throws FileError.
 void writeGdal(const grid::Grid& g, const std::string& path, const std::string& driverName = "GTiff");
+/// writeGdal() to GeoTIFF of \p shape's values arriving in pieces, strip by strip (grid_writer.hpp).
+std::unique_ptr<GridWriter> openTiffWriter(grid::Grid shape, const std::string& path);
 
 } // namespace splinewave::io

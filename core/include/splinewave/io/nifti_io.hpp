@@ -7,6 +7,7 @@
 /// |pixdim[1..ndim]|, Grid::origin = (qoffset_x, qoffset_y, qoffset_z, 0, ...) (the sform offset
 /// if only the sform is set), and the full qform/sform/units/scaling in Grid::medical.
 #include "splinewave/grid/grid.hpp"
+#include "splinewave/io/grid_writer.hpp"
 
 #include <string>
 
@@ -26,5 +27,7 @@ grid::Grid readNifti(const std::string& path);
 /// absent). No-data samples become NaN (float types) or the type's minimum (integer types).
 /// Atomic. Throws FileError.
 void writeNifti(const grid::Grid& g, const std::string& path);
+/// writeNifti() of \p shape's values arriving in pieces (grid_writer.hpp).
+std::unique_ptr<GridWriter> openNiftiWriter(grid::Grid shape, const std::string& path);
 
 } // namespace splinewave::io

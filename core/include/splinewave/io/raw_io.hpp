@@ -12,6 +12,7 @@
 /// `byte_order` ("little" default, or "big"), `no_data` (a number; null means NaN) and
 /// `components` (names of what the last axis stacks) are optional; unknown fields are ignored.
 #include "splinewave/grid/grid.hpp"
+#include "splinewave/io/grid_writer.hpp"
 
 #include <string>
 
@@ -38,5 +39,7 @@ grid::Grid readRaw(const std::string& path);
 /// atomically; no-data cells are stored as the sidecar's `no_data` (g.noDataValue, or NaN for
 /// float types / the type's minimum). Throws FileError.
 void writeRaw(const grid::Grid& g, const std::string& path);
+/// writeRaw() of \p shape's values arriving in pieces (grid_writer.hpp).
+std::unique_ptr<GridWriter> openRawWriter(grid::Grid shape, const std::string& path);
 
 } // namespace splinewave::io

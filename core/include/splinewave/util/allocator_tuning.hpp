@@ -3,14 +3,15 @@
 /// \file
 /// Process-wide allocator settings for programs that transform large grids.
 ///
-/// With glibc's defaults every transform pass gets fresh 4 KiB pages for its large temporaries
-/// and pays a page fault per page on first touch; on the project machine that made the MRI's
-/// `splinewave compress` 2.8× slower (5.5 s instead of 1.9 s) and wavelet decomposition 4–5×
-/// slower (tests/bench/wavelet_bench). glibc's tunables fix it — transparent huge pages for the
-/// heap (`glibc.malloc.hugetlb=1`) and a 1 GiB heap growth step (`glibc.malloc.top_pad`) — but
-/// they are read only at process start (mallopt() equivalents freeze glibc's dynamic mmap
-/// threshold and were measured to undo the gain). So tuneAllocator() sets GLIBC_TUNABLES and
-/// re-executes the program once.
+/// With glibc's defaults the heap is not backed by transparent huge pages (this machine's THP
+/// mode is `madvise`), and the transform's strided passes over arrays of hundreds of MB pay a
+/// TLB miss per 4 KiB page: `glibc.malloc.hugetlb=1` makes malloc madvise its memory, which made
+/// the MRI's `splinewave compress` 2.8× faster and `decompress` of the 100× DEM 1.8× faster
+/// (1.38 s → 0.77 s, 2026-12-18). The heap's growth step stays at zero
+/// (`glibc.malloc.top_pad=0`): the 1 GiB step used before kept freed temporaries resident and
+/// raised the peak RSS of that decompress from 213 MB to 268 MB for no measurable speed (issue
+/// 12: RSS is bounded by the input's size). Tunables are read only at process start, so
+/// tuneAllocator() sets GLIBC_TUNABLES and re-executes the program once.
 
 namespace splinewave::util {
 

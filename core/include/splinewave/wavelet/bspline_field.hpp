@@ -39,11 +39,12 @@ public:
   /// contraction: cost O(Σ_a L_a · k · Π_{b>a} (n_b + k − 1)) rather than k^D per point.
   grid::NdArray evaluateLattice(const std::vector<std::vector<double>>& coords) const;
   /// The lattice points whose last-axis coordinate is coords.back()[first … last) — a slab of
-  /// evaluateLattice(coords), bit-identical to it — into \p out (resized; axis 0 fastest). Reads
-  /// only the coefficients the slab's B-splines touch, so evaluating slab by slab costs the
-  /// coefficients plus a few slabs of memory instead of two lattices.
+  /// evaluateLattice(coords), bit-identical to it — into \p out (resized; axis 0 fastest), with
+  /// \p spare as scratch (pass the same two vectors for every slab: no fresh pages per slab).
+  /// Reads only the coefficients the slab's B-splines touch, so evaluating slab by slab costs
+  /// the coefficients plus a few slabs of memory instead of two lattices.
   void evaluateLatticeSlab(const std::vector<std::vector<double>>& coords, std::size_t first, std::size_t last,
-                           std::vector<double>& out) const;
+                           std::vector<double>& out, std::vector<double>& spare) const;
 
 private:
   int m_order = 0;
