@@ -87,9 +87,11 @@ std::vector<implicit::IndexedSurface> isosurfaces(const Source& source, const Me
   Stopwatch clock;
   const std::vector<std::size_t> dims(g.dims.begin(), g.dims.begin() + 3);
   // With no-data the samples hold the smooth fill's holes: the lattice comes from the function.
-  grid::NdArray lattice(dims);
-  lattice.data = g.hasNoData() ? implicit::latticeValues(field, dims).data : g.values;
-  for (double tau : implicit.isovalues) surfaces.push_back(latticeIsosurface(field, lattice, tau, implicit.method));
+  // Otherwise the samples are the lattice, used in place (no copy of the grid).
+  const grid::NdArray filled = g.hasNoData() ? implicit::latticeValues(field, dims) : grid::NdArray();
+  const std::span<const double> lattice = g.hasNoData() ? std::span<const double>(filled.data) : std::span<const double>(g.values);
+  for (double tau : implicit.isovalues)
+    surfaces.push_back(implicit::gridIsosurface(lattice, {dims[0], dims[1], dims[2]}, &field, tau, implicit.method));
   report.timings["isosurface"] = clock.lap();
   return surfaces;
 }

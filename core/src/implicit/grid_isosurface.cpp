@@ -115,14 +115,20 @@ struct Extraction {
 IndexedSurface gridIsosurface(const grid::NdArray& values, const wavelet::BSplineField* field, double tau,
                               Method method, unsigned threads) {
   if (values.rank() != 3) throw InvalidArgument("values: a 3-D grid is required");
-  const std::size_t nx = values.dims[0], ny = values.dims[1], nz = values.dims[2];
+  return gridIsosurface(values.data, {values.dims[0], values.dims[1], values.dims[2]}, field, tau, method, threads);
+}
+
+IndexedSurface gridIsosurface(std::span<const double> values, const std::array<std::size_t, 3>& dims,
+                              const wavelet::BSplineField* field, double tau, Method method, unsigned threads) {
+  const std::size_t nx = dims[0], ny = dims[1], nz = dims[2];
   if (nx < 2 || ny < 2 || nz < 2) throw InvalidArgument("values: every extent must be at least 2");
+  if (values.size() != nx * ny * nz) throw InvalidArgument("values: not dims[0] · dims[1] · dims[2] of them");
   std::optional<LatticeEdgeSpline> spline;
   if (method == Method::BSpline || method == Method::BSplineCubes) {
     if (field == nullptr) throw InvalidArgument("field: the B-spline method needs a field");
     spline.emplace(*field, std::array<std::size_t, 3>{nx, ny, nz});
   }
-  const double* f = values.data.data();
+  const double* f = values.data();
   std::vector<std::uint8_t> inside(values.size());
   for (std::size_t i = 0; i < values.size(); ++i) inside[i] = f[i] > tau;
   const Extraction ex{nx, ny, nz, nx * ny, f, inside.data(), spline ? &*spline : nullptr,

@@ -10,6 +10,9 @@
 #include "splinewave/implicit/method.hpp"
 #include "splinewave/wavelet/bspline_field.hpp"
 
+#include <array>
+#include <span>
+
 namespace splinewave::implicit {
 
 /// The isosurface f = τ of the lattice values \p values (rank 3, dims {nx, ny, nz} ≥ 2, x fastest;
@@ -34,6 +37,11 @@ namespace splinewave::implicit {
 /// Throws InvalidArgument for a wrong rank or dims, or BSpline without a rank-3 field.
 IndexedSurface gridIsosurface(const grid::NdArray& values, const wavelet::BSplineField* field, double tau,
                               Method method = Method::BSpline, unsigned threads = 0);
+/// The same on values held elsewhere (axis 0 fastest, dims[0] · dims[1] · dims[2] of them): a
+/// grid's samples without an NdArray copy of them.
+IndexedSurface gridIsosurface(std::span<const double> values, const std::array<std::size_t, 3>& dims,
+                              const wavelet::BSplineField* field, double tau, Method method = Method::BSpline,
+                              unsigned threads = 0);
 
 /// \p field's values at the lattice points (i, j, k), 0 ≤ i < dims[0] …: the vertex values a
 /// coarser-level field gives the lattice (separable evaluation).
