@@ -122,7 +122,7 @@ Prepared prepare(const grid::Grid& work, const std::vector<std::size_t>& activeD
     for (std::size_t i = 0; i < samples.size(); ++i) samples.data[i] = (work.values[i] - lo) / range;
     timings["normalize"] += msSince(t);
     t = Clock::now();
-    p.pyramid = wavelet::forwardTransform(samples, p.plan);
+    p.pyramid = wavelet::forwardTransform(std::move(samples), p.plan);
   }
   p.layout = std::make_unique<wavelet::ChannelLayout>(p.plan.layout);
   p.flat = p.layout->flatten(p.pyramid);

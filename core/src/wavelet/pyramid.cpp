@@ -98,13 +98,15 @@ void insertBlock(grid::NdArray& a, const grid::NdArray& block, const std::vector
   });
 }
 
-Pyramid decompose(const grid::NdArray& finest, const PyramidLayout& layout) {
+Pyramid decompose(const grid::NdArray& finest, const PyramidLayout& layout) { return decompose(grid::NdArray(finest), layout); }
+
+Pyramid decompose(grid::NdArray&& finest, const PyramidLayout& layout) {
   assert(finest.dims == layout.scalingDims(layout.levels));
   Pyramid pyr;
   pyr.layout = layout;
   pyr.details.resize(std::size_t(layout.levels));
   const std::size_t rank = layout.rank();
-  grid::NdArray cur = finest, spare;
+  grid::NdArray cur = std::move(finest), spare;
   for (int j = layout.levels - 1; j >= 0; --j) {
     std::vector<std::shared_ptr<const LevelOperators>> ops(rank);
     for (std::size_t a = 0; a < rank; ++a) ops[a] = levelOperators(layout.order, layout.intervals(a, j));

@@ -79,8 +79,8 @@ TransformPlan planTransform(const std::vector<std::size_t>& sampleDims, int orde
   return plan;
 }
 
-grid::NdArray padSamples(const grid::NdArray& samples, const TransformPlan& plan) {
-  grid::NdArray cur = samples;
+grid::NdArray padSamples(grid::NdArray samples, const TransformPlan& plan) {
+  grid::NdArray cur = std::move(samples);
   const auto target = plan.paddedDims();
   for (std::size_t a = 0; a < cur.rank(); ++a) {
     if (cur.dims[a] == target[a]) continue;
@@ -109,10 +109,10 @@ grid::NdArray padSamples(const grid::NdArray& samples, const TransformPlan& plan
   return cur;
 }
 
-Pyramid forwardTransform(const grid::NdArray& samples, const TransformPlan& plan) {
-  const grid::NdArray padded = padSamples(samples, plan);
-  const grid::NdArray finest = interpolateSamples(padded, plan.layout.order);
-  return decompose(finest, plan.layout);
+Pyramid forwardTransform(grid::NdArray samples, const TransformPlan& plan) {
+  // The padded samples are freed once interpolated; the interpolant is decomposed in place.
+  grid::NdArray finest = interpolateSamples(padSamples(std::move(samples), plan), plan.layout.order);
+  return decompose(std::move(finest), plan.layout);
 }
 
 BSplineField fieldAtLevel(const Pyramid& pyramid, const TransformPlan& plan, int level) {

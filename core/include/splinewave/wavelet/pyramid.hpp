@@ -40,6 +40,8 @@ struct Pyramid {
 
 /// Decomposes finest-level coefficients c_M (dims scalingDims(M)) into a pyramid.
 Pyramid decompose(const grid::NdArray& finest, const PyramidLayout& layout);
+/// The same, transforming \p finest in place (no copy of the finest level).
+Pyramid decompose(grid::NdArray&& finest, const PyramidLayout& layout);
 
 /// Reconstructs the scaling coefficients c_s of level \p level (0 … M) from the coarse
 /// coefficients and the detail levels below \p level (finer details are ignored): the

@@ -34,11 +34,13 @@ int defaultLevels(const std::vector<std::size_t>& sampleDims, int order);
 /// interpolate.
 TransformPlan planTransform(const std::vector<std::size_t>& sampleDims, int order, int levels = -1);
 
-/// Pads samples to plan.paddedDims() by repeated odd reflection at the high end of each axis.
-grid::NdArray padSamples(const grid::NdArray& samples, const TransformPlan& plan);
+/// Pads samples to plan.paddedDims() by repeated odd reflection at the high end of each axis
+/// (in \p samples' own storage when it is moved in).
+grid::NdArray padSamples(grid::NdArray samples, const TransformPlan& plan);
 
-/// Samples (dims plan.sampleDims) → pyramid.
-Pyramid forwardTransform(const grid::NdArray& samples, const TransformPlan& plan);
+/// Samples (dims plan.sampleDims) → pyramid. Move the samples in when they are not needed
+/// afterwards: each stage then frees its input (samples, padded, interpolant decomposed in place).
+Pyramid forwardTransform(grid::NdArray samples, const TransformPlan& plan);
 
 /// The continuous function of level \p level (channels 0 … level), in sample coordinates.
 BSplineField fieldAtLevel(const Pyramid& pyramid, const TransformPlan& plan, int level);
