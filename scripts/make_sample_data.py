@@ -180,6 +180,13 @@ def make_large(out, splinewave):
 
 
 def main():
+    if any(a in ("-h", "--help") for a in sys.argv[1:]):
+        print(__doc__)
+        print("Usage: make_sample_data.py [OUT_DIR]  |  make_sample_data.py --large [DIR] [--splinewave BIN]")
+        return
+    if any(a.startswith("-") and a not in ("--large", "--splinewave") for a in sys.argv[1:]):
+        sys.exit("make_sample_data.py: unknown option " + next(a for a in sys.argv[1:] if a.startswith("-")
+                                                               and a not in ("--large", "--splinewave")))
     if "--large" in sys.argv:
         args = [a for a in sys.argv[1:] if a != "--large"]
         splinewave = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "bin", "splinewave")
