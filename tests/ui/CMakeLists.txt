@@ -29,7 +29,7 @@ endforeach()
 # executable, with its glibc malloc tunables (core/src/util/allocator_tuning.cpp re-executes the
 # executables with them; test binaries do not).
 set_tests_properties(ui.mri_responsiveness_test PROPERTIES TIMEOUT 300
-                     ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test_output/xdg;GLIBC_TUNABLES=glibc.malloc.hugetlb=1:glibc.malloc.top_pad=1073741824")
+                     ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/test_output/xdg;GLIBC_TUNABLES=glibc.malloc.hugetlb=1:glibc.malloc.top_pad=67108864")
 # The studio over a slow link needs the real nginx of tests/net (its CTest fixture).
 set_tests_properties(ui.network_slow_link_test PROPERTIES FIXTURES_REQUIRED nginx RESOURCE_LOCK nginx_data TIMEOUT 120)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test_output/xdg)

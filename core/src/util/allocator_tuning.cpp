@@ -19,7 +19,7 @@ void tuneAllocator(char** argv) {
   if (const char* preload = std::getenv("LD_PRELOAD"); preload && std::strstr(preload, "vgpreload")) return;
   std::string tunables;
   if (const char* existing = std::getenv("GLIBC_TUNABLES"); existing && *existing) tunables = std::string(existing) + ":";
-  tunables += "glibc.malloc.hugetlb=1:glibc.malloc.top_pad=0";
+  tunables += "glibc.malloc.hugetlb=1:glibc.malloc.top_pad=67108864"; // 64 MiB: see the header
   setenv("SPLINEWAVE_ALLOCATOR_TUNED", "1", 1);
   setenv("GLIBC_TUNABLES", tunables.c_str(), 1);
   execv("/proc/self/exe", argv);

@@ -7,9 +7,13 @@
 /// mode is `madvise`), and the transform's strided passes over arrays of hundreds of MB pay a
 /// TLB miss per 4 KiB page: `glibc.malloc.hugetlb=1` makes malloc madvise its memory, which made
 /// the MRI's `splinewave compress` 2.8× faster and `decompress` of the 100× DEM 1.8× faster
-/// (1.38 s → 0.77 s, 2026-12-18). The heap's growth step stays at zero
-/// (`glibc.malloc.top_pad=0`): the 1 GiB step used before kept freed temporaries resident and
-/// raised the peak RSS of that decompress from 213 MB to 268 MB for no measurable speed (issue
+/// (1.38 s → 0.77 s, 2026-12-18). The heap's growth step is 64 MiB
+/// (`glibc.malloc.top_pad=67108864`): a constant, not a share of the data. The 1 GiB step used
+/// before kept freed temporaries resident (decompress of the 100× DEM peaked at 268 MB against 213 MB
+/// with 0); with 0, every large temporary freed and allocated again costs fresh pages — the greedy
+/// terrain mesher of the sample DEM took 314 ms at ε = 1 m against 117 ms, decompress of the 100× DEM
+/// 1.53 s against 0.80 s. 64 MiB keeps that speed for at most 64 MB more (the 100× DEM's decompress
+/// 260 MB, still within 4× its float32 size; issue
 /// 12: RSS is bounded by the input's size). Tunables are read only at process start, so
 /// tuneAllocator() sets GLIBC_TUNABLES and re-executes the program once.
 
