@@ -126,6 +126,10 @@ private slots:
     QCOMPARE(doc.results().channels, int(probe.header().channels.size()));
     QVERIFY(shown.count() >= int(probe.header().channels.size()) - 1);
     QCOMPARE(view.decoder->bytesFed(), m_stream.size());
+    // No original samples: no PSNR is claimed, none plotted.
+    QVERIFY(std::isnan(doc.results().psnr));
+    QVERIFY(window.statisticsPanel()->text().contains("no original samples"));
+    QCOMPARE(window.statisticsPanel()->pointCount(), 0);
     QVERIFY(doc.results().reconstruction);
     QCOMPARE(doc.results().reconstruction->dims, lattice);
     QCOMPARE(doc.dataset()->dims, lattice); // no full-resolution grid

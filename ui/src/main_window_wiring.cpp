@@ -9,6 +9,8 @@
 #include "splinewave/ui/stream_player.hpp"
 #include "splinewave/ui/viewport.hpp"
 
+#include <cmath>
+
 #include <QLabel>
 #include <QStatusBar>
 #include <QTimer>
@@ -42,7 +44,8 @@ void MainWindow::connectComputation() {
     const DerivedResults& r = m_document->results();
     m_statisticsPanel->setMethodTriangles(r.methodTriangles);
     m_statisticsPanel->setReconstruction(r.channels, r.psnr, m_viewport->triangleCount());
-    if (newPoint) m_statisticsPanel->addPoint(bytes, r.psnr, m_viewport->triangleCount());
+    // A viewed stream has no original to measure a PSNR against: no point to plot.
+    if (newPoint && !std::isnan(r.psnr)) m_statisticsPanel->addPoint(bytes, r.psnr, m_viewport->triangleCount());
     updateStatus();
   });
   connect(c, &Computation::compressionFinished, this,

@@ -575,9 +575,9 @@ void StatisticsPanel::setReport(const compress::CompressReport& r, double elapse
 }
 
 void StatisticsPanel::setReconstruction(int channels, double psnr, std::size_t triangles) {
-  m_current->setText(tr("<b>Shown</b>: %1 channels, PSNR %2 dB, %3 triangles")
+  m_current->setText(tr("<b>Shown</b>: %1 channels, PSNR %2, %3 triangles")
                          .arg(channels)
-                         .arg(number(psnr))
+                         .arg(std::isnan(psnr) ? tr("— (no original samples)") : number(psnr) + tr(" dB"))
                          .arg(triangles));
 }
 

@@ -9,6 +9,7 @@
 #include "splinewave/wavelet/sample_transform.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace splinewave::ui {
 
@@ -89,7 +90,7 @@ ChannelResult viewChannel(const StreamView& view, int channels, const ImplicitOp
   auto g = std::make_shared<const grid::Grid>(app::evaluateView(d, field, view.lattice));
   const int order = d.header().order;
   lock.unlock(); // the rest needs the lattice only
-  r.psnr = 0; // no original samples to compare with: a viewed stream is the data
+  r.psnr = std::numeric_limits<double>::quiet_NaN(); // no original samples to compare with: the stream is the data
   std::vector<std::size_t> active;
   for (std::size_t n : g->dims)
     if (n > 1) active.push_back(n);
