@@ -34,7 +34,7 @@ app::GeometryCounts writeFullResolutionMesh(const std::vector<std::uint8_t>& str
     const mesh::TriMesh m = app::buildTerrainMesh(source, settings, "", report);
     if (cancelled) return {};
     std::vector<mesh::Polyline3> lines;
-    if (!implicit.isovalues.empty()) lines = app::isolines(m, source.fieldAt(source.stepsUsed - 1), implicit);
+    if (!implicit.isovalues.empty()) lines = app::isolines(m, source.finalField(), implicit);
     if (cancelled) return {};
     return app::writeGeometry(path, source.samples, {.triangles = &m, .lines = lines});
   }
@@ -43,8 +43,8 @@ app::GeometryCounts writeFullResolutionMesh(const std::vector<std::uint8_t>& str
     if (implicit.isovalues.empty())
       throw InvalidArgument("no isovalue: add one in the Implicit panel to export the volume's isosurface");
     implicit.isovalues.resize(1);
-    app::MeshSettings lattice = meshSettingsOf(terrainMeshing(project, source.samples));
-    lattice.triangulation = app::Triangulation::Full; // every sample
+    app::MeshSettings lattice;
+    lattice.triangulation = app::Triangulation::Full; // the isosurface through every sample
     const std::vector<implicit::IndexedSurface> s = app::isosurfaces(source, lattice, "", implicit, report);
     if (cancelled || s.empty()) return {};
     const mesh::TriMesh m = implicit::toTriMesh(s.front(), implicit.isovalues.front());

@@ -60,11 +60,11 @@ TEST(StreamDecoder, EveryTruncationDecodesTheCompleteChannelsAndReportsTheRest) 
   }
 }
 
-TEST(StreamDecoder, EveryTruncationOfAContextCodedStreamIsReported) {
-  const auto bytes = smallStream(true, Coder::Context);
+/// Every prefix of \p bytes is reported as cut, and the channels it holds decode as the whole stream's.
+void expectEveryTruncationReported(const std::vector<std::uint8_t>& bytes) {
   StreamDecoder full;
   ASSERT_TRUE(full.feed(bytes));
-  ASSERT_TRUE(full.finish().ok);
+  ASSERT_TRUE(full.finish().ok) << full.finish().message;
   for (std::size_t cut = 0; cut < bytes.size(); ++cut) {
     StreamDecoder d;
     d.feed(std::span(bytes).first(cut));
@@ -73,6 +73,11 @@ TEST(StreamDecoder, EveryTruncationOfAContextCodedStreamIsReported) {
       EXPECT_EQ(d.grid(d.channelsDecoded()).values, full.grid(d.channelsDecoded()).values);
     }
   }
+}
+
+TEST(StreamDecoder, EveryTruncationOfAContextCodedStreamIsReported) {
+  const auto bytes = smallStream(true, Coder::Context);
+  expectEveryTruncationReported(bytes);
 }
 
 TEST(StreamDecoder, AFlippedBitInAnyByteIsReported) {
@@ -146,17 +151,7 @@ TEST(StreamDecoder, RejectsOutOfRangeHeaderFieldsBeforeAllocating) {
 TEST(StreamDecoder, EveryTruncationOfABitplaneStreamIsReported) {
   const auto bytes = smallStream(true, Coder::Bitplane);
   EXPECT_EQ(bytes[4], 2); // version 2
-  StreamDecoder full;
-  ASSERT_TRUE(full.feed(bytes));
-  ASSERT_TRUE(full.finish().ok) << full.finish().message;
-  for (std::size_t cut = 0; cut < bytes.size(); ++cut) {
-    StreamDecoder d;
-    d.feed(std::span(bytes).first(cut));
-    EXPECT_FALSE(d.finish().ok) << "cut " << cut;
-    if (d.channelsDecoded() > 0) {
-      EXPECT_EQ(d.grid(d.channelsDecoded()).values, full.grid(d.channelsDecoded()).values);
-    }
-  }
+  expectEveryTruncationReported(bytes);
 }
 
 TEST(StreamDecoder, AFlippedBitInAnyByteOfABitplaneStreamIsReported) {
