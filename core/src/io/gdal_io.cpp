@@ -97,7 +97,11 @@ GDALDataType toGdalType(ValueType t) {
 
 } // namespace
 
-grid::Grid readGdal(const std::string& path) {
+namespace {
+
+/// readGdal(), or with \p choose only the samples nearest its lattice's points (rows read one
+/// by one, so a preview reads a fraction of the raster); \p fullDims gets the raster's size.
+grid::Grid readGdalSamples(const std::string& path, const grid::LatticeChoice* choose, std::vector<std::size_t>* fullDims) {
   registerGdalOnce();
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw FileError(path, "file not found");
@@ -134,11 +138,28 @@ grid::Grid readGdal(const std::string& path) {
   const double noData = GDALGetRasterNoDataValue(band, &hasNoData);
   if (hasNoData) g.noDataValue = noData;
 
-  g.values.resize(std::size_t(nx) * std::size_t(ny));
   errors.clear();
-  const CPLErr err = GDALRasterIO(band, GF_Read, 0, 0, nx, ny, g.values.data(), nx, ny, GDT_Float64, 0, 0);
-  if (err != CE_None || errors.failed())
-    throw FileError(path, "reading the raster failed (truncated or corrupt?): " + errors.message("GDAL read error"));
+  auto failed = [&](CPLErr err) {
+    if (err != CE_None || errors.failed())
+      throw FileError(path, "reading the raster failed (truncated or corrupt?): " + errors.message("GDAL read error"));
+  };
+  if (fullDims) *fullDims = g.dims;
+  const grid::SubLattice lattice = choose ? (*choose)(g.dims) : grid::subLattice(g.dims, std::max(nx, ny));
+  if (lattice.full()) {
+    g.values.resize(std::size_t(nx) * std::size_t(ny));
+    failed(GDALRasterIO(band, GF_Read, 0, 0, nx, ny, g.values.data(), nx, ny, GDT_Float64, 0, 0));
+  } else {
+    const std::size_t lx = lattice.dims[0], ly = lattice.dims[1];
+    g.values.resize(lx * ly);
+    std::vector<double> row(static_cast<std::size_t>(nx));
+    for (std::size_t l = 0; l < ly; ++l) {
+      const int j = int(lattice.nearestSample(1, l, std::size_t(ny)));
+      failed(GDALRasterIO(band, GF_Read, 0, j, nx, 1, row.data(), nx, 1, GDT_Float64, 0, 0));
+      for (std::size_t i = 0; i < lx; ++i) g.values[l * lx + i] = row[lattice.nearestSample(0, i, std::size_t(nx))];
+    }
+    g.dims = lattice.dims;
+    grid::scaleSampleGeometry(g, lattice.step);
+  }
 
   // GDAL (< 3.7) stores int8 as Byte with PIXELTYPE=SIGNEDBYTE and reads the raw bit pattern.
   if (*type == ValueType::Int8)
@@ -152,6 +173,14 @@ grid::Grid readGdal(const std::string& path) {
   }
   if (any) g.noData = std::move(mask);
   return g;
+}
+
+} // namespace
+
+grid::Grid readGdal(const std::string& path) { return readGdalSamples(path, nullptr, nullptr); }
+
+grid::Grid readGdalLattice(const std::string& path, const grid::LatticeChoice& choose, std::vector<std::size_t>& fullDims) {
+  return readGdalSamples(path, &choose, &fullDims);
 }
 
 namespace {

@@ -72,16 +72,28 @@ private:
 
 } // namespace
 
-grid::Grid readGrid(const std::string& path, const ReadOptions& options) {
+detail::InputFormat detail::inputFormat(const std::string& path) {
   const std::string lower = lowerCase(path);
-  if (isRawName(lower)) return readRaw(path);
+  if (isRawName(lower)) return InputFormat::Raw;
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw FileError(path, "file not found");
   if (std::filesystem::is_directory(path, ec) || endsWith(lower, ".dcm") || looksLikeDicom(path))
-    return readDicomSeries(path, options.dicomSeries);
-  if (isNiftiName(lower) || looksLikeNifti(path)) return readNifti(path);
-  if (isNrrdName(lower)) return readNrrd(path);
-  if (isMetaImageName(lower)) return readMetaImage(path);
+    return InputFormat::Dicom;
+  if (isNiftiName(lower) || looksLikeNifti(path)) return InputFormat::Nifti;
+  if (isNrrdName(lower)) return InputFormat::Nrrd;
+  if (isMetaImageName(lower)) return InputFormat::MetaImage;
+  return InputFormat::Gdal;
+}
+
+grid::Grid readGrid(const std::string& path, const ReadOptions& options) {
+  switch (detail::inputFormat(path)) {
+  case detail::InputFormat::Raw: return readRaw(path);
+  case detail::InputFormat::Dicom: return readDicomSeries(path, options.dicomSeries);
+  case detail::InputFormat::Nifti: return readNifti(path);
+  case detail::InputFormat::Nrrd: return readNrrd(path);
+  case detail::InputFormat::MetaImage: return readMetaImage(path);
+  case detail::InputFormat::Gdal: break;
+  }
   return readGdal(path);
 }
 

@@ -170,7 +170,57 @@ void readSamples(const std::string& path, znzFile f, std::uint64_t offset, Value
   }
 }
 
-grid::Grid readNifti1(const std::string& path) {
+/// What a lattice read needs: the caller's choice, and where the full dims go.
+struct LatticeRead {
+  const grid::LatticeChoice* choose = nullptr;
+  std::vector<std::size_t>* fullDims = nullptr;
+};
+
+/// Reads the samples of \p g (whose dims are the file's) at byte \p offset of \p f: all of them,
+/// or with \p read.choose only those nearest its lattice's points — the x rows it needs, skipping
+/// the others, read one by one. Leaves \p g's dims and geometry on what was read.
+void readImage(const std::string& path, znzFile f, std::uint64_t offset, bool swap, const LatticeRead& read,
+               grid::Grid& g) {
+  if (!read.choose) {
+    g.values.resize(g.size());
+    readSamples(path, f, offset, g.sourceType, swap, g.values);
+    return;
+  }
+  *read.fullDims = g.dims;
+  const grid::SubLattice lattice = (*read.choose)(g.dims);
+  if (lattice.dims.size() != g.dims.size()) throw InvalidArgument("lattice: rank differs from the file's");
+  const std::size_t nx = g.dims[0], sampleSize = grid::valueTypeSize(g.sourceType);
+  std::vector<unsigned char> bytes(nx * sampleSize);
+  std::vector<double> row(nx);
+  g.values.assign(lattice.size(), 0.0);
+  std::vector<std::size_t> index(g.rank(), 0); // lattice index of the row, axes 1.. (index[0] unused)
+  for (std::size_t out = 0; out < g.values.size(); out += lattice.dims[0]) {
+    std::size_t source = 0, stride = 1; // row number in the file (rows only ever move forward)
+    for (std::size_t a = 1; a < g.rank(); ++a) {
+      source += lattice.nearestSample(a, index[a], g.dims[a]) * stride;
+      stride *= g.dims[a];
+    }
+    const std::uint64_t at = offset + std::uint64_t(source) * bytes.size();
+    if (znzseek(f, znz_off_t(at), SEEK_SET) < 0 || znzread(bytes.data(), 1, bytes.size(), f) != bytes.size())
+      throw FileError(path, "reading the image data failed at byte " + std::to_string(at) +
+                                " (truncated or corrupt file)");
+    decodeSamples(bytes.data(), nx, g.sourceType, swap, row.data());
+    for (std::size_t i = 0; i < lattice.dims[0]; ++i) g.values[out + i] = row[lattice.nearestSample(0, i, nx)];
+    for (std::size_t a = 1; a < g.rank() && ++index[a] == lattice.dims[a]; ++a) index[a] = 0;
+  }
+  g.dims = lattice.dims;
+}
+
+/// The spacing and sform axes of a lattice read (\p fullDims set by readImage), after finishGrid.
+void finishLattice(grid::Grid& g, const LatticeRead& read) {
+  if (!read.choose) return;
+  std::vector<double> step(g.rank(), 1.0);
+  for (std::size_t a = 0; a < g.rank(); ++a)
+    if (g.dims[a] > 1) step[a] = double((*read.fullDims)[a] - 1) / double(g.dims[a] - 1);
+  grid::scaleSampleGeometry(g, step);
+}
+
+grid::Grid readNifti1(const std::string& path, const LatticeRead& read) {
   nifti_set_debug_level(0);
   std::unique_ptr<nifti_image, NiftiImageFree> nim(nifti_image_read(path.c_str(), 0));
   if (!nim) throw FileError(path, "not a readable NIfTI-1 file (nifti_image_read rejected the header)");
@@ -189,9 +239,7 @@ grid::Grid readNifti1(const std::string& path) {
   {
     ZnzPtr f(znzopen(imageFile.c_str(), "rb", nifti_is_gzfile(imageFile.c_str())));
     if (!f) throw FileError(imageFile, "cannot open for reading");
-    g.values.resize(std::size_t(count));
-    readSamples(path, f.get(), std::uint64_t(nim->iname_offset), *type, nim->byteorder != nifti_short_order(),
-                g.values);
+    readImage(path, f.get(), std::uint64_t(nim->iname_offset), nim->byteorder != nifti_short_order(), read, g);
   }
   g.spacing.resize(g.rank());
   for (std::size_t a = 0; a < g.rank(); ++a) g.spacing[a] = spacingFromPixdim(nim->pixdim[a + 1]);
@@ -211,6 +259,7 @@ grid::Grid readNifti1(const std::string& path) {
   m.description.assign(nim->descrip, strnlen(nim->descrip, sizeof(nim->descrip)));
   g.medical = m;
   finishGrid(g);
+  finishLattice(g, read);
   return g;
 }
 
@@ -221,7 +270,7 @@ template <typename T> void swapField(T& v) {
   std::memcpy(&v, b, sizeof(T));
 }
 
-grid::Grid readNifti2(const std::string& path, znzFile f, bool swap) {
+grid::Grid readNifti2(const std::string& path, znzFile f, bool swap, const LatticeRead& read) {
   nifti_2_header h;
   if (znzread(&h, 1, sizeof h, f) != sizeof h) throw FileError(path, "truncated NIfTI-2 header");
   if (swap) {
@@ -249,8 +298,7 @@ grid::Grid readNifti2(const std::string& path, znzFile f, bool swap) {
     throw FileError(path, "invalid NIfTI-2 header: vox_offset " + std::to_string(h.vox_offset) + " inside the header");
   checkDataFits(path, path, std::uint64_t(h.vox_offset), count * grid::valueTypeSize(*type));
 
-  g.values.resize(std::size_t(count));
-  readSamples(path, f, std::uint64_t(h.vox_offset), *type, swap, g.values);
+  readImage(path, f, std::uint64_t(h.vox_offset), swap, read, g);
   g.spacing.resize(g.rank());
   for (std::size_t a = 0; a < g.rank(); ++a) g.spacing[a] = spacingFromPixdim(h.pixdim[a + 1]);
   grid::MedicalGeometry m;
@@ -265,6 +313,7 @@ grid::Grid readNifti2(const std::string& path, znzFile f, bool swap) {
   m.description.assign(h.descrip, strnlen(h.descrip, sizeof(h.descrip)));
   g.medical = m;
   finishGrid(g);
+  finishLattice(g, read);
   return g;
 }
 
@@ -301,7 +350,9 @@ template <typename H> void fillHeader(H& h, const grid::Grid& g, const grid::Med
 
 } // namespace
 
-grid::Grid readNifti(const std::string& path) {
+namespace {
+
+grid::Grid readNiftiFile(const std::string& path, const LatticeRead& read) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw FileError(path, "file not found");
   const bool gz = endsWith(path, ".gz");
@@ -313,12 +364,20 @@ grid::Grid readNifti(const std::string& path) {
   swapField(swapped);
   if (sizeofHdr == 540 || swapped == 540) {
     znzseek(f.get(), 0, SEEK_SET);
-    return readNifti2(path, f.get(), sizeofHdr != 540);
+    return readNifti2(path, f.get(), sizeofHdr != 540, read);
   }
   if (sizeofHdr != 348 && swapped != 348)
     throw FileError(path, "not a NIfTI file: sizeof_hdr is " + std::to_string(sizeofHdr) + " (expected 348 or 540)");
   f.reset();
-  return readNifti1(path);
+  return readNifti1(path, read);
+}
+
+} // namespace
+
+grid::Grid readNifti(const std::string& path) { return readNiftiFile(path, {}); }
+
+grid::Grid readNiftiLattice(const std::string& path, const grid::LatticeChoice& choose, std::vector<std::size_t>& fullDims) {
+  return readNiftiFile(path, {&choose, &fullDims});
 }
 
 namespace {

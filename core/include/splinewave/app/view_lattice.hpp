@@ -12,6 +12,7 @@
 /// source's metadata with the spacing (and the georeference / NIfTI axes) scaled by s_a, so it
 /// sits exactly where the full grid does in the world.
 #include "splinewave/grid/grid.hpp"
+#include "splinewave/grid/sub_lattice.hpp"
 #include "splinewave/stream/stream_decoder.hpp"
 #include "splinewave/wavelet/bspline_field.hpp"
 
@@ -21,21 +22,15 @@
 
 namespace splinewave::app {
 
-/// The lattice a view evaluates: points per axis of the original grid (its rank; axes of one
-/// sample stay one) and the grid samples per lattice step (1 on an axis evaluated at every sample).
-struct ViewLattice {
-  std::vector<std::size_t> dims;
-  std::vector<double> step;
-  /// True if the lattice is the grid's own samples.
-  bool full() const;
-  std::size_t size() const;
-  bool operator==(const ViewLattice&) const = default;
-};
+/// The lattice a view evaluates (grid/sub_lattice.hpp): points per axis of the original grid and
+/// the grid samples per lattice step.
+using ViewLattice = grid::SubLattice;
 
-/// The lattice of a grid of \p dims no finer than \p maxPerAxis points on any axis and
-/// \p maxPoints points in all (0: no limit), scaled by the same factor on every axis with more
-/// than one sample (the aspect ratio kept); a grid within both limits is its own lattice.
-ViewLattice viewLattice(std::span<const std::size_t> dims, std::size_t maxPerAxis, std::size_t maxPoints = 0);
+/// grid::subLattice(): no finer than \p maxPerAxis points on any axis and \p maxPoints in all
+/// (0: no limit), the aspect ratio kept; a grid within both limits is its own lattice.
+inline ViewLattice viewLattice(std::span<const std::size_t> dims, std::size_t maxPerAxis, std::size_t maxPoints = 0) {
+  return grid::subLattice(dims, maxPerAxis, maxPoints);
+}
 
 /// The continuous function of the first \p channels channels of \p decoder (which must have
 /// decoded them), in data units, addressed in \p lattice's index coordinates.

@@ -11,6 +11,7 @@
 /// world position of sample (0, 0) (a pixel centre). For a north-up raster gt[5] < 0, so world y
 /// decreases with j — the geotransform, not spacing, is authoritative for orientation.
 #include "splinewave/grid/grid.hpp"
+#include "splinewave/grid/sub_lattice.hpp"
 #include "splinewave/io/grid_writer.hpp"
 
 #include <string>
@@ -23,6 +24,13 @@ namespace splinewave::io {
 /// and NaNs are flagged in Grid::noData, and the value is kept in Grid::noDataValue. GDAL errors
 /// (e.g. a truncated file) are captured and thrown as one FileError with GDAL's message.
 grid::Grid readGdal(const std::string& path);
+
+/// readGdal() of the samples nearest the points of the lattice \p choose picks for the raster's
+/// {columns, rows} (stored in \p fullDims): only the lattice's rows are read, one at a time, so a
+/// preview of a large raster costs a fraction of its read. The grid's spacing and geotransform
+/// are scaled to the lattice (sample 0 stays in place: grid::scaleSampleGeometry). Throws as
+/// readGdal().
+grid::Grid readGdalLattice(const std::string& path, const grid::LatticeChoice& choose, std::vector<std::size_t>& fullDims);
 
 /// Writes a 2-D grid (dims {nx, ny}, or {nx} / {nx, ny, 1, ...}) with GDAL's driver
 /// \p driverName ("GTiff", "AAIGrid", ...) as one band of g.sourceType (rounded and clamped),

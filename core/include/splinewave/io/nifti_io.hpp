@@ -7,6 +7,7 @@
 /// |pixdim[1..ndim]|, Grid::origin = (qoffset_x, qoffset_y, qoffset_z, 0, ...) (the sform offset
 /// if only the sform is set), and the full qform/sform/units/scaling in Grid::medical.
 #include "splinewave/grid/grid.hpp"
+#include "splinewave/grid/sub_lattice.hpp"
 #include "splinewave/io/grid_writer.hpp"
 
 #include <string>
@@ -19,6 +20,12 @@ namespace splinewave::io {
 /// Throws FileError naming the file and what is wrong (not NIfTI, unsupported datatype, data
 /// past the end of the file, ...).
 grid::Grid readNifti(const std::string& path);
+
+/// readNifti() of the voxels nearest the points of the lattice \p choose picks for the file's dims
+/// (stored in \p fullDims): only the x rows the lattice needs are decoded, the rest skipped (a
+/// .nii.gz is still decompressed to the last row needed), so a preview of a large volume holds
+/// only the lattice. Spacing and sform axes are scaled to the lattice (grid::scaleSampleGeometry).
+grid::Grid readNiftiLattice(const std::string& path, const grid::LatticeChoice& choose, std::vector<std::size_t>& fullDims);
 
 /// Writes \p g as a single-file NIfTI (`.nii`, or gzip-compressed when \p path ends in `.gz`),
 /// NIfTI-2 when g.medical->niftiVersion == 2 or a dim exceeds 32767, else NIfTI-1; rank 1..7.
