@@ -14,6 +14,7 @@ Prints a Markdown table (docs/benchmarks-scale.md holds a dated run).
 import argparse
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -24,11 +25,12 @@ ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
 
 
 def measure(cmd, timeout, env=None):
-    """(wall seconds, peak RSS bytes, ok, stderr tail) of cmd under /usr/bin/time."""
+    """(wall seconds, peak RSS bytes, ok, stderr tail) of cmd under /usr/bin/time; its stdout in measure.stdout."""
     timed = ["/usr/bin/time", "-f", "%e %M"] + cmd
     start = time.monotonic()
     try:
-        p = subprocess.run(timed, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, timeout=timeout, env=env)
+        p = subprocess.run(timed, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=timeout, env=env)
+        measure.stdout = p.stdout
     except subprocess.TimeoutExpired:
         return time.monotonic() - start, None, False, "timeout after %d s" % timeout
     lines = p.stderr.strip().splitlines()
@@ -104,7 +106,8 @@ def main():
                 swv = os.path.join(tmp, "s.swv")
                 png = os.path.join(tmp, "shot.png")
                 x = [xvfb, "-a", "-s", "-screen 0 1600x1000x24"]
-                cmds += [("studio --screenshot --channels 1", x + [studio, "--screenshot", png, "--channels", "1", swv], False),
+                cmds += [("studio --first-picture of the grid file", x + [studio, "--screenshot", png, "--first-picture", src], False),
+                         ("studio --screenshot --channels 1", x + [studio, "--screenshot", png, "--channels", "1", swv], False),
                          ("studio --screenshot (all channels)", x + [studio, "--screenshot", png, swv], False)]
             for name, cmd, output in cmds:
                 if any(name.startswith(s) for s in a.skip):
@@ -119,6 +122,9 @@ def main():
                 ratio = (rss - base) / f32
                 bound = "" if output is False else ("4× + output" if output else "4×")
                 within = "" if output is False else ("yes" if rss - base <= 4 * f32 + extra else "no")
+                m = re.search(r"first picture of .* in ([0-9.]+) ms", getattr(measure, "stdout", "") or "")
+                if m:  # the studio's own clock: opening to a rendered picture, without the process start
+                    within = "picture in %.0f ms" % float(m.group(1))
                 print("| %s | %d | %s | %.2f | %.3f | %.0f | %.1f | %s | %s |" %
                       (label, n, name, wall, 1e6 * wall / n, rss / 1e6, ratio, bound, within))
                 sys.stdout.flush()

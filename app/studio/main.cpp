@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// splinewave-studio [FILE] [--full-resolution] [--screenshot OUT.png [--size WIDTHxHEIGHT] [--channels K]]
+// splinewave-studio [FILE] [--full-resolution] [--screenshot OUT.png [--size WIDTHxHEIGHT] [--channels K | --first-picture]]
 // Interactive: opens the main window (and FILE: a grid, .swv stream or .swproj project). With
 // --screenshot: opens FILE, computes (compression and reconstruction, from the first K channels
 // if asked), renders one frame, writes the image and exits 0, or prints the problem and exits
@@ -13,6 +13,7 @@
 #include "splinewave/ui/surface_format.hpp"
 
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QTimer>
 
 #include <limits>
@@ -63,18 +64,24 @@ int main(int argc, char* argv[]) {
     try {
       splinewave::ui::sizeForScreenshot(window, options.size); // display meshes for the image's size
       // A viewed stream: the channel count asked for in one step, not every channel in turn.
-      window.setOpenChannels(options.channels > 0 ? options.channels : std::numeric_limits<int>::max());
+      window.setOpenChannels(options.firstPicture ? 1 : options.channels > 0 ? options.channels : std::numeric_limits<int>::max());
+      if (options.firstPicture) window.setAutoCompress(false); // nothing in the background
+      QElapsedTimer clock;
+      clock.start();
       if (options.file.endsWith(".swproj", Qt::CaseInsensitive))
         window.loadProject(options.file);
       else
         window.loadFile(options.file);
-      window.waitForIdle();
+      if (!options.firstPicture) window.waitForIdle();
       if (options.channels > 0) {
         window.showChannels(options.channels);
         window.waitForIdle();
       }
       if (!backgroundError.isEmpty()) throw std::runtime_error(backgroundError.toStdString());
       const QImage image = splinewave::ui::renderScreenshot(window, options.size);
+      if (options.firstPicture) // what a benchmark reads: opening to a rendered picture, without the process start
+        std::printf("first picture of %s in %.1f ms\n", options.file.toLocal8Bit().constData(),
+                    double(clock.nsecsElapsed()) / 1e6);
       splinewave::ui::writeScreenshot(image, options.screenshotPath);
     } catch (const std::exception& e) {
       printError(QString::fromStdString(e.what()));
@@ -84,6 +91,7 @@ int main(int argc, char* argv[]) {
   }
 
   window.show();
+  window.setBackgroundOpen(true); // interactive: a grid file is read off the GUI thread
   if (!options.file.isEmpty()) {
     // Open after the event loop starts, so the error dialog (if any) has a visible parent.
     QTimer::singleShot(0, &window, [&window, file = options.file] { window.openFile(file); });

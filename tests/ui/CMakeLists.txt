@@ -50,4 +50,4 @@ set_tests_properties(ui.first_look_test PROPERTIES TIMEOUT 120)
 set_tests_properties(ui.studio_stream_test PROPERTIES TIMEOUT 120)
 set_tests_properties(ui.display_lod_test PROPERTIES TIMEOUT 120) # three DEM compressions at PSNR 45 dB
 # Compresses a 1.4 M-sample DEM and meshes every sample of it twice (export, reference).
-set_tests_properties(ui.large_stream_view_test PROPERTIES TIMEOUT 240)
+set_tests_properties(ui.large_stream_view_test PROPERTIES TIMEOUT 480)

@@ -13,6 +13,7 @@
 #include "splinewave/stream/stream_decoder.hpp"
 #include "splinewave/ui/computation.hpp"
 #include "splinewave/ui/document.hpp"
+#include "splinewave/ui/event_loop_monitor.hpp"
 #include "splinewave/ui/main_window.hpp"
 #include "splinewave/ui/panels.hpp"
 #include "splinewave/ui/stream_player.hpp"
@@ -234,20 +235,125 @@ private slots:
     QVERIFY(window.openFile(m_path));
     QVERIFY(!window.document()->streamView());
     QCOMPARE(window.document()->dataset()->dims, m_dims);
+    QVERIFY(window.openFile(m_tif)); // a grid file too: read whole, no preview
+    QVERIFY(!window.document()->largeGrid());
+    QCOMPARE(window.viewport()->grid()->dims, m_dims);
+    window.computation()->cancelAll();
   }
 
-  void aGridFileIsDrawnAtOnceAndCompressedInTheBackground() {
+  void aLargeGridFileIsPreviewedThenCompressedAndViewed() {
     const auto owned = shownWindow();
     ui::MainWindow& window = *owned;
+    QSignalSpy errors(&window, &ui::MainWindow::errorReported);
     QElapsedTimer clock;
     clock.start();
     QVERIFY(window.openFile(m_tif));
-    ui::test::recordMeasurement(QString("opening the 1.4 M-sample DEM GeoTIFF: its samples drawn in %1 ms")
+    ui::test::recordMeasurement(QString("opening the 1.4 M-sample DEM GeoTIFF: its preview drawn in %1 ms")
                                     .arg(double(clock.nsecsElapsed()) / 1e6, 0, 'f', 1));
-    QCOMPARE(window.viewport()->grid()->dims, m_dims); // the samples themselves, at once
-    QVERIFY(window.computation()->compressing());     // and the compression in the background
+    const ui::Document* document = window.document();
+    QVERIFY(document->largeGrid());
+    QCOMPARE(document->largeGrid()->fullDims, m_dims);
+    const std::vector<std::size_t> lattice = document->largeGrid()->lattice.dims;
+    const ui::Viewport* viewport = window.viewport();
+    const std::size_t screen =
+        std::size_t(std::max(viewport->width(), viewport->height()) * viewport->devicePixelRatioF());
+    QVERIFY(std::max(lattice[0], lattice[1]) <= std::max(ui::kMinViewLatticeSide, screen));
+    QCOMPARE(viewport->grid()->dims, lattice); // the preview, not the file's samples
+    QVERIFY(!document->streamView());
+    QVERIFY(window.computation()->compressing()); // the whole file is read and compressed in the background
+
     QSignalSpy compressed(&window, &ui::MainWindow::compressionFinished);
-    QVERIFY(compressed.wait(120000));
+    QVERIFY(compressed.wait(240000));
+    QCOMPARE(errors.count(), 0);
+    QVERIFY(document->streamView()); // from now on it is its stream's view
+    QVERIFY(document->largeGrid());
+    QCOMPARE(document->streamView()->gridDims, m_dims);
+    QCOMPARE(document->streamView()->lattice.dims, lattice);
+    QCOMPARE(document->dataset()->dims, lattice);
+    const auto stream = document->results().stream;
+    QVERIFY(stream && !stream->empty());
+    QCOMPARE(document->results().compressions, 1);
+    window.waitForIdle(); // every channel refines the lattice
+    QCOMPARE(document->results().channels, document->streamView()->channels);
+    QCOMPARE(document->results().reconstruction->dims, lattice);
+    // The stream is the file compressed with the project's settings: it decodes to the file's grid.
+    const grid::Grid decoded = stream::decodeGrid(*stream, "large");
+    QCOMPARE(decoded.dims, m_dims);
+    const grid::Grid original = io::readGrid(m_tif.toStdString());
+    double worst = 0;
+    for (std::size_t i = 0; i < decoded.values.size(); ++i)
+      worst = std::max(worst, std::fabs(decoded.values[i] - original.values[i]));
+    const auto [lo, hi] = original.valueRange();
+    QVERIFY2(worst < 0.05 * (hi - lo), qPrintable(QString("max error %1").arg(worst))); // a 45 dB target
+
+    // A compression setting edited: the file is read and compressed again, the view kept.
+    ui::Project p = document->project();
+    p.compression.target = "keep";
+    p.compression.targetValue = 0.02;
+    window.setProject(p);
+    QVERIFY(compressed.wait(240000));
+    window.waitForIdle();
+    QCOMPARE(document->results().compressions, 2);
+    QVERIFY(document->results().stream != stream);
+    QVERIFY(document->streamView());
+    QCOMPARE(document->dataset()->dims, lattice);
+    QCOMPARE(errors.count(), 0);
+  }
+
+  void aGridFileIsReadOffTheGuiThreadWhenOpenedInteractively() {
+    const auto owned = shownWindow();
+    ui::MainWindow& window = *owned;
+    window.setBackgroundOpen(true);
+    QSignalSpy opened(&window, &ui::MainWindow::fileOpened);
+    ui::EventLoopMonitor monitor;
+    monitor.start(5);
+    QElapsedTimer clock;
+    clock.start();
+    QVERIFY(window.openFile(m_tif)); // returns at once: the read runs on a worker
+    const double returnMs = double(clock.nsecsElapsed()) / 1e6;
+    QVERIFY(window.opening());
+    QVERIFY(!window.document()->dataset());
+    QVERIFY(opened.wait(60000));
+    const double shownMs = double(clock.nsecsElapsed()) / 1e6;
+    QTest::qWait(100); // the first frame
+    const double stall = monitor.maxGapMs();
+    monitor.stop();
+    QVERIFY(window.document()->largeGrid());
+    QCOMPARE(window.viewport()->grid()->dims, window.document()->largeGrid()->lattice.dims);
+    clock.restart();
+    (void)window.viewport()->grabFramebuffer();
+    const double frameMs = double(clock.nsecsElapsed()) / 1e6;
+    ui::test::recordMeasurement(
+        QString("opening the 1.4 M-sample DEM GeoTIFF interactively: openFile returned in %1 ms, preview shown after %2 ms, "
+                "largest event-loop stall %3 ms (one frame of the preview: %4 ms, software renderer %5)")
+            .arg(returnMs, 0, 'f', 1).arg(shownMs, 0, 'f', 1).arg(stall, 0, 'f', 1).arg(frameMs, 0, 'f', 1)
+            .arg(window.viewport()->softwareRenderer() ? "yes" : "no"));
+    // Again, with the renderer's first-frame costs (shaders, buffers) behind it.
+    window.computation()->cancelAll();
+    QVERIFY(window.openFile(m_tif));
+    monitor.start(5);
+    QVERIFY(opened.wait(60000));
+    QTest::qWait(100);
+    ui::test::recordMeasurement(QString("the same opened again: largest event-loop stall %1 ms").arg(monitor.maxGapMs(), 0, 'f', 1));
+    monitor.stop();
+    window.computation()->cancelAll();
+  }
+
+  void aMissingFileOpenedInteractivelyIsReportedWithItsName() {
+    const auto owned = shownWindow();
+    ui::MainWindow& window = *owned;
+    window.setBackgroundOpen(true);
+    QSignalSpy errors(&window, &ui::MainWindow::errorReported);
+    const QString missing = QDir(SPLINEWAVE_TEST_OUTPUT_DIR).filePath("not_there.tif");
+    QVERIFY(!window.openFile(missing)); // not a file: reported at once
+    QCOMPARE(errors.count(), 1);
+    QVERIFY(errors.front().front().toString().contains("not_there.tif"));
+    const QString corrupt = QDir(SPLINEWAVE_TEST_OUTPUT_DIR).filePath("corrupt.tif");
+    std::ofstream(corrupt.toStdString(), std::ios::binary) << "II*\0not a tiff";
+    QVERIFY(window.openFile(corrupt));
+    QTRY_COMPARE_WITH_TIMEOUT(errors.count(), 2, 30000);
+    QVERIFY2(errors.back().front().toString().contains("corrupt.tif"), qPrintable(errors.back().front().toString()));
+    QVERIFY(!window.document()->dataset());
   }
 
 private:

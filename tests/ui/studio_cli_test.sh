@@ -30,6 +30,16 @@ else
   fail "screenshot: exit code $?"
 fi
 
+# --first-picture: what opening draws first, without the compression; it says how long that took.
+png=$out/studio_cli_first.png
+rm -f "$png"
+if said=$("$studio" "$dem" --screenshot "$png" --size 320x200 --first-picture); then
+  [[ -s $png ]] && echo "ok: first picture" || fail "first picture: no file"
+  [[ $said == *"first picture of"*" ms"* ]] && echo "ok: first picture timed" || fail "first picture: said '$said'"
+else
+  fail "first picture: exit code $?"
+fi
+
 # A project: opens it, compresses, meshes and renders the reconstruction from 3 channels.
 project=$data/projects/terrain_constraint_ellipse.swproj
 png=$out/studio_cli_project.png

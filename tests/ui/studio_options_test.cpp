@@ -31,6 +31,8 @@ private slots:
     QCOMPARE(ui::parseStudioArguments({"studio"}).file, QString());
     QCOMPARE(ui::parseStudioArguments({"studio", "a.tif", "--screenshot", "o.png"}).size,
              QSize(1280, 800));
+    QVERIFY(!ui::parseStudioArguments({"studio", "a.tif", "--screenshot", "o.png"}).firstPicture);
+    QVERIFY(ui::parseStudioArguments({"studio", "a.tif", "--screenshot", "o.png", "--first-picture"}).firstPicture);
   }
 
   void badCommandLinesThrow() {
@@ -43,6 +45,8 @@ private slots:
         {"studio", "a.tif", "--screenshot", "o.png", "--channels", "0"},
         {"studio", "a.tif", "--screenshot", "o.png", "--channels", "two"},
         {"studio", "a.tif", "--channels", "2"},
+        {"studio", "a.tif", "--first-picture"},
+        {"studio", "a.tif", "--screenshot", "o.png", "--first-picture", "--channels", "2"},
     };
     for (const QStringList& arguments : bad)
       QVERIFY_THROWS_EXCEPTION(InvalidArgument, ui::parseStudioArguments(arguments));

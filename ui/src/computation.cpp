@@ -6,6 +6,7 @@
 #include "splinewave/ui/draw_target.hpp"
 #include "splinewave/ui/full_resolution_export.hpp"
 #include "splinewave/ui/interior_volume_view.hpp"
+#include "splinewave/ui/large_grid.hpp"
 #include "splinewave/ui/latest_job.hpp"
 #include "splinewave/ui/stream_view.hpp"
 #include "splinewave/ui/terrain_reconstruction.hpp"
@@ -16,12 +17,20 @@
 #include <QTimer>
 
 #include <algorithm>
+#include <mutex>
 #include <utility>
 
 namespace splinewave::ui {
 
+struct Computation::PhaseRelay {
+  std::mutex mutex;
+  Computation* target = nullptr;
+};
+
 Computation::Computation(Document* document, TargetProvider target, QObject* parent)
     : QObject(parent), m_document(document), m_target(std::move(target)), m_seen(document->project()) {
+  m_phases = std::make_shared<PhaseRelay>();
+  m_phases->target = this;
   m_compressJob = new LatestJob(this);
   m_reconstructJob = new LatestJob(this);
   m_exportJob = new LatestJob(this);
@@ -54,7 +63,9 @@ Computation::Computation(Document* document, TargetProvider target, QObject* par
     restartProgression();
     m_seen = m_document->project();
     m_reactionPending = m_compressWanted = false;
-    if (m_document->dataset() && !m_document->datasetIsStream()) scheduleCompression();
+    const auto& large = m_document->largeGrid();
+    if (m_document->dataset() && !m_document->datasetIsStream() && !(large && m_document->streamView()))
+      large ? (m_autoCompress ? requestCompression() : void()) : scheduleCompression(); // a large grid's preview: at once
     if (const auto& view = m_document->streamView()) { // its first channel is shown: refine
       m_plottedChannels = 1;
       if (m_openChannels > 0) { // straight to that channel count (a screenshot)
@@ -68,6 +79,10 @@ Computation::Computation(Document* document, TargetProvider target, QObject* par
 }
 
 Computation::~Computation() {
+  {
+    const std::lock_guard lock(m_phases->mutex); // a running job's progress goes nowhere now
+    m_phases->target = nullptr;
+  }
   cancelAll();
   cancelExport(); // an export outlives a new dataset, not the window
 }
@@ -122,6 +137,7 @@ void Computation::requestCompression() {
   const std::shared_ptr<const grid::Grid> dataset = m_document->dataset();
   if (!dataset) return;
   if (m_handler && m_handler()) return;
+  if (m_document->largeGrid()) return compressLargeGrid();
   if (m_document->streamView()) { // its samples are never decoded whole
     emit compressionFailed(tr("%1 is viewed at screen resolution: compression settings apply to grids "
                               "(open the stream with --full-resolution to recompress its full decode)")
@@ -157,6 +173,28 @@ void Computation::requestCompression() {
           // The project's "channels" setting (e.g. a project saved showing the first K).
           const int wanted = m_document->project().stream.channels;
           if (wanted > 0 && wanted < m_document->results().channels) showChannels(wanted);
+        };
+      },
+      [this](const QString& message) { emit compressionFailed(message); });
+}
+
+void Computation::compressLargeGrid() {
+  const LargeGridSource source = *m_document->largeGrid();
+  const compress::CompressSettings settings = latticeToSamples(compressSettings(m_document->project()), source.lattice);
+  emit compressionStarted(tr("Compressing %1…").arg(m_document->datasetName()));
+  m_compressJob->submit(
+      [this, source, settings, relay = m_phases]() -> LatestJob::Apply {
+        const PhaseReport phase = [relay](const QString& what) {
+          const std::lock_guard lock(relay->mutex);
+          if (Computation* c = relay->target)
+            QMetaObject::invokeMethod(c, [c, what] { emit c->compressionStarted(what); }, Qt::QueuedConnection);
+        };
+        auto result = std::make_shared<const LargeGridCompression>(ui::compressLargeGrid(source, settings, phase));
+        return [this, result, path = source.path] {
+          const auto& now = m_document->largeGrid();
+          if (!now || now->path != path) return; // another dataset meanwhile
+          emit largeGridCompressed(result); // the MainWindow makes the view the dataset
+          emit compressionFinished(tr("Compressed"), result->report, result->ms);
         };
       },
       [this](const QString& message) { emit compressionFailed(message); });

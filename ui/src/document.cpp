@@ -39,13 +39,15 @@ Document::Document(QObject* parent) : QObject(parent), m_undo(new QUndoStack(thi
 Document::~Document() = default;
 
 void Document::setDataset(std::shared_ptr<const grid::Grid> grid, const QString& name,
-                          std::shared_ptr<const std::vector<std::uint8_t>> stream, std::optional<StreamView> view) {
+                          std::shared_ptr<const std::vector<std::uint8_t>> stream, std::optional<StreamView> view,
+                          std::optional<LargeGridSource> large) {
   m_dataset = std::move(grid);
   m_streamView = std::move(view);
+  m_largeGrid = std::move(large);
   m_datasetName = name;
   const QFileInfo info(name);
   m_project.datasetPath = !name.isEmpty() && info.exists() ? info.absoluteFilePath() : QString();
-  m_datasetIsStream = stream != nullptr;
+  m_datasetIsStream = stream != nullptr && !m_largeGrid; // a large grid's stream is made here
   m_parametric = m_dataset && isParametricSurface(*m_dataset);
   DerivedResults fresh;
   fresh.compressions = m_results.compressions;

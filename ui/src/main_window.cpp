@@ -90,6 +90,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setCentralWidget(m_viewport);
   m_player = new StreamPlayer(this);
   m_computation = new Computation(m_document, [this] { return drawTarget(); }, this);
+  m_openJob = new LatestJob(this);
 
   m_probe = new QLabel(this);
   m_probe->setMinimumWidth(260);
@@ -380,15 +381,19 @@ void MainWindow::showOpenDialog() {
   if (!path.isEmpty()) openFile(path);
 }
 
+int MainWindow::viewportPixels() const {
+  return int(std::max(m_viewport->width(), m_viewport->height()) * m_viewport->devicePixelRatioF());
+}
+
 std::shared_ptr<const grid::Grid> MainWindow::readDataset(const QString& path,
                                                           std::shared_ptr<const std::vector<std::uint8_t>>& stream,
-                                                          std::optional<StreamView>& view) const {
+                                                          std::optional<StreamView>& view,
+                                                          std::optional<LargeGridSource>& large) const {
   WaitCursor wait;
   const std::string file = path.toStdString();
   // A stream larger than the screen: its first channel on the display lattice, the rest refined
   // in the background (stream_view.hpp); else its full decode.
-  const qreal ratio = m_viewport->devicePixelRatioF();
-  const int screen = int(std::max(m_viewport->width(), m_viewport->height()) * ratio);
+  const int screen = viewportPixels();
   auto decodeStream = [&](std::shared_ptr<const std::vector<std::uint8_t>> bytes) -> std::shared_ptr<const grid::Grid> {
     stream = bytes;
     std::shared_ptr<const grid::Grid> first;
@@ -398,8 +403,9 @@ std::shared_ptr<const grid::Grid> MainWindow::readDataset(const QString& path,
   if (net::isUrl(file)) // all at once (the screenshot mode, projects); openUrl() plays it as it arrives
     return decodeStream(std::make_shared<const std::vector<std::uint8_t>>(net::readStream(file, 0)));
   if (!isStreamFile(path)) {
+    // A grid larger than the screen: its preview, then compressed whole in the background (large_grid.hpp).
     try {
-      return std::make_shared<const grid::Grid>(io::readGrid(file));
+      return readForDisplay(file, {}, screen, m_fullResolution, large);
     } catch (const io::SeveralDicomSeries& e) { // a DICOM folder of several series: ask which
       QStringList uids;
       for (const std::string& uid : e.uids()) uids << QString::fromStdString(uid);
@@ -408,7 +414,7 @@ std::shared_ptr<const grid::Grid> MainWindow::readDataset(const QString& path,
           QApplication::activeWindow(), QCoreApplication::translate("MainWindow", "Choose a DICOM Series"),
           QString::fromStdString(e.what()), uids, 0, false, &ok);
       if (!ok) throw;
-      return std::make_shared<const grid::Grid>(io::readGrid(file, {uid.toStdString()}));
+      return readForDisplay(file, {uid.toStdString()}, screen, m_fullResolution, large);
     }
   }
   QFile in(path);
@@ -420,20 +426,45 @@ std::shared_ptr<const grid::Grid> MainWindow::readDataset(const QString& path,
   return decodeStream(std::move(data));
 }
 
-
-
 void MainWindow::loadFile(const QString& path) {
   const std::string file = path.toStdString();
   std::shared_ptr<const std::vector<std::uint8_t>> stream;
   std::optional<StreamView> view;
-  auto grid = readDataset(path, stream, view);
+  std::optional<LargeGridSource> large;
+  auto grid = readDataset(path, stream, view, large);
   try {
-    setDataset(std::move(grid), path, std::move(stream), std::move(view));
+    setDataset(std::move(grid), path, std::move(stream), std::move(view), std::move(large));
   } catch (const FileError&) {
     throw;
   } catch (const Error& e) {
     throw FileError(file, e.what()); // name the file for what the viewport rejects
   }
+}
+
+bool MainWindow::opening() const { return m_openJob->busy(); }
+
+void MainWindow::openInBackground(const QString& path) {
+  statusBar()->showMessage(tr("Reading %1…").arg(path));
+  m_openJob->submit(
+      [this, path, screen = viewportPixels(), full = m_fullResolution]() -> LatestJob::Apply {
+        std::optional<LargeGridSource> large;
+        auto grid = readForDisplay(path.toStdString(), {}, screen, full, large);
+        return [this, path, grid, large] {
+          try {
+            setDataset(grid, path, nullptr, std::nullopt, large);
+            addRecent("recentFiles", path);
+            statusBar()->clearMessage();
+          } catch (const std::exception& e) {
+            QString message = QString::fromStdString(e.what());
+            if (!message.contains(path)) message = path + ": " + message;
+            reportError(tr("Cannot Open File"), message);
+          }
+        };
+      },
+      [this, path](const QString& error) {
+        statusBar()->clearMessage();
+        reportError(tr("Cannot Open File"), error.contains(path) ? error : path + ": " + error);
+      });
 }
 
 bool MainWindow::openFile(const QString& path) {
@@ -442,8 +473,14 @@ bool MainWindow::openFile(const QString& path) {
     return true;
   }
   if (m_network) m_network->cancel(); // a file opened meanwhile wins over a stream still arriving
+  m_openJob->cancel();                // and over a file still being read
   m_player->blockSignals(false);
   if (isProjectFile(path)) return openProject(path);
+  const QFileInfo info(path);
+  if (m_backgroundOpen && info.isFile() && !isStreamFile(path) && !path.endsWith(".dcm", Qt::CaseInsensitive)) {
+    openInBackground(path); // DICOM folders may ask which series: read here
+    return true;
+  }
   try {
     loadFile(path);
     addRecent("recentFiles", path);
@@ -464,7 +501,8 @@ void MainWindow::setGrid(std::shared_ptr<const grid::Grid> grid, const QString& 
 }
 
 void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QString& path,
-                            std::shared_ptr<const std::vector<std::uint8_t>> stream, std::optional<StreamView> view) {
+                            std::shared_ptr<const std::vector<std::uint8_t>> stream, std::optional<StreamView> view,
+                            std::optional<LargeGridSource> large) {
   // A parametric surface (dims {nu, nv, 3}, components x, y, z; paper §4.3, Fig. 17) is shown as
   // the core's adaptive surface mesh with its wireframe, then compressed as three coordinate
   // streams (parametric_stream.hpp) and played channel by channel.
@@ -472,7 +510,10 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
   if (isParametricSurface(*grid)) {
     surface = surfaceMesh(*grid, m_document->project().reconstruction.epsilon0);
   }
-  m_viewport->setGrid(grid, true, surface); // throws before changing anything
+  // A large grid's view replacing its preview (or a recompression's): the same data, the same camera.
+  const bool sameData = large && m_document->largeGrid() && m_document->largeGrid()->path == large->path &&
+                        m_document->datasetName() == path;
+  m_viewport->setGrid(grid, !sameData, surface); // throws before changing anything
   if (surface) m_viewport->setWireframe(true);
   m_player->pause();
   m_viewport->setValueRange(view ? view->range : grid->valueRange()); // a viewed stream: the data's, not channel 1's
@@ -481,7 +522,7 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
   m_statisticsPanel->setMethodTriangles(std::nullopt);
   m_statisticsPanel->clearPlot();
   const bool viewed = view.has_value();
-  m_document->setDataset(grid, path, stream, std::move(view)); // the viewport and the computation follow
+  m_document->setDataset(grid, path, stream, std::move(view), std::move(large)); // the viewport and the computation follow
   if (surface) {
     DerivedResults r = m_document->results();
     r.mesh = surface; // drawn until the first compression
@@ -530,7 +571,8 @@ void MainWindow::loadProject(const QString& path) {
   std::shared_ptr<const grid::Grid> grid;
   std::shared_ptr<const std::vector<std::uint8_t>> stream;
   std::optional<StreamView> view;
-  if (!loaded.datasetPath.isEmpty()) grid = readDataset(loaded.datasetPath, stream, view);
+  std::optional<LargeGridSource> large;
+  if (!loaded.datasetPath.isEmpty()) grid = readDataset(loaded.datasetPath, stream, view, large);
   undoStack()->clear();
   if (grid) {
     Project first = m_document->project(); // so the first compression already uses them
@@ -538,7 +580,7 @@ void MainWindow::loadProject(const QString& path) {
     first.regions = loaded.regions;
     first.compression = loaded.compression;
     m_document->setProject(first);
-    setDataset(grid, loaded.datasetPath, stream, std::move(view));
+    setDataset(grid, loaded.datasetPath, stream, std::move(view), std::move(large));
   }
   setProject(loaded);
   m_document->setDatasetPath(loaded.datasetPath);

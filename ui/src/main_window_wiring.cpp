@@ -4,6 +4,7 @@
 // to the status bar, the Statistics panel and each other. Nothing here computes.
 #include "splinewave/ui/computation.hpp"
 #include "splinewave/ui/draw_target.hpp"
+#include "splinewave/ui/latest_job.hpp"
 #include "splinewave/ui/main_window.hpp"
 #include "splinewave/ui/panels.hpp"
 #include "splinewave/ui/stream_player.hpp"
@@ -39,6 +40,16 @@ void MainWindow::connectComputation() {
     m_player->setBandwidth(m_document->project().stream.bandwidthKBps);
     m_statisticsPanel->setReport(report, ms);
     m_statisticsPanel->clearPlot();
+  });
+  connect(c, &Computation::largeGridCompressed, this, [this](std::shared_ptr<const LargeGridCompression> r) {
+    // The stream's view replaces the preview (large_grid.hpp): drawn and refined as a large .swv.
+    const std::optional<LargeGridSource> large = m_document->largeGrid();
+    setDataset(r->first, m_document->datasetName(), r->stream, r->view, large);
+    DerivedResults d = m_document->results();
+    d.report = r->report;
+    ++d.compressions;
+    m_document->setResults(std::move(d));
+    m_statisticsPanel->setReport(r->report, r->ms);
   });
   connect(c, &Computation::resultShown, this, [this](bool newPoint, quint64 bytes) {
     const DerivedResults& r = m_document->results();
@@ -130,7 +141,10 @@ void MainWindow::cancelCompression() {
 
 bool MainWindow::isBusy() const { return m_computation->isBusy(); }
 
-void MainWindow::waitForIdle() { m_computation->waitForIdle(); }
+void MainWindow::waitForIdle() {
+  m_openJob->waitForIdle(); // a file being read is shown first; its compression follows
+  m_computation->waitForIdle();
+}
 
 void MainWindow::showChannels(int channels) { m_computation->showChannels(channels); }
 

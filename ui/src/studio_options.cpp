@@ -37,8 +37,12 @@ StudioOptions parseStudioArguments(const QStringList& arguments) {
   const QCommandLineOption fullResolution(
       "full-resolution", "Open a stream larger than the screen at every sample (full-resolution grid, meshes and "
                          "isosurfaces) instead of evaluating it at screen resolution.");
+  const QCommandLineOption firstPicture(
+      "first-picture", "Screenshot of what opening FILE shows first (a large grid's preview, a stream's first "
+                       "channel), without waiting for the compression or the later channels.");
   parser.addOption(help);
   parser.addOption(fullResolution);
+  parser.addOption(firstPicture);
   parser.addOption(channels);
   parser.addOption(version);
   parser.addOption(screenshot);
@@ -63,6 +67,9 @@ StudioOptions parseStudioArguments(const QStringList& arguments) {
   options.screenshotPath = parser.value(screenshot);
   if (parser.isSet(screenshot) && options.screenshotPath.isEmpty())
     throw InvalidArgument("--screenshot needs an output file name");
+  options.firstPicture = parser.isSet(firstPicture);
+  if (options.firstPicture && !parser.isSet(screenshot)) throw InvalidArgument("--first-picture needs --screenshot");
+  if (options.firstPicture && parser.isSet(channels)) throw InvalidArgument("--first-picture and --channels exclude each other");
   if (parser.isSet(size)) {
     if (!parser.isSet(screenshot)) throw InvalidArgument("--size needs --screenshot");
     const std::optional<QSize> parsed = parseSize(parser.value(size));

@@ -4,6 +4,7 @@
 
 #include "path_util.hpp"
 
+#include "splinewave/error.hpp"
 #include "splinewave/io/gdal_io.hpp"
 #include "splinewave/io/nifti_io.hpp"
 
@@ -38,9 +39,12 @@ grid::Grid pickLattice(grid::Grid g, const grid::SubLattice& lattice) {
 
 GridPreview readGridPreview(const std::string& path, std::size_t maxPerAxis, std::size_t maxPoints,
                             const ReadOptions& options) {
-  const grid::LatticeChoice choose = [&](const std::vector<std::size_t>& dims) {
-    return grid::subLattice(dims, maxPerAxis, maxPoints);
-  };
+  if (maxPerAxis < 2) throw InvalidArgument("maxPerAxis: a lattice needs at least 2 points per axis");
+  return readGridPreview(
+      path, [&](const std::vector<std::size_t>& dims) { return grid::subLattice(dims, maxPerAxis, maxPoints); }, options);
+}
+
+GridPreview readGridPreview(const std::string& path, const grid::LatticeChoice& choose, const ReadOptions& options) {
   GridPreview p;
   switch (detail::inputFormat(path)) {
   case detail::InputFormat::Gdal: p.grid = readGdalLattice(path, choose, p.fullDims); break;

@@ -30,5 +30,8 @@ struct GridPreview {
 /// flags of the samples read. Throws FileError as readGrid (InvalidArgument if maxPerAxis < 2).
 GridPreview readGridPreview(const std::string& path, std::size_t maxPerAxis, std::size_t maxPoints = 0,
                             const ReadOptions& options = {});
+/// readGridPreview() on the lattice \p choose picks for the file's dims (a full lattice: the
+/// whole grid).
+GridPreview readGridPreview(const std::string& path, const grid::LatticeChoice& choose, const ReadOptions& options = {});
 
 } // namespace splinewave::io

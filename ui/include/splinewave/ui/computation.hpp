@@ -29,6 +29,7 @@ class LatestJob;
 class TerrainReconstructor;
 struct DrawTarget;
 struct ChannelResult;
+struct LargeGridCompression;
 
 /// Runs the studio's pipeline for one Document.
 class Computation : public QObject {
@@ -105,6 +106,9 @@ signals:
   void compressionFinished(const QString& what, const compress::CompressReport& report, double ms);
   /// A compression failed.
   void compressionFailed(const QString& message);
+  /// A large grid file (Document::largeGrid) was read whole and compressed: its stream's view
+  /// with the first channel is ready to replace the preview (MainWindow::setDataset).
+  void largeGridCompressed(std::shared_ptr<const LargeGridCompression> result);
   /// The document's results now show the reconstruction from results().channels channels;
   /// \p newPoint: a newly arrived channel (\p bytes: stream bytes up to its end) to plot.
   void resultShown(bool newPoint, quint64 bytes);
@@ -131,6 +135,8 @@ private:
   /// (plotted, followed by the next).
   void submitView(int channels, bool step);
   DrawTarget target() const;
+  /// requestCompression() of a large grid file: read whole and compressed in the background.
+  void compressLargeGrid();
 
   Document* m_document;
   TargetProvider m_target;
@@ -151,6 +157,8 @@ private:
   bool m_reactionPending = false;
   bool m_compressWanted = false; ///< a pending reaction recompresses (geometry edits)
   Project m_seen;                ///< the settings the last reaction saw
+  struct PhaseRelay;             ///< a worker's progress text, posted while this object lives
+  std::shared_ptr<PhaseRelay> m_phases;
 };
 
 } // namespace splinewave::ui

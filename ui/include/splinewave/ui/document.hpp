@@ -12,6 +12,7 @@
 #include "splinewave/mesh/tet_mesh.hpp"
 #include "splinewave/mesh/tri_mesh.hpp"
 #include "splinewave/ui/project.hpp"
+#include "splinewave/ui/large_grid.hpp"
 #include "splinewave/ui/stream_view.hpp"
 
 #include <QObject>
@@ -76,6 +77,9 @@ public:
   /// A stream larger than the screen opened for viewing (stream_view.hpp): then dataset() is its
   /// first channel on the display lattice and every result is on that lattice. Unset otherwise.
   const std::optional<StreamView>& streamView() const { return m_streamView; }
+  /// A grid file larger than the screen (large_grid.hpp): dataset() is its preview on the display
+  /// lattice until its compression is done, then its stream's view (streamView()). Unset otherwise.
+  const std::optional<LargeGridSource>& largeGrid() const { return m_largeGrid; }
   /// True if the dataset is a parametric surface (dims {nu, nv, 3}).
   bool isParametric() const { return m_parametric; }
   /// Makes \p grid the dataset, shown as \p name; \p stream, if not null, is the .swv it was
@@ -83,9 +87,10 @@ public:
   /// results; sets the project's dataset path (absolute if \p name is an existing file).
   /// Emits datasetChanged() then resultsChanged().
   /// \p view: the stream opened for viewing (\p grid is then its first channel on the lattice).
+  /// \p large: \p grid is a large grid file's preview (without \p stream) or its stream's view.
   void setDataset(std::shared_ptr<const grid::Grid> grid, const QString& name,
                   std::shared_ptr<const std::vector<std::uint8_t>> stream = nullptr,
-                  std::optional<StreamView> view = std::nullopt);
+                  std::optional<StreamView> view = std::nullopt, std::optional<LargeGridSource> large = std::nullopt);
 
   /// Replaces the dataset by a more complete decode of the same stream (a network stream whose
   /// last byte arrived) without clearing the results; emits nothing (the views show results).
@@ -164,6 +169,7 @@ private:
   QString m_datasetName;
   bool m_datasetIsStream = false;
   std::optional<StreamView> m_streamView;
+  std::optional<LargeGridSource> m_largeGrid;
   bool m_parametric = false;
   Project m_project;
   DerivedResults m_results;

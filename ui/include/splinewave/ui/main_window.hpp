@@ -13,6 +13,7 @@
 #include "splinewave/mesh/curve_insertion.hpp"
 #include "splinewave/mesh/tet_mesh.hpp"
 #include "splinewave/mesh/tri_mesh.hpp"
+#include "splinewave/ui/large_grid.hpp"
 #include "splinewave/ui/computation.hpp"
 #include "splinewave/ui/document.hpp"
 #include "splinewave/ui/project.hpp"
@@ -178,7 +179,15 @@ public:
   void setAutoCompress(bool on);
   /// Open every stream at its full resolution (the studio's --full-resolution) instead of
   /// viewing one larger than the screen on a display lattice (stream_view.hpp). Default false.
+  /// A grid file larger than the screen is opened the same way (large_grid.hpp): its preview on the
+  /// display lattice, then its stream's view once compressed in the background.
   void setFullResolution(bool on) { m_fullResolution = on; }
+  /// Whether openFile() reads a grid file on a worker thread (the interactive studio: the GUI
+  /// thread never waits for a read) and shows it when read; default false (tests, headless runs:
+  /// openFile() returns with the dataset shown). Errors are then reported when the read ends.
+  void setBackgroundOpen(bool on) { m_backgroundOpen = on; }
+  /// True while a background read of openFile() runs.
+  bool opening() const;
   /// A stream opened for viewing shows \p channels channels at once (the screenshot's
   /// --channels K); 0 (default): it is refined channel by channel.
   void setOpenChannels(int channels);
@@ -247,11 +256,17 @@ private:
   bool maybeSave();
   void markModified();
   void setDataset(std::shared_ptr<const grid::Grid> grid, const QString& path,
-                  std::shared_ptr<const std::vector<std::uint8_t>> stream, std::optional<StreamView> view = std::nullopt);
+                  std::shared_ptr<const std::vector<std::uint8_t>> stream, std::optional<StreamView> view = std::nullopt,
+                  std::optional<LargeGridSource> large = std::nullopt);
   /// Reads a grid, or a .swv stream (then \p stream holds its bytes and the grid is its full
-  /// decode, or with \p view its first channel on the display lattice). Throws FileError.
+  /// decode, or with \p view its first channel on the display lattice); a grid file larger than
+  /// the screen as its preview, with \p large set. Throws FileError.
   std::shared_ptr<const grid::Grid> readDataset(const QString& path, std::shared_ptr<const std::vector<std::uint8_t>>& stream,
-                                                std::optional<StreamView>& view) const;
+                                                std::optional<StreamView>& view, std::optional<LargeGridSource>& large) const;
+  /// The viewport's longer side in device pixels (what a display lattice is chosen for).
+  int viewportPixels() const;
+  /// openFile() of a grid file on a worker thread (setBackgroundOpen).
+  void openInBackground(const QString& path);
   /// A panel was edited: its settings go to the document (the computation follows).
   void panelEdited();
   /// Frame and value range the viewport draws the dataset's reconstructions in.
@@ -286,6 +301,8 @@ private:
   QString m_projectPath;
   bool m_errorDialogs = true;
   bool m_fullResolution = false;
+  bool m_backgroundOpen = false;
+  LatestJob* m_openJob = nullptr; ///< setBackgroundOpen(): the read of the file being opened
   bool m_fitDocks = false; ///< narrow the docks on the first show (no saved geometry)
 };
 

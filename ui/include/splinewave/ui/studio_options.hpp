@@ -21,6 +21,8 @@ struct StudioOptions {
   /// --full-resolution: open a stream larger than the screen at its samples (every triangle)
   /// instead of on the display lattice (stream_view.hpp)
   bool fullResolution = false;
+  /// --first-picture: the screenshot shows what opening FILE draws first, before the background work
+  bool firstPicture = false;
   bool showHelp = false;    ///< --help / -h: print helpText and exit 0
   bool showVersion = false; ///< --version: print the version and exit 0
   QString helpText;         ///< usage, filled in by parseStudioArguments
