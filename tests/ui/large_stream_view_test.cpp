@@ -300,6 +300,53 @@ private slots:
     QCOMPARE(errors.count(), 0);
   }
 
+  void geometryDrawnOnTheLatticeIsCompressedAndSavedInTheGridsSamples() {
+    const auto owned = shownWindow();
+    ui::MainWindow& window = *owned;
+    ui::Project quick = window.document()->project();
+    quick.compression.target = "keep"; // a fast compression: this test is about coordinates
+    quick.compression.targetValue = 0.02;
+    window.setProject(quick);
+    QSignalSpy compressed(&window, &ui::MainWindow::compressionFinished);
+    QVERIFY(window.openFile(m_tif));
+    ui::Document* document = window.document();
+    QVERIFY(document->largeGrid());
+    const std::vector<double> step = document->largeGrid()->lattice.step;
+    QVERIFY(step[0] > 1.5);
+    // A polyline drawn on the preview, in its lattice's sample coordinates.
+    ui::ConstraintPath path;
+    path.points = {{100, 50}, {300, 200}, {600, 210}};
+    path.width = 2;
+    document->editGeometry("Draw Polyline", {path}, {});
+    QVERIFY(compressed.wait(240000)); // the compression the edit asked for (or the first one, then the edit's)
+    window.waitForIdle();
+    QVERIFY(document->streamView());
+    QCOMPARE(document->constraints().size(), std::size_t(1));
+    QCOMPARE(document->constraints().front().points[1][0], 300.0); // still drawn on the lattice
+    // The stream holds it in the file's samples.
+    stream::StreamDecoder decoder;
+    QVERIFY(decoder.feed(*document->results().stream));
+    QCOMPARE(decoder.constraints().size(), std::size_t(1));
+    const constraint::Polyline& line = decoder.constraints().front();
+    QCOMPARE(line.coords.size(), std::size_t(6));
+    for (std::size_t v = 0; v < 3; ++v)
+      for (std::size_t a = 0; a < 2; ++a)
+        QVERIFY(std::fabs(line.coords[2 * v + a] - path.points[v][a] * step[a]) < 1e-9);
+    // Saved in the file's samples, drawn on the lattice again when the project is opened.
+    const QString saved = QDir(SPLINEWAVE_TEST_OUTPUT_DIR).filePath("large_grid_geometry.swproj");
+    window.saveProjectAs(saved);
+    const ui::Project onDisk = ui::loadProject(saved);
+    QVERIFY(std::fabs(onDisk.constraints.front().points[2][0] - 600 * step[0]) < 1e-9);
+    QVERIFY(std::fabs(onDisk.constraints.front().width - 2 * (step[0] + step[1]) / 2) < 1e-9);
+    window.computation()->cancelAll();
+    const auto other = shownWindow();
+    other->setAutoCompress(false);
+    other->loadProject(saved);
+    QVERIFY(other->document()->largeGrid());
+    const auto& back = other->document()->constraints().front().points;
+    QVERIFY(std::fabs(back[2][0] - 600 * step[0] / other->document()->largeGrid()->lattice.step[0]) < 1e-9);
+  }
+
   void aGridFileIsReadOffTheGuiThreadWhenOpenedInteractively() {
     const auto owned = shownWindow();
     ui::MainWindow& window = *owned;

@@ -180,7 +180,8 @@ void Computation::requestCompression() {
 
 void Computation::compressLargeGrid() {
   const LargeGridSource source = *m_document->largeGrid();
-  const compress::CompressSettings settings = latticeToSamples(compressSettings(m_document->project()), source.lattice);
+  // Polylines and ellipses are drawn on the lattice; the compressor takes the file's samples.
+  const compress::CompressSettings settings = compressSettings(m_document->projectInGridSamples());
   emit compressionStarted(tr("Compressing %1…").arg(m_document->datasetName()));
   m_compressJob->submit(
       [this, source, settings, relay = m_phases]() -> LatestJob::Apply {
@@ -210,7 +211,7 @@ void Computation::exportFullResolution(FullExport what, const QString& path) {
   auto cancelled = m_exportCancelled = std::make_shared<std::atomic<bool>>(false);
   m_exportJob->submit(
       [this, what, path, stream, cancelled, name = m_document->datasetName().toStdString(),
-       project = m_document->project()]() -> LatestJob::Apply {
+       project = m_document->projectInGridSamples()]() -> LatestJob::Apply {
         QString message;
         if (what == FullExport::Grid) {
           if (writeFullResolutionGrid(*stream, name, path.toStdString(), *cancelled))

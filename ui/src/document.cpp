@@ -59,6 +59,17 @@ void Document::setDataset(std::shared_ptr<const grid::Grid> grid, const QString&
   emit resultsChanged();
 }
 
+const app::ViewLattice* Document::displayLattice() const {
+  if (m_largeGrid) return &m_largeGrid->lattice;
+  if (m_streamView) return &m_streamView->lattice;
+  return nullptr;
+}
+
+Project Document::projectInGridSamples() const {
+  const app::ViewLattice* lattice = displayLattice();
+  return lattice ? scaledGeometry(m_project, lattice->step) : m_project;
+}
+
 void Document::setProject(const Project& project) {
   const Project before = m_project;
   m_project = project;

@@ -22,22 +22,6 @@ std::shared_ptr<const grid::Grid> readForDisplay(const std::string& path, const 
   return std::make_shared<const grid::Grid>(std::move(p.grid));
 }
 
-compress::CompressSettings latticeToSamples(compress::CompressSettings s, const app::ViewLattice& lattice) {
-  if (lattice.full() || lattice.step.size() < 2) return s;
-  const std::vector<double>& step = lattice.step;
-  const double mean = (step[0] + step[1]) / 2; // lengths: the axes' steps differ by under a sample
-  for (constraint::Polyline& line : s.constraints) {
-    for (std::size_t i = 0; i < line.coords.size(); ++i) line.coords[i] *= step[i % std::size_t(line.rank)];
-    line.width *= mean;
-  }
-  for (oracle::Region& r : s.regions) {
-    for (std::size_t a = 0; a < r.center.size() && a < step.size(); ++a) r.center[a] *= step[a];
-    for (double& semi : r.semiAxes) semi *= mean;
-    r.falloff *= mean;
-  }
-  return s;
-}
-
 LargeGridCompression compressLargeGrid(const LargeGridSource& source, const compress::CompressSettings& settings,
                                        const PhaseReport& phase) {
   auto say = [&](const QString& what) {

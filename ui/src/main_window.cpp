@@ -547,7 +547,7 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
 // ---- projects -----------------------------------------------------------------------------
 
 Project MainWindow::project() const {
-  Project p = m_document->project();
+  Project p = m_document->projectInGridSamples(); // saved in the grid's samples, whatever lattice shows it
   p.camera = m_viewport->cameraState();
   if (dataset() && displayRank(*dataset()) == 2) p.view.exaggeration = m_viewport->verticalExaggeration();
   return p;
@@ -567,12 +567,17 @@ void MainWindow::setProject(const Project& project) {
 }
 
 void MainWindow::loadProject(const QString& path) {
-  const Project loaded = ui::loadProject(path); // throws; nothing changed yet
+  Project loaded = ui::loadProject(path); // throws; nothing changed yet
   std::shared_ptr<const grid::Grid> grid;
   std::shared_ptr<const std::vector<std::uint8_t>> stream;
   std::optional<StreamView> view;
   std::optional<LargeGridSource> large;
   if (!loaded.datasetPath.isEmpty()) grid = readDataset(loaded.datasetPath, stream, view, large);
+  if (const app::ViewLattice* lattice = large ? &large->lattice : view ? &view->lattice : nullptr) {
+    std::vector<double> inverse; // the geometry is saved in the grid's samples, drawn on the lattice
+    for (double s : lattice->step) inverse.push_back(1.0 / s);
+    loaded = scaledGeometry(loaded, inverse);
+  }
   undoStack()->clear();
   if (grid) {
     Project first = m_document->project(); // so the first compression already uses them

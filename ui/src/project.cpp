@@ -438,6 +438,21 @@ nlohmann::json schemaSettings(const Project& p, std::string_view group) {
   return app::validated(group, j);
 }
 
+Project scaledGeometry(Project p, const std::vector<double>& factor) {
+  if (factor.size() < 2) return p;
+  const double mean = (factor[0] + factor[1]) / 2; // lengths: a lattice's axes differ by under a sample
+  for (ConstraintPath& c : p.constraints) {
+    for (auto& q : c.points) q = {q[0] * factor[0], q[1] * factor[1]};
+    c.width *= mean;
+  }
+  for (EllipseRegion& e : p.regions) {
+    e.center = {e.center[0] * factor[0], e.center[1] * factor[1]};
+    e.semiAxes = {e.semiAxes[0] * mean, e.semiAxes[1] * mean};
+    e.falloff *= mean;
+  }
+  return p;
+}
+
 compress::CompressSettings compressSettings(const Project& project) {
   const CompressionOptions& o = project.compression;
   compress::CompressSettings s = app::compressionSettings(schemaSettings(project, app::kCompression));

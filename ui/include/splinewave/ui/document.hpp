@@ -80,6 +80,11 @@ public:
   /// A grid file larger than the screen (large_grid.hpp): dataset() is its preview on the display
   /// lattice until its compression is done, then its stream's view (streamView()). Unset otherwise.
   const std::optional<LargeGridSource>& largeGrid() const { return m_largeGrid; }
+  /// The display lattice the dataset is on (a viewed stream's or a large grid's), null otherwise.
+  const app::ViewLattice* displayLattice() const;
+  /// project() with its polylines and ellipses, drawn on displayLattice(), in the grid's own
+  /// sample coordinates (what is saved, compressed and exported; project() itself otherwise).
+  Project projectInGridSamples() const;
   /// True if the dataset is a parametric surface (dims {nu, nv, 3}).
   bool isParametric() const { return m_parametric; }
   /// Makes \p grid the dataset, shown as \p name; \p stream, if not null, is the .swv it was

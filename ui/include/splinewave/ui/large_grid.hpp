@@ -52,10 +52,6 @@ struct LargeGridCompression {
 /// A step of compressLargeGrid() for a progress display (called on the worker thread).
 using PhaseReport = std::function<void(const QString& what)>;
 
-/// The project's compression settings for a grid drawn on \p lattice: constraint polylines and
-/// ellipses, drawn in lattice coordinates, scaled to the file's samples.
-compress::CompressSettings latticeToSamples(compress::CompressSettings settings, const app::ViewLattice& lattice);
-
 /// Reads \p source's file whole, compresses it with \p settings (in the file's sample
 /// coordinates), frees the samples and opens the stream's view on \p source.lattice. Runs on a
 /// worker thread; \p phase, if set, hears of each step. Throws FileError / Error.

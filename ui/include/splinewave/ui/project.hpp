@@ -179,6 +179,12 @@ Project loadProject(const QString& path);
 /// or implicit), validated.
 nlohmann::json schemaSettings(const Project& project, std::string_view group);
 
+/// \p project's polylines and ellipses with their sample-index coordinates multiplied by
+/// \p factor per axis (a display lattice's step: lattice → grid samples; 1 / step back), widths,
+/// semi-axes and falloffs by the mean factor of the first two axes. A viewed grid's geometry is
+/// drawn on its lattice and saved, compressed and exported in the grid's samples.
+Project scaledGeometry(Project project, const std::vector<double>& factor);
+
 /// The core's compression settings for \p project (regions only if localOracle; constraint
 /// values are filled in from the data by the compressor).
 compress::CompressSettings compressSettings(const Project& project);
