@@ -175,7 +175,7 @@ std::vector<std::uint8_t> compressParametric(const grid::Grid& g, const compress
 void runCompress(const CompressOptions& o) {
   Stopwatch clock;
   std::map<std::string, double> timings;
-  const grid::Grid g = io::readGrid(o.input);
+  grid::Grid g = io::readGrid(o.input);
   timings["read"] = clock.lap();
   const bool parametric = !o.asVolume && app::classify(g) == app::DatasetKind::ParametricSurface;
   std::size_t rank = 0;
@@ -199,7 +199,7 @@ void runCompress(const CompressOptions& o) {
   compress::CompressReport report;
   nlohmann::json streamBytes;
   const std::vector<std::uint8_t> bytes =
-      parametric ? compressParametric(g, s, report, streamBytes) : compress::compressGrid(g, s, &report);
+      parametric ? compressParametric(g, s, report, streamBytes) : compress::compressGrid(std::move(g), s, &report);
   clock.lap();
   for (const auto& [stage, ms] : report.timingsMs) timings[stage == "total" ? "compress" : stage] = ms;
   writeFileAtomic(o.output, bytes);

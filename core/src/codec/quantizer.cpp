@@ -51,28 +51,65 @@ std::vector<std::uint32_t> bandOfCoefficient(const wavelet::ChannelLayout& layou
   return band;
 }
 
-QuantizedChannels quantize(const std::vector<double>& flat, const wavelet::ChannelLayout& layout,
-                           const std::vector<double>& weights, int bits, double rangeScale) {
-  const auto bandOf = bandOfCoefficient(layout);
+namespace {
+
+/// Eq. (8) over the coefficients \p visit enumerates: visit(f) calls f(channel, offset, weight,
+/// values, count) for runs of consecutive Fig. 7 coefficients of one band (channel offsets in
+/// increasing order), twice — once for the range S, once to quantise.
+template <class Visit>
+QuantizedChannels quantizeRuns(std::size_t channels, const wavelet::ChannelLayout& layout, int bits, double rangeScale,
+                               Visit&& visit) {
   QuantizedChannels q;
   double lo = 0.0, hi = 0.0;
-  for (std::size_t i = 0; i < flat.size(); ++i) {
-    const double v = flat[i] * weights[bandOf[i]];
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
+  visit([&](std::size_t, std::size_t, double w, const double* x, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double v = x[i] * w;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  });
   q.coeffMin = lo * rangeScale;
   q.coeffMax = hi * rangeScale;
   const double s = std::max(std::abs(q.coeffMin), std::abs(q.coeffMax));
   const double scale = s > 0 ? std::ldexp(1.0, bits - 1) / s : 0.0;
-  q.channels.resize(layout.channelCount());
-  for (std::size_t c = 0; c < layout.channelCount(); ++c) {
-    auto& out = q.channels[c];
-    out.resize(layout.channelEnd(c) - layout.channelBegin(c));
-    for (std::size_t i = layout.channelBegin(c), o = 0; i < layout.channelEnd(c); ++i, ++o)
-      out[o] = std::int32_t(std::lround(flat[i] * weights[bandOf[i]] * scale));
-  }
+  q.channels.resize(channels);
+  for (std::size_t c = 0; c < channels; ++c) q.channels[c].resize(layout.channelEnd(c) - layout.channelBegin(c));
+  visit([&](std::size_t c, std::size_t at, double w, const double* x, std::size_t n) {
+    std::int32_t* out = q.channels[c].data() + at;
+    for (std::size_t i = 0; i < n; ++i) out[i] = std::int32_t(std::lround(x[i] * w * scale));
+  });
   return q;
+}
+
+} // namespace
+
+QuantizedChannels quantize(const std::vector<double>& flat, const wavelet::ChannelLayout& layout,
+                           const std::vector<double>& weights, int bits, double rangeScale) {
+  const auto& pl = layout.pyramid();
+  return quantizeRuns(layout.channelCount(), layout, bits, rangeScale, [&](auto&& f) {
+    f(0, 0, weights[0], flat.data(), layout.channelEnd(0));
+    std::size_t w = 1;
+    for (int j = 0; j < pl.levels; ++j)
+      for (std::size_t b = 1; b <= pl.bandCount(); ++b, ++w) {
+        const std::size_t begin = layout.bandBegin(j, b), c = std::size_t(j) + 1;
+        f(c, begin - layout.channelBegin(c), weights[w], flat.data() + begin, grid::NdArray::count(pl.bandDims(j, b)));
+      }
+  });
+}
+
+QuantizedChannels quantize(const wavelet::MallatPyramid& mallat, const wavelet::ChannelLayout& layout,
+                           const std::vector<double>& weights, int bits, double rangeScale) {
+  const grid::NdArray& a = mallat.coefficients;
+  return quantizeRuns(layout.channelCount(), layout, bits, rangeScale, [&](auto&& f) {
+    std::size_t channel = 0, at = 0;
+    wavelet::forEachBand(mallat.layout, [&](std::size_t c, std::size_t w, const wavelet::BandBox& box) {
+      if (c != channel) channel = c, at = 0;
+      wavelet::forEachBoxRun(a.dims, box, [&](std::size_t off, std::size_t n) {
+        f(c, at, weights[w], a.data.data() + off, n);
+        at += n;
+      });
+    });
+  });
 }
 
 double dequantizationStep(int bits, double coeffMin, double coeffMax) {

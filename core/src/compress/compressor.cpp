@@ -11,6 +11,7 @@
 #include "splinewave/compress/embedded_truncation.hpp"
 #include "splinewave/compress/unsampled_coefficients.hpp"
 #include "splinewave/error.hpp"
+#include "splinewave/grid/compact_samples.hpp"
 #include "splinewave/grid/fill_no_data.hpp"
 #include "splinewave/oracle/greedy_oracle.hpp"
 #include "splinewave/stream/grid_metadata.hpp"
@@ -27,6 +28,8 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <span>
+#include <utility>
 
 namespace splinewave::compress {
 
@@ -40,7 +43,12 @@ struct Prepared {
   std::vector<std::size_t> activeDims;
   wavelet::TransformPlan plan;
   std::unique_ptr<wavelet::ChannelLayout> layout;
-  std::vector<double> flat;     ///< Fig. 7 coefficients (normalised units)
+  /// Fig. 7 coefficients (normalised units); quantizeWith() zeroes a rejection prefix in place
+  /// and restores it (no copy of the vector per candidate).
+  mutable std::vector<double> flat;
+  /// Instead of flat / pyramid when every coefficient is kept and nothing else reads them: the
+  /// transform in one Mallat array, quantised from there.
+  std::optional<wavelet::MallatPyramid> mallat;
   std::vector<double> weights;  ///< per band
   std::vector<std::uint32_t> bandOf;
   oracle::RejectionOrder order;
@@ -61,12 +69,13 @@ std::vector<std::uint8_t> compressMask(const std::vector<std::uint8_t>& mask) {
 
 /// The quantised channels for a rejection prefix and a bit count.
 codec::QuantizedChannels quantizeWith(const Prepared& p, std::size_t rejections, int bits, double rangeScale = 1.0) {
-  std::vector<double> flat = p.flat;
-  for (std::size_t t = 0; t < rejections; ++t) flat[p.order.flat[t]] = 0.0;
-  return codec::quantize(flat, *p.layout, p.weights, bits, rangeScale);
+  if (p.mallat) return codec::quantize(*p.mallat, *p.layout, p.weights, bits, rangeScale); // every coefficient kept
+  std::vector<double> saved(rejections);
+  for (std::size_t t = 0; t < rejections; ++t) saved[t] = std::exchange(p.flat[p.order.flat[t]], 0.0);
+  codec::QuantizedChannels q = codec::quantize(p.flat, *p.layout, p.weights, bits, rangeScale);
+  for (std::size_t t = 0; t < rejections; ++t) p.flat[p.order.flat[t]] = saved[t];
+  return q;
 }
-
-grid::Grid decodeToGrid(const std::vector<std::uint8_t>& bytes) { return stream::decodeGrid(bytes, "(in-memory stream)"); }
 
 /// Bit-plane streams meet rate and PSNR targets by truncating one embedded coding (no oracle,
 /// no count search): embedded_truncation.hpp.
@@ -76,24 +85,43 @@ bool embeddedTarget(const CompressSettings& s) {
 /// Quantisation bits of an embedded coding: fine enough that truncation, not the step, decides.
 constexpr int kEmbeddedBits = 24;
 
+/// The error sums of compareGrids(), fed sample by sample in linear order.
+struct ErrorSum {
+  double sum = 0, maxAbs = 0;
+  std::size_t n = 0;
+  /// Adds decoded samples [first, first + decoded.size()) against \p original (valid ones only),
+  /// each decoded value passed through \p written.
+  template <class Written>
+  void add(const grid::CompactSamples& original, const std::vector<std::uint8_t>& noData, std::size_t first,
+           std::span<const double> decoded, Written written) {
+    original.visit([&](auto values) {
+      for (std::size_t k = 0; k < decoded.size(); ++k) {
+        const std::size_t i = first + k;
+        if (!noData.empty() && noData[i]) continue;
+        const double e = written(decoded[k]) - double(values[i]);
+        sum += e * e;
+        maxAbs = std::max(maxAbs, std::abs(e));
+        ++n;
+      }
+    });
+  }
+  ErrorStats stats(double range) const {
+    ErrorStats s;
+    s.range = range;
+    s.maxAbsError = maxAbs;
+    s.rmse = n ? std::sqrt(sum / double(n)) : 0.0;
+    s.psnrDb = s.rmse > 0 ? 20.0 * std::log10((s.range > 0 ? s.range : 1.0) / s.rmse) : std::numeric_limits<double>::infinity();
+    return s;
+  }
+};
+
 /// compareGrids' loop with each decoded value passed through \p written.
 template <class Written>
 ErrorStats compare(const grid::Grid& original, const grid::Grid& decoded, Written written) {
-  ErrorStats s;
   const auto [lo, hi] = original.valueRange();
-  s.range = hi - lo;
-  double sum = 0;
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < original.values.size(); ++i) {
-    if (!original.noData.empty() && original.noData[i]) continue;
-    const double e = written(decoded.values[i]) - original.values[i];
-    sum += e * e;
-    s.maxAbsError = std::max(s.maxAbsError, std::abs(e));
-    ++n;
-  }
-  s.rmse = n ? std::sqrt(sum / double(n)) : 0.0;
-  s.psnrDb = s.rmse > 0 ? 20.0 * std::log10((s.range > 0 ? s.range : 1.0) / s.rmse) : std::numeric_limits<double>::infinity();
-  return s;
+  ErrorSum e;
+  e.add(grid::CompactSamples(original.values), original.noData, 0, decoded.values, written);
+  return e.stats(hi - lo);
 }
 
 } // namespace
@@ -111,24 +139,33 @@ namespace {
 /// Normalisation (§3.2), wavelet transform (§2.1) with \p levels (−1: default) and the oracle
 /// (§2.2–2.3) of \p work (no-data already filled) — everything that does not depend on the
 /// rejection count or the quantisation bits.
-Prepared prepare(const grid::Grid& work, const std::vector<std::size_t>& activeDims, double lo, double range,
+Prepared prepare(const grid::CompactSamples& work, const std::vector<std::size_t>& activeDims, double lo, double range,
                  const CompressSettings& settings, int levels, std::map<std::string, double>& timings) {
   Prepared p;
   p.activeDims = activeDims;
   auto t = Clock::now();
   p.plan = wavelet::planTransform(p.activeDims, settings.order, levels);
-  {
-    grid::NdArray samples(p.activeDims); // freed once transformed
-    for (std::size_t i = 0; i < samples.size(); ++i) samples.data[i] = (work.values[i] - lo) / range;
+  // Normalised samples written straight into the transform's one array.
+  wavelet::MallatPyramid mallat = wavelet::forwardTransformInPlace(p.plan, [&](std::span<double> out) {
+    work.visit([&](auto values) {
+      for (std::size_t i = 0; i < out.size(); ++i) out[i] = (double(values[i]) - lo) / range;
+    });
     timings["normalize"] += msSince(t);
     t = Clock::now();
-    p.pyramid = wavelet::forwardTransform(std::move(samples), p.plan);
-  }
+  });
   p.layout = std::make_unique<wavelet::ChannelLayout>(p.plan.layout);
-  p.flat = p.layout->flatten(p.pyramid);
   // Coefficients no sample sees change no decoded value: zero them before the oracle.
-  if (zeroUnsampledCoefficients(p.flat, p.plan) > 0) p.pyramid = p.layout->unflatten(p.flat);
+  zeroUnsampledCoefficients(mallat, p.plan);
   p.weights = codec::bandWeights(p.plan.layout);
+  if (settings.target == TargetKind::All && settings.constraints.empty()) {
+    // Quantised straight from the Mallat array: no Fig. 7 copy, no pyramid, no band index.
+    p.mallat = std::move(mallat);
+    timings["transform"] += msSince(t);
+    return p;
+  }
+  p.flat = wavelet::flattenMallat(mallat);
+  mallat = {};
+  p.pyramid = p.layout->unflatten(p.flat);
   p.bandOf = codec::bandOfCoefficient(*p.layout);
   timings["transform"] += msSince(t);
 
@@ -187,8 +224,10 @@ std::size_t smallestFitting(std::size_t lo, double pLo, std::size_t hi, double p
 struct Search {
   const Prepared& p;
   const CompressSettings& settings;
-  const grid::Grid& input; ///< the original samples (PSNR is measured against them)
-  double lo = 0, range = 1; ///< the normalisation x' = (x − lo) / range
+  const grid::Grid& input;               ///< the original's dims and metadata (its values may be gone)
+  const grid::CompactSamples& original;  ///< the original samples (PSNR is measured against them)
+  double lo = 0, range = 1;              ///< the normalisation x' = (x − lo) / range
+  double originalRange = 1;              ///< max − min of the valid original samples
 
   /// Encode, decode and compare on the samples — the PSNR the user will see.
   double measurePsnr(std::size_t rej, int b, double scale = 1.0) const {
@@ -201,10 +240,12 @@ struct Search {
     std::vector<double> flat(p.layout->size());
     for (std::size_t c = 0; c < channels.size(); ++c)
       codec::dequantizeChannel(channels[c], c, *p.layout, p.weights, p.bandOf, b, coeffMin, coeffMax, flat);
-    const grid::NdArray rec = wavelet::inverseTransform(p.layout->unflatten(flat), p.plan, p.plan.layout.levels);
-    grid::Grid decoded = input;
-    for (std::size_t i = 0; i < rec.size(); ++i) decoded.values[i] = input.outputValue(lo + range * rec.data[i]);
-    return compareGrids(input, decoded).psnrDb;
+    wavelet::Pyramid pyramid = p.layout->unflatten(flat);
+    std::vector<double>().swap(flat);
+    const grid::NdArray rec = wavelet::inverseTransform(pyramid, p.plan, p.plan.layout.levels);
+    ErrorSum e;
+    e.add(original, input.noData, 0, rec.data, [&](double v) { return input.outputValue(lo + range * v); });
+    return e.stats(originalRange).psnrDb;
   }
   /// The channels' coded size for a rejection count, bits and range scale.
   double payloadOf(std::size_t rej, int b, double scale) const {
@@ -533,9 +574,10 @@ Choice chooseEmbeddedPsnr(const Search& s) {
 
 } // namespace
 
-std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSettings& settings, CompressReport* report) {
-  const auto tStart = Clock::now();
-  std::map<std::string, double> timings;
+namespace {
+
+/// Checks the settings and the grid's samples; returns the axes with more than one sample.
+std::vector<std::size_t> checkedActiveDims(const grid::Grid& input, const CompressSettings& settings) {
   if (input.values.size() != input.size() || input.size() == 0) throw InvalidArgument("compress: grid has no samples");
   if (settings.quantBits != 0 && (settings.quantBits < 2 || settings.quantBits > 31))
     throw InvalidSetting("bits", "quantisation bits must be 2…31, got " + std::to_string(settings.quantBits));
@@ -543,29 +585,29 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
   for (auto d : input.dims)
     if (d > 1) activeDims.push_back(d);
   if (activeDims.empty()) throw InvalidArgument("compress: the grid has a single sample");
+  return activeDims;
+}
 
-  // No-data masked and filled smoothly; normalisation range over valid samples (§3.2).
+/// What compressGrid() knows once the samples are checked and the normalisation is fixed.
+struct Samples {
+  const grid::Grid& input;              ///< dims and metadata (values may be gone)
+  const grid::CompactSamples& original; ///< the samples, as given
+  const grid::CompactSamples& work;     ///< the samples transformed (no-data cells filled)
+  std::vector<std::size_t> activeDims;
+  double lo = 0, hi = 0, range = 1;     ///< over the valid samples; range = hi − lo, or 1
+  double originalRange = 0;             ///< max − min of the valid original samples
+  std::vector<std::uint8_t> mask;       ///< the compressed no-data section
+};
+
+/// The pipeline after normalisation: transform, search, quantise, code, assemble, verify.
+std::vector<std::uint8_t> compressSamples(const Samples& in, const CompressSettings& settings, CompressReport* report,
+                                          std::map<std::string, double>& timings, Clock::time_point tStart) {
+  const grid::Grid& input = in.input;
+  const std::vector<std::size_t>& activeDims = in.activeDims;
+  const double lo = in.lo, hi = in.hi, range = in.range;
+  const std::vector<std::uint8_t>& mask = in.mask;
   auto t = Clock::now();
-  // A working copy only when no-data cells must be filled; otherwise the input itself.
-  const bool nonFinite = std::any_of(input.values.begin(), input.values.end(), [](double v) { return !std::isfinite(v); });
-  std::optional<grid::Grid> copy;
-  if (nonFinite || input.hasNoData()) copy = input;
-  if (copy)
-    for (std::size_t i = 0; i < copy->values.size(); ++i)
-      if (!std::isfinite(copy->values[i])) {
-        if (copy->noData.empty()) copy->noData.assign(copy->values.size(), 0);
-        copy->noData[i] = 1;
-      }
-  const grid::Grid& work = copy ? *copy : input;
-  if (work.noDataCount() == work.size()) throw InvalidArgument("compress: every sample is no-data");
-  const auto valueRange = work.valueRange();
-  const double lo = valueRange.first, hi = valueRange.second;
-  if (copy && copy->hasNoData()) grid::fillNoData(*copy);
-  const double range = hi > lo ? hi - lo : 1.0;
-  timings["normalize"] = msSince(t);
-
   std::vector<std::uint64_t> fieldDims(input.dims.begin(), input.dims.end());
-  const std::vector<std::uint8_t> mask = compressMask(work.hasNoData() ? work.noData : std::vector<std::uint8_t>{});
 
   // Constraints: values come from the data (the finest spline interpolates the samples).
   auto fillConstraints = [&](const Prepared& p) {
@@ -588,7 +630,7 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
 
   // Choose the rejection count and the quantisation bits for one prepared transform.
   auto choose = [&](const Prepared& p, const std::vector<constraint::Polyline>& constraints) {
-    const Search search{p, settings, input, lo, range};
+    const Search search{p, settings, input, in.original, lo, range, in.originalRange};
     switch (settings.target) {
     case TargetKind::All: break;
     case TargetKind::KeepFraction: return chooseKeepFraction(search);
@@ -631,7 +673,7 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
   Choice choice;
   std::vector<constraint::Polyline> constraints;
   for (int levels : levelCandidates) {
-    Prepared candidate = prepare(work, activeDims, lo, range, settings, levels, timings);
+    Prepared candidate = prepare(in.work, activeDims, lo, range, settings, levels, timings);
     std::vector<constraint::Polyline> cons = fillConstraints(candidate);
     candidate.pyramid = {}; // the oracle and the constraint values are done with it
     t = Clock::now();
@@ -730,7 +772,18 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
 
   if (report) {
     t = Clock::now();
-    const ErrorStats e = compareWritten(input, decodeToGrid(out)); // what `decompress` writes
+    // What `decompress` writes, decoded slab by slab and compared as it comes.
+    ErrorSum sum;
+    {
+      stream::StreamDecoder decoder;
+      decoder.feed(out);
+      if (auto st = decoder.finish(); !st.ok)
+        throw FileError("(in-memory stream)", st.message + " (byte offset " + std::to_string(st.byteOffset) + ")");
+      decoder.evaluateSlabs(decoder.header().channels.size(), [&](std::size_t first, std::span<const double> values) {
+        sum.add(in.original, input.noData, first, values, [&](double v) { return input.outputValue(v); });
+      });
+    }
+    const ErrorStats e = sum.stats(in.originalRange);
     timings["verify"] = msSince(t);
     CompressReport& r = *report;
     r = CompressReport{};
@@ -752,6 +805,57 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
     r.timingsMs = timings;
   }
   return out;
+}
+
+} // namespace
+
+std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSettings& settings, CompressReport* report) {
+  const auto tStart = Clock::now();
+  std::map<std::string, double> timings;
+  std::vector<std::size_t> activeDims = checkedActiveDims(input, settings);
+
+  // No-data masked and filled smoothly; normalisation range over valid samples (§3.2).
+  auto t = Clock::now();
+  // A working copy only when no-data cells must be filled; otherwise the input itself.
+  const bool nonFinite = std::any_of(input.values.begin(), input.values.end(), [](double v) { return !std::isfinite(v); });
+  std::optional<grid::Grid> copy;
+  if (nonFinite || input.hasNoData()) copy = input;
+  if (copy)
+    for (std::size_t i = 0; i < copy->values.size(); ++i)
+      if (!std::isfinite(copy->values[i])) {
+        if (copy->noData.empty()) copy->noData.assign(copy->values.size(), 0);
+        copy->noData[i] = 1;
+      }
+  const grid::Grid& filled = copy ? *copy : input;
+  if (filled.noDataCount() == filled.size()) throw InvalidArgument("compress: every sample is no-data");
+  const auto valueRange = filled.valueRange();
+  const double lo = valueRange.first, hi = valueRange.second;
+  if (copy && copy->hasNoData()) grid::fillNoData(*copy);
+  const double range = hi > lo ? hi - lo : 1.0;
+  timings["normalize"] = msSince(t);
+
+  const grid::CompactSamples original(input.values), work(copy ? std::span<const double>(copy->values) : input.values);
+  const auto originalRange = input.valueRange();
+  Samples in{input, original, work, std::move(activeDims), lo, hi, range, originalRange.second - originalRange.first,
+             compressMask(filled.hasNoData() ? filled.noData : std::vector<std::uint8_t>{})};
+  return compressSamples(in, settings, report, timings, tStart);
+}
+
+std::vector<std::uint8_t> compressGrid(grid::Grid&& input, const CompressSettings& settings, CompressReport* report) {
+  const bool plain = !input.hasNoData() && std::all_of(input.values.begin(), input.values.end(), [](double v) { return std::isfinite(v); });
+  if (!plain) return compressGrid(std::as_const(input), settings, report); // no-data cells are filled in a copy
+  const auto tStart = Clock::now();
+  std::map<std::string, double> timings;
+  std::vector<std::size_t> activeDims = checkedActiveDims(input, settings);
+  auto t = Clock::now();
+  const auto [lo, hi] = input.valueRange();
+  const double range = hi > lo ? hi - lo : 1.0;
+  // The samples in their narrowest exact type; the float64 values are freed.
+  const grid::CompactSamples samples = grid::CompactSamples::take(std::move(input.values));
+  input.values.clear();
+  timings["normalize"] = msSince(t);
+  Samples in{input, samples, samples, std::move(activeDims), lo, hi, range, hi - lo, {}};
+  return compressSamples(in, settings, report, timings, tStart);
 }
 
 } // namespace splinewave::compress

@@ -13,21 +13,18 @@ namespace splinewave::compress {
 
 namespace {
 
-/// Marks [begin, begin + Π dims) of \p out where some axis index is flagged in \p axisFlags
-/// (separable: the support box is a product of per-axis intervals).
-void markBand(std::vector<std::uint8_t>& out, std::size_t begin, const std::vector<std::size_t>& dims,
-              const std::vector<std::vector<std::uint8_t>>& axisFlags) {
+/// Calls row(r, idx, outer) for every axis-0 row r of a band of \p dims (idx its multi-index,
+/// idx[0] = 0), outer = whether its index on some axis ≥ 1 is flagged in \p axisFlags (separable:
+/// the support box is a product of per-axis intervals).
+template <class Row>
+void forEachRow(const std::vector<std::size_t>& dims, const std::vector<std::vector<std::uint8_t>>& axisFlags, Row&& row) {
   const std::size_t rank = dims.size();
   std::vector<std::size_t> idx(rank, 0);
-  const std::size_t d0 = dims[0];
-  const std::size_t rows = grid::NdArray::count(dims) / d0;
+  const std::size_t rows = grid::NdArray::count(dims) / dims[0];
   for (std::size_t r = 0; r < rows; ++r) {
     std::uint8_t outer = 0;
     for (std::size_t a = 1; a < rank; ++a) outer |= axisFlags[a][idx[a]];
-    std::uint8_t* row = out.data() + begin + r * d0;
-    if (outer) std::fill(row, row + d0, std::uint8_t(1));
-    else
-      for (std::size_t x = 0; x < d0; ++x) row[x] = axisFlags[0][x];
+    row(r, idx, outer != 0);
     for (std::size_t a = 1; a < rank; ++a) {
       if (++idx[a] < dims[a]) break;
       idx[a] = 0;
@@ -35,30 +32,46 @@ void markBand(std::vector<std::uint8_t>& out, std::size_t begin, const std::vect
   }
 }
 
-} // namespace
-
-std::vector<std::uint8_t> unsampledCoefficients(const wavelet::TransformPlan& plan) {
+/// Calls f(level, band, dims, axisFlags) for the coarse array (level −1, band 0) and every band,
+/// in Fig. 7 order, with per axis the flags of the 1-D basis functions that start at or after
+/// the last sample.
+template <class F>
+void forEachBandFlags(const wavelet::TransformPlan& plan, F&& f) {
   const wavelet::PyramidLayout& pl = plan.layout;
-  const wavelet::ChannelLayout layout(pl);
   const oracle::SupportBoxes boxes(pl, plan.finestIntervals());
   const std::size_t rank = pl.rank();
-  // Per axis, level and kind: which 1-D basis functions start at or after the last sample.
   auto axisFlags = [&](std::size_t axis, int level, bool wavelet) {
     const auto& iv = boxes.axisIntervals(axis, level, wavelet);
-    std::vector<std::uint8_t> f(iv.size());
+    std::vector<std::uint8_t> flags(iv.size());
     const double last = double(plan.sampleDims[axis] - 1);
-    for (std::size_t i = 0; i < iv.size(); ++i) f[i] = iv[i].lo >= last ? 1 : 0;
-    return f;
+    for (std::size_t i = 0; i < iv.size(); ++i) flags[i] = iv[i].lo >= last ? 1 : 0;
+    return flags;
   };
-  std::vector<std::uint8_t> out(layout.size(), 0);
   std::vector<std::vector<std::uint8_t>> flags(rank);
   for (std::size_t a = 0; a < rank; ++a) flags[a] = axisFlags(a, 0, false);
-  markBand(out, 0, pl.scalingDims(0), flags);
+  f(-1, std::size_t(0), pl.scalingDims(0), flags);
   for (int j = 0; j < pl.levels; ++j)
     for (std::size_t b = 1; b <= pl.bandCount(); ++b) {
       for (std::size_t a = 0; a < rank; ++a) flags[a] = axisFlags(a, j, (b >> a) & 1);
-      markBand(out, layout.bandBegin(j, b), pl.bandDims(j, b), flags);
+      f(j, b, pl.bandDims(j, b), flags);
     }
+}
+
+} // namespace
+
+std::vector<std::uint8_t> unsampledCoefficients(const wavelet::TransformPlan& plan) {
+  const wavelet::ChannelLayout layout(plan.layout);
+  std::vector<std::uint8_t> out(layout.size(), 0);
+  forEachBandFlags(plan, [&](int level, std::size_t band, const std::vector<std::size_t>& dims,
+                             const std::vector<std::vector<std::uint8_t>>& flags) {
+    const std::size_t begin = level < 0 ? 0 : layout.bandBegin(level, band), d0 = dims[0];
+    forEachRow(dims, flags, [&](std::size_t r, const std::vector<std::size_t>&, bool outer) {
+      std::uint8_t* row = out.data() + begin + r * d0;
+      if (outer) std::fill(row, row + d0, std::uint8_t(1));
+      else
+        for (std::size_t x = 0; x < d0; ++x) row[x] = flags[0][x];
+    });
+  });
   return out;
 }
 
@@ -67,6 +80,27 @@ std::size_t zeroUnsampledCoefficients(std::vector<double>& flat, const wavelet::
   std::size_t count = 0;
   for (std::size_t i = 0; i < flat.size(); ++i)
     if (unsampled[i]) flat[i] = 0.0, ++count;
+  return count;
+}
+
+} // namespace splinewave::compress
+
+namespace splinewave::compress {
+
+std::size_t zeroUnsampledCoefficients(wavelet::MallatPyramid& mallat, const wavelet::TransformPlan& plan) {
+  grid::NdArray& c = mallat.coefficients;
+  std::size_t count = 0;
+  forEachBandFlags(plan, [&](int level, std::size_t band, const std::vector<std::size_t>& dims,
+                             const std::vector<std::vector<std::uint8_t>>& flags) {
+    const wavelet::BandBox box = wavelet::mallatBandBox(plan.layout, level, band);
+    forEachRow(dims, flags, [&](std::size_t, const std::vector<std::size_t>& idx, bool outer) {
+      std::size_t off = 0;
+      for (std::size_t a = c.rank(); a-- > 0;) off = off * c.dims[a] + box.lo[a] + idx[a];
+      double* row = c.data.data() + off;
+      for (std::size_t x = 0; x < dims[0]; ++x)
+        if (outer || flags[0][x]) row[x] = 0.0, ++count;
+    });
+  });
   return count;
 }
 

@@ -7,6 +7,7 @@
 // Mallat block layout [c | d] per axis, whose 2^D blocks are the level's sub-bands.
 #include "splinewave/wavelet/pyramid.hpp"
 
+#include "splinewave/wavelet/mallat_pyramid.hpp"
 #include "splinewave/wavelet/operators.hpp"
 
 #include <cassert>
@@ -106,32 +107,15 @@ Pyramid decompose(grid::NdArray&& finest, const PyramidLayout& layout) {
   pyr.layout = layout;
   pyr.details.resize(std::size_t(layout.levels));
   const std::size_t rank = layout.rank();
-  grid::NdArray cur = std::move(finest), spare;
+  grid::NdArray cur = std::move(finest);
   for (int j = layout.levels - 1; j >= 0; --j) {
-    std::vector<std::shared_ptr<const LevelOperators>> ops(rank);
-    for (std::size_t a = 0; a < rank; ++a) ops[a] = levelOperators(layout.order, layout.intervals(a, j));
-    for (std::size_t a = 0; a < rank; ++a) {
-      const LevelOperators& op = *ops[a];
-      // Every row of the output is written, so a reused buffer needs no clearing.
-      spare.dims = cur.dims;
-      spare.data.resize(cur.size());
-      const AxisLines lines = linesOf(cur.dims, a);
-      applyStackedAlongAxis(op.ptPhi, op.qtPhi, cur.data.data(), lines, spare.data.data(), lines, op.coarseSize());
-      op.phiCoarseFactor.solveAlongAxis(spare.data.data(), lines, 0);
-      op.psiFactor.solveAlongAxis(spare.data.data(), lines, op.coarseSize());
-      std::swap(cur, spare);
-    }
+    analyzeInPlace(cur, layout, j); // no second array of the level's size
     // Split the Mallat layout into the scaling block and the 2^D − 1 detail sub-bands.
     auto& bands = pyr.details[std::size_t(j)];
     bands.resize(layout.bandCount());
-    std::vector<std::size_t> lo(rank), size(rank);
     for (std::size_t b = 1; b <= layout.bandCount(); ++b) {
-      for (std::size_t a = 0; a < rank; ++a) {
-        const bool detail = (b >> a) & 1;
-        lo[a] = detail ? ops[a]->coarseSize() : 0;
-        size[a] = detail ? ops[a]->detailSize() : ops[a]->coarseSize();
-      }
-      bands[b - 1] = extractBlock(cur, lo, size);
+      const BandBox box = mallatBandBox(layout, j, b);
+      bands[b - 1] = extractBlock(cur, box.lo, box.size);
     }
     cur = extractBlock(cur, std::vector<std::size_t>(rank, 0), layout.scalingDims(j));
   }

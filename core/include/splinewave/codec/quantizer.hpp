@@ -7,6 +7,7 @@
 /// of band b, so equal integer steps cost equal L2 error in every band) and S = max |w_b c|
 /// (Table 2 min/maxValue), which maps every weighted coefficient into [−1, 1].
 #include "splinewave/wavelet/channel_layout.hpp"
+#include "splinewave/wavelet/mallat_pyramid.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -29,6 +30,10 @@ struct QuantizedChannels {
 /// quantiser range [coeffMin, coeffMax] (and so the step) continuously, for rate and PSNR
 /// control finer than whole bits; the widened range is what the header stores.
 QuantizedChannels quantize(const std::vector<double>& flat, const wavelet::ChannelLayout& layout,
+                           const std::vector<double>& weights, int bits, double rangeScale = 1.0);
+/// quantize() of the Fig. 7 vector of \p mallat (flattenMallat()), read from the Mallat array:
+/// the same integers without a flat copy or a band index per coefficient.
+QuantizedChannels quantize(const wavelet::MallatPyramid& mallat, const wavelet::ChannelLayout& layout,
                            const std::vector<double>& weights, int bits, double rangeScale = 1.0);
 
 /// The value of one integer step in weighted units: max(|coeffMin|, |coeffMax|) / 2^(bits − 1);

@@ -61,6 +61,12 @@ struct CompressReport {
 /// option) and for grids without a valid sample.
 std::vector<std::uint8_t> compressGrid(const grid::Grid& grid, const CompressSettings& settings,
                                        CompressReport* report = nullptr);
+/// The same stream, taking \p grid's values: they are kept in the narrowest type that holds
+/// them exactly (grid::CompactSamples) and the float64 vector is freed, so the whole compression
+/// of an 8- or 16-bit grid stays within a few bytes a sample beyond its transform. A grid with
+/// no-data cells or non-finite values is compressed as by the overload above.
+std::vector<std::uint8_t> compressGrid(grid::Grid&& grid, const CompressSettings& settings,
+                                       CompressReport* report = nullptr);
 
 /// Error statistics of \p decoded against \p original over samples valid in \p original.
 struct ErrorStats {

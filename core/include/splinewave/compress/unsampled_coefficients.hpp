@@ -20,5 +20,7 @@ std::vector<std::uint8_t> unsampledCoefficients(const wavelet::TransformPlan& pl
 
 /// Sets the unsampled entries of \p flat (Fig. 7 order) to zero; returns how many there are.
 std::size_t zeroUnsampledCoefficients(std::vector<double>& flat, const wavelet::TransformPlan& plan);
+/// The same on a Mallat pyramid of \p plan's layout (in place, no flag vector).
+std::size_t zeroUnsampledCoefficients(wavelet::MallatPyramid& mallat, const wavelet::TransformPlan& plan);
 
 } // namespace splinewave::compress

@@ -54,6 +54,12 @@ grid::NdArray reconstruct(const Pyramid& pyramid, int level);
 /// for bit what reconstruct() computes, with a scratch of a few MB instead of a second array.
 void synthesizeInPlace(grid::NdArray& mallat, const PyramidLayout& layout, int level);
 
+/// One decomposition step in place: \p mallat (dims scalingDims(level + 1)) holds c_{level+1};
+/// on return it holds c_level in its low corner and the detail sub-bands of \p level in the
+/// Mallat layout (as synthesizeInPlace() reads them), bit for bit what decompose() computes,
+/// with a scratch of a few MB instead of a second array.
+void analyzeInPlace(grid::NdArray& mallat, const PyramidLayout& layout, int level);
+
 /// Energy of each channel by eq. (5): entry 0 is cᵀ Φ_0 c (Kronecker Gram), entry j + 1 is
 /// Σ_b d_bᵀ (⊗ Φ_j / Ψ_j) d_b. Their sum is ‖f‖²_{L2([0,1]^D)}.
 std::vector<double> channelEnergies(const Pyramid& pyramid);

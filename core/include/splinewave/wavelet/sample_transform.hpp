@@ -9,7 +9,11 @@
 /// every 2^(M−s)-th sample.
 #include "splinewave/grid/nd_array.hpp"
 #include "splinewave/wavelet/bspline_field.hpp"
+#include "splinewave/wavelet/mallat_pyramid.hpp"
 #include "splinewave/wavelet/pyramid.hpp"
+
+#include <functional>
+#include <span>
 
 #include <vector>
 
@@ -41,6 +45,13 @@ grid::NdArray padSamples(grid::NdArray samples, const TransformPlan& plan);
 /// Samples (dims plan.sampleDims) → pyramid. Move the samples in when they are not needed
 /// afterwards: each stage then frees its input (samples, padded, interpolant decomposed in place).
 Pyramid forwardTransform(grid::NdArray samples, const TransformPlan& plan);
+
+/// forwardTransform() in one array: \p fill writes the samples (plan.sampleDims, axis 0
+/// fastest) into the span it is given; padding, interpolation and every decomposition level then
+/// run in place in the array of the finest coefficients (dims scalingDims(M)), which becomes the
+/// Mallat array. Bit for bit forwardTransform()'s coefficients, at 8 bytes a coefficient plus a
+/// copy of c_{M−1} (1 / 2^D of it) instead of several arrays of the grid's size.
+MallatPyramid forwardTransformInPlace(const TransformPlan& plan, const std::function<void(std::span<double>)>& fill);
 
 /// The continuous function of level \p level (channels 0 … level), in sample coordinates.
 BSplineField fieldAtLevel(const Pyramid& pyramid, const TransformPlan& plan, int level);

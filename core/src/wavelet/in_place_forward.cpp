@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Samples → Mallat pyramid in one array (paper §2.1 and §5.1): the smooth padding of
+// padSamples(), the interpolation of interpolateSamples() and the decomposition, each axis step
+// growing the array in place inside the buffer of the finest coefficients. Every value gets the
+// operations of sample_transform.cpp's path in the same order, on the same contiguous layout.
+#include "splinewave/wavelet/interpolation.hpp"
+#include "splinewave/wavelet/sample_transform.hpp"
+
+#include <cassert>
+#include <cstring>
+
+namespace splinewave::wavelet {
+
+namespace {
+
+/// Lines along \p axis of a contiguous array of \p dims.
+AxisLines axisLines(const std::vector<std::size_t>& dims, std::size_t axis) {
+  AxisLines l;
+  for (std::size_t a = 0; a < axis; ++a) l.inner *= dims[a];
+  for (std::size_t a = axis + 1; a < dims.size(); ++a) l.outer *= dims[a];
+  l.lineLength = dims[axis];
+  return l;
+}
+
+/// Grows axis \p axis of the contiguous array at \p data (dims \p dims) from dims[axis] to
+/// \p length rows in place: row r of line block o moves to row rowOf(r) of the longer block
+/// (back to front, so no row is overwritten before it moved), then fill(block) writes the rows
+/// no source row reached. The buffer must hold the grown array.
+template <class RowOf, class Fill>
+void growAxis(double* data, std::vector<std::size_t>& dims, std::size_t axis, std::size_t length, RowOf rowOf, Fill fill) {
+  const AxisLines l = axisLines(dims, axis);
+  const std::size_t n = l.lineLength, inner = l.inner;
+  for (std::size_t o = l.outer; o-- > 0;) {
+    const double* src = data + o * n * inner;
+    double* dst = data + o * length * inner;
+    for (std::size_t r = n; r-- > 0;) std::memmove(dst + rowOf(r) * inner, src + r * inner, inner * sizeof(double));
+    fill(dst);
+  }
+  dims[axis] = length;
+}
+
+} // namespace
+
+MallatPyramid forwardTransformInPlace(const TransformPlan& plan, const std::function<void(std::span<double>)>& fill) {
+  const PyramidLayout& layout = plan.layout;
+  const std::size_t rank = layout.rank(), k = std::size_t(layout.order);
+  grid::NdArray buf(layout.scalingDims(layout.levels));
+  std::vector<std::size_t> dims = plan.sampleDims;
+  fill(std::span<double>(buf.data.data(), grid::NdArray::count(dims)));
+  double* data = buf.data.data();
+  // padSamples: repeated odd reflection about the current last sample, axis by axis.
+  const std::vector<std::size_t> padded = plan.paddedDims();
+  for (std::size_t a = 0; a < rank; ++a) {
+    const std::size_t n = dims[a], m = padded[a], inner = axisLines(dims, a).inner;
+    if (n == m) continue;
+    growAxis(data, dims, a, m, [](std::size_t r) { return r; }, [&](double* dst) {
+      std::size_t len = n;
+      while (len < m) {
+        const std::size_t anchor = len - 1, add = std::min(m - len, len - 1);
+        for (std::size_t t = 1; t <= add; ++t)
+          for (std::size_t i = 0; i < inner; ++i)
+            dst[(anchor + t) * inner + i] = 2.0 * dst[anchor * inner + i] - dst[(anchor - t) * inner + i];
+        len += add;
+      }
+    });
+  }
+  // interpolateSamples: samples scattered into the system's row order, zeros on the condition
+  // rows, then the banded solve along the axis.
+  for (std::size_t a = 0; a < rank; ++a) {
+    const std::size_t n = dims[a] - 1, inner = axisLines(dims, a).inner;
+    const auto op = interpolationOperator(layout.order, n);
+    const std::size_t left = op->leftConditions;
+    growAxis(data, dims, a, n + k - 1, [&](std::size_t r) { return r == 0 ? 0 : r == n ? n + k - 2 : r + left; },
+             [&](double* dst) {
+               std::fill(dst + inner, dst + (1 + left) * inner, 0.0);
+               std::fill(dst + (n + left) * inner, dst + (n + k - 2) * inner, 0.0);
+             });
+    op->factor.solveAlongAxis(data, axisLines(dims, a));
+  }
+  assert(dims == buf.dims);
+  return decomposeMallat(std::move(buf), layout);
+}
+
+} // namespace splinewave::wavelet
