@@ -17,6 +17,7 @@
 #include "splinewave/stream/grid_metadata.hpp"
 #include "splinewave/stream/stream_decoder.hpp"
 #include "splinewave/stream/swv_format.hpp"
+#include "splinewave/util/allocator_tuning.hpp"
 #include "splinewave/wavelet/sample_transform.hpp"
 
 #include <zlib.h>
@@ -690,7 +691,14 @@ std::vector<std::uint8_t> compressSamples(const Samples& in, const CompressSetti
 
   // Quantise and code.
   t = Clock::now();
-  codec::QuantizedChannels q = quantizeWith(p, rejections, bits, rangeScale);
+  util::releaseFreedMemory(); // the search's freed temporaries, before the integers join the transform
+  // The coder reads the integers only: the transform (the largest array) goes as it is read.
+  codec::QuantizedChannels q = p.mallat ? codec::quantizeConsuming(std::move(*p.mallat), *p.layout, p.weights, bits, rangeScale)
+                                        : quantizeWith(p, rejections, bits, rangeScale);
+  p.mallat.reset();
+  std::vector<double>().swap(p.flat);
+  p.order = {};
+  std::vector<std::uint32_t>().swap(p.bandOf);
   timings["quantize"] = msSince(t);
   t = Clock::now();
   codec::EncodedChannels encoded =
@@ -773,6 +781,7 @@ std::vector<std::uint8_t> compressSamples(const Samples& in, const CompressSetti
   if (report) {
     t = Clock::now();
     // What `decompress` writes, decoded slab by slab and compared as it comes.
+    util::releaseFreedMemory(); // the coder's and the transform's freed memory, before the decoder's
     ErrorSum sum;
     {
       stream::StreamDecoder decoder;
@@ -781,7 +790,7 @@ std::vector<std::uint8_t> compressSamples(const Samples& in, const CompressSetti
         throw FileError("(in-memory stream)", st.message + " (byte offset " + std::to_string(st.byteOffset) + ")");
       decoder.evaluateSlabs(decoder.header().channels.size(), [&](std::size_t first, std::span<const double> values) {
         sum.add(in.original, input.noData, first, values, [&](double v) { return input.outputValue(v); });
-      });
+      }, input.size() / 64); // a quarter of decompress's slabs: the original samples are held too
     }
     const ErrorStats e = sum.stats(in.originalRange);
     timings["verify"] = msSince(t);
@@ -853,6 +862,7 @@ std::vector<std::uint8_t> compressGrid(grid::Grid&& input, const CompressSetting
   // The samples in their narrowest exact type; the float64 values are freed.
   const grid::CompactSamples samples = grid::CompactSamples::take(std::move(input.values));
   input.values.clear();
+  util::releaseFreedMemory(); // the reader's freed buffers (GDAL's block cache) before the transform
   timings["normalize"] = msSince(t);
   Samples in{input, samples, samples, std::move(activeDims), lo, hi, range, hi - lo, {}};
   return compressSamples(in, settings, report, timings, tStart);

@@ -104,10 +104,32 @@ grid::NdArray StreamDecoder::State::levelCoefficients(std::size_t channels) cons
   // c_{s−1} from the coarser channels, then the last step in place on the Mallat array, which
   // receives the level's details straight from the compact channel: one array of the level's
   // size (reconstruct() would also hold the pyramid and a second array).
-  grid::NdArray coarse = wavelet::reconstruct(pyramidOf(channels - 1, s - 1), s - 1); // before the big array
-  grid::NdArray mallat(pl.scalingDims(s));
-  wavelet::insertBlock(mallat, coarse, std::vector<std::size_t>(pl.rank(), 0));
-  coarse = grid::NdArray();
+  // c_{s−1} is synthesised in the prefix of the big array's storage (reserved: untouched pages
+  // cost nothing) and then spread to its Mallat positions in place, so it never coexists with a
+  // copy of itself.
+  grid::NdArray mallat;
+  {
+    const wavelet::Pyramid coarser = pyramidOf(channels - 1, s - 1);
+    mallat.data.reserve(grid::NdArray::count(pl.scalingDims(s)));
+    if (s == 1) {
+      mallat.dims = coarser.coarse.dims;
+      mallat.data.assign(coarser.coarse.data.begin(), coarser.coarse.data.end());
+    } else {
+      // reconstruct(coarser, s − 1), its last step done here.
+      grid::NdArray cur = wavelet::reconstruct(coarser, s - 2);
+      mallat.dims = pl.scalingDims(s - 1);
+      mallat.data.assign(grid::NdArray::count(mallat.dims), 0.0);
+      wavelet::insertBlock(mallat, cur, std::vector<std::size_t>(pl.rank(), 0));
+      cur = grid::NdArray();
+      std::vector<std::size_t> at(pl.rank());
+      for (std::size_t b = 1; b <= pl.bandCount(); ++b) {
+        for (std::size_t a = 0; a < pl.rank(); ++a) at[a] = (b >> a) & 1 ? pl.scalingDims(s - 2)[a] : 0;
+        wavelet::insertBlock(mallat, coarser.details[std::size_t(s) - 2][b - 1], at);
+      }
+      wavelet::synthesizeInPlace(mallat, pl, s - 2);
+    }
+  }
+  wavelet::embedInPlace(mallat, pl.scalingDims(s));
   std::vector<std::size_t> lo(pl.rank());
   const std::vector<std::size_t> coarseDims = pl.scalingDims(s - 1);
   for (std::size_t b = 1; b <= pl.bandCount(); ++b) {
@@ -262,6 +284,12 @@ grid::Grid StreamDecoder::gridShape() const {
 }
 
 void StreamDecoder::evaluateSlabs(std::size_t channels, const SlabSink& sink) const {
+  // Slabs of about 1/16 of the samples (at least 8 planes: each slab re-reads the k − 1 planes
+  // of coefficients it shares with the next).
+  evaluateSlabs(channels, sink, grid::NdArray::count(m_state->plan.sampleDims) / 16);
+}
+
+void StreamDecoder::evaluateSlabs(std::size_t channels, const SlabSink& sink, std::size_t slabSamples) const {
   const State& s = *m_state;
   assert(channels >= 1 && channels <= s.channelsDecoded);
   const wavelet::BSplineField unit = s.unitField(channels);
@@ -271,10 +299,8 @@ void StreamDecoder::evaluateSlabs(std::size_t channels, const SlabSink& sink) co
     coords[a].resize(dims[a]);
     for (std::size_t i = 0; i < dims[a]; ++i) coords[a][i] = double(i);
   }
-  // Slabs of about 1/16 of the samples (at least 8 planes: each slab re-reads the k − 1 planes
-  // of coefficients it shares with the next).
   const std::size_t rows = dims.back(), plane = grid::NdArray::count(dims) / rows;
-  const std::size_t perSlab = std::min(rows, std::max<std::size_t>(8, grid::NdArray::count(dims) / 16 / plane));
+  const std::size_t perSlab = std::min(rows, std::max<std::size_t>(8, slabSamples / plane));
   const double range = valueRange(s.header);
   std::vector<double> values, spare;
   for (std::size_t z0 = 0; z0 < rows; z0 += perSlab) {

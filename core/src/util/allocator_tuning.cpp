@@ -3,11 +3,14 @@
 // allocator_tuning.hpp for the measurements).
 #include "splinewave/util/allocator_tuning.hpp"
 
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 
 #if defined(__GLIBC__) && defined(__linux__)
+#include <malloc.h>
+#include <sys/mman.h>
 #include <unistd.h>
 #endif
 
@@ -26,6 +29,24 @@ void tuneAllocator(char** argv) {
   // exec failed (no /proc, say): continue with the default allocator.
 #else
   (void)argv;
+#endif
+}
+
+void releaseFreedMemory() {
+#if defined(__GLIBC__) && defined(__linux__)
+  malloc_trim(0);
+#endif
+}
+
+void discardPages(void* data, std::size_t bytes) {
+#if defined(__linux__)
+  const std::size_t page = std::size_t(sysconf(_SC_PAGESIZE));
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + page - 1) / page * page;
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data) + bytes) / page * page;
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_DONTNEED);
+#else
+  (void)data;
+  (void)bytes;
 #endif
 }
 

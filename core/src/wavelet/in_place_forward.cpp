@@ -3,43 +3,16 @@
 // padSamples(), the interpolation of interpolateSamples() and the decomposition, each axis step
 // growing the array in place inside the buffer of the finest coefficients. Every value gets the
 // operations of sample_transform.cpp's path in the same order, on the same contiguous layout.
+#include "in_place_lines.hpp"
 #include "splinewave/wavelet/interpolation.hpp"
 #include "splinewave/wavelet/sample_transform.hpp"
 
 #include <cassert>
-#include <cstring>
 
 namespace splinewave::wavelet {
 
-namespace {
-
-/// Lines along \p axis of a contiguous array of \p dims.
-AxisLines axisLines(const std::vector<std::size_t>& dims, std::size_t axis) {
-  AxisLines l;
-  for (std::size_t a = 0; a < axis; ++a) l.inner *= dims[a];
-  for (std::size_t a = axis + 1; a < dims.size(); ++a) l.outer *= dims[a];
-  l.lineLength = dims[axis];
-  return l;
-}
-
-/// Grows axis \p axis of the contiguous array at \p data (dims \p dims) from dims[axis] to
-/// \p length rows in place: row r of line block o moves to row rowOf(r) of the longer block
-/// (back to front, so no row is overwritten before it moved), then fill(block) writes the rows
-/// no source row reached. The buffer must hold the grown array.
-template <class RowOf, class Fill>
-void growAxis(double* data, std::vector<std::size_t>& dims, std::size_t axis, std::size_t length, RowOf rowOf, Fill fill) {
-  const AxisLines l = axisLines(dims, axis);
-  const std::size_t n = l.lineLength, inner = l.inner;
-  for (std::size_t o = l.outer; o-- > 0;) {
-    const double* src = data + o * n * inner;
-    double* dst = data + o * length * inner;
-    for (std::size_t r = n; r-- > 0;) std::memmove(dst + rowOf(r) * inner, src + r * inner, inner * sizeof(double));
-    fill(dst);
-  }
-  dims[axis] = length;
-}
-
-} // namespace
+using detail::axisLines;
+using detail::growAxis;
 
 MallatPyramid forwardTransformInPlace(const TransformPlan& plan, const std::function<void(std::span<double>)>& fill) {
   const PyramidLayout& layout = plan.layout;

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstring>
 #include <vector>
 
 namespace splinewave::wavelet::detail {
@@ -63,6 +64,32 @@ void applyAlongAxisInPlace(double* data, const std::vector<std::size_t>& dims, s
     pass(in.data(), lines, base);
     o0 += n;
   }
+}
+
+/// Lines along \p axis of a contiguous array of \p dims.
+inline AxisLines axisLines(const std::vector<std::size_t>& dims, std::size_t axis) {
+  AxisLines l;
+  for (std::size_t a = 0; a < axis; ++a) l.inner *= dims[a];
+  for (std::size_t a = axis + 1; a < dims.size(); ++a) l.outer *= dims[a];
+  l.lineLength = dims[axis];
+  return l;
+}
+
+/// Grows axis \p axis of the contiguous array at \p data (dims \p dims) from dims[axis] to
+/// \p length rows in place: row r of line block o moves to row rowOf(r) ≥ r of the longer block
+/// (back to front, so no row is overwritten before it moved), then fill(block) writes the rows
+/// no source row reached. The buffer must hold the grown array.
+template <class RowOf, class Fill>
+void growAxis(double* data, std::vector<std::size_t>& dims, std::size_t axis, std::size_t length, RowOf rowOf, Fill fill) {
+  const AxisLines l = axisLines(dims, axis);
+  const std::size_t n = l.lineLength, inner = l.inner;
+  for (std::size_t o = l.outer; o-- > 0;) {
+    const double* src = data + o * n * inner;
+    double* dst = data + o * length * inner;
+    for (std::size_t r = n; r-- > 0;) std::memmove(dst + rowOf(r) * inner, src + r * inner, inner * sizeof(double));
+    fill(dst);
+  }
+  dims[axis] = length;
 }
 
 } // namespace splinewave::wavelet::detail

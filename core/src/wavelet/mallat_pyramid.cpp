@@ -3,6 +3,8 @@
 // band boxes that map it to Fig. 7's channel order.
 #include "splinewave/wavelet/mallat_pyramid.hpp"
 
+#include "in_place_lines.hpp"
+
 #include <algorithm>
 #include <cassert>
 
@@ -39,6 +41,16 @@ MallatPyramid decomposeMallat(grid::NdArray&& finest, const PyramidLayout& layou
     insertBlock(m.coefficients, low, origin);
   }
   return m;
+}
+
+void embedInPlace(grid::NdArray& a, const std::vector<std::size_t>& dims) {
+  assert(dims.size() == a.rank());
+  a.data.resize(grid::NdArray::count(dims));
+  std::vector<std::size_t> cur = a.dims;
+  for (std::size_t axis = 0; axis < dims.size(); ++axis)
+    if (cur[axis] != dims[axis])
+      detail::growAxis(a.data.data(), cur, axis, dims[axis], [](std::size_t r) { return r; }, [](double*) {});
+  a.dims = dims;
 }
 
 Pyramid toPyramid(const MallatPyramid& mallat) {

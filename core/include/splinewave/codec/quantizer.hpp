@@ -35,6 +35,12 @@ QuantizedChannels quantize(const std::vector<double>& flat, const wavelet::Chann
 /// the same integers without a flat copy or a band index per coefficient.
 QuantizedChannels quantize(const wavelet::MallatPyramid& mallat, const wavelet::ChannelLayout& layout,
                            const std::vector<double>& weights, int bits, double rangeScale = 1.0);
+/// The same integers, consuming \p mallat: the finest channel is quantised in the array's memory
+/// order and the pages already read are given back as it goes (util::discardPages), so the
+/// float64 array and the int32 channels are never both whole — about 8 bytes a coefficient at
+/// the peak instead of 12. \p mallat is empty on return.
+QuantizedChannels quantizeConsuming(wavelet::MallatPyramid&& mallat, const wavelet::ChannelLayout& layout,
+                                    const std::vector<double>& weights, int bits, double rangeScale = 1.0);
 
 /// The value of one integer step in weighted units: max(|coeffMin|, |coeffMax|) / 2^(bits − 1);
 /// a coefficient of band b is q · step / w_b.

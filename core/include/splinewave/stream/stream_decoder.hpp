@@ -65,6 +65,10 @@ public:
   /// coefficients (one float64 array, built in place from the compact channels) and a few
   /// slabs, never the whole grid: decoding straight to a file costs about 12 bytes a sample.
   void evaluateSlabs(std::size_t channels, const SlabSink& sink) const;
+  /// The same with slabs of about \p slabSamples samples (at least 8 planes; the default is 1/16
+  /// of the grid): smaller slabs hold less, each re-reading the k − 1 coefficient planes it
+  /// shares with the next. The values do not depend on the slab size.
+  void evaluateSlabs(std::size_t channels, const SlabSink& sink, std::size_t slabSamples) const;
   /// Decoded constraint polylines (empty until complete()).
   const std::vector<constraint::Polyline>& constraints() const;
   /// No-data mask of the original grid (empty if none; valid once headerReady() and the mask

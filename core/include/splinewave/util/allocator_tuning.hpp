@@ -17,6 +17,8 @@
 /// 12: RSS is bounded by the input's size). Tunables are read only at process start, so
 /// tuneAllocator() sets GLIBC_TUNABLES and re-executes the program once.
 
+#include <cstddef>
+
 namespace splinewave::util {
 
 /// On glibc/Linux: unless already done (SPLINEWAVE_ALLOCATOR_TUNED is set — set it yourself to
@@ -24,5 +26,16 @@ namespace splinewave::util {
 /// /proc/self/exe with \p argv. Returns normally (untuned) if that is not possible. Call first
 /// thing in main(), before threads or files are opened.
 void tuneAllocator(char** argv);
+
+/// Returns the heap's free pages to the system (glibc: malloc_trim(0), which also releases free
+/// pages inside the heap, not only at its top; elsewhere nothing). For a program about to hold
+/// its largest arrays after a phase that left many small blocks freed — a GDAL read's block
+/// cache, say — so they do not count in its resident size. Costs a walk of the free lists.
+void releaseFreedMemory();
+
+/// Gives the whole pages inside [data, data + bytes) back to the system (Linux: madvise
+/// MADV_DONTNEED; elsewhere nothing): for an array read once front to back whose consumed part
+/// is never read again. Those pages read as zero if touched later.
+void discardPages(void* data, std::size_t bytes);
 
 } // namespace splinewave::util

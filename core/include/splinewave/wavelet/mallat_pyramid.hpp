@@ -62,6 +62,11 @@ void forEachBand(const PyramidLayout& layout, F&& f) {
 /// (1 / 2^D of it) while the coarser levels are decomposed.
 MallatPyramid decomposeMallat(grid::NdArray&& finest, const PyramidLayout& layout);
 
+/// Grows \p a in place to \p dims (each at least a's): every value keeps its multi-index, as
+/// insertBlock() into a new array would put it, without the second array; the new entries are
+/// unspecified. Reserve the larger size in a.data first and no reallocation happens.
+void embedInPlace(grid::NdArray& a, const std::vector<std::size_t>& dims);
+
 /// The same coefficients as a Pyramid of separate arrays (a copy): decompose()'s result.
 Pyramid toPyramid(const MallatPyramid& mallat);
 
