@@ -26,8 +26,10 @@ struct IsoOptions {
   SettingOptions mesh, implicit;
 };
 
-[[noreturn]] void nothingFound(const grid::Grid& g, const char* what) {
-  const auto [lo, hi] = g.valueRange();
+[[noreturn]] void nothingFound(const app::Source& source, const char* what) {
+  // Opened without its samples: the stream's header has their range.
+  const auto [lo, hi] = source.samplesDecoded ? source.samples.valueRange()
+                                              : std::pair(source.decoder->header().valueMin, source.decoder->header().valueMax);
   throw InvalidSetting("isovalues", std::string("no ") + what + " at any of the isovalues (data range " +
                                         std::to_string(lo) + " … " + std::to_string(hi) + ")");
 }
@@ -39,12 +41,12 @@ void runIso(const IsoOptions& o) {
   if (implicit.isovalues.empty()) throw InvalidSetting("isovalues", "give at least one isovalue");
   const app::MeshSettings mesh = app::meshSettings(o.mesh.values());
   app::checkGeometryPath(o.output, false);
-  const app::Source source = openInput(o.input, o.channels);
+  // On the full lattice the samples are read once, slab by slab: a stream is opened without them.
+  const app::Source source = openInput(o.input, o.channels, mesh.adaptive());
   app::checkGeometryPath(o.output, false, source.kind == app::DatasetKind::Terrain); // isolines are polylines
   report.timings["read"] = clock.lap();
   const grid::Grid& g = source.samples;
-  const wavelet::BSplineField& field = source.finalField();
-  report.timings["field"] = clock.lap();
+  // The field is built inside the extraction (after the samples' pass when they were not decoded).
   report.values = geometryReport(o.input, o.output, source);
   report.values["tau"] = implicit.isovalues;
   report.values["method"] = implicit::methodName(implicit.method);
@@ -54,23 +56,27 @@ void runIso(const IsoOptions& o) {
   if (source.kind == app::DatasetKind::Terrain) {
     const std::vector<mesh::Polyline3> lines = app::terrainIsolines(source, mesh, o.constraints, implicit, report);
     clock.lap();
-    if (lines.empty()) nothingFound(g, "isoline");
+    const wavelet::BSplineField& field = source.finalField();
+    if (lines.empty()) nothingFound(source, "isoline");
     std::size_t closed = 0;
     for (const auto& l : lines) closed += l.closed ? 1 : 0;
     report.values["closed_isolines"] = closed;
     report.values["isolines"] = lines.size();
     for (double tau : implicit.isovalues) distance = std::max(distance, app::levelSetDistance(lines, field, tau));
+    source.finalCache->reset(); // the writer does not need the field: its coefficients go first
     counts = app::writeGeometry(o.output, g, {.lines = lines});
   } else if (source.kind == app::DatasetKind::Volume) {
     const std::vector<implicit::IndexedSurface> surfaces = app::isosurfaces(source, mesh, o.constraints, implicit, report);
+    const wavelet::BSplineField& field = source.finalField();
     std::vector<mesh::TriangleSet> sets;
     for (std::size_t i = 0; i < surfaces.size(); ++i) {
       sets.push_back({surfaces[i].points, surfaces[i].triangles, implicit.isovalues[i]});
       distance = std::max(distance, app::levelSetDistance(surfaces[i], field, implicit.isovalues[i]));
     }
     report.timings["distance"] = clock.lap();
+    source.finalCache->reset(); // the writer does not need the field: its coefficients go first
     counts = app::countGeometry({.triangleSets = sets});
-    if (counts.triangles == 0) nothingFound(g, "isosurface");
+    if (counts.triangles == 0) nothingFound(source, "isosurface");
     clock.lap();
     counts = app::writeGeometry(o.output, g, {.triangleSets = sets});
   } else {

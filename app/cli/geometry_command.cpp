@@ -7,8 +7,8 @@
 
 namespace splinewave::cli {
 
-app::Source openInput(const std::string& path, std::size_t channels) {
-  app::Source s = app::openSource(path, channels);
+app::Source openInput(const std::string& path, std::size_t channels, bool decodeSamples) {
+  app::Source s = app::openSource(path, channels, decodeSamples);
   for (const auto& w : s.warnings) std::cerr << "splinewave: warning: " << path << ": " << w << "\n";
   return s;
 }

@@ -11,7 +11,7 @@
 namespace splinewave::cli {
 
 /// app::openSource, warnings to stderr.
-app::Source openInput(const std::string& path, std::size_t channels);
+app::Source openInput(const std::string& path, std::size_t channels, bool decodeSamples = true);
 
 /// input, output, dims, kind, channels_used, channels_total.
 nlohmann::json geometryReport(const std::string& input, const std::string& output, const app::Source& source);

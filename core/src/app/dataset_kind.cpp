@@ -12,7 +12,12 @@ std::size_t displayRank(const std::vector<std::size_t>& dims) {
 }
 
 DatasetKind classify(const grid::Grid& g) {
-  if (g.values.size() != g.size() || g.dims.empty()) return DatasetKind::Unsupported;
+  if (g.values.size() != g.size()) return DatasetKind::Unsupported;
+  return classifyShape(g);
+}
+
+DatasetKind classifyShape(const grid::Grid& g) {
+  if (g.dims.empty()) return DatasetKind::Unsupported;
   if (!g.components.empty()) {
     if (g.dims.size() == 2 && g.dims[0] >= 2 && (g.dims[1] == 2 || g.dims[1] == 3) &&
         g.components.size() == g.dims[1])

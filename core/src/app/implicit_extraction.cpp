@@ -5,6 +5,7 @@
 #include "splinewave/app/terrain_meshing.hpp"
 #include "splinewave/app/volume_meshing.hpp"
 #include "splinewave/error.hpp"
+#include "splinewave/implicit/edge_crossing.hpp"
 #include "splinewave/implicit/grid_isosurface.hpp"
 #include "splinewave/implicit/isolines.hpp"
 #include "splinewave/implicit/lattice_isolines.hpp"
@@ -12,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace splinewave::app {
 
@@ -26,6 +28,25 @@ double pointDistance(const wavelet::BSplineField& field, const std::array<double
   return g2 > 0 ? d / std::sqrt(g2) : (d > 0 ? INFINITY : 0.0);
 }
 
+/// isInterior(sample, τ) of every sample for each τ of \p taus, from the decoder of a source
+/// opened without its samples: one pass of slabs, 1 byte a sample per isovalue.
+std::vector<std::vector<std::uint8_t>> interiorFlags(const Source& source, std::span<const double> taus) {
+  const std::size_t n = source.samples.size();
+  std::vector<std::vector<std::uint8_t>> flags(taus.size(), std::vector<std::uint8_t>(n));
+  source.decoder->evaluateSlabs(source.stepsUsed, [&](std::size_t first, std::span<const double> values) {
+    for (std::size_t t = 0; t < taus.size(); ++t)
+      for (std::size_t i = 0; i < values.size(); ++i) flags[t][first + i] = implicit::isInterior(values[i], taus[t]);
+  });
+  return flags;
+}
+
+/// The source's samples: its own, or decoded into \p holder when it was opened without them.
+const grid::Grid& samplesOf(const Source& source, std::optional<grid::Grid>& holder) {
+  if (source.samplesDecoded) return source.samples;
+  holder = source.decoder->grid(source.stepsUsed);
+  return *holder;
+}
+
 } // namespace
 
 std::vector<mesh::Polyline3> isolines(const mesh::TriMesh& m, const wavelet::BSplineField& field,
@@ -37,8 +58,8 @@ std::vector<mesh::Polyline3> isolines(const mesh::TriMesh& m, const wavelet::BSp
 
 std::vector<mesh::Polyline3> terrainIsolines(const Source& source, const MeshSettings& mesh, const std::string& geojsonPath,
                                              const ImplicitSettings& implicit, Report& report) {
-  const wavelet::BSplineField& field = source.finalField();
   if (mesh.adaptive()) {
+    const wavelet::BSplineField& field = source.finalField();
     const mesh::TriMesh m = implicitTriangleMesh(source, mesh, geojsonPath, report);
     report.values["mesh_vertices"] = m.n_vertices();
     report.values["mesh_triangles"] = m.n_faces();
@@ -49,14 +70,22 @@ std::vector<mesh::Polyline3> terrainIsolines(const Source& source, const MeshSet
   }
   if (implicit.method == implicit::Method::BSplineCubes)
     throw InvalidSetting("method", "bspline-mc is for volumes; isolines take bspline or linear");
-  const grid::Grid& g = source.samples;
-  const std::size_t nx = g.dims[0], ny = g.dims[1];
+  const std::size_t nx = source.samples.dims[0], ny = source.samples.dims[1];
   report.values["epsilon"] = 0.0; // every sample is a vertex: the lattice itself
   report.values["mesh_vertices"] = nx * ny;
   report.values["mesh_triangles"] = 2 * (nx - 1) * (ny - 1);
   Stopwatch clock;
-  std::vector<mesh::Polyline3> lines =
-      implicit::latticeIsolines({nx, ny}, g.values, &field, implicit.isovalues, implicit.method);
+  std::vector<mesh::Polyline3> lines;
+  if (!source.samplesDecoded && implicit.method == implicit::Method::BSpline) {
+    // Crossings on the function: the samples only say which side they are on. The flags come
+    // first: the decoder's slabs and the field each hold the level's coefficients.
+    const auto flags = interiorFlags(source, implicit.isovalues);
+    lines = implicit::latticeIsolines({nx, ny}, flags, source.finalField(), implicit.isovalues);
+  } else {
+    std::optional<grid::Grid> holder;
+    const grid::Grid& g = samplesOf(source, holder);
+    lines = implicit::latticeIsolines({nx, ny}, g.values, &source.finalField(), implicit.isovalues, implicit.method);
+  }
   report.timings["isolines"] = clock.lap();
   return lines;
 }
@@ -70,9 +99,9 @@ std::vector<implicit::IndexedSurface> isosurfaces(const Source& source, const Me
                                                   const std::string& geojsonPath, const ImplicitSettings& implicit,
                                                   Report& report) {
   const grid::Grid& g = source.samples;
-  const wavelet::BSplineField& field = source.finalField();
   std::vector<implicit::IndexedSurface> surfaces;
   if (mesh.adaptive()) {
+    const wavelet::BSplineField& field = source.finalField();
     if (implicit.method == implicit::Method::MarchingCubes || implicit.method == implicit::Method::BSplineCubes)
       throw InvalidSetting("method", "marching cubes runs on the full grid: give no threshold, or use bspline / linear");
     const mesh::TetMesh tets = buildVolumeMesh(source, mesh, geojsonPath, report);
@@ -86,10 +115,24 @@ std::vector<implicit::IndexedSurface> isosurfaces(const Source& source, const Me
   }
   Stopwatch clock;
   const std::vector<std::size_t> dims(g.dims.begin(), g.dims.begin() + 3);
+  const bool bspline = implicit.method == implicit::Method::BSpline || implicit.method == implicit::Method::BSplineCubes;
+  if (!source.samplesDecoded && !g.hasNoData() && bspline) {
+    // Crossings on the function: the samples only say which side they are on (1 byte each).
+    // The flags come first: the decoder's slabs and the field each hold the level's coefficients.
+    const auto flags = interiorFlags(source, implicit.isovalues);
+    for (std::size_t t = 0; t < implicit.isovalues.size(); ++t)
+      surfaces.push_back(implicit::gridIsosurface(flags[t], {dims[0], dims[1], dims[2]}, source.finalField(),
+                                                  implicit.isovalues[t], implicit.method));
+    report.timings["isosurface"] = clock.lap();
+    return surfaces;
+  }
+  std::optional<grid::Grid> holder;
+  const grid::Grid& samples = g.hasNoData() ? g : samplesOf(source, holder);
+  const wavelet::BSplineField& field = source.finalField();
   // With no-data the samples hold the smooth fill's holes: the lattice comes from the function.
   // Otherwise the samples are the lattice, used in place (no copy of the grid).
   const grid::NdArray filled = g.hasNoData() ? implicit::latticeValues(field, dims) : grid::NdArray();
-  const std::span<const double> lattice = g.hasNoData() ? std::span<const double>(filled.data) : std::span<const double>(g.values);
+  const std::span<const double> lattice = g.hasNoData() ? std::span<const double>(filled.data) : std::span<const double>(samples.values);
   for (double tau : implicit.isovalues)
     surfaces.push_back(implicit::gridIsosurface(lattice, {dims[0], dims[1], dims[2]}, &field, tau, implicit.method));
   report.timings["isosurface"] = clock.lap();

@@ -32,7 +32,7 @@ bool isStreamPath(const std::string& path) {
 }
 
 Source streamSource(std::shared_ptr<const stream::StreamDecoder> decoder, std::size_t channels, std::string name,
-                    bool prefixOnly) {
+                    bool prefixOnly, bool decodeSamples) {
   Source s;
   s.name = std::move(name);
   if (auto st = decoder->finish(); !st.ok) {
@@ -53,12 +53,14 @@ Source streamSource(std::shared_ptr<const stream::StreamDecoder> decoder, std::s
   s.fromStream = true;
   s.stepsAvailable = decoder->header().channels.size();
   s.stepsUsed = stepsFor(s.name, channels, s.stepsAvailable);
-  s.samples = decoder->grid(s.stepsUsed);
-  s.kind = classify(s.samples);
+  s.samples = decodeSamples ? decoder->grid(s.stepsUsed) : decoder->gridShape();
+  s.samplesDecoded = decodeSamples;
+  s.kind = classifyShape(s.samples);
   s.constraints = decoder->constraints();
   s.plan = decoder->plan();
   s.range = decoder->header().valueMax - decoder->header().valueMin;
   s.fieldAt = [decoder](std::size_t step) { return decoder->field(step + 1); };
+  s.decoder = std::move(decoder);
   return s;
 }
 
@@ -100,7 +102,9 @@ std::vector<std::uint8_t> readStreamBytes(const std::string& path, std::size_t c
   return net::isUrl(path) ? net::readStream(path, channels) : util::readFileBytes(path);
 }
 
-Source openSource(const std::string& path, std::size_t channels) {
+Source openSource(const std::string& path, std::size_t channels) { return openSource(path, channels, true); }
+
+Source openSource(const std::string& path, std::size_t channels, bool decodeSamples) {
   const bool remote = net::isUrl(path);
   if (remote || isStreamPath(path)) {
     // A URL is fetched only up to the channels used: the rest is missing by design, not damage.
@@ -108,7 +112,7 @@ Source openSource(const std::string& path, std::size_t channels) {
     if (stream::isComponentBundle(bytes)) return surfaceSource(bytes, channels, path);
     auto decoder = std::make_shared<stream::StreamDecoder>();
     decoder->feed(bytes);
-    return streamSource(std::move(decoder), channels, path, remote);
+    return streamSource(std::move(decoder), channels, path, remote, decodeSamples);
   }
   return gridSource(io::readGrid(path), channels, path);
 }

@@ -110,6 +110,10 @@ struct Extraction {
   }
 };
 
+/// The extraction over the inside flags; \p f (the lattice's values) only for the linear methods.
+IndexedSurface extractSurface(const double* f, const std::vector<std::uint8_t>& inside, const std::array<std::size_t, 3>& dims,
+                              const wavelet::BSplineField* field, double tau, Method method, unsigned threads);
+
 } // namespace
 
 IndexedSurface gridIsosurface(const grid::NdArray& values, const wavelet::BSplineField* field, double tau,
@@ -123,14 +127,31 @@ IndexedSurface gridIsosurface(std::span<const double> values, const std::array<s
   const std::size_t nx = dims[0], ny = dims[1], nz = dims[2];
   if (nx < 2 || ny < 2 || nz < 2) throw InvalidArgument("values: every extent must be at least 2");
   if (values.size() != nx * ny * nz) throw InvalidArgument("values: not dims[0] · dims[1] · dims[2] of them");
+  const double* f = values.data();
+  std::vector<std::uint8_t> inside(values.size());
+  for (std::size_t i = 0; i < values.size(); ++i) inside[i] = f[i] > tau;
+  return extractSurface(f, inside, dims, field, tau, method, threads);
+}
+
+IndexedSurface gridIsosurface(const std::vector<std::uint8_t>& inside, const std::array<std::size_t, 3>& dims,
+                              const wavelet::BSplineField& field, double tau, Method method, unsigned threads) {
+  if (method != Method::BSpline && method != Method::BSplineCubes)
+    throw InvalidArgument("method: only the B-spline methods place crossings without the lattice's values");
+  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2) throw InvalidArgument("values: every extent must be at least 2");
+  if (inside.size() != dims[0] * dims[1] * dims[2]) throw InvalidArgument("inside: not dims[0] · dims[1] · dims[2] flags");
+  return extractSurface(nullptr, inside, dims, &field, tau, method, threads);
+}
+
+namespace {
+
+IndexedSurface extractSurface(const double* f, const std::vector<std::uint8_t>& inside, const std::array<std::size_t, 3>& dims,
+                              const wavelet::BSplineField* field, double tau, Method method, unsigned threads) {
+  const std::size_t nx = dims[0], ny = dims[1], nz = dims[2];
   std::optional<LatticeEdgeSpline> spline;
   if (method == Method::BSpline || method == Method::BSplineCubes) {
     if (field == nullptr) throw InvalidArgument("field: the B-spline method needs a field");
     spline.emplace(*field, std::array<std::size_t, 3>{nx, ny, nz});
   }
-  const double* f = values.data();
-  std::vector<std::uint8_t> inside(values.size());
-  for (std::size_t i = 0; i < values.size(); ++i) inside[i] = f[i] > tau;
   const Extraction ex{nx, ny, nz, nx * ny, f, inside.data(), spline ? &*spline : nullptr,
                       method == Method::MarchingCubes || method == Method::BSplineCubes ? &marchingCubesTable()
                                                                                          : &kuhnTetrahedraTable(), tau};
@@ -188,5 +209,7 @@ IndexedSurface gridIsosurface(std::span<const double> values, const std::array<s
   }
   return out;
 }
+
+} // namespace
 
 } // namespace splinewave::implicit

@@ -18,13 +18,16 @@ namespace {
 
 struct Sweep {
   std::size_t nx;
-  std::span<const double> values;
+  std::span<const double> values;      ///< empty when inside is given (the B-spline method)
+  const std::uint8_t* inside = nullptr; ///< isInterior() of every sample, if given
   const wavelet::BSplineField* field;
   double tau;
   Method method;
   std::vector<std::array<double, 3>> points;
 
-  bool interior(std::size_t i, std::size_t j) const { return isInterior(values[i + nx * j], tau); }
+  bool interior(std::size_t i, std::size_t j) const {
+    return inside ? inside[i + nx * j] != 0 : isInterior(values[i + nx * j], tau);
+  }
   /// The crossing of the edge from sample (i0, j0) to (i1, j1), or −1 if its ends agree.
   std::int32_t cross(std::size_t i0, std::size_t j0, std::size_t i1, std::size_t j1) {
     const bool in0 = interior(i0, j0);
@@ -48,6 +51,33 @@ void triangle(const bool in[3], const std::int32_t e[3], std::vector<IsolineSegm
   out.push_back(in[lone] ? IsolineSegment{outgoing, incoming} : IsolineSegment{incoming, outgoing});
 }
 
+/// One isovalue's sweep of the lattice (rows of cells, two triangles each), chained into \p out.
+void sweepLattice(Sweep& s, std::size_t ny, std::vector<mesh::Polyline3>& out) {
+  const std::size_t nx = s.nx;
+  std::vector<IsolineSegment> segments;
+  std::vector<std::int32_t> below(nx - 1), above(nx - 1); // horizontal edges of the row's bottom / top
+  for (std::size_t j = 0; j + 1 < ny; ++j) {
+    std::int32_t left = -1; // the left edge of cell (i, j): the previous cell's right edge
+    for (std::size_t i = 0; i + 1 < nx; ++i) {
+      // Vertices a = (i, j), b = (i + 1, j), c = (i, j + 1), d = (i + 1, j + 1); faces
+      // (a, b, d) and (a, d, c), both counter-clockwise.
+      if (j == 0) below[i] = s.cross(i, j, i + 1, j);   // a → b
+      const std::int32_t right = s.cross(i + 1, j, i + 1, j + 1); // b → d
+      const std::int32_t diagonal = s.cross(i + 1, j + 1, i, j);  // d → a
+      above[i] = s.cross(i + 1, j + 1, i, j + 1);                 // d → c
+      if (i == 0) left = s.cross(i, j + 1, i, j);                  // c → a
+      const bool a = s.interior(i, j), b = s.interior(i + 1, j), c = s.interior(i, j + 1), d = s.interior(i + 1, j + 1);
+      const bool lower[3] = {a, b, d}, upper[3] = {a, d, c};
+      const std::int32_t lowerEdges[3] = {below[i], right, diagonal}, upperEdges[3] = {diagonal, above[i], left};
+      triangle(lower, lowerEdges, segments);
+      triangle(upper, upperEdges, segments);
+      left = right;
+    }
+    std::swap(below, above);
+  }
+  chainSegments(segments, s.points, s.tau, out);
+}
+
 } // namespace
 
 std::vector<mesh::Polyline3> latticeIsolines(std::array<std::size_t, 2> dims, std::span<const double> values,
@@ -61,29 +91,24 @@ std::vector<mesh::Polyline3> latticeIsolines(std::array<std::size_t, 2> dims, st
     throw InvalidArgument("field: the B-spline method needs a 2-D field");
   std::vector<mesh::Polyline3> out;
   for (const double tau : taus) {
-    Sweep s{nx, values, field, tau, method, {}};
-    std::vector<IsolineSegment> segments;
-    std::vector<std::int32_t> below(nx - 1), above(nx - 1); // horizontal edges of the row's bottom / top
-    for (std::size_t j = 0; j + 1 < ny; ++j) {
-      std::int32_t left = -1; // the left edge of cell (i, j): the previous cell's right edge
-      for (std::size_t i = 0; i + 1 < nx; ++i) {
-        // Vertices a = (i, j), b = (i + 1, j), c = (i, j + 1), d = (i + 1, j + 1); faces
-        // (a, b, d) and (a, d, c), both counter-clockwise.
-        if (j == 0) below[i] = s.cross(i, j, i + 1, j);   // a → b
-        const std::int32_t right = s.cross(i + 1, j, i + 1, j + 1); // b → d
-        const std::int32_t diagonal = s.cross(i + 1, j + 1, i, j);  // d → a
-        above[i] = s.cross(i + 1, j + 1, i, j + 1);                 // d → c
-        if (i == 0) left = s.cross(i, j + 1, i, j);                  // c → a
-        const bool a = s.interior(i, j), b = s.interior(i + 1, j), c = s.interior(i, j + 1), d = s.interior(i + 1, j + 1);
-        const bool lower[3] = {a, b, d}, upper[3] = {a, d, c};
-        const std::int32_t lowerEdges[3] = {below[i], right, diagonal}, upperEdges[3] = {diagonal, above[i], left};
-        triangle(lower, lowerEdges, segments);
-        triangle(upper, upperEdges, segments);
-        left = right;
-      }
-      std::swap(below, above);
-    }
-    chainSegments(segments, s.points, tau, out);
+    Sweep s{nx, values, nullptr, field, tau, method, {}};
+    sweepLattice(s, ny, out);
+  }
+  return out;
+}
+
+std::vector<mesh::Polyline3> latticeIsolines(std::array<std::size_t, 2> dims,
+                                             std::span<const std::vector<std::uint8_t>> inside,
+                                             const wavelet::BSplineField& field, std::span<const double> taus) {
+  const std::size_t nx = dims[0], ny = dims[1];
+  if (nx < 2 || ny < 2) throw InvalidArgument("latticeIsolines: needs at least 2 × 2 samples");
+  if (field.rank() != 2) throw InvalidArgument("field: the B-spline method needs a 2-D field");
+  if (inside.size() != taus.size()) throw InvalidArgument("latticeIsolines: one set of flags per isovalue");
+  std::vector<mesh::Polyline3> out;
+  for (std::size_t t = 0; t < taus.size(); ++t) {
+    if (inside[t].size() != nx * ny) throw InvalidArgument("latticeIsolines: flags do not match the dims");
+    Sweep s{nx, {}, inside[t].data(), &field, taus[t], Method::BSpline, {}};
+    sweepLattice(s, ny, out);
   }
   return out;
 }

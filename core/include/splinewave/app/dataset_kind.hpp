@@ -17,6 +17,9 @@ enum class DatasetKind { Curve, ParametricCurve, Terrain, ParametricSurface, Vol
 /// The kind of \p g. Trailing axes of size 1 do not count (a 2-D image stored as n × m × 1 is
 /// terrain).
 DatasetKind classify(const grid::Grid& g);
+/// classify() of a grid's shape (dims and components) alone, whether it holds its values or not
+/// (a stream's gridShape()).
+DatasetKind classifyShape(const grid::Grid& g);
 
 /// Axes up to the last one longer than 1 (dims {n, m, 1} → 2).
 std::size_t displayRank(const std::vector<std::size_t>& dims);

@@ -29,6 +29,12 @@ struct Source {
   /// Reference samples with the input's metadata (world transform, no-data): the grid itself,
   /// or for a stream the decode of the channels used.
   grid::Grid samples;
+  /// False for a stream opened without its samples (openSource(…, false)): samples then holds
+  /// the shape, metadata and no-data mask but no values, and decoder delivers them slab by slab.
+  bool samplesDecoded = true;
+  /// A stream's decoder (null for a grid): decoder->evaluateSlabs(stepsUsed, …) gives the
+  /// samples' values, bit for bit, without holding them.
+  std::shared_ptr<const stream::StreamDecoder> decoder;
   /// Progressive steps available (M + 1 levels); steps used (≤ available).
   std::size_t stepsAvailable = 0, stepsUsed = 0;
   /// The function after step s = 0 … stepsUsed − 1, in data units.
@@ -66,12 +72,16 @@ std::vector<std::uint8_t> readStreamBytes(const std::string& path, std::size_t c
 /// Throws FileError naming the file and byte offset, InvalidSetting("channels") when more
 /// channels are asked for than there are.
 Source openSource(const std::string& path, std::size_t channels = 0);
+/// The same; for a stream with \p decodeSamples false, the samples are not decoded (see
+/// Source::samplesDecoded): for commands that read them once, slab by slab (`iso`), at a
+/// fraction of the memory. A grid file is read whole either way.
+Source openSource(const std::string& path, std::size_t channels, bool decodeSamples);
 
 /// A source over \p decoder (which has been fed; its complete channels are used), first
 /// \p channels channels (0: all decoded). \p prefixOnly: only those channels were fetched (a URL),
 /// so the missing rest is no damage worth a warning. Throws like openSource.
 Source streamSource(std::shared_ptr<const stream::StreamDecoder> decoder, std::size_t channels, std::string name,
-                    bool prefixOnly = false);
+                    bool prefixOnly = false, bool decodeSamples = true);
 
 /// A source over a parametric surface's component bundle \p bytes (bundleSurface): samples are
 /// the surface from the first \p channels channels of its three coordinate streams (0: all);

@@ -11,7 +11,9 @@
 #include "splinewave/wavelet/bspline_field.hpp"
 
 #include <array>
+#include <cstdint>
 #include <span>
+#include <vector>
 
 namespace splinewave::implicit {
 
@@ -42,6 +44,14 @@ IndexedSurface gridIsosurface(const grid::NdArray& values, const wavelet::BSplin
 IndexedSurface gridIsosurface(std::span<const double> values, const std::array<std::size_t, 3>& dims,
                               const wavelet::BSplineField* field, double tau, Method method = Method::BSpline,
                               unsigned threads = 0);
+
+/// gridIsosurface() with a B-spline method (BSpline or BSplineCubes: the crossings come from
+/// \p field) from the lattice's inside flags alone, inside[i] = (value i > tau) with the values
+/// as the other overloads take them: the same surface, bit for bit, at 1 byte a lattice point
+/// instead of the float64 lattice (the values can be produced slab by slab and dropped). Throws
+/// InvalidArgument for another method or flags that do not match \p dims.
+IndexedSurface gridIsosurface(const std::vector<std::uint8_t>& inside, const std::array<std::size_t, 3>& dims,
+                              const wavelet::BSplineField& field, double tau, Method method, unsigned threads = 0);
 
 /// \p field's values at the lattice points (i, j, k), 0 ≤ i < dims[0] …: the vertex values a
 /// coarser-level field gives the lattice (separable evaluation).

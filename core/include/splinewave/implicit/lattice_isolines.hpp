@@ -10,6 +10,7 @@
 #include "splinewave/wavelet/bspline_field.hpp"
 
 #include <array>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -23,5 +24,13 @@ namespace splinewave::implicit {
 std::vector<mesh::Polyline3> latticeIsolines(std::array<std::size_t, 2> dims, std::span<const double> values,
                                              const wavelet::BSplineField* field, std::span<const double> taus,
                                              Method method = Method::BSpline);
+
+/// latticeIsolines() with Method::BSpline from the samples' interior flags alone
+/// (\p inside[t][i] = isInterior(value i, taus[t]), one set per isovalue): the same polylines,
+/// bit for bit, at 1 byte a sample instead of the float64 lattice. Throws InvalidArgument for
+/// flags that do not match the dims or the isovalues, or a field that is not 2-D.
+std::vector<mesh::Polyline3> latticeIsolines(std::array<std::size_t, 2> dims,
+                                             std::span<const std::vector<std::uint8_t>> inside,
+                                             const wavelet::BSplineField& field, std::span<const double> taus);
 
 } // namespace splinewave::implicit
