@@ -1,12 +1,19 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// splinewave-studio [FILE] [--full-resolution] [--screenshot OUT.png [--size WIDTHxHEIGHT] [--channels K]]
+// splinewave-studio [FILE] [--full-resolution] [--screenshot OUT.png [--size WIDTHxHEIGHT] [--channels K]
+//                   [--channel-costs]]
 // Interactive: opens the main window (and FILE: a grid, .swv stream or .swproj project). With
 // --screenshot: opens FILE, computes (compression and reconstruction, from the first K channels
 // if asked), renders one frame, writes the image and exits 0, or prints the problem and exits
-// non-zero (1: file, project, compression or rendering error, 2: bad command line).
+// non-zero (1: file, project, compression or rendering error, 2: bad command line). With
+// --channel-costs it then plays the stream again one channel at a time (as the Stream panel's
+// Step does) and prints one JSON line per channel: what refining, meshing and preparing the
+// viewport geometry took on the worker and applying it on the GUI thread (ms).
 #include "splinewave/error.hpp"
 #include "splinewave/util/allocator_tuning.hpp"
+#include "splinewave/ui/computation.hpp"
 #include "splinewave/ui/main_window.hpp"
+#include "splinewave/ui/panels.hpp"
+#include "splinewave/ui/stream_player.hpp"
 #include "splinewave/ui/latest_job.hpp"
 #include "splinewave/ui/screenshot.hpp"
 #include "splinewave/ui/studio_options.hpp"
@@ -20,6 +27,28 @@
 #include <cstdio>
 
 namespace {
+
+/// Plays \p window's stream from the start one channel at a time and prints each one's cost.
+void printChannelCosts(splinewave::ui::MainWindow& window) {
+  QMetaObject::invokeMethod(window.streamPanel(), "resetRequested");
+  window.waitForIdle();
+  splinewave::ui::StreamPlayer* player = window.streamPlayer();
+  while (player->totalBytes() > 0 && !player->atEnd()) {
+    QMetaObject::invokeMethod(window.streamPanel(), "stepRequested");
+    window.waitForIdle();
+  }
+  for (const auto& k : window.computation()->channelCosts()) {
+    // total: the channel's wall time on the worker (mesh and display mesh concurrently) + applying it
+    const splinewave::ui::WorkTime total{k.workerMs + k.apply.wallMs,
+                                         k.refine.cpuMs + k.mesh.cpuMs + k.geometry.cpuMs + k.apply.cpuMs};
+    std::printf("{\"channels\": %d, \"triangles\": %zu", k.channels, k.triangles);
+    for (const auto& [name, t] : {std::pair{"refine", k.refine}, {"mesh", k.mesh}, {"geometry", k.geometry},
+                                  {"apply", k.apply}, {"total", total}})
+      std::printf(", \"%s_ms\": %.3f, \"%s_cpu_ms\": %.3f", name, t.wallMs, name, t.cpuMs);
+    std::printf(", \"worker_ms\": %.3f}\n", k.workerMs);
+  }
+  std::fflush(stdout);
+}
 
 void printError(const QString& message) {
   std::fprintf(stderr, "splinewave-studio: error: %s\n", message.toLocal8Bit().constData());
@@ -73,6 +102,7 @@ int main(int argc, char* argv[]) {
         window.showChannels(options.channels);
         window.waitForIdle();
       }
+      if (options.channelCosts) printChannelCosts(window);
       if (!backgroundError.isEmpty()) throw std::runtime_error(backgroundError.toStdString());
       const QImage image = splinewave::ui::renderScreenshot(window, options.size);
       splinewave::ui::writeScreenshot(image, options.screenshotPath);

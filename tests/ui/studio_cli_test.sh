@@ -30,6 +30,14 @@ else
   fail "screenshot: exit code $?"
 fi
 
+# --channel-costs: the stream played again one channel at a time, one JSON line per channel.
+costs=$("$studio" "$dem" --screenshot "$png" --size 320x200 --channel-costs 2>/dev/null)
+lines=$(grep -c '^{"channels": [0-9]*, "triangles": [0-9]*, "refine_ms": .*"worker_ms": [0-9.]*}$' <<< "$costs")
+last=$(tail -n 1 <<< "$costs" | sed 's/^{"channels": \([0-9]*\),.*/\1/')
+if [[ $lines -ge 4 && $lines == "$last" ]]; then echo "ok: --channel-costs, $lines channels"; else
+  fail "--channel-costs printed $lines lines, last channel $last: $costs"; fi
+expect_error channel-costs-without-screenshot 2 "--channel-costs needs --screenshot" "$dem" --channel-costs
+
 # A project: opens it, compresses, meshes and renders the reconstruction from 3 channels.
 project=$data/projects/terrain_constraint_ellipse.swproj
 png=$out/studio_cli_project.png

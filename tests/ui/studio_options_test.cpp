@@ -27,6 +27,8 @@ private slots:
     QCOMPARE(o.screenshotPath, QString("out.png"));
     QCOMPARE(o.size, QSize(320, 200));
     QCOMPARE(o.channels, -1);
+    QVERIFY(!o.channelCosts);
+    QVERIFY(ui::parseStudioArguments({"studio", "dem.tif", "--screenshot", "o.png", "--channel-costs"}).channelCosts);
     QCOMPARE(ui::parseStudioArguments({"studio", "p.swproj", "--screenshot", "o.png", "--channels", "3"}).channels, 3);
     QCOMPARE(ui::parseStudioArguments({"studio"}).file, QString());
     QCOMPARE(ui::parseStudioArguments({"studio", "a.tif", "--screenshot", "o.png"}).size,
@@ -43,6 +45,7 @@ private slots:
         {"studio", "a.tif", "--screenshot", "o.png", "--channels", "0"},
         {"studio", "a.tif", "--screenshot", "o.png", "--channels", "two"},
         {"studio", "a.tif", "--channels", "2"},
+        {"studio", "a.tif", "--channel-costs"},
     };
     for (const QStringList& arguments : bad)
       QVERIFY_THROWS_EXCEPTION(InvalidArgument, ui::parseStudioArguments(arguments));

@@ -11,6 +11,8 @@
 #include <QElapsedTimer>
 
 #include <algorithm>
+#include <future>
+#include <optional>
 #include <span>
 
 namespace splinewave::ui {
@@ -99,24 +101,52 @@ std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& 
       out.push_back(std::move(r));
       continue;
     }
+    WorkClock whole;
     const stream::Section& s = decoder.header().channels[std::size_t(c - 1)];
     r.bytes = s.offset + s.length;
     auto g = std::make_shared<grid::Grid>(decoder.grid(std::size_t(c)));
     r.psnr = compress::compareWritten(original, *g).psnrDb; // as the compression report measures it
     r.grid = std::move(g);
     if (isCurve(*r.grid)) r.curve = std::make_shared<const mesh::CurveInsertion>(adaptiveCurve(*r.grid, curveEpsilon0));
-    if (terrain) r.mesh = terrain->meshAt(decoder, c);
+    const std::vector<constraint::Polyline> noConstraints;
+    const auto& constraints = terrain ? terrain->meshing().constraints : noConstraints;
+    const wavelet::BSplineField field = decoder.field(std::size_t(c));
+    std::optional<DisplayMesh> display; // a height field's display mesh made ahead
+    if (terrain) {
+      const std::size_t triangles = terrain->refine(decoder, c);
+      r.refine = terrain->lastCost().refine;
+      if (triangles > std::max<std::size_t>(2, target.detail.triangleBudget) && target.frame.heightField) {
+        // The display mesh needs only the samples: made here while another thread builds the mesh.
+        auto built = std::async(std::launch::async, [terrain] { return terrain->buildMesh(); });
+        WorkClock clock;
+        display = terrainDisplayMesh(triangles, *r.grid, constraints, target.frame.exaggeration, target.detail);
+        r.geometry = clock.lap();
+        r.mesh = built.get();
+      } else {
+        r.mesh = terrain->buildMesh();
+      }
+      r.meshing = terrain->lastCost().mesh;
+    }
+    const auto prepare = [&] {
+      WorkClock clock;
+      r.prepared = display ? target.prepare(r.mesh, *r.grid, implicit, field, std::move(*display))
+                           : target.prepare(r.mesh, *r.grid, constraints, implicit, field);
+      r.geometry = r.geometry + clock.lap();
+    };
+    if (c < to && r.mesh) prepare(); // a channel shown on the way: its geometry here too, not on the GUI thread
     if (c == to) { // isolines / isosurface of the channel count shown
-      ImplicitResult im = reconstructImplicit(implicit, *r.grid, decoder.field(std::size_t(c)), r.mesh.get(),
-                                              decoder.plan().layout.levels);
+      ImplicitResult im = reconstructImplicit(implicit, *r.grid, field, r.mesh.get(), decoder.plan().layout.levels);
       r.isolines = std::move(im.isolines);
       r.interiorVolume = std::move(im.interiorVolume);
       r.methodTriangles = im.methodTriangles;
       r.implicitShown = true;
-      if (im.isosurface) r.mesh = im.isosurface;
-      r.prepared = target.prepare(r.mesh, *r.grid, terrain ? terrain->meshing().constraints : std::vector<constraint::Polyline>{},
-                                  implicit, decoder.field(std::size_t(c)));
+      if (im.isosurface) {
+        r.mesh = im.isosurface;
+        display.reset();
+      }
+      prepare();
     }
+    r.workerMs = whole.lap().wallMs;
     out.push_back(std::move(r));
   }
   return out;

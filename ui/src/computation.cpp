@@ -148,6 +148,7 @@ void Computation::requestCompression() {
             m_document->setResults(std::move(r));
           }
           m_plottedChannels = 0;
+          m_channelCosts.clear();
           emit streamReplaced(result->report, result->ms);
           apply(result->shown);
           emit resultShown(false, result->shown.bytes);
@@ -231,6 +232,7 @@ void Computation::restartProgression() {
   m_viewStepRunning = false;
   m_terrain.reset();
   m_plottedChannels = 0;
+  m_channelCosts.clear();
 }
 
 void Computation::apply(const ChannelResult& c) {
@@ -312,12 +314,16 @@ void Computation::submitProgression(int channels, quint64 bytes, bool restart) {
           if (stream != m_document->results().stream || results->empty()) return; // recompressed meanwhile
           if (restart) {
             m_plottedChannels = 0;
+            m_channelCosts.clear();
             emit progressionRestarted();
           }
           for (const ChannelResult& r : *results) {
             if (r.channels <= m_plottedChannels) continue;
+            WorkClock clock;
             apply(r);
             emit resultShown(true, r.bytes);
+            m_channelCosts.push_back({r.channels, r.mesh ? std::size_t(r.mesh->n_faces()) : 0, r.refine, r.meshing,
+                                      r.geometry, clock.lap(), r.workerMs});
             m_plottedChannels = r.channels;
           }
           emit reconstructionShown(m_document->results().channels);

@@ -29,12 +29,18 @@ mesh::VerticalError errorAgainst(const mesh::TriMesh& m, const grid::Grid& sampl
 DisplayMesh terrainDisplayMesh(const std::shared_ptr<const mesh::TriMesh>& trueMesh, const grid::Grid& samples,
                                const std::vector<constraint::Polyline>& constraints, double exaggeration,
                                const DisplayDetail& detail) {
+  if (!trueMesh) return {};
+  DisplayMesh out = terrainDisplayMesh(std::size_t(trueMesh->n_faces()), samples, constraints, exaggeration, detail);
+  if (!out.simplified) out.mesh = trueMesh;
+  return out;
+}
+
+DisplayMesh terrainDisplayMesh(std::size_t trueTriangles, const grid::Grid& samples,
+                               const std::vector<constraint::Polyline>& constraints, double exaggeration,
+                               const DisplayDetail& detail) {
   DisplayMesh out;
-  out.mesh = trueMesh;
   const std::size_t budget = std::max<std::size_t>(2, detail.triangleBudget);
-  if (!trueMesh || trueMesh->n_faces() <= budget || samples.dims.size() != 2 || samples.dims[0] < 2 ||
-      samples.dims[1] < 2)
-    return out;
+  if (trueTriangles <= budget || samples.dims.size() != 2 || samples.dims[0] < 2 || samples.dims[1] < 2) return out;
   // Data units per device pixel of vertical error on screen (at the focal point).
   const double pixelsPerDataUnit = detail.pixelsPerUnit * exaggeration;
   mesh::InsertionSettings settings;

@@ -30,11 +30,6 @@ std::shared_ptr<const PreparedSurface> DrawTarget::prepare(const std::shared_ptr
                                                            const ImplicitOptions& implicit,
                                                            const wavelet::BSplineField& field) const {
   if (!m) return nullptr;
-  auto p = std::make_shared<PreparedSurface>();
-  p->source = m.get();
-  p->frame = frame;
-  p->low = range.first;
-  p->high = range.second;
   DisplayMesh shown;
   shown.mesh = m;
   if (frame.heightField) shown = terrainDisplayMesh(m, samples, constraints, frame.exaggeration, detail);
@@ -42,6 +37,19 @@ std::shared_ptr<const PreparedSurface> DrawTarget::prepare(const std::shared_ptr
            !implicit.interiorVolume && !implicit.compareMethods)
     shown = isosurfaceDisplayMesh(m, field, {samples.dims[0], samples.dims[1], samples.dims[2]}, implicit.isovalues.front(),
                                   detail);
+  return prepare(m, samples, implicit, field, std::move(shown));
+}
+
+std::shared_ptr<const PreparedSurface> DrawTarget::prepare(const std::shared_ptr<const mesh::TriMesh>& m,
+                                                           const grid::Grid& samples, const ImplicitOptions& implicit,
+                                                           const wavelet::BSplineField& field, DisplayMesh shown) const {
+  if (!m) return nullptr;
+  if (!shown.mesh) shown.mesh = m;
+  auto p = std::make_shared<PreparedSurface>();
+  p->source = m.get();
+  p->frame = frame;
+  p->low = range.first;
+  p->high = range.second;
   p->simplified = shown.simplified;
   p->maxError = shown.maxError;
   p->pixelsPerDataUnit = detail.pixelsPerUnit * frame.exaggeration;

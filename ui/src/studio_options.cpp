@@ -34,12 +34,17 @@ StudioOptions parseStudioArguments(const QStringList& arguments) {
                                 "WIDTHxHEIGHT");
   const QCommandLineOption channels(
       "channels", "Screenshot of the reconstruction from the first K channels (default: all).", "K");
+  const QCommandLineOption channelCosts(
+      "channel-costs", "With --screenshot: play the stream from its first channel one channel at a time and print "
+                       "what each cost as one JSON line (refine, mesh, geometry on the worker, apply on the GUI "
+                       "thread, ms).");
   const QCommandLineOption fullResolution(
       "full-resolution", "Open a stream larger than the screen at every sample (full-resolution grid, meshes and "
                          "isosurfaces) instead of evaluating it at screen resolution.");
   parser.addOption(help);
   parser.addOption(fullResolution);
   parser.addOption(channels);
+  parser.addOption(channelCosts);
   parser.addOption(version);
   parser.addOption(screenshot);
   parser.addOption(size);
@@ -80,6 +85,8 @@ StudioOptions parseStudioArguments(const QStringList& arguments) {
                             parser.value(channels).toStdString() + "\"");
     options.channels = k;
   }
+  options.channelCosts = parser.isSet(channelCosts);
+  if (options.channelCosts && !parser.isSet(screenshot)) throw InvalidArgument("--channel-costs needs --screenshot");
   if (!options.screenshotPath.isEmpty() && options.file.isEmpty())
     throw InvalidArgument("--screenshot needs a FILE to render");
   return options;

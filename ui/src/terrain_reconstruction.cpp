@@ -2,10 +2,13 @@
 // Per-channel adaptive terrain meshes for the studio (paper §4.2, eq. 9) via the core's refiner.
 #include "splinewave/ui/terrain_reconstruction.hpp"
 
+#include "splinewave/app/geometry_output.hpp"
 #include "splinewave/mesh/quadtree_insertion.hpp"
+#include "splinewave/mesh/quadtree_triangulation.hpp"
 #include "splinewave/ui/grid_geometry.hpp"
 #include "splinewave/ui/mesh_geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace splinewave::ui {
@@ -45,18 +48,74 @@ app::MeshSettings meshSettingsOf(const TerrainMeshing& meshing) {
   return s;
 }
 
+namespace {
+
+/// The OpenMesh mesh of the refiner's last lattice triangles, written in place (no copy), the
+/// faces on no-data dropped unless \p keepNoData.
+std::shared_ptr<const mesh::TriMesh> latticeTriMesh(const mesh::ProgressiveRefiner& refiner,
+                                                    const std::vector<std::uint8_t>& noDataMask, bool keepNoData) {
+  const std::vector<mesh::LatticeTriangle>& tris = refiner.triangles();
+  const mesh::LatticeValues& values = refiner.values();
+  const std::vector<std::int32_t> twins = mesh::latticeTwins(tris, values.n0 * values.n1);
+  auto m = std::make_shared<mesh::TriMesh>();
+  std::vector<std::int32_t> sampleOf;
+  mesh::latticeMesh(*m, tris, values, mesh::LatticeEmbedding::HeightField, &sampleOf, {}, twins.empty() ? nullptr : &twins);
+  if (!keepNoData && !noDataMask.empty()) {
+    std::vector<std::uint8_t> vertexNoData(sampleOf.size());
+    for (std::size_t v = 0; v < sampleOf.size(); ++v) vertexNoData[v] = noDataMask[std::size_t(sampleOf[v])];
+    app::removeFaces(*m, mesh::noDataFaces(*m, vertexNoData));
+  }
+  return m;
+}
+
+} // namespace
+
 std::shared_ptr<const mesh::TriMesh> TerrainReconstructor::meshAt(const stream::StreamDecoder& decoder,
                                                                   int channels) {
   if (!m_meshing.enabled || channels < 1) return nullptr;
+  refine(decoder, channels);
+  return buildMesh();
+}
+
+std::size_t TerrainReconstructor::refine(const stream::StreamDecoder& decoder, int channels) {
+  m_cost = {};
+  m_refinerMesh = nullptr;
+  if (!m_meshing.enabled || channels < 1) return 0;
   const stream::StreamHeader& h = decoder.header();
   if (!m_mesher) {
     const auto dims = h.activeDims();
     m_mesher = std::make_unique<app::TerrainMesher>(meshSettingsOf(m_meshing), dims[0], dims[1], decoder.plan(),
                                                     h.valueMax - h.valueMin, m_meshing.constraints,
                                                     decoder.noDataMask());
+    m_noData = decoder.noDataMask();
   }
-  const mesh::TerrainMesh& t = m_mesher->meshAt(decoder.field(std::size_t(channels)), channels - 1);
-  return std::make_shared<const mesh::TriMesh>(app::dropNoData(t, m_mesher->settings()));
+  m_cost.channels = channels;
+  WorkClock clock;
+  const wavelet::BSplineField field = decoder.field(std::size_t(channels));
+  std::size_t known = 0;
+  if (m_meshing.progressive && m_meshing.constraints.empty()) {
+    // The refinement alone; buildMesh writes one mesh from its lattice triangles.
+    known = m_mesher->refineLattice(field, channels - 1).size();
+    const bool dropsNoData = !m_mesher->settings().keepNoData &&
+                             std::any_of(m_noData.begin(), m_noData.end(), [](std::uint8_t f) { return f != 0; });
+    if (dropsNoData) known = 0;
+  } else {
+    m_refinerMesh = &m_mesher->meshAt(field, channels - 1);
+  }
+  m_cost.refine = clock.lap();
+  return known;
+}
+
+std::shared_ptr<const mesh::TriMesh> TerrainReconstructor::buildMesh() {
+  if (!m_mesher || m_cost.channels < 1) return nullptr;
+  WorkClock clock;
+  std::shared_ptr<const mesh::TriMesh> out =
+      m_refinerMesh ? std::make_shared<const mesh::TriMesh>(app::dropNoData(*m_refinerMesh, m_mesher->settings()))
+                    : latticeTriMesh(*m_mesher->refiner(), m_noData, m_mesher->settings().keepNoData);
+  m_cost.mesh = clock.lap();
+  m_cost.triangles = out->n_faces();
+  ++m_meshesBuilt;
+  return out;
 }
 
 } // namespace splinewave::ui

@@ -176,7 +176,10 @@ TerrainMesh buildTerrainMesh(Quadtree tree, const LatticeValues& values, std::in
   std::vector<std::array<double, 3>> extra;
   std::vector<std::pair<std::int32_t, double>> overrides;
   insertPolylineVertices(tree, constraints, tris, extra, overrides);
-  TerrainMesh out{latticeMesh(tris, values, embedding, nullptr, extra), {}, {}, std::move(tree), 0.0, {}};
+  // The connectivity from the half-edge twins (several times faster than face by face).
+  const std::vector<std::int32_t> twins = latticeTwins(tris, lattice + extra.size());
+  TerrainMesh out{latticeMesh(tris, values, embedding, nullptr, extra, twins.empty() ? nullptr : &twins), {}, {},
+                  std::move(tree), 0.0, {}};
   std::vector<std::int32_t> ids;
   // vertex ids in the order latticeMesh added them: used lattice samples ascending, then extras
   {

@@ -166,6 +166,15 @@ void addFacesByTwins(TriMesh& mesh, const std::vector<LatticeTriangle>& triangle
 TriMesh latticeMesh(const std::vector<LatticeTriangle>& triangles, const LatticeValues& values,
                     LatticeEmbedding embedding, std::vector<std::int32_t>* sampleOfVertex,
                     const std::vector<std::array<double, 3>>& extraPoints, const std::vector<std::int32_t>* twins) {
+  TriMesh mesh;
+  latticeMesh(mesh, triangles, values, embedding, sampleOfVertex, extraPoints, twins);
+  return mesh;
+}
+
+void latticeMesh(TriMesh& mesh, const std::vector<LatticeTriangle>& triangles, const LatticeValues& values,
+                 LatticeEmbedding embedding, std::vector<std::int32_t>* sampleOfVertex,
+                 const std::vector<std::array<double, 3>>& extraPoints, const std::vector<std::int32_t>* twins) {
+  if (mesh.n_vertices() != 0 || mesh.n_faces() != 0) throw InvalidArgument("latticeMesh: the mesh to fill must be empty");
   if (embedding == LatticeEmbedding::Components3 && values.components < 3)
     throw InvalidArgument("latticeMesh: Components3 needs 3 components, values has " +
                           std::to_string(values.components));
@@ -175,7 +184,6 @@ TriMesh latticeMesh(const std::vector<LatticeTriangle>& triangles, const Lattice
   std::vector<std::int32_t> vertexOf(count, -1);
   for (const LatticeTriangle& t : triangles)
     for (std::int32_t v : t.v) vertexOf[std::size_t(v)] = 0;
-  TriMesh mesh;
   const auto value = valueProperty(mesh);
   std::size_t nv = 0;
   for (std::int32_t v : vertexOf) nv += v == 0 ? 1 : 0;
@@ -206,12 +214,41 @@ TriMesh latticeMesh(const std::vector<LatticeTriangle>& triangles, const Lattice
   }
   if (twins) {
     addFacesByTwins(mesh, triangles, *twins, vertexOf);
-    return mesh;
+    return;
   }
   for (const LatticeTriangle& t : triangles)
     addTriangle(mesh, OpenMesh::VertexHandle(vertexOf[std::size_t(t.v[0])]),
                 OpenMesh::VertexHandle(vertexOf[std::size_t(t.v[1])]), OpenMesh::VertexHandle(vertexOf[std::size_t(t.v[2])]));
-  return mesh;
+}
+
+std::vector<std::int32_t> latticeTwins(const std::vector<LatticeTriangle>& triangles, std::size_t vertexCount) {
+  const std::size_t nh = 3 * triangles.size();
+  std::vector<std::int32_t> to(nh), first(vertexCount + 1, 0);
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (std::size_t k = 0; k < 3; ++k) {
+      to[3 * t + k] = triangles[t].v[k == 2 ? 0 : k + 1];
+      ++first[std::size_t(triangles[t].v[k]) + 1];
+    }
+  // The outgoing half-edges of every vertex, grouped (counting sort by origin).
+  for (std::size_t v = 0; v < vertexCount; ++v) first[v + 1] += first[v];
+  std::vector<std::int32_t> out(nh), fill(first.begin(), first.end() - 1);
+  for (std::size_t e = 0; e < nh; ++e) out[std::size_t(fill[std::size_t(triangles[e / 3].v[e % 3])]++)] = std::int32_t(e);
+  std::vector<std::int32_t> twins(nh, -1);
+  for (std::size_t a = 0; a < vertexCount; ++a)
+    for (std::int32_t i = first[a]; i < first[a + 1]; ++i) {
+      const std::size_t e = std::size_t(out[std::size_t(i)]);
+      const std::int32_t b = to[e];
+      for (std::int32_t k = i + 1; k < first[a + 1]; ++k) // a → b once only
+        if (to[std::size_t(out[std::size_t(k)])] == b) return {};
+      for (std::int32_t k = first[std::size_t(b)]; k < first[std::size_t(b) + 1]; ++k) {
+        const std::int32_t f = out[std::size_t(k)];
+        if (to[std::size_t(f)] == std::int32_t(a)) {
+          twins[e] = f;
+          break;
+        }
+      }
+    }
+  return twins;
 }
 
 } // namespace splinewave::mesh

@@ -19,15 +19,21 @@ LatticeValues planeValues(std::size_t n0, std::size_t n1) {
   return v;
 }
 
+/// A tree of \p n0 × \p n1 samples (6 levels) with \p splits random leaves split.
+Quadtree randomTree(std::size_t n0, std::size_t n1, int splits, std::mt19937& rng) {
+  Quadtree tree(n0, n1, 6);
+  std::uniform_int_distribution<std::int32_t> dx(0, std::int32_t(n0) - 2), dy(0, std::int32_t(n1) - 2);
+  for (int k = 0; k < splits; ++k) {
+    const std::int32_t c = tree.leafAt(dx(rng), dy(rng));
+    if (tree.canSplit(c)) tree.split(c);
+  }
+  return tree;
+}
+
 TEST(MeshQuadtreeTriangulation, RandomUnbalancedTreesAreCrackFreeAndOriented) {
   std::mt19937 rng(7);
   for (auto [n0, n1] : {std::pair<std::size_t, std::size_t>{33, 33}, {403, 344}, {7, 50}, {2, 2}}) {
-    Quadtree tree(n0, n1, 6);
-    std::uniform_int_distribution<std::int32_t> dx(0, std::int32_t(n0) - 2), dy(0, std::int32_t(n1) - 2);
-    for (int k = 0; k < 400; ++k) {
-      const std::int32_t c = tree.leafAt(dx(rng), dy(rng));
-      if (tree.canSplit(c)) tree.split(c);
-    }
+    const Quadtree tree = randomTree(n0, n1, 400, rng);
     const LatticeValues v = planeValues(n0, n1);
     const auto tris = triangulateLeaves(tree, &v);
     EXPECT_EQ(tris.size(), tree.triangleCount());
@@ -35,6 +41,41 @@ TEST(MeshQuadtreeTriangulation, RandomUnbalancedTreesAreCrackFreeAndOriented) {
     EXPECT_EQ(mesh.n_vertices(), tree.keptCount()); // no vertex duplicated by a refused face
     test::expectCrackFreeRectangle(mesh, n0, n1, test::pointParams(mesh));
   }
+}
+
+// latticeTwins pairs every interior half-edge with its reverse (the border has none), and the
+// mesh written from them is the face-by-face one, on random unbalanced trees; a triangle twice
+// (an edge used twice in one direction) gives no twins.
+TEST(MeshQuadtreeTriangulation, TwinsBuildTheSameMeshAsTheFaceByFaceSearch) {
+  std::mt19937 rng(11);
+  for (auto [n0, n1] : {std::pair<std::size_t, std::size_t>{33, 33}, {403, 344}, {7, 50}, {2, 2}}) {
+    const Quadtree tree = randomTree(n0, n1, 300, rng);
+    const LatticeValues v = planeValues(n0, n1);
+    const std::vector<LatticeTriangle> tris = triangulateLeaves(tree, &v);
+    const std::vector<std::int32_t> twins = latticeTwins(tris, n0 * n1);
+    ASSERT_EQ(twins.size(), 3 * tris.size());
+    std::size_t border = 0;
+    for (std::size_t e = 0; e < twins.size(); ++e) {
+      if (twins[e] < 0) { // on one side of the rectangle
+        ++border;
+        const std::size_t a = std::size_t(tris[e / 3].v[e % 3]), b = std::size_t(tris[e / 3].v[(e % 3 + 1) % 3]);
+        const bool sameColumn = a % n0 == b % n0 && (a % n0 == 0 || a % n0 == n0 - 1);
+        const bool sameRow = a / n0 == b / n0 && (a / n0 == 0 || a / n0 == n1 - 1);
+        EXPECT_TRUE(sameColumn || sameRow) << a << " → " << b;
+        continue;
+      }
+      const LatticeTriangle &t = tris[e / 3], &u = tris[std::size_t(twins[e]) / 3];
+      const std::size_t f = std::size_t(twins[e]);
+      EXPECT_EQ(t.v[e % 3], u.v[(f % 3 + 1) % 3]);
+      EXPECT_EQ(t.v[(e % 3 + 1) % 3], u.v[f % 3]);
+      EXPECT_EQ(std::size_t(twins[f]), e);
+    }
+    EXPECT_GE(border, 4u);
+    test::expectSameMeshes(latticeMesh(tris, v, LatticeEmbedding::HeightField),
+                           latticeMesh(tris, v, LatticeEmbedding::HeightField, nullptr, {}, &twins));
+  }
+  const std::vector<LatticeTriangle> twice{{{0, 1, 2}, 0}, {{0, 1, 2}, 0}};
+  EXPECT_TRUE(latticeTwins(twice, 3).empty());
 }
 
 TEST(MeshQuadtreeTriangulation, CellNextToFineNeighboursUsesTheirCornersWithoutTJunctions) {

@@ -48,6 +48,9 @@ public:
   /// progressively, the quadtree does (constraint polylines both take).
   const std::string& mesherFallback() const { return m_fallback; }
   const MeshSettings& settings() const { return m_settings; }
+  /// The progressive refiner (null before the first progressive step): its lattice values and
+  /// triangles after refineLattice, for viewers that build their own geometry.
+  const mesh::ProgressiveRefiner* refiner() const { return m_refiner.get(); }
 
 private:
   MeshSettings m_settings;

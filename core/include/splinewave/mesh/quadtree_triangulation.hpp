@@ -61,5 +61,19 @@ TriMesh latticeMesh(const std::vector<LatticeTriangle>& triangles, const Lattice
                     LatticeEmbedding embedding, std::vector<std::int32_t>* sampleOfVertex = nullptr,
                     const std::vector<std::array<double, 3>>& extraPoints = {},
                     const std::vector<std::int32_t>* twins = nullptr);
+/// latticeMesh into the empty \p mesh (e.g. one a shared_ptr already owns: OpenMesh meshes
+/// have no move constructor, so returning or wrapping one copies it). InvalidArgument if
+/// \p mesh is not empty.
+void latticeMesh(TriMesh& mesh, const std::vector<LatticeTriangle>& triangles, const LatticeValues& values,
+                 LatticeEmbedding embedding, std::vector<std::int32_t>* sampleOfVertex = nullptr,
+                 const std::vector<std::array<double, 3>>& extraPoints = {},
+                 const std::vector<std::int32_t>* twins = nullptr);
+
+/// The half-edge twins of \p triangles (vertex ids < \p vertexCount) in latticeMesh's format:
+/// per half-edge 3t + k (v[k] → v[k + 1]) the half-edge running the other way, −1 on the border.
+/// Found through each vertex's outgoing half-edges (linear in the triangles), so latticeMesh can
+/// write the connectivity directly. Empty if the triangles are not a consistently oriented
+/// manifold (an edge used twice in the same direction): then build face by face.
+std::vector<std::int32_t> latticeTwins(const std::vector<LatticeTriangle>& triangles, std::size_t vertexCount);
 
 } // namespace splinewave::mesh

@@ -14,6 +14,7 @@
 #include "splinewave/mesh/tri_mesh.hpp"
 #include "splinewave/ui/draw_target.hpp"
 #include "splinewave/ui/project.hpp"
+#include "splinewave/ui/work_clock.hpp"
 
 #include <QtGlobal>
 
@@ -45,6 +46,12 @@ struct ChannelResult {
   std::optional<std::array<std::size_t, 3>> methodTriangles; ///< 3-D with ImplicitOptions::compareMethods
   double psnr = 0;
   bool implicitShown = false; ///< isolines, interior volume and method counts are this channel's
+  /// What it cost on the worker: the terrain refinement and its OpenMesh mesh
+  /// (TerrainChannelCost), and the viewport geometry (DrawTarget::prepare; a display mesh larger
+  /// than the budget is made while another thread builds the mesh), each on its own thread; and
+  /// the wall time of the whole channel on the worker (its grid and PSNR, isolines, … included).
+  WorkTime refine, meshing, geometry;
+  double workerMs = 0;
 };
 
 /// A finished compression: the stream the player plays (for a parametric surface the x stream,

@@ -12,11 +12,13 @@
 /// job. The MainWindow only wires its signals to the status bar, the panels and the player.
 #include "splinewave/compress/compressor.hpp"
 #include "splinewave/ui/project.hpp"
+#include "splinewave/ui/work_clock.hpp"
 
 #include <QObject>
 #include <QString>
 
 #include <atomic>
+#include <vector>
 #include <functional>
 #include <memory>
 
@@ -92,6 +94,17 @@ public:
   bool compressing() const;
   /// Milliseconds the last clip-plane move took to filter the cached tetrahedra (−1: none yet).
   double lastClipMs() const { return m_lastClipMs; }
+  /// What one channel of the playing stream cost, in ms: on the worker its terrain refinement,
+  /// OpenMesh mesh and viewport geometry and the whole channel's wall time (ChannelResult), on the
+  /// GUI thread applying it (the document, the viewport taking its geometry, the statistics).
+  struct ChannelCost {
+    int channels = 0;
+    std::size_t triangles = 0;
+    WorkTime refine, mesh, geometry, apply;
+    double workerMs = 0;
+  };
+  /// The channels of the current progression shown so far (cleared when it restarts).
+  const std::vector<ChannelCost>& channelCosts() const { return m_channelCosts; }
 
 signals:
   /// A compression started (\p what for the status bar).
@@ -147,6 +160,7 @@ private:
   int m_viewGoal = 0;          ///< a viewed stream: the progression goes up to this channel count
   bool m_viewStepRunning = false;
   double m_lastClipMs = -1;
+  std::vector<ChannelCost> m_channelCosts;
   bool m_autoCompress = true;
   bool m_reactionPending = false;
   bool m_compressWanted = false; ///< a pending reaction recompresses (geometry edits)

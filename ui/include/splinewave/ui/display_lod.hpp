@@ -56,5 +56,11 @@ struct DisplayMesh {
 DisplayMesh terrainDisplayMesh(const std::shared_ptr<const mesh::TriMesh>& trueMesh, const grid::Grid& samples,
                                const std::vector<constraint::Polyline>& constraints, double exaggeration,
                                const DisplayDetail& detail);
+/// The same for a true mesh of \p trueTriangles triangles not built yet (the display mesh needs
+/// only the samples): mesh stays null when the true mesh fits the budget. So the display mesh can
+/// be made while another thread builds the true mesh.
+DisplayMesh terrainDisplayMesh(std::size_t trueTriangles, const grid::Grid& samples,
+                               const std::vector<constraint::Polyline>& constraints, double exaggeration,
+                               const DisplayDetail& detail);
 
 } // namespace splinewave::ui

@@ -33,6 +33,11 @@ struct DrawTarget {
                                                  const std::vector<constraint::Polyline>& constraints,
                                                  const ImplicitOptions& implicit,
                                                  const wavelet::BSplineField& field) const;
+  /// The same with \p display made ahead for a height field (terrainDisplayMesh of \p m's
+  /// triangle count: its mesh, or null to draw \p m itself).
+  std::shared_ptr<const PreparedSurface> prepare(const std::shared_ptr<const mesh::TriMesh>& m, const grid::Grid& samples,
+                                                 const ImplicitOptions& implicit, const wavelet::BSplineField& field,
+                                                 DisplayMesh display) const;
 };
 
 } // namespace splinewave::ui

@@ -18,6 +18,7 @@ struct StudioOptions {
   QString screenshotPath;   ///< non-empty: render FILE once, write this PNG, exit
   QSize size{1280, 800};    ///< viewport size of the screenshot, device pixels
   int channels = -1;        ///< --channels K: reconstruct from the first K channels (−1: all)
+  bool channelCosts = false; ///< --channel-costs: play channel by channel, print each one's cost
   /// --full-resolution: open a stream larger than the screen at its samples (every triangle)
   /// instead of on the display lattice (stream_view.hpp)
   bool fullResolution = false;
@@ -35,7 +36,7 @@ std::optional<QSize> parseSize(const QString& text);
 
 /// Parses \p arguments (arguments[0] is the program). Throws splinewave::InvalidArgument naming
 /// the offending option for unknown options, a bad --size or --channels (a positive integer),
-/// --size or --channels without --screenshot, a
+/// --size, --channels or --channel-costs without --screenshot, a
 /// screenshot without FILE, or more than one FILE.
 StudioOptions parseStudioArguments(const QStringList& arguments);
 

@@ -5,11 +5,18 @@
 /// stream, the mesh after each arriving channel — progressive (mesh::ProgressiveRefiner, eq. 9,
 /// the tree never shrinks) or one shot (mesh::meshTerrain on the current function) — with the
 /// project's ε0 and constraint polylines. Runs on a worker thread; not thread-safe itself.
+///
+/// Progressive channels cost what the refinement costs plus one OpenMesh mesh written straight
+/// from the refiner's lattice triangles: no second mesh inside the refiner, no copy (OpenMesh
+/// meshes have no move constructor, so every hand-over by value was a full copy), and the
+/// connectivity from the half-edge twins (mesh::latticeTwins) instead of a search per face.
+/// With constraint polylines (off-lattice vertices) the refiner's own mesh is used.
 #include "splinewave/grid/grid.hpp"
 #include "splinewave/app/terrain_meshing.hpp"
 #include "splinewave/mesh/tri_mesh.hpp"
 #include "splinewave/stream/stream_decoder.hpp"
 #include "splinewave/ui/project.hpp"
+#include "splinewave/ui/work_clock.hpp"
 
 #include <memory>
 
@@ -35,6 +42,14 @@ TerrainMeshing terrainMeshing(const Project& project, const grid::Grid& dataset,
 /// studio meshes as `splinewave mesh --epsilon-rel ε0 [--progressive]` does).
 app::MeshSettings meshSettingsOf(const TerrainMeshing& meshing);
 
+/// What the last meshAt cost on the calling worker thread.
+struct TerrainChannelCost {
+  int channels = 0;
+  std::size_t triangles = 0;
+  WorkTime refine; ///< the channel's function, its refinement (progressive: the tree and its lattice triangles) or one-shot meshing
+  WorkTime mesh;   ///< the OpenMesh mesh of those triangles (no-data faces dropped)
+};
+
 /// Meshes successive channel counts of one stream.
 class TerrainReconstructor {
 public:
@@ -45,12 +60,25 @@ public:
   /// null if meshing is disabled. Progressive: refines up to step channels − 1 (steps already
   /// done are not redone; asking for fewer channels than before restarts the tree).
   std::shared_ptr<const mesh::TriMesh> meshAt(const stream::StreamDecoder& decoder, int channels);
+  /// meshAt in two halves: refine returns the number of triangles the mesh will have when that
+  /// is known before it is built (progressive without constraints or no-data to drop; 0
+  /// otherwise), buildMesh then builds it (may run on another thread; one call per refine).
+  std::size_t refine(const stream::StreamDecoder& decoder, int channels);
+  std::shared_ptr<const mesh::TriMesh> buildMesh();
   /// The meshing it was made with.
   const TerrainMeshing& meshing() const { return m_meshing; }
+  /// The cost of the last meshAt.
+  const TerrainChannelCost& lastCost() const { return m_cost; }
+  /// OpenMesh meshes built so far (one per meshAt; tests check that none is built twice or copied).
+  std::size_t meshesBuilt() const { return m_meshesBuilt; }
 
 private:
   TerrainMeshing m_meshing;
   std::unique_ptr<app::TerrainMesher> m_mesher;
+  TerrainChannelCost m_cost;
+  std::size_t m_meshesBuilt = 0;
+  const mesh::TerrainMesh* m_refinerMesh = nullptr; ///< refine's result when it built the mesh itself
+  std::vector<std::uint8_t> m_noData;               ///< the stream's no-data mask (buildMesh)
 };
 
 } // namespace splinewave::ui
