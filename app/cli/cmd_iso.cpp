@@ -47,7 +47,8 @@ void runIso(const IsoOptions& o) {
   report.timings["field"] = clock.lap();
   report.values = geometryReport(o.input, o.output, source);
   report.values["tau"] = implicit.isovalues;
-  report.values["method"] = implicit::methodName(implicit.method);
+  const bool fullGridVolume = source.kind != app::DatasetKind::Terrain && !mesh.adaptive();
+  report.values["method"] = implicit::methodName(fullGridVolume ? implicit.fullGridMethod() : implicit.method);
   report.values["adaptive_mesh"] = mesh.adaptive();
   app::GeometryCounts counts;
   double distance = 0;

@@ -27,6 +27,7 @@ app::GeometryCounts writeFullResolutionMesh(const std::vector<std::uint8_t>& str
   app::ImplicitSettings implicit;
   implicit.isovalues = project.implicit.isovalues;
   implicit.method = implicitMethod(project.implicit.method);
+  implicit.automatic = project.implicit.method == "auto";
   app::Report report;
   if (source.kind == app::DatasetKind::Terrain) {
     app::checkGeometryPath(path, false);

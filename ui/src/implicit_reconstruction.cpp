@@ -13,8 +13,13 @@
 namespace splinewave::ui {
 
 implicit::Method implicitMethod(const QString& name) {
+  if (name == "auto") return implicit::Method::BSpline; // fullGridMethod() for volume isosurfaces on the full grid
   // Version-1 projects spelled marching cubes "marching_cubes"; the schema says "mc".
   return implicit::parseMethod(name == "marching_cubes" ? std::string("mc") : name.toStdString());
+}
+
+implicit::Method fullGridMethod(const QString& name) {
+  return name == "auto" ? implicit::Method::BSplineCubes : implicitMethod(name);
 }
 
 ImplicitResult reconstructImplicit(const ImplicitOptions& options, const grid::Grid& decoded,
@@ -51,7 +56,7 @@ ImplicitResult reconstructImplicit(const ImplicitOptions& options, const grid::G
       out.methodTriangles = c.triangles;
       return out;
     }
-    const implicit::IndexedSurface s = app::latticeIsosurface(field, values, tau, method);
+    const implicit::IndexedSurface s = app::latticeIsosurface(field, values, tau, fullGridMethod(options.method));
     out.isosurface = std::make_shared<const mesh::TriMesh>(implicit::toTriMesh(s, tau));
   }
   return out;

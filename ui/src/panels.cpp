@@ -289,7 +289,8 @@ ImplicitPanel::ImplicitPanel(QWidget* parent) : SettingsPanel(parent) {
   const auto I = app::kImplicit;
   m_isovalues = schemaWidget(new QLineEdit(this), I, "isovalues");
   m_isovalues->setPlaceholderText(tr("e.g. 300, 350, 400"));
-  m_method = schemaWidget(combo(this, {{tr("B-spline (binary search)"), "bspline"}, {tr("linear"), "linear"},
+  m_method = schemaWidget(combo(this, {{tr("auto (volumes on the full grid: marching cubes, B-spline crossings)"), "auto"},
+                                       {tr("B-spline (binary search)"), "bspline"}, {tr("linear"), "linear"},
                                        {tr("marching cubes"), "mc"}, {tr("marching cubes, B-spline crossings"), "bspline-mc"}}),
                           I, "method");
   m_side = schemaWidget(combo(this, {{tr("interior f > τ"), "interior"}, {tr("exterior f ≤ τ"), "exterior"}}), I, "side");

@@ -91,7 +91,7 @@ std::vector<implicit::IndexedSurface> isosurfaces(const Source& source, const Me
   const grid::NdArray filled = g.hasNoData() ? implicit::latticeValues(field, dims) : grid::NdArray();
   const std::span<const double> lattice = g.hasNoData() ? std::span<const double>(filled.data) : std::span<const double>(g.values);
   for (double tau : implicit.isovalues)
-    surfaces.push_back(implicit::gridIsosurface(lattice, {dims[0], dims[1], dims[2]}, &field, tau, implicit.method));
+    surfaces.push_back(implicit::gridIsosurface(lattice, {dims[0], dims[1], dims[2]}, &field, tau, implicit.fullGridMethod()));
   report.timings["isosurface"] = clock.lap();
   return surfaces;
 }

@@ -87,11 +87,12 @@ std::vector<SettingSpec> buildSchema() {
 
       make(I, "isovalues", "isovalues", T::RealList, json::array(), -kInf, kInf, {}, "",
            "Isovalue(s) τ in data units, comma separated", "tau"),
-      make(I, "method", "crossing method", T::Choice, "bspline", -kInf, kInf, {"bspline", "linear", "mc", "bspline-mc"},
-           "bspline",
-           "bspline: crossings by bracketed search on the continuous B-spline; linear: linear interpolation; "
-           "mc: marching cubes (volumes, full grid); bspline-mc: marching cubes with the B-spline crossings "
-           "(volumes, full grid, the fastest)"),
+      make(I, "method", "crossing method", T::Choice, "auto", -kInf, kInf,
+           {"auto", "bspline", "linear", "mc", "bspline-mc"}, "bspline",
+           "auto: bspline-mc for volume isosurfaces on the full grid, bspline elsewhere; bspline: crossings by "
+           "bracketed search on the continuous B-spline (the paper's marching tetrahedra for volumes); linear: "
+           "linear interpolation; mc: marching cubes (volumes, full grid); bspline-mc: marching cubes with the "
+           "B-spline crossings (volumes, full grid, the fastest)"),
       make(I, "surface_tolerance", "surface tolerance", T::Real, implicit::kDefaultSurfaceTolerance, 0, kInf, {}, "",
            "Volumes on adaptive meshes, bspline: refine where τ crosses until the cut is within this many samples "
            "of the B-spline's level set (volumes exact to it); 0: the mesh as it is"),
@@ -280,7 +281,9 @@ MeshSettings meshSettings(const json& r) {
 ImplicitSettings implicitSettings(const json& i) {
   ImplicitSettings s;
   s.isovalues = i.at("isovalues").get<std::vector<double>>();
-  s.method = implicit::parseMethod(i.at("method").get<std::string>());
+  const std::string method = i.at("method").get<std::string>();
+  s.automatic = method == "auto";
+  s.method = s.automatic ? implicit::Method::BSpline : implicit::parseMethod(method);
   s.interior = i.at("side").get<std::string>() == "interior";
   s.surfaceTolerance = i.at("surface_tolerance").get<double>();
   return s;

@@ -38,7 +38,7 @@ TEST(Settings, UnknownNamesWrongTypesAndRangesNameTheSetting) {
   EXPECT_EQ(settingOf([] { validated(kCompression, {{"order", 2.5}}); }),
             "order: B-spline order must be an integer, got 2.5");
   EXPECT_EQ(settingOf([] { validated(kImplicit, {{"method", "marching_cubes"}}); }),
-            "method: crossing method must be one of bspline, linear, mc, bspline-mc, not \"marching_cubes\"");
+            "method: crossing method must be one of auto, bspline, linear, mc, bspline-mc, not \"marching_cubes\"");
   EXPECT_EQ(settingOf([] { validated(kReconstruction, {{"progressive", 1}}); }),
             "progressive: progressive refinement must be true or false");
   EXPECT_EQ(settingOf([] { validated(kCompression, {{"order", nullptr}}); }), "order: B-spline order must be set");

@@ -101,6 +101,11 @@ MeshSettings meshSettings(const nlohmann::json& reconstruction);
 struct ImplicitSettings {
   std::vector<double> isovalues;
   implicit::Method method = implicit::Method::BSpline;
+  /// The schema's "auto": method is BSpline, except that volume isosurfaces on the full grid use
+  /// BSplineCubes (the fastest measured with the B-spline's crossings, docs/benchmarks-geometry.md).
+  bool automatic = false;
+  /// The method of a volume isosurface on the full grid.
+  implicit::Method fullGridMethod() const { return automatic ? implicit::Method::BSplineCubes : method; }
   bool interior = true; ///< regions: f > τ (else f ≤ τ)
   double surfaceTolerance = implicit::kDefaultSurfaceTolerance; ///< samples; 0: no level-set refinement
 };

@@ -30,8 +30,11 @@ struct ImplicitResult {
   std::optional<std::array<std::size_t, 3>> methodTriangles;
 };
 
-/// "bspline", "linear", "marching_cubes" → the core's method.
+/// "bspline", "linear", "mc", "bspline-mc", "marching_cubes" (version 1) → the core's method; "auto" → BSpline.
 implicit::Method implicitMethod(const QString& name);
+/// The method of a volume isosurface on the full grid for the Implicit panel's \p name: "auto"
+/// is BSplineCubes (app::ImplicitSettings::fullGridMethod), any other name implicitMethod's.
+implicit::Method fullGridMethod(const QString& name);
 
 /// Isolines (2-D, on \p terrain, or on the full-lattice mesh of \p decoded when null) or the
 /// isosurface (3-D) of \p field (the decoded function; \p decoded its samples) for \p options.

@@ -64,7 +64,7 @@ struct ReconstructionOptions {
 /// Implicit panel.
 struct ImplicitOptions {
   std::vector<double> isovalues;  ///< data units
-  QString method = "bspline";     ///< "bspline", "linear" or "mc" (version 1: "marching_cubes")
+  QString method = "auto";        ///< the schema's "method": "auto", "bspline", "linear", "mc", "bspline-mc" (version 1: "marching_cubes")
   bool showInterior = false;      ///< colour the region f ≥ τ
   bool showExterior = false;      ///< colour the region f < τ
   /// Volumes: show the interior volume f > τ of the first isovalue (adaptive tetrahedra cut
