@@ -49,7 +49,8 @@ void runIso(const IsoOptions& o) {
   // The field is built inside the extraction (after the samples' pass when they were not decoded).
   report.values = geometryReport(o.input, o.output, source);
   report.values["tau"] = implicit.isovalues;
-  report.values["method"] = implicit::methodName(implicit.method);
+  const bool fullGridVolume = source.kind != app::DatasetKind::Terrain && !mesh.adaptive();
+  report.values["method"] = implicit::methodName(fullGridVolume ? implicit.fullGridMethod() : implicit.method);
   report.values["adaptive_mesh"] = mesh.adaptive();
   app::GeometryCounts counts;
   double distance = 0;
