@@ -46,20 +46,24 @@ def datasets(large, only):
     mri = os.path.join(ROOT, "sample_data", "volume", "colin27_t1_1mm.nii.gz")
     out = []
     if only in (None, "dem"):
-        out += [("DEM 1x", dem, 403 * 344, "dem"), ("DEM 10x", os.path.join(large, "dem_10x.tif"), 2015 * 688, "dem"),
-                ("DEM 100x", os.path.join(large, "dem_100x.tif"), 4030 * 3440, "dem")]
+        out += [("DEM 1x", dem, (403, 344), "dem"), ("DEM 10x", os.path.join(large, "dem_10x.tif"), (2015, 688), "dem"),
+                ("DEM 100x", os.path.join(large, "dem_100x.tif"), (4030, 3440), "dem")]
     if only in (None, "mri"):
-        out += [("MRI 1x", mri, 181 * 217 * 181, "mri"), ("MRI 8x", os.path.join(large, "mri_8x.nii.gz"), 362 * 434 * 362, "mri")]
+        out += [("MRI 1x", mri, (181, 217, 181), "mri"), ("MRI 8x", os.path.join(large, "mri_8x.nii.gz"), (362, 434, 362), "mri")]
     return out
 
 
-def commands(kind, bin_, src, tmp):
+def commands(kind, bin_, src, tmp, dims):
     """(name, command, output whose size the bound allows, or None) per command."""
     swv = os.path.join(tmp, "s.swv")
     out = lambda name: os.path.join(tmp, name)
+    # What a view zoomed in on the middle third evaluates: the B-spline there, at most 1280 points a side.
+    third = ",".join("%d:%d" % (n // 3, 2 * n // 3) for n in dims)
     if kind == "dem":
         return [("compress", [bin_, "compress", src, "-o", swv], None),
                 ("decompress", [bin_, "decompress", swv, "-o", out("back.tif")], None),
+                ("decompress --window (middle third, ≤ 1280 points a side)",
+                 [bin_, "decompress", swv, "-o", out("win.tif"), "--window", third, "--max-side", "1280"], None),
                 ("iso --tau 500", [bin_, "iso", swv, "-o", out("iso.obj"), "--tau", "500"], None),
                 ("mesh --epsilon 5", [bin_, "mesh", swv, "-o", out("m.obj"), "--epsilon", "5"], out("m.obj")),
                 ("region --tau 500", [bin_, "region", swv, "-o", out("r.obj"), "--tau", "500"], out("r.obj"))]
@@ -98,10 +102,13 @@ def main():
     print()
     print("| data | samples | command | wall s | µs / sample | peak RSS MB | (RSS − base) / float32 | bound | within |")
     print("|---|---:|---|---:|---:|---:|---:|---:|---|")
-    for label, src, n, kind in datasets(large, a.only):
+    for label, src, dims, kind in datasets(large, a.only):
+        n = 1
+        for d in dims:
+            n *= d
         f32 = 4.0 * n
         with tempfile.TemporaryDirectory() as tmp:
-            cmds = commands(kind, bin_, src, tmp)
+            cmds = commands(kind, bin_, src, tmp, dims)
             if not a.skip_studio and xvfb:
                 swv = os.path.join(tmp, "s.swv")
                 png = os.path.join(tmp, "shot.png")

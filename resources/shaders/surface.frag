@@ -5,13 +5,16 @@
 in vec3 vViewPosition;
 in vec3 vViewNormal;
 in vec3 vColor;
+in vec2 vGround;
 
 uniform bool uFlat;        // wireframe pass: the vertex colour darkened, no lighting
 uniform vec3 uFlatColor;   // multiplies the vertex colour
+uniform vec4 uHole;        // local x0, y0, x1, y1 drawn by a finer patch instead (none: all 0)
 
 out vec4 fragColor;
 
 void main() {
+  if (vGround.x > uHole.x && vGround.x < uHole.z && vGround.y > uHole.y && vGround.y < uHole.w) discard;
   if (uFlat) {
     fragColor = vec4(vColor * uFlatColor, 1.0);
     return;

@@ -12,11 +12,13 @@ uniform mat3 uNormalMatrix;
 out vec3 vViewPosition;
 out vec3 vViewNormal;
 out vec3 vColor;
+out vec2 vGround; // local x, y: the fragment shader cuts the hole a finer patch fills
 
 void main() {
   vec4 viewPosition = uModelView * vec4(aPosition, 1.0);
   vViewPosition = viewPosition.xyz;
   vViewNormal = uNormalMatrix * aNormal;
   vColor = aColor;
+  vGround = aPosition.xy;
   gl_Position = uProjection * viewPosition;
 }

@@ -150,6 +150,41 @@ python3 -c "import json; j=json.load(open('$out/dec1.json')); assert j['channels
   fail "--channels 1 report"
 "$bin" convert "$out/keep_c1.tif" -o "$out/keep_c1.raw" -q || fail "reading the --channels 1 output"
 [[ $(stat -c %s "$out/keep_c1.raw") -eq $((403 * 344 * 2)) ]] || fail "--channels 1 output has the wrong size"
+# --window: part of the grid at its samples (the full decode cropped, placed where it lies);
+# --max-side: the continuous B-spline on a coarser lattice.
+"$bin" decompress "$out/keep.swv" -o "$out/win.tif" --window 100:199,50:149 --json > "$out/win_report.json" || fail "decompress --window"
+"$bin" convert "$out/win.tif" -o "$out/win.raw" -q || fail "reading the --window output"
+"$bin" decompress "$out/keep.swv" -o "$out/keep_all.raw" > /dev/null || fail "decompress to raw"
+python3 - "$out/win_report.json" "$out/win.raw" "$out/keep_all.raw" <<'PY' || fail "--window: $(cat "$out/win_report.json")"
+import json, struct, sys
+j = json.load(open(sys.argv[1]))
+assert j["dims"] == [100, 100] and j["lattice"]["first"] == [100, 50] and j["lattice"]["step"] == [1, 1], j
+win = struct.unpack("<10000h", open(sys.argv[2], "rb").read())
+full = struct.unpack("<%dh" % (403 * 344), open(sys.argv[3], "rb").read())
+crop = [full[(100 + i) + 403 * (50 + r)] for r in range(100) for i in range(100)]
+worst = max(abs(a - b) for a, b in zip(win, crop))
+same = sum(a == b for a, b in zip(win, crop))
+assert worst <= 1 and same >= 9990, (worst, same)  # the same spline, rounded to int16
+PY
+if command -v gdalinfo > /dev/null; then
+  python3 - "$dem" "$out/win.tif" <<'PY' || fail "--window: the window's georeference"
+import json, subprocess, sys
+gt = [json.loads(subprocess.run(["gdalinfo", "-json", f], capture_output=True, check=True).stdout)["geoTransform"] for f in sys.argv[1:]]
+assert abs(gt[1][0] - (gt[0][0] + 100 * gt[0][1] + 50 * gt[0][2])) < 1e-6 and abs(gt[1][3] - (gt[0][3] + 100 * gt[0][4] + 50 * gt[0][5])) < 1e-6, gt
+assert gt[1][1] == gt[0][1] and gt[1][5] == gt[0][5], gt
+PY
+fi
+"$bin" decompress "$out/keep.swv" -o "$out/side.tif" --max-side 200 --json > "$out/side.json" || fail "decompress --max-side"
+python3 -c "import json; j=json.load(open('$out/side.json')); assert max(j['dims']) == 200 and j['dims'][1] < 200, j" ||
+  fail "--max-side: $(cat "$out/side.json")"
+set +e
+msg=$("$bin" decompress "$out/keep.swv" -o "$out/x.tif" --window 150:100,0:10 2>&1); rc=$?
+[[ $rc -ne 0 && $msg == *"window: axis 0: the first bound is above the second"* ]] || fail "inverted --window: rc=$rc $msg"
+msg=$("$bin" decompress "$out/keep.swv" -o "$out/x.tif" --window 1:5 2>&1); rc=$?
+[[ $rc -ne 0 && $msg == *"1 ranges for a grid with 2 axes"* ]] || fail "--window rank: rc=$rc $msg"
+msg=$("$bin" decompress "$out/keep.swv" -o "$out/x.tif" --window 1:5,a:b 2>&1); rc=$?
+[[ $rc -ne 0 && $msg == *'"a:b" is not FIRST:LAST'* ]] || fail "--window text: rc=$rc $msg"
+set -e
 "$bin" decompress "$out/keep.swv" -o "$out/keep.nii.gz" > /dev/null || fail "decompress to NIfTI"
 [[ -s "$out/keep.nii.gz" ]] || fail "no NIfTI written"
 

@@ -209,6 +209,76 @@ private slots:
     QCOMPARE(doc.results().reconstruction->dims, lattice);
   }
 
+  void zoomingInEvaluatesAFinerPatchWhereTheCameraLooks() {
+    const auto owned = shownWindow();
+    ui::MainWindow& window = *owned;
+    QSignalSpy errors(&window, &ui::MainWindow::errorReported);
+    QVERIFY(window.openFile(m_path));
+    window.waitForIdle();
+    ui::Viewport* viewport = window.viewport();
+    const ui::StreamView view = *window.document()->streamView();
+    const int pixels = int(std::max(viewport->width(), viewport->height()) * viewport->devicePixelRatioF());
+    const std::size_t bound = std::max(ui::kMinViewLatticeSide, std::size_t(pixels));
+    // The whole terrain in view: its lattice is as fine as the screen, no patch.
+    emit viewport->viewSettled();
+    window.waitForIdle();
+    QVERIFY(!viewport->detailPatch());
+
+    // Looking straight down from a sixth of the distance: a finer patch of the B-spline there.
+    QSignalSpy settled(viewport, &ui::Viewport::viewSettled);
+    viewport->setStandardView(ui::StandardView::Top);
+    viewport->camera().zoom(1.0 / 6);
+    QVERIFY(settled.wait(5000));
+    window.waitForIdle();
+    const auto visible = viewport->visibleSampleWindow();
+    QVERIFY(visible);
+    QVERIFY((*visible)[2] - (*visible)[0] < double(view.lattice.dims[0]) / 3); // zoomed in
+    const auto lattice = ui::detailLattice(view, *visible, pixels);
+    QVERIFY(lattice);
+    const std::shared_ptr<const grid::Grid> patch = viewport->detailPatch();
+    QVERIFY(patch);
+    QCOMPARE(patch->dims, lattice->dims);
+    QVERIFY(std::max(patch->dims[0], patch->dims[1]) <= bound); // the screen's size, not the grid's
+    for (std::size_t a = 0; a < 2; ++a) {
+      QVERIFY(lattice->step[a] * ui::kDetailGain <= view.lattice.step[a]); // finer than the view
+      QVERIFY(lattice->firstPosition(a) >= 0);
+      QVERIFY(lattice->firstPosition(a) + lattice->step[a] * double(lattice->dims[a] - 1) <= double(m_dims[a] - 1) + 1e-9);
+    }
+    // It holds the B-spline of the channels shown at its points, in the grid's samples.
+    stream::StreamDecoder probe;
+    probe.feed(m_stream);
+    const auto worstAgainst = [&](const grid::Grid& g, std::size_t channels) {
+      const wavelet::BSplineField field = probe.field(channels);
+      double worst = 0;
+      for (std::size_t j = 0; j < g.dims[1]; j += 23)
+        for (std::size_t i = 0; i < g.dims[0]; i += 29) {
+          const double x[2] = {lattice->firstPosition(0) + double(i) * lattice->step[0],
+                               lattice->firstPosition(1) + double(j) * lattice->step[1]};
+          worst = std::max(worst, std::abs(g.values[i + g.dims[0] * j] - field.value(x)));
+        }
+      return worst;
+    };
+    const std::size_t all = probe.channelsDecoded();
+    QCOMPARE(window.document()->results().channels, int(all));
+    QVERIFY2(worstAgainst(*patch, all) < 1e-6, qPrintable(QString::number(worstAgainst(*patch, all))));
+    const QImage zoomed = viewport->grabFramebuffer(); // drawn with the height field around it
+    QVERIFY(!zoomed.isNull());
+    zoomed.save(QDir(SPLINEWAVE_TEST_OUTPUT_DIR).filePath("zoomed_patch.png"));
+
+    // Fewer channels shown: the patch follows them.
+    window.showChannels(2);
+    window.waitForIdle();
+    QVERIFY(viewport->detailPatch() && viewport->detailPatch() != patch);
+    QVERIFY(worstAgainst(*viewport->detailPatch(), 2) < 1e-6);
+
+    // The whole terrain in view again: the patch goes.
+    viewport->resetView();
+    QVERIFY(settled.wait(5000));
+    window.waitForIdle();
+    QVERIFY(!viewport->detailPatch());
+    QCOMPARE(errors.count(), 0);
+  }
+
   void aDamagedLaterChannelIsNamedAndTheGoodOnesStayShown() {
     stream::StreamDecoder probe;
     probe.feed(m_stream);

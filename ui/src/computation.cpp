@@ -34,6 +34,7 @@ Computation::Computation(Document* document, TargetProvider target, QObject* par
   m_compressJob = new LatestJob(this);
   m_reconstructJob = new LatestJob(this);
   m_exportJob = new LatestJob(this);
+  m_detailJob = new LatestJob(this);
   m_compressDelay = new QTimer(this);
   m_compressDelay->setSingleShot(true);
   m_compressDelay->setInterval(150);
@@ -246,13 +247,30 @@ void Computation::cancelAll() {
   m_compressDelay->stop();
   m_compressJob->cancel();
   m_reconstructJob->cancel();
+  m_detailJob->cancel();
   m_viewStepRunning = false;
+}
+
+void Computation::requestDetail(const app::ViewLattice& lattice) {
+  const auto& view = m_document->streamView();
+  if (!view) return;
+  const int channels = std::max(1, m_document->results().channels);
+  const auto stream = m_document->results().stream;
+  m_detailJob->submit(
+      [this, view = *view, channels, lattice, stream]() -> LatestJob::Apply {
+        auto patch = evaluateDetail(view, channels, lattice);
+        return [this, patch, lattice, channels, stream] {
+          if (stream != m_document->results().stream) return; // another dataset meanwhile
+          emit detailEvaluated(patch, lattice, channels);
+        };
+      },
+      [this](const QString& message) { emit reconstructionFailed(message); });
 }
 
 bool Computation::compressing() const { return m_compressDelay->isActive() || m_compressJob->busy(); }
 
 bool Computation::isBusy() const {
-  return m_reactionPending || compressing() || m_reconstructJob->busy() || m_exportJob->busy();
+  return m_reactionPending || compressing() || m_reconstructJob->busy() || m_exportJob->busy() || m_detailJob->busy();
 }
 
 void Computation::waitForIdle() {
@@ -262,6 +280,7 @@ void Computation::waitForIdle() {
     m_compressJob->waitForIdle();
     m_reconstructJob->waitForIdle();
     m_exportJob->waitForIdle();
+    m_detailJob->waitForIdle();
     QCoreApplication::processEvents();
   }
 }

@@ -510,6 +510,8 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
   if (isParametricSurface(*grid)) {
     surface = surfaceMesh(*grid, m_document->project().reconstruction.epsilon0);
   }
+  m_detailAsked.reset(); // a zoomed-in patch belongs to the stream it was evaluated from
+  m_viewport->setDetailPatch(nullptr, {});
   // A large grid's view replacing its preview (or a recompression's): the same data, the same camera.
   const bool sameData = large && m_document->largeGrid() && m_document->largeGrid()->path == large->path &&
                         m_document->datasetName() == path;

@@ -3,11 +3,13 @@
 // Computation (computation.hpp, which runs every background job and writes the derived results)
 // to the status bar, the Statistics panel and each other. Nothing here computes.
 #include "splinewave/ui/computation.hpp"
+#include "splinewave/ui/document.hpp"
 #include "splinewave/ui/draw_target.hpp"
 #include "splinewave/ui/latest_job.hpp"
 #include "splinewave/ui/main_window.hpp"
 #include "splinewave/ui/panels.hpp"
 #include "splinewave/ui/stream_player.hpp"
+#include "splinewave/ui/stream_view.hpp"
 #include "splinewave/ui/viewport.hpp"
 
 #include <cmath>
@@ -83,12 +85,42 @@ void MainWindow::connectComputation() {
   connect(c, &Computation::progressionRestarted, m_statisticsPanel, &StatisticsPanel::clearPlot);
 }
 
+void MainWindow::refreshDetail() {
+  const auto& view = m_document->streamView();
+  const auto window = view ? m_viewport->visibleSampleWindow() : std::nullopt;
+  const auto lattice = window ? detailLattice(*view, *window, viewportPixels()) : std::nullopt;
+  if (!lattice) {
+    m_detailAsked.reset();
+    m_viewport->setDetailPatch(nullptr, {});
+    return;
+  }
+  const int channels = m_document->results().channels;
+  if (m_detailAsked && m_detailAsked->first == *lattice && m_detailAsked->second == channels) return; // asked already
+  m_detailAsked = std::pair{*lattice, channels};
+  m_computation->requestDetail(*lattice);
+}
+
 void MainWindow::connectViewport() {
   Viewport* v = m_viewport;
   // Zoomed in on a display mesh coarser than the budget: prepare a finer one in the background.
   connect(v, &Viewport::displayDetailWanted, this, [this] {
     if (compressedStream() && !m_player->playing() && shownChannels() > 0) showChannels(shownChannels());
   });
+  // A viewed stream zoomed in: a finer patch of the B-spline where the camera looks, evaluated
+  // when the camera settles and again for every channel that arrives.
+  connect(v, &Viewport::viewSettled, this, &MainWindow::refreshDetail);
+  connect(this, &MainWindow::reconstructionShown, this, [this] {
+    if (m_detailAsked) refreshDetail();
+  });
+  connect(m_computation, &Computation::detailEvaluated, this,
+          [this](std::shared_ptr<const grid::Grid> patch, const app::ViewLattice& lattice, int) {
+            const auto& view = m_document->streamView();
+            if (!view || !m_detailAsked || !(m_detailAsked->first == lattice)) return; // superseded
+            std::array<double, 2> first{};
+            for (std::size_t a = 0, k = 0; a < lattice.dims.size() && k < 2; ++a)
+              if (view->gridDims[a] > 1) first[k++] = (lattice.firstPosition(a) - view->lattice.firstPosition(a)) / view->lattice.step[a];
+            m_viewport->setDetailPatch(std::move(patch), first);
+          });
   // The document holds the camera pose the project saves.
   connect(v, &Viewport::cameraMoved, m_document, [this] { m_document->setCamera(m_viewport->cameraState()); });
   connect(v, &Viewport::probed, this, [this](bool valid, double x, double y, double value) {

@@ -9,6 +9,7 @@
 #include <QOpenGLExtraFunctions>
 
 #include <cstddef>
+#include <utility>
 
 // Q_INIT_RESOURCE must be used outside any namespace; the .qrc lives in a static library, so
 // its registration is not linked in unless referenced.
@@ -66,23 +67,8 @@ void SceneRenderer::initialize(const QSize& pixelSize) {
   m_sliceProgram = compile("slice");
   m_lineProgram = compile("line");
 
-  m_surfaceVertices.create();
-  m_surfaceIndices.create();
-  m_edgeIndices.create();
-  // Two VAOs over the same vertex buffer: triangles, and the wireframe's edge pairs.
-  for (auto [vao, indices] : {std::pair{&m_surfaceVao, &m_surfaceIndices}, std::pair{&m_edgeVao, &m_edgeIndices}}) {
-    vao->create();
-    vao->bind();
-    m_surfaceVertices.bind();
-    indices->bind(); // recorded in the VAO
-    constexpr int stride = sizeof(SurfaceVertex);
-    for (int attribute = 0; attribute < 3; ++attribute) {
-      gl().glEnableVertexAttribArray(GLuint(attribute));
-      gl().glVertexAttribPointer(GLuint(attribute), 3, GL_FLOAT, GL_FALSE, stride,
-                                 reinterpret_cast<void*>(std::size_t(attribute) * 3 * sizeof(float)));
-    }
-    vao->release();
-  }
+  create(m_surface);
+  create(m_detail);
 
   m_lineVao.create();
   m_lineVertices.create();
@@ -155,12 +141,9 @@ void SceneRenderer::warmUp(const QSize& pixelSize) {
 
 void SceneRenderer::release() {
   if (!m_initialized) return;
-  m_surfaceVao.destroy();
-  m_edgeVao.destroy();
-  m_surfaceVertices.destroy();
-  m_surfaceIndices.destroy();
-  m_edgeIndices.destroy();
-  m_edgeIndexCount = 0;
+  destroy(m_surface);
+  destroy(m_detail);
+  m_hole = QVector4D(0, 0, 0, 0);
   m_sliceVao.destroy();
   m_sliceVertices.destroy();
   m_lineVao.destroy();
@@ -176,14 +159,14 @@ void SceneRenderer::release() {
   m_hasOverlay = false;
   m_surfaceProgram.reset();
   m_sliceProgram.reset();
-  m_surfaceIndexCount = 0;
   m_hasSlice = false;
   m_initialized = false;
 }
 
 void SceneRenderer::clearScene() {
-  m_surfaceIndexCount = 0;
-  m_edgeIndexCount = 0;
+  m_surface.indexCount = m_surface.edgeIndexCount = 0;
+  m_detail.indexCount = m_detail.edgeIndexCount = 0;
+  m_hole = QVector4D(0, 0, 0, 0);
   m_hasSlice = false;
   m_lineVertexCount = 0;
 }
@@ -196,32 +179,63 @@ void SceneRenderer::setLines(const LineSet& lines) {
   m_lineVertices.release();
 }
 
-void SceneRenderer::setSurface(const SurfaceMesh& mesh) {
-  m_surfaceIndexCount = 0;
-  m_edgeIndexCount = 0;
-  m_hasSlice = false;
+void SceneRenderer::create(SurfaceBuffers& b) {
+  b.vertices.create();
+  for (auto [vao, indices] : {std::pair{&b.vao, &b.indices}, std::pair{&b.edgeVao, &b.edgeIndices}}) {
+    indices->create();
+    vao->create();
+    vao->bind();
+    b.vertices.bind();
+    indices->bind(); // recorded in the VAO
+    constexpr int stride = sizeof(SurfaceVertex);
+    for (int attribute = 0; attribute < 3; ++attribute) {
+      gl().glEnableVertexAttribArray(GLuint(attribute));
+      gl().glVertexAttribPointer(GLuint(attribute), 3, GL_FLOAT, GL_FALSE, stride,
+                                 reinterpret_cast<void*>(std::size_t(attribute) * 3 * sizeof(float)));
+    }
+    vao->release();
+  }
+}
+
+void SceneRenderer::destroy(SurfaceBuffers& b) {
+  b.vao.destroy();
+  b.edgeVao.destroy();
+  b.vertices.destroy();
+  b.indices.destroy();
+  b.edgeIndices.destroy();
+  b.indexCount = b.edgeIndexCount = 0;
+}
+
+void SceneRenderer::upload(SurfaceBuffers& b, const SurfaceMesh& mesh) {
+  b.indexCount = b.edgeIndexCount = 0;
   if (mesh.empty()) return;
-  m_surfaceVao.bind();
-  m_surfaceVertices.bind();
-  m_surfaceVertices.allocate(mesh.vertices.data(),
-                             int(mesh.vertices.size() * sizeof(SurfaceVertex)));
-  m_surfaceIndices.bind();
-  m_surfaceIndices.allocate(mesh.indices.data(),
-                            int(mesh.indices.size() * sizeof(std::uint32_t)));
-  m_surfaceVao.release();
-  m_surfaceIndexCount = int(mesh.indices.size());
-  m_edgeVao.bind();
-  m_edgeIndices.bind();
-  m_edgeIndices.allocate(mesh.edges.data(), int(mesh.edges.size() * sizeof(std::uint32_t)));
-  m_edgeVao.release();
-  m_edgeIndexCount = int(mesh.edges.size());
+  b.vao.bind();
+  b.vertices.bind();
+  b.vertices.allocate(mesh.vertices.data(), int(mesh.vertices.size() * sizeof(SurfaceVertex)));
+  b.indices.bind();
+  b.indices.allocate(mesh.indices.data(), int(mesh.indices.size() * sizeof(std::uint32_t)));
+  b.vao.release();
+  b.indexCount = int(mesh.indices.size());
+  b.edgeVao.bind();
+  b.edgeIndices.bind();
+  b.edgeIndices.allocate(mesh.edges.data(), int(mesh.edges.size() * sizeof(std::uint32_t)));
+  b.edgeVao.release();
+  b.edgeIndexCount = int(mesh.edges.size());
+}
+
+void SceneRenderer::setSurface(const SurfaceMesh& mesh) {
+  m_hasSlice = false;
+  upload(m_surface, mesh);
+}
+
+void SceneRenderer::setDetailSurface(const SurfaceMesh& mesh) {
+  upload(m_detail, mesh);
+  m_hole = mesh.empty() ? QVector4D(0, 0, 0, 0) // all 0: no fragment is inside
+                        : QVector4D(mesh.boundsMin.x(), mesh.boundsMin.y(), mesh.boundsMax.x(), mesh.boundsMax.y());
 }
 
 void SceneRenderer::setSlice(const SliceImage& slice, bool keepSurface) {
-  if (!keepSurface) {
-    m_surfaceIndexCount = 0;
-    m_edgeIndexCount = 0;
-  }
+  if (!keepSurface) m_surface.indexCount = m_surface.edgeIndexCount = 0;
   m_hasSlice = false;
   const QImage image = slice.image.convertToFormat(QImage::Format_RGBA8888);
   if (image.isNull()) return;
@@ -297,25 +311,30 @@ void SceneRenderer::render(const Camera& camera, const QSize& pixelSize) {
   const QMatrix4x4 projection =
       camera.projectionMatrix(double(pixelSize.width()) / std::max(1, pixelSize.height()));
 
-  if (m_surfaceIndexCount > 0) {
+  if (m_surface.indexCount > 0) {
     m_surfaceProgram->bind();
     m_surfaceProgram->setUniformValue("uModelView", view);
     m_surfaceProgram->setUniformValue("uProjection", projection);
     m_surfaceProgram->setUniformValue("uNormalMatrix", view.normalMatrix());
-    m_surfaceProgram->setUniformValue("uFlat", false);
-    m_surfaceVao.bind();
-    // Push the filled surface back a little so edges and overlay lines on it win the depth test.
-    f.glEnable(GL_POLYGON_OFFSET_FILL);
-    f.glPolygonOffset(1.0f, 1.0f);
-    f.glDrawElements(GL_TRIANGLES, m_surfaceIndexCount, GL_UNSIGNED_INT, nullptr);
-    f.glDisable(GL_POLYGON_OFFSET_FILL);
-    m_surfaceVao.release();
-    if (m_wireframe && m_edgeIndexCount > 0) {
-      m_surfaceProgram->setUniformValue("uFlat", true);
-      m_surfaceProgram->setUniformValue("uFlatColor", QVector3D(0.4f, 0.4f, 0.4f));
-      m_edgeVao.bind();
-      f.glDrawElements(GL_LINES, m_edgeIndexCount, GL_UNSIGNED_INT, nullptr);
-      m_edgeVao.release();
+    // The surface, with the hole the detail patch fills (if any), then the patch.
+    for (SurfaceBuffers* part : {&m_surface, &m_detail}) {
+      if (part->indexCount == 0) continue;
+      m_surfaceProgram->setUniformValue("uHole", part == &m_surface ? m_hole : QVector4D(0, 0, 0, 0));
+      m_surfaceProgram->setUniformValue("uFlat", false);
+      part->vao.bind();
+      // Push the filled surface back a little so edges and overlay lines on it win the depth test.
+      f.glEnable(GL_POLYGON_OFFSET_FILL);
+      f.glPolygonOffset(1.0f, 1.0f);
+      f.glDrawElements(GL_TRIANGLES, part->indexCount, GL_UNSIGNED_INT, nullptr);
+      f.glDisable(GL_POLYGON_OFFSET_FILL);
+      part->vao.release();
+      if (m_wireframe && part->edgeIndexCount > 0) {
+        m_surfaceProgram->setUniformValue("uFlat", true);
+        m_surfaceProgram->setUniformValue("uFlatColor", QVector3D(0.4f, 0.4f, 0.4f));
+        part->edgeVao.bind();
+        f.glDrawElements(GL_LINES, part->edgeIndexCount, GL_UNSIGNED_INT, nullptr);
+        part->edgeVao.release();
+      }
     }
     m_surfaceProgram->release();
   }

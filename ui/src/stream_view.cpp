@@ -9,6 +9,7 @@
 #include "splinewave/wavelet/sample_transform.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace splinewave::ui {
@@ -103,6 +104,35 @@ ChannelResult viewChannel(const StreamView& view, int channels, const ImplicitOp
   r.prepared = target.prepare(r.mesh, *g, {}, implicit, field);
   r.grid = std::move(g);
   return r;
+}
+
+std::optional<app::ViewLattice> detailLattice(const StreamView& view, const std::array<double, 4>& window, int viewportPixels) {
+  const std::vector<std::size_t>& dims = view.gridDims;
+  std::vector<std::size_t> axes; // the terrain's two axes of more than one sample
+  for (std::size_t a = 0; a < dims.size(); ++a)
+    if (dims[a] > 1) axes.push_back(a);
+  if (axes.size() != 2) return std::nullopt;
+  std::vector<double> lo(dims.size(), 0.0), hi(dims.size(), 0.0);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::size_t a = axes[k];
+    const double step = view.lattice.step[a], first = view.lattice.firstPosition(a);
+    const double margin = (window[k + 2] - window[k]) / 4;
+    lo[a] = first + (window[k] - margin) * step; // the shown lattice's positions in grid samples
+    hi[a] = first + (window[k + 2] + margin) * step;
+    if (!std::isfinite(lo[a]) || !std::isfinite(hi[a])) return std::nullopt;
+  }
+  const std::size_t side = std::max(kMinViewLatticeSide, std::size_t(std::max(viewportPixels, 2)));
+  app::ViewLattice lattice = grid::windowLattice(dims, lo, hi, side);
+  for (std::size_t a : axes)
+    if (lattice.step[a] * kDetailGain > view.lattice.step[a]) return std::nullopt;
+  return lattice;
+}
+
+std::shared_ptr<const grid::Grid> evaluateDetail(const StreamView& view, int channels, const app::ViewLattice& lattice) {
+  std::unique_lock<std::mutex> lock;
+  const stream::StreamDecoder& d = view.decoder->decodeTo(std::size_t(std::max(channels, 1)), lock);
+  const std::size_t c = std::min<std::size_t>(std::size_t(std::max(channels, 1)), d.channelsDecoded());
+  return std::make_shared<const grid::Grid>(app::evaluateView(d, app::viewField(d, c, lattice), lattice));
 }
 
 } // namespace splinewave::ui

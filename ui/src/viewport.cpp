@@ -17,6 +17,8 @@
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
 #include <QPainter>
+#include <QTimer>
+#include <QVector4D>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -46,6 +48,71 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent) {
   m_ellipseTool = std::make_unique<EllipseTool>(*this, m_document);
   setDocument(new Document(this)); // until the owner sets its own
   createViewActions();
+  m_settleTimer = new QTimer(this);
+  m_settleTimer->setSingleShot(true);
+  m_settleTimer->setInterval(kViewSettleMs);
+  connect(m_settleTimer, &QTimer::timeout, this, &Viewport::viewSettled);
+}
+
+void Viewport::cameraChanged() {
+  emit cameraMoved();
+  checkDisplayDetail();
+  m_settleTimer->start();
+}
+
+std::optional<std::array<double, 4>> Viewport::visibleSampleWindow() const {
+  if (!m_grid || m_mode != DisplayMode::HeightField || width() < 2 || height() < 2) return std::nullopt;
+  const auto [low, high] = valueRange();
+  const double ground = m_frame.toLocal(0, 0, (low + high) / 2).z();
+  const QMatrix4x4 inverse = viewProjection().inverted();
+  const auto unproject = [&](double u, double v, double depth) {
+    const QVector4D p = inverse.map(QVector4D(float(u), float(v), float(depth), 1.0f));
+    return QVector3D(p.x() / p.w(), p.y() / p.w(), p.z() / p.w());
+  };
+  std::array<double, 4> box{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                            -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  for (double u : {-1.0, 0.0, 1.0})
+    for (double v : {-1.0, 0.0, 1.0}) {
+      const QVector3D a = unproject(u, v, -1), b = unproject(u, v, 1); // the near and far planes
+      const double dz = double(b.z()) - double(a.z());
+      if (std::abs(dz) < 1e-9) return std::nullopt; // parallel to the ground
+      const double t = (ground - double(a.z())) / dz;
+      if (!(t > 0)) return std::nullopt; // the plane is behind the eye on this ray
+      const std::array<double, 3> s = m_frame.toSample(a + (b - a) * float(t));
+      box = {std::min(box[0], s[0]), std::min(box[1], s[1]), std::max(box[2], s[0]), std::max(box[3], s[1])};
+    }
+  return box;
+}
+
+void Viewport::setDetailPatch(std::shared_ptr<const grid::Grid> patch, std::array<double, 2> first) {
+  if (patch && displayRank(*patch) != 2) throw InvalidArgument("a detail patch is a 2-D grid");
+  if (!patch && !m_detail) return;
+  m_detail = std::move(patch);
+  m_detailFirst = first;
+  rebuildDetail();
+  update();
+}
+
+void Viewport::rebuildDetail() {
+  if (!m_detail || !m_grid || m_mode != DisplayMode::HeightField) {
+    m_pendingDetail = SurfaceMesh{}; // removes what was uploaded
+    return;
+  }
+  SurfaceMesh patch = buildHeightField(*m_detail, m_exaggeration, displayVertexBudget(), valueRange(), m_colorMap);
+  // Its vertices are in its own samples: move them to where its first point lies in the grid's.
+  const auto [low, high] = valueRange();
+  const QVector3D offset = m_frame.toLocal(m_detailFirst[0], m_detailFirst[1], low) - m_frame.toLocal(0, 0, low);
+  for (SurfaceVertex& v : patch.vertices) {
+    v.position[0] += offset.x();
+    v.position[1] += offset.y();
+  }
+  patch.boundsMin += QVector3D(offset.x(), offset.y(), 0);
+  patch.boundsMax += QVector3D(offset.x(), offset.y(), 0);
+  // x or y may run backwards (a north-up raster's rows): the hole is the patch's box either way.
+  const QVector3D a = patch.boundsMin, b = patch.boundsMax;
+  patch.boundsMin = QVector3D(std::min(a.x(), b.x()), std::min(a.y(), b.y()), std::min(a.z(), b.z()));
+  patch.boundsMax = QVector3D(std::max(a.x(), b.x()), std::max(a.y(), b.y()), std::max(a.z(), b.z()));
+  m_pendingDetail = std::move(patch);
 }
 
 void Viewport::setDocument(Document* document) {
@@ -185,6 +252,10 @@ void Viewport::setGrid(std::shared_ptr<const grid::Grid> grid, bool resetCamera,
                           std::to_string(rank) + (rank == 1 ? " axis" : " axes") +
                           " of more than one sample");
   const bool rankChanged = !m_grid || (isCurve(*m_grid) ? 1 : displayRank(*m_grid)) != rank;
+  if (m_detail && (!m_grid || m_grid->dims != grid->dims)) { // another lattice
+    m_detail.reset();
+    m_pendingDetail = SurfaceMesh{};
+  }
   m_grid = std::move(grid);
   m_mesh = std::move(mesh);
   m_prepared = std::move(prepared);
@@ -225,6 +296,8 @@ void Viewport::clearGrid() {
   m_pendingSurface.reset();
   m_pendingSlice.reset();
   m_pendingLines.reset();
+  m_pendingDetail.reset();
+  m_detail.reset();
   m_pendingClear = true;
   emit sceneChanged();
   update();
@@ -347,6 +420,7 @@ void Viewport::rebuildSurface() {
   m_drawnTriangles = m_pendingSurface->indices.size() / 3;
   m_triangleCount = m_mesh ? m_mesh->n_faces() : m_drawnTriangles;
   m_camera.setSceneBounds(m_pendingSurface->boundsMin, m_pendingSurface->boundsMax);
+  if (m_detail || m_mode != DisplayMode::HeightField) rebuildDetail(); // a mesh shown: no patch
   m_sliceShown = false;
   if (m_mesh && m_sliceWithMesh && displayRank(*m_grid) == 3 && !isParametricSurface(*m_grid)) addSliceToMesh();
 }
@@ -601,13 +675,14 @@ void Viewport::rebuildOverlays() {
 void Viewport::resetView() {
   m_cameraTouched = false;
   m_camera.reset();
+  m_settleTimer->start();
   update();
 }
 
 void Viewport::setStandardView(StandardView view) {
   m_camera.setStandardView(view);
   m_cameraTouched = true;
-  emit cameraMoved();
+  cameraChanged();
   update();
 }
 
@@ -632,6 +707,7 @@ void Viewport::setCameraState(const CameraState& s) {
                                float(s.orientation[2]), float(s.orientation[3])),
                    s.distance);
   m_cameraTouched = true;
+  m_settleTimer->start();
   update();
 }
 
@@ -798,6 +874,11 @@ void Viewport::paintGL() {
                                      m_pendingSurface->indices.size() * sizeof(std::uint32_t);
     }
     if (m_pendingSlice) m_renderer.setSlice(*m_pendingSlice, m_mode == DisplayMode::Mesh);
+    if (m_pendingDetail) {
+      m_renderer.setDetailSurface(*m_pendingDetail);
+      m_paintTiming.uploadedBytes += m_pendingDetail->vertices.size() * sizeof(SurfaceVertex) +
+                                     m_pendingDetail->indices.size() * sizeof(std::uint32_t);
+    }
     if (m_pendingLines) {
       m_renderer.setLines(*m_pendingLines);
       m_paintTiming.uploadedBytes += m_pendingLines->vertices.size() * sizeof(LineVertex);
@@ -806,6 +887,7 @@ void Viewport::paintGL() {
     m_pendingSurface.reset();
     m_pendingSlice.reset();
     m_pendingLines.reset();
+    m_pendingDetail.reset();
   }
   finish();
   m_paintTiming.uploadMs = double(clock.nsecsElapsed()) / 1e6;
@@ -942,8 +1024,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
   }
   m_lastMouse = now;
   m_cameraTouched = true;
-  emit cameraMoved();
-  checkDisplayDetail();
+  cameraChanged();
   event->accept();
   update();
 }
@@ -988,8 +1069,7 @@ void Viewport::wheelEvent(QWheelEvent* event) {
     m_camera.translate((target - m_camera.focalPoint()) * float(1.0 - ratio));
   }
   m_cameraTouched = true;
-  emit cameraMoved();
-  checkDisplayDetail();
+  cameraChanged();
   event->accept();
   update();
 }

@@ -41,8 +41,9 @@ grid::Grid evaluateView(const stream::StreamDecoder& decoder, const wavelet::BSp
   const std::vector<std::size_t> axes = activeAxes(lattice, h);
   std::vector<std::vector<double>> coords;
   for (std::size_t a : axes) {
-    std::vector<double> c(lattice.dims[a]);
-    for (std::size_t i = 0; i < c.size(); ++i) c[i] = double(i);
+    std::vector<double> c(lattice.dims[a]); // the field's unit is one lattice step
+    const double first = lattice.firstPosition(a) / lattice.step[a];
+    for (std::size_t i = 0; i < c.size(); ++i) c[i] = first + double(i);
     coords.push_back(std::move(c));
   }
   grid::NdArray values = field.evaluateLattice(coords);
@@ -53,7 +54,7 @@ grid::Grid evaluateView(const stream::StreamDecoder& decoder, const wavelet::BSp
   g.origin = h.origin;
   g.sourceType = h.sourceType;
   stream::applyMetadataJson(h.metadataJson, g);
-  grid::scaleSampleGeometry(g, lattice.step);
+  grid::placeOnSubLattice(g, lattice);
   const std::vector<std::uint8_t>& mask = decoder.noDataMask();
   if (!mask.empty()) { // the nearest sample's flag
     g.noData.assign(g.values.size(), 0);

@@ -8,11 +8,13 @@
 #include <cmath>
 #include <functional>
 #include <numeric>
+#include <string>
 
 namespace splinewave::grid {
 
 bool SubLattice::full() const {
-  return std::all_of(step.begin(), step.end(), [](double s) { return s == 1.0; });
+  return std::all_of(step.begin(), step.end(), [](double s) { return s == 1.0; }) &&
+         std::all_of(first.begin(), first.end(), [](double f) { return f == 0.0; });
 }
 
 std::size_t SubLattice::size() const {
@@ -20,7 +22,7 @@ std::size_t SubLattice::size() const {
 }
 
 std::size_t SubLattice::nearestSample(std::size_t axis, std::size_t l, std::size_t n) const {
-  return std::min(n - 1, std::size_t(std::lround(double(l) * step[axis])));
+  return std::min(n - 1, std::size_t(std::lround(firstPosition(axis) + double(l) * step[axis])));
 }
 
 SubLattice subLattice(std::span<const std::size_t> dims, std::size_t maxPerAxis, std::size_t maxPoints) {
@@ -46,6 +48,46 @@ SubLattice subLattice(std::span<const std::size_t> dims, std::size_t maxPerAxis,
   return v;
 }
 
+SubLattice windowLattice(std::span<const std::size_t> dims, std::span<const double> lo, std::span<const double> hi,
+                         std::size_t maxPerAxis) {
+  if (maxPerAxis < 2) throw InvalidArgument("maxPerAxis: a lattice needs at least 2 points per axis");
+  if (lo.size() != dims.size() || hi.size() != dims.size())
+    throw InvalidArgument("window: " + std::to_string(lo.size()) + " and " + std::to_string(hi.size()) +
+                          " bounds for a grid of rank " + std::to_string(dims.size()));
+  SubLattice v;
+  v.dims.assign(dims.begin(), dims.end());
+  v.step.assign(dims.size(), 1.0);
+  v.first.assign(dims.size(), 0.0);
+  std::vector<std::size_t> begin(dims.size(), 0), samples(dims.size(), 1);
+  std::size_t longest = 1;
+  for (std::size_t a = 0; a < dims.size(); ++a) {
+    const std::string axis = "window: axis " + std::to_string(a);
+    if (!std::isfinite(lo[a]) || !std::isfinite(hi[a])) throw InvalidArgument(axis + ": the bounds must be finite");
+    if (lo[a] > hi[a]) throw InvalidArgument(axis + ": the first bound is above the second");
+    if (dims[a] < 2) continue;
+    const double last = double(dims[a] - 1);
+    auto b = std::size_t(std::floor(std::clamp(lo[a], 0.0, last)));
+    auto e = std::size_t(std::ceil(std::clamp(hi[a], 0.0, last)));
+    if (e == b) { // at least one sample wide
+      if (e + 1 < dims[a]) ++e;
+      else --b;
+    }
+    begin[a] = b;
+    samples[a] = e - b + 1;
+    longest = std::max(longest, samples[a]);
+  }
+  const double factor = std::min(1.0, double(maxPerAxis) / double(longest)); // one factor: the aspect ratio kept
+  for (std::size_t a = 0; a < dims.size(); ++a) {
+    if (dims[a] < 2) continue;
+    const std::size_t n = samples[a];
+    const std::size_t l = std::clamp<std::size_t>(std::size_t(std::floor(double(n) * factor)), 2, n);
+    v.dims[a] = l;
+    v.step[a] = double(n - 1) / double(l - 1);
+    v.first[a] = double(begin[a]);
+  }
+  return v;
+}
+
 void scaleSampleGeometry(Grid& g, const std::vector<double>& step) {
   for (std::size_t a = 0; a < g.spacing.size() && a < step.size(); ++a) g.spacing[a] *= step[a];
   if (g.geo && step.size() >= 2) {
@@ -60,6 +102,35 @@ void scaleSampleGeometry(Grid& g, const std::vector<double>& step) {
   if (g.medical)
     for (auto& row : g.medical->srow)
       for (std::size_t c = 0; c < 3 && c < step.size(); ++c) row[c] *= step[c];
+}
+
+void placeOnSubLattice(Grid& g, const SubLattice& lattice) {
+  const std::vector<double>& f = lattice.first;
+  if (std::any_of(f.begin(), f.end(), [](double x) { return x != 0.0; })) {
+    auto at = [&](std::size_t a) { return a < f.size() ? f[a] : 0.0; };
+    for (std::size_t a = 0; a < g.origin.size(); ++a)
+      g.origin[a] += at(a) * (a < g.spacing.size() ? g.spacing[a] : 1.0);
+    if (g.geo) {
+      auto& gt = g.geo->geoTransform;
+      gt[0] += at(0) * gt[1] + at(1) * gt[2];
+      gt[3] += at(0) * gt[4] + at(1) * gt[5];
+    }
+    if (g.medical) {
+      MedicalGeometry& m = g.medical.value();
+      for (auto& row : m.srow) row[3] += row[0] * at(0) + row[1] * at(1) + row[2] * at(2);
+      // qform: world = R · (pixdim_i·i, pixdim_j·j, qfac·pixdim_k·k) + qoffset, R from the quaternion.
+      const double b = m.quaternB, c = m.quaternC, d = m.quaternD;
+      const double a = std::sqrt(std::max(0.0, 1.0 - (b * b + c * c + d * d)));
+      const double R[3][3] = {{a * a + b * b - c * c - d * d, 2 * (b * c - a * d), 2 * (b * d + a * c)},
+                              {2 * (b * c + a * d), a * a + c * c - b * b - d * d, 2 * (c * d - a * b)},
+                              {2 * (b * d - a * c), 2 * (c * d + a * b), a * a + d * d - c * c - b * b}};
+      const auto spacing = [&](std::size_t k) { return k < g.spacing.size() ? g.spacing[k] : 1.0; };
+      const double p[3] = {at(0) * spacing(0), at(1) * spacing(1), (m.qfac < 0 ? -1.0 : 1.0) * at(2) * spacing(2)};
+      double* offset[3] = {&m.qoffsetX, &m.qoffsetY, &m.qoffsetZ};
+      for (int r = 0; r < 3; ++r) *offset[r] += R[r][0] * p[0] + R[r][1] * p[1] + R[r][2] * p[2];
+    }
+  }
+  scaleSampleGeometry(g, lattice.step);
 }
 
 } // namespace splinewave::grid

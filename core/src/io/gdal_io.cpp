@@ -158,7 +158,7 @@ grid::Grid readGdalSamples(const std::string& path, const grid::LatticeChoice* c
       for (std::size_t i = 0; i < lx; ++i) g.values[l * lx + i] = row[lattice.nearestSample(0, i, std::size_t(nx))];
     }
     g.dims = lattice.dims;
-    grid::scaleSampleGeometry(g, lattice.step);
+    grid::placeOnSubLattice(g, lattice);
   }
 
   // GDAL (< 3.7) stores int8 as Byte with PIXELTYPE=SIGNEDBYTE and reads the raw bit pattern.

@@ -31,7 +31,7 @@ grid::Grid pickLattice(grid::Grid g, const grid::SubLattice& lattice) {
   g.values = std::move(values);
   g.noData = std::move(noData);
   g.dims = lattice.dims;
-  grid::scaleSampleGeometry(g, lattice.step);
+  grid::placeOnSubLattice(g, lattice);
   return g;
 }
 

@@ -36,7 +36,7 @@ inline ViewLattice viewLattice(std::span<const std::size_t> dims, std::size_t ma
 /// decoded them), in data units, addressed in \p lattice's index coordinates.
 wavelet::BSplineField viewField(const stream::StreamDecoder& decoder, std::size_t channels, const ViewLattice& lattice);
 
-/// \p field (from viewField) on \p lattice: a grid with the stream's metadata (spacing,
+/// \p field (from viewField) on \p lattice (the whole domain, or a window of it: grid::windowLattice): a grid with the stream's metadata (spacing,
 /// origin, georeference, NIfTI geometry scaled to the lattice; source type; no-data where the
 /// nearest grid sample has none). For a full lattice the values are those of decoder.grid().
 grid::Grid evaluateView(const stream::StreamDecoder& decoder, const wavelet::BSplineField& field,

@@ -7,7 +7,9 @@
 ///
 /// The lattice has L_a points on axis a, the first and last on the grid's first and last
 /// samples; a step is s_a = (N_a − 1) / (L_a − 1) samples of the grid, so lattice point l lies at
-/// grid position l · s_a (its nearest sample: round(l · s_a)).
+/// grid position l · s_a (its nearest sample: round(l · s_a)). A window lattice (windowLattice)
+/// spans part of the domain instead: its point l lies at grid position f_a + l · s_a, f_a its
+/// first sample — what a view zoomed in on part of the grid evaluates.
 #include "splinewave/grid/grid.hpp"
 
 #include <cstddef>
@@ -22,7 +24,12 @@ namespace splinewave::grid {
 struct SubLattice {
   std::vector<std::size_t> dims;
   std::vector<double> step;
-  /// True if the lattice is the grid's own samples.
+  /// Grid position of lattice point 0 on each axis (a window's first sample); empty: 0 on every
+  /// axis (a lattice over the whole domain).
+  std::vector<double> first;
+  /// Grid position of lattice point 0 on \p axis.
+  double firstPosition(std::size_t axis) const { return axis < first.size() ? first[axis] : 0.0; }
+  /// True if the lattice is the grid's own samples (every step 1, from sample 0).
   bool full() const;
   std::size_t size() const;
   /// The grid sample nearest lattice point \p l on axis \p axis of a grid with \p n samples there.
@@ -36,6 +43,15 @@ struct SubLattice {
 /// Throws InvalidArgument if \p maxPerAxis < 2.
 SubLattice subLattice(std::span<const std::size_t> dims, std::size_t maxPerAxis, std::size_t maxPoints = 0);
 
+/// The lattice over the window [lo_a, hi_a] (grid positions, clamped to the grid and widened to
+/// whole samples, at least one sample wide on every axis with more than one) of a grid of
+/// \p dims, no finer than \p maxPerAxis points on any axis and never finer than the samples,
+/// the aspect ratio kept: the lattice a view zoomed in on the window evaluates. \p lo and \p hi
+/// have the grid's rank (axes of one sample are ignored). Throws InvalidArgument naming the axis
+/// if lo > hi, a bound is not finite, the ranks differ or \p maxPerAxis < 2.
+SubLattice windowLattice(std::span<const std::size_t> dims, std::span<const double> lo, std::span<const double> hi,
+                         std::size_t maxPerAxis);
+
 /// What a reader asks once it knows a file's dims (x first): the lattice of the samples to read.
 using LatticeChoice = std::function<SubLattice(const std::vector<std::size_t>& dims)>;
 
@@ -43,5 +59,10 @@ using LatticeChoice = std::function<SubLattice(const std::vector<std::size_t>& d
 /// times farther apart, keeping sample 0 where it is (Grid::origin and the world position of
 /// sample 0's centre unchanged).
 void scaleSampleGeometry(Grid& g, const std::vector<double>& step);
+
+/// Places \p g's geometry on \p lattice: moves sample 0 to the lattice's first point (Grid::origin,
+/// the GDAL geotransform and the NIfTI sform / qform offsets, so the world position of every
+/// lattice point is the grid's at that position), then scaleSampleGeometry(g, lattice.step).
+void placeOnSubLattice(Grid& g, const SubLattice& lattice);
 
 } // namespace splinewave::grid

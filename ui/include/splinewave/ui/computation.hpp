@@ -10,6 +10,7 @@
 /// setting reconstructs again (a moved clip plane only filters the cached tetrahedra). The
 /// reactions are coalesced: all signals of one change (a loaded project emits several) make one
 /// job. The MainWindow only wires its signals to the status bar, the panels and the player.
+#include "splinewave/app/view_lattice.hpp"
 #include "splinewave/compress/compressor.hpp"
 #include "splinewave/ui/project.hpp"
 #include "splinewave/ui/work_clock.hpp"
@@ -84,6 +85,10 @@ public:
   void cancelExport();
   /// True while an export runs.
   bool exporting() const;
+  /// A viewed terrain stream zoomed in (issue 12): evaluates its B-spline at the channels shown on
+  /// \p lattice (stream_view.hpp's detailLattice) in the background; detailEvaluated follows
+  /// (only for the newest request).
+  void requestDetail(const app::ViewLattice& lattice);
   /// Cancels every job (shutdown, a new dataset).
   void cancelAll();
 
@@ -108,6 +113,8 @@ public:
   const std::vector<ChannelCost>& channelCosts() const { return m_channelCosts; }
 
 signals:
+  /// requestDetail's patch: the lattice it was evaluated on and the channels it has.
+  void detailEvaluated(std::shared_ptr<const grid::Grid> patch, const app::ViewLattice& lattice, int channels);
   /// A compression started (\p what for the status bar).
   void compressionStarted(const QString& what);
   /// compressing() changed.
@@ -158,6 +165,7 @@ private:
   LatestJob* m_compressJob = nullptr;
   LatestJob* m_reconstructJob = nullptr;
   LatestJob* m_exportJob = nullptr;
+  LatestJob* m_detailJob = nullptr; ///< requestDetail's evaluations
   std::shared_ptr<std::atomic<bool>> m_exportCancelled; ///< of the export running
   QTimer* m_compressDelay = nullptr;
   std::shared_ptr<TerrainReconstructor> m_terrain; ///< follows the played stream channel by channel

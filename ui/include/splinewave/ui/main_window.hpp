@@ -265,6 +265,10 @@ private:
                                                 std::optional<StreamView>& view, std::optional<LargeGridSource>& large) const;
   /// The viewport's longer side in device pixels (what a display lattice is chosen for).
   int viewportPixels() const;
+  /// A viewed terrain stream: asks for a finer patch of what the viewport shows when it is zoomed
+  /// in (detailLattice), or removes the patch when the view needs none.
+  void refreshDetail();
+  std::optional<std::pair<app::ViewLattice, int>> m_detailAsked; ///< the patch's lattice and channels
   /// openFile() of a grid file on a worker thread (setBackgroundOpen).
   void openInBackground(const QString& path);
   /// A panel was edited: its settings go to the document (the computation follows).

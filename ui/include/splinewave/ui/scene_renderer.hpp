@@ -16,6 +16,7 @@
 #include <QOpenGLVertexArrayObject>
 #include <QSize>
 #include <QString>
+#include <QVector4D>
 
 #include <memory>
 
@@ -41,6 +42,11 @@ public:
 
   /// Replaces the scene by \p mesh (uploaded now). An empty mesh clears the scene.
   void setSurface(const SurfaceMesh& mesh);
+  /// A finer surface drawn in place of the surface's part inside its x-y bounds (a zoomed-in
+  /// view's patch, Viewport::setDetailPatch); an empty mesh removes it. Kept by setSurface.
+  void setDetailSurface(const SurfaceMesh& mesh);
+  /// True while a detail surface is drawn.
+  bool hasDetailSurface() const { return m_detail.indexCount > 0; }
   /// Replaces the scene by the textured quad of \p slice (uploaded now); with \p keepSurface,
   /// the surface stays and the slice is drawn with it (a volume's slice through its isosurface).
   void setSlice(const SliceImage& slice, bool keepSurface = false);
@@ -82,13 +88,23 @@ private:
 
   std::unique_ptr<QOpenGLShaderProgram> m_surfaceProgram;
   std::unique_ptr<QOpenGLShaderProgram> m_sliceProgram;
-  QOpenGLVertexArrayObject m_surfaceVao;
-  QOpenGLBuffer m_surfaceVertices{QOpenGLBuffer::VertexBuffer};
-  QOpenGLBuffer m_surfaceIndices{QOpenGLBuffer::IndexBuffer};
-  int m_surfaceIndexCount = 0;
-  QOpenGLVertexArrayObject m_edgeVao; ///< the surface's vertices with its edge indices
-  QOpenGLBuffer m_edgeIndices{QOpenGLBuffer::IndexBuffer};
-  int m_edgeIndexCount = 0;
+  /// One surface's GL objects: two VAOs over one vertex buffer, the triangles and the
+  /// wireframe's edge pairs.
+  struct SurfaceBuffers {
+    QOpenGLVertexArrayObject vao, edgeVao;
+    QOpenGLBuffer vertices{QOpenGLBuffer::VertexBuffer};
+    QOpenGLBuffer indices{QOpenGLBuffer::IndexBuffer};
+    QOpenGLBuffer edgeIndices{QOpenGLBuffer::IndexBuffer};
+    int indexCount = 0, edgeIndexCount = 0;
+  };
+  /// Creates \p b's buffers and records the vertex layout in its VAOs.
+  void create(SurfaceBuffers& b);
+  /// Uploads \p mesh into \p b (an empty mesh: nothing drawn).
+  void upload(SurfaceBuffers& b, const SurfaceMesh& mesh);
+  static void destroy(SurfaceBuffers& b);
+  SurfaceBuffers m_surface;     ///< the scene's surface
+  SurfaceBuffers m_detail;      ///< a zoomed-in view's finer patch (setDetailSurface)
+  QVector4D m_hole{0, 0, 0, 0}; ///< the patch's local x0, y0, x1, y1 (all 0: none)
 
   std::unique_ptr<QOpenGLShaderProgram> m_lineProgram;
   QOpenGLVertexArrayObject m_lineVao;

@@ -14,6 +14,7 @@
 #include "splinewave/stream/stream_decoder.hpp"
 #include "splinewave/ui/project.hpp"
 
+#include <array>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -79,5 +80,21 @@ std::optional<StreamView> openStreamView(std::shared_ptr<const std::vector<std::
 /// interior volume of \p implicit, for terrain its isolines, and the viewport geometry for
 /// \p target. Runs on a worker thread.
 ChannelResult viewChannel(const StreamView& view, int channels, const ImplicitOptions& implicit, const DrawTarget& target);
+
+/// A terrain view zoomed in evaluates finer inside the view (issue 12) when that is at least this
+/// many times finer than its own lattice; nearer the samples there is nothing more to see.
+inline constexpr double kDetailGain = 1.5;
+
+/// The lattice a terrain view zoomed in on \p window (Viewport::visibleSampleWindow: a box
+/// {x0, y0, x1, y1} in \p view.lattice's sample-index coordinates) evaluates: the window widened
+/// by a quarter of its size on every side (a little panning stays inside), no finer than
+/// max(kMinViewLatticeSide, \p viewportPixels) points along its longer axis and never finer than
+/// the grid's samples (grid::windowLattice). Nullopt for volumes and curves, or when it would not
+/// be kDetailGain times finer than the view's lattice.
+std::optional<app::ViewLattice> detailLattice(const StreamView& view, const std::array<double, 4>& window, int viewportPixels);
+
+/// The B-spline of the first \p channels channels of \p view on \p lattice (a detailLattice): the
+/// patch a zoomed-in view draws. Runs on a worker thread (the decoder is locked while it is used).
+std::shared_ptr<const grid::Grid> evaluateDetail(const StreamView& view, int channels, const app::ViewLattice& lattice);
 
 } // namespace splinewave::ui

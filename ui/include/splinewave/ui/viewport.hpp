@@ -29,6 +29,7 @@
 #include <QOpenGLWidget>
 #include <QPoint>
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -126,6 +127,19 @@ public:
   /// for its size): what a worker needs to build a display mesh.
   DisplayDetail displayDetail() const;
 
+  /// Issue 12, "zooming in evaluates finer inside the view": the part of the ground the camera
+  /// sees, in grid()'s sample-index coordinates {x0, y0, x1, y1} — the bounding box of where the
+  /// rays through the viewport's corners, edge midpoints and centre meet the plane of the middle
+  /// value. Nullopt unless a height field is shown, or if a ray misses that plane in front of the
+  /// eye (the horizon is in view: the whole domain may be visible).
+  std::optional<std::array<double, 4>> visibleSampleWindow() const;
+  /// Draws \p patch — a finer lattice over part of grid()'s domain (the stream's B-spline
+  /// evaluated there), its first point at sample-index position \p first of grid() — in place
+  /// of the height field inside its extent. Null removes it. Only drawn over a height field; kept
+  /// across grids of the same dims (later channels) and dropped by a grid of other dims.
+  void setDetailPatch(std::shared_ptr<const grid::Grid> patch, std::array<double, 2> first);
+  /// The patch drawn (null: none).
+  const std::shared_ptr<const grid::Grid>& detailPatch() const { return m_detail; }
   /// Vertical exaggeration of the height field (1 for slices).
   double verticalExaggeration() const { return m_exaggeration; }
   /// Rebuilds the height field with \p factor (> 0) and refits the camera's scene bounds.
@@ -218,6 +232,9 @@ public:
   /// it makes every frame synchronous).
   void setPaintProfiling(bool on) { m_paintProfiling = on; }
 
+  /// Quiet time after a camera move before viewSettled.
+  static constexpr int kViewSettleMs = 250;
+
   /// A size that suits a first window.
   QSize sizeHint() const override { return {1024, 700}; }
 
@@ -234,6 +251,9 @@ signals:
   /// larger exaggeration) and a finer one fits the budget: the owner should prepare the surface
   /// again with displayDetail(). Emitted once per prepared surface.
   void displayDetailWanted();
+  /// The camera has not moved for kViewSettleMs after it last did: the owner may evaluate a
+  /// finer patch for visibleSampleWindow() (setDetailPatch).
+  void viewSettled();
 
 protected:
   void initializeGL() override;
@@ -294,6 +314,14 @@ private:
   bool m_detailRequested = false;    ///< displayDetailWanted emitted for it
   /// Emits displayDetailWanted if the display mesh is too coarse for the current view.
   void checkDisplayDetail();
+  std::shared_ptr<const grid::Grid> m_detail; ///< setDetailPatch's patch
+  std::array<double, 2> m_detailFirst{0, 0};
+  std::optional<SurfaceMesh> m_pendingDetail; ///< built, not yet uploaded (empty: remove the patch)
+  /// m_pendingDetail for m_detail in the current frame (an empty mesh when it is not drawn).
+  void rebuildDetail();
+  class QTimer* m_settleTimer = nullptr;
+  /// After every camera move: cameraMoved, the display mesh's detail check, the settle timer.
+  void cameraChanged();
   std::size_t m_surfaceStride = 1; ///< sample step of the height field drawn
   SampleFrame m_frame;
   std::optional<SurfaceMesh> m_pendingSurface; ///< built, not yet uploaded
