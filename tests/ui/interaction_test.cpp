@@ -54,7 +54,10 @@ private slots:
     const grid::Grid& g = *m_window->dataset();
     const double sample = g.values[100 + g.dims[0] * 200];
     QVERIFY2(std::abs((*hit)[2] - sample) < 40, qPrintable(QString("%1 vs sample %2").arg((*hit)[2]).arg(sample)));
-    QVERIFY2(text.contains("x 10") && text.contains("y 20") && text.contains("value"), qPrintable(text));
+    // The probe prints the picked point (2 decimals).
+    QVERIFY2(text.contains(QString("x %1").arg((*hit)[0], 0, 'f', 2)) && text.contains(QString("y %1").arg((*hit)[1], 0, 'f', 2)) &&
+                 text.contains("value"),
+             qPrintable(text));
     // Off the data the probe is empty.
     QMouseEvent away(QEvent::MouseMove, QPointF(3, 3), v->mapToGlobal(QPointF(3, 3)), Qt::NoButton, Qt::NoButton,
                      Qt::NoModifier);

@@ -62,8 +62,10 @@ private slots:
     const QString stats = window.statisticsPanel()->text();
     for (std::size_t c : *counts) QVERIFY2(stats.contains(QString::number(c)), qPrintable(stats));
     QVERIFY2(stats.contains("marching cubes"), qPrintable(stats));
-    // Off again: one surface, no comparison line.
+    // Off again: one surface, no comparison line; with the paper's method it is the B-spline's
+    // marching tetrahedra of the first slot (the default "auto" draws bspline-mc on the full grid).
     p.implicit.compareMethods = false;
+    p.implicit.method = "bspline";
     window.setProject(p);
     window.waitForIdle();
     QVERIFY(!window.methodTriangles());

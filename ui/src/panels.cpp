@@ -289,7 +289,7 @@ ImplicitPanel::ImplicitPanel(QWidget* parent) : SettingsPanel(parent) {
   const auto I = app::kImplicit;
   m_isovalues = schemaWidget(new QLineEdit(this), I, "isovalues");
   m_isovalues->setPlaceholderText(tr("e.g. 300, 350, 400"));
-  m_method = schemaWidget(combo(this, {{tr("auto (volumes on the full grid: marching cubes, B-spline crossings)"), "auto"},
+  m_method = schemaWidget(combo(this, {{tr("auto"), "auto"},
                                        {tr("B-spline (binary search)"), "bspline"}, {tr("linear"), "linear"},
                                        {tr("marching cubes"), "mc"}, {tr("marching cubes, B-spline crossings"), "bspline-mc"}}),
                           I, "method");

@@ -55,6 +55,17 @@ const stream::StreamDecoder& ViewDecoder::decodeTo(std::size_t channels, std::un
   return m_decoder;
 }
 
+std::shared_ptr<const wavelet::BSplineField> ViewDecoder::gridField(const stream::StreamDecoder& decoder, std::size_t channels,
+                                                                   const std::unique_lock<std::mutex>& lock) {
+  if (!lock.owns_lock() || lock.mutex() != &m_mutex) throw InvalidArgument("gridField: the decoder's lock is not held");
+  if (!m_field || m_fieldChannels != channels) {
+    m_field.reset(); // the old coefficients go before the new ones are made
+    m_field = std::make_shared<const wavelet::BSplineField>(decoder.field(channels));
+    m_fieldChannels = channels;
+  }
+  return m_field;
+}
+
 std::size_t ViewDecoder::bytesFed() const {
   const std::lock_guard lock(m_mutex);
   return m_fed;
@@ -87,8 +98,17 @@ ChannelResult viewChannel(const StreamView& view, int channels, const ImplicitOp
   r.channels = std::clamp(channels, 1, int(d.channelsDecoded()));
   const stream::Section& s = d.header().channels[std::size_t(r.channels - 1)];
   r.bytes = s.offset + s.length;
-  const wavelet::BSplineField field = app::viewField(d, std::size_t(r.channels), view.lattice);
-  auto g = std::make_shared<const grid::Grid>(app::evaluateView(d, field, view.lattice));
+  const std::shared_ptr<const wavelet::BSplineField> samples = view.decoder->gridField(d, std::size_t(r.channels), lock);
+  auto g = std::make_shared<const grid::Grid>(app::evaluateGridField(d, *samples, view.lattice));
+  // Isolines and isosurfaces take the field in lattice coordinates: a scaled copy, only for them.
+  wavelet::BSplineField field;
+  if (!implicit.isovalues.empty()) {
+    field = *samples;
+    std::vector<double> step;
+    for (std::size_t a = 0; a < view.gridDims.size(); ++a)
+      if (view.gridDims[a] > 1) step.push_back(view.lattice.step[a]);
+    field.scaleSampleAxes(step);
+  }
   const int order = d.header().order;
   lock.unlock(); // the rest needs the lattice only
   r.psnr = std::numeric_limits<double>::quiet_NaN(); // no original samples to compare with: the stream is the data
@@ -132,7 +152,7 @@ std::shared_ptr<const grid::Grid> evaluateDetail(const StreamView& view, int cha
   std::unique_lock<std::mutex> lock;
   const stream::StreamDecoder& d = view.decoder->decodeTo(std::size_t(std::max(channels, 1)), lock);
   const std::size_t c = std::min<std::size_t>(std::size_t(std::max(channels, 1)), d.channelsDecoded());
-  return std::make_shared<const grid::Grid>(app::evaluateView(d, app::viewField(d, c, lattice), lattice));
+  return std::make_shared<const grid::Grid>(app::evaluateGridField(d, *view.decoder->gridField(d, c, lock), lattice));
 }
 
 } // namespace splinewave::ui

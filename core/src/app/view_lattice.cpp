@@ -35,15 +35,19 @@ wavelet::BSplineField viewField(const stream::StreamDecoder& decoder, std::size_
   return f;
 }
 
-grid::Grid evaluateView(const stream::StreamDecoder& decoder, const wavelet::BSplineField& field,
-                        const ViewLattice& lattice) {
+namespace {
+
+/// \p field on \p lattice, its unit one lattice step (\p latticeUnits, viewField's) or one grid sample.
+grid::Grid evaluate(const stream::StreamDecoder& decoder, const wavelet::BSplineField& field, const ViewLattice& lattice,
+                    bool latticeUnits) {
   const stream::StreamHeader& h = decoder.header();
   const std::vector<std::size_t> axes = activeAxes(lattice, h);
   std::vector<std::vector<double>> coords;
   for (std::size_t a : axes) {
-    std::vector<double> c(lattice.dims[a]); // the field's unit is one lattice step
-    const double first = lattice.firstPosition(a) / lattice.step[a];
-    for (std::size_t i = 0; i < c.size(); ++i) c[i] = first + double(i);
+    std::vector<double> c(lattice.dims[a]);
+    const double first = lattice.firstPosition(a);
+    for (std::size_t i = 0; i < c.size(); ++i)
+      c[i] = latticeUnits ? first / lattice.step[a] + double(i) : first + double(i) * lattice.step[a];
     coords.push_back(std::move(c));
   }
   grid::NdArray values = field.evaluateLattice(coords);
@@ -71,6 +75,17 @@ grid::Grid evaluateView(const stream::StreamDecoder& decoder, const wavelet::BSp
     }
   }
   return g;
+}
+
+} // namespace
+
+grid::Grid evaluateView(const stream::StreamDecoder& decoder, const wavelet::BSplineField& field, const ViewLattice& lattice) {
+  return evaluate(decoder, field, lattice, true);
+}
+
+grid::Grid evaluateGridField(const stream::StreamDecoder& decoder, const wavelet::BSplineField& gridField,
+                             const ViewLattice& lattice) {
+  return evaluate(decoder, gridField, lattice, false);
 }
 
 } // namespace splinewave::app

@@ -42,4 +42,10 @@ wavelet::BSplineField viewField(const stream::StreamDecoder& decoder, std::size_
 grid::Grid evaluateView(const stream::StreamDecoder& decoder, const wavelet::BSplineField& field,
                         const ViewLattice& lattice);
 
+/// evaluateView for a field in the grid's own sample coordinates (decoder.field(channels), not
+/// scaled to a lattice): the same grid, without a copy of the field per lattice — what a view that
+/// evaluates several lattices from one channel's field (a zoomed-in patch) uses.
+grid::Grid evaluateGridField(const stream::StreamDecoder& decoder, const wavelet::BSplineField& gridField,
+                             const ViewLattice& lattice);
+
 } // namespace splinewave::app

@@ -50,6 +50,11 @@ public:
   const stream::StreamDecoder& decodeTo(std::size_t channels, std::unique_lock<std::mutex>& lock);
   /// Bytes fed to the decoder so far (a test reads it: channel 1 needs only the stream's start).
   std::size_t bytesFed() const;
+  /// The continuous function of the first \p channels channels of \p decoder (decodeTo's, whose
+  /// \p lock must be held), in the grid's sample coordinates: the last one made is kept, so the
+  /// channel's lattice and a zoomed-in patch synthesise its coefficients once.
+  std::shared_ptr<const wavelet::BSplineField> gridField(const stream::StreamDecoder& decoder, std::size_t channels,
+                                                         const std::unique_lock<std::mutex>& lock);
   const std::shared_ptr<const std::vector<std::uint8_t>>& stream() const { return m_stream; }
 
 private:
@@ -58,6 +63,8 @@ private:
   std::string m_name;
   stream::StreamDecoder m_decoder;
   std::size_t m_fed = 0;
+  std::size_t m_fieldChannels = 0;
+  std::shared_ptr<const wavelet::BSplineField> m_field; ///< of m_fieldChannels channels
 };
 
 /// An opened view: the lattice, its decoder and the stream's channel count.
