@@ -229,7 +229,10 @@ private slots:
     viewport->setStandardView(ui::StandardView::Top);
     viewport->camera().zoom(1.0 / 6);
     QVERIFY(settled.wait(5000));
+    QElapsedTimer clock;
+    clock.start();
     window.waitForIdle();
+    const double patchMs = double(clock.nsecsElapsed()) / 1e6;
     const auto visible = viewport->visibleSampleWindow();
     QVERIFY(visible);
     QVERIFY((*visible)[2] - (*visible)[0] < double(view.lattice.dims[0]) / 3); // zoomed in
@@ -239,6 +242,10 @@ private slots:
     QVERIFY(patch);
     QCOMPARE(patch->dims, lattice->dims);
     QVERIFY(std::max(patch->dims[0], patch->dims[1]) <= bound); // the screen's size, not the grid's
+    ui::test::recordMeasurement(QString("zoomed in on %1 x %2 samples: a patch of %3 x %4 points in %5 ms after the camera settled")
+                                    .arg(lattice->step[0] * double(patch->dims[0] - 1), 0, 'f', 0)
+                                    .arg(lattice->step[1] * double(patch->dims[1] - 1), 0, 'f', 0)
+                                    .arg(patch->dims[0]).arg(patch->dims[1]).arg(patchMs, 0, 'f', 1));
     for (std::size_t a = 0; a < 2; ++a) {
       QVERIFY(lattice->step[a] * ui::kDetailGain <= view.lattice.step[a]); // finer than the view
       QVERIFY(lattice->firstPosition(a) >= 0);
