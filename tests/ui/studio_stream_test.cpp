@@ -5,6 +5,7 @@
 // and resetting work, and the stream and the decompressed grid export.
 #include "splinewave/stream/stream_decoder.hpp"
 #include "splinewave/ui/event_loop_monitor.hpp"
+#include "splinewave/ui/lattice_terrain.hpp"
 #include "splinewave/ui/main_window.hpp"
 #include "splinewave/ui/panels.hpp"
 #include "splinewave/ui/screenshot.hpp"
@@ -115,9 +116,18 @@ private slots:
     ui::test::recordMeasurement("DEM triangles per channel: " + counts.join(", "));
     for (int i = 1; i < triangles.size(); ++i)
       QVERIFY2(triangles[i].y() > triangles[i - 1].y(), qPrintable(counts.join(", ")));
-    QVERIFY(window.reconstructionMesh());
+    // Shown from the last step's lattice triangles: its OpenMesh mesh not built until asked for.
+    const auto terrain = window.document()->results().terrain;
+    QVERIFY(terrain && !terrain->meshBuilt());
+    QCOMPARE(window.viewport()->terrain(), terrain);
     QCOMPARE(window.viewport()->displayMode(), ui::Viewport::DisplayMode::Mesh);
     QCOMPARE(double(window.viewport()->triangleCount()), triangles.back().y());
+    QCOMPARE(window.viewport()->triangleCount(), terrain->faceCount());
+    QVERIFY(!terrain->meshBuilt());
+    QVERIFY(window.reconstructionMesh()); // built now, once
+    QVERIFY(terrain->meshBuilt());
+    QCOMPARE(window.reconstructionMesh()->n_faces(), terrain->faceCount());
+    QCOMPARE(window.reconstructionMesh(), window.viewport()->mesh());
     QCOMPARE(errors.count(), 0);
     ui::test::writeTestImage(window.grab().toImage(), "studio_stream_dem");
   }

@@ -5,14 +5,13 @@
 #include "splinewave/stream/stream_decoder.hpp"
 #include "splinewave/ui/curve_view.hpp"
 #include "splinewave/ui/implicit_reconstruction.hpp"
+#include "splinewave/ui/lattice_terrain.hpp"
 #include "splinewave/ui/parametric_stream.hpp"
 #include "splinewave/ui/terrain_reconstruction.hpp"
 
 #include <QElapsedTimer>
 
 #include <algorithm>
-#include <future>
-#include <optional>
 #include <span>
 
 namespace splinewave::ui {
@@ -111,38 +110,39 @@ std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& 
     const std::vector<constraint::Polyline> noConstraints;
     const auto& constraints = terrain ? terrain->meshing().constraints : noConstraints;
     const wavelet::BSplineField field = decoder.field(std::size_t(c));
-    std::optional<DisplayMesh> display; // a height field's display mesh made ahead
+    std::shared_ptr<const LatticeTriangles> earlier; // drawn over the budget
     if (terrain) {
-      const std::size_t triangles = terrain->refine(decoder, c);
+      terrain->refine(decoder, c);
       r.refine = terrain->lastCost().refine;
-      if (triangles > std::max<std::size_t>(2, target.detail.triangleBudget) && target.frame.heightField) {
-        // The display mesh needs only the samples: made here while another thread builds the mesh.
-        auto built = std::async(std::launch::async, [terrain] { return terrain->buildMesh(); });
-        WorkClock clock;
-        display = terrainDisplayMesh(triangles, *r.grid, constraints, target.frame.exaggeration, target.detail);
-        r.geometry = clock.lap();
-        r.mesh = built.get();
-      } else {
-        r.mesh = terrain->buildMesh();
-      }
+      // A progressive step is drawn from its lattice triangles: its OpenMesh mesh only on demand.
+      r.terrain = terrain->latticeTerrain();
+      if (r.terrain) earlier = terrain->earlierTriangles(std::max<std::size_t>(2, target.detail.triangleBudget));
+      else r.mesh = terrain->buildMesh();
       r.meshing = terrain->lastCost().mesh;
     }
     const auto prepare = [&] {
       WorkClock clock;
-      r.prepared = display ? target.prepare(r.mesh, *r.grid, implicit, field, std::move(*display))
-                           : target.prepare(r.mesh, *r.grid, constraints, implicit, field);
+      r.prepared = r.terrain ? target.prepare(r.terrain, *r.grid, constraints, implicit, field, earlier.get())
+                             : target.prepare(r.mesh, *r.grid, constraints, implicit, field);
       r.geometry = r.geometry + clock.lap();
     };
-    if (c < to && r.mesh) prepare(); // a channel shown on the way: its geometry here too, not on the GUI thread
+    // A channel shown on the way: its geometry here too, not on the GUI thread.
+    if (c < to && (r.mesh || r.terrain)) prepare();
     if (c == to) { // isolines / isosurface of the channel count shown
-      ImplicitResult im = reconstructImplicit(implicit, *r.grid, field, r.mesh.get(), decoder.plan().layout.levels);
+      const mesh::TriMesh* m = r.mesh.get();
+      if (r.terrain && !implicit.isovalues.empty()) { // the isolines are traced on the mesh
+        WorkClock clock;
+        m = r.terrain->mesh().get();
+        r.meshing = r.meshing + clock.lap();
+      }
+      ImplicitResult im = reconstructImplicit(implicit, *r.grid, field, m, decoder.plan().layout.levels);
       r.isolines = std::move(im.isolines);
       r.interiorVolume = std::move(im.interiorVolume);
       r.methodTriangles = im.methodTriangles;
       r.implicitShown = true;
       if (im.isosurface) {
         r.mesh = im.isosurface;
-        display.reset();
+        r.terrain.reset();
       }
       prepare();
     }

@@ -7,6 +7,7 @@
 #include "splinewave/ui/full_resolution_export.hpp"
 #include "splinewave/ui/interior_volume_view.hpp"
 #include "splinewave/ui/large_grid.hpp"
+#include "splinewave/ui/lattice_terrain.hpp"
 #include "splinewave/ui/latest_job.hpp"
 #include "splinewave/ui/stream_view.hpp"
 #include "splinewave/ui/terrain_reconstruction.hpp"
@@ -116,6 +117,7 @@ void Computation::react() {
     clock.start();
     const std::vector<std::size_t> dims(results.reconstruction->dims.begin(), results.reconstruction->dims.begin() + 3);
     DerivedResults r = results;
+    r.terrain.reset();
     r.mesh = std::make_shared<const mesh::TriMesh>(
         shrunkenTetrahedra(*r.interiorVolume, dims, VolumeClip{now.implicit.clipAxis, now.implicit.clipPosition}));
     r.surface.reset(); // the viewport builds the (small, unlit-colour) surface
@@ -278,6 +280,7 @@ void Computation::apply(const ChannelResult& c) {
   DerivedResults r = m_document->results();
   r.reconstruction = c.grid;
   r.mesh = c.mesh;
+  r.terrain = c.terrain;
   r.surface = c.prepared;
   r.curve = c.curve;
   if (c.implicitShown) {
@@ -361,8 +364,8 @@ void Computation::submitProgression(int channels, quint64 bytes, bool restart) {
             WorkClock clock;
             apply(r);
             emit resultShown(true, r.bytes);
-            m_channelCosts.push_back({r.channels, r.mesh ? std::size_t(r.mesh->n_faces()) : 0, r.refine, r.meshing,
-                                      r.geometry, clock.lap(), r.workerMs});
+            const std::size_t triangles = r.mesh ? r.mesh->n_faces() : r.terrain ? r.terrain->faceCount() : 0;
+            m_channelCosts.push_back({r.channels, triangles, r.refine, r.meshing, r.geometry, clock.lap(), r.workerMs});
             m_plottedChannels = r.channels;
           }
           emit reconstructionShown(m_document->results().channels);

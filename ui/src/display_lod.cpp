@@ -2,11 +2,14 @@
 // Display meshes of terrain meshes within a triangle budget (screen-space level of detail).
 #include "splinewave/ui/display_lod.hpp"
 
+#include "splinewave/error.hpp"
 #include "splinewave/mesh/mesh_error.hpp"
 #include "splinewave/mesh/quadtree_insertion.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <span>
+#include <string>
 
 namespace splinewave::ui {
 
@@ -17,11 +20,16 @@ std::size_t displayTriangleBudget(double devicePixels) {
 
 namespace {
 
-mesh::VerticalError errorAgainst(const mesh::TriMesh& m, const grid::Grid& samples) {
+/// The samples a display mesh's error ignores: no-data and non-finite ones.
+std::vector<std::uint8_t> invalidSamples(const grid::Grid& samples) {
   std::vector<std::uint8_t> skip(samples.values.size(), 0);
   for (std::size_t i = 0; i < skip.size(); ++i)
     skip[i] = (!samples.noData.empty() && samples.noData[i]) || !std::isfinite(samples.values[i]) ? 1 : 0;
-  return mesh::verticalError(m, samples.values, samples.dims[0], samples.dims[1], skip);
+  return skip;
+}
+
+mesh::VerticalError errorAgainst(const mesh::TriMesh& m, const grid::Grid& samples) {
+  return mesh::verticalError(m, samples.values, samples.dims[0], samples.dims[1], invalidSamples(samples));
 }
 
 } // namespace
@@ -64,6 +72,18 @@ DisplayMesh terrainDisplayMesh(std::size_t trueTriangles, const grid::Grid& samp
   out.maxError = error.maxError;
   out.errorPixels = pixelsPerDataUnit > 0 ? error.maxError * pixelsPerDataUnit : 0;
   return out;
+}
+
+double latticeDisplayError(const std::vector<mesh::LatticeTriangle>& triangles, const mesh::LatticeValues& heights,
+                           const grid::Grid& samples) {
+  if (samples.dims.size() != 2 || heights.n0 != samples.dims[0] || heights.n1 != samples.dims[1])
+    throw InvalidArgument("latticeDisplayError: the heights' " + std::to_string(heights.n0) + " × " +
+                          std::to_string(heights.n1) + " lattice is not the samples' grid");
+  const bool allValid = !samples.hasNoData() && std::all_of(samples.values.begin(), samples.values.end(),
+                                                             [](double v) { return std::isfinite(v); });
+  const std::vector<std::uint8_t> skip = allValid ? std::vector<std::uint8_t>{} : invalidSamples(samples);
+  return mesh::maxVerticalError(triangles, std::span(heights.values).first(heights.n0 * heights.n1), samples.values,
+                                heights.n0, heights.n1, skip);
 }
 
 } // namespace splinewave::ui

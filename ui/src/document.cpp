@@ -3,6 +3,7 @@
 #include "splinewave/ui/document.hpp"
 
 #include "splinewave/ui/grid_geometry.hpp"
+#include "splinewave/ui/lattice_terrain.hpp"
 #include "splinewave/ui/mesh_geometry.hpp"
 #include "splinewave/ui/parametric_stream.hpp"
 
@@ -132,6 +133,15 @@ std::shared_ptr<const grid::Grid> Document::shownGrid() const {
 std::shared_ptr<const mesh::TriMesh> Document::shownMesh() const {
   // A parametric surface is always drawn as a mesh: its own before the first compression.
   return showingReconstruction() || m_parametric ? m_results.mesh : nullptr;
+}
+
+std::shared_ptr<const LatticeTerrain> Document::shownTerrain() const {
+  return showingReconstruction() ? m_results.terrain : nullptr;
+}
+
+std::shared_ptr<const mesh::TriMesh> DerivedResults::triangleMesh() const {
+  if (mesh) return mesh;
+  return terrain ? terrain->mesh() : nullptr;
 }
 
 std::shared_ptr<const PreparedSurface> Document::shownSurface() const {

@@ -7,6 +7,7 @@
 #include "splinewave/ui/grid_geometry.hpp"
 #include "splinewave/ui/implicit_reconstruction.hpp"
 #include "splinewave/ui/isosurface_display.hpp"
+#include "splinewave/ui/lattice_terrain.hpp"
 
 #include <algorithm>
 #include <optional>
@@ -51,6 +52,7 @@ std::shared_ptr<const PreparedSurface> DrawTarget::prepare(const std::shared_ptr
   p->low = range.first;
   p->high = range.second;
   p->simplified = shown.simplified;
+  p->drawn = shown.simplified ? PreparedSurface::Drawn::Simplified : PreparedSurface::Drawn::Source;
   p->maxError = shown.maxError;
   p->pixelsPerDataUnit = detail.pixelsPerUnit * frame.exaggeration;
   const auto regions = regionsFor(implicit, shown.mesh.get(), field, frame.heightField);
@@ -78,6 +80,49 @@ std::shared_ptr<const PreparedSurface> DrawTarget::prepare(const std::shared_ptr
   } else if (in.empty()) {
     p->surface.boundsMin = out.boundsMin;
     p->surface.boundsMax = out.boundsMax;
+  }
+  return p;
+}
+
+std::shared_ptr<const PreparedSurface> DrawTarget::prepare(const std::shared_ptr<const LatticeTerrain>& terrain,
+                                                           const grid::Grid& samples,
+                                                           const std::vector<constraint::Polyline>& constraints,
+                                                           const ImplicitOptions& implicit, const wavelet::BSplineField& field,
+                                                           const LatticeTriangles* earlier) const {
+  if (!terrain) return nullptr;
+  const bool tinted = frame.heightField && !implicit.isovalues.empty() && (implicit.showInterior || implicit.showExterior);
+  if (tinted) { // the interior / exterior split needs the mesh
+    auto p = std::make_shared<PreparedSurface>(*prepare(terrain->mesh(), samples, constraints, implicit, field));
+    p->source = terrain.get();
+    return p;
+  }
+  auto p = std::make_shared<PreparedSurface>();
+  p->source = terrain.get();
+  p->frame = frame;
+  p->low = range.first;
+  p->high = range.second;
+  p->pixelsPerDataUnit = detail.pixelsPerUnit * frame.exaggeration;
+  const ColorMap colors = ColorMap::named(frame.colorMap, range.first, range.second);
+  const std::size_t budget = std::max<std::size_t>(2, detail.triangleBudget);
+  const mesh::LatticeValues& heights = terrain->values();
+  const bool fits = !frame.heightField || terrain->faceCount() <= budget;
+  const bool sameLattice = samples.dims == std::vector<std::size_t>{heights.n0, heights.n1};
+  const bool reuse = !fits && earlier && earlier->size() > 0 && earlier->size() <= budget && sameLattice;
+  const DisplayMesh oneShot =
+      fits || reuse ? DisplayMesh{}
+                    : terrainDisplayMesh(terrain->faceCount(), samples, constraints, frame.exaggeration, detail);
+  if (reuse) { // an earlier step's triangles at this channel's heights: what is drawn moves with the data
+    p->surface = buildLatticeSurface(earlier->topology(), heights, frame, range.first, range.second, colors);
+    p->drawn = PreparedSurface::Drawn::EarlierStep;
+    p->simplified = true;
+    p->maxError = latticeDisplayError(earlier->triangles(), heights, samples);
+  } else if (oneShot.mesh) { // the one-shot display mesh of the samples
+    p->surface = buildDisplaySurface(*oneShot.mesh, frame, range.first, range.second, &samples);
+    p->drawn = PreparedSurface::Drawn::Simplified;
+    p->simplified = true;
+    p->maxError = oneShot.maxError;
+  } else {
+    p->surface = buildLatticeSurface(terrain->topology(), heights, frame, range.first, range.second, colors);
   }
   return p;
 }

@@ -17,22 +17,33 @@
 namespace splinewave::ui {
 
 std::vector<std::uint32_t> uniqueEdges(const std::vector<std::uint32_t>& indices) {
-  std::vector<std::uint64_t> keys;
-  keys.reserve(indices.size());
-  for (std::size_t t = 0; t + 2 < indices.size(); t += 3)
-    for (int k = 0; k < 3; ++k) {
-      std::uint32_t a = indices[t + std::size_t(k)], b = indices[t + std::size_t((k + 1) % 3)];
-      if (a == b) continue;
-      if (a > b) std::swap(a, b);
-      keys.push_back(std::uint64_t(a) << 32 | b);
-    }
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  // Grouped by the smaller index (a counting sort), each group sorted by the larger: linear in
+  // the triangles (a group holds a vertex's few neighbours), ordered as sorting all pairs would.
+  const std::size_t triangles = indices.size() / 3;
+  std::uint32_t top = 0;
+  for (std::size_t i = 0; i < 3 * triangles; ++i) top = std::max(top, indices[i]);
+  std::vector<std::uint32_t> first(triangles ? std::size_t(top) + 2 : 1, 0);
+  const auto forEachEdge = [&](auto&& f) {
+    for (std::size_t t = 0; t < triangles; ++t)
+      for (std::size_t k = 0; k < 3; ++k) {
+        const std::uint32_t a = indices[3 * t + k], b = indices[3 * t + (k + 1) % 3];
+        if (a != b) f(std::min(a, b), std::max(a, b));
+      }
+  };
+  forEachEdge([&](std::uint32_t lo, std::uint32_t) { ++first[std::size_t(lo) + 1]; });
+  for (std::size_t v = 1; v < first.size(); ++v) first[v] += first[v - 1];
+  std::vector<std::uint32_t> other(first.back()), fill(first.begin(), first.end() - 1);
+  forEachEdge([&](std::uint32_t lo, std::uint32_t hi) { other[fill[lo]++] = hi; });
   std::vector<std::uint32_t> edges;
-  edges.reserve(keys.size() * 2);
-  for (std::uint64_t key : keys) {
-    edges.push_back(std::uint32_t(key >> 32));
-    edges.push_back(std::uint32_t(key & 0xFFFFFFFFu));
+  edges.reserve(other.size()); // about half the pairs are distinct: two indices each
+  for (std::size_t v = 0; v + 1 < first.size(); ++v) {
+    const auto begin = other.begin() + first[v], end = other.begin() + first[v + 1];
+    std::sort(begin, end);
+    for (auto at = begin; at != end; ++at) {
+      if (at != begin && *at == *(at - 1)) continue;
+      edges.push_back(std::uint32_t(v));
+      edges.push_back(*at);
+    }
   }
   return edges;
 }

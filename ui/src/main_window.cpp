@@ -526,6 +526,7 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
   if (surface) {
     DerivedResults r = m_document->results();
     r.mesh = surface; // drawn until the first compression
+    r.terrain.reset();
     m_document->setResults(std::move(r));
   }
   m_datasetPanel->setDataset(grid.get(), path);

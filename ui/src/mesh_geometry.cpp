@@ -2,9 +2,12 @@
 // Triangle meshes and polylines (sample-index coordinates) as viewport geometry.
 #include "splinewave/ui/mesh_geometry.hpp"
 
+#include "splinewave/error.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace splinewave::ui {
 
@@ -53,20 +56,52 @@ bool noDataAt(const grid::Grid& g, double x, double y) {
   return (!g.noData.empty() && g.noData[k]) || !std::isfinite(g.values[k]);
 }
 
+/// \p out's triangles (out.indices, into \p positions) lit and coloured: area-weighted vertex
+/// normals, colours of \p values mapped from [low, high] and the bounds (without the vertices
+/// \p outOfBounds names: (index, true if no triangle uses it)).
+template <class OutOfBounds>
+void lightAndColour(SurfaceMesh& out, const std::vector<QVector3D>& positions, const std::vector<double>& values,
+                    double low, double high, const ColorMap& colors, OutOfBounds outOfBounds) {
+  const double range = high > low ? high - low : 1.0;
+  std::vector<QVector3D> normals(positions.size(), QVector3D(0, 0, 0));
+  for (std::size_t t = 0; t + 2 < out.indices.size(); t += 3) {
+    const std::uint32_t a = out.indices[t], b = out.indices[t + 1], c = out.indices[t + 2];
+    const QVector3D n = QVector3D::crossProduct(positions[b] - positions[a], positions[c] - positions[a]);
+    normals[a] += n; // |n| = twice the area: area weighting
+    normals[b] += n;
+    normals[c] += n;
+  }
+  out.vertices.resize(positions.size());
+  constexpr float inf = std::numeric_limits<float>::infinity();
+  QVector3D lo(inf, inf, inf), hi(-inf, -inf, -inf);
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const QVector3D c = colors.map((values[i] - low) / range);
+    QVector3D n = normals[i].normalized();
+    if (n.isNull()) n = QVector3D(0, 0, 1);
+    const QVector3D& p = positions[i];
+    out.vertices[i] = SurfaceVertex{{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}, {c.x(), c.y(), c.z()}};
+    if (outOfBounds(i, normals[i].isNull())) continue;
+    lo = QVector3D(std::min(lo.x(), p.x()), std::min(lo.y(), p.y()), std::min(lo.z(), p.z()));
+    hi = QVector3D(std::max(hi.x(), p.x()), std::max(hi.y(), p.y()), std::max(hi.z(), p.z()));
+  }
+  if (out.vertices.empty() || lo.x() > hi.x()) lo = hi = QVector3D();
+  out.boundsMin = lo;
+  out.boundsMax = hi;
+}
+
 } // namespace
 
 SurfaceMesh buildTriMeshSurface(const mesh::TriMesh& mesh, const SampleFrame& frame, double low,
                                 double high, const ColorMap& colors, const grid::Grid* noDataOf) {
   if (noDataOf && (displayRank(*noDataOf) != 2 || !noDataOf->hasNoData())) noDataOf = nullptr;
   SurfaceMesh out;
-  const auto values = findValueProperty(mesh);
-  const double range = high > low ? high - low : 1.0;
-  out.vertices.resize(mesh.n_vertices());
-  std::vector<QVector3D> normals(mesh.n_vertices(), QVector3D(0, 0, 0));
+  const auto valueOf = findValueProperty(mesh);
   std::vector<QVector3D> positions(mesh.n_vertices());
+  std::vector<double> values(mesh.n_vertices());
   for (const auto v : mesh.vertices()) {
     const auto& p = mesh.point(v);
     positions[std::size_t(v.idx())] = frame.toLocal(p[0], p[1], p[2]);
+    values[std::size_t(v.idx())] = valueOf.is_valid() ? mesh.property(valueOf, v) : p[2];
   }
   out.indices.reserve(mesh.n_faces() * 3);
   for (const auto f : mesh.faces()) {
@@ -96,30 +131,57 @@ SurfaceMesh buildTriMeshSurface(const mesh::TriMesh& mesh, const SampleFrame& fr
           drop = drop || noDataAt(*noDataOf, cx + t * (corner[c][0] - cx), cy + t * (corner[c][1] - cy));
       if (drop) continue;
     }
-    const QVector3D n = QVector3D::crossProduct(positions[tri[1]] - positions[tri[0]],
-                                                positions[tri[2]] - positions[tri[0]]);
-    for (std::uint32_t i : tri) normals[i] += n; // |n| = twice the area: area weighting
     out.indices.insert(out.indices.end(), tri.begin(), tri.end());
   }
-  constexpr float inf = std::numeric_limits<float>::infinity();
-  QVector3D lo(inf, inf, inf), hi(-inf, -inf, -inf);
-  for (const auto v : mesh.vertices()) {
-    const std::size_t i = std::size_t(v.idx());
-    const double value = values.is_valid() ? mesh.property(values, v) : mesh.point(v)[2];
-    const QVector3D c = colors.map((value - low) / range);
-    QVector3D n = normals[i].normalized();
-    if (n.isNull()) n = QVector3D(0, 0, 1);
-    const QVector3D& p = positions[i];
-    out.vertices[i] = SurfaceVertex{{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}, {c.x(), c.y(), c.z()}};
-    if (noDataOf && normals[i].isNull() && noDataAt(*noDataOf, mesh.point(v)[0], mesh.point(v)[1]))
-      continue; // a no-data vertex of no drawn face: not part of the scene's bounds
-    lo = QVector3D(std::min(lo.x(), p.x()), std::min(lo.y(), p.y()), std::min(lo.z(), p.z()));
-    hi = QVector3D(std::max(hi.x(), p.x()), std::max(hi.y(), p.y()), std::max(hi.z(), p.z()));
-  }
-  if (out.vertices.empty() || lo.x() > hi.x()) lo = hi = QVector3D();
-  out.boundsMin = lo;
-  out.boundsMax = hi;
+  lightAndColour(out, positions, values, low, high, colors, [&](std::size_t i, bool unused) {
+    // a no-data vertex of no drawn face: not part of the scene's bounds
+    const auto& p = mesh.point(mesh.vertex_handle(int(i)));
+    return noDataOf && unused && noDataAt(*noDataOf, p[0], p[1]);
+  });
   out.edges = uniqueEdges(out.indices);
+  return out;
+}
+
+LatticeSurfaceTopology latticeSurfaceTopology(const std::vector<mesh::LatticeTriangle>& triangles,
+                                              std::size_t latticeSize) {
+  LatticeSurfaceTopology out;
+  std::vector<std::int32_t> vertexOf(latticeSize, -1);
+  for (const mesh::LatticeTriangle& t : triangles)
+    for (std::int32_t v : t.v) {
+      if (v < 0 || std::size_t(v) >= latticeSize)
+        throw InvalidArgument("lattice vertex " + std::to_string(v) + " outside the lattice of " +
+                              std::to_string(latticeSize) + " samples");
+      vertexOf[std::size_t(v)] = 0;
+    }
+  for (std::size_t i = 0; i < latticeSize; ++i)
+    if (vertexOf[i] == 0) {
+      vertexOf[i] = std::int32_t(out.sampleOf.size());
+      out.sampleOf.push_back(std::int32_t(i));
+    }
+  out.indices.resize(3 * triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (std::size_t k = 0; k < 3; ++k) out.indices[3 * t + k] = std::uint32_t(vertexOf[std::size_t(triangles[t].v[k])]);
+  out.edges = uniqueEdges(out.indices);
+  return out;
+}
+
+SurfaceMesh buildLatticeSurface(const LatticeSurfaceTopology& topology, const mesh::LatticeValues& heights,
+                                const SampleFrame& frame, double low, double high, const ColorMap& colors) {
+  const std::size_t n0 = heights.n0, lattice = heights.n0 * heights.n1;
+  std::vector<QVector3D> positions(topology.sampleOf.size());
+  std::vector<double> values(topology.sampleOf.size());
+  for (std::size_t v = 0; v < positions.size(); ++v) {
+    const auto i = std::size_t(topology.sampleOf[v]);
+    if (i >= lattice)
+      throw InvalidArgument("buildLatticeSurface: sample " + std::to_string(i) + " outside the " +
+                            std::to_string(heights.n0) + " × " + std::to_string(heights.n1) + " lattice");
+    values[v] = heights.atIndex(0, i);
+    positions[v] = frame.toLocal(double(i % n0), double(i / n0), values[v]);
+  }
+  SurfaceMesh out;
+  out.indices = topology.indices;
+  lightAndColour(out, positions, values, low, high, colors, [](std::size_t, bool) { return false; });
+  out.edges = topology.edges;
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include "splinewave/app/geometry_output.hpp"
 #include "splinewave/mesh/quadtree_insertion.hpp"
 #include "splinewave/mesh/quadtree_triangulation.hpp"
+#include "splinewave/ui/display_lod.hpp"
 #include "splinewave/ui/grid_geometry.hpp"
 #include "splinewave/ui/mesh_geometry.hpp"
 
@@ -54,12 +55,8 @@ namespace {
 /// faces on no-data dropped unless \p keepNoData.
 std::shared_ptr<const mesh::TriMesh> latticeTriMesh(const mesh::ProgressiveRefiner& refiner,
                                                     const std::vector<std::uint8_t>& noDataMask, bool keepNoData) {
-  const std::vector<mesh::LatticeTriangle>& tris = refiner.triangles();
-  const mesh::LatticeValues& values = refiner.values();
-  const std::vector<std::int32_t> twins = mesh::latticeTwins(tris, values.n0 * values.n1);
-  auto m = std::make_shared<mesh::TriMesh>();
   std::vector<std::int32_t> sampleOf;
-  mesh::latticeMesh(*m, tris, values, mesh::LatticeEmbedding::HeightField, &sampleOf, {}, twins.empty() ? nullptr : &twins);
+  const std::shared_ptr<mesh::TriMesh> m = latticeHeightMesh(refiner.triangles(), refiner.values(), &sampleOf);
   if (!keepNoData && !noDataMask.empty()) {
     std::vector<std::uint8_t> vertexNoData(sampleOf.size());
     for (std::size_t v = 0; v < sampleOf.size(); ++v) vertexNoData[v] = noDataMask[std::size_t(sampleOf[v])];
@@ -90,6 +87,9 @@ std::size_t TerrainReconstructor::refine(const stream::StreamDecoder& decoder, i
     m_noData = decoder.noDataMask();
   }
   m_cost.channels = channels;
+  m_lattice = false;
+  // A step at or before one kept was refined again from the start (fewer channels than before).
+  while (!m_earlier.empty() && m_earlier.back().first >= channels) m_earlier.pop_back();
   WorkClock clock;
   const wavelet::BSplineField field = decoder.field(std::size_t(channels));
   std::size_t known = 0;
@@ -99,11 +99,33 @@ std::size_t TerrainReconstructor::refine(const stream::StreamDecoder& decoder, i
     const bool dropsNoData = !m_mesher->settings().keepNoData &&
                              std::any_of(m_noData.begin(), m_noData.end(), [](std::uint8_t f) { return f != 0; });
     if (dropsNoData) known = 0;
+    // Drawn from the triangles themselves: only where the mesh would drop nothing and the
+    // viewport hides no no-data (buildTriMeshSurface), i.e. a stream without no-data.
+    m_lattice = std::none_of(m_noData.begin(), m_noData.end(), [](std::uint8_t f) { return f != 0; });
   } else {
     m_refinerMesh = &m_mesher->meshAt(field, channels - 1);
   }
   m_cost.refine = clock.lap();
   return known;
+}
+
+std::shared_ptr<const LatticeTerrain> TerrainReconstructor::latticeTerrain() {
+  if (!m_lattice || !m_mesher || m_cost.channels < 1) return nullptr;
+  WorkClock clock;
+  const mesh::ProgressiveRefiner& refiner = *m_mesher->refiner();
+  const mesh::LatticeValues& values = refiner.values();
+  auto triangles = std::make_shared<const LatticeTriangles>(refiner.triangles(), values.n0 * values.n1);
+  auto out = std::make_shared<const LatticeTerrain>(triangles, values);
+  if (triangles->size() <= kMaxDisplayTriangles) m_earlier.emplace_back(m_cost.channels, std::move(triangles));
+  m_cost.mesh = clock.lap();
+  m_cost.triangles = out->faceCount();
+  return out;
+}
+
+std::shared_ptr<const LatticeTriangles> TerrainReconstructor::earlierTriangles(std::size_t budget) const {
+  for (auto at = m_earlier.rbegin(); at != m_earlier.rend(); ++at)
+    if (at->first < m_cost.channels && at->second->size() <= budget) return at->second;
+  return nullptr;
 }
 
 std::shared_ptr<const mesh::TriMesh> TerrainReconstructor::buildMesh() {

@@ -7,6 +7,7 @@
 
 #include "splinewave/error.hpp"
 #include "splinewave/ui/color_map.hpp"
+#include "splinewave/ui/lattice_terrain.hpp"
 #include "splinewave/ui/parametric_stream.hpp"
 
 #include <QAction>
@@ -77,6 +78,7 @@ void Viewport::showDocument() {
   setColorMap(v.colorMap);
   const auto shown = d.shownGrid();
   const auto mesh = d.shownMesh();
+  const auto terrain = d.shownTerrain();
   if (d.isParametric()) { // the surface mesh of the reconstruction, once there is one, with its edges
     setSliceWithMesh(false);
     if (!d.showingReconstruction() || !mesh) return;
@@ -92,9 +94,9 @@ void Viewport::showDocument() {
   setSliceWithMesh(v.sliceWithSurface);
   setWireframe(wireframe() || v.wireframe);
   if (shown && shown != m_grid)
-    setGrid(shown, false, mesh, d.shownSurface());
-  else if (shown && mesh != m_mesh)
-    setMesh(mesh, d.shownSurface());
+    setGrid(shown, false, mesh, d.shownSurface(), terrain);
+  else if (shown && (mesh != m_mesh || terrain != m_terrain))
+    setMesh(mesh, d.shownSurface(), terrain);
   if (shown && isCurve(*shown)) setCurve(d.showingReconstruction() ? d.results().curve : nullptr, d.dataset());
 }
 
@@ -173,7 +175,8 @@ void Viewport::createViewActions() {
 
 void Viewport::setGrid(std::shared_ptr<const grid::Grid> grid, bool resetCamera,
                        std::shared_ptr<const mesh::TriMesh> mesh,
-                       std::shared_ptr<const PreparedSurface> prepared) {
+                       std::shared_ptr<const PreparedSurface> prepared,
+                       std::shared_ptr<const LatticeTerrain> terrain) {
   if (!grid) throw InvalidArgument("no grid to show");
   if (grid->dims.empty() || grid->values.size() != grid->size())
     throw InvalidArgument("grid has " + std::to_string(grid->values.size()) +
@@ -187,6 +190,7 @@ void Viewport::setGrid(std::shared_ptr<const grid::Grid> grid, bool resetCamera,
   const bool rankChanged = !m_grid || (isCurve(*m_grid) ? 1 : displayRank(*m_grid)) != rank;
   m_grid = std::move(grid);
   m_mesh = std::move(mesh);
+  m_terrain = m_mesh ? nullptr : std::move(terrain);
   m_prepared = std::move(prepared);
   if (resetCamera || rankChanged) m_exaggerationFixed = false;
   if (rank == 1) {
@@ -215,6 +219,7 @@ void Viewport::setGrid(std::shared_ptr<const grid::Grid> grid, bool resetCamera,
 void Viewport::clearGrid() {
   m_grid.reset();
   m_mesh.reset();
+  m_terrain.reset();
   m_curve.reset();
   m_curveReference.reset();
   m_mode = DisplayMode::Empty;
@@ -230,9 +235,26 @@ void Viewport::clearGrid() {
   update();
 }
 
-void Viewport::setMesh(std::shared_ptr<const mesh::TriMesh> mesh, std::shared_ptr<const PreparedSurface> prepared) {
-  if (mesh && !m_grid) throw InvalidArgument("a mesh needs the grid it was made from");
+std::shared_ptr<const mesh::TriMesh> Viewport::mesh() const {
+  if (m_mesh) return m_mesh;
+  return m_terrain ? m_terrain->mesh() : nullptr;
+}
+
+const void* Viewport::surfaceSource() const {
+  if (m_mesh) return m_mesh.get();
+  return m_terrain.get();
+}
+
+std::size_t Viewport::meshFaces() const {
+  if (m_mesh) return m_mesh->n_faces();
+  return m_terrain ? m_terrain->faceCount() : 0;
+}
+
+void Viewport::setMesh(std::shared_ptr<const mesh::TriMesh> mesh, std::shared_ptr<const PreparedSurface> prepared,
+                       std::shared_ptr<const LatticeTerrain> terrain) {
+  if ((mesh || terrain) && !m_grid) throw InvalidArgument("a mesh needs the grid it was made from");
   m_mesh = std::move(mesh);
+  m_terrain = m_mesh ? nullptr : std::move(terrain);
   m_prepared = std::move(prepared);
   rebuildSurface();
   fitUntouchedCamera();
@@ -304,26 +326,31 @@ void Viewport::rebuildSurface() {
     m_camera.setSceneBounds(lo - QVector3D(0, 0, pad), hi + QVector3D(0, 0, pad));
     return;
   }
-  if (m_mesh) {
+  if (m_mesh || m_terrain) {
     m_mode = DisplayMode::Mesh;
     // A surface prepared for another exaggeration is rescaled (its colours, e.g. the interior /
     // exterior tints, stay); anything else in the frame or range means building it again.
     SampleFrame preparedFrame = m_prepared ? m_prepared->frame : SampleFrame{};
     preparedFrame.exaggeration = m_frame.exaggeration;
-    if (m_prepared && m_prepared->source == m_mesh.get() && preparedFrame == m_frame &&
+    if (m_prepared && m_prepared->source == surfaceSource() && preparedFrame == m_frame &&
         m_prepared->low == low && m_prepared->high == high) {
       m_pendingSurface = m_prepared->surface; // built on a worker thread
       rescaleHeights(*m_pendingSurface, m_prepared->frame.exaggeration, m_frame.exaggeration);
       m_displayMesh = m_prepared->simplified;
       m_displayMaxError = m_prepared->maxError;
       m_displayBuiltErrorPixels = m_prepared->maxError * m_prepared->pixelsPerDataUnit;
-    } else if (m_frame.heightField && m_mesh->n_faces() > displayDetail().triangleBudget) {
+    } else if (m_frame.heightField && meshFaces() > displayDetail().triangleBudget &&
+               (m_mesh || m_grid->dims.size() == 2)) { // (terrainDisplayMesh's grids)
       // Not prepared by a worker (rare): the display mesh here, rather than drawing every triangle.
-      const DisplayMesh d = terrainDisplayMesh(m_mesh, *m_grid, {}, m_exaggeration, displayDetail());
+      const DisplayMesh d = m_mesh ? terrainDisplayMesh(m_mesh, *m_grid, {}, m_exaggeration, displayDetail())
+                                   : terrainDisplayMesh(meshFaces(), *m_grid, {}, m_exaggeration, displayDetail());
       m_pendingSurface = buildDisplaySurface(*d.mesh, m_frame, low, high, m_grid.get());
       m_displayMesh = d.simplified;
       m_displayMaxError = d.maxError;
       m_displayBuiltErrorPixels = d.errorPixels;
+    } else if (m_terrain) {
+      m_pendingSurface = buildLatticeSurface(m_terrain->topology(), m_terrain->values(), m_frame, low, high,
+                                             ColorMap::named(m_frame.colorMap, low, high));
     } else {
       m_pendingSurface = buildDisplaySurface(*m_mesh, m_frame, low, high, m_grid.get());
     }
@@ -345,7 +372,7 @@ void Viewport::rebuildSurface() {
     return;
   }
   m_drawnTriangles = m_pendingSurface->indices.size() / 3;
-  m_triangleCount = m_mesh ? m_mesh->n_faces() : m_drawnTriangles;
+  m_triangleCount = m_mesh || m_terrain ? meshFaces() : m_drawnTriangles;
   m_camera.setSceneBounds(m_pendingSurface->boundsMin, m_pendingSurface->boundsMax);
   m_sliceShown = false;
   if (m_mesh && m_sliceWithMesh && displayRank(*m_grid) == 3 && !isParametricSurface(*m_grid)) addSliceToMesh();
@@ -770,7 +797,7 @@ std::size_t Viewport::displayVertexBudget() const {
 
 void Viewport::resizeGL(int w, int h) {
   m_camera.setAspect(double(w) / std::max(1, h));
-  if (m_grid && !m_mesh && displayRank(*m_grid) == 2 && !m_pendingSurface) {
+  if (m_grid && !m_mesh && !m_terrain && displayRank(*m_grid) == 2 && !m_pendingSurface) {
     const std::size_t n = m_grid->dims[0] * m_grid->dims[1];
     const auto stride = std::max<std::size_t>(
         1, std::size_t(std::ceil(std::sqrt(double(n) / double(displayVertexBudget())))));

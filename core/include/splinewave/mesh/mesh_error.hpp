@@ -4,6 +4,7 @@
 /// The true vertical error of a height-field mesh against every sample (issue 4's "true max
 /// error": not the insertion's own estimate). Independent of how the mesh was made, so it also
 /// measures baselines (uniform grids, decimated meshes).
+#include "splinewave/mesh/quadtree_triangulation.hpp"
 #include "splinewave/mesh/tri_mesh.hpp"
 
 #include <cstddef>
@@ -26,5 +27,12 @@ struct VerticalError {
 /// (optional, n0 · n1) are ignored. Throws InvalidArgument for mismatched sizes.
 VerticalError verticalError(const TriMesh& mesh, std::span<const double> samples, std::size_t n0, std::size_t n1,
                             std::span<const std::uint8_t> skip = {});
+/// The max error alone (as verticalError's maxError) of lattice triangles (vertex ids x + n0 · y
+/// of the n0 × n1 lattice) whose vertex heights are \p heights (n0 · n1 values, e.g. another
+/// channel's samples than the ones the triangles were made for): no mesh is built, no per-sample
+/// buffer kept. Throws InvalidArgument for mismatched sizes or a vertex id outside the lattice.
+double maxVerticalError(const std::vector<LatticeTriangle>& triangles, std::span<const double> heights,
+                        std::span<const double> samples, std::size_t n0, std::size_t n1,
+                        std::span<const std::uint8_t> skip = {});
 
 } // namespace splinewave::mesh

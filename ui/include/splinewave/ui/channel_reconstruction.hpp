@@ -31,6 +31,7 @@ struct ParametricStreams;
 namespace splinewave::ui {
 
 class TerrainReconstructor;
+class LatticeTerrain; // lattice_terrain.hpp
 using app::ParametricStreams; // splinewave/app/parametric_streams.hpp
 
 /// One reconstructed channel count: its grid, meshes and error against the dataset.
@@ -39,6 +40,9 @@ struct ChannelResult {
   quint64 bytes = 0; ///< bytes of the stream up to the end of this channel
   std::shared_ptr<const grid::Grid> grid;
   std::shared_ptr<const mesh::TriMesh> mesh; ///< adaptive terrain mesh or isosurface, null if none
+  /// A progressive terrain step drawn from its lattice triangles (then mesh is null: the
+  /// LatticeTerrain builds it on demand).
+  std::shared_ptr<const LatticeTerrain> terrain;
   std::shared_ptr<const PreparedSurface> prepared; ///< mesh's viewport geometry, built here
   std::shared_ptr<const mesh::CurveInsertion> curve; ///< curves: the adaptive segments of grid
   std::vector<mesh::Polyline3> isolines;
@@ -46,9 +50,9 @@ struct ChannelResult {
   std::optional<std::array<std::size_t, 3>> methodTriangles; ///< 3-D with ImplicitOptions::compareMethods
   double psnr = 0;
   bool implicitShown = false; ///< isolines, interior volume and method counts are this channel's
-  /// What it cost on the worker: the terrain refinement and its OpenMesh mesh
-  /// (TerrainChannelCost), and the viewport geometry (DrawTarget::prepare; a display mesh larger
-  /// than the budget is made while another thread builds the mesh), each on its own thread; and
+  /// What it cost on the worker: the terrain refinement and its OpenMesh mesh or LatticeTerrain
+  /// snapshot (TerrainChannelCost; plus the mesh when the isolines need it), and the viewport
+  /// geometry (DrawTarget::prepare); and
   /// the wall time of the whole channel on the worker (its grid and PSNR, isolines, … included).
   WorkTime refine, meshing, geometry;
   double workerMs = 0;

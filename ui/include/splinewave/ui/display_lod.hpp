@@ -12,6 +12,8 @@
 /// the samples and reported in pixels. Statistics keep reporting the true mesh's counts.
 #include "splinewave/constraint/polyline.hpp"
 #include "splinewave/grid/grid.hpp"
+#include "splinewave/mesh/lattice_values.hpp"
+#include "splinewave/mesh/quadtree_triangulation.hpp"
 #include "splinewave/mesh/tri_mesh.hpp"
 
 #include <cstddef>
@@ -62,5 +64,11 @@ DisplayMesh terrainDisplayMesh(const std::shared_ptr<const mesh::TriMesh>& trueM
 DisplayMesh terrainDisplayMesh(std::size_t trueTriangles, const grid::Grid& samples,
                                const std::vector<constraint::Polyline>& constraints, double exaggeration,
                                const DisplayDetail& detail);
+
+/// The vertical error (data units) of lattice \p triangles drawn at \p heights against the valid
+/// samples of the 2-D grid \p samples on the same lattice: an earlier progressive step's
+/// triangles shown at the current channel's heights. Throws InvalidArgument for another lattice.
+double latticeDisplayError(const std::vector<mesh::LatticeTriangle>& triangles, const mesh::LatticeValues& heights,
+                           const grid::Grid& samples);
 
 } // namespace splinewave::ui

@@ -33,6 +33,7 @@ struct ParametricStreams;
 namespace splinewave::ui {
 
 struct PreparedSurface;
+class LatticeTerrain; // lattice_terrain.hpp
 using app::ParametricStreams; // splinewave/app/parametric_streams.hpp
 
 /// What the studio derived from the dataset and the settings: the compressed stream and its
@@ -52,7 +53,12 @@ struct DerivedResults {
   /// Its adaptive terrain mesh (2-D; null for "every sample"), isosurface (3-D), the interior
   /// volume's shrunken tetrahedra, or the parametric surface's mesh.
   std::shared_ptr<const mesh::TriMesh> mesh;
-  std::shared_ptr<const PreparedSurface> surface; ///< mesh's viewport geometry, made off the GUI thread
+  /// A progressive terrain step shown from its lattice triangles (issue 14 item 2): then mesh
+  /// is null and triangleMesh() builds it on demand (an export, a panel).
+  std::shared_ptr<const LatticeTerrain> terrain;
+  std::shared_ptr<const PreparedSurface> surface; ///< mesh's (or terrain's) viewport geometry, made off the GUI thread
+  /// mesh, or terrain's mesh (built on the first call, on the calling thread), or null.
+  std::shared_ptr<const mesh::TriMesh> triangleMesh() const;
   std::shared_ptr<const mesh::CurveInsertion> curve; ///< curves: the adaptive segments
   std::vector<mesh::Polyline3> isolines;
   std::shared_ptr<const mesh::TetMesh> interiorVolume; ///< 3-D, Implicit panel "interior volume"
@@ -142,6 +148,8 @@ public:
   std::shared_ptr<const grid::Grid> shownGrid() const;
   /// The mesh drawn over shownGrid() (null: the grid's own surface or slice).
   std::shared_ptr<const mesh::TriMesh> shownMesh() const;
+  /// The progressive terrain step shown from its lattice triangles (results().terrain), or null.
+  std::shared_ptr<const LatticeTerrain> shownTerrain() const;
   /// Its prepared viewport geometry (null: the view builds it).
   std::shared_ptr<const PreparedSurface> shownSurface() const;
   /// The isolines drawn (those of the reconstruction shown; none over the original).

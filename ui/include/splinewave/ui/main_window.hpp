@@ -125,8 +125,9 @@ public:
   const compress::CompressReport& compressReport() const { return m_document->results().report; }
   /// The reconstruction shown (null if none).
   const std::shared_ptr<const grid::Grid>& reconstruction() const { return m_document->results().reconstruction; }
-  /// Its adaptive mesh (2-D; null for the "every sample" triangulation) or isosurface (3-D).
-  const std::shared_ptr<const mesh::TriMesh>& reconstructionMesh() const { return m_document->results().mesh; }
+  /// Its adaptive mesh (2-D; null for the "every sample" triangulation) or isosurface (3-D); a
+  /// progressive terrain step's mesh is built here on the first call (DerivedResults::triangleMesh).
+  std::shared_ptr<const mesh::TriMesh> reconstructionMesh() const { return m_document->results().triangleMesh(); }
   /// The interior volume f > τ of the first isovalue (3-D with the Implicit panel's "interior
   /// volume"; sample-index coordinates, unclipped), null otherwise. Its shrunken tetrahedra
   /// (clipped) are reconstructionMesh().

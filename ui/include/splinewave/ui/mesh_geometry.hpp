@@ -7,6 +7,8 @@
 /// Meshes and polylines come in sample-index coordinates; SampleFrame maps them to the
 /// viewport's local coordinates (the same as buildHeightField's).
 #include "splinewave/grid/grid.hpp"
+#include "splinewave/mesh/lattice_values.hpp"
+#include "splinewave/mesh/quadtree_triangulation.hpp"
 #include "splinewave/mesh/tri_mesh.hpp"
 #include "splinewave/ui/color_map.hpp"
 #include "splinewave/ui/grid_geometry.hpp"
@@ -63,10 +65,41 @@ struct LineSet {
 SurfaceMesh buildTriMeshSurface(const mesh::TriMesh& mesh, const SampleFrame& frame, double low,
                                 double high, const ColorMap& colors, const grid::Grid* noDataOf = nullptr);
 
+/// How a SurfaceMesh draws lattice triangles (vertex ids x + n0 · y), positions aside: its
+/// vertices (the samples used, in sample order, as latticeMesh numbers them), its triangles (face
+/// i triangle i) and their distinct edges — the same for every channel drawn with them.
+struct LatticeSurfaceTopology {
+  std::vector<std::int32_t> sampleOf; ///< per vertex, its sample x + n0 · y
+  std::vector<std::uint32_t> indices; ///< three per triangle, into sampleOf
+  std::vector<std::uint32_t> edges;   ///< uniqueEdges(indices)
+};
+
+/// The topology of \p triangles on a lattice of \p latticeSize samples. Throws InvalidArgument
+/// for a vertex outside the lattice.
+LatticeSurfaceTopology latticeSurfaceTopology(const std::vector<mesh::LatticeTriangle>& triangles,
+                                              std::size_t latticeSize);
+
+/// Lattice triangles of \p topology at \p heights (one component) as a SurfaceMesh in \p frame,
+/// coloured by height: the geometry buildTriMeshSurface makes of their latticeMesh without
+/// building that mesh. For a progressive terrain step (lattice_terrain.hpp), or an earlier
+/// step's triangles at the current heights. Throws InvalidArgument if a vertex is not on the
+/// lattice of \p heights.
+SurfaceMesh buildLatticeSurface(const LatticeSurfaceTopology& topology, const mesh::LatticeValues& heights,
+                                const SampleFrame& frame, double low, double high, const ColorMap& colors);
+
 /// A mesh's SurfaceMesh built ahead (on a worker thread) for a frame and value range; the
 /// viewport uses it instead of building its own when all three still match.
 struct PreparedSurface {
-  const mesh::TriMesh* source = nullptr; ///< the mesh it was built from (kept alive by the owner)
+  /// What the triangles drawn are (terrain meshes over the triangle budget, display_lod.hpp).
+  enum class Drawn {
+    Source,      ///< the source's own triangles
+    EarlierStep, ///< an earlier progressive step's lattice triangles at the source's heights
+    Simplified,  ///< a display mesh made from the samples (one-shot insertion) or a screen-sized isosurface
+  };
+  /// What it was built from, kept alive by the owner: the mesh::TriMesh or the LatticeTerrain
+  /// (lattice_terrain.hpp) the viewport shows.
+  const void* source = nullptr;
+  Drawn drawn = Drawn::Source;
   SampleFrame frame;
   double low = 0, high = 1;
   SurfaceMesh surface;

@@ -11,14 +11,23 @@
 /// meshes have no move constructor, so every hand-over by value was a full copy), and the
 /// connectivity from the half-edge twins (mesh::latticeTwins) instead of a search per face.
 /// With constraint polylines (off-lattice vertices) the refiner's own mesh is used.
+///
+/// The channels the studio shows need no OpenMesh mesh at all (issue 14 item 2): refine, then
+/// latticeTerrain() takes the step's triangles and heights (LatticeTerrain, whose mesh is built
+/// only when an export or a panel asks), and earlierTriangles() hands out the last earlier
+/// step's triangles within a triangle budget, which draw a channel over the budget at its
+/// heights instead of a one-shot display mesh.
 #include "splinewave/grid/grid.hpp"
 #include "splinewave/app/terrain_meshing.hpp"
 #include "splinewave/mesh/tri_mesh.hpp"
 #include "splinewave/stream/stream_decoder.hpp"
+#include "splinewave/ui/lattice_terrain.hpp"
 #include "splinewave/ui/project.hpp"
 #include "splinewave/ui/work_clock.hpp"
 
 #include <memory>
+#include <utility>
+#include <vector>
 
 namespace splinewave::ui {
 
@@ -47,7 +56,7 @@ struct TerrainChannelCost {
   int channels = 0;
   std::size_t triangles = 0;
   WorkTime refine; ///< the channel's function, its refinement (progressive: the tree and its lattice triangles) or one-shot meshing
-  WorkTime mesh;   ///< the OpenMesh mesh of those triangles (no-data faces dropped)
+  WorkTime mesh;   ///< the OpenMesh mesh of those triangles (no-data faces dropped), or their LatticeTerrain snapshot
 };
 
 /// Meshes successive channel counts of one stream.
@@ -65,6 +74,13 @@ public:
   /// otherwise), buildMesh then builds it (may run on another thread; one call per refine).
   std::size_t refine(const stream::StreamDecoder& decoder, int channels);
   std::shared_ptr<const mesh::TriMesh> buildMesh();
+  /// After refine, instead of buildMesh: the step's lattice triangles and heights, a snapshot
+  /// whose mesh is built on demand (lastCost().mesh is the snapshot's cost). Null unless the step
+  /// is drawn from the lattice as it is (progressive, no constraint polylines, no no-data).
+  std::shared_ptr<const LatticeTerrain> latticeTerrain();
+  /// The triangles of the last step before the one refined that latticeTerrain() took and that
+  /// has at most \p budget of them (≤ kMaxDisplayTriangles are kept); null if none.
+  std::shared_ptr<const LatticeTriangles> earlierTriangles(std::size_t budget) const;
   /// The meshing it was made with.
   const TerrainMeshing& meshing() const { return m_meshing; }
   /// The cost of the last meshAt.
@@ -79,6 +95,9 @@ private:
   std::size_t m_meshesBuilt = 0;
   const mesh::TerrainMesh* m_refinerMesh = nullptr; ///< refine's result when it built the mesh itself
   std::vector<std::uint8_t> m_noData;               ///< the stream's no-data mask (buildMesh)
+  bool m_lattice = false; ///< the last refine can be drawn from its lattice triangles
+  /// Steps latticeTerrain() took with at most kMaxDisplayTriangles triangles: (channels, triangles).
+  std::vector<std::pair<int, std::shared_ptr<const LatticeTriangles>>> m_earlier;
 };
 
 } // namespace splinewave::ui

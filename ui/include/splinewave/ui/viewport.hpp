@@ -38,6 +38,8 @@ class QAction;
 
 namespace splinewave::ui {
 
+class LatticeTerrain; // lattice_terrain.hpp
+
 class Document;
 
 /// OpenGL viewport showing one grid or mesh, with overlays and editing tools.
@@ -59,22 +61,27 @@ public:
   /// (and keeps the previous scene) for any other rank or a null / inconsistent grid.
   /// With \p mesh, shows it instead of the grid's own surface (as setMesh).
   /// \p prepared, if it was built for \p mesh with the frame and value range in force, saves
-  /// building the mesh's geometry on the GUI thread.
+  /// building the mesh's geometry on the GUI thread. With \p terrain (a progressive terrain step,
+  /// mesh null), its lattice triangles are shown as that mesh would be, without building it.
   void setGrid(std::shared_ptr<const grid::Grid> grid, bool resetCamera = true,
                std::shared_ptr<const mesh::TriMesh> mesh = nullptr,
-               std::shared_ptr<const PreparedSurface> prepared = nullptr);
+               std::shared_ptr<const PreparedSurface> prepared = nullptr,
+               std::shared_ptr<const LatticeTerrain> terrain = nullptr);
   /// Shows nothing.
   void clearGrid();
   /// The grid shown (for meshes: the grid they were made from, used for picking), or null.
   const std::shared_ptr<const grid::Grid>& grid() const { return m_grid; }
   /// Shows \p mesh (sample-index coordinates of grid(), which must be set) instead of the grid's
-  /// own surface; null returns to the grid.
-  void setMesh(std::shared_ptr<const mesh::TriMesh> mesh, std::shared_ptr<const PreparedSurface> prepared = nullptr);
+  /// own surface; null (and no \p terrain, as in setGrid) returns to the grid.
+  void setMesh(std::shared_ptr<const mesh::TriMesh> mesh, std::shared_ptr<const PreparedSurface> prepared = nullptr,
+               std::shared_ptr<const LatticeTerrain> terrain = nullptr);
   /// The frame a mesh of \p g (the grid about to be shown) would be drawn in now, and the value
   /// range: what a worker needs to build a PreparedSurface.
   SampleFrame frameFor(const grid::Grid& g) const;
-  /// The mesh shown, or null.
-  const std::shared_ptr<const mesh::TriMesh>& mesh() const { return m_mesh; }
+  /// The mesh shown, or null (a terrain step's is built on the first call: LatticeTerrain::mesh).
+  std::shared_ptr<const mesh::TriMesh> mesh() const;
+  /// The progressive terrain step shown from its lattice triangles, or null.
+  const std::shared_ptr<const LatticeTerrain>& terrain() const { return m_terrain; }
   /// Fixes the value range used for heights and colours (e.g. the original data's, so each
   /// reconstruction looks comparable); std::nullopt uses the grid's own.
   void setValueRange(std::optional<std::pair<double, double>> range);
@@ -265,6 +272,11 @@ private:
 
   std::shared_ptr<const grid::Grid> m_grid;
   std::shared_ptr<const mesh::TriMesh> m_mesh;
+  std::shared_ptr<const LatticeTerrain> m_terrain; ///< shown instead of m_mesh (setGrid)
+  /// What the surface is built from: m_mesh or m_terrain (PreparedSurface::source), or null.
+  const void* surfaceSource() const;
+  /// Triangles of m_mesh or m_terrain (without building the terrain's mesh).
+  std::size_t meshFaces() const;
   std::shared_ptr<const PreparedSurface> m_prepared;
   std::shared_ptr<const mesh::CurveInsertion> m_curve;
   std::shared_ptr<const grid::Grid> m_curveReference;
