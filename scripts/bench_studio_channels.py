@@ -3,10 +3,12 @@
 """Per-channel cost of the studio's progressive terrain mesh (issue 14 item 2): the sample DEM at
 ε0 = 2 m (absolute; a project file), played one channel at a time by
 `splinewave-studio PROJECT --screenshot OUT.png --channel-costs` under Xvfb. Each channel's
-refinement, OpenMesh mesh and viewport geometry (thread CPU ms; a display mesh is made while
-another thread builds the mesh), applying it on the GUI thread (the viewport taking its
-geometry, the statistics), and the channel's total: wall time on the worker (its grid, PSNR, …
-included) plus applying it, and the CPU time of all of it. Medians of --runs runs, and the
+refinement, mesh (since 2026-12-25 the snapshot of the step's lattice triangles and heights: the
+OpenMesh mesh is built only when an export or a panel needs it; before, the OpenMesh mesh, made
+while another thread built the display mesh) and viewport geometry (thread CPU ms), applying it
+on the GUI thread (the viewport taking its geometry, the statistics), and the channel's total:
+wall time on the worker (its grid, PSNR, … included) plus applying it, and the CPU time of all
+of it. Medians of --runs runs, and the
 largest total wall time.
 Compare with `splinewave mesh DEM --progressive --epsilon 2 --json` (steps[].refine_ms).
 

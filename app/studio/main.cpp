@@ -6,8 +6,9 @@
 // if asked), renders one frame, writes the image and exits 0, or prints the problem and exits
 // non-zero (1: file, project, compression or rendering error, 2: bad command line). With
 // --channel-costs it then plays the stream again one channel at a time (as the Stream panel's
-// Step does) and prints one JSON line per channel: what refining, meshing and preparing the
-// viewport geometry took on the worker and applying it on the GUI thread (ms).
+// Step does) and prints one JSON line per channel: what refining, meshing (a progressive step:
+// the snapshot of its lattice triangles, no mesh) and preparing the viewport geometry took on the
+// worker and applying it on the GUI thread (ms).
 #include "splinewave/error.hpp"
 #include "splinewave/util/allocator_tuning.hpp"
 #include "splinewave/ui/computation.hpp"
@@ -39,7 +40,7 @@ void printChannelCosts(splinewave::ui::MainWindow& window) {
     window.waitForIdle();
   }
   for (const auto& k : window.computation()->channelCosts()) {
-    // total: the channel's wall time on the worker (mesh and display mesh concurrently) + applying it
+    // total: the channel's wall time on the worker + applying it
     const splinewave::ui::WorkTime total{k.workerMs + k.apply.wallMs,
                                          k.refine.cpuMs + k.mesh.cpuMs + k.geometry.cpuMs + k.apply.cpuMs};
     std::printf("{\"channels\": %d, \"triangles\": %zu", k.channels, k.triangles);

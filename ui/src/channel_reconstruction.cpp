@@ -109,11 +109,13 @@ std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& 
     if (isCurve(*r.grid)) r.curve = std::make_shared<const mesh::CurveInsertion>(adaptiveCurve(*r.grid, curveEpsilon0));
     const std::vector<constraint::Polyline> noConstraints;
     const auto& constraints = terrain ? terrain->meshing().constraints : noConstraints;
-    const wavelet::BSplineField field = decoder.field(std::size_t(c));
+    WorkClock fieldClock;
+    const wavelet::BSplineField field = decoder.field(std::size_t(c)); // made once: refine takes it
+    const WorkTime fieldTime = fieldClock.lap();
     std::shared_ptr<const LatticeTriangles> earlier; // drawn over the budget
     if (terrain) {
-      terrain->refine(decoder, c);
-      r.refine = terrain->lastCost().refine;
+      terrain->refine(decoder, c, &field);
+      r.refine = fieldTime + terrain->lastCost().refine; // the channel's function and its refinement
       // A progressive step is drawn from its lattice triangles: its OpenMesh mesh only on demand.
       r.terrain = terrain->latticeTerrain();
       if (r.terrain) earlier = terrain->earlierTriangles(std::max<std::size_t>(2, target.detail.triangleBudget));

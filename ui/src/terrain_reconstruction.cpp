@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace splinewave::ui {
 
@@ -74,7 +75,8 @@ std::shared_ptr<const mesh::TriMesh> TerrainReconstructor::meshAt(const stream::
   return buildMesh();
 }
 
-std::size_t TerrainReconstructor::refine(const stream::StreamDecoder& decoder, int channels) {
+std::size_t TerrainReconstructor::refine(const stream::StreamDecoder& decoder, int channels,
+                                         const wavelet::BSplineField* channelField) {
   m_cost = {};
   m_refinerMesh = nullptr;
   if (!m_meshing.enabled || channels < 1) return 0;
@@ -91,7 +93,9 @@ std::size_t TerrainReconstructor::refine(const stream::StreamDecoder& decoder, i
   // A step at or before one kept was refined again from the start (fewer channels than before).
   while (!m_earlier.empty() && m_earlier.back().first >= channels) m_earlier.pop_back();
   WorkClock clock;
-  const wavelet::BSplineField field = decoder.field(std::size_t(channels));
+  const std::optional<wavelet::BSplineField> made =
+      channelField ? std::nullopt : std::optional(decoder.field(std::size_t(channels)));
+  const wavelet::BSplineField& field = channelField ? *channelField : *made;
   std::size_t known = 0;
   if (m_meshing.progressive && m_meshing.constraints.empty()) {
     // The refinement alone; buildMesh writes one mesh from its lattice triangles.

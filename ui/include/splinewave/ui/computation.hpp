@@ -96,7 +96,8 @@ public:
   /// Milliseconds the last clip-plane move took to filter the cached tetrahedra (−1: none yet).
   double lastClipMs() const { return m_lastClipMs; }
   /// What one channel of the playing stream cost, in ms: on the worker its terrain refinement,
-  /// OpenMesh mesh and viewport geometry and the whole channel's wall time (ChannelResult), on the
+  /// OpenMesh mesh (or, progressive, the LatticeTerrain snapshot that replaces it) and viewport
+  /// geometry and the whole channel's wall time (ChannelResult), on the
   /// GUI thread applying it (the document, the viewport taking its geometry, the statistics).
   struct ChannelCost {
     int channels = 0;

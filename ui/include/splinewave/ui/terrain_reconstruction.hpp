@@ -72,7 +72,9 @@ public:
   /// meshAt in two halves: refine returns the number of triangles the mesh will have when that
   /// is known before it is built (progressive without constraints or no-data to drop; 0
   /// otherwise), buildMesh then builds it (may run on another thread; one call per refine).
-  std::size_t refine(const stream::StreamDecoder& decoder, int channels);
+  /// \p channelField: decoder.field(channels) when the caller has made it already (else made here).
+  std::size_t refine(const stream::StreamDecoder& decoder, int channels,
+                     const wavelet::BSplineField* channelField = nullptr);
   std::shared_ptr<const mesh::TriMesh> buildMesh();
   /// After refine, instead of buildMesh: the step's lattice triangles and heights, a snapshot
   /// whose mesh is built on demand (lastCost().mesh is the snapshot's cost). Null unless the step
