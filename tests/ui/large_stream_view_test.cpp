@@ -11,6 +11,7 @@
 #include "splinewave/compress/compressor.hpp"
 #include "splinewave/io/grid_io.hpp"
 #include "splinewave/stream/stream_decoder.hpp"
+#include "splinewave/stream/swv_format.hpp"
 #include "splinewave/ui/computation.hpp"
 #include "splinewave/ui/document.hpp"
 #include "splinewave/ui/event_loop_monitor.hpp"
@@ -284,6 +285,51 @@ private slots:
     window.waitForIdle();
     QVERIFY(!viewport->detailPatch());
     QCOMPARE(errors.count(), 0);
+  }
+
+  void aStreamsConstraintPolylinesAreDrawnOverItsView() {
+    grid::Grid big = mirrored(io::readGrid(ui::test::sampleDem().toStdString()), 5, 2);
+    compress::CompressSettings settings;
+    constraint::Polyline road;
+    road.coords = {100, 50, 1500.5, 600, 1900, 100};
+    road.values = {300, 310, 320};
+    road.width = 4;
+    settings.constraints = {road};
+    std::vector<std::uint8_t> bytes = compress::compressGrid(big, settings);
+    const QString path = QDir(SPLINEWAVE_TEST_OUTPUT_DIR).filePath("dem_10x_road.swv");
+    std::ofstream(path.toStdString(), std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    const auto owned = shownWindow();
+    ui::MainWindow& window = *owned;
+    QSignalSpy errors(&window, &ui::MainWindow::errorReported);
+    QVERIFY(window.openFile(path));
+    const ui::Document& doc = *window.document();
+    QVERIFY(doc.streamView());
+    const std::vector<double> step = doc.streamView()->lattice.step;
+    QCOMPARE(doc.streamConstraints().size(), std::size_t(1)); // read from the bytes, before any channel is decoded but the first
+    const ui::ConstraintPath& drawn = doc.streamConstraints().front();
+    QCOMPARE(drawn.points.size(), std::size_t(3));
+    for (std::size_t v = 0; v < 3; ++v) // in the lattice's coordinates, where the terrain is drawn
+      for (std::size_t a = 0; a < 2; ++a) QVERIFY(std::abs(drawn.points[v][a] - road.coords[2 * v + a] / step[a]) < 1e-9);
+    QVERIFY(std::abs(drawn.width - 8 / (step[0] + step[1])) < 1e-9);
+    QVERIFY(doc.constraints().empty()); // not the project's: nothing to recompress or save
+    window.waitForIdle();
+    QCOMPARE(errors.count(), 0);
+
+    // A damaged constraints section is named; the terrain is still shown.
+    stream::StreamHeader h;
+    QVERIFY(stream::parseHeader(bytes, h).ok);
+    bytes[std::size_t(h.constraints.offset + 1)] ^= 0x40;
+    const QString damaged = QDir(SPLINEWAVE_TEST_OUTPUT_DIR).filePath("dem_10x_road_damaged.swv");
+    std::ofstream(damaged.toStdString(), std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    QVERIFY(window.openFile(damaged));
+    QVERIFY(window.document()->streamView());
+    QVERIFY(window.document()->streamConstraints().empty());
+    QVERIFY(errors.count() >= 1);
+    const QString message = errors.first().first().toString();
+    QVERIFY2(message.contains("Constraint polylines not shown") && message.contains(damaged) && message.contains("byte offset"),
+             qPrintable(message));
+    window.waitForIdle();
+    window.computation()->cancelAll();
   }
 
   void aDamagedLaterChannelIsNamedAndTheGoodOnesStayShown() {

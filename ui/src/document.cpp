@@ -2,6 +2,8 @@
 // The studio's document: dataset, settings, geometry, derived results, undo stack, signals.
 #include "splinewave/ui/document.hpp"
 
+#include "splinewave/stream/stream_constraints.hpp"
+
 #include "splinewave/ui/grid_geometry.hpp"
 #include "splinewave/ui/lattice_terrain.hpp"
 #include "splinewave/ui/mesh_geometry.hpp"
@@ -49,6 +51,8 @@ void Document::setDataset(std::shared_ptr<const grid::Grid> grid, const QString&
   const QFileInfo info(name);
   m_project.datasetPath = !name.isEmpty() && info.exists() ? info.absoluteFilePath() : QString();
   m_datasetIsStream = stream != nullptr && !m_largeGrid; // a large grid's stream is made here
+  m_streamConstraints.clear(); // readStreamConstraints() reads an opened stream's
+  m_streamConstraintsError.clear();
   m_parametric = m_dataset && isParametricSurface(*m_dataset);
   DerivedResults fresh;
   fresh.compressions = m_results.compressions;
@@ -58,6 +62,31 @@ void Document::setDataset(std::shared_ptr<const grid::Grid> grid, const QString&
   m_results = std::move(fresh);
   emit datasetChanged();
   emit resultsChanged();
+}
+
+QString Document::readStreamConstraints() {
+  m_streamConstraints.clear();
+  m_streamConstraintsError.clear();
+  const auto& stream = m_results.stream;
+  if (!m_datasetIsStream || !stream) return {};
+  std::vector<constraint::Polyline> polylines;
+  if (const codec::Status st = stream::readStreamConstraints(*stream, polylines); !st.ok)
+    m_streamConstraintsError =
+        tr("%1: %2 (byte offset %3)").arg(m_datasetName, QString::fromStdString(st.message)).arg(st.byteOffset);
+  const app::ViewLattice* lattice = m_streamView ? &m_streamView->lattice : nullptr;
+  const auto toShown = [lattice](double x, std::size_t axis) { // grid samples → the shown lattice's
+    return lattice ? (x - lattice->firstPosition(axis)) / lattice->step[axis] : x;
+  };
+  for (const constraint::Polyline& p : polylines) {
+    if (p.rank != 2) continue; // terrain polylines: the viewport draws them on height fields
+    ConstraintPath c;
+    for (std::size_t v = 0; v < p.vertexCount(); ++v) c.points.push_back({toShown(p.coords[2 * v], 0), toShown(p.coords[2 * v + 1], 1)});
+    c.width = lattice ? p.width * 2 / (lattice->step[0] + lattice->step[1]) : p.width;
+    c.closed = p.closed;
+    m_streamConstraints.push_back(std::move(c));
+  }
+  emit viewChanged(); // the viewport draws them
+  return m_streamConstraintsError;
 }
 
 const app::ViewLattice* Document::displayLattice() const {

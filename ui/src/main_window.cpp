@@ -525,6 +525,11 @@ void MainWindow::setDataset(std::shared_ptr<const grid::Grid> grid, const QStrin
   m_statisticsPanel->clearPlot();
   const bool viewed = view.has_value();
   m_document->setDataset(grid, path, stream, std::move(view), std::move(large)); // the viewport and the computation follow
+  if (stream && !m_document->largeGrid() && !net::isUrl(path.toStdString())) // a remote stream's arrive last (finished)
+    if (const QString problem = m_document->readStreamConstraints(); !problem.isEmpty()) {
+      statusBar()->showMessage(tr("Constraint polylines not shown: %1").arg(problem), 15000);
+      emit errorReported(tr("Constraint polylines not shown: %1").arg(problem));
+    }
   if (surface) {
     DerivedResults r = m_document->results();
     r.mesh = surface; // drawn until the first compression

@@ -104,6 +104,8 @@ void MainWindow::openUrl(const QString& url) {
         reportError(tr("Stream"), QString::fromStdString(e.what()));
         return;
       }
+      if (const QString problem = m_document->readStreamConstraints(); !problem.isEmpty()) // they arrive last
+        emit errorReported(tr("Constraint polylines not shown: %1").arg(problem));
       // Plotted again against the full decode (the running step, if any, is shown first).
       m_computation->replayArrived(m_network->channelCount(), buffer->size());
       statusBar()->showMessage(tr("%1: %2 bytes received, %3 kB/s")

@@ -675,6 +675,9 @@ void Viewport::rebuildOverlays() {
         lines.addMarker(drape({q}, false).front(), marker, kConstraintOverlayColor);
     }
   }
+  if (m_showConstraints && m_frame.heightField) // the opened stream's own polylines, read-only
+    for (const ConstraintPath& c : m_document->streamConstraints())
+      lines.addPolyline(drape(c.points, c.closed), false, kStreamConstraintColor);
   const auto& regions = m_document->regions();
   if (m_showRegions) {
     for (std::size_t i = 0; i < regions.size(); ++i)

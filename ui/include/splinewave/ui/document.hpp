@@ -83,6 +83,17 @@ public:
   /// A stream larger than the screen opened for viewing (stream_view.hpp): then dataset() is its
   /// first channel on the display lattice and every result is on that lattice. Unset otherwise.
   const std::optional<StreamView>& streamView() const { return m_streamView; }
+  /// The constraint polylines an opened .swv stream carries (compressed losslessly with it, paper
+  /// §3.3), in the shown grid's sample coordinates (a viewed stream's lattice), read from its bytes
+  /// by readStreamConstraints(); drawn read-only over it. Empty for grids and their compressions (those
+  /// polylines are the project's). A damaged section leaves it empty, with streamConstraintsError().
+  const std::vector<ConstraintPath>& streamConstraints() const { return m_streamConstraints; }
+  /// Why the opened stream's polylines could not be read (names the file, field and byte offset), or empty.
+  const QString& streamConstraintsError() const { return m_streamConstraintsError; }
+  /// Reads streamConstraints() from the opened stream's bytes (results().stream; setDataset
+  /// clears them: a stream still arriving has not got its constraints section yet) and emits
+  /// viewChanged. Returns streamConstraintsError().
+  QString readStreamConstraints();
   /// A grid file larger than the screen (large_grid.hpp): dataset() is its preview on the display
   /// lattice until its compression is done, then its stream's view (streamView()). Unset otherwise.
   const std::optional<LargeGridSource>& largeGrid() const { return m_largeGrid; }
@@ -181,6 +192,8 @@ private:
   std::shared_ptr<const grid::Grid> m_dataset;
   QString m_datasetName;
   bool m_datasetIsStream = false;
+  std::vector<ConstraintPath> m_streamConstraints;
+  QString m_streamConstraintsError;
   std::optional<StreamView> m_streamView;
   std::optional<LargeGridSource> m_largeGrid;
   bool m_parametric = false;

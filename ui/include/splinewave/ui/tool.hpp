@@ -34,6 +34,8 @@ inline const QVector3D kConstraintOverlayColor(0.95f, 0.2f, 0.85f);
 inline const QVector3D kSelectedOverlayColor(1.0f, 0.95f, 0.2f);
 inline const QVector3D kDraftOverlayColor(0.2f, 0.95f, 1.0f);
 inline const QVector3D kRegionOverlayColor(1.0f, 0.55f, 0.1f);
+/// The polylines an opened stream carries (read-only; Document::streamConstraints).
+inline const QVector3D kStreamConstraintColor(0.55f, 0.35f, 1.0f);
 
 /// The interface of a tool. Positions are widget coordinates of the viewport.
 class Tool {
