@@ -69,7 +69,7 @@ done
 if "$bin" compress "$dem" -o "$out/x.swv" --bits 40 2> "$out/e1.txt"; then fail "--bits 40 accepted"; fi
 grep -q -- "--bits: quantisation bits must be 0…31, got 40" "$out/e1.txt" || fail "bits message: $(cat "$out/e1.txt")"
 if "$bin" iso "$dem" -o "$out/x.obj" --tau 500 --method marching_cubes 2> "$out/e2.txt"; then fail "bad method accepted"; fi
-grep -q -- "--method: crossing method must be one of bspline, linear, mc" "$out/e2.txt" || fail "method message: $(cat "$out/e2.txt")"
+grep -q -- "--method: crossing method must be one of auto, bspline, linear, mc, bspline-mc" "$out/e2.txt" || fail "method message: $(cat "$out/e2.txt")"
 if "$bin" compress "$dem" -o "$out/x.swv" --keep 2 2> "$out/e3.txt"; then fail "--keep 2 accepted"; fi
 grep -q -- "--keep: the kept fraction must be in (0, 1]" "$out/e3.txt" || fail "keep message: $(cat "$out/e3.txt")"
 [[ ! -e "$out/x.swv" && ! -e "$out/x.obj" ]] || fail "output written on error"
