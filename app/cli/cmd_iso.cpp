@@ -66,25 +66,16 @@ void runIso(const IsoOptions& o) {
     for (double tau : implicit.isovalues) distance = std::max(distance, app::levelSetDistance(lines, field, tau));
     source.finalCache->reset(); // the writer does not need the field: its coefficients go first
     counts = app::writeGeometry(o.output, g, {.lines = lines});
+    report.timings["write"] = clock.lap();
   } else if (source.kind == app::DatasetKind::Volume) {
-    const std::vector<implicit::IndexedSurface> surfaces = app::isosurfaces(source, mesh, o.constraints, implicit, report);
-    const wavelet::BSplineField& field = source.finalField();
-    std::vector<mesh::TriangleSet> sets;
-    for (std::size_t i = 0; i < surfaces.size(); ++i) {
-      sets.push_back({surfaces[i].points, surfaces[i].triangles, implicit.isovalues[i]});
-      distance = std::max(distance, app::levelSetDistance(surfaces[i], field, implicit.isovalues[i]));
-    }
-    report.timings["distance"] = clock.lap();
-    source.finalCache->reset(); // the writer does not need the field: its coefficients go first
-    counts = app::countGeometry({.triangleSets = sets});
-    if (counts.triangles == 0) nothingFound(source, "isosurface");
-    clock.lap();
-    counts = app::writeGeometry(o.output, g, {.triangleSets = sets});
+    const app::IsosurfaceFile file = app::writeIsosurfaces(o.output, source, mesh, o.constraints, implicit, report);
+    if (file.counts.triangles == 0) nothingFound(source, "isosurface");
+    counts = file.counts;
+    distance = file.levelSetDistance;
   } else {
     throw InvalidArgument(o.input + ": iso needs 2-D data (isolines) or a volume (isosurfaces), dims " +
                           app::dimsString(g.dims));
   }
-  report.timings["write"] = clock.lap();
   putCounts(report.values, counts);
   // How far the extracted vertices lie from the continuous function's level set, in samples
   // (|f(v) − τ| / |∇f(v)| on the B-spline; the baselines' vertices are off by their method's error).

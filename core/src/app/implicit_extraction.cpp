@@ -2,6 +2,7 @@
 // Isolines, isosurfaces and regions (paper §5) assembled once for the command line and the studio.
 #include "splinewave/app/implicit_extraction.hpp"
 
+#include "splinewave/app/geometry_output.hpp"
 #include "splinewave/app/terrain_meshing.hpp"
 #include "splinewave/app/volume_meshing.hpp"
 #include "splinewave/error.hpp"
@@ -10,6 +11,9 @@
 #include "splinewave/implicit/isolines.hpp"
 #include "splinewave/implicit/lattice_isolines.hpp"
 #include "splinewave/implicit/marching_tetrahedra.hpp"
+#include "splinewave/mesh/mesh_format.hpp"
+#include "splinewave/mesh/obj_writer.hpp"
+#include "splinewave/mesh/world_transform.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -38,6 +42,14 @@ std::vector<std::vector<std::uint8_t>> interiorFlags(const Source& source, std::
       for (std::size_t i = 0; i < values.size(); ++i) flags[t][first + i] = implicit::isInterior(values[i], taus[t]);
   });
   return flags;
+}
+
+/// Whether isosurfaces() takes the interior flags of a source opened without its samples (the
+/// crossings on the function, the samples only say which side they are on).
+bool isosurfacesFromFlags(const Source& source, const MeshSettings& mesh, const ImplicitSettings& implicit) {
+  const implicit::Method method = implicit.fullGridMethod();
+  return !mesh.adaptive() && !source.samplesDecoded && !source.samples.hasNoData() &&
+         (method == implicit::Method::BSpline || method == implicit::Method::BSplineCubes);
 }
 
 /// The source's samples: its own, or decoded into \p holder when it was opened without them.
@@ -115,14 +127,13 @@ std::vector<implicit::IndexedSurface> isosurfaces(const Source& source, const Me
   }
   Stopwatch clock;
   const std::vector<std::size_t> dims(g.dims.begin(), g.dims.begin() + 3);
-  const bool bspline = implicit.method == implicit::Method::BSpline || implicit.method == implicit::Method::BSplineCubes;
-  if (!source.samplesDecoded && !g.hasNoData() && bspline) {
+  if (isosurfacesFromFlags(source, mesh, implicit)) {
     // Crossings on the function: the samples only say which side they are on (1 byte each).
     // The flags come first: the decoder's slabs and the field each hold the level's coefficients.
     const auto flags = interiorFlags(source, implicit.isovalues);
     for (std::size_t t = 0; t < implicit.isovalues.size(); ++t)
       surfaces.push_back(implicit::gridIsosurface(flags[t], {dims[0], dims[1], dims[2]}, source.finalField(),
-                                                  implicit.isovalues[t], implicit.method));
+                                                  implicit.isovalues[t], implicit.fullGridMethod()));
     report.timings["isosurface"] = clock.lap();
     return surfaces;
   }
@@ -137,6 +148,61 @@ std::vector<implicit::IndexedSurface> isosurfaces(const Source& source, const Me
     surfaces.push_back(implicit::gridIsosurface(lattice, {dims[0], dims[1], dims[2]}, &field, tau, implicit.fullGridMethod()));
   report.timings["isosurface"] = clock.lap();
   return surfaces;
+}
+
+IsosurfaceFile writeIsosurfaces(const std::string& path, const Source& source, const MeshSettings& mesh,
+                                const std::string& geojsonPath, const ImplicitSettings& implicit, Report& report) {
+  IsosurfaceFile result;
+  const grid::Grid& g = source.samples;
+  if (isosurfacesFromFlags(source, mesh, implicit) && mesh::meshFormatOf(path) == mesh::MeshFormat::Obj) {
+    // Streamed: each chunk of cube layers goes to the file (points) and its temporary (faces)
+    // as soon as it is extracted, its level-set distance measured on the way.
+    Stopwatch clock;
+    const std::array<std::size_t, 3> dims{g.dims[0], g.dims[1], g.dims[2]};
+    const auto flags = interiorFlags(source, implicit.isovalues);
+    const wavelet::BSplineField& field = source.finalField();
+    mesh::ObjStreamWriter out(path, mesh::WorldTransform::forGrid(g));
+    for (std::size_t t = 0; t < implicit.isovalues.size(); ++t) {
+      const double tau = implicit.isovalues[t];
+      out.beginSet();
+      implicit::gridIsosurface(flags[t], dims, field, tau, implicit.fullGridMethod(),
+                               [&](std::span<const std::array<double, 3>> points,
+                                   std::span<const std::array<std::uint32_t, 3>> triangles) {
+                                 for (const auto& p : points)
+                                   result.levelSetDistance = std::max(result.levelSetDistance, pointDistance(field, p, 3, tau));
+                                 out.points(points);
+                                 out.triangles(triangles);
+                               });
+    }
+    report.timings["isosurface"] = clock.lap(); // with the distance and the streamed writes
+    source.finalCache->reset();
+    result.counts.vertices = out.counts().points;
+    result.counts.triangles = out.counts().triangles;
+    result.counts.format = "obj";
+    if (result.counts.triangles == 0) return result; // nothing written (the temporaries go)
+    const mesh::MeshCounts written = out.commit();
+    result.counts.vertices = written.points;
+    result.counts.triangles = written.triangles;
+    report.timings["write"] = clock.lap();
+    return result;
+  }
+  Stopwatch clock;
+  const std::vector<implicit::IndexedSurface> surfaces = isosurfaces(source, mesh, geojsonPath, implicit, report);
+  clock.lap(); // isosurfaces() reports its own time
+  const wavelet::BSplineField& field = source.finalField();
+  std::vector<mesh::TriangleSet> sets;
+  for (std::size_t i = 0; i < surfaces.size(); ++i) {
+    sets.push_back({surfaces[i].points, surfaces[i].triangles, implicit.isovalues[i]});
+    result.levelSetDistance = std::max(result.levelSetDistance, levelSetDistance(surfaces[i], field, implicit.isovalues[i]));
+  }
+  report.timings["distance"] = clock.lap();
+  source.finalCache->reset(); // the writer does not need the field: its coefficients go first
+  result.counts = countGeometry({.triangleSets = sets});
+  if (result.counts.triangles == 0) return result;
+  clock.lap();
+  result.counts = writeGeometry(path, g, {.triangleSets = sets});
+  report.timings["write"] = clock.lap();
+  return result;
 }
 
 double levelSetDistance(const implicit::IndexedSurface& surface, const wavelet::BSplineField& field, double tau) {

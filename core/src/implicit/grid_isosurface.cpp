@@ -111,8 +111,16 @@ struct Extraction {
 };
 
 /// The extraction over the inside flags; \p f (the lattice's values) only for the linear methods.
-IndexedSurface extractSurface(const double* f, const std::vector<std::uint8_t>& inside, const std::array<std::size_t, 3>& dims,
-                              const wavelet::BSplineField* field, double tau, Method method, unsigned threads);
+void extractSurface(const double* f, const std::vector<std::uint8_t>& inside, const std::array<std::size_t, 3>& dims,
+                    const wavelet::BSplineField* field, double tau, Method method, unsigned threads, const SurfaceSink& sink);
+
+/// A sink that collects the pieces into \p out.
+SurfaceSink collectInto(IndexedSurface& out) {
+  return [&out](std::span<const std::array<double, 3>> points, std::span<const std::array<std::uint32_t, 3>> triangles) {
+    out.points.insert(out.points.end(), points.begin(), points.end());
+    out.triangles.insert(out.triangles.end(), triangles.begin(), triangles.end());
+  };
+}
 
 } // namespace
 
@@ -130,22 +138,32 @@ IndexedSurface gridIsosurface(std::span<const double> values, const std::array<s
   const double* f = values.data();
   std::vector<std::uint8_t> inside(values.size());
   for (std::size_t i = 0; i < values.size(); ++i) inside[i] = f[i] > tau;
-  return extractSurface(f, inside, dims, field, tau, method, threads);
+  IndexedSurface out;
+  extractSurface(f, inside, dims, field, tau, method, threads, collectInto(out));
+  return out;
 }
 
 IndexedSurface gridIsosurface(const std::vector<std::uint8_t>& inside, const std::array<std::size_t, 3>& dims,
                               const wavelet::BSplineField& field, double tau, Method method, unsigned threads) {
+  IndexedSurface out;
+  gridIsosurface(inside, dims, field, tau, method, collectInto(out), threads);
+  return out;
+}
+
+void gridIsosurface(const std::vector<std::uint8_t>& inside, const std::array<std::size_t, 3>& dims,
+                    const wavelet::BSplineField& field, double tau, Method method, const SurfaceSink& sink,
+                    unsigned threads) {
   if (method != Method::BSpline && method != Method::BSplineCubes)
     throw InvalidArgument("method: only the B-spline methods place crossings without the lattice's values");
   if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2) throw InvalidArgument("values: every extent must be at least 2");
   if (inside.size() != dims[0] * dims[1] * dims[2]) throw InvalidArgument("inside: not dims[0] · dims[1] · dims[2] flags");
-  return extractSurface(nullptr, inside, dims, &field, tau, method, threads);
+  extractSurface(nullptr, inside, dims, &field, tau, method, threads, sink);
 }
 
 namespace {
 
-IndexedSurface extractSurface(const double* f, const std::vector<std::uint8_t>& inside, const std::array<std::size_t, 3>& dims,
-                              const wavelet::BSplineField* field, double tau, Method method, unsigned threads) {
+void extractSurface(const double* f, const std::vector<std::uint8_t>& inside, const std::array<std::size_t, 3>& dims,
+                    const wavelet::BSplineField* field, double tau, Method method, unsigned threads, const SurfaceSink& sink) {
   const std::size_t nx = dims[0], ny = dims[1], nz = dims[2];
   std::optional<LatticeEdgeSpline> spline;
   if (method == Method::BSpline || method == Method::BSplineCubes) {
@@ -156,23 +174,59 @@ IndexedSurface extractSurface(const double* f, const std::vector<std::uint8_t>& 
                       method == Method::MarchingCubes || method == Method::BSplineCubes ? &marchingCubesTable()
                                                                                          : &kuhnTetrahedraTable(), tau};
 
-  // Chunks of cube layers, extracted in parallel and joined in order: a chunk's bottom-plane
-  // vertices are the chunk below's top-plane ones (every crossed edge of a plane belongs to
-  // cubes on both sides), so dropping them from the chunk above gives exactly the vertex order
-  // of one pass over all layers, whatever the number of threads.
+  // Chunks of cube layers, extracted in parallel and handed to the sink in order as soon as
+  // every chunk below is out: a chunk's bottom-plane vertices are the chunk below's top-plane
+  // ones (every crossed edge of a plane belongs to cubes on both sides), so dropping them from
+  // the chunk above gives exactly the vertex order of one pass over all layers, whatever the
+  // number of threads.
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   const std::size_t layers = nz - 1;
   const std::size_t chunks = std::min<std::size_t>(layers, threads == 1 ? 1 : 4 * std::size_t(threads));
   std::vector<Chunk> parts(chunks);
+  std::vector<std::uint8_t> extracted(chunks, 0);
   auto layerStart = [&](std::size_t c) { return c * layers / chunks; };
+  std::size_t emitted = 0, points = 0; // chunks handed to the sink, and their points
+  // Numbers chunk c's vertices after those already out, hands its new points and its triangles
+  // to the sink, and frees what the chunk above does not need (the shared top plane stays).
+  auto emit = [&](std::size_t c) {
+    Chunk& part = parts[c];
+    part.global.assign(part.surface.points.size(), kNone);
+    for (const auto& [index, local] : part.shared) {
+      const std::uint32_t below = parts[c - 1].topSlab[index];
+      if (below == kNone) throw InvalidArgument("gridIsosurface: a shared plane vertex is missing (internal error)");
+      part.global[local] = parts[c - 1].global[below];
+    }
+    std::vector<std::array<double, 3>>& p = part.surface.points;
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (part.global[i] != kNone) continue; // on the plane below: already out
+      if (points >= std::numeric_limits<std::uint32_t>::max() - 2)
+        throw InvalidArgument("values: more than 2^32 isosurface vertices");
+      part.global[i] = std::uint32_t(points++);
+      p[kept++] = p[i];
+    }
+    p.resize(kept);
+    for (auto& t : part.surface.triangles) t = {part.global[t[0]], part.global[t[1]], part.global[t[2]]};
+    sink(p, part.surface.triangles);
+    part.surface = IndexedSurface{};
+    part.shared = {};
+    if (c > 0) parts[c - 1] = Chunk{};
+  };
   std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
   std::exception_ptr failure;
-  std::mutex failureMutex;
+  std::mutex mutex; // guards extracted, emitted, points, failure and the sink
   auto worker = [&] {
     try {
-      for (std::size_t c; (c = next.fetch_add(1)) < chunks;) ex.run(layerStart(c), layerStart(c + 1), c > 0, parts[c]);
+      for (std::size_t c; !stop && (c = next.fetch_add(1)) < chunks;) {
+        ex.run(layerStart(c), layerStart(c + 1), c > 0, parts[c]);
+        const std::lock_guard<std::mutex> lock(mutex);
+        extracted[c] = 1;
+        while (!stop && emitted < chunks && extracted[emitted]) emit(emitted++);
+      }
     } catch (...) {
-      const std::lock_guard<std::mutex> lock(failureMutex);
+      const std::lock_guard<std::mutex> lock(mutex);
+      stop = true;
       if (!failure) failure = std::current_exception();
     }
   };
@@ -181,33 +235,6 @@ IndexedSurface extractSurface(const double* f, const std::vector<std::uint8_t>& 
   worker();
   for (auto& th : pool) th.join();
   if (failure) std::rethrow_exception(failure);
-
-  IndexedSurface out;
-  std::size_t points = 0, triangles = 0;
-  for (Chunk& c : parts) {
-    c.global.assign(c.surface.points.size(), kNone);
-    for (const auto& [index, local] : c.shared) c.global[local] = kNone - 1; // resolved below
-    for (std::uint32_t& g : c.global)
-      if (g == kNone) g = std::uint32_t(points++);
-    triangles += c.surface.triangles.size();
-  }
-  if (points > std::numeric_limits<std::uint32_t>::max() - 2)
-    throw InvalidArgument("values: more than 2^32 isosurface vertices");
-  out.points.resize(points);
-  out.triangles.reserve(triangles);
-  for (std::size_t c = 0; c < chunks; ++c) {
-    Chunk& part = parts[c];
-    for (const auto& [index, local] : part.shared) {
-      const std::uint32_t below = parts[c - 1].topSlab[index];
-      if (below == kNone) throw InvalidArgument("gridIsosurface: a shared plane vertex is missing (internal error)");
-      part.global[local] = parts[c - 1].global[below];
-    }
-    for (std::size_t i = 0; i < part.surface.points.size(); ++i) out.points[part.global[i]] = part.surface.points[i];
-    for (const auto& t : part.surface.triangles)
-      out.triangles.push_back({part.global[t[0]], part.global[t[1]], part.global[t[2]]});
-    if (c > 0) parts[c - 1] = Chunk{}; // its memory is no longer needed
-  }
-  return out;
 }
 
 } // namespace

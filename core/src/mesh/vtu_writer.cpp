@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// VTK XML UnstructuredGrid writer (VTK file format 1.0, appended raw binary, UInt64 headers).
+// VTK XML UnstructuredGrid writer (VTK file format 1.0, appended raw binary, UInt64 headers),
+// streamed from the mesh: no world copy of the geometry, no array of the file's bytes.
 #include "splinewave/mesh/vtu_writer.hpp"
 
 #include "vtk_xml_appended.hpp"
@@ -9,7 +10,6 @@
 
 #include <cstdint>
 #include <sstream>
-#include <vector>
 
 namespace splinewave::mesh {
 
@@ -20,42 +20,47 @@ constexpr std::uint8_t kVtkPolyLine = 4, kVtkTriangle = 5, kVtkTetra = 10;
 } // namespace
 
 MeshCounts writeVtu(const std::string& path, const VtuContent& content, const WorldTransform& transform) {
-  const WorldGeometry w = toWorldGeometry(content, transform);
-  std::vector<std::int64_t> connectivity, offsets;
-  std::vector<std::uint8_t> types;
-  const auto close = [&](std::uint8_t type) {
-    offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
-    types.push_back(type);
-  };
-  for (const auto& t : w.triangles) {
-    connectivity.insert(connectivity.end(), t.begin(), t.end());
-    close(kVtkTriangle);
-  }
-  for (const auto& t : w.tetrahedra) {
-    connectivity.insert(connectivity.end(), t.begin(), t.end());
-    close(kVtkTetra);
-  }
-  for (const auto& line : w.lines) {
-    connectivity.insert(connectivity.end(), line.begin(), line.end());
-    close(kVtkPolyLine);
-  }
-  if (types.empty()) throw InvalidArgument(path + ": nothing to export (no cells)");
+  const MeshCounts n = worldCounts(content);
+  std::uint64_t lineIndices = 0;
+  for (const auto& line : content.lines) lineIndices += worldLineIndexCount(line);
+  const std::uint64_t cells = n.triangles + n.tetrahedra + n.polylines;
+  if (cells == 0) throw InvalidArgument(path + ": nothing to export (no cells)");
 
-  std::vector<double> xyz;
-  xyz.reserve(3 * w.points.size());
-  for (const auto& p : w.points) xyz.insert(xyz.end(), p.begin(), p.end());
-  detail::VtkXmlAppended file;
+  detail::VtkXmlAppendedStream file;
   std::ostringstream xml;
-  xml << "    <Piece NumberOfPoints=\"" << w.points.size() << "\" NumberOfCells=\"" << types.size() << "\">\n"
-      << "      <PointData Scalars=\"value\">\n        " << file.array("Float64", "value", w.values) << "\n"
-      << "      </PointData>\n      <Points>\n        " << file.array("Float64", "", xyz, 3) << "\n"
+  xml << "    <Piece NumberOfPoints=\"" << n.points << "\" NumberOfCells=\"" << cells << "\">\n"
+      << "      <PointData Scalars=\"value\">\n        " << file.declare<double>("Float64", "value", n.points) << "\n"
+      << "      </PointData>\n      <Points>\n        " << file.declare<double>("Float64", "", 3 * n.points, 3) << "\n"
       << "      </Points>\n      <Cells>\n"
-      << "        " << file.array("Int64", "connectivity", connectivity) << "\n"
-      << "        " << file.array("Int64", "offsets", offsets) << "\n"
-      << "        " << file.array("UInt8", "types", types) << "\n"
+      << "        " << file.declare<std::int64_t>("Int64", "connectivity", 3 * n.triangles + 4 * n.tetrahedra + lineIndices)
+      << "\n"
+      << "        " << file.declare<std::int64_t>("Int64", "offsets", cells) << "\n"
+      << "        " << file.declare<std::uint8_t>("UInt8", "types", cells) << "\n"
       << "      </Cells>\n    </Piece>\n";
-  file.write(path, "UnstructuredGrid", xml.str());
-  return w.counts();
+  file.begin(path, "UnstructuredGrid", xml.str());
+  detail::putValuesAndPoints(file, content, transform);
+  file.startArray();
+  forEachWorldTriangle(content, transform, [&](const std::array<std::int64_t, 3>& t) {
+    for (std::int64_t i : t) file.put(i);
+  });
+  forEachWorldTetrahedron(content, transform, [&](const std::array<std::int64_t, 4>& t) {
+    for (std::int64_t i : t) file.put(i);
+  });
+  forEachWorldLine(content, [&](std::span<const std::int64_t> ids) {
+    for (std::int64_t i : ids) file.put(i);
+  });
+  file.startArray();
+  std::int64_t end = 0;
+  for (std::size_t i = 0; i < n.triangles; ++i) file.put(end += 3);
+  for (std::size_t i = 0; i < n.tetrahedra; ++i) file.put(end += 4);
+  for (const auto& line : content.lines)
+    if (!line.points.empty()) file.put(end += std::int64_t(worldLineIndexCount(line)));
+  file.startArray();
+  for (std::size_t i = 0; i < n.triangles; ++i) file.put(kVtkTriangle);
+  for (std::size_t i = 0; i < n.tetrahedra; ++i) file.put(kVtkTetra);
+  for (std::size_t i = 0; i < n.polylines; ++i) file.put(kVtkPolyLine);
+  file.finish();
+  return n;
 }
 
 } // namespace splinewave::mesh

@@ -123,6 +123,37 @@ TEST(GridIsosurface, SameOutputForEveryThreadCount) {
   }
 }
 
+TEST(GridIsosurface, StreamedPiecesJoinToTheReturnedSurface) {
+  const auto g = test::gaussianField({23, 19, 29}, {11.3, 9.8, 14.1}, 6.0);
+  const double tau = 0.4;
+  std::vector<std::uint8_t> inside(g.samples.data.size());
+  for (std::size_t i = 0; i < inside.size(); ++i) inside[i] = g.samples.data[i] > tau;
+  const std::array<std::size_t, 3> dims{23, 19, 29};
+  for (Method m : {Method::BSpline, Method::BSplineCubes}) {
+    const IndexedSurface whole = gridIsosurface(g.samples, &g.field, tau, m, 1);
+    for (unsigned threads : {1u, 2u, 7u}) {
+      IndexedSurface joined;
+      std::size_t pieces = 0;
+      gridIsosurface(inside, dims, g.field, tau, m,
+                     [&](std::span<const std::array<double, 3>> points, std::span<const std::array<std::uint32_t, 3>> tris) {
+                       ++pieces;
+                       joined.points.insert(joined.points.end(), points.begin(), points.end());
+                       for (const auto& t : tris) // only points already given
+                         EXPECT_LT(*std::max_element(t.begin(), t.end()), joined.points.size());
+                       joined.triangles.insert(joined.triangles.end(), tris.begin(), tris.end());
+                     },
+                     threads);
+      EXPECT_EQ(joined.points, whole.points) << methodName(m) << " " << threads;
+      EXPECT_EQ(joined.triangles, whole.triangles) << methodName(m) << " " << threads;
+      EXPECT_EQ(pieces, threads == 1 ? 1u : 4u * threads) << "one piece per chunk of layers";
+    }
+  }
+  // What the sink throws stops the extraction and reaches the caller.
+  EXPECT_THROW(gridIsosurface(inside, dims, g.field, tau, Method::BSpline,
+                              [](auto, auto) { throw FileError("x.obj", "disk full"); }, 3),
+               FileError);
+}
+
 TEST(GridIsosurface, RejectsWrongInput) {
   grid::NdArray flat({4, 4}, 0.0);
   EXPECT_THROW(gridIsosurface(flat, nullptr, 0.5, Method::Linear), InvalidArgument);

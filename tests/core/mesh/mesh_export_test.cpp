@@ -14,7 +14,9 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace splinewave::mesh {
@@ -150,6 +152,62 @@ TEST(MeshExport, PlainTriangleSetsGoOutWithTheirValue) {
   TriMesh back;
   ASSERT_TRUE(OpenMesh::IO::read_mesh(back, obj));
   EXPECT_EQ(back.n_faces(), 4u);
+}
+
+std::string fileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(MeshExport, StreamedObjHasTheBytesOfWriteObj) {
+  const std::vector<std::array<double, 3>> a = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0.5}};
+  const std::vector<std::array<std::uint32_t, 3>> ta = {{0, 1, 2}, {1, 3, 2}};
+  const std::vector<std::array<double, 3>> b = {{0, 0, 1}, {2, 0, 1}, {0, 2, 1.25}};
+  const std::vector<std::array<std::uint32_t, 3>> tb = {{0, 1, 2}};
+  const std::vector<TriangleSet> sets = {{a, ta, 40.0}, {b, tb, 80.0}};
+  const WorldTransform t = WorldTransform::forGrid(northUpGeoGrid()); // mirrors: winding reversed
+  const std::string whole = test::testOutputPath("export_whole.obj"), streamed = test::testOutputPath("export_streamed.obj");
+  const MeshCounts expected = writeObj(whole, nullptr, {}, t, sets);
+  std::remove(streamed.c_str());
+  {
+    ObjStreamWriter out(streamed, t);
+    out.beginSet(); // the first set in two pieces, a triangle using a point of the first piece
+    out.points(std::span(a).first(3));
+    out.triangles(std::span(ta).first(1));
+    out.points(std::span(a).subspan(3));
+    out.triangles(std::span(ta).subspan(1));
+    out.beginSet();
+    out.points(b);
+    out.triangles(tb);
+    EXPECT_FALSE(std::ifstream(streamed).good()) << "nothing at the path before commit()";
+    const MeshCounts c = out.commit();
+    EXPECT_EQ(c.points, expected.points);
+    EXPECT_EQ(c.triangles, expected.triangles);
+  }
+  EXPECT_EQ(fileBytes(streamed), fileBytes(whole));
+  EXPECT_NE(fileBytes(whole).find("\nf 1 3 2\n"), std::string::npos) << "reversed winding";
+  EXPECT_NE(fileBytes(whole).find("\nf 5 7 6\n"), std::string::npos) << "the second set's indices follow the first's points";
+
+  // Without triangles there is nothing to export; without commit() nothing is left behind.
+  const std::string empty = test::testOutputPath("export_streamed_empty.obj");
+  std::remove(empty.c_str());
+  {
+    ObjStreamWriter out(empty, t);
+    out.beginSet();
+    out.points(a);
+    EXPECT_THROW(out.commit(), InvalidArgument);
+  }
+  {
+    ObjStreamWriter out(empty, t);
+    out.beginSet();
+    out.points(a);
+    out.triangles(ta);
+  }
+  EXPECT_FALSE(std::ifstream(empty).good());
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(empty).parent_path()))
+    EXPECT_NE(entry.path().filename().string().rfind("export_streamed_empty.obj.tmp-", 0), 0u)
+        << "a temporary is left: " << entry.path();
+  EXPECT_THROW(ObjStreamWriter("/nonexistent-dir/x.obj", t), FileError);
 }
 
 TEST(MeshExport, NothingToWriteAndUnwritablePathAreErrors) {

@@ -5,6 +5,7 @@
 /// mesh, isosurfaces of volumes on the lattice or on adaptive tetrahedra, interior / exterior
 /// regions and volumes — crossings found on the continuous B-spline (or the linear / marching
 /// cubes baselines) — and how far the result lies from the spline's level set.
+#include "splinewave/app/geometry_output.hpp"
 #include "splinewave/app/report.hpp"
 #include "splinewave/app/settings.hpp"
 #include "splinewave/app/source.hpp"
@@ -14,6 +15,7 @@
 #include "splinewave/mesh/tet_mesh.hpp"
 #include "splinewave/mesh/tri_mesh.hpp"
 
+#include <string>
 #include <vector>
 
 namespace splinewave::app {
@@ -39,6 +41,20 @@ std::vector<implicit::IndexedSurface> isosurfaces(const Source& source, const Me
                                                   const std::string& geojsonPath, const ImplicitSettings& implicit,
                                                   Report& report);
 
+/// What writeIsosurfaces() wrote.
+struct IsosurfaceFile {
+  GeometryCounts counts;       ///< counts.triangles == 0: nothing found, nothing written
+  double levelSetDistance = 0; ///< the largest levelSetDistance() over the surfaces
+};
+/// isosurfaces() written to \p path (a geometry format, geometry_output.hpp; one triangle set per
+/// isovalue) with their largest level-set distance. Into an OBJ file the full-lattice surfaces of
+/// a source opened without its samples (B-spline crossings from the interior flags) stream from
+/// the extraction to the file chunk by chunk (mesh::ObjStreamWriter): the surfaces are never held,
+/// nor their world copy or text; otherwise they are collected, then written by writeGeometry.
+/// The final field is dropped before the collected surfaces are written. Nothing is written when
+/// no isovalue gives a triangle. Reports the timings; throws as isosurfaces() and writeGeometry().
+IsosurfaceFile writeIsosurfaces(const std::string& path, const Source& source, const MeshSettings& mesh,
+                                const std::string& geojsonPath, const ImplicitSettings& implicit, Report& report);
 /// The isosurface of one τ on the full lattice: \p lattice holds the values at every sample (the
 /// samples, or implicit::latticeValues of \p field), crossings on \p field.
 implicit::IndexedSurface latticeIsosurface(const wavelet::BSplineField& field, const grid::NdArray& lattice, double tau,

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -29,7 +30,7 @@ namespace splinewave::implicit {
 /// - Method::Linear: the same marching tetrahedra with linear interpolation (\p field unused).
 /// - Method::MarchingCubes: marching cubes (12 axis edges, marchingCubesTable()), linear.
 /// - Method::BSplineCubes: the same marching cubes with the BSpline crossings.
-/// Memory: the output, up to twice while the chunks are joined, plus two slabs of edge→vertex
+/// Memory: the output, plus the chunks not yet joined, plus two slabs of edge→vertex
 /// indices (7 · nx · ny each) per chunk being extracted. At a τ that
 /// is not a sample value, marching cubes gives exactly VTK's vtkMarchingCubes / vtkFlyingEdges3D
 /// triangle and vertex counts (measured on the MRI at τ = 39.5); at a sample value VTK counts
@@ -52,6 +53,19 @@ IndexedSurface gridIsosurface(std::span<const double> values, const std::array<s
 /// InvalidArgument for another method or flags that do not match \p dims.
 IndexedSurface gridIsosurface(const std::vector<std::uint8_t>& inside, const std::array<std::size_t, 3>& dims,
                               const wavelet::BSplineField& field, double tau, Method method, unsigned threads = 0);
+
+/// Receives a surface piece by piece: \p points continue the points given before (their ids
+/// count on), \p triangles index any point given so far, this piece's included.
+using SurfaceSink = std::function<void(std::span<const std::array<double, 3>> points,
+                                       std::span<const std::array<std::uint32_t, 3>> triangles)>;
+
+/// The flags overload streamed: the same points and triangles, in the same order, handed to
+/// \p sink chunk of cube layers by chunk (in order, from one thread at a time) instead of
+/// returned. Memory: the chunks being extracted or waiting for one below them, not the surface.
+/// Throws as that overload, and whatever \p sink throws (the extraction then stops).
+void gridIsosurface(const std::vector<std::uint8_t>& inside, const std::array<std::size_t, 3>& dims,
+                    const wavelet::BSplineField& field, double tau, Method method, const SurfaceSink& sink,
+                    unsigned threads = 0);
 
 /// \p field's values at the lattice points (i, j, k), 0 ≤ i < dims[0] …: the vertex values a
 /// coarser-level field gives the lattice (separable evaluation).

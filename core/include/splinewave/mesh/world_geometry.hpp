@@ -9,6 +9,8 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <span>
 #include <vector>
 
 namespace splinewave::mesh {
@@ -31,5 +33,27 @@ struct WorldGeometry {
 /// winding and swaps two tetrahedron vertices. Empty polylines are skipped. Throws
 /// InvalidArgument when a TetMesh has a different number of values than points.
 WorldGeometry toWorldGeometry(const MeshContent& content, const WorldTransform& transform);
+
+/// The same geometry one element at a time, for exporters that stream instead of holding a
+/// WorldGeometry (its points and cells can be several times the content's size): each visitor
+/// sees the elements of the vector toWorldGeometry fills, in its order, with the same indices.
+using WorldPointVisitor = std::function<void(const std::array<double, 3>& point, double value)>;
+using WorldTriangleVisitor = std::function<void(const std::array<std::int64_t, 3>& triangle)>;
+using WorldTetrahedronVisitor = std::function<void(const std::array<std::int64_t, 4>& tetrahedron)>;
+/// A polyline's point indices (a closed line repeats its first one at the end).
+using WorldLineVisitor = std::function<void(std::span<const std::int64_t> ids)>;
+/// WorldGeometry::points and values. Throws InvalidArgument as toWorldGeometry.
+void forEachWorldPoint(const MeshContent& content, const WorldTransform& transform, const WorldPointVisitor& visit);
+/// WorldGeometry::triangles (winding reversed when \p transform mirrors).
+void forEachWorldTriangle(const MeshContent& content, const WorldTransform& transform, const WorldTriangleVisitor& visit);
+/// WorldGeometry::tetrahedra (two vertices swapped when \p transform mirrors).
+void forEachWorldTetrahedron(const MeshContent& content, const WorldTransform& transform,
+                             const WorldTetrahedronVisitor& visit);
+/// WorldGeometry::lines; empty polylines are skipped.
+void forEachWorldLine(const MeshContent& content, const WorldLineVisitor& visit);
+/// What toWorldGeometry(content, …).counts() gives, counted without building anything.
+MeshCounts worldCounts(const MeshContent& content);
+/// The number of indices forEachWorldLine gives \p line (0 for an empty one).
+std::size_t worldLineIndexCount(const Polyline3& line);
 
 } // namespace splinewave::mesh
