@@ -71,10 +71,11 @@ const mesh::TerrainMesh& TerrainMesher::meshAt(const wavelet::BSplineField& fiel
     is.constraints = m_constraints;
     mesh::LatticeValues heights;
     mesh::evaluateOnLattice(field, m_n0, m_n1, 1, heights);
-    m_oneShot = mesh::meshTerrainGreedy(heights, is, m_noData);
-    m_epsilon = m_oneShot.epsilon;
+    m_oneShot.reset(); // new T(prvalue) initialises it in place: an OpenMesh mesh has no move
+    m_oneShot.reset(new mesh::TerrainMesh(mesh::meshTerrainGreedy(heights, is, m_noData)));
+    m_epsilon = m_oneShot->epsilon;
     m_mesherUsed = "greedy";
-    result = &m_oneShot;
+    result = m_oneShot.get();
   } else {
     m_mesherUsed = "quadtree";
     mesh::InsertionSettings is;
@@ -84,9 +85,10 @@ const mesh::TerrainMesh& TerrainMesher::meshAt(const wavelet::BSplineField& fiel
     is.splitTest = m_settings.splitTest;
     is.constraints = m_constraints;
     is.simplify = m_settings.simplify;
-    m_oneShot = mesh::meshTerrain(field, m_n0, m_n1, is, m_noData);
-    m_epsilon = m_oneShot.epsilon;
-    result = &m_oneShot;
+    m_oneShot.reset();
+    m_oneShot.reset(new mesh::TerrainMesh(mesh::meshTerrain(field, m_n0, m_n1, is, m_noData)));
+    m_epsilon = m_oneShot->epsilon;
+    result = m_oneShot.get();
   }
   if (stepReport)
     *stepReport = {{"step", step},
@@ -133,7 +135,11 @@ const std::vector<mesh::LatticeTriangle>& TerrainMesher::refineLattice(const wav
   return tris;
 }
 
-const mesh::TerrainMesh& TerrainMesher::finalMesh() { return m_settings.progressive ? m_refiner->mesh() : m_oneShot; }
+const mesh::TerrainMesh& TerrainMesher::finalMesh() {
+  if (m_settings.progressive) return m_refiner->mesh();
+  if (!m_oneShot) m_oneShot = std::make_unique<mesh::TerrainMesh>();
+  return *m_oneShot;
+}
 
 mesh::TriMesh dropNoData(const mesh::TerrainMesh& terrain, const MeshSettings& settings) {
   mesh::TriMesh m = terrain.mesh;

@@ -10,6 +10,8 @@
 #include "splinewave/mesh/tet_mesh_error.hpp"
 #include "splinewave/mesh/tetgen_tetrahedralize.hpp"
 
+#include <memory>
+
 namespace splinewave::app {
 
 namespace {
@@ -53,7 +55,10 @@ mesh::TetMesh buildVolumeMesh(const Source& source, const MeshSettings& settings
   report.timings["field"] = clock.lap();
 
   const std::vector<std::size_t> dims(g.dims.begin(), g.dims.begin() + 3);
-  mesh::OctreeRefiner refiner(dims, source.plan.layout.levels, octreeSettings(settings, valueRange(source), constraints, isovalue));
+  // Freed once the tetrahedra are built: its values hold 8 bytes a sample.
+  auto owner = std::make_unique<mesh::OctreeRefiner>(dims, source.plan.layout.levels,
+                                                     octreeSettings(settings, valueRange(source), constraints, isovalue));
+  mesh::OctreeRefiner& refiner = *owner;
   if (settings.progressive) {
     if (settings.maxTriangles > 0)
       throw InvalidSetting("max_triangles", "a tetrahedron budget is one-shot only: drop progressive refinement");
@@ -78,13 +83,14 @@ mesh::TetMesh buildVolumeMesh(const Source& source, const MeshSettings& settings
 
   mesh::TetMesh tets = tetrahedralize(refiner, settings);
   report.timings["tetrahedralize"] = clock.lap();
+  report.values["kept_vertices"] = refiner.tree().keptCount();
+  owner.reset();
   const mesh::VolumeError err = mesh::volumeError(tets, g.values, dims, g.noData);
   report.values["max_error"] = jsonNumber(err.maxError);
   report.values["rms_error"] = jsonNumber(err.rmsError);
   report.values["samples_checked"] = err.covered;
   report.timings["error"] = clock.lap();
   report.values["tetrahedralization"] = settings.tets == Tetrahedralization::TetGen ? "tetgen" : "octree";
-  report.values["kept_vertices"] = refiner.tree().keptCount();
   report.values["constraint_polylines"] = constraints.size();
   return tets;
 }

@@ -652,8 +652,8 @@ TerrainMesh meshTerrainGreedy(const LatticeValues& heights, const InsertionSetti
     out.report.removedVertices = removed;
     return out;
   }
-  TerrainMesh out;
-  out.mesh = latticeMesh(g.triangles, heights, LatticeEmbedding::HeightField, &out.vertexSample, {}, &g.twins);
+  TerrainMesh out; // the mesh built in place: assigning an OpenMesh mesh copies it (no move)
+  latticeMesh(out.mesh, g.triangles, heights, LatticeEmbedding::HeightField, &out.vertexSample, {}, &g.twins);
   out.vertexNoData.assign(out.vertexSample.size(), 0);
   if (!noDataMask.empty())
     for (std::size_t v = 0; v < out.vertexSample.size(); ++v)

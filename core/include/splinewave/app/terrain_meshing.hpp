@@ -61,7 +61,7 @@ private:
   std::vector<std::uint8_t> m_noData;
   std::unique_ptr<mesh::ProgressiveRefiner> m_refiner;
   void prepareRefiner(int step);
-  mesh::TerrainMesh m_oneShot;
+  std::unique_ptr<mesh::TerrainMesh> m_oneShot; ///< the last meshAt() of a one-shot mesher
   double m_epsilon = 0;
   std::string m_mesherUsed, m_fallback;
 };
