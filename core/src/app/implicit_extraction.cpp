@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <utility>
 
 namespace splinewave::app {
 
@@ -91,8 +92,8 @@ std::vector<mesh::Polyline3> terrainIsolines(const Source& source, const MeshSet
   if (!source.samplesDecoded && implicit.method == implicit::Method::BSpline) {
     // Crossings on the function: the samples only say which side they are on. The flags come
     // first: the decoder's slabs and the field each hold the level's coefficients.
-    const auto flags = interiorFlags(source, implicit.isovalues);
-    lines = implicit::latticeIsolines({nx, ny}, flags, source.finalField(), implicit.isovalues);
+    auto flags = interiorFlags(source, implicit.isovalues); // before the field (argument order is unspecified)
+    lines = implicit::latticeIsolines({nx, ny}, std::move(flags), source.finalField(), implicit.isovalues);
   } else {
     std::optional<grid::Grid> holder;
     const grid::Grid& g = samplesOf(source, holder);

@@ -23,7 +23,7 @@ struct Sweep {
   const wavelet::BSplineField* field;
   double tau;
   Method method;
-  std::vector<std::array<double, 3>> points;
+  std::vector<std::array<double, 2>> points; ///< the crossings (x, y); z is τ
 
   bool interior(std::size_t i, std::size_t j) const {
     return inside ? inside[i + nx * j] != 0 : isInterior(values[i + nx * j], tau);
@@ -35,7 +35,7 @@ struct Sweep {
     const double p0[2] = {double(i0), double(j0)}, p1[2] = {double(i1), double(j1)};
     const double t = method == Method::BSpline ? bsplineCrossing(*field, p0, p1, in0, tau)
                                                : linearCrossing(values[i0 + nx * j0], values[i1 + nx * j1], tau);
-    points.push_back({p0[0] + t * (p1[0] - p0[0]), p0[1] + t * (p1[1] - p0[1]), tau});
+    points.push_back({p0[0] + t * (p1[0] - p0[0]), p0[1] + t * (p1[1] - p0[1])});
     return std::int32_t(points.size() - 1);
   }
 };
@@ -52,7 +52,9 @@ void triangle(const bool in[3], const std::int32_t e[3], std::vector<IsolineSegm
 }
 
 /// One isovalue's sweep of the lattice (rows of cells, two triangles each), chained into \p out.
-void sweepLattice(Sweep& s, std::size_t ny, std::vector<mesh::Polyline3>& out) {
+/// \p done (the flags the sweep read, if owned) is freed before the chaining: on a large lattice
+/// the chaining's polylines are the peak.
+void sweepLattice(Sweep& s, std::size_t ny, std::vector<mesh::Polyline3>& out, std::vector<std::uint8_t>* done = nullptr) {
   const std::size_t nx = s.nx;
   std::vector<IsolineSegment> segments;
   std::vector<std::int32_t> below(nx - 1), above(nx - 1); // horizontal edges of the row's bottom / top
@@ -75,6 +77,8 @@ void sweepLattice(Sweep& s, std::size_t ny, std::vector<mesh::Polyline3>& out) {
     }
     std::swap(below, above);
   }
+  if (done) *done = {};
+  s.inside = nullptr;
   chainSegments(segments, s.points, s.tau, out);
 }
 
@@ -97,8 +101,7 @@ std::vector<mesh::Polyline3> latticeIsolines(std::array<std::size_t, 2> dims, st
   return out;
 }
 
-std::vector<mesh::Polyline3> latticeIsolines(std::array<std::size_t, 2> dims,
-                                             std::span<const std::vector<std::uint8_t>> inside,
+std::vector<mesh::Polyline3> latticeIsolines(std::array<std::size_t, 2> dims, std::vector<std::vector<std::uint8_t>> inside,
                                              const wavelet::BSplineField& field, std::span<const double> taus) {
   const std::size_t nx = dims[0], ny = dims[1];
   if (nx < 2 || ny < 2) throw InvalidArgument("latticeIsolines: needs at least 2 × 2 samples");
@@ -108,7 +111,7 @@ std::vector<mesh::Polyline3> latticeIsolines(std::array<std::size_t, 2> dims,
   for (std::size_t t = 0; t < taus.size(); ++t) {
     if (inside[t].size() != nx * ny) throw InvalidArgument("latticeIsolines: flags do not match the dims");
     Sweep s{nx, {}, inside[t].data(), &field, taus[t], Method::BSpline, {}};
-    sweepLattice(s, ny, out);
+    sweepLattice(s, ny, out, &inside[t]);
   }
   return out;
 }

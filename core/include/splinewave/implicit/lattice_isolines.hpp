@@ -28,9 +28,9 @@ std::vector<mesh::Polyline3> latticeIsolines(std::array<std::size_t, 2> dims, st
 /// latticeIsolines() with Method::BSpline from the samples' interior flags alone
 /// (\p inside[t][i] = isInterior(value i, taus[t]), one set per isovalue): the same polylines,
 /// bit for bit, at 1 byte a sample instead of the float64 lattice. Throws InvalidArgument for
-/// flags that do not match the dims or the isovalues, or a field that is not 2-D.
-std::vector<mesh::Polyline3> latticeIsolines(std::array<std::size_t, 2> dims,
-                                             std::span<const std::vector<std::uint8_t>> inside,
+/// flags that do not match the dims or the isovalues, or a field that is not 2-D. The flags are
+/// taken (move them in): each set is freed once its isovalue's lattice is swept.
+std::vector<mesh::Polyline3> latticeIsolines(std::array<std::size_t, 2> dims, std::vector<std::vector<std::uint8_t>> inside,
                                              const wavelet::BSplineField& field, std::span<const double> taus);
 
 } // namespace splinewave::implicit

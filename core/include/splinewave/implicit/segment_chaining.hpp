@@ -26,5 +26,8 @@ struct IsolineSegment {
 /// oriented manifold mesh; anything else is still walked without loss.
 void chainSegments(std::span<const IsolineSegment> segments, std::span<const std::array<double, 3>> points, double tau,
                    std::vector<mesh::Polyline3>& out);
+/// The same over crossings given as (x, y): the polylines' points are (x, y, \p tau).
+void chainSegments(std::span<const IsolineSegment> segments, std::span<const std::array<double, 2>> points, double tau,
+                   std::vector<mesh::Polyline3>& out);
 
 } // namespace splinewave::implicit
