@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// Binary STL writer.
+// Binary STL writer, streamed through a small buffer (only the world points are held).
 #include "splinewave/mesh/stl_writer.hpp"
+
+#include "buffered_file.hpp"
 
 #include "splinewave/error.hpp"
 #include "splinewave/util/atomic_file.hpp"
@@ -9,56 +11,51 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
+#include <vector>
 #include <limits>
 
 namespace splinewave::mesh {
 
-namespace {
-
 static_assert(std::endian::native == std::endian::little, "the STL writer assumes a little-endian host");
-
-void putFloat(std::string& out, double v) {
-  const float f = static_cast<float>(v);
-  char b[4];
-  std::memcpy(b, &f, 4);
-  out.append(b, 4);
-}
-
-} // namespace
 
 MeshCounts writeStl(const std::string& path, const MeshContent& content, const WorldTransform& transform) {
   if (content.tetrahedra != nullptr && content.tetrahedra->tetCount() > 0)
     throw InvalidArgument(path + ": STL holds no tetrahedra; write a .vtu");
   if (!content.lines.empty())
     throw InvalidArgument(path + ": STL holds triangles only, not polylines; write a .obj, .vtu or .vtp");
-  const WorldGeometry w = toWorldGeometry({content.triangles, nullptr, {}, content.triangleSets}, transform);
-  if (w.triangles.empty()) throw InvalidArgument(path + ": nothing to export (no triangles)");
-  if (w.triangles.size() > std::numeric_limits<std::uint32_t>::max())
-    throw InvalidArgument(path + ": " + std::to_string(w.triangles.size()) + " triangles exceed STL's uint32 count");
-  std::string out(80, ' ');
-  const std::string title = "splinewave binary STL export (world coordinates, float32)";
-  out.replace(0, title.size(), title);
-  const auto count = static_cast<std::uint32_t>(w.triangles.size());
-  char b[4];
-  std::memcpy(b, &count, 4);
-  out.append(b, 4);
-  out.reserve(out.size() + std::size_t(count) * 50);
-  for (const auto& t : w.triangles) {
-    const auto& a = w.points[std::size_t(t[0])];
-    const auto& p = w.points[std::size_t(t[1])];
-    const auto& q = w.points[std::size_t(t[2])];
-    const double u[3] = {p[0] - a[0], p[1] - a[1], p[2] - a[2]}, v[3] = {q[0] - a[0], q[1] - a[1], q[2] - a[2]};
-    double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    for (double& c : n) c = len > 0 ? c / len : 0.0;
-    for (double c : n) putFloat(out, c);
-    for (const auto* corner : {&a, &p, &q})
-      for (double c : *corner) putFloat(out, c);
-    out.append(2, '\0');
+  const MeshContent surface{content.triangles, nullptr, {}, content.triangleSets};
+  const MeshCounts counts = worldCounts(surface);
+  if (counts.triangles == 0) throw InvalidArgument(path + ": nothing to export (no triangles)");
+  if (counts.triangles > std::numeric_limits<std::uint32_t>::max())
+    throw InvalidArgument(path + ": " + std::to_string(counts.triangles) + " triangles exceed STL's uint32 count");
+  // The corners are looked up by index: the world points are held (24 bytes each), the rest streams.
+  std::vector<std::array<double, 3>> points;
+  points.reserve(counts.points);
+  forEachWorldPoint(surface, transform, [&](const std::array<double, 3>& p, double) { points.push_back(p); });
+  util::AtomicFile file(path);
+  {
+    detail::BufferedFile out(file.tempPath(), path);
+    out.text.assign(80, ' ');
+    const std::string title = "splinewave binary STL export (world coordinates, float32)";
+    out.text.replace(0, title.size(), title);
+    out.put(static_cast<std::uint32_t>(counts.triangles));
+    forEachWorldTriangle(surface, transform, [&](const std::array<std::int64_t, 3>& t) {
+      const auto& a = points[std::size_t(t[0])];
+      const auto& p = points[std::size_t(t[1])];
+      const auto& q = points[std::size_t(t[2])];
+      const double u[3] = {p[0] - a[0], p[1] - a[1], p[2] - a[2]}, v[3] = {q[0] - a[0], q[1] - a[1], q[2] - a[2]};
+      double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+      const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      for (double& c : n) c = len > 0 ? c / len : 0.0;
+      for (double c : n) out.put(static_cast<float>(c));
+      for (const auto* corner : {&a, &p, &q})
+        for (double c : *corner) out.put(static_cast<float>(c));
+      out.put(std::uint16_t(0));
+    });
+    out.close();
   }
-  util::writeFileAtomically(path, {out});
-  return {3 * w.triangles.size(), w.triangles.size(), 0, 0};
+  file.commit();
+  return {3 * counts.triangles, counts.triangles, 0, 0};
 }
 
 } // namespace splinewave::mesh

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// MeshContent → world-coordinate points and index cells, shared by every mesh exporter: held
-// whole (toWorldGeometry) or visited element by element (the streaming exporters).
+// MeshContent → world-coordinate points and index cells, visited element by element, shared by
+// every mesh exporter.
 #include "splinewave/mesh/world_geometry.hpp"
 
 #include "splinewave/error.hpp"
@@ -114,18 +114,6 @@ void forEachWorldLine(const MeshContent& content, const WorldLineVisitor& visit)
     visit(ids);
     base += std::int64_t(line.points.size());
   }
-}
-
-WorldGeometry toWorldGeometry(const MeshContent& content, const WorldTransform& transform) {
-  WorldGeometry w;
-  forEachWorldPoint(content, transform, [&](const std::array<double, 3>& p, double value) {
-    w.points.push_back(p);
-    w.values.push_back(value);
-  });
-  forEachWorldTriangle(content, transform, [&](const std::array<std::int64_t, 3>& t) { w.triangles.push_back(t); });
-  forEachWorldTetrahedron(content, transform, [&](const std::array<std::int64_t, 4>& t) { w.tetrahedra.push_back(t); });
-  forEachWorldLine(content, [&](std::span<const std::int64_t> ids) { w.lines.emplace_back(ids.begin(), ids.end()); });
-  return w;
 }
 
 } // namespace splinewave::mesh
