@@ -77,13 +77,32 @@ CompressionResult compressDataset(const grid::Grid& dataset, const Project& proj
   return out;
 }
 
+const stream::StreamDecoder& ProgressionDecoder::feedTo(const std::vector<std::uint8_t>& stream, std::size_t received) {
+  received = std::min(received, stream.size());
+  if (!m_decoder || m_stream != &stream || received < m_fed) {
+    m_decoder = std::make_unique<stream::StreamDecoder>();
+    m_stream = &stream;
+    m_fed = 0;
+  }
+  if (received > m_fed) {
+    const bool ok = m_decoder->feed(std::span(stream).subspan(m_fed, received - m_fed));
+    m_fed = received;
+    if (!ok) {
+      const codec::Status st = m_decoder->status();
+      m_decoder.reset(); // the next call starts again
+      throw Error("stream: " + st.message + " at byte " + std::to_string(st.byteOffset));
+    }
+  }
+  return *m_decoder;
+}
+
 std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& stream, quint64 received, int from, int to,
                                                const grid::Grid& original, TerrainReconstructor* terrain,
                                                const ImplicitOptions& implicit, const DrawTarget& target,
-                                               double curveEpsilon0, const ParametricStreams* parametric) {
-  stream::StreamDecoder decoder;
-  if (!decoder.feed(std::span(stream).first(std::size_t(received))))
-    throw Error("stream: " + decoder.status().message + " at byte " + std::to_string(decoder.status().byteOffset));
+                                               double curveEpsilon0, const ParametricStreams* parametric,
+                                               ProgressionDecoder* progression) {
+  ProgressionDecoder fresh;
+  const stream::StreamDecoder& decoder = (progression ? *progression : fresh).feedTo(stream, std::size_t(received));
   std::vector<ChannelResult> out;
   to = std::min<int>(to, int(decoder.channelsDecoded()));
   for (int c = std::max(1, from + 1); c <= to; ++c) {

@@ -156,6 +156,7 @@ void Computation::requestCompression() {
         return [this, result, project, dataset, parametric] {
           // The player plays the new stream from its start: a fresh progressive mesh follows it.
           m_terrain = parametric ? nullptr : std::make_shared<TerrainReconstructor>(terrainMeshing(project, *dataset));
+          m_decoder = std::make_shared<ProgressionDecoder>();
           m_reconstructJob->cancel();
           DerivedResults r = m_document->results();
           r.stream = result->stream;
@@ -291,6 +292,7 @@ void Computation::restartProgression() {
   m_reconstructJob->cancel(); // a step of the previous progression is not shown in the new one
   m_viewStepRunning = false;
   m_terrain.reset();
+  m_decoder.reset();
   m_plottedChannels = 0;
   m_channelCosts.clear();
 }
@@ -354,6 +356,7 @@ void Computation::submitView(int channels, bool step) {
 
 void Computation::replayArrived(int channels, quint64 bytes) {
   m_terrain.reset();
+  m_decoder.reset();
   submitProgression(channels, bytes, true);
 }
 
@@ -363,14 +366,19 @@ void Computation::submitProgression(int channels, quint64 bytes, bool restart) {
   if (!stream || !original) return;
   const int from = restart ? 0 : m_plottedChannels;
   const Project& project = m_document->project();
-  if (!m_terrain) m_terrain = std::make_shared<TerrainReconstructor>(terrainMeshing(project, *original));
+  if (!m_terrain) {
+    m_terrain = std::make_shared<TerrainReconstructor>(terrainMeshing(project, *original));
+    m_decoder = std::make_shared<ProgressionDecoder>(); // a new progression decodes from byte 0
+  }
   const auto terrain = m_terrain;
+  const auto decoder = m_decoder;
   m_reconstructJob->submit(
-      [this, stream, original, bytes, from, channels, terrain, restart, implicit = project.implicit, target = target(),
+      [this, stream, original, bytes, from, channels, terrain, decoder, restart, implicit = project.implicit, target = target(),
        epsilon0 = project.reconstruction.epsilon0,
        parametric = m_document->results().parametricStreams]() -> LatestJob::Apply {
         auto results = std::make_shared<const std::vector<ChannelResult>>(reconstructChannels(
-            *stream, bytes, from, channels, *original, terrain.get(), implicit, target, epsilon0, parametric.get()));
+            *stream, bytes, from, channels, *original, terrain.get(), implicit, target, epsilon0, parametric.get(),
+            decoder.get()));
         return [this, results, stream, restart] {
           if (stream != m_document->results().stream || results->empty()) return; // recompressed meanwhile
           if (restart) {
@@ -396,6 +404,7 @@ void Computation::submitProgression(int channels, quint64 bytes, bool restart) {
 
 void Computation::reconstructAgain() {
   m_terrain.reset();
+  m_decoder.reset();
   if (m_document->streamView()) { // the channels shown, with the new settings
     submitView(std::max(1, m_document->results().channels), false);
     return;

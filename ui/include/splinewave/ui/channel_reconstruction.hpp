@@ -8,6 +8,7 @@
 /// application layer's calls (splinewave::app, via TerrainReconstructor and
 /// reconstructImplicit); Computation (computation.hpp) runs them and applies their results.
 #include "splinewave/compress/compressor.hpp"
+#include "splinewave/stream/stream_decoder.hpp"
 #include "splinewave/grid/grid.hpp"
 #include "splinewave/mesh/curve_insertion.hpp"
 #include "splinewave/mesh/tet_mesh.hpp"
@@ -72,14 +73,30 @@ struct CompressionResult {
 /// streams) and reconstructs it from all channels for \p target. Throws splinewave::Error.
 CompressionResult compressDataset(const grid::Grid& dataset, const Project& project, const DrawTarget& target);
 
+/// A progression's decoder, kept between its jobs (Computation keeps it with the progression's
+/// TerrainReconstructor) and fed only the bytes that arrived since the last one: a channel costs
+/// its own decoding, not the whole prefix's again. Not thread-safe: one job at a time uses it.
+class ProgressionDecoder {
+public:
+  /// The decoder of \p stream fed to its first \p received bytes (a fresh one for another stream
+  /// or fewer bytes than it has). Throws splinewave::Error naming the byte offset of a corrupt stream.
+  const stream::StreamDecoder& feedTo(const std::vector<std::uint8_t>& stream, std::size_t received);
+
+private:
+  const std::vector<std::uint8_t>* m_stream = nullptr;
+  std::size_t m_fed = 0;
+  std::unique_ptr<stream::StreamDecoder> m_decoder;
+};
+
 /// Reconstructs channel counts from + 1 … to (clamped to what the prefix holds) from the first
-/// \p received bytes of \p stream with a fresh decoder; \p terrain (may be null) meshes them
-/// progressively. With \p parametric, channel c of all three coordinate streams. Throws
-/// splinewave::Error naming the byte offset of a corrupt stream.
+/// \p received bytes of \p stream, with \p progression's decoder (null: a fresh one); \p terrain
+/// (may be null) meshes them progressively. With \p parametric, channel c of all three coordinate
+/// streams. Throws splinewave::Error naming the byte offset of a corrupt stream.
 std::vector<ChannelResult> reconstructChannels(const std::vector<std::uint8_t>& stream, quint64 received, int from, int to,
                                                const grid::Grid& original, TerrainReconstructor* terrain,
                                                const ImplicitOptions& implicit, const DrawTarget& target,
-                                               double curveEpsilon0, const ParametricStreams* parametric = nullptr);
+                                               double curveEpsilon0, const ParametricStreams* parametric = nullptr,
+                                               ProgressionDecoder* progression = nullptr);
 
 /// The number of channels in the header of \p stream (parsed from its first bytes only); 0 if
 /// the header is not complete or invalid.

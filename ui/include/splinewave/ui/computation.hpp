@@ -32,6 +32,7 @@ class LatestJob;
 class TerrainReconstructor;
 struct DrawTarget;
 struct ChannelResult;
+class ProgressionDecoder;
 struct LargeGridCompression;
 
 /// Runs the studio's pipeline for one Document.
@@ -170,6 +171,7 @@ private:
   std::shared_ptr<std::atomic<bool>> m_exportCancelled; ///< of the export running
   QTimer* m_compressDelay = nullptr;
   std::shared_ptr<TerrainReconstructor> m_terrain; ///< follows the played stream channel by channel
+  std::shared_ptr<ProgressionDecoder> m_decoder;   ///< decodes it, with m_terrain (reset with it)
   int m_plottedChannels = 0;
   int m_openChannels = 0;      ///< setOpenChannels()
   int m_viewGoal = 0;          ///< a viewed stream: the progression goes up to this channel count
