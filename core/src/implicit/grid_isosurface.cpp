@@ -209,7 +209,7 @@ void extractSurface(const double* f, const std::vector<std::uint8_t>& inside, co
     for (auto& t : part.surface.triangles) t = {part.global[t[0]], part.global[t[1]], part.global[t[2]]};
     sink(p, part.surface.triangles);
     part.surface = IndexedSurface{};
-    part.shared = {};
+    std::vector<std::pair<std::size_t, std::uint32_t>>().swap(part.shared); // released (`= {}` would keep the room)
     if (c > 0) parts[c - 1] = Chunk{};
   };
   std::atomic<std::size_t> next{0};

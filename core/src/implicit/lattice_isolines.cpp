@@ -77,7 +77,7 @@ void sweepLattice(Sweep& s, std::size_t ny, std::vector<mesh::Polyline3>& out, s
     }
     std::swap(below, above);
   }
-  if (done) *done = {};
+  if (done) std::vector<std::uint8_t>().swap(*done); // released (`*done = {}` assigns nothing and keeps the room)
   s.inside = nullptr;
   chainSegments(segments, s.points, s.tau, out);
 }
