@@ -5,6 +5,7 @@
 // stream atomically and reporting sizes, errors and stage timings (human or --json).
 #include "cli_commands.hpp"
 #include "json_report.hpp"
+#include "text_fields.hpp"
 #include "settings_options.hpp"
 
 #include "splinewave/app/dataset_kind.hpp"
@@ -43,28 +44,6 @@ struct CompressOptions {
   bool asVolume = false;
   std::string dumpQuantized;
 };
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t");
-  return s.substr(b, e - b + 1);
-}
-
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : s) {
-    if (c == sep) {
-      out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
 
 /// Comma-separated finite numbers; throws InvalidArgument naming --roi, the text and the field.
 std::vector<double> parseNumbers(const std::string& field, const std::string& what, const std::string& roi) {

@@ -8,6 +8,7 @@
 // a view zoomed in on part of a large grid evaluates, at the cost of the lattice, not the grid.
 #include "cli_commands.hpp"
 #include "json_report.hpp"
+#include "text_fields.hpp"
 
 #include "splinewave/error.hpp"
 #include "splinewave/io/grid_io.hpp"
@@ -42,11 +43,7 @@ grid::SubLattice requestedLattice(const DecompressOptions& o, const std::vector<
   std::vector<double> lo(dims.size(), 0.0), hi(dims.size(), 0.0);
   for (std::size_t a = 0; a < dims.size(); ++a) hi[a] = double(dims[a] - 1);
   if (!o.window.empty()) {
-    std::vector<std::string> ranges;
-    std::size_t start = 0;
-    for (std::size_t comma; (comma = o.window.find(',', start)) != std::string::npos; start = comma + 1)
-      ranges.push_back(o.window.substr(start, comma - start));
-    ranges.push_back(o.window.substr(start));
+    const std::vector<std::string> ranges = split(o.window, ',');
     std::size_t axes = 0; // the grid's axes of more than one sample, in order
     for (std::size_t n : dims) axes += n > 1;
     if (ranges.size() != axes)

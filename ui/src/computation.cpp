@@ -262,9 +262,9 @@ void Computation::requestDetail(const app::ViewLattice& lattice) {
   m_detailJob->submit(
       [this, view = *view, channels, lattice, stream]() -> LatestJob::Apply {
         auto patch = evaluateDetail(view, channels, lattice);
-        return [this, patch, lattice, channels, stream] {
+        return [this, patch, lattice, stream] {
           if (stream != m_document->results().stream) return; // another dataset meanwhile
-          emit detailEvaluated(patch, lattice, channels);
+          emit detailEvaluated(patch, lattice);
         };
       },
       [this](const QString& message) { emit reconstructionFailed(message); });

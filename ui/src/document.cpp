@@ -75,7 +75,7 @@ QString Document::readStreamConstraints() {
         tr("%1: %2 (byte offset %3)").arg(m_datasetName, QString::fromStdString(st.message)).arg(st.byteOffset);
   const app::ViewLattice* lattice = m_streamView ? &m_streamView->lattice : nullptr;
   const auto toShown = [lattice](double x, std::size_t axis) { // grid samples → the shown lattice's
-    return lattice ? (x - lattice->firstPosition(axis)) / lattice->step[axis] : x;
+    return lattice ? lattice->latticePosition(axis, x) : x;
   };
   for (const constraint::Polyline& p : polylines) {
     if (p.rank != 2) continue; // terrain polylines: the viewport draws them on height fields

@@ -113,12 +113,12 @@ void MainWindow::connectViewport() {
     if (m_detailAsked) refreshDetail();
   });
   connect(m_computation, &Computation::detailEvaluated, this,
-          [this](std::shared_ptr<const grid::Grid> patch, const app::ViewLattice& lattice, int) {
+          [this](std::shared_ptr<const grid::Grid> patch, const app::ViewLattice& lattice) {
             const auto& view = m_document->streamView();
             if (!view || !m_detailAsked || !(m_detailAsked->first == lattice)) return; // superseded
             std::array<double, 2> first{};
             for (std::size_t a = 0, k = 0; a < lattice.dims.size() && k < 2; ++a)
-              if (view->gridDims[a] > 1) first[k++] = (lattice.firstPosition(a) - view->lattice.firstPosition(a)) / view->lattice.step[a];
+              if (view->gridDims[a] > 1) first[k++] = view->lattice.latticePosition(a, lattice.firstPosition(a));
             m_viewport->setDetailPatch(std::move(patch), first);
           });
   // The document holds the camera pose the project saves.

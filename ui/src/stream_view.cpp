@@ -101,14 +101,8 @@ ChannelResult viewChannel(const StreamView& view, int channels, const ImplicitOp
   const std::shared_ptr<const wavelet::BSplineField> samples = view.decoder->gridField(d, std::size_t(r.channels), lock);
   auto g = std::make_shared<const grid::Grid>(app::evaluateGridField(d, *samples, view.lattice));
   // Isolines and isosurfaces take the field in lattice coordinates: a scaled copy, only for them.
-  wavelet::BSplineField field;
-  if (!implicit.isovalues.empty()) {
-    field = *samples;
-    std::vector<double> step;
-    for (std::size_t a = 0; a < view.gridDims.size(); ++a)
-      if (view.gridDims[a] > 1) step.push_back(view.lattice.step[a]);
-    field.scaleSampleAxes(step);
-  }
+  const wavelet::BSplineField field =
+      implicit.isovalues.empty() ? wavelet::BSplineField() : app::viewField(d.header(), *samples, view.lattice);
   const int order = d.header().order;
   lock.unlock(); // the rest needs the lattice only
   r.psnr = std::numeric_limits<double>::quiet_NaN(); // no original samples to compare with: the stream is the data

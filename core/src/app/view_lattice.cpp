@@ -26,13 +26,15 @@ std::vector<std::size_t> activeAxes(const ViewLattice& lattice, const stream::St
 
 } // namespace
 
-wavelet::BSplineField viewField(const stream::StreamDecoder& decoder, std::size_t channels, const ViewLattice& lattice) {
-  const std::vector<std::size_t> axes = activeAxes(lattice, decoder.header());
-  wavelet::BSplineField f = decoder.field(channels);
+wavelet::BSplineField viewField(const stream::StreamHeader& header, wavelet::BSplineField gridField, const ViewLattice& lattice) {
   std::vector<double> step;
-  for (std::size_t a : axes) step.push_back(lattice.step[a]);
-  f.scaleSampleAxes(step);
-  return f;
+  for (std::size_t a : activeAxes(lattice, header)) step.push_back(lattice.step[a]);
+  gridField.scaleSampleAxes(step);
+  return gridField;
+}
+
+wavelet::BSplineField viewField(const stream::StreamDecoder& decoder, std::size_t channels, const ViewLattice& lattice) {
+  return viewField(decoder.header(), decoder.field(channels), lattice);
 }
 
 namespace {

@@ -17,6 +17,14 @@ template <typename T> double clampRound(double v) {
 }
 } // namespace
 
+std::array<std::array<double, 3>, 3> MedicalGeometry::qformRotation() const {
+  const double b = quaternB, c = quaternC, d = quaternD;
+  const double a = std::sqrt(std::max(0.0, 1.0 - (b * b + c * c + d * d)));
+  return {{{a * a + b * b - c * c - d * d, 2 * (b * c - a * d), 2 * (b * d + a * c)},
+           {2 * (b * c + a * d), a * a + c * c - b * b - d * d, 2 * (c * d - a * b)},
+           {2 * (b * d - a * c), 2 * (c * d + a * b), a * a + d * d - c * c - b * b}}};
+}
+
 double storableValue(double v, ValueType type) {
   switch (type) {
   case ValueType::UInt8: return clampRound<std::uint8_t>(v);

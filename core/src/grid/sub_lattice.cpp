@@ -12,6 +12,18 @@
 
 namespace splinewave::grid {
 
+namespace {
+
+/// Axis \p a of \p v spans \p n samples of the grid at \p factor of their density (at least 2
+/// points, never more than the samples); its step follows.
+void setAxis(SubLattice& v, std::size_t a, std::size_t n, double factor) {
+  const std::size_t l = std::clamp<std::size_t>(std::size_t(std::floor(double(n) * factor)), 2, n);
+  v.dims[a] = l;
+  v.step[a] = double(n - 1) / double(l - 1);
+}
+
+} // namespace
+
 bool SubLattice::full() const {
   return std::all_of(step.begin(), step.end(), [](double s) { return s == 1.0; }) &&
          std::all_of(first.begin(), first.end(), [](double f) { return f == 0.0; });
@@ -38,13 +50,8 @@ SubLattice subLattice(std::span<const std::size_t> dims, std::size_t maxPerAxis,
   if (maxPoints > 0 && total > maxPoints && rank > 0)
     factor = std::min(factor, std::pow(double(maxPoints) / double(total), 1.0 / double(rank)));
   if (factor >= 1.0) return v;
-  for (std::size_t a = 0; a < dims.size(); ++a) {
-    const std::size_t n = dims[a];
-    if (n < 2) continue;
-    const std::size_t l = std::clamp<std::size_t>(std::size_t(std::floor(double(n) * factor)), 2, n);
-    v.dims[a] = l;
-    v.step[a] = double(n - 1) / double(l - 1);
-  }
+  for (std::size_t a = 0; a < dims.size(); ++a)
+    if (dims[a] > 1) setAxis(v, a, dims[a], factor);
   return v;
 }
 
@@ -79,10 +86,7 @@ SubLattice windowLattice(std::span<const std::size_t> dims, std::span<const doub
   const double factor = std::min(1.0, double(maxPerAxis) / double(longest)); // one factor: the aspect ratio kept
   for (std::size_t a = 0; a < dims.size(); ++a) {
     if (dims[a] < 2) continue;
-    const std::size_t n = samples[a];
-    const std::size_t l = std::clamp<std::size_t>(std::size_t(std::floor(double(n) * factor)), 2, n);
-    v.dims[a] = l;
-    v.step[a] = double(n - 1) / double(l - 1);
+    setAxis(v, a, samples[a], factor);
     v.first[a] = double(begin[a]);
   }
   return v;
@@ -118,12 +122,7 @@ void placeOnSubLattice(Grid& g, const SubLattice& lattice) {
     if (g.medical) {
       MedicalGeometry& m = g.medical.value();
       for (auto& row : m.srow) row[3] += row[0] * at(0) + row[1] * at(1) + row[2] * at(2);
-      // qform: world = R · (pixdim_i·i, pixdim_j·j, qfac·pixdim_k·k) + qoffset, R from the quaternion.
-      const double b = m.quaternB, c = m.quaternC, d = m.quaternD;
-      const double a = std::sqrt(std::max(0.0, 1.0 - (b * b + c * c + d * d)));
-      const double R[3][3] = {{a * a + b * b - c * c - d * d, 2 * (b * c - a * d), 2 * (b * d + a * c)},
-                              {2 * (b * c + a * d), a * a + c * c - b * b - d * d, 2 * (c * d - a * b)},
-                              {2 * (b * d - a * c), 2 * (c * d + a * b), a * a + d * d - c * c - b * b}};
+      const auto R = m.qformRotation(); // world = R · (pixdim · index, k times qfac) + qoffset
       const auto spacing = [&](std::size_t k) { return k < g.spacing.size() ? g.spacing[k] : 1.0; };
       const double p[3] = {at(0) * spacing(0), at(1) * spacing(1), (m.qfac < 0 ? -1.0 : 1.0) * at(2) * spacing(2)};
       double* offset[3] = {&m.qoffsetX, &m.qoffsetY, &m.qoffsetZ};

@@ -16,14 +16,6 @@ double det(const Mat3& m) {
          m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
 }
 
-/// Rotation of NIfTI's quaternion (b, c, d), a = sqrt(1 − b² − c² − d²).
-Mat3 quaternionRotation(double b, double c, double d) {
-  const double a = std::sqrt(std::max(0.0, 1.0 - (b * b + c * c + d * d)));
-  return {{{a * a + b * b - c * c - d * d, 2 * (b * c - a * d), 2 * (b * d + a * c)},
-           {2 * (b * c + a * d), a * a + c * c - b * b - d * d, 2 * (c * d - a * b)},
-           {2 * (b * d - a * c), 2 * (c * d + a * b), a * a + d * d - c * c - b * b}}};
-}
-
 /// Columns of \p m made orthonormal (Gram–Schmidt in axis order; a zero column gets the
 /// missing direction).
 Mat3 orthonormalColumns(const Mat3& m) {
@@ -78,7 +70,7 @@ IndexToWorld indexToWorld(const grid::Grid& g) {
   }
   if (g.medical && g.medical->qformCode > 0) {
     const grid::MedicalGeometry& m = *g.medical;
-    const Mat3 rot = quaternionRotation(m.quaternB, m.quaternC, m.quaternD);
+    const Mat3 rot = m.qformRotation();
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) a.linear[r][c] = rot[r][c] * spacing(c) * (c == 2 && m.qfac < 0 ? -1.0 : 1.0);
     a.offset = {m.qoffsetX, m.qoffsetY, m.qoffsetZ};

@@ -35,6 +35,9 @@ inline ViewLattice viewLattice(std::span<const std::size_t> dims, std::size_t ma
 /// The continuous function of the first \p channels channels of \p decoder (which must have
 /// decoded them), in data units, addressed in \p lattice's index coordinates.
 wavelet::BSplineField viewField(const stream::StreamDecoder& decoder, std::size_t channels, const ViewLattice& lattice);
+/// \p gridField (decoder.field(), in the grid's sample coordinates; \p header its stream's)
+/// addressed in \p lattice's index coordinates, as viewField gives it.
+wavelet::BSplineField viewField(const stream::StreamHeader& header, wavelet::BSplineField gridField, const ViewLattice& lattice);
 
 /// \p field (from viewField) on \p lattice (the whole domain, or a window of it: grid::windowLattice): a grid with the stream's metadata (spacing,
 /// origin, georeference, NIfTI geometry scaled to the lattice; source type; no-data where the

@@ -47,6 +47,10 @@ struct MedicalGeometry {
   /// means none). Readers apply it; writers store (value − sclInter)/sclSlope with this header.
   double sclSlope = 0, sclInter = 0;
   std::string description;
+
+  /// The qform's rotation R from the quaternion (b, c, d), a = sqrt(1 − b² − c² − d²):
+  /// world = R · (pixdim_i · i, pixdim_j · j, qfac · pixdim_k · k) + qoffset.
+  std::array<std::array<double, 3>, 3> qformRotation() const;
 };
 
 /// Uniformly sampled N-D data. values.size() == product(dims); index of (i0, i1, ...) is

@@ -29,6 +29,8 @@ struct SubLattice {
   std::vector<double> first;
   /// Grid position of lattice point 0 on \p axis.
   double firstPosition(std::size_t axis) const { return axis < first.size() ? first[axis] : 0.0; }
+  /// Grid position \p x on \p axis in this lattice's index coordinates ((x − f_a) / s_a).
+  double latticePosition(std::size_t axis, double x) const { return (x - firstPosition(axis)) / step[axis]; }
   /// True if the lattice is the grid's own samples (every step 1, from sample 0).
   bool full() const;
   std::size_t size() const;

@@ -115,8 +115,8 @@ public:
   const std::vector<ChannelCost>& channelCosts() const { return m_channelCosts; }
 
 signals:
-  /// requestDetail's patch: the lattice it was evaluated on and the channels it has.
-  void detailEvaluated(std::shared_ptr<const grid::Grid> patch, const app::ViewLattice& lattice, int channels);
+  /// requestDetail's patch and the lattice it was evaluated on.
+  void detailEvaluated(std::shared_ptr<const grid::Grid> patch, const app::ViewLattice& lattice);
   /// A compression started (\p what for the status bar).
   void compressionStarted(const QString& what);
   /// compressing() changed.
