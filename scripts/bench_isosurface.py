@@ -8,7 +8,8 @@ cores in one run; prints a markdown table (triangles, vertices, best time of N r
 Usage: scripts/bench_isosurface.py [--bench build/bin/isosurface_bench]
        [--volume sample_data/volume/colin27_t1_1mm.nii.gz] [--tau 40] [--rounds 3] [--threads 1]
 Needs python3-vtk9 (Debian's /usr/bin/python3). Rounds alternate VTK and splinewave so that both
-see the same machine load; the process and its children are pinned to --threads CPUs, VTK runs
+see the same machine load; both are timed warm (VTK's filters after the first round reuse this
+process's freed heap, splinewave's bench runs each method twice in its process); the process and its children are pinned to --threads CPUs, VTK runs
 its SMP tools on that many threads (STDThread backend; Sequential for 1) and splinewave's
 extraction as many.
 """
@@ -81,7 +82,9 @@ def main():
     for _ in range(args.rounds):
         keep("vtkMarchingCubes", *time_vtk(vtk.vtkMarchingCubes, image, args.tau))
         keep("vtkFlyingEdges3D", *time_vtk(vtk.vtkFlyingEdges3D, image, args.tau))
-        run = subprocess.run([args.bench, args.volume, str(args.tau), "1", str(max(1, args.threads))], check=True, capture_output=True, text=True)
+        # Two runs per method in the bench's process, the best kept: like VTK's filters in this
+        # process after the first round, the second run finds its allocator warm (no fresh pages).
+        run = subprocess.run([args.bench, args.volume, str(args.tau), "2", str(max(1, args.threads))], check=True, capture_output=True, text=True)
         result = json.loads(run.stdout)
         interpolation = min(interpolation or 1e300, result["interpolation_ms"])
         for key, m in result["methods"].items():

@@ -2,7 +2,8 @@
 // Full-resolution isosurface of a volume (paper §5.2, Figs. 19, 20): the B-spline marching
 // tetrahedra and marching cubes, linear marching tetrahedra and marching cubes, on T threads (default 1), best of R
 // runs; prints one JSON object. Called by scripts/bench_isosurface.py, which adds VTK's extractors.
-// Run: build/bin/isosurface_bench [VOLUME [TAU [REPEATS [THREADS]]]]   (default: the sample MRI, 40, 3, 1)
+// Run: build/bin/isosurface_bench [VOLUME [TAU [REPEATS [THREADS [METHOD]]]]]   (default: the sample MRI, 40, 3, 1,
+// every method; METHOD one name of parseMethod, e.g. bspline-mc, to time (and profile) that one alone)
 #include "splinewave/implicit/grid_isosurface.hpp"
 #include "splinewave/implicit/interpolating_field.hpp"
 #include "splinewave/io/grid_io.hpp"
@@ -12,6 +13,7 @@
 #include <chrono>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 using namespace splinewave;
 
@@ -43,9 +45,10 @@ int main(int argc, char** argv) {
   std::printf("{\"volume\": \"%s\", \"dims\": [%zu, %zu, %zu], \"tau\": %g, \"repeats\": %d, \"threads\": %u, \"read_ms\": %.1f, "
               "\"interpolation_ms\": %.1f, \"methods\": {",
               path.c_str(), grid.dims[0], grid.dims[1], grid.dims[2], tau, repeats, threads, readMs, interpolateMs);
-  const implicit::Method methods[] = {implicit::Method::BSpline, implicit::Method::BSplineCubes, implicit::Method::Linear,
-                                      implicit::Method::MarchingCubes};
-  for (int m = 0; m < 4; ++m) {
+  std::vector<implicit::Method> methods = {implicit::Method::BSpline, implicit::Method::BSplineCubes,
+                                          implicit::Method::Linear, implicit::Method::MarchingCubes};
+  if (argc > 5) methods = {implicit::parseMethod(argv[5])};
+  for (std::size_t m = 0; m < methods.size(); ++m) {
     double best = 1e300;
     implicit::IndexedSurface surface;
     for (int r = 0; r < repeats; ++r) {

@@ -35,8 +35,21 @@ LatticeEdgeSpline::LatticeEdgeSpline(const wavelet::BSplineField& field, std::ar
     Axis& axis = m_axes[a];
     axis.pointFirst.resize(n);
     axis.pointWeights.resize(n * k);
-    for (std::size_t x = 0; x < n; ++x)
-      axis.pointFirst[x] = basis.evaluate(std::min(1.0, double(x) * h), &axis.pointWeights[x * k]);
+    for (std::size_t x = 0; x < n; ++x) {
+      double* w = &axis.pointWeights[x * k];
+      axis.pointFirst[x] = basis.evaluate(std::min(1.0, double(x) * h), w);
+      // A point on a knot (x · h rounds a few ulps off it) has one basis value of rounding size
+      // at an end: set to 0, and moved to the last place, so that the contraction can skip it.
+      const double largest = *std::max_element(w, w + k);
+      if (k > 1 && std::abs(w[0]) <= 1e-13 * largest && axis.pointFirst[x] + k <= basis.size()) {
+        std::copy(w + 1, w + k, w);
+        w[k - 1] = 0.0;
+        ++axis.pointFirst[x];
+      } else if (k > 1 && std::abs(w[k - 1]) <= 1e-13 * largest) {
+        w[k - 1] = 0.0;
+      }
+      m_pointsOnKnots = m_pointsOnKnots && w[k - 1] == 0.0;
+    }
     axis.cellFirst.resize(n - 1);
     axis.cellTaylor.resize((n - 1) * k * k);
     for (std::size_t x = 0; x + 1 < n; ++x) {
@@ -57,19 +70,21 @@ namespace {
 
 /// g(t) = Σ_abc c[a, b, c] X_a(t) Y_b(t) Z_c(t) for order K and direction Dir, unrolled. An axis
 /// that moves has K × K weights w[j·K + d] (Taylor coefficient d of basis j), a fixed one K
-/// values w[j].
-template <int K, unsigned Dir>
+/// values w[j]. \p Knot: the fixed axes sit on knots, where the last basis value is 0 — its
+/// coefficients are not read (fewer cache lines: 3 planes instead of 4 for an in-plane edge).
+template <int K, unsigned Dir, bool Knot>
 int contract(const double* c, std::size_t strideY, std::size_t strideZ, const double* wx, const double* wy,
              const double* wz, double* out) {
   constexpr int dx = (Dir & 1u) ? K - 1 : 0, dy = (Dir & 2u) ? K - 1 : 0, dz = (Dir & 4u) ? K - 1 : 0;
   constexpr int sx = dx ? K : 1, sy = dy ? K : 1, sz = dz ? K : 1; // weight strides per basis
+  constexpr int nx = dx || !Knot ? K : K - 1, ny = dy || !Knot ? K : K - 1, nz = dz || !Knot ? K : K - 1;
   double r[K][dy + dz + 1];
-  for (int a = 0; a < K; ++a) {
+  for (int a = 0; a < nx; ++a) {
     for (int d = 0; d <= dy + dz; ++d) r[a][d] = 0.0;
-    for (int b = 0; b < K; ++b) {
+    for (int b = 0; b < ny; ++b) {
       const double* line = c + a + strideY * std::size_t(b);
       double s[dz + 1] = {};
-      for (int cz = 0; cz < K; ++cz) {
+      for (int cz = 0; cz < nz; ++cz) {
         const double coef = line[strideZ * std::size_t(cz)];
         for (int d = 0; d <= dz; ++d) s[d] += coef * wz[cz * sz + d];
       }
@@ -78,24 +93,31 @@ int contract(const double* c, std::size_t strideY, std::size_t strideZ, const do
     }
   }
   for (int d = 0; d <= dx + dy + dz; ++d) out[d] = 0.0;
-  for (int a = 0; a < K; ++a)
+  for (int a = 0; a < nx; ++a)
     for (int d0 = 0; d0 <= dx; ++d0)
       for (int d = 0; d <= dy + dz; ++d) out[d0 + d] += wx[a * sx + d0] * r[a][d];
   return dx + dy + dz;
 }
 
-template <int K>
+template <int K, bool Knot>
 int contractDir(unsigned dir, const double* c, std::size_t sy, std::size_t sz, const double* wx, const double* wy,
                 const double* wz, double* out) {
   switch (dir) {
-  case 1: return contract<K, 1>(c, sy, sz, wx, wy, wz, out);
-  case 2: return contract<K, 2>(c, sy, sz, wx, wy, wz, out);
-  case 3: return contract<K, 3>(c, sy, sz, wx, wy, wz, out);
-  case 4: return contract<K, 4>(c, sy, sz, wx, wy, wz, out);
-  case 5: return contract<K, 5>(c, sy, sz, wx, wy, wz, out);
-  case 6: return contract<K, 6>(c, sy, sz, wx, wy, wz, out);
-  default: return contract<K, 7>(c, sy, sz, wx, wy, wz, out);
+  case 1: return contract<K, 1, Knot>(c, sy, sz, wx, wy, wz, out);
+  case 2: return contract<K, 2, Knot>(c, sy, sz, wx, wy, wz, out);
+  case 3: return contract<K, 3, Knot>(c, sy, sz, wx, wy, wz, out);
+  case 4: return contract<K, 4, Knot>(c, sy, sz, wx, wy, wz, out);
+  case 5: return contract<K, 5, Knot>(c, sy, sz, wx, wy, wz, out);
+  case 6: return contract<K, 6, Knot>(c, sy, sz, wx, wy, wz, out);
+  default: return contract<K, 7, Knot>(c, sy, sz, wx, wy, wz, out);
   }
+}
+
+template <int K>
+int contractOrder(bool knots, unsigned dir, const double* c, std::size_t sy, std::size_t sz, const double* wx,
+                  const double* wy, const double* wz, double* out) {
+  return knots ? contractDir<K, true>(dir, c, sy, sz, wx, wy, wz, out)
+               : contractDir<K, false>(dir, c, sy, sz, wx, wy, wz, out);
 }
 
 } // namespace
@@ -115,18 +137,25 @@ int LatticeEdgeSpline::edgePolynomial(const std::array<std::size_t, 3>& p, unsig
     }
   }
   const double* c = m_field->coefficients().data.data() + first[0] + m_strideY * first[1] + m_strideZ * first[2];
+  const bool knots = m_pointsOnKnots;
   switch (m_order) {
-  case 2: return contractDir<2>(dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
-  case 3: return contractDir<3>(dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
-  case 4: return contractDir<4>(dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
-  case 5: return contractDir<5>(dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
-  case 6: return contractDir<6>(dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
-  case 7: return contractDir<7>(dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
-  default: return contractDir<8>(dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
+  case 2: return contractOrder<2>(knots, dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
+  case 3: return contractOrder<3>(knots, dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
+  case 4: return contractOrder<4>(knots, dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
+  case 5: return contractOrder<5>(knots, dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
+  case 6: return contractOrder<6>(knots, dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
+  case 7: return contractOrder<7>(knots, dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
+  default: return contractOrder<8>(knots, dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
   }
 }
 
-double polynomialCrossing(const double* coeffs, int degree, bool interior0, double tau) {
+namespace {
+
+/// polynomialCrossing() for a degree known at compile time (Degree > 0: the Horner loops
+/// unrolled) or given (Degree = 0); the same arithmetic either way.
+template <int Degree>
+double crossingOfDegree(const double* coeffs, int degree, bool interior0, double tau) {
+  if constexpr (Degree > 0) degree = Degree;
   const double sign = interior0 ? 1.0 : -1.0;
   auto eval = [&](double t, double& dh) {
     double v = coeffs[degree], dv = 0.0;
@@ -138,6 +167,17 @@ double polynomialCrossing(const double* coeffs, int degree, bool interior0, doub
     return sign * (v - tau);
   };
   return bracketedRoot(eval);
+}
+
+} // namespace
+
+double polynomialCrossing(const double* coeffs, int degree, bool interior0, double tau) {
+  switch (degree) { // the degrees of the cubic's edges: axis 3, face diagonal 6, body diagonal 9
+  case 3: return crossingOfDegree<3>(coeffs, degree, interior0, tau);
+  case 6: return crossingOfDegree<6>(coeffs, degree, interior0, tau);
+  case 9: return crossingOfDegree<9>(coeffs, degree, interior0, tau);
+  default: return crossingOfDegree<0>(coeffs, degree, interior0, tau);
+  }
 }
 
 double LatticeEdgeSpline::crossing(const std::array<std::size_t, 3>& p, unsigned dir, bool interior0, double tau) const {

@@ -154,6 +154,41 @@ TEST(GridIsosurface, StreamedPiecesJoinToTheReturnedSurface) {
                FileError);
 }
 
+// Planes across each axis: rows of constant flags that differ from their neighbours (f = y, f = z)
+// and rows with one change (f = x) — the trimmed cube walk must still visit every crossed cube.
+// Marching cubes gives two triangles per cube of the crossed layer, every vertex used.
+TEST(GridIsosurface, AxisPlanesCrossEveryCubeOfTheirLayer) {
+  const std::size_t n[3] = {13, 11, 9};
+  for (std::size_t axis = 0; axis < 3; ++axis) {
+    grid::NdArray values({n[0], n[1], n[2]});
+    for (std::size_t k = 0; k < n[2]; ++k)
+      for (std::size_t j = 0; j < n[1]; ++j)
+        for (std::size_t i = 0; i < n[0]; ++i) values.data[i + n[0] * (j + n[1] * k)] = double(axis == 0 ? i : axis == 1 ? j : k);
+    for (unsigned threads : {1u, 3u}) {
+      const IndexedSurface s = gridIsosurface(values, nullptr, 4.5, Method::MarchingCubes, threads);
+      const std::size_t across = (n[0] - 1) * (n[1] - 1) * (n[2] - 1) / (n[axis] - 1);
+      EXPECT_EQ(s.triangles.size(), 2 * across) << "axis " << axis;
+      std::vector<int> used(s.points.size(), 0);
+      for (const auto& t : s.triangles)
+        for (std::uint32_t v : t) used.at(v) = 1;
+      EXPECT_EQ(std::count(used.begin(), used.end(), 0), 0) << "axis " << axis;
+      for (const auto& p : s.points) EXPECT_DOUBLE_EQ(p[axis], 4.5) << "axis " << axis;
+    }
+  }
+}
+
+TEST(GridIsosurface, RejectsFlagsOtherThanZeroOrOne) {
+  const auto g = test::gaussianField({9, 8, 7}, {4.0, 3.5, 3.0}, 3.0);
+  std::vector<std::uint8_t> inside(9 * 8 * 7, 0);
+  inside[100] = 2;
+  try {
+    (void)gridIsosurface(inside, {9, 8, 7}, g.field, 0.5, Method::BSplineCubes);
+    FAIL() << "a flag of 2 was accepted";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("flag 100"), std::string::npos) << e.what();
+  }
+}
+
 TEST(GridIsosurface, RejectsWrongInput) {
   grid::NdArray flat({4, 4}, 0.0);
   EXPECT_THROW(gridIsosurface(flat, nullptr, 0.5, Method::Linear), InvalidArgument);

@@ -30,13 +30,17 @@ namespace splinewave::implicit {
 /// - Method::Linear: the same marching tetrahedra with linear interpolation (\p field unused).
 /// - Method::MarchingCubes: marching cubes (12 axis edges, marchingCubesTable()), linear.
 /// - Method::BSplineCubes: the same marching cubes with the BSpline crossings.
-/// Memory: the output, plus the chunks not yet joined, plus two slabs of edge→vertex
-/// indices (7 · nx · ny each) per chunk being extracted. At a τ that
-/// is not a sample value, marching cubes gives exactly VTK's vtkMarchingCubes / vtkFlyingEdges3D
-/// triangle and vertex counts (measured on the MRI at τ = 39.5); at a sample value VTK counts
-/// f = τ as inside, this namespace as outside.
+/// Memory: the output, allocated once at its exact size (a first pass counts every chunk's
+/// vertices and triangles, flying-edges fashion), plus per chunk being extracted two planes of
+/// edge→vertex ids (3 · nx · ny for marching cubes, 7 · nx · ny for the tetrahedra, 4 bytes
+/// each) and 2 · ny row trims. At a τ that is not a sample value, marching cubes gives exactly
+/// VTK's vtkMarchingCubes / vtkFlyingEdges3D triangle and vertex counts (measured on the MRI at
+/// τ = 39.5); at a sample value VTK counts f = τ as inside, this namespace as outside.
 /// \p threads (0: one per hardware thread) extract chunks of cube layers in parallel; the
-/// output is the same for every thread count (vertices in order of first use over the layers).
+/// output is the same for every thread count: one vertex per crossed lattice edge, numbered in a
+/// sweep over the planes (plane 0's in-plane edges, then per cube layer k the edges rising from
+/// plane k and the in-plane edges of plane k + 1; each plane row by row, direction by direction,
+/// x increasing), triangles cube layer by layer, row by row.
 /// Throws InvalidArgument for a wrong rank or dims, or BSpline without a rank-3 field.
 IndexedSurface gridIsosurface(const grid::NdArray& values, const wavelet::BSplineField* field, double tau,
                               Method method = Method::BSpline, unsigned threads = 0);
@@ -50,7 +54,7 @@ IndexedSurface gridIsosurface(std::span<const double> values, const std::array<s
 /// \p field) from the lattice's inside flags alone, inside[i] = (value i > tau) with the values
 /// as the other overloads take them: the same surface, bit for bit, at 1 byte a lattice point
 /// instead of the float64 lattice (the values can be produced slab by slab and dropped). Throws
-/// InvalidArgument for another method or flags that do not match \p dims.
+/// InvalidArgument for another method, flags that do not match \p dims, or a flag other than 0 / 1.
 IndexedSurface gridIsosurface(const std::vector<std::uint8_t>& inside, const std::array<std::size_t, 3>& dims,
                               const wavelet::BSplineField& field, double tau, Method method, unsigned threads = 0);
 

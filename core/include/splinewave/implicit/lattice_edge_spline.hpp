@@ -49,6 +49,7 @@ private:
   std::array<Axis, 3> m_axes;
   std::array<std::size_t, 3> m_lattice{};
   std::size_t m_strideY = 0, m_strideZ = 0;
+  bool m_pointsOnKnots = true; ///< every lattice point's last basis value is 0 on every axis
 };
 
 /// Root of the polynomial coeffs[0…degree] − τ in [0, 1], given that its sign at t = 0 is
