@@ -223,13 +223,25 @@ struct Extraction {
     return c;
   }
 
-  /// The crossing's point on edge (i, j, z) + t · dir.
-  std::array<double, 3> crossingPoint(std::size_t i, std::size_t j, std::size_t z, unsigned dir) const {
-    const std::size_t p0 = i + nx * j + plane * z;
-    const std::size_t dx = dir & 1u, dy = (dir >> 1) & 1u, dz = (dir >> 2) & 1u;
-    const double t = spline ? spline->crossing({i, j, z}, dir, inside[p0] != 0, tau)
-                            : linearCrossing(f[p0], f[p0 + dx + nx * dy + plane * dz], tau);
-    return {double(i) + t * double(dx), double(j) + t * double(dy), double(z) + t * double(dz)};
+  /// The crossings' points of \p edges, written to out[0 …); \p edges is emptied.
+  void crossingPoints(std::vector<LatticeEdgeSpline::Edge>& edges, std::vector<double>& t,
+                      std::array<double, 3>* out) const {
+    t.resize(edges.size());
+    if (spline) {
+      spline->crossings(edges, tau, t.data());
+    } else {
+      for (std::size_t e = 0; e < edges.size(); ++e) {
+        const auto& [p, dir, interior0] = edges[e];
+        const std::size_t p0 = p[0] + nx * p[1] + plane * p[2];
+        t[e] = linearCrossing(f[p0], f[p0 + (dir & 1u) + nx * ((dir >> 1) & 1u) + plane * ((dir >> 2) & 1u)], tau);
+      }
+    }
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+      const auto& [p, dir, interior0] = edges[e];
+      out[e] = {double(p[0]) + t[e] * double(dir & 1u), double(p[1]) + t[e] * double((dir >> 1) & 1u),
+                double(p[2]) + t[e] * double((dir >> 2) & 1u)};
+    }
+    edges.clear();
   }
 
   /// Fills the chunk's vertices and triangles (counted by count()) into \p out.
@@ -241,12 +253,18 @@ struct Extraction {
     std::unique_ptr<std::uint32_t[]> top(new std::uint32_t[plane * slotsPerPoint]);
     std::uint32_t next = out.firstId;
     std::array<double, 3>* point = out.points;
-    // Numbers the crossed edges of \p dirs starting on plane z and makes their points.
+    std::vector<LatticeEdgeSpline::Edge> edges; // the crossed edges of one plane, then their points
+    std::vector<double> t;
+    // Numbers the crossed edges of \p dirs starting on plane z, then makes their points (the
+    // B-spline's searches run side by side, LatticeEdgeSpline::crossings()).
     auto make = [&](std::uint32_t* ids, std::size_t z, const std::vector<unsigned>& dirs) {
       forEachCrossed(z, dirs, [&](std::size_t i, std::size_t j, unsigned dir) {
         ids[(i + nx * j) * slotsPerPoint + slots.slot[dir]] = next++;
-        *point++ = crossingPoint(i, j, z, dir);
+        edges.push_back({{i, j, z}, dir, inside[i + nx * j + plane * z] != 0});
       });
+      const std::size_t made = edges.size();
+      crossingPoints(edges, t, point);
+      point += made;
     };
     if (c.k0 == 0) {
       make(bottom.get(), 0, slots.inPlane);

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 namespace splinewave::implicit {
@@ -122,22 +123,97 @@ int contractOrder(bool knots, unsigned dir, const double* c, std::size_t sy, std
 
 } // namespace
 
-int LatticeEdgeSpline::edgePolynomial(const std::array<std::size_t, 3>& p, unsigned dir, double* coeffs) const {
+namespace {
+
+/// Two doubles in one SSE2 register (GCC / Clang vector extension; plain x86-64 has it).
+typedef double V2 __attribute__((vector_size(16)));
+
+inline V2 load2(const double* p) {
+  V2 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+inline V2 splat(double x) { return V2{x, x}; }
+
+/// out[d] = Σ_j e[j] · taylor[j · 4 + d], d = 0…3: a moving axis' 4 × 4 Taylor weights applied.
+inline void applyTaylor(const double (&e)[4], const double* taylor, double* out) {
+  V2 low = splat(e[0]) * load2(taylor) + splat(e[1]) * load2(taylor + 4);
+  V2 high = splat(e[0]) * load2(taylor + 2) + splat(e[1]) * load2(taylor + 6);
+  low += splat(e[2]) * load2(taylor + 8) + splat(e[3]) * load2(taylor + 12);
+  high += splat(e[2]) * load2(taylor + 10) + splat(e[3]) * load2(taylor + 14);
+  std::memcpy(out, &low, sizeof low);
+  std::memcpy(out + 2, &high, sizeof high);
+}
+
+/// contract<4, Dir, true>() for the axis directions, vectorised over the 4 contiguous x
+/// coefficients (the fixed axes' 3 nonzero values on the knots; a fixed x axis' fourth value is
+/// 0, so reading its coefficient costs nothing).
+int cubicAxisEdge(unsigned dir, const double* c, std::size_t sy, std::size_t sz, const double* wx, const double* wy,
+                  const double* wz, double* out) {
+  if (dir == 1) { // x moves: the yz-weighted sums of the 4 x coefficients, then x's Taylor weights
+    V2 low = splat(0.0), high = splat(0.0);
+    for (int b = 0; b < 3; ++b)
+      for (int cz = 0; cz < 3; ++cz) {
+        const double* row = c + sy * std::size_t(b) + sz * std::size_t(cz);
+        const V2 w = splat(wy[b] * wz[cz]);
+        low += w * load2(row);
+        high += w * load2(row + 2);
+      }
+    const double e[4] = {low[0], low[1], high[0], high[1]};
+    applyTaylor(e, wx, out);
+    return 3;
+  }
+  // y or z moves: per moving basis j, the x-weighted sum of the fixed axis' 3 rows.
+  const V2 x01 = V2{wx[0], wx[1]}, x23 = V2{wx[2], wx[3]};
+  const bool alongY = dir == 2;
+  const std::size_t moving = alongY ? sy : sz, fixed = alongY ? sz : sy;
+  const double* w = alongY ? wz : wy;
+  double e[4];
+  for (int j = 0; j < 4; ++j) {
+    V2 low = splat(0.0), high = splat(0.0);
+    for (int f = 0; f < 3; ++f) {
+      const double* row = c + moving * std::size_t(j) + fixed * std::size_t(f);
+      low += splat(w[f]) * load2(row);
+      high += splat(w[f]) * load2(row + 2);
+    }
+    const V2 sum = low * x01 + high * x23;
+    e[j] = sum[0] + sum[1];
+  }
+  applyTaylor(e, alongY ? wy : wz, out);
+  return 3;
+}
+
+} // namespace
+
+LatticeEdgeSpline::Located LatticeEdgeSpline::locate(const std::array<std::size_t, 3>& p, unsigned dir) const {
   const std::size_t k = std::size_t(m_order);
-  const double* w[3];
+  Located at;
   std::size_t first[3];
   for (std::size_t a = 0; a < 3; ++a) {
     const Axis& axis = m_axes[a];
     if ((dir >> a) & 1u) {
       first[a] = axis.cellFirst[p[a]];
-      w[a] = &axis.cellTaylor[p[a] * k * k];
+      at.w[a] = &axis.cellTaylor[p[a] * k * k];
     } else {
       first[a] = axis.pointFirst[p[a]];
-      w[a] = &axis.pointWeights[p[a] * k];
+      at.w[a] = &axis.pointWeights[p[a] * k];
     }
   }
-  const double* c = m_field->coefficients().data.data() + first[0] + m_strideY * first[1] + m_strideZ * first[2];
+  at.c = m_field->coefficients().data.data() + first[0] + m_strideY * first[1] + m_strideZ * first[2];
+  return at;
+}
+
+int LatticeEdgeSpline::edgePolynomial(const std::array<std::size_t, 3>& p, unsigned dir, double* coeffs) const {
+  return contractAt(locate(p, dir), dir, coeffs);
+}
+
+int LatticeEdgeSpline::contractAt(const Located& at, unsigned dir, double* coeffs) const {
+  const double* c = at.c;
+  const double* const* w = at.w;
   const bool knots = m_pointsOnKnots;
+  if (m_order == 4 && knots && (dir == 1 || dir == 2 || dir == 4))
+    return cubicAxisEdge(dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
   switch (m_order) {
   case 2: return contractOrder<2>(knots, dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
   case 3: return contractOrder<3>(knots, dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
@@ -180,10 +256,120 @@ double polynomialCrossing(const double* coeffs, int degree, bool interior0, doub
   }
 }
 
+namespace {
+
+/// The roots of up to kLanes cubics side by side: h_l(t) = sign_l · (Σ_d c_l[d] t^d − τ),
+/// kFixedSteps safeguarded Newton steps in the bisection brackets of bracketedRoot() on every
+/// lane at once, without branches on the data (two lanes per SSE2 register), so that the
+/// lanes' latencies (a division per step) overlap; then each lane that has not stopped (its last
+/// move ≥ kCrossingTolerance and its bracket wider) goes on alone by the same step. From the
+/// secant of the ends Newton stops after about five steps on the MRI's edges.
+constexpr std::size_t kLanes = 8;
+constexpr int kFixedSteps = 5;
+
+void cubicCrossings(const double (*coeffs)[4], const bool* interior0, std::size_t n, double tau, double* t) {
+  constexpr std::size_t kPairs = kLanes / 2;
+  V2 c0[kPairs], c1[kPairs], c2[kPairs], c3[kPairs], lo[kPairs], hi[kPairs], x[kPairs], move[kPairs];
+  const V2 zero = splat(0.0), one = splat(1.0), half = splat(0.5);
+  for (std::size_t q = 0; q < kPairs; ++q) {
+    for (std::size_t r = 0; r < 2; ++r) {
+      const std::size_t l = 2 * q + r, m = l < n ? l : 0; // spare lanes repeat lane 0
+      const double sign = interior0[m] ? 1.0 : -1.0;
+      c0[q][r] = sign * (coeffs[m][0] - tau);
+      c1[q][r] = sign * coeffs[m][1];
+      c2[q][r] = sign * coeffs[m][2];
+      c3[q][r] = sign * coeffs[m][3];
+    }
+    const V2 h0 = c0[q], h1 = ((c3[q] + c2[q]) + c1[q]) + c0[q];
+    const V2 secant = h0 / (h0 - h1); // used only where it is defined
+    x[q] = (h0 > zero && h1 <= zero && h0 != h1) ? secant : half;
+    lo[q] = zero;
+    hi[q] = one;
+    move[q] = one;
+  }
+  for (int s = 0; s < kFixedSteps; ++s)
+    for (std::size_t q = 0; q < kPairs; ++q) {
+      const V2 u = x[q];
+      const V2 v = ((c3[q] * u + c2[q]) * u + c1[q]) * u + c0[q];
+      const V2 dv = (3.0 * c3[q] * u + 2.0 * c2[q]) * u + c1[q];
+      const auto positive = v > zero;
+      lo[q] = positive ? u : lo[q];
+      hi[q] = positive ? hi[q] : u;
+      const V2 newton = u - v / dv; // NaN or ±inf where dv = 0: outside the bracket, bisected
+      const V2 inside = (newton > lo[q] && newton < hi[q]) ? newton : half * (lo[q] + hi[q]);
+      const V2 next = v == zero ? u : inside;
+      const V2 d = next - u;
+      move[q] = d < zero ? -d : d;
+      x[q] = next;
+    }
+  for (std::size_t l = 0; l < n; ++l) {
+    const std::size_t q = l / 2, r = l % 2;
+    const double a0 = c0[q][r], a1 = c1[q][r], a2 = c2[q][r], a3 = c3[q][r];
+    double u = x[q][r], low = lo[q][r], high = hi[q][r], m = move[q][r];
+    for (int it = kFixedSteps; it < 200 && m >= kCrossingTolerance && high - low > kCrossingTolerance; ++it) {
+      const double v = ((a3 * u + a2) * u + a1) * u + a0;
+      const double dv = (3.0 * a3 * u + 2.0 * a2) * u + a1;
+      if (v > 0.0)
+        low = u;
+      else
+        high = u;
+      const double newton = u - v / dv;
+      const double next = v == 0.0 ? u : (newton > low && newton < high) ? newton : 0.5 * (low + high);
+      m = std::abs(next - u);
+      u = next;
+    }
+    t[l] = m < kCrossingTolerance ? u : 0.5 * (low + high);
+  }
+}
+
+/// Whether crossings() searches this edge's cubic with cubicCrossings().
+bool laneEdge(int order, unsigned dir) { return order == 4 && (dir == 1 || dir == 2 || dir == 4); }
+
+} // namespace
+
+void LatticeEdgeSpline::crossings(std::span<const Edge> edges, double tau, double* t) const {
+  double coeffs[kLanes][kMaxDegree + 1];
+  double cubic[kLanes][4];
+  bool interior0[kLanes];
+  for (std::size_t first = 0; first < edges.size();) {
+    // The next run of up to kLanes axis edges of a cubic goes side by side; other edges alone.
+    std::size_t n = 0;
+    Located at[kLanes];
+    for (; n < kLanes && first + n < edges.size() && laneEdge(m_order, edges[first + n].dir); ++n) {
+      // Where each edge's coefficients lie, their rows fetched ahead (each 4 doubles, 2 lines at most).
+      const Edge& e = edges[first + n];
+      at[n] = locate(e.p, e.dir);
+      const std::size_t s1 = e.dir == 1 ? m_strideY : e.dir == 2 ? m_strideY : m_strideZ;
+      const std::size_t s2 = e.dir == 1 ? m_strideZ : e.dir == 2 ? m_strideZ : m_strideY;
+      for (std::size_t u = 0; u < (e.dir == 1 ? 3u : 4u); ++u)
+        for (std::size_t v = 0; v < 3; ++v) {
+          __builtin_prefetch(at[n].c + s1 * u + s2 * v);
+          __builtin_prefetch(at[n].c + s1 * u + s2 * v + 3);
+        }
+    }
+    for (std::size_t l = 0; l < n; ++l) {
+      const Edge& e = edges[first + l];
+      contractAt(at[l], e.dir, coeffs[l]);
+      std::copy(coeffs[l], coeffs[l] + 4, cubic[l]);
+      interior0[l] = e.interior0;
+    }
+    if (n == 0) {
+      double c[kMaxDegree + 1];
+      const int degree = edgePolynomial(edges[first].p, edges[first].dir, c);
+      t[first] = polynomialCrossing(c, degree, edges[first].interior0, tau);
+      ++first;
+      continue;
+    }
+    cubicCrossings(cubic, interior0, n, tau, t + first);
+    first += n;
+  }
+}
+
 double LatticeEdgeSpline::crossing(const std::array<std::size_t, 3>& p, unsigned dir, bool interior0, double tau) const {
-  double coeffs[kMaxDegree + 1];
-  const int degree = edgePolynomial(p, dir, coeffs);
-  return polynomialCrossing(coeffs, degree, interior0, tau);
+  const Edge edge{p, dir, interior0};
+  double t;
+  crossings({&edge, 1}, tau, &t);
+  return t;
 }
 
 } // namespace splinewave::implicit

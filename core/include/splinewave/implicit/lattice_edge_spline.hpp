@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstddef>
+#include <span>
 #include <vector>
 
 namespace splinewave::implicit {
@@ -34,10 +35,31 @@ public:
 
   /// Edge parameter t ∈ [0, 1] of a point where f(p + t d) = τ; \p interior0: p is interior
   /// (f > τ) and p + d is not, or vice versa. Safeguarded Newton in a bisection bracket on the
-  /// edge polynomial, to kCrossingTolerance.
+  /// edge polynomial, to kCrossingTolerance: polynomialCrossing(), except for the axis edges of
+  /// a cubic, whose search takes a fixed number of steps before it tests for the end (the same
+  /// point to the tolerance; see crossings()).
   double crossing(const std::array<std::size_t, 3>& p, unsigned dir, bool interior0, double tau) const;
 
+  /// An edge for crossings(): start point, direction bits, whether the start is interior.
+  struct Edge {
+    std::array<std::size_t, 3> p;
+    unsigned dir;
+    bool interior0;
+  };
+  /// crossing() of each edge, into t[0 … edges.size()): the same values, bit for bit, faster —
+  /// consecutive axis edges of a cubic (order 4) have their root searches run 8 side by side, two
+  /// to an SSE2 register, so that their latencies overlap.
+  void crossings(std::span<const Edge> edges, double tau, double* t) const;
+
 private:
+  /// An edge's first coefficient and its axes' weights (Taylor matrices of the moving axes).
+  struct Located {
+    const double* c = nullptr;
+    const double* w[3] = {};
+  };
+  Located locate(const std::array<std::size_t, 3>& p, unsigned dir) const;
+  int contractAt(const Located& at, unsigned dir, double* coeffs) const;
+
   struct Axis {
     std::vector<std::size_t> pointFirst;  ///< first nonzero basis index at lattice coordinate x
     std::vector<double> pointWeights;     ///< k per x: basis values at x
