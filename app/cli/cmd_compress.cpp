@@ -211,8 +211,10 @@ void runCompress(const CompressOptions& o) {
     j["levels"] = report.levels;
     j["quant_bits"] = report.quantBits;
     j["order"] = s.order;
-    j["coder"] = settings["coder"];
-    j["oracle"] = s.target == compress::TargetKind::All ? "none" : settings["oracle"].get<std::string>();
+    j["coder"] = stream::coderName(report.coder); // the coder used ("auto" resolved)
+    const bool embedded = report.coder == stream::Coder::Bitplane &&
+                          (s.target == compress::TargetKind::Psnr || s.target == compress::TargetKind::Bpp);
+    j["oracle"] = s.target == compress::TargetKind::All || embedded ? "none" : settings["oracle"].get<std::string>();
     j["regions"] = s.regions.size();
     j["constraint_polylines"] = s.constraints.size();
     if (parametric) j["coordinate_streams"] = streamBytes; // a component bundle of x, y, z

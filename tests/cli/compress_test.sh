@@ -94,13 +94,18 @@ ge "$(value psnr "$out/bp_psnr.kv")" 42 || fail "--coder bitplane --psnr 42 gave
 ge 42.1 "$(value psnr "$out/bp_psnr.kv")" || fail "--coder bitplane --psnr 42 overshot: $(value psnr "$out/bp_psnr.kv") dB"
 "$bin" decompress "$out/bp_psnr.swv" -o "$out/bp_psnr.tif" > /dev/null || fail "decompress a bit-plane stream"
 
-# PSNR target (bits searched) and rate target, magnitude oracle.
+# PSNR target (the default coder "auto" takes the bit-plane coder: truncation, no search) and
+# rate target, magnitude oracle (auto keeps the context coder there).
 "$bin" compress "$dem" -o "$out/psnr.swv" --psnr 40 --json > "$out/psnr.json" || fail "compress --psnr 40"
 check_json "$out/psnr.json" > "$out/psnr.kv" || fail "bad --json for --psnr"
 ge "$(value psnr "$out/psnr.kv")" 40 || fail "--psnr 40 gave $(value psnr "$out/psnr.kv") dB"
+python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); assert (j["coder"], j["oracle"]) == ("bitplane", "none"), j' \
+  "$out/psnr.json" || fail "--psnr with the default coder: $(cat "$out/psnr.json")"
 "$bin" compress "$dem" -o "$out/bpp.swv" --bpp 0.5 --oracle magnitude --json > "$out/bpp.json" || fail "compress --bpp 0.5"
 check_json "$out/bpp.json" > "$out/bpp.kv" || fail "bad --json for --bpp"
 ge 0.5 "$(value bpp "$out/bpp.kv")" || fail "--bpp 0.5 gave $(value bpp "$out/bpp.kv") bits/value"
+python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); assert (j["coder"], j["oracle"]) == ("context", "magnitude"), j' \
+  "$out/bpp.json" || fail "--bpp with the default coder: $(cat "$out/bpp.json")"
 
 # Regions of interest (2-D angle in degrees, optional strength) and GeoJSON constraints in world
 # coordinates (pixel centres of the DEM's geotransform).

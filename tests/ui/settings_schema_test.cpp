@@ -87,7 +87,7 @@ private slots:
     QCOMPARE(error(R"({"bitz": 3})"), QString("p.swproj: field \"compression.bitz\" compression: unknown setting \"bitz\""));
     QCOMPARE(error(R"({"bits": 40})"), QString("p.swproj: field \"compression.bits\" quantisation bits must be 0…31, got 40"));
     QCOMPARE(error(R"({"coder": "zip"})"),
-             QString("p.swproj: field \"compression.coder\" entropy coder must be one of paper, context, bitplane, not \"zip\""));
+             QString("p.swproj: field \"compression.coder\" entropy coder must be one of auto, paper, context, bitplane, not \"zip\""));
   }
 
   void versionOneProjectsStillOpen() {

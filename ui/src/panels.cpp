@@ -120,7 +120,8 @@ CompressionPanel::CompressionPanel(QWidget* parent) : SettingsPanel(parent) {
   m_targetValue->setSingleStep(0.01);
   m_quantBits = schemaWidget(new QSpinBox(this), C, "bits");
   m_quantBits->setSpecialValueText(tr("auto"));
-  m_coder = schemaWidget(combo(this, {{tr("context (arithmetic)"), "context"}, {tr("paper (§3.2 Huffman)"), "paper"}, {tr("bitplane (embedded)"), "bitplane"}}),
+  m_coder = schemaWidget(combo(this, {{tr("auto (bitplane for a PSNR target)"), "auto"}, {tr("context (arithmetic)"), "context"},
+                                          {tr("paper (§3.2 Huffman)"), "paper"}, {tr("bitplane (embedded)"), "bitplane"}}),
                          C, "coder");
   m_localOracle = schemaWidget(new QCheckBox(tr("use the ellipses (electronic magnifying glass)"), this), C, "local_oracle");
   m_width = new QDoubleSpinBox(this);

@@ -53,10 +53,12 @@ std::vector<SettingSpec> buildSchema() {
            "Quantisation bits n of eq. (8), 2…31; 0: 12, or searched for psnr and bpp targets"),
       make(C, "oracle", "oracle", T::Choice, "greedy", -kInf, kInf, {"greedy", "magnitude", "none"}, "greedy",
            "Coefficient selection: greedy L2 (paper §2.2), magnitude, none"),
-      make(C, "coder", "entropy coder", T::Choice, "context", -kInf, kInf, {"paper", "context", "bitplane"}, "paper",
+      make(C, "coder", "entropy coder", T::Choice, "auto", -kInf, kInf, {"auto", "paper", "context", "bitplane"}, "paper",
            "Entropy coder of the channels: paper (§3.2 Huffman 2-tuples + zero runs), context (context-"
-           "modelling arithmetic coder of the same integers, ≈ 0.67× the bytes) or bitplane (embedded SPECK-style "
-           "bit-plane coder: every channel rate-scalable; psnr / bpp targets met by truncation, no oracle)"),
+           "modelling arithmetic coder of the same integers, ≈ 0.67× the bytes), bitplane (embedded SPECK-style "
+           "bit-plane coder: every channel rate-scalable; psnr / bpp targets met by truncation, no oracle) or "
+           "auto: bitplane for a psnr target without local-oracle regions (smaller at 11 of 12 measured anchors, "
+           "5–10× faster on volumes), context otherwise"),
       make(C, "local_oracle", "local oracle", T::Bool, true, -kInf, kInf, {}, "yes",
            "Use the regions of interest (ellipses) as local oracles (§2.3)"),
 
@@ -235,6 +237,7 @@ compress::CompressSettings compressionSettings(const json& c) {
                                      : compress::OracleMethod::None;
   const std::string coder = c.at("coder").get<std::string>();
   s.coder = coder == "paper" ? stream::Coder::Paper : coder == "bitplane" ? stream::Coder::Bitplane : stream::Coder::Context;
+  s.coderAuto = coder == "auto"; // compress::resolvedCoder() picks, context where the rule leaves it
   const std::string target = c.at("target").get<std::string>();
   s.targetValue = c.at("target_value").get<double>();
   using K = compress::TargetKind;

@@ -797,6 +797,7 @@ std::vector<std::uint8_t> compressSamples(const Samples& in, const CompressSetti
     CompressReport& r = *report;
     r = CompressReport{};
     r.dims.assign(input.dims.begin(), input.dims.end());
+    r.coder = settings.coder;
     r.originalBytes = std::uint64_t(input.size()) * grid::valueTypeSize(input.sourceType);
     r.compressedBytes = out.size();
     r.ratio = double(r.originalBytes) / double(out.size());
@@ -818,7 +819,14 @@ std::vector<std::uint8_t> compressSamples(const Samples& in, const CompressSetti
 
 } // namespace
 
-std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSettings& settings, CompressReport* report) {
+stream::Coder resolvedCoder(const CompressSettings& settings) {
+  if (settings.coderAuto && settings.target == TargetKind::Psnr && settings.regions.empty()) return stream::Coder::Bitplane;
+  return settings.coder;
+}
+
+std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSettings& requested, CompressReport* report) {
+  CompressSettings settings = requested;
+  settings.coder = resolvedCoder(requested);
   const auto tStart = Clock::now();
   std::map<std::string, double> timings;
   std::vector<std::size_t> activeDims = checkedActiveDims(input, settings);
@@ -850,7 +858,9 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
   return compressSamples(in, settings, report, timings, tStart);
 }
 
-std::vector<std::uint8_t> compressGrid(grid::Grid&& input, const CompressSettings& settings, CompressReport* report) {
+std::vector<std::uint8_t> compressGrid(grid::Grid&& input, const CompressSettings& requested, CompressReport* report) {
+  CompressSettings settings = requested;
+  settings.coder = resolvedCoder(requested);
   const bool plain = !input.hasNoData() && std::all_of(input.values.begin(), input.values.end(), [](double v) { return std::isfinite(v); });
   if (!plain) return compressGrid(std::as_const(input), settings, report); // no-data cells are filled in a copy
   const auto tStart = Clock::now();

@@ -59,6 +59,19 @@ TEST(Settings, TypedViewsFollowTheSchema) {
   EXPECT_EQ(c.target, compress::TargetKind::Psnr);
   EXPECT_EQ(c.quantBits, 0); // searched
   EXPECT_EQ(c.coder, stream::Coder::Context);
+  EXPECT_TRUE(c.coderAuto); // the default "auto": a PSNR target without regions takes the bit-plane coder
+  EXPECT_EQ(compress::resolvedCoder(c), stream::Coder::Bitplane);
+  compress::CompressSettings local = c;
+  local.regions.push_back({});
+  EXPECT_EQ(compress::resolvedCoder(local), stream::Coder::Context) << "the local oracle needs the oracle's coders";
+  const compress::CompressSettings plain = compressionSettings(defaults(kCompression));
+  EXPECT_EQ(compress::resolvedCoder(plain), stream::Coder::Context);
+  const compress::CompressSettings rate = compressionSettings(validated(kCompression, {{"target", "bpp"}, {"target_value", 1}}));
+  EXPECT_EQ(compress::resolvedCoder(rate), stream::Coder::Context);
+  const compress::CompressSettings chosen =
+      compressionSettings(validated(kCompression, {{"target", "psnr"}, {"target_value", 40}, {"coder", "context"}}));
+  EXPECT_FALSE(chosen.coderAuto);
+  EXPECT_EQ(compress::resolvedCoder(chosen), stream::Coder::Context);
   EXPECT_EQ(compressionSettings(defaults(kCompression)).quantBits, 12);
   EXPECT_EQ(settingOf([] { compressionSettings(validated(kCompression, {{"bits", 1}})); }).substr(0, 5), "bits:");
 

@@ -35,14 +35,24 @@ struct CompressSettings {
   int quantBits = 12;         ///< 2…31; 0 = choose (PSNR and rate targets search it)
   OracleMethod oracle = OracleMethod::Greedy;
   stream::Coder coder = stream::Coder::Paper; ///< §3.2 coder, or the context-modelling coder
+  /// Let the target choose the coder (resolvedCoder()); `coder` is then the choice for the
+  /// targets the rule leaves to it.
+  bool coderAuto = false;
   TargetKind target = TargetKind::All;
   double targetValue = 0.0;
   std::vector<oracle::Region> regions;            ///< local oracle (sample-index coordinates)
   std::vector<constraint::Polyline> constraints;  ///< values are filled in from the data if empty
 };
 
+/// The coder a compression with \p settings uses: `coder`, unless `coderAuto`, where a PSNR
+/// target without local-oracle regions takes the bit-plane coder (measured smaller than the
+/// context coder at 11 of the 12 anchor PSNRs of docs/benchmarks-compression.md, and 5–10× faster
+/// on the MRI: its target is met by truncation, not by a search), and every other target `coder`.
+stream::Coder resolvedCoder(const CompressSettings& settings);
+
 struct CompressReport {
   std::vector<std::size_t> dims;
+  stream::Coder coder = stream::Coder::Paper; ///< the coder used (resolvedCoder())
   std::uint64_t originalBytes = 0;   ///< at the source value type
   std::uint64_t compressedBytes = 0;
   double ratio = 0, bitsPerValue = 0;
