@@ -41,12 +41,13 @@ endif()
 add_test(NAME layering COMMAND ${SPLINEWAVE_VTK_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/check_layers.py ${CMAKE_SOURCE_DIR})
 
 # Issue 12's memory bounds: decompress counted by a replaced global operator new (its own
-# executable, since the replacement would count every other test's allocations), compress as
-# the peak resident size of the command.
+# executable, since the replacement would count every other test's allocations), compress and
+# iso as the peak resident size of the command.
 add_executable(splinewave_memory_tests ${CMAKE_CURRENT_SOURCE_DIR}/memory/allocation_counter.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/memory/decompress_memory_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/memory/compress_memory_test.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/memory/decompress_memory_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/memory/compress_memory_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/memory/iso_memory_test.cpp)
 target_link_libraries(splinewave_memory_tests PRIVATE splinewave_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(splinewave_memory_tests PRIVATE SPLINEWAVE_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test_output"
   SPLINEWAVE_CLI="$<TARGET_FILE:splinewave>")
-add_dependencies(splinewave_memory_tests splinewave) # compress_memory_test.cpp runs the command
+add_dependencies(splinewave_memory_tests splinewave) # compress_ and iso_memory_test.cpp run the command
 gtest_discover_tests(splinewave_memory_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -9,6 +9,7 @@
 // back as it reads them (codec::quantizeConsuming), which counting allocations cannot see — it
 // would count the array whole until it is freed, about 1.5 bytes a sample over the bound. And
 // the command as it ships, with its allocator settings (util::tuneAllocator) and reader.
+#include "command_peak.hpp"
 #include "test_grids.hpp"
 
 #include "splinewave/compress/compressor.hpp"
@@ -16,11 +17,6 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -32,28 +28,6 @@ namespace {
 
 std::string outputPath(const std::string& name) {
   return (std::filesystem::path(SPLINEWAVE_TEST_OUTPUT_DIR) / name).string();
-}
-
-/// Peak resident bytes (ru_maxrss) of the `splinewave` command with \p args, run as a child
-/// process the way the benchmark runs it; nullopt if it could not be run or failed.
-std::optional<std::size_t> commandPeak(const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  std::string exe = SPLINEWAVE_CLI;
-  argv.push_back(exe.data());
-  std::vector<std::string> copy = args;
-  for (auto& a : copy) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid < 0) return std::nullopt;
-  if (pid == 0) {
-    if (!freopen("/dev/null", "w", stdout)) _exit(126);
-    execv(exe.c_str(), argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  rusage usage{};
-  if (wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
-  return std::size_t(usage.ru_maxrss) * 1024;
 }
 
 struct Case {
@@ -74,8 +48,8 @@ TEST_P(CompressMemory, CompressStaysWithinFourTimesTheFloat32Input) {
   const std::string input = outputPath(std::string("compress_memory_") + c.name + ".raw");
   io::writeGrid(c.make(), input);
   // The process's own footprint (libraries loaded), as scripts/bench_scale.py counts it.
-  const std::optional<std::size_t> base = commandPeak({"settings"});
-  const std::optional<std::size_t> peak = commandPeak({"compress", input, "-o", input + ".swv"});
+  const std::optional<std::size_t> base = testing::commandBase();
+  const std::optional<std::size_t> peak = testing::commandPeak({"compress", input, "-o", input + ".swv"});
   ASSERT_TRUE(base && peak) << SPLINEWAVE_CLI << " did not run";
   const std::size_t added = *peak > *base ? *peak - *base : 0, bound = 4 * sizeof(float) * c.samples;
   EXPECT_LE(added, bound) << "peak " << double(added) / double(c.samples) << " bytes a sample";

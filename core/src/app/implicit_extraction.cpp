@@ -92,8 +92,10 @@ std::vector<mesh::Polyline3> terrainIsolines(const Source& source, const MeshSet
   if (!source.samplesDecoded && implicit.method == implicit::Method::BSpline) {
     // Crossings on the function: the samples only say which side they are on. The flags come
     // first: the decoder's slabs and the field each hold the level's coefficients.
-    auto flags = interiorFlags(source, implicit.isovalues); // before the field (argument order is unspecified)
-    lines = implicit::latticeIsolines({nx, ny}, std::move(flags), source.finalField(), implicit.isovalues);
+    auto flags = interiorFlags(source, implicit.isovalues);
+    const wavelet::BSplineField& field = source.finalField();
+    source.releaseDecodedChannels(); // read for the last time, before the extraction's buffers
+    lines = implicit::latticeIsolines({nx, ny}, std::move(flags), field, implicit.isovalues);
   } else {
     std::optional<grid::Grid> holder;
     const grid::Grid& g = samplesOf(source, holder);
@@ -132,9 +134,11 @@ std::vector<implicit::IndexedSurface> isosurfaces(const Source& source, const Me
     // Crossings on the function: the samples only say which side they are on (1 byte each).
     // The flags come first: the decoder's slabs and the field each hold the level's coefficients.
     const auto flags = interiorFlags(source, implicit.isovalues);
+    const wavelet::BSplineField& field = source.finalField();
+    source.releaseDecodedChannels(); // read for the last time, before the extraction's buffers
     for (std::size_t t = 0; t < implicit.isovalues.size(); ++t)
-      surfaces.push_back(implicit::gridIsosurface(flags[t], {dims[0], dims[1], dims[2]}, source.finalField(),
-                                                  implicit.isovalues[t], implicit.fullGridMethod()));
+      surfaces.push_back(implicit::gridIsosurface(flags[t], {dims[0], dims[1], dims[2]}, field, implicit.isovalues[t],
+                                                  implicit.fullGridMethod()));
     report.timings["isosurface"] = clock.lap();
     return surfaces;
   }
@@ -162,6 +166,7 @@ IsosurfaceFile writeIsosurfaces(const std::string& path, const Source& source, c
     const std::array<std::size_t, 3> dims{g.dims[0], g.dims[1], g.dims[2]};
     const auto flags = interiorFlags(source, implicit.isovalues);
     const wavelet::BSplineField& field = source.finalField();
+    source.releaseDecodedChannels(); // read for the last time, before the extraction's buffers
     mesh::ObjStreamWriter out(path, mesh::WorldTransform::forGrid(g));
     for (std::size_t t = 0; t < implicit.isovalues.size(); ++t) {
       const double tau = implicit.isovalues[t];

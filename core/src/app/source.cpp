@@ -112,7 +112,9 @@ Source openSource(const std::string& path, std::size_t channels, bool decodeSamp
     if (stream::isComponentBundle(bytes)) return surfaceSource(bytes, channels, path);
     auto decoder = std::make_shared<stream::StreamDecoder>();
     decoder->feed(bytes);
-    return streamSource(std::move(decoder), channels, path, remote, decodeSamples);
+    Source s = streamSource(decoder, channels, path, remote, decodeSamples);
+    s.ownDecoder = std::move(decoder);
+    return s;
   }
   return gridSource(io::readGrid(path), channels, path);
 }

@@ -10,6 +10,7 @@
 #include "splinewave/codec/quantizer.hpp"
 #include "splinewave/error.hpp"
 #include "splinewave/stream/grid_metadata.hpp"
+#include "splinewave/util/allocator_tuning.hpp"
 
 #include <zlib.h>
 
@@ -18,7 +19,8 @@
 namespace splinewave::stream {
 
 struct StreamDecoder::State {
-  std::vector<std::uint8_t> bytes;
+  std::vector<std::uint8_t> bytes;           ///< the stream so far (released once it is all decoded)
+  std::uint64_t received = 0;                ///< bytes fed, trailing ones included
   codec::Status status;
   bool headerReady = false;
   StreamHeader header;
@@ -28,6 +30,7 @@ struct StreamDecoder::State {
   std::vector<double> weights;
   double step = 0.0;                          ///< dequantisation step (weighted units)
   std::vector<codec::CompactChannel> stored;  ///< quantised values of the decoded channels
+  bool channelsReleased = false;              ///< releaseChannels() dropped them
   std::size_t channelsDecoded = 0;
   std::vector<std::int32_t> previousChannel; ///< quantised values of the last decoded channel
   bool maskDone = false, constraintsDone = false;
@@ -198,8 +201,13 @@ void StreamDecoder::State::process() {
     previousChannel = std::move(q);
     ++channelsDecoded;
   }
-  // The last channel's values are context for no further channel.
-  if (channelsDecoded == header.channels.size()) std::vector<std::int32_t>().swap(previousChannel);
+  // The last channel's values are context for no further channel. They are the largest array
+  // of the decoding (4 bytes a coefficient of the finest channel, a hole in the heap below its
+  // compact copy): its pages go back to the system.
+  if (channelsDecoded == header.channels.size() && previousChannel.capacity() > 0) {
+    std::vector<std::int32_t>().swap(previousChannel);
+    util::releaseFreedMemory();
+  }
   if (channelsDecoded == header.channels.size() && !constraintsDone && has(header.constraints)) {
     if (!checkCrc(header.constraints, "constraints")) return;
     if (header.constraints.length > 0)
@@ -208,6 +216,8 @@ void StreamDecoder::State::process() {
         return;
       }
     constraintsDone = true;
+    // Every section is decoded: the bytes are never read again.
+    std::vector<std::uint8_t>().swap(bytes);
   }
 }
 
@@ -216,6 +226,9 @@ StreamDecoder::~StreamDecoder() = default;
 
 bool StreamDecoder::feed(std::span<const std::uint8_t> chunk) {
   if (!m_state->status.ok) return false;
+  m_state->received += chunk.size();
+  // Trailing bytes (finish() reports them), or bytes for channels already released.
+  if (m_state->constraintsDone || m_state->channelsReleased) return true;
   m_state->bytes.insert(m_state->bytes.end(), chunk.begin(), chunk.end());
   m_state->process();
   return m_state->status.ok;
@@ -225,16 +238,25 @@ bool StreamDecoder::headerReady() const { return m_state->headerReady; }
 const StreamHeader& StreamDecoder::header() const { return m_state->header; }
 std::size_t StreamDecoder::channelsDecoded() const { return m_state->channelsDecoded; }
 bool StreamDecoder::complete() const { return m_state->constraintsDone; }
-std::uint64_t StreamDecoder::bytesReceived() const { return m_state->bytes.size(); }
+std::uint64_t StreamDecoder::bytesReceived() const { return m_state->received; }
 const codec::Status& StreamDecoder::status() const { return m_state->status; }
 const wavelet::TransformPlan& StreamDecoder::plan() const { return m_state->plan; }
 const std::vector<constraint::Polyline>& StreamDecoder::constraints() const { return m_state->constraints; }
 const std::vector<std::uint8_t>& StreamDecoder::noDataMask() const { return m_state->mask; }
 
+void StreamDecoder::releaseChannels() {
+  State& s = *m_state;
+  std::vector<codec::CompactChannel>().swap(s.stored);
+  std::vector<std::int32_t>().swap(s.previousChannel);
+  std::vector<std::uint8_t>().swap(s.bytes);
+  s.channelsReleased = true;
+  util::releaseFreedMemory();
+}
+
 codec::Status StreamDecoder::finish() const {
   const State& s = *m_state;
   if (!s.status.ok) return s.status;
-  const std::uint64_t got = s.bytes.size();
+  const std::uint64_t got = s.received;
   if (!s.headerReady) return codec::Status::failure("stream ends at byte " + std::to_string(got) + " inside the header", got);
   if (!s.maskDone) return codec::Status::failure("stream ends at byte " + std::to_string(got) + " inside the no-data mask", got);
   if (s.channelsDecoded < s.header.channels.size())
@@ -250,7 +272,7 @@ codec::Status StreamDecoder::finish() const {
 
 wavelet::Pyramid StreamDecoder::pyramid(std::size_t channels) const {
   const State& s = *m_state;
-  assert(s.headerReady && channels <= s.channelsDecoded);
+  assert(s.headerReady && channels <= s.channelsDecoded && (channels == 0 || !s.channelsReleased));
   return s.pyramidOf(channels, s.plan.layout.levels);
 }
 
@@ -260,7 +282,7 @@ double valueRange(const StreamHeader& h) { return h.valueMax > h.valueMin ? h.va
 
 wavelet::BSplineField StreamDecoder::field(std::size_t channels) const {
   const State& s = *m_state;
-  assert(channels >= 1);
+  assert(channels >= 1 && channels <= s.channelsDecoded && !s.channelsReleased);
   // Denormalise the coefficients (B-splines form a partition of unity, so affine maps of the
   // function are affine maps of its coefficients).
   grid::NdArray c = s.levelCoefficients(channels);
@@ -291,7 +313,7 @@ void StreamDecoder::evaluateSlabs(std::size_t channels, const SlabSink& sink) co
 
 void StreamDecoder::evaluateSlabs(std::size_t channels, const SlabSink& sink, std::size_t slabSamples) const {
   const State& s = *m_state;
-  assert(channels >= 1 && channels <= s.channelsDecoded);
+  assert(channels >= 1 && channels <= s.channelsDecoded && !s.channelsReleased);
   const wavelet::BSplineField unit = s.unitField(channels);
   const std::vector<std::size_t>& dims = s.plan.sampleDims;
   std::vector<std::vector<double>> coords(dims.size());

@@ -135,7 +135,11 @@ void contractAxes(const double* src, std::vector<std::size_t>& dims, const std::
     for (std::size_t b = a + 1; b < dims.size(); ++b) outer *= dims[b];
     std::vector<double>& next = (evals.size() - 1 - a) % 2 == 0 ? out : spare;
     const double* in = a == 0 ? src : ((evals.size() - a) % 2 == 0 ? out : spare).data();
-    next.resize(inner * outer * evals[a].rows()); // every output row is written
+    // Every output row is written, so a buffer too small is dropped and allocated at the exact
+    // size: resize() would copy it and grow its capacity to twice its old size.
+    const std::size_t size = inner * outer * evals[a].rows();
+    if (next.capacity() < size) std::vector<double>().swap(next);
+    next.resize(size);
     const AxisLines inLines{outer, inner, dims[a]}, outLines{outer, inner, evals[a].rows()};
     evals[a].applyAlongAxis(in, inLines, 0, next.data(), outLines, 0, false);
     dims[a] = evals[a].rows();

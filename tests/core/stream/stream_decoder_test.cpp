@@ -60,6 +60,55 @@ TEST(StreamDecoder, EveryTruncationDecodesTheCompleteChannelsAndReportsTheRest) 
   }
 }
 
+TEST(StreamDecoder, ByteByByteDecodesAsOneChunkAndTrailingBytesAreCountedAndReported) {
+  // The decoder lets its copy of the bytes go once every section is decoded: what arrives later
+  // is only counted, and finish() still reports it.
+  const auto bytes = smallStream();
+  StreamDecoder whole;
+  ASSERT_TRUE(whole.feed(bytes));
+  StreamDecoder d;
+  for (std::uint8_t b : bytes) ASSERT_TRUE(d.feed(std::span(&b, 1)));
+  ASSERT_TRUE(d.complete());
+  ASSERT_TRUE(d.finish().ok) << d.finish().message;
+  EXPECT_EQ(d.bytesReceived(), bytes.size());
+  const std::size_t channels = d.header().channels.size();
+  EXPECT_EQ(d.grid(channels).values, whole.grid(channels).values);
+  const std::vector<std::uint8_t> extra{1, 2, 3};
+  EXPECT_TRUE(d.feed(extra));
+  EXPECT_EQ(d.bytesReceived(), bytes.size() + 3);
+  const codec::Status st = d.finish();
+  EXPECT_FALSE(st.ok);
+  EXPECT_NE(st.message.find("trailing bytes"), std::string::npos) << st.message;
+  EXPECT_EQ(st.byteOffset, bytes.size());
+  // The same when the trailing bytes come in the stream's last chunk.
+  std::vector<std::uint8_t> longer = bytes;
+  longer.insert(longer.end(), extra.begin(), extra.end());
+  StreamDecoder one;
+  EXPECT_TRUE(one.feed(longer));
+  EXPECT_EQ(one.finish().message, st.message);
+}
+
+TEST(StreamDecoder, ReleasedChannelsLeaveTheHeaderMaskAndConstraints) {
+  const auto bytes = smallStream();
+  StreamDecoder d;
+  ASSERT_TRUE(d.feed(bytes));
+  const StreamHeader header = d.header();
+  const std::size_t channels = d.channelsDecoded();
+  const grid::Grid shape = d.gridShape();
+  const std::vector<constraint::Polyline> constraints = d.constraints();
+  ASSERT_EQ(constraints.size(), 1u);
+  d.releaseChannels();
+  EXPECT_EQ(d.channelsDecoded(), channels);
+  EXPECT_EQ(d.header().channels.size(), header.channels.size());
+  EXPECT_EQ(d.header().valueMin, header.valueMin);
+  EXPECT_EQ(d.header().valueMax, header.valueMax);
+  EXPECT_EQ(d.gridShape().dims, shape.dims);
+  ASSERT_EQ(d.constraints().size(), 1u);
+  EXPECT_EQ(d.constraints()[0].coords, constraints[0].coords);
+  EXPECT_TRUE(d.complete());
+  EXPECT_TRUE(d.finish().ok);
+}
+
 /// Every prefix of \p bytes is reported as cut, and the channels it holds decode as the whole stream's.
 void expectEveryTruncationReported(const std::vector<std::uint8_t>& bytes) {
   StreamDecoder full;

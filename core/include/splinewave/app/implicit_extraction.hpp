@@ -29,7 +29,10 @@ std::vector<mesh::Polyline3> isolines(const mesh::TriMesh& mesh, const wavelet::
 /// adaptive mesh (buildTerrainMesh, constraints from \p geojsonPath) when \p mesh says adaptive,
 /// else on the full lattice of samples without building a mesh (implicit::latticeIsolines: the
 /// same lines as on the every-sample triangulation, at a fraction of its memory). Reports
-/// `mesh_vertices` / `mesh_triangles` of the triangulation used and the timings.
+/// `mesh_vertices` / `mesh_triangles` of the triangulation used and the timings. From a source
+/// opened without its samples, the crossings are on the function and the samples give only the
+/// interior flags; once those and finalField() are built the source's decoded channels are
+/// released (Source::releaseDecodedChannels) — the same in isosurfaces() and writeIsosurfaces().
 std::vector<mesh::Polyline3> terrainIsolines(const Source& source, const MeshSettings& mesh, const std::string& geojsonPath,
                                              const ImplicitSettings& implicit, Report& report);
 

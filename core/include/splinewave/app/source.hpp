@@ -35,6 +35,9 @@ struct Source {
   /// A stream's decoder (null for a grid): decoder->evaluateSlabs(stepsUsed, …) gives the
   /// samples' values, bit for bit, without holding them.
   std::shared_ptr<const stream::StreamDecoder> decoder;
+  /// The same decoder when the source is its only holder (openSource); null otherwise (a grid,
+  /// or streamSource() over a decoder that others may hold). Shared by copies of the source.
+  std::shared_ptr<stream::StreamDecoder> ownDecoder;
   /// Progressive steps available (M + 1 levels); steps used (≤ available).
   std::size_t stepsAvailable = 0, stepsUsed = 0;
   /// The function after step s = 0 … stepsUsed − 1, in data units.
@@ -53,6 +56,13 @@ struct Source {
   const wavelet::BSplineField& finalField() const {
     if (!*finalCache) *finalCache = std::make_shared<const wavelet::BSplineField>(fieldAt(stepsUsed - 1));
     return **finalCache;
+  }
+  /// For a source that owns its decoder (openSource): drops the decoder's channels (its header
+  /// stays) and gives their pages back, once every read of the samples' slabs and finalField()
+  /// are done — before an extraction allocates its largest buffers. Nothing for other sources.
+  /// After it, neither decoder->evaluateSlabs nor fieldAt may be called, by this source or a copy.
+  void releaseDecodedChannels() const {
+    if (ownDecoder) ownDecoder->releaseChannels();
   }
   /// finalField()'s slot (one per opened source, shared by its copies).
   std::shared_ptr<std::shared_ptr<const wavelet::BSplineField>> finalCache =

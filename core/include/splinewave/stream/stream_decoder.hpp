@@ -37,7 +37,7 @@ public:
   std::size_t channelsDecoded() const;
   /// True when the whole stream, constraints included, is decoded.
   bool complete() const;
-  /// Bytes received so far.
+  /// Bytes received so far (the decoder keeps them only until the whole stream is decoded).
   std::uint64_t bytesReceived() const;
   /// Failure status (ok while nothing is wrong).
   const codec::Status& status() const;
@@ -69,6 +69,12 @@ public:
   /// of the grid): smaller slabs hold less, each re-reading the k − 1 coefficient planes it
   /// shares with the next. The values do not depend on the slab size.
   void evaluateSlabs(std::size_t channels, const SlabSink& sink, std::size_t slabSamples) const;
+  /// Drops the decoded channels' values (the header, plan, mask and constraints stay, and
+  /// channelsDecoded() still counts the channels) and gives the freed pages back to the system:
+  /// for the only user of a decoder once it has built every field and read every slab it needs.
+  /// pyramid(), field(), grid() and evaluateSlabs() must not be called after it; bytes fed after
+  /// it are counted, not decoded.
+  void releaseChannels();
   /// Decoded constraint polylines (empty until complete()).
   const std::vector<constraint::Polyline>& constraints() const;
   /// No-data mask of the original grid (empty if none; valid once headerReady() and the mask
