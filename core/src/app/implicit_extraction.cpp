@@ -34,11 +34,13 @@ double pointDistance(const wavelet::BSplineField& field, const std::array<double
 }
 
 /// isInterior(sample, τ) of every sample for each τ of \p taus, from the decoder of a source
-/// opened without its samples: one pass of slabs, 1 byte a sample per isovalue.
+/// opened without its samples: one pass of slabs, 1 byte a sample per isovalue. Builds the
+/// source's finalField() on the way (Source::readSamplesOnce: from the same synthesis, the
+/// decoded channels released, when the source owns its decoder).
 std::vector<std::vector<std::uint8_t>> interiorFlags(const Source& source, std::span<const double> taus) {
   const std::size_t n = source.samples.size();
   std::vector<std::vector<std::uint8_t>> flags(taus.size(), std::vector<std::uint8_t>(n));
-  source.decoder->evaluateSlabs(source.stepsUsed, [&](std::size_t first, std::span<const double> values) {
+  source.readSamplesOnce([&](std::size_t first, std::span<const double> values) {
     for (std::size_t t = 0; t < taus.size(); ++t)
       for (std::size_t i = 0; i < values.size(); ++i) flags[t][first + i] = implicit::isInterior(values[i], taus[t]);
   });
@@ -90,11 +92,9 @@ std::vector<mesh::Polyline3> terrainIsolines(const Source& source, const MeshSet
   Stopwatch clock;
   std::vector<mesh::Polyline3> lines;
   if (!source.samplesDecoded && implicit.method == implicit::Method::BSpline) {
-    // Crossings on the function: the samples only say which side they are on. The flags come
-    // first: the decoder's slabs and the field each hold the level's coefficients.
+    // Crossings on the function: the samples only say which side they are on.
     auto flags = interiorFlags(source, implicit.isovalues);
     const wavelet::BSplineField& field = source.finalField();
-    source.releaseDecodedChannels(); // read for the last time, before the extraction's buffers
     lines = implicit::latticeIsolines({nx, ny}, std::move(flags), field, implicit.isovalues);
   } else {
     std::optional<grid::Grid> holder;
@@ -132,10 +132,8 @@ std::vector<implicit::IndexedSurface> isosurfaces(const Source& source, const Me
   const std::vector<std::size_t> dims(g.dims.begin(), g.dims.begin() + 3);
   if (isosurfacesFromFlags(source, mesh, implicit)) {
     // Crossings on the function: the samples only say which side they are on (1 byte each).
-    // The flags come first: the decoder's slabs and the field each hold the level's coefficients.
     const auto flags = interiorFlags(source, implicit.isovalues);
     const wavelet::BSplineField& field = source.finalField();
-    source.releaseDecodedChannels(); // read for the last time, before the extraction's buffers
     for (std::size_t t = 0; t < implicit.isovalues.size(); ++t)
       surfaces.push_back(implicit::gridIsosurface(flags[t], {dims[0], dims[1], dims[2]}, field, implicit.isovalues[t],
                                                   implicit.fullGridMethod()));
@@ -166,7 +164,6 @@ IsosurfaceFile writeIsosurfaces(const std::string& path, const Source& source, c
     const std::array<std::size_t, 3> dims{g.dims[0], g.dims[1], g.dims[2]};
     const auto flags = interiorFlags(source, implicit.isovalues);
     const wavelet::BSplineField& field = source.finalField();
-    source.releaseDecodedChannels(); // read for the last time, before the extraction's buffers
     mesh::ObjStreamWriter out(path, mesh::WorldTransform::forGrid(g));
     for (std::size_t t = 0; t < implicit.isovalues.size(); ++t) {
       const double tau = implicit.isovalues[t];

@@ -27,6 +27,15 @@ std::size_t stepsFor(const std::string& name, std::size_t channels, std::size_t 
 
 } // namespace
 
+void Source::readSamplesOnce(const stream::StreamDecoder::SlabSink& sink) const {
+  if (ownDecoder && !*finalCache && !ownDecoder->channelsReleased()) {
+    *finalCache = std::make_shared<const wavelet::BSplineField>(ownDecoder->takeSlabsAndField(stepsUsed, sink));
+    return;
+  }
+  decoder->evaluateSlabs(stepsUsed, sink);
+  finalField();
+}
+
 bool isStreamPath(const std::string& path) {
   return path.size() >= 4 && path.compare(path.size() - 4, 4, ".swv") == 0;
 }

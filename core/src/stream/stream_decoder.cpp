@@ -63,6 +63,11 @@ struct StreamDecoder::State {
   grid::NdArray levelCoefficients(std::size_t channels) const;
   /// The field of the first \p channels channels in normalised units.
   wavelet::BSplineField unitField(std::size_t channels) const;
+  /// The samples of \p unit (unitField(channels)) in data units, slabs of about \p slabSamples.
+  void slabsOf(const wavelet::BSplineField& unit, const SlabSink& sink, std::size_t slabSamples) const;
+  /// \p unit in data units (denormalised): B-splines form a partition of unity, so affine maps
+  /// of the function are affine maps of its coefficients.
+  void denormalise(wavelet::BSplineField& unit) const;
 };
 
 void StreamDecoder::State::dequantizeBand(int level, std::size_t band, grid::NdArray& dst,
@@ -243,9 +248,11 @@ const codec::Status& StreamDecoder::status() const { return m_state->status; }
 const wavelet::TransformPlan& StreamDecoder::plan() const { return m_state->plan; }
 const std::vector<constraint::Polyline>& StreamDecoder::constraints() const { return m_state->constraints; }
 const std::vector<std::uint8_t>& StreamDecoder::noDataMask() const { return m_state->mask; }
+bool StreamDecoder::channelsReleased() const { return m_state->channelsReleased; }
 
 void StreamDecoder::releaseChannels() {
   State& s = *m_state;
+  if (s.channelsReleased) return;
   std::vector<codec::CompactChannel>().swap(s.stored);
   std::vector<std::int32_t>().swap(s.previousChannel);
   std::vector<std::uint8_t>().swap(s.bytes);
@@ -280,17 +287,16 @@ namespace {
 double valueRange(const StreamHeader& h) { return h.valueMax > h.valueMin ? h.valueMax - h.valueMin : 1.0; }
 } // namespace
 
+void StreamDecoder::State::denormalise(wavelet::BSplineField& unit) const {
+  unit.mapValues(header.valueMin, valueRange(header));
+}
+
 wavelet::BSplineField StreamDecoder::field(std::size_t channels) const {
   const State& s = *m_state;
   assert(channels >= 1 && channels <= s.channelsDecoded && !s.channelsReleased);
-  // Denormalise the coefficients (B-splines form a partition of unity, so affine maps of the
-  // function are affine maps of its coefficients).
-  grid::NdArray c = s.levelCoefficients(channels);
-  const double range = valueRange(s.header);
-  for (double& x : c.data) x = s.header.valueMin + range * x;
-  std::vector<std::size_t> n(s.plan.layout.rank());
-  for (std::size_t a = 0; a < n.size(); ++a) n[a] = s.plan.layout.intervals(a, int(channels) - 1);
-  return wavelet::BSplineField(s.plan.layout.order, n, std::move(c), s.plan.finestIntervals());
+  wavelet::BSplineField f = s.unitField(channels);
+  s.denormalise(f);
+  return f;
 }
 
 grid::Grid StreamDecoder::gridShape() const {
@@ -314,8 +320,21 @@ void StreamDecoder::evaluateSlabs(std::size_t channels, const SlabSink& sink) co
 void StreamDecoder::evaluateSlabs(std::size_t channels, const SlabSink& sink, std::size_t slabSamples) const {
   const State& s = *m_state;
   assert(channels >= 1 && channels <= s.channelsDecoded && !s.channelsReleased);
-  const wavelet::BSplineField unit = s.unitField(channels);
-  const std::vector<std::size_t>& dims = s.plan.sampleDims;
+  s.slabsOf(s.unitField(channels), sink, slabSamples);
+}
+
+wavelet::BSplineField StreamDecoder::takeSlabsAndField(std::size_t channels, const SlabSink& sink) {
+  State& s = *m_state;
+  assert(channels >= 1 && channels <= s.channelsDecoded && !s.channelsReleased);
+  wavelet::BSplineField f = s.unitField(channels);
+  releaseChannels(); // synthesised: the slabs read only the level's coefficients
+  s.slabsOf(f, sink, grid::NdArray::count(s.plan.sampleDims) / 16);
+  s.denormalise(f);
+  return f;
+}
+
+void StreamDecoder::State::slabsOf(const wavelet::BSplineField& unit, const SlabSink& sink, std::size_t slabSamples) const {
+  const std::vector<std::size_t>& dims = plan.sampleDims;
   std::vector<std::vector<double>> coords(dims.size());
   for (std::size_t a = 0; a < dims.size(); ++a) {
     coords[a].resize(dims[a]);
@@ -323,12 +342,12 @@ void StreamDecoder::evaluateSlabs(std::size_t channels, const SlabSink& sink, st
   }
   const std::size_t rows = dims.back(), plane = grid::NdArray::count(dims) / rows;
   const std::size_t perSlab = std::min(rows, std::max<std::size_t>(8, slabSamples / plane));
-  const double range = valueRange(s.header);
+  const double range = valueRange(header);
   std::vector<double> values, spare;
   for (std::size_t z0 = 0; z0 < rows; z0 += perSlab) {
     const std::size_t z1 = std::min(rows, z0 + perSlab);
     unit.evaluateLatticeSlab(coords, z0, z1, values, spare);
-    for (double& x : values) x = s.header.valueMin + range * x;
+    for (double& x : values) x = header.valueMin + range * x;
     sink(z0 * plane, values);
   }
 }

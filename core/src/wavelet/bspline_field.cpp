@@ -29,6 +29,10 @@ void BSplineField::scaleSampleAxes(std::span<const double> samplesPerStep) {
   }
 }
 
+void BSplineField::mapValues(double offset, double scale) {
+  for (double& c : m_coefficients.data) c = offset + scale * c;
+}
+
 double BSplineField::value(std::span<const double> x) const {
   return valueAndGradient(x, {});
 }

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// Opening a source: a stream opened by openSource is the only holder of its decoder and may let
-// the decoded channels go once the samples' pass and the final field are built; a source over a
-// decoder that others hold never touches it.
+// Opening a source: a stream opened by openSource is the only holder of its decoder, so reading
+// its samples once (Source::readSamplesOnce) builds the final field from the same synthesis and
+// lets the decoded channels go; a source over a decoder that others hold never touches it.
 #include "splinewave/app/source.hpp"
 #include "splinewave/compress/compressor.hpp"
 
@@ -28,7 +28,7 @@ std::vector<double> slabValues(const stream::StreamDecoder& d, std::size_t chann
   return v;
 }
 
-TEST(Source, AnOpenedStreamOwnsItsDecoderAndKeepsItsFinalFieldAfterReleasingTheChannels) {
+TEST(Source, AnOpenedStreamReadsItsSamplesOnceWithItsFinalFieldAndReleasesTheChannels) {
   const auto bytes = smallStream();
   const std::string path = test::testOutputPath("source_release.swv");
   std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
@@ -39,12 +39,15 @@ TEST(Source, AnOpenedStreamOwnsItsDecoderAndKeepsItsFinalFieldAfterReleasingTheC
   const Source s = openSource(path, 0, false);
   ASSERT_TRUE(s.ownDecoder);
   EXPECT_EQ(s.ownDecoder.get(), s.decoder.get());
-  EXPECT_EQ(slabValues(*s.decoder, s.stepsUsed), slabValues(reference, channels));
-  const wavelet::BSplineField& field = s.finalField();
-  s.releaseDecodedChannels();
-  // The field was built before and stays; the header still answers.
+  std::vector<double> values;
+  s.readSamplesOnce([&](std::size_t first, std::span<const double> v) {
+    EXPECT_EQ(first, values.size());
+    values.insert(values.end(), v.begin(), v.end());
+  });
+  EXPECT_EQ(values, slabValues(reference, channels));
+  EXPECT_TRUE(s.decoder->channelsReleased());
+  // The field came from the same synthesis, bit for bit; the header still answers.
   EXPECT_EQ(s.finalField().coefficients().data, reference.field(channels).coefficients().data);
-  EXPECT_EQ(&s.finalField(), &field);
   EXPECT_EQ(s.decoder->channelsDecoded(), channels);
   EXPECT_EQ(s.decoder->header().valueMax, reference.header().valueMax);
 }
@@ -57,8 +60,11 @@ TEST(Source, ASourceOverASharedDecoderLeavesItsChannelsAlone) {
   const std::vector<double> before = slabValues(*decoder, channels);
   const Source s = streamSource(decoder, 0, "shared", false, false);
   EXPECT_FALSE(s.ownDecoder);
-  s.finalField();
-  s.releaseDecodedChannels();
+  std::vector<double> values;
+  s.readSamplesOnce([&](std::size_t, std::span<const double> v) { values.insert(values.end(), v.begin(), v.end()); });
+  EXPECT_EQ(values, before);
+  EXPECT_FALSE(decoder->channelsReleased());
+  EXPECT_EQ(s.finalField().coefficients().data, decoder->field(channels).coefficients().data);
   EXPECT_EQ(slabValues(*decoder, channels), before); // the studio's decoder still decodes
 }
 

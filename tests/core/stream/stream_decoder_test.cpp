@@ -97,7 +97,10 @@ TEST(StreamDecoder, ReleasedChannelsLeaveTheHeaderMaskAndConstraints) {
   const grid::Grid shape = d.gridShape();
   const std::vector<constraint::Polyline> constraints = d.constraints();
   ASSERT_EQ(constraints.size(), 1u);
+  EXPECT_FALSE(d.channelsReleased());
   d.releaseChannels();
+  EXPECT_TRUE(d.channelsReleased());
+  d.releaseChannels(); // a second call does nothing
   EXPECT_EQ(d.channelsDecoded(), channels);
   EXPECT_EQ(d.header().channels.size(), header.channels.size());
   EXPECT_EQ(d.header().valueMin, header.valueMin);
@@ -107,6 +110,26 @@ TEST(StreamDecoder, ReleasedChannelsLeaveTheHeaderMaskAndConstraints) {
   EXPECT_EQ(d.constraints()[0].coords, constraints[0].coords);
   EXPECT_TRUE(d.complete());
   EXPECT_TRUE(d.finish().ok);
+}
+
+TEST(StreamDecoder, TakingTheSlabsAndTheFieldGivesBothBitForBitFromOneSynthesis) {
+  const auto bytes = smallStream();
+  StreamDecoder reference;
+  ASSERT_TRUE(reference.feed(bytes));
+  for (std::size_t channels = 1; channels <= reference.header().channels.size(); ++channels) {
+    StreamDecoder taken;
+    ASSERT_TRUE(taken.feed(bytes));
+    std::vector<double> values;
+    const wavelet::BSplineField field = taken.takeSlabsAndField(channels, [&](std::size_t first, std::span<const double> v) {
+      EXPECT_EQ(first, values.size());
+      values.insert(values.end(), v.begin(), v.end());
+    });
+    EXPECT_TRUE(taken.channelsReleased());
+    EXPECT_EQ(values, reference.grid(channels).values) << channels << " channels";
+    const wavelet::BSplineField expected = reference.field(channels);
+    EXPECT_EQ(field.coefficients().dims, expected.coefficients().dims);
+    EXPECT_EQ(field.coefficients().data, expected.coefficients().data) << channels << " channels";
+  }
 }
 
 /// Every prefix of \p bytes is reported as cut, and the channels it holds decode as the whole stream's.

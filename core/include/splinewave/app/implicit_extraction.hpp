@@ -31,8 +31,9 @@ std::vector<mesh::Polyline3> isolines(const mesh::TriMesh& mesh, const wavelet::
 /// same lines as on the every-sample triangulation, at a fraction of its memory). Reports
 /// `mesh_vertices` / `mesh_triangles` of the triangulation used and the timings. From a source
 /// opened without its samples, the crossings are on the function and the samples give only the
-/// interior flags; once those and finalField() are built the source's decoded channels are
-/// released (Source::releaseDecodedChannels) — the same in isosurfaces() and writeIsosurfaces().
+/// interior flags, read with finalField() by Source::readSamplesOnce (which releases the decoded
+/// channels of a source that owns its decoder) — the same in isosurfaces() and
+/// writeIsosurfaces().
 std::vector<mesh::Polyline3> terrainIsolines(const Source& source, const MeshSettings& mesh, const std::string& geojsonPath,
                                              const ImplicitSettings& implicit, Report& report);
 

@@ -57,13 +57,14 @@ struct Source {
     if (!*finalCache) *finalCache = std::make_shared<const wavelet::BSplineField>(fieldAt(stepsUsed - 1));
     return **finalCache;
   }
-  /// For a source that owns its decoder (openSource): drops the decoder's channels (its header
-  /// stays) and gives their pages back, once every read of the samples' slabs and finalField()
-  /// are done — before an extraction allocates its largest buffers. Nothing for other sources.
-  /// After it, neither decoder->evaluateSlabs nor fieldAt may be called, by this source or a copy.
-  void releaseDecodedChannels() const {
-    if (ownDecoder) ownDecoder->releaseChannels();
-  }
+  /// The samples' values slab by slab to \p sink (decoder->evaluateSlabs(stepsUsed, sink)), and
+  /// finalField() built. For a source that owns its decoder (openSource), from one synthesis,
+  /// the decoded channels released as soon as it is done (StreamDecoder::takeSlabsAndField): the
+  /// pass and what follows hold the field's coefficients, not the channels; after it neither
+  /// decoder->evaluateSlabs nor fieldAt may be called, by this source or a copy (the header
+  /// stays). Otherwise the two in turn, the decoder untouched. For a stream opened without its
+  /// samples that reads them once (the interior flags of `iso`).
+  void readSamplesOnce(const stream::StreamDecoder::SlabSink& sink) const;
   /// finalField()'s slot (one per opened source, shared by its copies).
   std::shared_ptr<std::shared_ptr<const wavelet::BSplineField>> finalCache =
       std::make_shared<std::shared_ptr<const wavelet::BSplineField>>();

@@ -69,12 +69,20 @@ public:
   /// of the grid): smaller slabs hold less, each re-reading the k − 1 coefficient planes it
   /// shares with the next. The values do not depend on the slab size.
   void evaluateSlabs(std::size_t channels, const SlabSink& sink, std::size_t slabSamples) const;
+  /// evaluateSlabs(channels, sink), then field(channels) returned, both bit for bit, from one
+  /// synthesis of the level's coefficients, the decoded channels released (releaseChannels())
+  /// as soon as it is done, before the slabs: the pass holds the level's coefficients (one
+  /// float64 array, which becomes the field's), a few slabs and what the sink keeps. For the
+  /// only user of a decoder that reads the samples once, then the function (`iso`).
+  wavelet::BSplineField takeSlabsAndField(std::size_t channels, const SlabSink& sink);
   /// Drops the decoded channels' values (the header, plan, mask and constraints stay, and
   /// channelsDecoded() still counts the channels) and gives the freed pages back to the system:
   /// for the only user of a decoder once it has built every field and read every slab it needs.
   /// pyramid(), field(), grid() and evaluateSlabs() must not be called after it; bytes fed after
-  /// it are counted, not decoded.
+  /// it are counted, not decoded. A second call does nothing.
   void releaseChannels();
+  /// True once releaseChannels() ran.
+  bool channelsReleased() const;
   /// Decoded constraint polylines (empty until complete()).
   const std::vector<constraint::Polyline>& constraints() const;
   /// No-data mask of the original grid (empty if none; valid once headerReady() and the mask

@@ -33,6 +33,9 @@ public:
   /// of the original grid: the same function, addressed by the index of a coarser lattice that
   /// spans the same domain (a display lattice, app/view_lattice.hpp). Size rank(), entries > 0.
   void scaleSampleAxes(std::span<const double> samplesPerStep);
+  /// Makes f offset + scale · f, coefficient by coefficient (c ↦ offset + scale · c: B-splines
+  /// form a partition of unity, so affine maps of the function are those of its coefficients).
+  void mapValues(double offset, double scale);
 
   /// f(x), x of size rank() in sample-index coordinates (clamped to the domain).
   double value(std::span<const double> x) const;
