@@ -34,11 +34,13 @@ double pointDistance(const wavelet::BSplineField& field, const std::array<double
 }
 
 /// isInterior(sample, τ) of every sample for each τ of \p taus, from the decoder of a source
-/// opened without its samples: one pass of slabs, 1 byte a sample per isovalue.
+/// opened without its samples: one pass of slabs, 1 byte a sample per isovalue. Builds the
+/// source's finalField() on the way (Source::readSamplesOnce: from the same synthesis, the
+/// decoded channels released, when the source owns its decoder).
 std::vector<std::vector<std::uint8_t>> interiorFlags(const Source& source, std::span<const double> taus) {
   const std::size_t n = source.samples.size();
   std::vector<std::vector<std::uint8_t>> flags(taus.size(), std::vector<std::uint8_t>(n));
-  source.decoder->evaluateSlabs(source.stepsUsed, [&](std::size_t first, std::span<const double> values) {
+  source.readSamplesOnce([&](std::size_t first, std::span<const double> values) {
     for (std::size_t t = 0; t < taus.size(); ++t)
       for (std::size_t i = 0; i < values.size(); ++i) flags[t][first + i] = implicit::isInterior(values[i], taus[t]);
   });
@@ -90,10 +92,10 @@ std::vector<mesh::Polyline3> terrainIsolines(const Source& source, const MeshSet
   Stopwatch clock;
   std::vector<mesh::Polyline3> lines;
   if (!source.samplesDecoded && implicit.method == implicit::Method::BSpline) {
-    // Crossings on the function: the samples only say which side they are on. The flags come
-    // first: the decoder's slabs and the field each hold the level's coefficients.
-    auto flags = interiorFlags(source, implicit.isovalues); // before the field (argument order is unspecified)
-    lines = implicit::latticeIsolines({nx, ny}, std::move(flags), source.finalField(), implicit.isovalues);
+    // Crossings on the function: the samples only say which side they are on.
+    auto flags = interiorFlags(source, implicit.isovalues);
+    const wavelet::BSplineField& field = source.finalField();
+    lines = implicit::latticeIsolines({nx, ny}, std::move(flags), field, implicit.isovalues);
   } else {
     std::optional<grid::Grid> holder;
     const grid::Grid& g = samplesOf(source, holder);
@@ -130,11 +132,11 @@ std::vector<implicit::IndexedSurface> isosurfaces(const Source& source, const Me
   const std::vector<std::size_t> dims(g.dims.begin(), g.dims.begin() + 3);
   if (isosurfacesFromFlags(source, mesh, implicit)) {
     // Crossings on the function: the samples only say which side they are on (1 byte each).
-    // The flags come first: the decoder's slabs and the field each hold the level's coefficients.
     const auto flags = interiorFlags(source, implicit.isovalues);
+    const wavelet::BSplineField& field = source.finalField();
     for (std::size_t t = 0; t < implicit.isovalues.size(); ++t)
-      surfaces.push_back(implicit::gridIsosurface(flags[t], {dims[0], dims[1], dims[2]}, source.finalField(),
-                                                  implicit.isovalues[t], implicit.fullGridMethod()));
+      surfaces.push_back(implicit::gridIsosurface(flags[t], {dims[0], dims[1], dims[2]}, field, implicit.isovalues[t],
+                                                  implicit.fullGridMethod()));
     report.timings["isosurface"] = clock.lap();
     return surfaces;
   }

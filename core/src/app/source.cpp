@@ -27,6 +27,15 @@ std::size_t stepsFor(const std::string& name, std::size_t channels, std::size_t 
 
 } // namespace
 
+void Source::readSamplesOnce(const stream::StreamDecoder::SlabSink& sink) const {
+  if (ownDecoder && !*finalCache && !ownDecoder->channelsReleased()) {
+    *finalCache = std::make_shared<const wavelet::BSplineField>(ownDecoder->takeSlabsAndField(stepsUsed, sink));
+    return;
+  }
+  decoder->evaluateSlabs(stepsUsed, sink);
+  finalField();
+}
+
 bool isStreamPath(const std::string& path) {
   return path.size() >= 4 && path.compare(path.size() - 4, 4, ".swv") == 0;
 }
@@ -112,7 +121,9 @@ Source openSource(const std::string& path, std::size_t channels, bool decodeSamp
     if (stream::isComponentBundle(bytes)) return surfaceSource(bytes, channels, path);
     auto decoder = std::make_shared<stream::StreamDecoder>();
     decoder->feed(bytes);
-    return streamSource(std::move(decoder), channels, path, remote, decodeSamples);
+    Source s = streamSource(decoder, channels, path, remote, decodeSamples);
+    s.ownDecoder = std::move(decoder);
+    return s;
   }
   return gridSource(io::readGrid(path), channels, path);
 }

@@ -10,6 +10,7 @@
 #include "splinewave/codec/quantizer.hpp"
 #include "splinewave/error.hpp"
 #include "splinewave/stream/grid_metadata.hpp"
+#include "splinewave/util/allocator_tuning.hpp"
 
 #include <zlib.h>
 
@@ -18,7 +19,8 @@
 namespace splinewave::stream {
 
 struct StreamDecoder::State {
-  std::vector<std::uint8_t> bytes;
+  std::vector<std::uint8_t> bytes;           ///< the stream so far (released once it is all decoded)
+  std::uint64_t received = 0;                ///< bytes fed, trailing ones included
   codec::Status status;
   bool headerReady = false;
   StreamHeader header;
@@ -28,6 +30,7 @@ struct StreamDecoder::State {
   std::vector<double> weights;
   double step = 0.0;                          ///< dequantisation step (weighted units)
   std::vector<codec::CompactChannel> stored;  ///< quantised values of the decoded channels
+  bool channelsReleased = false;              ///< releaseChannels() dropped them
   std::size_t channelsDecoded = 0;
   std::vector<std::int32_t> previousChannel; ///< quantised values of the last decoded channel
   bool maskDone = false, constraintsDone = false;
@@ -60,6 +63,11 @@ struct StreamDecoder::State {
   grid::NdArray levelCoefficients(std::size_t channels) const;
   /// The field of the first \p channels channels in normalised units.
   wavelet::BSplineField unitField(std::size_t channels) const;
+  /// The samples of \p unit (unitField(channels)) in data units, slabs of about \p slabSamples.
+  void slabsOf(const wavelet::BSplineField& unit, const SlabSink& sink, std::size_t slabSamples) const;
+  /// \p unit in data units (denormalised): B-splines form a partition of unity, so affine maps
+  /// of the function are affine maps of its coefficients.
+  void denormalise(wavelet::BSplineField& unit) const;
 };
 
 void StreamDecoder::State::dequantizeBand(int level, std::size_t band, grid::NdArray& dst,
@@ -198,8 +206,13 @@ void StreamDecoder::State::process() {
     previousChannel = std::move(q);
     ++channelsDecoded;
   }
-  // The last channel's values are context for no further channel.
-  if (channelsDecoded == header.channels.size()) std::vector<std::int32_t>().swap(previousChannel);
+  // The last channel's values are context for no further channel. They are the largest array
+  // of the decoding (4 bytes a coefficient of the finest channel, a hole in the heap below its
+  // compact copy): its pages go back to the system.
+  if (channelsDecoded == header.channels.size() && previousChannel.capacity() > 0) {
+    std::vector<std::int32_t>().swap(previousChannel);
+    util::releaseFreedMemory();
+  }
   if (channelsDecoded == header.channels.size() && !constraintsDone && has(header.constraints)) {
     if (!checkCrc(header.constraints, "constraints")) return;
     if (header.constraints.length > 0)
@@ -208,6 +221,8 @@ void StreamDecoder::State::process() {
         return;
       }
     constraintsDone = true;
+    // Every section is decoded: the bytes are never read again.
+    std::vector<std::uint8_t>().swap(bytes);
   }
 }
 
@@ -216,6 +231,9 @@ StreamDecoder::~StreamDecoder() = default;
 
 bool StreamDecoder::feed(std::span<const std::uint8_t> chunk) {
   if (!m_state->status.ok) return false;
+  m_state->received += chunk.size();
+  // Trailing bytes (finish() reports them), or bytes for channels already released.
+  if (m_state->constraintsDone || m_state->channelsReleased) return true;
   m_state->bytes.insert(m_state->bytes.end(), chunk.begin(), chunk.end());
   m_state->process();
   return m_state->status.ok;
@@ -225,16 +243,27 @@ bool StreamDecoder::headerReady() const { return m_state->headerReady; }
 const StreamHeader& StreamDecoder::header() const { return m_state->header; }
 std::size_t StreamDecoder::channelsDecoded() const { return m_state->channelsDecoded; }
 bool StreamDecoder::complete() const { return m_state->constraintsDone; }
-std::uint64_t StreamDecoder::bytesReceived() const { return m_state->bytes.size(); }
+std::uint64_t StreamDecoder::bytesReceived() const { return m_state->received; }
 const codec::Status& StreamDecoder::status() const { return m_state->status; }
 const wavelet::TransformPlan& StreamDecoder::plan() const { return m_state->plan; }
 const std::vector<constraint::Polyline>& StreamDecoder::constraints() const { return m_state->constraints; }
 const std::vector<std::uint8_t>& StreamDecoder::noDataMask() const { return m_state->mask; }
+bool StreamDecoder::channelsReleased() const { return m_state->channelsReleased; }
+
+void StreamDecoder::releaseChannels() {
+  State& s = *m_state;
+  if (s.channelsReleased) return;
+  std::vector<codec::CompactChannel>().swap(s.stored);
+  std::vector<std::int32_t>().swap(s.previousChannel);
+  std::vector<std::uint8_t>().swap(s.bytes);
+  s.channelsReleased = true;
+  util::releaseFreedMemory();
+}
 
 codec::Status StreamDecoder::finish() const {
   const State& s = *m_state;
   if (!s.status.ok) return s.status;
-  const std::uint64_t got = s.bytes.size();
+  const std::uint64_t got = s.received;
   if (!s.headerReady) return codec::Status::failure("stream ends at byte " + std::to_string(got) + " inside the header", got);
   if (!s.maskDone) return codec::Status::failure("stream ends at byte " + std::to_string(got) + " inside the no-data mask", got);
   if (s.channelsDecoded < s.header.channels.size())
@@ -250,7 +279,7 @@ codec::Status StreamDecoder::finish() const {
 
 wavelet::Pyramid StreamDecoder::pyramid(std::size_t channels) const {
   const State& s = *m_state;
-  assert(s.headerReady && channels <= s.channelsDecoded);
+  assert(s.headerReady && channels <= s.channelsDecoded && (channels == 0 || !s.channelsReleased));
   return s.pyramidOf(channels, s.plan.layout.levels);
 }
 
@@ -258,17 +287,16 @@ namespace {
 double valueRange(const StreamHeader& h) { return h.valueMax > h.valueMin ? h.valueMax - h.valueMin : 1.0; }
 } // namespace
 
+void StreamDecoder::State::denormalise(wavelet::BSplineField& unit) const {
+  unit.mapValues(header.valueMin, valueRange(header));
+}
+
 wavelet::BSplineField StreamDecoder::field(std::size_t channels) const {
   const State& s = *m_state;
-  assert(channels >= 1);
-  // Denormalise the coefficients (B-splines form a partition of unity, so affine maps of the
-  // function are affine maps of its coefficients).
-  grid::NdArray c = s.levelCoefficients(channels);
-  const double range = valueRange(s.header);
-  for (double& x : c.data) x = s.header.valueMin + range * x;
-  std::vector<std::size_t> n(s.plan.layout.rank());
-  for (std::size_t a = 0; a < n.size(); ++a) n[a] = s.plan.layout.intervals(a, int(channels) - 1);
-  return wavelet::BSplineField(s.plan.layout.order, n, std::move(c), s.plan.finestIntervals());
+  assert(channels >= 1 && channels <= s.channelsDecoded && !s.channelsReleased);
+  wavelet::BSplineField f = s.unitField(channels);
+  s.denormalise(f);
+  return f;
 }
 
 grid::Grid StreamDecoder::gridShape() const {
@@ -291,9 +319,22 @@ void StreamDecoder::evaluateSlabs(std::size_t channels, const SlabSink& sink) co
 
 void StreamDecoder::evaluateSlabs(std::size_t channels, const SlabSink& sink, std::size_t slabSamples) const {
   const State& s = *m_state;
-  assert(channels >= 1 && channels <= s.channelsDecoded);
-  const wavelet::BSplineField unit = s.unitField(channels);
-  const std::vector<std::size_t>& dims = s.plan.sampleDims;
+  assert(channels >= 1 && channels <= s.channelsDecoded && !s.channelsReleased);
+  s.slabsOf(s.unitField(channels), sink, slabSamples);
+}
+
+wavelet::BSplineField StreamDecoder::takeSlabsAndField(std::size_t channels, const SlabSink& sink) {
+  State& s = *m_state;
+  assert(channels >= 1 && channels <= s.channelsDecoded && !s.channelsReleased);
+  wavelet::BSplineField f = s.unitField(channels);
+  releaseChannels(); // synthesised: the slabs read only the level's coefficients
+  s.slabsOf(f, sink, grid::NdArray::count(s.plan.sampleDims) / 16);
+  s.denormalise(f);
+  return f;
+}
+
+void StreamDecoder::State::slabsOf(const wavelet::BSplineField& unit, const SlabSink& sink, std::size_t slabSamples) const {
+  const std::vector<std::size_t>& dims = plan.sampleDims;
   std::vector<std::vector<double>> coords(dims.size());
   for (std::size_t a = 0; a < dims.size(); ++a) {
     coords[a].resize(dims[a]);
@@ -301,12 +342,12 @@ void StreamDecoder::evaluateSlabs(std::size_t channels, const SlabSink& sink, st
   }
   const std::size_t rows = dims.back(), plane = grid::NdArray::count(dims) / rows;
   const std::size_t perSlab = std::min(rows, std::max<std::size_t>(8, slabSamples / plane));
-  const double range = valueRange(s.header);
+  const double range = valueRange(header);
   std::vector<double> values, spare;
   for (std::size_t z0 = 0; z0 < rows; z0 += perSlab) {
     const std::size_t z1 = std::min(rows, z0 + perSlab);
     unit.evaluateLatticeSlab(coords, z0, z1, values, spare);
-    for (double& x : values) x = s.header.valueMin + range * x;
+    for (double& x : values) x = header.valueMin + range * x;
     sink(z0 * plane, values);
   }
 }

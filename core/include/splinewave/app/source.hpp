@@ -35,6 +35,9 @@ struct Source {
   /// A stream's decoder (null for a grid): decoder->evaluateSlabs(stepsUsed, …) gives the
   /// samples' values, bit for bit, without holding them.
   std::shared_ptr<const stream::StreamDecoder> decoder;
+  /// The same decoder when the source is its only holder (openSource); null otherwise (a grid,
+  /// or streamSource() over a decoder that others may hold). Shared by copies of the source.
+  std::shared_ptr<stream::StreamDecoder> ownDecoder;
   /// Progressive steps available (M + 1 levels); steps used (≤ available).
   std::size_t stepsAvailable = 0, stepsUsed = 0;
   /// The function after step s = 0 … stepsUsed − 1, in data units.
@@ -54,6 +57,14 @@ struct Source {
     if (!*finalCache) *finalCache = std::make_shared<const wavelet::BSplineField>(fieldAt(stepsUsed - 1));
     return **finalCache;
   }
+  /// The samples' values slab by slab to \p sink (decoder->evaluateSlabs(stepsUsed, sink)), and
+  /// finalField() built. For a source that owns its decoder (openSource), from one synthesis,
+  /// the decoded channels released as soon as it is done (StreamDecoder::takeSlabsAndField): the
+  /// pass and what follows hold the field's coefficients, not the channels; after it neither
+  /// decoder->evaluateSlabs nor fieldAt may be called, by this source or a copy (the header
+  /// stays). Otherwise the two in turn, the decoder untouched. For a stream opened without its
+  /// samples that reads them once (the interior flags of `iso`).
+  void readSamplesOnce(const stream::StreamDecoder::SlabSink& sink) const;
   /// finalField()'s slot (one per opened source, shared by its copies).
   std::shared_ptr<std::shared_ptr<const wavelet::BSplineField>> finalCache =
       std::make_shared<std::shared_ptr<const wavelet::BSplineField>>();
