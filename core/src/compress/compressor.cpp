@@ -526,7 +526,10 @@ Choice chooseEmbeddedRate(const Search& s, const std::function<double(const code
 
 /// TargetKind::Psnr with the bit-plane coder: the smallest cut whose decoded PSNR (in the
 /// source's type) reaches the target, from the passes' distortion account and a few decodes.
-Choice chooseEmbeddedPsnr(const Search& s) {
+/// \p cap: the payload of a choice already made (another level count); a cut that needs more
+/// cannot win, so one decode at the cap decides: below the target there, the result is a Choice
+/// with an infinite payload; otherwise the search goes on below the cap.
+Choice chooseEmbeddedPsnr(const Search& s, std::optional<std::uint64_t> cap = std::nullopt) {
   const double target = s.settings.targetValue;
   if (!(target > 0 && target < 400)) throw InvalidSetting("psnr", "the target PSNR must be in (0, 400) dB");
   Embedded e(s);
@@ -535,40 +538,67 @@ Choice chooseEmbeddedPsnr(const Search& s) {
   const double step = sMax > 0 ? sMax / std::ldexp(1.0, e.bits - 1) : 1.0;
   const double mseTarget = std::pow(10.0, -target / 10.0);
   const double dTarget = mseTarget / (step * step);
-  double margin = 8.0; // code ~9 dB past the estimate
-  e.coding->codeUntil(std::numeric_limits<std::uint64_t>::max(), dTarget / margin);
   std::map<std::uint64_t, double> measured;
   auto psnr = [&](std::uint64_t b) {
     if (auto it = measured.find(b); it != measured.end()) return it->second;
     return measured[b] = e.psnrAt(s, b);
   };
   // Bracket [lo, hi]: psnr(lo) < target ≤ psnr(hi).
-  std::uint64_t hi = e.coding->codedBytes();
-  while (psnr(hi) < target && margin < 1e6) {
-    margin *= 16;
+  std::uint64_t hi = 0;
+  if (cap) {
+    e.coding->codeUntil(*cap, -1.0);
+    hi = std::min(*cap, e.coding->codedBytes());
+    if (psnr(hi) < target) {
+      Choice loses;
+      loses.payload = std::numeric_limits<double>::infinity();
+      return loses;
+    }
+  } else {
+    double margin = 2.0; // code ~3 dB past the estimate (more, by 12 dB steps, if that falls short)
     e.coding->codeUntil(std::numeric_limits<std::uint64_t>::max(), dTarget / margin);
-    if (e.coding->codedBytes() == hi) break; // every pass is coded
     hi = e.coding->codedBytes();
+    while (psnr(hi) < target && margin < 1e6) {
+      margin *= 16;
+      e.coding->codeUntil(std::numeric_limits<std::uint64_t>::max(), dTarget / margin);
+      if (e.coding->codedBytes() == hi) break; // every pass is coded
+      hi = e.coding->codedBytes();
+    }
+    if (psnr(hi) < target) return e.choice(hi); // the finest coding falls short: keep it all
   }
-  if (psnr(hi) < target) return e.choice(hi); // the finest coding falls short: keep it all
   std::uint64_t guess = std::clamp<std::uint64_t>(e.coding->budgetFor(dTarget), 1, hi);
   std::uint64_t lo = 0;
   double pLo = -std::numeric_limits<double>::infinity(), pHi = psnr(hi);
-  // Interpolate in log bytes (PSNR is close to linear in log rate), bisect when it stalls.
+  // PSNR is close to linear in log rate: the next budget is the secant of the last two decodes
+  // (they approach the target from one side as often as not, where interpolating against the far
+  // end of the bracket crawls), else the interpolation across the bracket; a bisection when
+  // neither lands inside it, or when three steps have not halved it.
+  std::uint64_t prevB = 0;
+  double prevP = 0.0;
+  std::uint64_t width = hi - lo;
   for (int it = 0; it < 24 && hi - lo > std::max<std::uint64_t>(4, hi / 2000); ++it) {
     if (pHi - target <= 0.02) break;
     const std::uint64_t b = std::clamp<std::uint64_t>(guess, lo + 1, hi - 1);
     const double pb = psnr(b);
     if (pb >= target) hi = b, pHi = pb;
     else lo = b, pLo = pb;
-    if (std::isfinite(pLo) && lo > 0 && pHi > pLo) {
-      const double f = (target + 0.01 - pLo) / (pHi - pLo);
-      const double lb = std::log(double(lo)) + f * (std::log(double(hi)) - std::log(double(lo)));
-      guess = std::uint64_t(std::llround(std::exp(lb)));
-      if (guess <= lo || guess >= hi || it % 3 == 2) guess = lo + (hi - lo) / 2;
-    } else {
-      guess = std::max<std::uint64_t>(1, std::uint64_t(double(hi) * std::pow(10.0, -(pHi - target) / 20.0)));
+    auto logGuess = [&](std::uint64_t b0, double p0, std::uint64_t b1, double p1) -> std::uint64_t {
+      if (!(p1 != p0) || b0 == 0 || b1 == 0) return 0;
+      const double f = (target + 0.01 - p0) / (p1 - p0);
+      return std::uint64_t(std::llround(std::exp(std::log(double(b0)) + f * (std::log(double(b1)) - std::log(double(b0))))));
+    };
+    guess = prevB != 0 ? logGuess(prevB, prevP, b, pb) : 0;
+    if (guess <= lo || guess >= hi) guess = std::isfinite(pLo) && lo > 0 ? logGuess(lo, pLo, hi, pHi) : 0;
+    if (it % 3 == 2) {
+      if (hi - lo > width / 2) guess = 0; // stalled
+      width = hi - lo;
     }
+    if (guess <= lo || guess >= hi) {
+      guess = std::isfinite(pLo) && lo > 0
+                  ? lo + (hi - lo) / 2
+                  : std::max<std::uint64_t>(1, std::uint64_t(double(hi) * std::pow(10.0, -(pHi - target) / 20.0)));
+    }
+    prevB = b;
+    prevP = pb;
   }
   return e.choice(hi);
 }
@@ -629,15 +659,18 @@ std::vector<std::uint8_t> compressSamples(const Samples& in, const CompressSetti
     return constraints;
   };
 
-  // Choose the rejection count and the quantisation bits for one prepared transform.
-  auto choose = [&](const Prepared& p, const std::vector<constraint::Polyline>& constraints) {
+  // Choose the rejection count and the quantisation bits for one prepared transform; \p incumbent:
+  // the payload of the best choice of another level count, if any (an embedded PSNR search then
+  // only has to beat it).
+  auto choose = [&](const Prepared& p, const std::vector<constraint::Polyline>& constraints,
+                    std::optional<std::uint64_t> incumbent) {
     const Search search{p, settings, input, in.original, lo, range, in.originalRange};
     switch (settings.target) {
     case TargetKind::All: break;
     case TargetKind::KeepFraction: return chooseKeepFraction(search);
     case TargetKind::Count: return chooseCount(search);
     case TargetKind::L2Error: return chooseL2Error(search);
-    case TargetKind::Psnr: return embeddedTarget(settings) ? chooseEmbeddedPsnr(search) : choosePsnr(search);
+    case TargetKind::Psnr: return embeddedTarget(settings) ? chooseEmbeddedPsnr(search, incumbent) : choosePsnr(search);
     case TargetKind::Bpp:
       if (embeddedTarget(settings))
         return chooseEmbeddedRate(search, [&](const codec::EncodedChannels* cut) {
@@ -678,9 +711,10 @@ std::vector<std::uint8_t> compressSamples(const Samples& in, const CompressSetti
     std::vector<constraint::Polyline> cons = fillConstraints(candidate);
     candidate.pyramid = {}; // the oracle and the constraint values are done with it
     t = Clock::now();
-    const Choice c = choose(candidate, cons);
+    const bool first = levels == levelCandidates.front();
+    const Choice c = choose(candidate, cons, first ? std::nullopt : std::optional<std::uint64_t>(std::uint64_t(choice.payload)));
     timings["search"] += msSince(t);
-    const bool better = levels == levelCandidates.front() ||
+    const bool better = first ||
                         (settings.target == TargetKind::Bpp ? c.psnrDb > choice.psnrDb : c.payload < choice.payload);
     if (better) p = std::move(candidate), choice = c, constraints = std::move(cons);
   }

@@ -190,6 +190,34 @@ TEST(Compressor, RateTargetKeepsTheBetterOfTheDefaultAndOneMoreLevel) {
   EXPECT_EQ(automatic.levels, atM.psnrDb >= atM1.psnrDb ? m : m + 1);
 }
 
+TEST(Compressor, BitplanePsnrTargetKeepsTheSmallerOfTheDefaultAndOneMoreLevel) {
+  // The second level count is searched only below the first one's payload (one decode at that
+  // payload decides whether it can win): the result is the smaller of the two runs with the
+  // levels given, up to the searches' own ±0.02 dB stopping band, and always meets the target.
+  const std::string path = test::sampleDataPath("terrain/jacksboro_fault_dem.tif");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not present";
+  const grid::Grid g = io::readGrid(path);
+  const int m = wavelet::defaultLevels({g.dims[0], g.dims[1]}, 4);
+  for (double target : {37.53, 52.9}) { // at these two the default M, then M + 1, is the smaller
+    auto run = [&](int levels) {
+      CompressSettings s;
+      s.target = TargetKind::Psnr;
+      s.targetValue = target;
+      s.quantBits = 0;
+      s.levels = levels;
+      s.coder = stream::Coder::Bitplane;
+      CompressReport r;
+      const auto bytes = compressGrid(g, s, &r);
+      EXPECT_GE(compareGrids(g, decodedAsWritten(g, bytes)).psnrDb, target - 1e-9) << levels;
+      return r;
+    };
+    const CompressReport automatic = run(-1), atM = run(m), atM1 = run(m + 1);
+    const double smaller = double(std::min(atM.compressedBytes, atM1.compressedBytes));
+    EXPECT_LE(double(automatic.compressedBytes), 1.003 * smaller) << target;
+    EXPECT_GE(double(automatic.compressedBytes), 0.997 * smaller) << target;
+  }
+}
+
 TEST(Compressor, RateSearchOverBitsFindsTheBestWidthOnTheDem) {
   // The --bpp search walks a few bit widths from an estimate instead of trying all of them; on
   // the real DEM it must find what trying every width 6…16 finds (same levels, context coder).
