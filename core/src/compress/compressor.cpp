@@ -568,10 +568,11 @@ Choice chooseEmbeddedPsnr(const Search& s, std::optional<std::uint64_t> cap = st
   std::uint64_t guess = std::clamp<std::uint64_t>(e.coding->budgetFor(dTarget), 1, hi);
   std::uint64_t lo = 0;
   double pLo = -std::numeric_limits<double>::infinity(), pHi = psnr(hi);
-  // PSNR is close to linear in log rate: the next budget is the secant of the last two decodes
-  // (they approach the target from one side as often as not, where interpolating against the far
-  // end of the bracket crawls), else the interpolation across the bracket; a bisection when
-  // neither lands inside it, or when three steps have not halved it.
+  // The next budget: for the first two decodes the passes' distortion account corrected by the
+  // decode (below); then, PSNR being close to linear in log rate, the secant of the last two
+  // decodes (they approach the target from one side as often as not, where interpolating against
+  // the far end of the bracket crawls), else the interpolation across the bracket; a bisection
+  // when neither lands inside it, or when three steps have not halved it.
   std::uint64_t prevB = 0;
   double prevP = 0.0;
   std::uint64_t width = hi - lo;
@@ -586,7 +587,17 @@ Choice chooseEmbeddedPsnr(const Search& s, std::optional<std::uint64_t> cap = st
       const double f = (target + 0.01 - p0) / (p1 - p0);
       return std::uint64_t(std::llround(std::exp(std::log(double(b0)) + f * (std::log(double(b1)) - std::log(double(b0))))));
     };
-    guess = prevB != 0 ? logGuess(prevB, prevP, b, pb) : 0;
+    // First choice: the passes' distortion account, corrected by what this decode measured
+    // against it (the offset — rounding to the source type, the transform not being orthogonal —
+    // changes slowly with the budget).
+    // Near the target the account's steps (whole passes) make the offset jump: from the third
+    // decode on, the secant.
+    guess = 0;
+    if (it < 2) {
+      const double offset = pb + 10.0 * std::log10(std::max(e.coding->distortionAt(b), 1e-300) * step * step);
+      guess = e.coding->budgetFor(std::pow(10.0, -(target + 0.01 - offset) / 10.0) / (step * step));
+    }
+    if (guess <= lo || guess >= hi) guess = prevB != 0 ? logGuess(prevB, prevP, b, pb) : 0;
     if (guess <= lo || guess >= hi) guess = std::isfinite(pLo) && lo > 0 ? logGuess(lo, pLo, hi, pHi) : 0;
     if (it % 3 == 2) {
       if (hi - lo > width / 2) guess = 0; // stalled
