@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Paper §5.2: isosurfaces by marching tetrahedra with crossings from the binary search on the
-// B-spline volume (eq. 12), here on the full-resolution Kuhn tetrahedralization streamed one
-// layer of cubes at a time; and the baselines of Figs. 19, 20 (marching tetrahedra and marching
-// cubes with linear interpolation). Every lattice edge's crossing is computed once.
+// B-spline volume (eq. 12), here on the full-resolution Kuhn tetrahedralization, and marching
+// cubes with the same crossings; and the baselines of Figs. 19, 20 (marching tetrahedra and
+// marching cubes with linear interpolation). Chunks of cube layers run in parallel, each in two
+// passes (count, then fill in place — the scheme of Schroeder et al.'s Flying Edges); every
+// crossed lattice edge's crossing is computed once, on the B-spline's edge polynomial.
 #include "splinewave/implicit/grid_isosurface.hpp"
 
 #include "splinewave/error.hpp"
