@@ -27,13 +27,9 @@ Needs numpy (python3-numpy), pywt (python3-pywt, for (5)), gzip, bzip2, zstd, xz
 import os
 import sys
 
-try:
-    import numpy as np
-except ImportError:  # pyenv shims shadow Debian's python3 that has python3-numpy
-    if os.path.exists("/usr/bin/python3") and not os.environ.get("SW_BENCH_REEXEC"):
-        os.environ["SW_BENCH_REEXEC"] = "1"
-        os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
-    sys.exit("bench_compression.py needs numpy (apt-get install python3-numpy)")
+from debian_python import require
+
+np = require("numpy", "python3-numpy")
 
 import argparse
 import json

@@ -27,13 +27,9 @@ Needs numpy and pywt (python3-numpy, python3-pywt). ~10-20 minutes on 2 cores.
 import os
 import sys
 
-try:
-    import numpy as np
-except ImportError:  # pyenv shims shadow Debian's python3 that has python3-numpy
-    if os.path.exists("/usr/bin/python3") and not os.environ.get("SW_BENCH_REEXEC"):
-        os.environ["SW_BENCH_REEXEC"] = "1"
-        os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
-    sys.exit("investigate_mri_transform.py needs numpy (apt-get install python3-numpy)")
+from debian_python import require
+
+np = require("numpy", "python3-numpy")
 
 import argparse
 import json

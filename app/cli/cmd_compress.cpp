@@ -212,9 +212,7 @@ void runCompress(const CompressOptions& o) {
     j["quant_bits"] = report.quantBits;
     j["order"] = s.order;
     j["coder"] = stream::coderName(report.coder); // the coder used ("auto" resolved)
-    const bool embedded = report.coder == stream::Coder::Bitplane &&
-                          (s.target == compress::TargetKind::Psnr || s.target == compress::TargetKind::Bpp);
-    j["oracle"] = s.target == compress::TargetKind::All || embedded ? "none" : settings["oracle"].get<std::string>();
+    j["oracle"] = report.usedOracle ? settings["oracle"].get<std::string>() : "none";
     j["regions"] = s.regions.size();
     j["constraint_polylines"] = s.constraints.size();
     if (parametric) j["coordinate_streams"] = streamBytes; // a component bundle of x, y, z

@@ -83,6 +83,8 @@ codec::QuantizedChannels quantizeWith(const Prepared& p, std::size_t rejections,
 bool embeddedTarget(const CompressSettings& s) {
   return s.coder == stream::Coder::Bitplane && (s.target == TargetKind::Bpp || s.target == TargetKind::Psnr);
 }
+/// Whether the oracle's order decides the kept coefficients (a target, and not a bit-plane cut).
+bool oracleChooses(const CompressSettings& s) { return s.target != TargetKind::All && !embeddedTarget(s); }
 /// Quantisation bits of an embedded coding: fine enough that truncation, not the step, decides.
 constexpr int kEmbeddedBits = 24;
 
@@ -175,7 +177,7 @@ Prepared prepare(const grid::CompactSamples& work, const std::vector<std::size_t
   if (!settings.regions.empty())
     local = std::make_unique<oracle::Weights>(p.plan.layout, p.plan.finestIntervals(), settings.regions);
   // Every coefficient kept, or an embedded coder cut by rate: no rejection order.
-  const bool needOrder = settings.target != TargetKind::All && !embeddedTarget(settings);
+  const bool needOrder = oracleChooses(settings);
   if (!needOrder) return p;
   if (settings.oracle == OracleMethod::None) p.order = oracle::noneOrder(p.pyramid, local.get());
   else if (settings.oracle == OracleMethod::Greedy) p.order = oracle::greedyOrder(p.pyramid, local.get());
@@ -573,6 +575,12 @@ Choice chooseEmbeddedPsnr(const Search& s, std::optional<std::uint64_t> cap = st
   // decodes (they approach the target from one side as often as not, where interpolating against
   // the far end of the bracket crawls), else the interpolation across the bracket; a bisection
   // when neither lands inside it, or when three steps have not halved it.
+  // The budget where the line through (log b0, p0), (log b1, p1) reaches the target (+0.01 dB).
+  auto logGuess = [&](std::uint64_t b0, double p0, std::uint64_t b1, double p1) -> std::uint64_t {
+    if (!(p1 != p0) || b0 == 0 || b1 == 0) return 0;
+    const double f = (target + 0.01 - p0) / (p1 - p0);
+    return std::uint64_t(std::llround(std::exp(std::log(double(b0)) + f * (std::log(double(b1)) - std::log(double(b0))))));
+  };
   std::uint64_t prevB = 0;
   double prevP = 0.0;
   std::uint64_t width = hi - lo;
@@ -582,11 +590,6 @@ Choice chooseEmbeddedPsnr(const Search& s, std::optional<std::uint64_t> cap = st
     const double pb = psnr(b);
     if (pb >= target) hi = b, pHi = pb;
     else lo = b, pLo = pb;
-    auto logGuess = [&](std::uint64_t b0, double p0, std::uint64_t b1, double p1) -> std::uint64_t {
-      if (!(p1 != p0) || b0 == 0 || b1 == 0) return 0;
-      const double f = (target + 0.01 - p0) / (p1 - p0);
-      return std::uint64_t(std::llround(std::exp(std::log(double(b0)) + f * (std::log(double(b1)) - std::log(double(b0))))));
-    };
     // First choice: the passes' distortion account, corrected by what this decode measured
     // against it (the offset — rounding to the source type, the transform not being orthogonal —
     // changes slowly with the budget).
@@ -642,8 +645,10 @@ struct Samples {
 };
 
 /// The pipeline after normalisation: transform, search, quantise, code, assemble, verify.
-std::vector<std::uint8_t> compressSamples(const Samples& in, const CompressSettings& settings, CompressReport* report,
+std::vector<std::uint8_t> compressSamples(const Samples& in, const CompressSettings& requested, CompressReport* report,
                                           std::map<std::string, double>& timings, Clock::time_point tStart) {
+  CompressSettings settings = requested;
+  settings.coder = resolvedCoder(requested); // "auto" decided once, here
   const grid::Grid& input = in.input;
   const std::vector<std::size_t>& activeDims = in.activeDims;
   const double lo = in.lo, hi = in.hi, range = in.range;
@@ -843,6 +848,7 @@ std::vector<std::uint8_t> compressSamples(const Samples& in, const CompressSetti
     r = CompressReport{};
     r.dims.assign(input.dims.begin(), input.dims.end());
     r.coder = settings.coder;
+    r.usedOracle = oracleChooses(settings);
     r.originalBytes = std::uint64_t(input.size()) * grid::valueTypeSize(input.sourceType);
     r.compressedBytes = out.size();
     r.ratio = double(r.originalBytes) / double(out.size());
@@ -869,9 +875,7 @@ stream::Coder resolvedCoder(const CompressSettings& settings) {
   return settings.coder;
 }
 
-std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSettings& requested, CompressReport* report) {
-  CompressSettings settings = requested;
-  settings.coder = resolvedCoder(requested);
+std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSettings& settings, CompressReport* report) {
   const auto tStart = Clock::now();
   std::map<std::string, double> timings;
   std::vector<std::size_t> activeDims = checkedActiveDims(input, settings);
@@ -903,9 +907,7 @@ std::vector<std::uint8_t> compressGrid(const grid::Grid& input, const CompressSe
   return compressSamples(in, settings, report, timings, tStart);
 }
 
-std::vector<std::uint8_t> compressGrid(grid::Grid&& input, const CompressSettings& requested, CompressReport* report) {
-  CompressSettings settings = requested;
-  settings.coder = resolvedCoder(requested);
+std::vector<std::uint8_t> compressGrid(grid::Grid&& input, const CompressSettings& settings, CompressReport* report) {
   const bool plain = !input.hasNoData() && std::all_of(input.values.begin(), input.values.end(), [](double v) { return std::isfinite(v); });
   if (!plain) return compressGrid(std::as_const(input), settings, report); // no-data cells are filled in a copy
   const auto tStart = Clock::now();

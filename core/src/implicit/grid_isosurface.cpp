@@ -149,28 +149,34 @@ struct Extraction {
     }
   }
 
-  /// Calls f(i, j, dir) for the crossed edges of \p dirs starting on plane z, in numbering order.
+  /// Calls fn(a, b, n, j, dir) for each row j of plane z and each direction of \p dirs whose
+  /// edges stay in the lattice, in numbering order: a, b the flags at the edges' two ends, n the
+  /// edges in the row.
   template <class F>
-  void forEachCrossed(std::size_t z, const std::vector<unsigned>& dirs, F&& fn) const {
+  void forEachEdgeRow(std::size_t z, const std::vector<unsigned>& dirs, F&& fn) const {
     for (std::size_t j = 0; j < ny; ++j)
       for (unsigned d : dirs) {
         const std::size_t dx = d & 1u, dy = (d >> 1) & 1u, dz = (d >> 2) & 1u;
         if (j + dy >= ny || z + dz >= nz) continue;
         const std::uint8_t* a = inside + nx * j + plane * z;
-        forEachDifference(a, a + dx + nx * dy + plane * dz, nx - dx, [&](std::size_t i) { fn(i, j, d); });
+        fn(a, a + dx + nx * dy + plane * dz, nx - dx, j, d);
       }
   }
 
+  /// Calls fn(i, j, dir) for the crossed edges of \p dirs starting on plane z, in numbering order.
+  template <class F>
+  void forEachCrossed(std::size_t z, const std::vector<unsigned>& dirs, F&& fn) const {
+    forEachEdgeRow(z, dirs, [&](const std::uint8_t* a, const std::uint8_t* b, std::size_t n, std::size_t j, unsigned d) {
+      forEachDifference(a, b, n, [&](std::size_t i) { fn(i, j, d); });
+    });
+  }
+
   std::size_t countCrossed(std::size_t z, const std::vector<unsigned>& dirs) const {
-    std::size_t n = 0;
-    for (std::size_t j = 0; j < ny; ++j)
-      for (unsigned d : dirs) {
-        const std::size_t dx = d & 1u, dy = (d >> 1) & 1u, dz = (d >> 2) & 1u;
-        if (j + dy >= ny || z + dz >= nz) continue;
-        const std::uint8_t* a = inside + nx * j + plane * z;
-        n += countDifferences(a, a + dx + nx * dy + plane * dz, nx - dx);
-      }
-    return n;
+    std::size_t count = 0;
+    forEachEdgeRow(z, dirs, [&](const std::uint8_t* a, const std::uint8_t* b, std::size_t n, std::size_t, unsigned) {
+      count += countDifferences(a, b, n);
+    });
+    return count;
   }
 
   /// Calls fn(i, j, bits) for the cubes of layer k with a case other than 0 and 255, row by row;

@@ -186,31 +186,21 @@ int cubicAxisEdge(unsigned dir, const double* c, std::size_t sy, std::size_t sz,
 
 } // namespace
 
-LatticeEdgeSpline::Located LatticeEdgeSpline::locate(const std::array<std::size_t, 3>& p, unsigned dir) const {
+int LatticeEdgeSpline::edgePolynomial(const std::array<std::size_t, 3>& p, unsigned dir, double* coeffs) const {
   const std::size_t k = std::size_t(m_order);
-  Located at;
+  const double* w[3];
   std::size_t first[3];
   for (std::size_t a = 0; a < 3; ++a) {
     const Axis& axis = m_axes[a];
     if ((dir >> a) & 1u) {
       first[a] = axis.cellFirst[p[a]];
-      at.w[a] = &axis.cellTaylor[p[a] * k * k];
+      w[a] = &axis.cellTaylor[p[a] * k * k];
     } else {
       first[a] = axis.pointFirst[p[a]];
-      at.w[a] = &axis.pointWeights[p[a] * k];
+      w[a] = &axis.pointWeights[p[a] * k];
     }
   }
-  at.c = m_field->coefficients().data.data() + first[0] + m_strideY * first[1] + m_strideZ * first[2];
-  return at;
-}
-
-int LatticeEdgeSpline::edgePolynomial(const std::array<std::size_t, 3>& p, unsigned dir, double* coeffs) const {
-  return contractAt(locate(p, dir), dir, coeffs);
-}
-
-int LatticeEdgeSpline::contractAt(const Located& at, unsigned dir, double* coeffs) const {
-  const double* c = at.c;
-  const double* const* w = at.w;
+  const double* c = m_field->coefficients().data.data() + first[0] + m_strideY * first[1] + m_strideZ * first[2];
   const bool knots = m_pointsOnKnots;
   if (m_order == 4 && knots && (dir == 1 || dir == 2 || dir == 4))
     return cubicAxisEdge(dir, c, m_strideY, m_strideZ, w[0], w[1], w[2], coeffs);
@@ -267,7 +257,8 @@ namespace {
 constexpr std::size_t kLanes = 8;
 constexpr int kFixedSteps = 5;
 
-void cubicCrossings(const double (*coeffs)[4], const bool* interior0, std::size_t n, double tau, double* t) {
+void cubicCrossings(const double (*coeffs)[LatticeEdgeSpline::kMaxDegree + 1], const bool* interior0, std::size_t n,
+                    double tau, double* t) {
   constexpr std::size_t kPairs = kLanes / 2;
   V2 c0[kPairs], c1[kPairs], c2[kPairs], c3[kPairs], lo[kPairs], hi[kPairs], x[kPairs], move[kPairs];
   const V2 zero = splat(0.0), one = splat(1.0), half = splat(0.5);
@@ -302,6 +293,8 @@ void cubicCrossings(const double (*coeffs)[4], const bool* interior0, std::size_
       move[q] = d < zero ? -d : d;
       x[q] = next;
     }
+  // The stragglers alone, in scalars: running the vector steps on until the last lane stops (the
+  // others held by masks) made the whole isosurface ~1.6× slower.
   for (std::size_t l = 0; l < n; ++l) {
     const std::size_t q = l / 2, r = l % 2;
     const double a0 = c0[q][r], a1 = c1[q][r], a2 = c2[q][r], a3 = c3[q][r];
@@ -329,38 +322,22 @@ bool laneEdge(int order, unsigned dir) { return order == 4 && (dir == 1 || dir =
 
 void LatticeEdgeSpline::crossings(std::span<const Edge> edges, double tau, double* t) const {
   double coeffs[kLanes][kMaxDegree + 1];
-  double cubic[kLanes][4];
   bool interior0[kLanes];
   for (std::size_t first = 0; first < edges.size();) {
     // The next run of up to kLanes axis edges of a cubic goes side by side; other edges alone.
     std::size_t n = 0;
-    Located at[kLanes];
     for (; n < kLanes && first + n < edges.size() && laneEdge(m_order, edges[first + n].dir); ++n) {
-      // Where each edge's coefficients lie, their rows fetched ahead (each 4 doubles, 2 lines at most).
       const Edge& e = edges[first + n];
-      at[n] = locate(e.p, e.dir);
-      const std::size_t s1 = e.dir == 1 ? m_strideY : e.dir == 2 ? m_strideY : m_strideZ;
-      const std::size_t s2 = e.dir == 1 ? m_strideZ : e.dir == 2 ? m_strideZ : m_strideY;
-      for (std::size_t u = 0; u < (e.dir == 1 ? 3u : 4u); ++u)
-        for (std::size_t v = 0; v < 3; ++v) {
-          __builtin_prefetch(at[n].c + s1 * u + s2 * v);
-          __builtin_prefetch(at[n].c + s1 * u + s2 * v + 3);
-        }
-    }
-    for (std::size_t l = 0; l < n; ++l) {
-      const Edge& e = edges[first + l];
-      contractAt(at[l], e.dir, coeffs[l]);
-      std::copy(coeffs[l], coeffs[l] + 4, cubic[l]);
-      interior0[l] = e.interior0;
+      edgePolynomial(e.p, e.dir, coeffs[n]);
+      interior0[n] = e.interior0;
     }
     if (n == 0) {
-      double c[kMaxDegree + 1];
-      const int degree = edgePolynomial(edges[first].p, edges[first].dir, c);
-      t[first] = polynomialCrossing(c, degree, edges[first].interior0, tau);
+      const int degree = edgePolynomial(edges[first].p, edges[first].dir, coeffs[0]);
+      t[first] = polynomialCrossing(coeffs[0], degree, edges[first].interior0, tau);
       ++first;
       continue;
     }
-    cubicCrossings(cubic, interior0, n, tau, t + first);
+    cubicCrossings(coeffs, interior0, n, tau, t + first);
     first += n;
   }
 }

@@ -53,6 +53,7 @@ stream::Coder resolvedCoder(const CompressSettings& settings);
 struct CompressReport {
   std::vector<std::size_t> dims;
   stream::Coder coder = stream::Coder::Paper; ///< the coder used (resolvedCoder())
+  bool usedOracle = false; ///< whether the oracle chose the kept coefficients (not with no target, nor a bit-plane cut)
   std::uint64_t originalBytes = 0;   ///< at the source value type
   std::uint64_t compressedBytes = 0;
   double ratio = 0, bitsPerValue = 0;

@@ -52,14 +52,6 @@ public:
   void crossings(std::span<const Edge> edges, double tau, double* t) const;
 
 private:
-  /// An edge's first coefficient and its axes' weights (Taylor matrices of the moving axes).
-  struct Located {
-    const double* c = nullptr;
-    const double* w[3] = {};
-  };
-  Located locate(const std::array<std::size_t, 3>& p, unsigned dir) const;
-  int contractAt(const Located& at, unsigned dir, double* coeffs) const;
-
   struct Axis {
     std::vector<std::size_t> pointFirst;  ///< first nonzero basis index at lattice coordinate x
     std::vector<double> pointWeights;     ///< k per x: basis values at x
